@@ -1,0 +1,17 @@
+add_library(cdpr_core
+  cable_derivatives.cpp
+  cable_sets.cpp
+  convex_hull.cpp
+  degm_problem.cpp
+  degm_solver.cpp
+  point_evaluation.cpp
+  random_points.cpp
+  robot.cpp
+  robot_file.cpp
+  trilateration.cpp
+)
+add_library(cdpr::core ALIAS cdpr_core)
+target_include_directories(cdpr_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(cdpr_core
+  PUBLIC Eigen3::Eigen Ceres::ceres
+  PRIVATE fmt::fmt nlohmann_json::nlohmann_json cdpr_warnings)

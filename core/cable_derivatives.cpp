@@ -1,0 +1,45 @@
+#include "core/cable_derivatives.hpp"
+
+#include <cassert>
+
+namespace cdpr::core {
+
+CableDerivatives cable_derivatives(const Vec3& A, const Vec3& C, const PulleyDesign& pulley,
+                                   const Vec3& p, const CableGeometry<double>& geometry) {
+  assert(geometry.valid());
+  using Mat2 = Eigen::Matrix2d;
+  using Vec2 = Eigen::Vector2d;
+  const Vec3 p_AP = p - A;
+  const double s_P = std::hypot(p_AP.x(), p_AP.y());
+  const Vec3 u_h(p_AP.x() / s_P, p_AP.y() / s_P, 0.0);  // in-plane horizontal unit
+  const Vec3 n(-u_h.y(), u_h.x(), 0.0);                 // plane normal, e_z x u_h
+  Eigen::Matrix<double, 3, 2> lift;
+  lift.col(0) = u_h;
+  lift.col(1) = Vec3::UnitZ();
+
+  // d H / d P in plane coordinates (zero for SR and none: H is fixed in the plane).
+  Mat2 dH_dP = Mat2::Zero();
+  if (pulley.joint == Joint::kDR) {
+    const Vec2 P(s_P, p_AP.z());
+    const double norm_P = P.norm();
+    const Vec2 p_hat = P / norm_P;
+    const Vec2 w = Vec2(0.0, -1.0) + p_hat;
+    const double norm_w = w.norm();
+    const Vec2 b = w / norm_w;
+    dH_dP = pulley.lever_arm * (Mat2::Identity() - b * b.transpose()) / norm_w *
+            (Mat2::Identity() - p_hat * p_hat.transpose()) / norm_P;
+  }
+
+  const Vec2 u(lift.transpose() * geometry.u_E);
+  const Vec2 u_KC(lift.transpose() * (C - geometry.K) / geometry.l_d);
+
+  CableDerivatives out;
+  const Vec2 grad_plane = u - dH_dP.transpose() * (u + u_KC);
+  out.grad_L_TE = (lift * grad_plane).transpose();
+  const Mat2 du_plane =
+      (Mat2::Identity() - u * u.transpose()) * (Mat2::Identity() - dH_dP) / geometry.l_E;
+  out.du_E_dp = lift * du_plane * lift.transpose() + (u.x() / s_P) * n * n.transpose();
+  return out;
+}
+
+}  // namespace cdpr::core

@@ -1,0 +1,45 @@
+#include "core/degm_problem.hpp"
+
+#include <Eigen/LU>
+
+#include "core/cable_derivatives.hpp"
+
+namespace cdpr::core {
+
+DegmProblem make_degm_problem(const Robot& robot, const CableSet& set, const Vec3& p_des,
+                              const ModelOptions& options) {
+  DegmProblem problem;
+  problem.set = set;
+  problem.pulley = robot.pulley;
+  problem.exact_dr = options.exact_dr && robot.pulley.joint == Joint::kDR;
+  problem.w_ext = robot.external_force();
+  problem.compliance = options.elastic ? 1.0 / robot.cable.axial_stiffness() : 0.0;
+  for (int k = 0; k < 3; ++k) {
+    problem.A[k] = robot.pulleys[set[k]];
+    problem.C[k] = robot.winches[set[k]];
+    problem.unstretched_length[k] = standard_length<double>(problem.A[k], problem.C[k], p_des);
+  }
+  return problem;
+}
+
+Eigen::Matrix3d degm_jacobian(const DegmProblem& problem, const Vec3& p,
+                              const DegmState<double>& state) {
+  std::array<CableDerivatives, 3> d;
+  Eigen::Matrix3d sum_t_du = Eigen::Matrix3d::Zero();  // sum_i t_i du_Ei/dp
+  Eigen::Matrix3d U;
+  for (int k = 0; k < 3; ++k) {
+    d[k] = cable_derivatives(problem.A[k], problem.C[k], problem.pulley, p, state.cables[k]);
+    sum_t_du += state.tensions[k] * d[k].du_E_dp;
+    U.col(k) = state.cables[k].u_E;
+  }
+  // U t = w  =>  U dt + (sum_i t_i du_i) = 0.
+  const Eigen::Matrix3d dt_dp = -U.partialPivLu().solve(sum_t_du);
+  Eigen::Matrix3d J;
+  for (int k = 0; k < 3; ++k) {
+    J.row(k) = d[k].grad_L_TE -
+               problem.unstretched_length[k] * problem.compliance * dt_dp.row(k);
+  }
+  return J;
+}
+
+}  // namespace cdpr::core

@@ -1,0 +1,88 @@
+#pragma once
+// DEGM_E for one three-cable set (MODEL.md §5): find p with
+//   L_TE,i(p) = L0_i (1 + t_i(p) / (E S)),   i in the active set,
+// where L0_i = L_TS,i(p_des) are the lengths the standard model commands.
+
+#include <array>
+
+#include "core/cable_geometry.hpp"
+#include "core/robot.hpp"
+#include "core/statics.hpp"
+
+namespace cdpr::core {
+
+/// Model choices of a run (MODEL.md §3, §6).
+struct ModelOptions {
+  bool exact_dr = false;  ///< exact universal-joint equilibrium instead of the paper's bisector
+  bool strict = false;    ///< feasibility also requires every active tension > 0
+  bool elastic = true;    ///< false: rigid cables (the DGM_E of the paper)
+};
+
+/// Indices (0-based) of the three active cables.
+using CableSet = std::array<int, 3>;
+
+/// Everything constant while solving one (p_des, set) pair.
+struct DegmProblem {
+  CableSet set{};
+  std::array<Vec3, 3> A, C;
+  PulleyDesign pulley;
+  bool exact_dr = false;
+  Vec3 w_ext = Vec3::Zero();
+  Vec3 unstretched_length = Vec3::Zero();  ///< L0 of the set's cables, m
+  double compliance = 0.0;                 ///< 1 / (E S), 1/N; 0 for rigid cables
+};
+
+/// Builds the problem of `set` for the standard lengths commanded at p_des.
+DegmProblem make_degm_problem(const Robot& robot, const CableSet& set, const Vec3& p_des,
+                              const ModelOptions& options);
+
+/// Per-cable geometry, tensions and residual of DEGM_E at a pose.
+template <typename T>
+struct DegmState {
+  std::array<CableGeometry<T>, 3> cables;
+  Vec3T<T> tensions;
+  Vec3T<T> residual;  ///< L_TE - L0 (1 + t / (E S)), m
+  bool valid = false;  ///< every tangent construction valid and the directions span space
+};
+
+/// Evaluates DEGM_E at p (double or ceres::Jet).
+template <typename T>
+DegmState<T> evaluate_degm(const DegmProblem& problem, const Vec3T<T>& p) {
+  DegmState<T> state;
+  for (int k = 0; k < 3; ++k) {
+    state.cables[k] =
+        cable_geometry<T>(problem.A[k], problem.C[k], problem.pulley, p, problem.exact_dr);
+    if (!state.cables[k].valid()) return state;
+  }
+  if (!solve_tensions<T>(state.cables[0].u_E, state.cables[1].u_E, state.cables[2].u_E,
+                         problem.w_ext.cast<T>(), &state.tensions)) {
+    return state;
+  }
+  for (int k = 0; k < 3; ++k) {
+    state.residual[k] = state.cables[k].L_TE -
+                        problem.unstretched_length[k] *
+                            (T(1.0) + state.tensions[k] * problem.compliance);
+  }
+  state.valid = true;
+  return state;
+}
+
+/// Autodiff functor for ceres::TinySolverAutoDiffFunction (and the Jet tests).
+struct DegmResidualFunctor {
+  enum { NUM_RESIDUALS = 3, NUM_PARAMETERS = 3 };
+  const DegmProblem* problem;
+  template <typename T>
+  bool operator()(const T* x, T* residual) const {
+    const DegmState<T> state = evaluate_degm<T>(*problem, Vec3T<T>(x[0], x[1], x[2]));
+    for (int k = 0; k < 3; ++k) residual[k] = state.valid ? state.residual[k] : T(kInvalidResidual);
+    return state.valid;
+  }
+  /// Residual reported where the geometry breaks, so that a solver step there is rejected.
+  static constexpr double kInvalidResidual = 1e3;
+};
+
+/// Analytic Jacobian d residual / d p at a valid state (not for the exact-DR option).
+Eigen::Matrix3d degm_jacobian(const DegmProblem& problem, const Vec3& p,
+                              const DegmState<double>& state);
+
+}  // namespace cdpr::core

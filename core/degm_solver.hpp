@@ -1,0 +1,48 @@
+#pragma once
+// Solvers of DEGM_E for one three-cable set.
+
+#include <string>
+
+#include "core/degm_problem.hpp"
+
+namespace cdpr::core {
+
+enum class SolverKind {
+  kNewton,  ///< the three equations at once, ceres::TinySolver with an analytic Jacobian
+  kPaper,   ///< the paper's nested successive iterations (§2.2.3, Fig. 6), reference
+};
+
+std::string to_string(SolverKind kind);
+/// "newton" or "paper". @throws std::invalid_argument otherwise.
+SolverKind parse_solver(const std::string& text);
+
+struct SolverOptions {
+  SolverKind kind = SolverKind::kNewton;
+  /// A solve has converged when max_i |residual_i| <= this, m (checked on the result,
+  /// whatever the solver says).
+  double residual_tolerance = 1e-9;
+  int max_iterations = 50;       ///< Newton iterations
+  double epsilon_p = 1e-5;       ///< paper scheme's stop criterion |dp| < eps_P, m (Table 1)
+  int max_paper_iterations = 2000;  ///< total geometric steps of the paper scheme
+};
+
+struct DegmSolution {
+  bool converged = false;
+  int iterations = 0;     ///< Newton iterations, or geometric steps of the paper scheme
+  double residual = 0.0;  ///< max_i |L_TE,i - L0_i (1 + t_i / (E S))| at p, m (inf if invalid)
+  Vec3 p = Vec3::Zero();
+};
+
+/// Solves DEGM_E from `start` (p_des: the low branch near it) with the selected solver.
+DegmSolution solve_degm(const DegmProblem& problem, const Vec3& start,
+                        const SolverOptions& options);
+
+DegmSolution solve_degm_newton(const DegmProblem& problem, const Vec3& start,
+                               const SolverOptions& options);
+DegmSolution solve_degm_paper(const DegmProblem& problem, const Vec3& start,
+                              const SolverOptions& options);
+
+/// max_i |residual_i| of DEGM_E at p; +inf where the geometry is invalid.
+double degm_residual_norm(const DegmProblem& problem, const Vec3& p);
+
+}  // namespace cdpr::core

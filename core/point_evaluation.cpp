@@ -1,0 +1,70 @@
+#include "core/point_evaluation.hpp"
+
+namespace cdpr::core {
+
+std::string to_string(SetStatus status) {
+  switch (status) {
+    case SetStatus::kConverged: return "converged";
+    case SetStatus::kNotConverged: return "not_converged";
+    case SetStatus::kInaccessible: return "inaccessible";
+    case SetStatus::kOverTension: return "over_tension";
+    case SetStatus::kSlack: return "slack";
+  }
+  return "?";
+}
+
+SetResult evaluate_set(const Robot& robot, const CableSet& set, const Vec3& p_des,
+                       const Vec3& start, const EvaluationOptions& options) {
+  SetResult result;
+  result.set = set;
+  const DegmProblem problem = make_degm_problem(robot, set, p_des, options.model);
+  if (!evaluate_degm<double>(problem, p_des).valid) {
+    result.status = SetStatus::kInaccessible;  // e.g. p_des under a pulley
+    result.p = p_des;
+    return result;
+  }
+  const DegmSolution solution = solve_degm(problem, start, options.solver);
+  result.iterations = solution.iterations;
+  result.residual = solution.residual;
+  result.p = solution.p;
+  result.error = (solution.p - p_des).norm();
+  const DegmState<double> state = evaluate_degm<double>(problem, solution.p);
+  if (state.valid) result.tensions = state.tensions;
+  if (!solution.converged) {
+    result.status = state.valid ? SetStatus::kNotConverged : SetStatus::kInaccessible;
+    return result;
+  }
+  // Low branch: the platform hangs below every active sheave centre.
+  for (int k = 0; k < 3; ++k) {
+    if (!(solution.p.z() < state.cables[k].H.z())) {
+      result.status = SetStatus::kInaccessible;
+      return result;
+    }
+  }
+  if (result.tensions.maxCoeff() > robot.cable.max_tension) {
+    result.status = SetStatus::kOverTension;
+  } else if (options.model.strict && !(result.tensions.minCoeff() > 0.0)) {
+    result.status = SetStatus::kSlack;
+  } else {
+    result.status = SetStatus::kConverged;
+  }
+  return result;
+}
+
+PointResult evaluate_point(const Robot& robot, const Vec3& p_des,
+                           const EvaluationOptions& options) {
+  require_inside_frame(robot, p_des);
+  PointResult point;
+  point.p_des = p_des;
+  for (const CableSet& set : candidate_sets(robot, p_des)) {
+    point.candidates.push_back(evaluate_set(robot, set, p_des, p_des, options));
+    const SetResult& added = point.candidates.back();
+    if (added.feasible() &&
+        (point.best < 0 || added.error < point.candidates[point.best].error)) {
+      point.best = static_cast<int>(point.candidates.size()) - 1;
+    }
+  }
+  return point;
+}
+
+}  // namespace cdpr::core

@@ -1,0 +1,59 @@
+#pragma once
+// One desired pose: every candidate set solved, checked for feasibility (MODEL.md §6), and
+// the smallest pose error among the feasible ones chosen (§5).
+
+#include <string>
+#include <vector>
+
+#include "core/cable_sets.hpp"
+#include "core/degm_solver.hpp"
+
+namespace cdpr::core {
+
+/// Outcome of one (p_des, set) pair. Only kConverged is feasible.
+enum class SetStatus {
+  kConverged,     ///< solved on the low branch, geometry valid, tensions within limits
+  kNotConverged,  ///< the solver did not reach the residual tolerance
+  kInaccessible,  ///< a tangent construction fails, or the solution is not below the pulleys
+  kOverTension,   ///< an active tension exceeds T_a
+  kSlack,         ///< strict mode: an active tension is <= 0
+};
+
+/// "converged", "not_converged", "inaccessible", "over_tension", "slack".
+std::string to_string(SetStatus status);
+
+struct SetResult {
+  CableSet set{};
+  SetStatus status = SetStatus::kNotConverged;
+  int iterations = 0;
+  double residual = 0.0;       ///< final max |residual|, m
+  Vec3 p = Vec3::Zero();       ///< solved pose, m
+  double error = 0.0;          ///< ||p - p_des||, m (eq. 14)
+  Vec3 tensions = Vec3::Zero();  ///< N, in set order
+  bool feasible() const { return status == SetStatus::kConverged; }
+};
+
+struct PointResult {
+  Vec3 p_des = Vec3::Zero();
+  std::vector<SetResult> candidates;
+  int best = -1;  ///< index into candidates of the chosen set, -1 when none is feasible
+  bool feasible() const { return best >= 0; }
+  const SetResult& chosen() const { return candidates.at(static_cast<std::size_t>(best)); }
+};
+
+struct EvaluationOptions {
+  ModelOptions model;
+  SolverOptions solver;
+};
+
+/// Solves and classifies one set; the solver starts from `start` (p_des unless warm-started).
+/// @pre the robot is valid (validate()) and p_des is inside its frame.
+SetResult evaluate_set(const Robot& robot, const CableSet& set, const Vec3& p_des,
+                       const Vec3& start, const EvaluationOptions& options);
+
+/// Evaluates every candidate set at p_des and picks the feasible one of smallest error.
+/// @throws std::invalid_argument when p_des is not finite or outside the frame.
+PointResult evaluate_point(const Robot& robot, const Vec3& p_des,
+                           const EvaluationOptions& options);
+
+}  // namespace cdpr::core

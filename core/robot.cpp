@@ -1,0 +1,195 @@
+#include "core/robot.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <stdexcept>
+
+#include "core/convex_hull.hpp"
+
+namespace cdpr::core {
+
+std::string to_string(Joint joint) {
+  switch (joint) {
+    case Joint::kNone: return "none";
+    case Joint::kSR: return "sr";
+    case Joint::kDR: return "dr";
+  }
+  return "?";
+}
+
+Joint parse_joint(const std::string& text) {
+  std::string lower = text;
+  std::transform(lower.begin(), lower.end(), lower.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (lower == "none") return Joint::kNone;
+  if (lower == "sr") return Joint::kSR;
+  if (lower == "dr") return Joint::kDR;
+  throw std::invalid_argument(
+      fmt::format("joint \"{}\" is not one of none, sr, dr", text));
+}
+
+double CableSpec::area() const { return M_PI * diameter * diameter / 4.0; }
+
+namespace {
+
+void require_positive(const char* field, double value) {
+  if (!std::isfinite(value) || value <= 0.0) {
+    throw std::invalid_argument(fmt::format("{} = {} must be finite and > 0", field, value));
+  }
+}
+
+void require_finite_point(const std::string& field, const Vec3& v) {
+  for (int k = 0; k < 3; ++k) {
+    if (!std::isfinite(v[k])) {
+      throw std::invalid_argument(
+          fmt::format("{} = ({}, {}, {}) has a non-finite coordinate", field, v.x(), v.y(), v.z()));
+    }
+  }
+}
+
+}  // namespace
+
+void validate(const Robot& robot) {
+  const int m = robot.cable_count();
+  if (m < 3) {
+    throw std::invalid_argument(
+        fmt::format("robot \"{}\" has {} cables; at least 3 are needed for 3 DOF", robot.name, m));
+  }
+  if (robot.winches.size() != robot.pulleys.size()) {
+    throw std::invalid_argument(fmt::format("robot \"{}\" has {} pulleys but {} winches",
+                                            robot.name, robot.pulleys.size(),
+                                            robot.winches.size()));
+  }
+  constexpr double kVerticalTolerance = 1e-9;  // m
+  for (int i = 0; i < m; ++i) {
+    const Vec3& a = robot.pulleys[i];
+    const Vec3& c = robot.winches[i];
+    require_finite_point(fmt::format("pulleys[{}]", i), a);
+    require_finite_point(fmt::format("winches[{}]", i), c);
+    const double off_axis = std::hypot(a.x() - c.x(), a.y() - c.y());
+    if (off_axis > kVerticalTolerance) {
+      throw std::invalid_argument(fmt::format(
+          "winches[{}] = ({}, {}, {}) is {} m off the vertical through pulleys[{}] = ({}, {}, {}); "
+          "it must lie on it (limit {} m)",
+          i, c.x(), c.y(), c.z(), off_axis, i, a.x(), a.y(), a.z(), kVerticalTolerance));
+    }
+    if (!(c.z() < a.z())) {
+      throw std::invalid_argument(fmt::format(
+          "winches[{}] z = {} m must be below pulleys[{}] z = {} m", i, c.z(), i, a.z()));
+    }
+  }
+  for (int i = 0; i < m; ++i) {
+    for (int j = i + 1; j < m; ++j) {
+      if (std::hypot(robot.pulleys[i].x() - robot.pulleys[j].x(),
+                     robot.pulleys[i].y() - robot.pulleys[j].y()) < kVerticalTolerance) {
+        throw std::invalid_argument(
+            fmt::format("pulleys[{}] and pulleys[{}] share a vertical; their top views must differ", i, j));
+      }
+    }
+  }
+  require_positive("platform_mass", robot.platform_mass);
+  require_positive("gravity", robot.gravity);
+  require_positive("cable.young_modulus", robot.cable.young_modulus);
+  require_positive("cable.diameter", robot.cable.diameter);
+  require_positive("cable.max_tension", robot.cable.max_tension);
+  const PulleyDesign& pulley = robot.pulley;
+  if (pulley.joint == Joint::kNone) {
+    if (pulley.lever_arm != 0.0 || pulley.radius != 0.0) {
+      throw std::invalid_argument(fmt::format(
+          "joint none models fixed exit points: lever arm h = {} m and radius r_p = {} m must be 0",
+          pulley.lever_arm, pulley.radius));
+    }
+    return;
+  }
+  require_positive("pulley.radius r_p", pulley.radius);
+  if (!std::isfinite(pulley.lever_arm) || pulley.lever_arm < pulley.radius) {
+    throw std::invalid_argument(fmt::format(
+        "pulley lever arm h = {} m must be at least the radius r_p = {} m", pulley.lever_arm,
+        pulley.radius));
+  }
+  const double height = robot.pulleys[0].z() - robot.winches[0].z();
+  if (pulley.lever_arm + pulley.radius >= height) {
+    throw std::invalid_argument(fmt::format(
+        "pulley h + r_p = {} m must be smaller than the pulley height above its winch, {} m",
+        pulley.lever_arm + pulley.radius, height));
+  }
+}
+
+Robot preset_robot(const std::string& name) {
+  Robot robot;
+  robot.name = name;
+  if (name == "cdpr4") {
+    robot.pulleys = {{-2.5, -2.5, 5.0}, {2.5, -2.5, 5.0}, {2.5, 2.5, 5.0}, {-2.5, 2.5, 5.0}};
+  } else if (name == "cdpr3") {
+    const double radius = 5.0 / std::sqrt(3.0);  // circumradius of the 5 m triangle
+    for (double degrees : {210.0, 330.0, 90.0}) {
+      const double angle = degrees * M_PI / 180.0;
+      robot.pulleys.emplace_back(radius * std::cos(angle), radius * std::sin(angle), 5.0);
+    }
+  } else {
+    throw std::invalid_argument(
+        fmt::format("unknown robot preset \"{}\" (expected cdpr3 or cdpr4)", name));
+  }
+  for (const Vec3& a : robot.pulleys) robot.winches.emplace_back(a.x(), a.y(), 0.0);
+  return robot;
+}
+
+namespace {
+
+std::vector<Eigen::Vector2d> top_view(const Robot& robot) {
+  std::vector<Eigen::Vector2d> points;
+  for (const Vec3& a : robot.pulleys) points.emplace_back(a.x(), a.y());
+  return points;
+}
+
+double floor_height(const Robot& robot) {
+  double z = robot.winches.front().z();
+  for (const Vec3& c : robot.winches) z = std::min(z, c.z());
+  return z;
+}
+
+double ceiling_height(const Robot& robot) {
+  double z = robot.pulleys.front().z();
+  for (const Vec3& a : robot.pulleys) z = std::min(z, a.z());
+  return z;
+}
+
+}  // namespace
+
+double envelope_volume(const Robot& robot) {
+  const ConvexPolygon hull(top_view(robot));
+  return hull.area() * (ceiling_height(robot) - floor_height(robot));
+}
+
+bool inside_frame(const Robot& robot, const Vec3& p) {
+  if (!p.allFinite()) return false;
+  constexpr double kTolerance = 1e-9;
+  if (p.z() < floor_height(robot) - kTolerance || p.z() > ceiling_height(robot) + kTolerance) {
+    return false;
+  }
+  return ConvexPolygon(top_view(robot)).contains({p.x(), p.y()}, kTolerance);
+}
+
+void require_inside_frame(const Robot& robot, const Vec3& p) {
+  if (!p.allFinite()) {
+    throw std::invalid_argument(
+        fmt::format("point ({}, {}, {}) has a non-finite coordinate", p.x(), p.y(), p.z()));
+  }
+  const double floor = floor_height(robot);
+  const double ceiling = ceiling_height(robot);
+  if (p.z() < floor - 1e-9 || p.z() > ceiling + 1e-9) {
+    throw std::invalid_argument(
+        fmt::format("point z = {} m is outside the frame of robot \"{}\": limits [{}, {}] m",
+                    p.z(), robot.name, floor, ceiling));
+  }
+  if (!inside_frame(robot, p)) {
+    throw std::invalid_argument(fmt::format(
+        "point ({}, {}) m is outside the top view of robot \"{}\" (the convex hull of its pulleys)",
+        p.x(), p.y(), robot.name));
+  }
+}
+
+}  // namespace cdpr::core

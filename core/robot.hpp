@@ -1,0 +1,76 @@
+#pragma once
+// A suspended CDPR with a point-mass platform (MODEL.md §1). SI units throughout.
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+namespace cdpr::core {
+
+using Vec3 = Eigen::Vector3d;
+
+/// Pulley architecture (paper §2.2): none = fixed exit point A_i (standard model),
+/// sr = single revolute (swivel) joint, dr = double revolute (universal) joint.
+enum class Joint { kNone, kSR, kDR };
+
+/// "none", "sr" or "dr".
+std::string to_string(Joint joint);
+/// Parses "none", "sr" or "dr" (case-insensitive). @throws std::invalid_argument otherwise.
+Joint parse_joint(const std::string& text);
+
+/// Pulley geometry shared by every cable: lever arm h = |A_i H_i| and sheave radius r_p.
+struct PulleyDesign {
+  Joint joint = Joint::kSR;
+  double lever_arm = 0.100;  ///< h, m
+  double radius = 0.0665;    ///< r_p, m
+};
+
+/// Cable properties (Table 1).
+struct CableSpec {
+  double young_modulus = 102.2e9;  ///< E, Pa
+  double diameter = 0.004;         ///< d_c, m
+  double max_tension = 5140.0;     ///< T_a, N
+  /// Cross-section S = pi d_c^2 / 4, m^2.
+  double area() const;
+  /// Axial stiffness E S, N.
+  double axial_stiffness() const { return young_modulus * area(); }
+};
+
+/// Constant description of a robot, shared read-only by every thread.
+struct Robot {
+  std::string name;
+  std::vector<Vec3> pulleys;  ///< A_i: swivel points, the standard model's exit points
+  std::vector<Vec3> winches;  ///< C_i: winch exit points, on the vertical below A_i
+  double platform_mass = 300.0;  ///< M, kg
+  double gravity = 9.81;         ///< g, m/s^2
+  CableSpec cable;
+  PulleyDesign pulley;
+
+  int cable_count() const { return static_cast<int>(pulleys.size()); }
+  /// External wrench on the point mass, w_ext = (0, 0, -M g), N.
+  Vec3 external_force() const { return Vec3(0.0, 0.0, -platform_mass * gravity); }
+};
+
+/// Checks every field: at least 3 cables, finite coordinates, C_i strictly below A_i on its
+/// vertical, M > 0, g > 0, E > 0, d_c > 0, T_a > 0, and for sr/dr r_p > 0 and h >= r_p
+/// (for none, h = r_p = 0 is enforced by the caller's choice of joint).
+/// @throws std::invalid_argument naming the field, its value and the limit.
+void validate(const Robot& robot);
+
+/// The paper's robots (MODEL.md §1, Table 1): "cdpr3" or "cdpr4".
+/// @throws std::invalid_argument for an unknown name.
+Robot preset_robot(const std::string& name);
+
+/// Reference envelope volume V_T of the presets (MODEL.md §1), m^3; for a custom robot the
+/// volume of its frame (pulleys' top-view convex hull times the height), computed.
+double envelope_volume(const Robot& robot);
+
+/// Throws unless p is finite and inside the frame: top view inside the convex hull of the
+/// pulleys, height between the lowest winch and the lowest pulley.
+/// @throws std::invalid_argument naming the coordinate and the limit.
+void require_inside_frame(const Robot& robot, const Vec3& p);
+
+/// True when p is finite and inside the frame (see require_inside_frame).
+bool inside_frame(const Robot& robot, const Vec3& p);
+
+}  // namespace cdpr::core

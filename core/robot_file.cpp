@@ -1,0 +1,161 @@
+#include "core/robot_file.hpp"
+
+#include <fmt/format.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+namespace cdpr::core {
+
+namespace {
+
+using nlohmann::json;
+
+void reject_unknown_keys(const json& object, const std::string& where,
+                         const std::set<std::string>& known) {
+  for (auto it = object.begin(); it != object.end(); ++it) {
+    if (!known.count(it.key())) {
+      std::string list;
+      for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+      throw std::invalid_argument(
+          fmt::format("{}: unknown key \"{}\" (expected one of: {})", where, it.key(), list));
+    }
+  }
+}
+
+const json& require_key(const json& object, const std::string& key, const std::string& where) {
+  auto it = object.find(key);
+  if (it == object.end()) {
+    throw std::invalid_argument(fmt::format("{}: missing required key \"{}\"", where, key));
+  }
+  return *it;
+}
+
+double read_number(const json& value, const std::string& where) {
+  if (!value.is_number()) {
+    throw std::invalid_argument(fmt::format("{} must be a number, got {}", where, value.dump()));
+  }
+  return value.get<double>();
+}
+
+std::vector<Vec3> read_points(const json& value, const std::string& where) {
+  if (!value.is_array()) {
+    throw std::invalid_argument(
+        fmt::format("{} must be an array of [x, y, z] points, got {}", where, value.dump()));
+  }
+  std::vector<Vec3> points;
+  for (std::size_t i = 0; i < value.size(); ++i) {
+    const json& p = value[i];
+    const std::string name = fmt::format("{}[{}]", where, i);
+    if (!p.is_array() || p.size() != 3) {
+      throw std::invalid_argument(fmt::format("{} must be [x, y, z], got {}", name, p.dump()));
+    }
+    points.emplace_back(read_number(p[0], name + "[0]"), read_number(p[1], name + "[1]"),
+                        read_number(p[2], name + "[2]"));
+  }
+  return points;
+}
+
+}  // namespace
+
+Robot parse_robot_json(const std::string& text, const std::string& source) {
+  json doc;
+  try {
+    doc = json::parse(text);
+  } catch (const json::parse_error& e) {
+    throw std::invalid_argument(fmt::format("{}: malformed JSON: {}", source, e.what()));
+  }
+  if (!doc.is_object()) {
+    throw std::invalid_argument(fmt::format("{}: a robot file must hold a JSON object", source));
+  }
+  reject_unknown_keys(doc, source,
+                      {"name", "pulleys", "winches", "platform_mass", "gravity", "cable", "pulley"});
+  Robot robot;
+  const json& name = require_key(doc, "name", source);
+  if (!name.is_string()) {
+    throw std::invalid_argument(fmt::format("{}: name must be a string, got {}", source, name.dump()));
+  }
+  robot.name = name.get<std::string>();
+  robot.pulleys = read_points(require_key(doc, "pulleys", source), source + ": pulleys");
+  robot.winches = read_points(require_key(doc, "winches", source), source + ": winches");
+  robot.platform_mass =
+      read_number(require_key(doc, "platform_mass", source), source + ": platform_mass");
+  if (doc.contains("gravity")) robot.gravity = read_number(doc["gravity"], source + ": gravity");
+
+  const json& cable = require_key(doc, "cable", source);
+  const std::string cable_where = source + ": cable";
+  if (!cable.is_object()) {
+    throw std::invalid_argument(fmt::format("{} must be an object", cable_where));
+  }
+  reject_unknown_keys(cable, cable_where, {"young_modulus", "diameter", "max_tension"});
+  robot.cable.young_modulus = read_number(require_key(cable, "young_modulus", cable_where),
+                                          cable_where + ".young_modulus");
+  robot.cable.diameter =
+      read_number(require_key(cable, "diameter", cable_where), cable_where + ".diameter");
+  robot.cable.max_tension =
+      read_number(require_key(cable, "max_tension", cable_where), cable_where + ".max_tension");
+
+  const json& pulley = require_key(doc, "pulley", source);
+  const std::string pulley_where = source + ": pulley";
+  if (!pulley.is_object()) {
+    throw std::invalid_argument(fmt::format("{} must be an object", pulley_where));
+  }
+  reject_unknown_keys(pulley, pulley_where, {"joint", "lever_arm", "radius"});
+  const json& joint = require_key(pulley, "joint", pulley_where);
+  if (!joint.is_string()) {
+    throw std::invalid_argument(
+        fmt::format("{}.joint must be a string, got {}", pulley_where, joint.dump()));
+  }
+  robot.pulley.joint = parse_joint(joint.get<std::string>());
+  robot.pulley.lever_arm =
+      read_number(require_key(pulley, "lever_arm", pulley_where), pulley_where + ".lever_arm");
+  robot.pulley.radius =
+      read_number(require_key(pulley, "radius", pulley_where), pulley_where + ".radius");
+
+  try {
+    validate(robot);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(fmt::format("{}: {}", source, e.what()));
+  }
+  return robot;
+}
+
+Robot load_robot_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::invalid_argument(fmt::format("cannot read robot file \"{}\"", path));
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_robot_json(text.str(), path);
+}
+
+std::string robot_to_json(const Robot& robot) {
+  auto points = [](const std::vector<Vec3>& v) {
+    json array = json::array();
+    for (const Vec3& p : v) array.push_back({p.x(), p.y(), p.z()});
+    return array;
+  };
+  json doc = {{"name", robot.name},
+              {"pulleys", points(robot.pulleys)},
+              {"winches", points(robot.winches)},
+              {"platform_mass", robot.platform_mass},
+              {"gravity", robot.gravity},
+              {"cable",
+               {{"young_modulus", robot.cable.young_modulus},
+                {"diameter", robot.cable.diameter},
+                {"max_tension", robot.cable.max_tension}}},
+              {"pulley",
+               {{"joint", to_string(robot.pulley.joint)},
+                {"lever_arm", robot.pulley.lever_arm},
+                {"radius", robot.pulley.radius}}}};
+  return doc.dump(2);
+}
+
+Robot robot_from_spec(const std::string& preset_or_path) {
+  if (preset_or_path == "cdpr3" || preset_or_path == "cdpr4") return preset_robot(preset_or_path);
+  return load_robot_file(preset_or_path);
+}
+
+}  // namespace cdpr::core

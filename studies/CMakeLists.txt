@@ -1,0 +1,15 @@
+add_library(cdpr_studies
+  cli/bench_command.cpp
+  cli/model_flags.cpp
+  cli/point_command.cpp
+  cli/point_json.cpp
+  cli/run_cli.cpp
+)
+add_library(cdpr::studies ALIAS cdpr_studies)
+target_include_directories(cdpr_studies PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(cdpr_studies
+  PUBLIC cdpr::core CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt TBB::tbb
+  PRIVATE cdpr_warnings)
+
+add_executable(cdpr main.cpp)
+target_link_libraries(cdpr PRIVATE cdpr::studies cdpr_warnings)

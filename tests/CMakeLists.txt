@@ -1,0 +1,17 @@
+include(Catch)
+
+# One Catch2 executable per library folder; every TEST_CASE becomes a CTest test.
+# cdpr_add_test_suite(NAME SOURCES ... LIBS ...)
+function(cdpr_add_test_suite name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${PROJECT_SOURCE_DIR}/tests/catch_main.cpp ${ARG_SOURCES})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE Catch2::Catch2 cdpr_warnings ${ARG_LIBS})
+  catch_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
+endfunction()
+
+foreach(folder core doe sensitivity studies)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/CMakeLists.txt)
+    add_subdirectory(${folder})
+  endif()
+endforeach()
