@@ -48,41 +48,40 @@ T standard_length(const Vec3& A, const Vec3& C, const Vec3T<T>& p) {
 
 namespace detail {
 
-/// Tangent angles from an external point Q (plane coordinates, relative to H): the wrap is
-/// clockwise with travel direction t(theta) = (sin theta, -cos theta). Returns psi and delta
-/// with theta = psi +- delta; false when Q is not outside the sheave.
-template <typename T>
-bool tangent_angles(const Vec2T<T>& v_HQ, double radius, T* psi, T* delta) {
-  using std::acos;
-  using std::atan2;
-  using std::sqrt;
-  const T d = sqrt(v_HQ.squaredNorm());
-  if (!(value_of(d) > radius)) return false;
-  *psi = atan2(v_HQ.y(), v_HQ.x());
-  *delta = radius > 0.0 ? acos(T(radius) / d) : T(M_PI / 2);
-  return true;
-}
-
 template <typename T>
 Vec2T<T> unit_2d(const Vec2T<T>& v) {
   using std::sqrt;
   return v / sqrt(v.squaredNorm());
 }
 
+/// Unit radial vectors of the two tangent points seen from an external point Q (v_HQ =
+/// Q - H, plane coordinates): at angles psi +- delta with psi = atan2(v), delta =
+/// acos(r/|v|), written without trigonometry as c w +- s w_perp. The wrap is clockwise with
+/// travel direction t(theta) = (sin theta, -cos theta): D (towards P) takes the + sign,
+/// K (from C) the - sign (MODEL.md §3). Returns false when Q is not outside the sheave.
 template <typename T>
-Vec2T<T> on_circle(const Vec2T<T>& centre, double radius, const T& angle) {
-  using std::cos;
-  using std::sin;
-  return centre + Vec2T<T>(radius * cos(angle), radius * sin(angle));
+bool tangent_radial(const Vec2T<T>& v_HQ, double radius, double sign, Vec2T<T>* e) {
+  using std::sqrt;
+  const T d = sqrt(v_HQ.squaredNorm());
+  if (!(value_of(d) > radius)) return false;
+  const Vec2T<T> w = v_HQ / d;
+  const T c = T(radius) / d;
+  const T s = sqrt(T(1.0) - c * c);
+  *e = c * w + sign * s * Vec2T<T>(-w.y(), w.x());
+  return true;
 }
 
 }  // namespace detail
+
+/// Which outputs to build: the solver needs lengths and directions only.
+enum class GeometryOutputs { kAll, kLengths };
 
 /// IGM_E of cable (A, C) at platform position p, for the pulley design `pulley`.
 /// `exact_dr` selects the exact universal-joint equilibrium (MODEL.md §3): the lever arm
 /// bisects the actual cable directions K->C and D->P instead of the rays A->C and A->P.
 /// Joint none (h = r_p = 0) gives the standard model: D = K = A.
-template <typename T>
+/// With GeometryOutputs::kLengths the angles alpha, beta, theta, theta_K are left at 0.
+template <typename T, GeometryOutputs kOutputs = GeometryOutputs::kAll>
 CableGeometry<T> cable_geometry(const Vec3& A, const Vec3& C, const PulleyDesign& pulley,
                                 const Vec3T<T>& p, bool exact_dr = false) {
   using std::atan2;
@@ -99,7 +98,6 @@ CableGeometry<T> cable_geometry(const Vec3& A, const Vec3& C, const PulleyDesign
   }
   const T u_x = p_AP.x() / s_P;
   const T u_y = p_AP.y() / s_P;
-  g.alpha = atan2(-u_y, u_x);
 
   const Vec2T<T> P(s_P, p_AP.z());
   const Vec2T<T> Cp(T(0.0), T(C.z() - A.z()));
@@ -108,33 +106,26 @@ CableGeometry<T> cable_geometry(const Vec3& A, const Vec3& C, const PulleyDesign
   Vec2T<T> H(T(h), T(0.0));
   if (pulley.joint == Joint::kDR) {
     // The paper's equilibrium: H on the bisector of the angle phi between A->C and A->P.
-    const Vec2T<T> b = detail::unit_2d<T>(Vec2T<T>(T(0.0), T(-1.0)) + detail::unit_2d<T>(P));
-    H = h * b;
+    H = h * detail::unit_2d<T>(Vec2T<T>(T(0.0), T(-1.0)) + detail::unit_2d<T>(P));
   }
 
-  T psi_P, delta_P, psi_C, delta_C;
+  Vec2T<T> e_D, e_K;  // unit radial vectors of D and K
   auto tangents = [&]() {
-    return detail::tangent_angles<T>(P - H, r, &psi_P, &delta_P) &&
-           detail::tangent_angles<T>(Cp - H, r, &psi_C, &delta_C);
+    return detail::tangent_radial<T>(P - H, r, +1.0, &e_D) &&
+           detail::tangent_radial<T>(Cp - H, r, -1.0, &e_K);
   };
   if (!tangents()) {
     g.status = GeometryStatus::kInsideSheave;
     return g;
   }
-  // D: (P - D).t > 0 holds for theta = psi_P + delta_P; K: (K - C).t > 0 for psi_C - delta_C.
-  g.theta = psi_P + delta_P;
-  g.theta_K = psi_C - delta_C;
-
   if (pulley.joint == Joint::kDR && exact_dr) {
     // Fixed point: H = h * unit(unit(C - K) + unit(P - D)); a contraction (the tangent points
     // move far less than H), converged to round-off, which also converges Jet derivatives.
     constexpr int kMaxExactIterations = 100;
     for (int it = 0; it < kMaxExactIterations; ++it) {
-      const Vec2T<T> D = detail::on_circle<T>(H, r, g.theta);
-      const Vec2T<T> K = detail::on_circle<T>(H, r, g.theta_K);
-      const Vec2T<T> b =
-          detail::unit_2d<T>(detail::unit_2d<T>(Cp - K) + detail::unit_2d<T>(P - D));
-      const Vec2T<T> H_next = h * b;
+      const Vec2T<T> H_next =
+          h * detail::unit_2d<T>(detail::unit_2d<T>(Cp - (H + r * e_K)) +
+                                 detail::unit_2d<T>(P - (H + r * e_D)));
       const double change = std::hypot(value_of(H_next.x()) - value_of(H.x()),
                                        value_of(H_next.y()) - value_of(H.y()));
       H = H_next;
@@ -142,22 +133,16 @@ CableGeometry<T> cable_geometry(const Vec3& A, const Vec3& C, const PulleyDesign
         g.status = GeometryStatus::kInsideSheave;
         return g;
       }
-      g.theta = psi_P + delta_P;
-      g.theta_K = psi_C - delta_C;
       if (change < 1e-15) break;
     }
   }
-  g.beta = atan2(H.y(), H.x());
-  if (pulley.joint != Joint::kDR) g.beta = T(0.0);
 
-  // Wrap angle in (0, 2 pi): shift by whole turns only, so derivatives are untouched.
-  g.gamma = g.theta_K - g.theta;
-  const double two_pi = 2.0 * M_PI;
-  while (value_of(g.gamma) <= 0.0) g.gamma += T(two_pi);
-  while (value_of(g.gamma) >= two_pi) g.gamma -= T(two_pi);
+  // Wrap angle gamma = (theta_K - theta_D) mod 2 pi, in (0, 2 pi): the angle from e_D to e_K.
+  g.gamma = atan2(e_D.x() * e_K.y() - e_D.y() * e_K.x(), e_D.dot(e_K));
+  if (value_of(g.gamma) <= 0.0) g.gamma += T(2.0 * M_PI);
 
-  const Vec2T<T> D = detail::on_circle<T>(H, r, g.theta);
-  const Vec2T<T> K = detail::on_circle<T>(H, r, g.theta_K);
+  const Vec2T<T> D = H + r * e_D;
+  const Vec2T<T> K = H + r * e_K;
   const Vec2T<T> v_DP = P - D;
   g.l_E = sqrt(v_DP.squaredNorm());
   g.l_d = sqrt((K - Cp).squaredNorm());
@@ -171,6 +156,13 @@ CableGeometry<T> cable_geometry(const Vec3& A, const Vec3& C, const PulleyDesign
   g.D = lift(D);
   g.K = lift(K);
   g.u_E = Vec3T<T>(v_DP.x() * u_x, v_DP.x() * u_y, v_DP.y()) / g.l_E;
+
+  if constexpr (kOutputs == GeometryOutputs::kAll) {
+    g.alpha = atan2(-u_y, u_x);
+    g.beta = pulley.joint == Joint::kDR ? atan2(H.y(), H.x()) : T(0.0);
+    g.theta = atan2(e_D.y(), e_D.x());
+    g.theta_K = atan2(e_K.y(), e_K.x());
+  }
   return g;
 }
 

@@ -50,8 +50,8 @@ template <typename T>
 DegmState<T> evaluate_degm(const DegmProblem& problem, const Vec3T<T>& p) {
   DegmState<T> state;
   for (int k = 0; k < 3; ++k) {
-    state.cables[k] =
-        cable_geometry<T>(problem.A[k], problem.C[k], problem.pulley, p, problem.exact_dr);
+    state.cables[k] = cable_geometry<T, GeometryOutputs::kLengths>(
+        problem.A[k], problem.C[k], problem.pulley, p, problem.exact_dr);
     if (!state.cables[k].valid()) return state;
   }
   if (!solve_tensions<T>(state.cables[0].u_E, state.cables[1].u_E, state.cables[2].u_E,

@@ -6,6 +6,8 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
+#include <type_traits>
 #include <stdexcept>
 
 #include "core/trilateration.hpp"
@@ -68,6 +70,13 @@ class AnalyticDegmFunction {
     return true;
   }
 
+  /// The residual norm at p when p was the last point evaluated, else nothing.
+  std::optional<double> residual_norm_at(const Vec3& p) const {
+    if (!cache_filled_ || p != cached_p_) return std::nullopt;
+    return cached_valid_ ? cached_residual_.cwiseAbs().maxCoeff()
+                         : std::numeric_limits<double>::infinity();
+  }
+
  private:
   const DegmProblem& problem_;
   mutable bool cache_filled_ = false;
@@ -83,7 +92,7 @@ DegmSolution run_tiny_solver(const Function& function, const DegmProblem& proble
   ceres::TinySolver<Function> solver;
   // Stop on the residual only. function_tolerance is an absolute change of cost and
   // gradient_tolerance a scaled gradient: both could stop far from the root, so they are off.
-  constexpr double kTargetResidual = 1e-12;  // m, well below residual_tolerance
+  constexpr double kTargetResidual = 1e-11;  // m, two orders below residual_tolerance
   solver.options.max_num_iterations = options.max_iterations;
   solver.options.cost_threshold = 0.5 * kTargetResidual * kTargetResidual;
   solver.options.function_tolerance = 0.0;
@@ -94,7 +103,9 @@ DegmSolution run_tiny_solver(const Function& function, const DegmProblem& proble
   DegmSolution solution;
   solution.p = x;
   solution.iterations = summary.iterations;
-  solution.residual = degm_residual_norm(problem, x);
+  std::optional<double> cached;
+  if constexpr (std::is_same_v<Function, AnalyticDegmFunction>) cached = function.residual_norm_at(x);
+  solution.residual = cached ? *cached : degm_residual_norm(problem, x);
   solution.converged = solution.residual <= options.residual_tolerance;
   return solution;
 }
@@ -137,7 +148,8 @@ DegmSolution solve_degm_paper(const DegmProblem& problem, const Vec3& start,
       Vec3 radii;
       for (int k = 0; k < 3; ++k) {
         const CableGeometry<double> g =
-            cable_geometry<double>(problem.A[k], problem.C[k], problem.pulley, p, problem.exact_dr);
+            cable_geometry<double, GeometryOutputs::kLengths>(problem.A[k], problem.C[k],
+                                                              problem.pulley, p, problem.exact_dr);
         if (!g.valid()) return fail();
         centres[k] = g.H;
         const double free_length = lengths[k] - g.l_d - g.gamma * r;  // eq. (8)

@@ -2,6 +2,7 @@
 // A suspended CDPR with a point-mass platform (MODEL.md §1). SI units throughout.
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <string>
 #include <vector>
 

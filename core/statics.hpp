@@ -2,6 +2,7 @@
 // Statics of the point-mass platform held by three cables (MODEL.md §4, eqs. 11-12).
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <cmath>
 
 #include "core/scalar.hpp"

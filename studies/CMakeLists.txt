@@ -12,4 +12,9 @@ target_link_libraries(cdpr_studies
   PRIVATE cdpr_warnings)
 
 add_executable(cdpr main.cpp)
+set_target_properties(cdpr PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_link_libraries(cdpr PRIVATE cdpr::studies cdpr_warnings)
+
+# A user-defined plan in a few lines of C++ (shown in the README).
+add_executable(doe_example examples/doe_example.cpp)
+target_link_libraries(doe_example PRIVATE cdpr::doe cdpr_warnings)

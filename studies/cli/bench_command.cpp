@@ -79,10 +79,15 @@ int run_bench(const BenchFlags& flags, std::ostream& out) {
   });
   // Same answer? Largest distance between the two solvers' poses, and their work.
   double max_gap = 0.0, newton_iterations = 0.0, paper_steps = 0.0;
+  int paper_failures = 0;
   for (const Case& c : cases) {
     const core::DegmSolution a = core::solve_degm(c.problem, c.p_des, newton);
     const core::DegmSolution b = core::solve_degm(c.problem, c.p_des, paper);
-    max_gap = std::max(max_gap, (a.p - b.p).norm());
+    if (b.converged) {
+      max_gap = std::max(max_gap, (a.p - b.p).norm());
+    } else {
+      ++paper_failures;
+    }
     newton_iterations += a.iterations;
     paper_steps += b.iterations;
   }
@@ -104,6 +109,7 @@ int run_bench(const BenchFlags& flags, std::ostream& out) {
                           {"newton_mean_iterations", newton_iterations},
                           {"paper_mean_steps", paper_steps},
                           {"max_pose_gap_m", max_gap},
+                          {"paper_failures", paper_failures},
                           {"checksum", sink}};
     out << doc.dump(2) << '\n';
     return 0;
@@ -116,8 +122,9 @@ int run_bench(const BenchFlags& flags, std::ostream& out) {
              newton_ns, newton_ns / igm_ns, newton_iterations);
   fmt::print(out, "solve, paper        {:10.1f} ns  = {:.2f} x newton  ({:.1f} geometric steps)\n",
              paper_ns, paper_ns / newton_ns, paper_steps);
-  fmt::print(out, "largest |p_newton - p_paper| = {:.2e} m (paper eps_P = {:g} m)\n", max_gap,
-             paper.epsilon_p);
+  fmt::print(out, "largest |p_newton - p_paper| = {:.2e} m (paper eps_P = {:g} m); the paper's "
+             "scheme failed on {} of {} pairs\n",
+             max_gap, paper.epsilon_p, paper_failures, cases.size());
   return 0;
 }
 

@@ -41,6 +41,19 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   commands.push_back(add_point_command(app));
   commands.push_back(add_bench_command(app));
 
+  if (!args.empty() && !args.front().empty() && args.front()[0] != '-') {
+    std::string known;
+    for (const CLI::App* sub : app.get_subcommands({})) {
+      known += (known.empty() ? "" : ", ") + sub->get_name();
+    }
+    bool found = false;
+    for (const CLI::App* sub : app.get_subcommands({})) found |= sub->get_name() == args.front();
+    if (!found) {
+      err << "error: unknown command \"" << args.front() << "\" (expected one of: " << known
+          << "; see cdpr --help)\n";
+      return 2;
+    }
+  }
   std::vector<std::string> reversed = join_negative_values(args);
   std::reverse(reversed.begin(), reversed.end());  // CLI11 takes them last-first
   try {

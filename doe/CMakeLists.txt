@@ -1,0 +1,18 @@
+# Design of experiments: factors, plans, run order and effect analysis.
+# Knows nothing about robots; depends only on Eigen and the standard library.
+add_library(cdpr_doe
+  anova.cpp
+  distributions.cpp
+  effect_word.cpp
+  effects.cpp
+  factor.cpp
+  factorial_plan.cpp
+  fractional_plan.cpp
+  half_normal.cpp
+  lenth.cpp
+  run_order.cpp
+)
+add_library(cdpr::doe ALIAS cdpr_doe)
+target_include_directories(cdpr_doe PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(cdpr_doe PUBLIC Eigen3::Eigen PRIVATE cdpr_warnings)
+target_compile_features(cdpr_doe PUBLIC cxx_std_17)

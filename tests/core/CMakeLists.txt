@@ -1,0 +1,10 @@
+cdpr_add_test_suite(core_tests
+  SOURCES
+    cable_geometry_test.cpp
+    degm_solver_test.cpp
+    derivatives_test.cpp
+    reference_model_test.cpp
+    reference_table_test.cpp
+    robot_validation_test.cpp
+    standard_model_test.cpp
+  LIBS cdpr::core fmt::fmt)

@@ -1,0 +1,4 @@
+cdpr_add_test_suite(studies_tests
+  SOURCES
+    cli_test.cpp
+  LIBS cdpr::studies)
