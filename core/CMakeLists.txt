@@ -6,6 +6,7 @@ add_library(cdpr_core
   degm_solver.cpp
   point_evaluation.cpp
   random_points.cpp
+  workspace.cpp
   robot.cpp
   robot_file.cpp
   trilateration.cpp

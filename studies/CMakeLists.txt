@@ -4,6 +4,22 @@ add_library(cdpr_studies
   cli/point_command.cpp
   cli/point_json.cpp
   cli/run_cli.cpp
+  cli/study_command.cpp
+  engine/checkpoint.cpp
+  engine/evaluate_points.cpp
+  engine/interruption.cpp
+  engine/point_record.cpp
+  engine/progress.cpp
+  output/gnuplot.cpp
+  output/paper_comparison.cpp
+  output/records_csv.cpp
+  paper_values.cpp
+  section3/path_study.cpp
+  section3/plane_study.cpp
+  section3/section3_study.cpp
+  section3/volume_study.cpp
+  study_context.cpp
+  workspace_study.cpp
 )
 add_library(cdpr::studies ALIAS cdpr_studies)
 target_include_directories(cdpr_studies PUBLIC ${PROJECT_SOURCE_DIR})

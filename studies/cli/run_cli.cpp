@@ -7,6 +7,8 @@
 
 #include "studies/cli/bench_command.hpp"
 #include "studies/cli/point_command.hpp"
+#include "studies/cli/study_command.hpp"
+#include "studies/engine/interruption.hpp"
 
 namespace cdpr::cli {
 
@@ -40,6 +42,7 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   std::vector<std::function<int(std::ostream&)>> commands;
   commands.push_back(add_point_command(app));
   commands.push_back(add_bench_command(app));
+  commands.push_back(add_study_command(app));
 
   if (!args.empty() && !args.front().empty() && args.front()[0] != '-') {
     std::string known;
@@ -66,6 +69,9 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
       const int code = command(out);
       if (code >= 0) return code;
     }
+  } catch (const studies::Interrupted& e) {
+    err << "\n" << e.what() << '\n';
+    return 130;
   } catch (const std::invalid_argument& e) {
     err << "error: " << e.what() << '\n';
     return 1;

@@ -1,4 +1,6 @@
 cdpr_add_test_suite(studies_tests
   SOURCES
     cli_test.cpp
+    engine_test.cpp
+    section3_test.cpp
   LIBS cdpr::studies)

@@ -1,0 +1,111 @@
+#include "studies/cli/study_command.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ostream.h>
+
+#include <memory>
+
+#include "studies/cli/model_flags.hpp"
+#include "studies/engine/progress.hpp"
+#include "studies/section3/section3_study.hpp"
+#include "studies/workspace_study.hpp"
+
+namespace cdpr::cli {
+
+namespace {
+
+struct StudyFlags {
+  ModelFlags model;
+  std::string out;
+  int threads = 0;
+  bool resume = false;
+  bool quiet = false;
+  std::string from, to;
+  studies::Section3Settings settings;
+  std::vector<double> limits;
+  bool no_check = false;
+  studies::WorkspaceSettings workspace;
+};
+
+void add_engine_flags(CLI::App& cmd, StudyFlags& flags, const std::string& default_out) {
+  flags.out = default_out;
+  cmd.add_option("--out", flags.out, "output folder (CSV, summary.json, figures)")->capture_default_str();
+  cmd.add_option("--threads", flags.threads, "worker threads (0: all cores)")->capture_default_str();
+  cmd.add_flag("--resume", flags.resume, "go on from the checkpoint an interrupted run left in --out");
+  cmd.add_flag("--quiet", flags.quiet, "no progress on stderr");
+}
+
+studies::StudyContext context(const StudyFlags& flags, std::ostream& out) {
+  studies::StudyContext ctx;
+  ctx.robot = flags.model.robot_model();
+  ctx.options = flags.model.evaluation_options();
+  ctx.engine.threads = flags.threads;
+  ctx.engine.resume = flags.resume;
+  ctx.engine.progress = !flags.quiet && studies::Progress::stderr_is_terminal();
+  ctx.out_dir = flags.out;
+  ctx.log = &out;
+  return ctx;
+}
+
+}  // namespace
+
+std::function<int(std::ostream& out)> add_study_command(CLI::App& app) {
+  auto flags = std::make_shared<StudyFlags>();
+  CLI::App* study = app.add_subcommand("study", "the paper's studies (§3)");
+  study->require_subcommand(1);
+
+  CLI::App* path = study->add_subcommand("path", "error along a straight path (Fig. 10, 11)");
+  CLI::App* plane = study->add_subcommand("plane", "error and chosen set over a horizontal plane (Fig. 9, 12)");
+  CLI::App* volume = study->add_subcommand("volume", "error-limited volumes V_L and R_V (Fig. 13, 14)");
+  CLI::App* section3 = study->add_subcommand(
+      "section3", "path, plane and volume for CDPR3/CDPR4 x SR/DR, beside the paper's numbers");
+  CLI::App* workspace = study->add_subcommand(
+      "workspace", "feasible workspace on a grid and RW_max, the largest feasible box");
+  workspace->add_option("--spacing", flags->workspace.spacing, "grid spacing, m")->capture_default_str();
+  for (CLI::App* cmd : {path, plane, volume, section3, workspace}) {
+    flags->model.add_to(*cmd);
+    add_engine_flags(*cmd, *flags, "out/" + cmd->get_name());
+  }
+  path->add_option("--from", flags->from, "start X,Y,Z (m); default: the paper's path");
+  path->add_option("--to", flags->to, "end X,Y,Z (m); default: the paper's path");
+  for (CLI::App* cmd : {path, section3}) {
+    cmd->add_option("--spacing", flags->settings.path.spacing, "path point spacing, m")->capture_default_str();
+  }
+  for (CLI::App* cmd : {plane, section3}) {
+    cmd->add_option("--z", flags->settings.plane.z, "plane height, m")->capture_default_str();
+    cmd->add_option("--n", flags->settings.plane.n, "plane grid nodes per side")->capture_default_str();
+  }
+  for (CLI::App* cmd : {volume, section3}) {
+    cmd->add_option("--limit", flags->limits, "error limits, m (repeat or comma-separate; default 0.05,0.15)")
+        ->delimiter(',');
+    cmd->add_option("--cell", flags->settings.volume.spacing, "volume cell side, m")->capture_default_str();
+    cmd->add_flag("--no-check", flags->no_check, "skip the half-spacing convergence check");
+  }
+
+  return [flags, path, plane, volume, section3, workspace](std::ostream& out) -> int {
+    if (!*path && !*plane && !*volume && !*section3 && !*workspace) return -1;
+    studies::StudyContext ctx = context(*flags, out);
+    studies::Section3Settings settings = flags->settings;
+    if (!flags->limits.empty()) settings.volume.limits = flags->limits;
+    settings.volume.convergence_check = !flags->no_check;
+    if (*path) {
+      if (!flags->from.empty()) settings.path.from = parse_point(flags->from, "--from");
+      if (!flags->to.empty()) settings.path.to = parse_point(flags->to, "--to");
+      if (settings.path.from) core::require_inside_frame(ctx.robot, *settings.path.from);
+      if (settings.path.to) core::require_inside_frame(ctx.robot, *settings.path.to);
+      studies::run_path_study(ctx, settings.path);
+    } else if (*plane) {
+      studies::run_plane_study(ctx, settings.plane);
+    } else if (*volume) {
+      studies::run_volume_study(ctx, settings.volume);
+    } else if (*workspace) {
+      studies::run_workspace_study(ctx, flags->workspace);
+    } else {
+      studies::run_section3_study(ctx, settings);
+    }
+    fmt::print(out, "wrote {}\n", ctx.out_dir);
+    return 0;
+  };
+}
+
+}  // namespace cdpr::cli

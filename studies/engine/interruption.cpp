@@ -1,0 +1,29 @@
+#include "studies/engine/interruption.hpp"
+
+#include <atomic>
+#include <csignal>
+
+namespace cdpr::studies {
+
+namespace {
+
+std::atomic<bool> g_interrupt{false};
+
+extern "C" void on_signal(int) { g_interrupt.store(true); }
+
+}  // namespace
+
+void install_interrupt_handlers() {
+  static const bool installed = [] {
+    std::signal(SIGINT, on_signal);
+    std::signal(SIGTERM, on_signal);
+    return true;
+  }();
+  (void)installed;
+}
+
+bool interrupt_requested() { return g_interrupt.load(); }
+void request_interrupt() { g_interrupt.store(true); }
+void clear_interrupt() { g_interrupt.store(false); }
+
+}  // namespace cdpr::studies

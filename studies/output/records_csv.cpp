@@ -1,0 +1,33 @@
+#include "studies/output/records_csv.hpp"
+
+#include <fmt/format.h>
+#include <fmt/os.h>
+
+#include <stdexcept>
+
+namespace cdpr::studies {
+
+std::string set_label(const PointRecord& record) {
+  if (record.set[0] < 0) return "";
+  return fmt::format("A{}{}{}", record.set[0] + 1, record.set[1] + 1, record.set[2] + 1);
+}
+
+void write_records_csv(const std::string& path, const std::vector<PointRecord>& records,
+                       const std::string& leading_name, const std::vector<double>& leading) {
+  if (!leading_name.empty() && leading.size() != records.size()) {
+    throw std::invalid_argument("write_records_csv: leading column size mismatch");
+  }
+  auto out = fmt::output_file(path);
+  if (!leading_name.empty()) out.print("{},", leading_name);
+  out.print("x_des,y_des,z_des,x,y,z,error,set,t1,t2,t3,status,iterations,residual\n");
+  for (std::size_t i = 0; i < records.size(); ++i) {
+    const PointRecord& r = records[i];
+    if (!leading_name.empty()) out.print("{:.9g},", leading[i]);
+    out.print("{:.9g},{:.9g},{:.9g},{:.10g},{:.10g},{:.10g},{:.9g},{},{:.6g},{:.6g},{:.6g},{},{},{:.3g}\n",
+              r.p_des.x(), r.p_des.y(), r.p_des.z(), r.p.x(), r.p.y(), r.p.z(), r.error,
+              set_label(r), r.tensions[0], r.tensions[1], r.tensions[2], to_string(r.status),
+              r.iterations, r.residual);
+  }
+}
+
+}  // namespace cdpr::studies

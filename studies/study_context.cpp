@@ -1,0 +1,40 @@
+#include "studies/study_context.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+
+#include "studies/engine/checkpoint.hpp"
+
+namespace cdpr::studies {
+
+std::vector<PointRecord> StudyContext::evaluate(const std::string& name,
+                                                const std::vector<core::Vec3>& points) const {
+  EngineOptions settings = engine;
+  settings.label = name;
+  settings.checkpoint = out_dir + "/.checkpoint/" + name + ".bin";
+  std::vector<PointRecord> records = evaluate_points(robot, points, options, settings);
+  std::filesystem::remove(settings.checkpoint);
+  return records;
+}
+
+std::string StudyContext::configuration() const {
+  return robot.name + "_" + core::to_string(robot.pulley.joint);
+}
+
+void write_json(const std::string& path, const nlohmann::json& json) {
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error("cannot write " + path);
+  out << json.dump(2) << '\n';
+}
+
+nlohmann::json status_counts_json(const StatusCounts& counts) {
+  nlohmann::json out = nlohmann::json::object();
+  for (int s = 0; s < kPointStatusCount; ++s) {
+    if (counts.by_status[s] > 0) out[to_string(static_cast<PointStatus>(s))] = counts.by_status[s];
+  }
+  return out;
+}
+
+}  // namespace cdpr::studies

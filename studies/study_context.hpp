@@ -1,0 +1,34 @@
+#pragma once
+// What every study needs: the robot, the model options, the engine settings, where to write.
+
+#include <nlohmann/json.hpp>
+#include <ostream>
+#include <string>
+
+#include "core/point_evaluation.hpp"
+#include "studies/engine/evaluate_points.hpp"
+
+namespace cdpr::studies {
+
+struct StudyContext {
+  core::Robot robot;
+  core::EvaluationOptions options;
+  EngineOptions engine;
+  std::string out_dir;          ///< created if missing
+  std::ostream* log = nullptr;  ///< human-readable summary lines (may be null)
+
+  /// Evaluates points with the engine, checkpointed in out_dir/.checkpoint/<name>.bin
+  /// (resumed with engine.resume), which is removed once the points are all done.
+  std::vector<PointRecord> evaluate(const std::string& name,
+                                    const std::vector<core::Vec3>& points) const;
+  /// "cdpr4_sr"-style name of the configuration.
+  std::string configuration() const;
+};
+
+/// Writes `json` (pretty) to `path`. @throws std::runtime_error when it cannot.
+void write_json(const std::string& path, const nlohmann::json& json);
+
+/// {"converged": n, "over_tension": n, ...} for every status with a non-zero count.
+nlohmann::json status_counts_json(const StatusCounts& counts);
+
+}  // namespace cdpr::studies

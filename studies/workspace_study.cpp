@@ -1,0 +1,67 @@
+#include "studies/workspace_study.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ostream.h>
+
+#include <filesystem>
+
+namespace cdpr::studies {
+
+core::GridSpec frame_grid(const core::Robot& robot, double spacing) {
+  core::Vec3 lo = robot.pulleys.front(), hi = lo;
+  for (const core::Vec3& a : robot.pulleys) lo = lo.cwiseMin(a), hi = hi.cwiseMax(a);
+  for (const core::Vec3& c : robot.winches) lo.z() = std::min(lo.z(), c.z());
+  for (const core::Vec3& a : robot.pulleys) hi.z() = std::min(hi.z(), a.z());
+  return core::grid_over_box(lo, hi, spacing);
+}
+
+Workspace compute_workspace(const StudyContext& ctx, const WorkspaceSettings& settings,
+                            const std::string& name) {
+  Workspace ws;
+  ws.grid = frame_grid(ctx.robot, settings.spacing);
+  const std::vector<PointRecord> records = ctx.evaluate(name, ws.grid.nodes());
+  ws.counts = count_statuses(records);
+  ws.feasible.resize(records.size());
+  for (std::size_t i = 0; i < records.size(); ++i) ws.feasible[i] = records[i].feasible();
+  if (const auto box = core::largest_box(ws.grid, ws.feasible)) {
+    ws.rw_max = core::to_axis_box(ws.grid, *box);
+  }
+  return ws;
+}
+
+nlohmann::json box_json(const std::optional<core::AxisBox>& box) {
+  if (!box) return nullptr;
+  return {{"min", {box->min.x(), box->min.y(), box->min.z()}},
+          {"max", {box->max.x(), box->max.y(), box->max.z()}},
+          {"volume", box->volume()}};
+}
+
+nlohmann::json run_workspace_study(const StudyContext& ctx, const WorkspaceSettings& settings) {
+  std::filesystem::create_directories(ctx.out_dir);
+  const Workspace ws = compute_workspace(ctx, settings);
+  const double node_fraction =
+      static_cast<double>(ws.counts.feasible()) / static_cast<double>(ws.feasible.size());
+  nlohmann::json summary = {
+      {"study", "workspace"},
+      {"configuration", ctx.configuration()},
+      {"grid", {{"n", ws.grid.n}, {"spacing", {ws.grid.spacing.x(), ws.grid.spacing.y(), ws.grid.spacing.z()}}}},
+      {"statuses", status_counts_json(ws.counts)},
+      {"feasible_node_fraction", node_fraction},
+      {"rw_max", box_json(ws.rw_max)},
+      {"note", "RW_max: the largest box, faces parallel to the frame, whose grid nodes are all feasible"}};
+  write_json(ctx.out_dir + "/summary.json", summary);
+  if (ctx.log) {
+    if (ws.rw_max) {
+      fmt::print(*ctx.log, "{} RW_max: [{:.3f}, {:.3f}] x [{:.3f}, {:.3f}] x [{:.3f}, {:.3f}] m, volume {:.3f} m^3 "
+                           "({:.1f} % of the grid nodes feasible)\n",
+                 ctx.configuration(), ws.rw_max->min.x(), ws.rw_max->max.x(), ws.rw_max->min.y(),
+                 ws.rw_max->max.y(), ws.rw_max->min.z(), ws.rw_max->max.z(), ws.rw_max->volume(),
+                 100 * node_fraction);
+    } else {
+      fmt::print(*ctx.log, "{}: no feasible box\n", ctx.configuration());
+    }
+  }
+  return summary;
+}
+
+}  // namespace cdpr::studies
