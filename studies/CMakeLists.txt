@@ -6,6 +6,8 @@ add_library(cdpr_studies
   cli/run_cli.cpp
   cli/study_command.cpp
   engine/checkpoint.cpp
+  experiments/paper_doe_study.cpp
+  experiments/robot_experiment.cpp
   engine/evaluate_points.cpp
   engine/interruption.cpp
   engine/point_record.cpp
@@ -24,7 +26,7 @@ add_library(cdpr_studies
 add_library(cdpr::studies ALIAS cdpr_studies)
 target_include_directories(cdpr_studies PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(cdpr_studies
-  PUBLIC cdpr::core CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt TBB::tbb
+  PUBLIC cdpr::core cdpr::doe cdpr::sensitivity CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt TBB::tbb
   PRIVATE cdpr_warnings)
 
 add_executable(cdpr main.cpp)
@@ -34,3 +36,8 @@ target_link_libraries(cdpr PRIVATE cdpr::studies cdpr_warnings)
 # A user-defined plan in a few lines of C++ (shown in the README).
 add_executable(doe_example examples/doe_example.cpp)
 target_link_libraries(doe_example PRIVATE cdpr::doe cdpr_warnings)
+
+# A user-defined robot plan (2^(4-1) with the platform mass) through the study engine.
+add_executable(mass_plan_example examples/mass_plan_example.cpp)
+set_target_properties(mass_plan_example PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+target_link_libraries(mass_plan_example PRIVATE cdpr::studies cdpr_warnings)

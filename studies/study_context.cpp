@@ -1,5 +1,9 @@
 #include "studies/study_context.hpp"
 
+#include <fmt/format.h>
+#include <fmt/ostream.h>
+
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -14,7 +18,13 @@ std::vector<PointRecord> StudyContext::evaluate(const std::string& name,
   EngineOptions settings = engine;
   settings.label = name;
   settings.checkpoint = out_dir + "/.checkpoint/" + name + ".bin";
+  const auto start = std::chrono::steady_clock::now();
   std::vector<PointRecord> records = evaluate_points(robot, points, options, settings);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (log && verbose_timing) {
+    fmt::print(*log, "  {} {}: {} points in {:.2f} s, {:.0f} points/s\n", configuration(), name,
+               points.size(), seconds, static_cast<double>(points.size()) / seconds);
+  }
   std::filesystem::remove(settings.checkpoint);
   return records;
 }

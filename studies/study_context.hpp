@@ -16,6 +16,7 @@ struct StudyContext {
   EngineOptions engine;
   std::string out_dir;          ///< created if missing
   std::ostream* log = nullptr;  ///< human-readable summary lines (may be null)
+  bool verbose_timing = false;  ///< log the time and rate of every evaluation
 
   /// Evaluates points with the engine, checkpointed in out_dir/.checkpoint/<name>.bin
   /// (resumed with engine.resume), which is removed once the points are all done.

@@ -8,6 +8,7 @@
 #include "studies/cli/model_flags.hpp"
 #include "studies/engine/progress.hpp"
 #include "studies/section3/section3_study.hpp"
+#include "studies/experiments/paper_doe_study.hpp"
 #include "studies/workspace_study.hpp"
 
 namespace cdpr::cli {
@@ -20,11 +21,13 @@ struct StudyFlags {
   int threads = 0;
   bool resume = false;
   bool quiet = false;
+  bool timing = false;
   std::string from, to;
   studies::Section3Settings settings;
   std::vector<double> limits;
   bool no_check = false;
   studies::WorkspaceSettings workspace;
+  studies::ExperimentSettings experiment;
 };
 
 void add_engine_flags(CLI::App& cmd, StudyFlags& flags, const std::string& default_out) {
@@ -33,6 +36,7 @@ void add_engine_flags(CLI::App& cmd, StudyFlags& flags, const std::string& defau
   cmd.add_option("--threads", flags.threads, "worker threads (0: all cores)")->capture_default_str();
   cmd.add_flag("--resume", flags.resume, "go on from the checkpoint an interrupted run left in --out");
   cmd.add_flag("--quiet", flags.quiet, "no progress on stderr");
+  cmd.add_flag("--timing", flags.timing, "print the time and rate of every evaluation");
 }
 
 studies::StudyContext context(const StudyFlags& flags, std::ostream& out) {
@@ -44,6 +48,7 @@ studies::StudyContext context(const StudyFlags& flags, std::ostream& out) {
   ctx.engine.progress = !flags.quiet && studies::Progress::stderr_is_terminal();
   ctx.out_dir = flags.out;
   ctx.log = &out;
+  ctx.verbose_timing = flags.timing;
   return ctx;
 }
 
@@ -62,7 +67,13 @@ std::function<int(std::ostream& out)> add_study_command(CLI::App& app) {
   CLI::App* workspace = study->add_subcommand(
       "workspace", "feasible workspace on a grid and RW_max, the largest feasible box");
   workspace->add_option("--spacing", flags->workspace.spacing, "grid spacing, m")->capture_default_str();
-  for (CLI::App* cmd : {path, plane, volume, section3, workspace}) {
+  CLI::App* doe = study->add_subcommand(
+      "doe", "the paper's 2^3 plan on CDPR4: RW_max, RW_C, global index, effects (Table 2, Fig. 15-16)");
+  doe->add_option("--points", flags->experiment.points, "N, points of the global index grid in RW_C")
+      ->capture_default_str();
+  doe->add_option("--rw-spacing", flags->experiment.rw_spacing, "grid spacing of the RW_max searches, m")
+      ->capture_default_str();
+  for (CLI::App* cmd : {path, plane, volume, section3, workspace, doe}) {
     flags->model.add_to(*cmd);
     add_engine_flags(*cmd, *flags, "out/" + cmd->get_name());
   }
@@ -82,8 +93,8 @@ std::function<int(std::ostream& out)> add_study_command(CLI::App& app) {
     cmd->add_flag("--no-check", flags->no_check, "skip the half-spacing convergence check");
   }
 
-  return [flags, path, plane, volume, section3, workspace](std::ostream& out) -> int {
-    if (!*path && !*plane && !*volume && !*section3 && !*workspace) return -1;
+  return [flags, path, plane, volume, section3, workspace, doe](std::ostream& out) -> int {
+    if (!*path && !*plane && !*volume && !*section3 && !*workspace && !*doe) return -1;
     studies::StudyContext ctx = context(*flags, out);
     studies::Section3Settings settings = flags->settings;
     if (!flags->limits.empty()) settings.volume.limits = flags->limits;
@@ -98,6 +109,8 @@ std::function<int(std::ostream& out)> add_study_command(CLI::App& app) {
       studies::run_plane_study(ctx, settings.plane);
     } else if (*volume) {
       studies::run_volume_study(ctx, settings.volume);
+    } else if (*doe) {
+      studies::run_paper_doe_study(ctx, flags->experiment);
     } else if (*workspace) {
       studies::run_workspace_study(ctx, flags->workspace);
     } else {
