@@ -20,6 +20,7 @@ add_library(cdpr_studies
   section3/plane_study.cpp
   section3/section3_study.cpp
   section3/volume_study.cpp
+  stage_cache.cpp
   study_context.cpp
   workspace_study.cpp
 )

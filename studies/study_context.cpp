@@ -29,6 +29,11 @@ std::vector<PointRecord> StudyContext::evaluate(const std::string& name,
   return records;
 }
 
+std::string StudyContext::stage_key(const std::string& extra) const {
+  const std::vector<core::Vec3> none;
+  return fmt::format("{:016x}|{}", study_key(robot, options, none), extra);
+}
+
 std::string StudyContext::configuration() const {
   return robot.name + "_" + core::to_string(robot.pulley.joint);
 }
@@ -45,6 +50,19 @@ nlohmann::json status_counts_json(const StatusCounts& counts) {
     if (counts.by_status[s] > 0) out[to_string(static_cast<PointStatus>(s))] = counts.by_status[s];
   }
   return out;
+}
+
+}  // namespace cdpr::studies
+
+namespace cdpr::studies {
+
+StatusCounts status_counts_from_json(const nlohmann::json& json) {
+  StatusCounts counts;
+  for (int s = 0; s < kPointStatusCount; ++s) {
+    const std::string name = to_string(static_cast<PointStatus>(s));
+    if (json.contains(name)) counts.by_status[s] = json[name].get<std::size_t>();
+  }
+  return counts;
 }
 
 }  // namespace cdpr::studies

@@ -19,14 +19,28 @@ Workspace compute_workspace(const StudyContext& ctx, const WorkspaceSettings& se
                             const std::string& name) {
   Workspace ws;
   ws.grid = frame_grid(ctx.robot, settings.spacing);
-  const std::vector<PointRecord> records = ctx.evaluate(name, ws.grid.nodes());
-  ws.counts = count_statuses(records);
-  ws.feasible.resize(records.size());
-  for (std::size_t i = 0; i < records.size(); ++i) ws.feasible[i] = records[i].feasible();
-  if (const auto box = core::largest_box(ws.grid, ws.feasible)) {
-    ws.rw_max = core::to_axis_box(ws.grid, *box);
-  }
+  const nlohmann::json result = ctx.stage(name, fmt::format("workspace spacing {}", settings.spacing), [&] {
+    const std::vector<PointRecord> records = ctx.evaluate(name, ws.grid.nodes());
+    std::vector<std::uint8_t> feasible(records.size());
+    for (std::size_t i = 0; i < records.size(); ++i) feasible[i] = records[i].feasible();
+    std::optional<core::AxisBox> rw_max;
+    if (const auto box = core::largest_box(ws.grid, feasible)) rw_max = core::to_axis_box(ws.grid, *box);
+    return nlohmann::json{{"rw_max", box_json(rw_max)},
+                          {"statuses", status_counts_json(count_statuses(records))}};
+  });
+  ws.rw_max = box_from_json(result["rw_max"]);
+  ws.counts = status_counts_from_json(result["statuses"]);
   return ws;
+}
+
+std::optional<core::AxisBox> box_from_json(const nlohmann::json& json) {
+  if (json.is_null()) return std::nullopt;
+  core::AxisBox box;
+  for (int k = 0; k < 3; ++k) {
+    box.min[k] = json["min"][k].get<double>();
+    box.max[k] = json["max"][k].get<double>();
+  }
+  return box;
 }
 
 nlohmann::json box_json(const std::optional<core::AxisBox>& box) {
@@ -40,7 +54,7 @@ nlohmann::json run_workspace_study(const StudyContext& ctx, const WorkspaceSetti
   std::filesystem::create_directories(ctx.out_dir);
   const Workspace ws = compute_workspace(ctx, settings);
   const double node_fraction =
-      static_cast<double>(ws.counts.feasible()) / static_cast<double>(ws.feasible.size());
+      static_cast<double>(ws.counts.feasible()) / static_cast<double>(ws.counts.total());
   nlohmann::json summary = {
       {"study", "workspace"},
       {"configuration", ctx.configuration()},

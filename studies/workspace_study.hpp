@@ -16,20 +16,20 @@ struct WorkspaceSettings {
 
 struct Workspace {
   core::GridSpec grid;
-  std::vector<std::uint8_t> feasible;  ///< per node
-  StatusCounts counts;
+  StatusCounts counts;  ///< grid nodes by status
   std::optional<core::AxisBox> rw_max;
 };
 
 /// The grid over the frame's bounding box (floor to the lowest pulley).
 core::GridSpec frame_grid(const core::Robot& robot, double spacing);
 
-/// Evaluates the frame grid and finds RW_max (checkpointed under the name `name`).
+/// Evaluates the frame grid and finds RW_max (a stage named `name`: checkpointed, cached).
 Workspace compute_workspace(const StudyContext& ctx, const WorkspaceSettings& settings,
                             const std::string& name = "workspace");
 
-/// {"min": [...], "max": [...], "volume": v}, or null.
+/// {"min": [...], "max": [...], "volume": v}, or null; and back.
 nlohmann::json box_json(const std::optional<core::AxisBox>& box);
+std::optional<core::AxisBox> box_from_json(const nlohmann::json& json);
 
 /// Runs the study in ctx.out_dir: summary.json with rw_max and the feasible volume.
 nlohmann::json run_workspace_study(const StudyContext& ctx, const WorkspaceSettings& settings);

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
+#include <filesystem>
 #include <memory>
 
 #include "studies/cli/model_flags.hpp"
@@ -49,6 +50,7 @@ studies::StudyContext context(const StudyFlags& flags, std::ostream& out) {
   ctx.out_dir = flags.out;
   ctx.log = &out;
   ctx.verbose_timing = flags.timing;
+  ctx.stages = std::make_shared<studies::StageCache>(flags.out + "/.checkpoint/stages.json", flags.resume);
   return ctx;
 }
 
@@ -116,6 +118,7 @@ std::function<int(std::ostream& out)> add_study_command(CLI::App& app) {
     } else {
       studies::run_section3_study(ctx, settings);
     }
+    std::filesystem::remove_all(ctx.out_dir + "/.checkpoint");  // complete: nothing to resume
     fmt::print(out, "wrote {}\n", ctx.out_dir);
     return 0;
   };

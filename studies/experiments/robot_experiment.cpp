@@ -22,58 +22,104 @@ core::GridSpec index_grid(const core::AxisBox& box, std::size_t points) {
   return grid;
 }
 
-ExperimentResult run_robot_experiment(const StudyContext& base, const RobotExperiment& experiment,
-                                      const ExperimentSettings& settings) {
+GlobalIndex global_index(const StudyContext& ctx, const std::vector<core::Vec3>& points,
+                         const std::string& name, const std::string& points_key) {
+  const nlohmann::json result = ctx.stage(name, "global index " + points_key, [&] {
+    const std::vector<PointRecord> records = ctx.evaluate(name, points);
+    double sum = 0.0;
+    std::size_t feasible = 0;
+    std::vector<std::size_t> infeasible;
+    for (std::size_t i = 0; i < records.size(); ++i) {
+      if (records[i].feasible()) {
+        sum += records[i].error;
+        ++feasible;
+      } else {
+        infeasible.push_back(i);
+      }
+    }
+    return nlohmann::json{{"index", feasible ? nlohmann::json(sum / static_cast<double>(feasible)) : nlohmann::json()},
+                          {"feasible", feasible},
+                          {"statuses", status_counts_json(count_statuses(records))},
+                          {"infeasible", infeasible}};
+  });
+  GlobalIndex out;
+  out.index = result["index"].is_null() ? std::numeric_limits<double>::quiet_NaN() : result["index"].get<double>();
+  out.feasible = result["feasible"];
+  out.counts = status_counts_from_json(result["statuses"]);
+  out.infeasible = result["infeasible"].get<std::vector<std::size_t>>();
+  return out;
+}
+
+std::string box_key(const core::AxisBox& box, std::size_t points) {
+  return fmt::format("box {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} points {}", box.min.x(), box.min.y(),
+                     box.min.z(), box.max.x(), box.max.y(), box.max.z(), points);
+}
+
+namespace {
+
+std::string run_name(const RobotExperiment& experiment, std::size_t run) {
+  return experiment.run_name ? experiment.run_name(run) : fmt::format("run {}", run + 1);
+}
+
+std::string file_name(const RobotExperiment& experiment, std::size_t run) {
+  std::string n = run_name(experiment, run);
+  std::replace(n.begin(), n.end(), ' ', '_');
+  return n;
+}
+
+}  // namespace
+
+void common_workspace(const StudyContext& base, const RobotExperiment& experiment, double rw_spacing,
+                      ExperimentResult* result) {
   const std::size_t runs = experiment.plan.run_count();
-  auto name = [&](std::size_t run) {
-    return experiment.run_name ? experiment.run_name(run) : fmt::format("run {}", run + 1);
-  };
-  auto file_name = [&](std::size_t run) {
-    std::string n = name(run);
-    std::replace(n.begin(), n.end(), ' ', '_');
-    return n;
-  };
-  ExperimentResult result;
-  result.runs.resize(runs);
+  result->runs.resize(runs);
   for (std::size_t run = 0; run < runs; ++run) {
     StudyContext ctx = base;
     ctx.robot = experiment.configure(experiment.plan.plan(), run);
     core::validate(ctx.robot);
-    const Workspace ws = compute_workspace(ctx, {settings.rw_spacing}, "rw_max_" + file_name(run));
+    const Workspace ws = compute_workspace(ctx, {rw_spacing}, "rw_max_" + file_name(experiment, run));
     if (!ws.rw_max) {
-      throw std::invalid_argument(fmt::format("{} ({}) has no feasible box", name(run), ctx.configuration()));
+      throw std::invalid_argument(
+          fmt::format("{} ({}) has no feasible box", run_name(experiment, run), ctx.configuration()));
     }
-    result.runs[run].robot = ctx.robot;
-    result.runs[run].rw_max = ws.rw_max;
-    result.rw_c = run == 0 ? *ws.rw_max : core::intersect(result.rw_c, *ws.rw_max);
+    result->runs[run].robot = ctx.robot;
+    result->runs[run].rw_max = ws.rw_max;
+    result->rw_c = run == 0 ? *ws.rw_max : core::intersect(result->rw_c, *ws.rw_max);
     if (base.log) {
       fmt::print(*base.log, "{} {} h = {:g} mm r_p = {:g} mm: RW_max [{:.2f}, {:.2f}] x [{:.2f}, {:.2f}] x [{:.2f}, {:.2f}] m, {:.2f} m^3\n",
-                 name(run), ctx.configuration(), ctx.robot.pulley.lever_arm * 1e3, ctx.robot.pulley.radius * 1e3, ws.rw_max->min.x(), ws.rw_max->max.x(), ws.rw_max->min.y(),
+                 run_name(experiment, run), ctx.configuration(), ctx.robot.pulley.lever_arm * 1e3,
+                 ctx.robot.pulley.radius * 1e3, ws.rw_max->min.x(), ws.rw_max->max.x(), ws.rw_max->min.y(),
                  ws.rw_max->max.y(), ws.rw_max->min.z(), ws.rw_max->max.z(), ws.rw_max->volume());
     }
   }
-  if (!(result.rw_c.volume() > 0.0)) {
+  if (!(result->rw_c.volume() > 0.0)) {
     throw std::invalid_argument("the RW_max of the runs do not intersect: RW_C is empty");
   }
+}
+
+ExperimentResult run_robot_experiment(const StudyContext& base, const RobotExperiment& experiment,
+                                      const ExperimentSettings& settings) {
+  ExperimentResult result;
+  common_workspace(base, experiment, settings.rw_spacing, &result);
   const core::GridSpec grid = index_grid(result.rw_c, settings.points);
   result.index_grid = grid.n;
   const std::vector<core::Vec3> points = grid.nodes();
+  const std::size_t runs = result.runs.size();
   Eigen::VectorXd response(static_cast<Eigen::Index>(runs));
   for (std::size_t run = 0; run < runs; ++run) {
     StudyContext ctx = base;
     ctx.robot = result.runs[run].robot;
-    const std::vector<PointRecord> records = ctx.evaluate("index_" + file_name(run), points);
+    const GlobalIndex g =
+        global_index(ctx, points, "index_" + file_name(experiment, run), box_key(result.rw_c, settings.points));
     RunResult& r = result.runs[run];
-    r.counts = count_statuses(records);
-    double sum = 0.0;
-    for (const PointRecord& p : records) {
-      if (p.feasible()) sum += p.error, ++r.feasible;
-    }
-    r.index = r.feasible ? sum / static_cast<double>(r.feasible) : std::numeric_limits<double>::quiet_NaN();
+    r.counts = g.counts;
+    r.feasible = g.feasible;
+    r.index = g.index;
     response[static_cast<Eigen::Index>(run)] = r.index;
     if (base.log) {
-      fmt::print(*base.log, "{} {}: global index {:.2f} mm over {} points ({} excluded)\n", name(run),
-                 ctx.configuration(), r.index * 1e3, r.feasible, points.size() - r.feasible);
+      fmt::print(*base.log, "{} {}: global index {:.2f} mm over {} points ({} excluded)\n",
+                 run_name(experiment, run), ctx.configuration(), r.index * 1e3, r.feasible,
+                 points.size() - r.feasible);
     }
   }
   if (!response.allFinite()) {

@@ -43,10 +43,29 @@ struct ExperimentResult {
   doe::EffectTable least_squares;
 };
 
+/// The global index (eq. 15) of ctx.robot over `points`: the mean error of the feasible ones.
+struct GlobalIndex {
+  double index = 0.0;          ///< m, NaN when no point is feasible
+  std::size_t feasible = 0;
+  StatusCounts counts;
+  std::vector<std::size_t> infeasible;  ///< indices of the points left out, and why in counts
+};
+/// A stage named `name` (checkpointed, cached); `points_key` names the point set in the key.
+GlobalIndex global_index(const StudyContext& ctx, const std::vector<core::Vec3>& points,
+                         const std::string& name, const std::string& points_key);
+
+/// RW_max of every run and RW_C, their intersection (§4.1.1); fills runs[i].robot and rw_max.
+/// @throws std::invalid_argument when a run has no feasible box or RW_C is empty.
+void common_workspace(const StudyContext& base, const RobotExperiment& experiment, double rw_spacing,
+                      ExperimentResult* result);
+
 /// Runs the experiment: RW_max per run, RW_C, the global index per run, the effects.
 /// @throws std::invalid_argument when a run has no feasible box or RW_C is empty.
 ExperimentResult run_robot_experiment(const StudyContext& base, const RobotExperiment& experiment,
                                       const ExperimentSettings& settings);
+
+/// Key text of an index grid (box and point count) for the stage cache.
+std::string box_key(const core::AxisBox& box, std::size_t points);
 
 /// The regular grid of about `points` nodes (the same count on every axis) spanning `box`.
 core::GridSpec index_grid(const core::AxisBox& box, std::size_t points);

@@ -1,6 +1,7 @@
 #include "studies/section3/section3_study.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <fmt/os.h>
 #include <fmt/ostream.h>
 
@@ -41,12 +42,20 @@ nlohmann::json run_section3_study(const StudyContext& base, const Section3Settin
       const std::string name = ctx.configuration();
       names.push_back(name);
       nlohmann::json entry;
+      // Each sub-study is a stage: a resumed run skips the finished ones.
       ctx.out_dir = base.out_dir + "/" + name + "/path";
-      entry["path"] = run_path_study(ctx, settings.path);
+      entry["path"] = ctx.stage(name + "/path", fmt::format("path spacing {}", settings.path.spacing),
+                                [&] { return run_path_study(ctx, settings.path); });
       ctx.out_dir = base.out_dir + "/" + name + "/plane";
-      entry["plane"] = run_plane_study(ctx, settings.plane);
+      entry["plane"] = ctx.stage(name + "/plane", fmt::format("plane z {} n {}", settings.plane.z, settings.plane.n),
+                                 [&] { return run_plane_study(ctx, settings.plane); });
       ctx.out_dir = base.out_dir + "/" + name + "/volume";
-      entry["volume"] = run_volume_study(ctx, settings.volume);
+      entry["volume"] = ctx.stage(
+          name + "/volume",
+          fmt::format("volume cell {} limits {} check {} curve {} {}", settings.volume.spacing,
+                      fmt::join(settings.volume.limits, ","), settings.volume.convergence_check,
+                      settings.volume.curve_max, settings.volume.curve_step),
+          [&] { return run_volume_study(ctx, settings.volume); });
       summary["configurations"][name] = entry;
 
       // The orderings of Fig. 12 (plane z = 2.5 m).

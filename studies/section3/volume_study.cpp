@@ -108,15 +108,15 @@ nlohmann::json run_volume_study(const StudyContext& ctx, const VolumeSettings& s
   }
 
   if (settings.convergence_check) {
-    // A sub-box at floor level around the centre, where V_L is bounded first: count it at the
-    // study spacing and at half of it; the change says how far the count has converged.
+    // A column through the centre, floor to ceiling, which every V_L boundary crosses (the
+    // error varies most with height): count it at the study spacing and at half of it; the
+    // change says how far the count has converged.
     core::Vec3 centroid = core::Vec3::Zero();
     for (const core::Vec3& a : ctx.robot.pulleys) centroid += a;
     centroid /= ctx.robot.cable_count();
-    const double half_side = std::min(0.75, 0.25 * std::min(hi.x() - lo.x(), hi.y() - lo.y()));
+    const double half_side = std::min(0.5, 0.1 * std::min(hi.x() - lo.x(), hi.y() - lo.y()));
     const core::Vec3 sub_lo(centroid.x() - half_side, centroid.y() - half_side, lo.z());
-    const core::Vec3 sub_hi(centroid.x() + half_side, centroid.y() + half_side,
-                            lo.z() + std::min(2 * half_side, hi.z() - lo.z()));
+    const core::Vec3 sub_hi(centroid.x() + half_side, centroid.y() + half_side, hi.z());
     nlohmann::json check = {{"box", {{"min", {sub_lo.x(), sub_lo.y(), sub_lo.z()}},
                                      {"max", {sub_hi.x(), sub_hi.y(), sub_hi.z()}}}}};
     std::vector<std::vector<PointRecord>> levels;
