@@ -7,7 +7,9 @@ add_library(cdpr_studies
   cli/study_command.cpp
   engine/checkpoint.cpp
   experiments/paper_doe_study.cpp
+  experiments/optimum_study.cpp
   experiments/robot_experiment.cpp
+  experiments/young_study.cpp
   engine/evaluate_points.cpp
   engine/interruption.cpp
   engine/point_record.cpp

@@ -9,7 +9,9 @@
 #include "studies/cli/model_flags.hpp"
 #include "studies/engine/progress.hpp"
 #include "studies/section3/section3_study.hpp"
+#include "studies/experiments/optimum_study.hpp"
 #include "studies/experiments/paper_doe_study.hpp"
+#include "studies/experiments/young_study.hpp"
 #include "studies/workspace_study.hpp"
 
 namespace cdpr::cli {
@@ -29,7 +31,20 @@ struct StudyFlags {
   bool no_check = false;
   studies::WorkspaceSettings workspace;
   studies::ExperimentSettings experiment;
+  studies::OptimumSettings optimum;
+  studies::YoungSettings young;
+  std::string sr_star, dr_star;
 };
+
+core::PulleyDesign parse_pulley(const std::string& text, core::Joint joint, const std::string& flag) {
+  const auto comma = text.find(',');
+  try {
+    if (comma == std::string::npos) throw std::invalid_argument("");
+    return {joint, std::stod(text.substr(0, comma)), std::stod(text.substr(comma + 1))};
+  } catch (const std::exception&) {
+    throw std::invalid_argument(fmt::format("{} \"{}\" must be H,RP in m (e.g. 0.1077,0.035)", flag, text));
+  }
+}
 
 void add_engine_flags(CLI::App& cmd, StudyFlags& flags, const std::string& default_out) {
   flags.out = default_out;
@@ -75,7 +90,22 @@ std::function<int(std::ostream& out)> add_study_command(CLI::App& app) {
       ->capture_default_str();
   doe->add_option("--rw-spacing", flags->experiment.rw_spacing, "grid spacing of the RW_max searches, m")
       ->capture_default_str();
-  for (CLI::App* cmd : {path, plane, volume, section3, workspace, doe}) {
+  CLI::App* optimum = study->add_subcommand(
+      "optimum", "global index over (r_p, h), lines D_SR and D_DR, optimal pulleys (Fig. 17, Table 3)");
+  optimum->add_option("--points", flags->optimum.points, "N, points of each global index")->capture_default_str();
+  optimum->add_option("--rw-spacing", flags->optimum.rw_spacing, "grid spacing of the RW_max searches, m")
+      ->capture_default_str();
+  optimum->add_option("--n-rp", flags->optimum.n_rp, "r_p values")->capture_default_str();
+  optimum->add_option("--n-h", flags->optimum.n_h, "h values")->capture_default_str();
+  CLI::App* young = study->add_subcommand(
+      "young", "Young's modulus sweep for SR* and DR*: index bands and path crossings (Fig. 18, 19)");
+  young->add_option("--points", flags->young.points, "N, points of each global index")->capture_default_str();
+  young->add_option("--rw-spacing", flags->young.rw_spacing, "grid spacing of the RW_max searches, m")
+      ->capture_default_str();
+  young->add_option("--n-e", flags->young.n_e, "values of E from 67.2 to 137.2 GPa")->capture_default_str();
+  young->add_option("--sr-star", flags->sr_star, "SR* pulley H,RP in m (default Table 3: 0.1077,0.035)");
+  young->add_option("--dr-star", flags->dr_star, "DR* pulley H,RP in m (default Table 3: 0.100,0.080)");
+  for (CLI::App* cmd : {path, plane, volume, section3, workspace, doe, optimum, young}) {
     flags->model.add_to(*cmd);
     add_engine_flags(*cmd, *flags, "out/" + cmd->get_name());
   }
@@ -95,8 +125,8 @@ std::function<int(std::ostream& out)> add_study_command(CLI::App& app) {
     cmd->add_flag("--no-check", flags->no_check, "skip the half-spacing convergence check");
   }
 
-  return [flags, path, plane, volume, section3, workspace, doe](std::ostream& out) -> int {
-    if (!*path && !*plane && !*volume && !*section3 && !*workspace && !*doe) return -1;
+  return [flags, path, plane, volume, section3, workspace, doe, optimum, young](std::ostream& out) -> int {
+    if (!*path && !*plane && !*volume && !*section3 && !*workspace && !*doe && !*optimum && !*young) return -1;
     studies::StudyContext ctx = context(*flags, out);
     studies::Section3Settings settings = flags->settings;
     if (!flags->limits.empty()) settings.volume.limits = flags->limits;
@@ -111,6 +141,13 @@ std::function<int(std::ostream& out)> add_study_command(CLI::App& app) {
       studies::run_plane_study(ctx, settings.plane);
     } else if (*volume) {
       studies::run_volume_study(ctx, settings.volume);
+    } else if (*optimum) {
+      studies::run_optimum_study(ctx, flags->optimum);
+    } else if (*young) {
+      studies::YoungSettings young_settings = flags->young;
+      if (!flags->sr_star.empty()) young_settings.sr = parse_pulley(flags->sr_star, core::Joint::kSR, "--sr-star");
+      if (!flags->dr_star.empty()) young_settings.dr = parse_pulley(flags->dr_star, core::Joint::kDR, "--dr-star");
+      studies::run_young_study(ctx, young_settings);
     } else if (*doe) {
       studies::run_paper_doe_study(ctx, flags->experiment);
     } else if (*workspace) {
