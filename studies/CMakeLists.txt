@@ -17,6 +17,9 @@ add_library(cdpr_studies
   output/gnuplot.cpp
   output/paper_comparison.cpp
   output/records_csv.cpp
+  paper/conclusion_checks.cpp
+  paper/paper_report.cpp
+  paper/paper_study.cpp
   paper_values.cpp
   section3/path_study.cpp
   section3/plane_study.cpp

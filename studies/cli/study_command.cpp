@@ -12,6 +12,8 @@
 #include "studies/experiments/optimum_study.hpp"
 #include "studies/experiments/paper_doe_study.hpp"
 #include "studies/experiments/young_study.hpp"
+#include "studies/paper/conclusion_checks.hpp"
+#include "studies/paper/paper_study.hpp"
 #include "studies/workspace_study.hpp"
 
 namespace cdpr::cli {
@@ -34,6 +36,8 @@ struct StudyFlags {
   studies::OptimumSettings optimum;
   studies::YoungSettings young;
   std::string sr_star, dr_star;
+  studies::PaperStudySettings paper;
+  studies::CheckSettings check;
 };
 
 core::PulleyDesign parse_pulley(const std::string& text, core::Joint joint, const std::string& flag) {
@@ -105,9 +109,17 @@ std::function<int(std::ostream& out)> add_study_command(CLI::App& app) {
   young->add_option("--n-e", flags->young.n_e, "values of E from 67.2 to 137.2 GPa")->capture_default_str();
   young->add_option("--sr-star", flags->sr_star, "SR* pulley H,RP in m (default Table 3: 0.1077,0.035)");
   young->add_option("--dr-star", flags->dr_star, "DR* pulley H,RP in m (default Table 3: 0.100,0.080)");
-  for (CLI::App* cmd : {path, plane, volume, section3, workspace, doe, optimum, young}) {
+  CLI::App* paper = study->add_subcommand(
+      "paper", "every study of the paper at its resolution, all figures, report.md beside the paper");
+  paper->add_flag("--quick", flags->paper.quick, "reduced resolution (N = 8000): under a minute");
+  CLI::App* check = app.add_subcommand(
+      "check", "the paper's qualitative conclusions at reduced resolution; non-zero exit on any failure");
+  check->add_option("--points", flags->check.points, "N, points of each global index")->capture_default_str();
+  check->add_option("--flip-effect", flags->check.flip_effect,
+                    "negate one effect (e.g. J:r_p) before checking, to see the checks fail");
+  for (CLI::App* cmd : {path, plane, volume, section3, workspace, doe, optimum, young, paper, check}) {
     flags->model.add_to(*cmd);
-    add_engine_flags(*cmd, *flags, "out/" + cmd->get_name());
+    add_engine_flags(*cmd, *flags, cmd == paper ? "out" : "out/" + cmd->get_name());
   }
   path->add_option("--from", flags->from, "start X,Y,Z (m); default: the paper's path");
   path->add_option("--to", flags->to, "end X,Y,Z (m); default: the paper's path");
@@ -125,8 +137,9 @@ std::function<int(std::ostream& out)> add_study_command(CLI::App& app) {
     cmd->add_flag("--no-check", flags->no_check, "skip the half-spacing convergence check");
   }
 
-  return [flags, path, plane, volume, section3, workspace, doe, optimum, young](std::ostream& out) -> int {
-    if (!*path && !*plane && !*volume && !*section3 && !*workspace && !*doe && !*optimum && !*young) return -1;
+  return [flags, path, plane, volume, section3, workspace, doe, optimum, young, paper, check](std::ostream& out) -> int {
+    const bool any = *path || *plane || *volume || *section3 || *workspace || *doe || *optimum || *young || *paper || *check;
+    if (!any) return -1;
     studies::StudyContext ctx = context(*flags, out);
     studies::Section3Settings settings = flags->settings;
     if (!flags->limits.empty()) settings.volume.limits = flags->limits;
@@ -141,6 +154,12 @@ std::function<int(std::ostream& out)> add_study_command(CLI::App& app) {
       studies::run_plane_study(ctx, settings.plane);
     } else if (*volume) {
       studies::run_volume_study(ctx, settings.volume);
+    } else if (*check) {
+      const bool passed = studies::run_conclusion_checks(ctx, flags->check, out);
+      std::filesystem::remove_all(ctx.out_dir + "/.checkpoint");
+      return passed ? 0 : 3;
+    } else if (*paper) {
+      studies::run_paper_study(ctx, flags->paper);
     } else if (*optimum) {
       studies::run_optimum_study(ctx, flags->optimum);
     } else if (*young) {
