@@ -71,6 +71,16 @@ bool tangent_radial(const Vec2T<T>& v_HQ, double radius, double sign, Vec2T<T>* 
   return true;
 }
 
+/// Pulley centre H in the plane coordinates of P (MODEL.md §3): (h, 0) for SR; for DR, on
+/// the bisector of the rays A->C (straight down) and A->P (the paper's equilibrium).
+template <typename T>
+Vec2T<T> pulley_centre(const PulleyDesign& pulley, double h, const Vec2T<T>& P) {
+  if (pulley.joint == Joint::kDR) {
+    return h * unit_2d<T>(Vec2T<T>(T(0.0), T(-1.0)) + unit_2d<T>(P));
+  }
+  return Vec2T<T>(T(h), T(0.0));
+}
+
 }  // namespace detail
 
 /// Which outputs to build: the solver needs lengths and directions only.
@@ -102,12 +112,7 @@ CableGeometry<T> cable_geometry(const Vec3& A, const Vec3& C, const PulleyDesign
   const Vec2T<T> P(s_P, p_AP.z());
   const Vec2T<T> Cp(T(0.0), T(C.z() - A.z()));
 
-  // Pulley centre H in the plane.
-  Vec2T<T> H(T(h), T(0.0));
-  if (pulley.joint == Joint::kDR) {
-    // The paper's equilibrium: H on the bisector of the angle phi between A->C and A->P.
-    H = h * detail::unit_2d<T>(Vec2T<T>(T(0.0), T(-1.0)) + detail::unit_2d<T>(P));
-  }
+  Vec2T<T> H = detail::pulley_centre<T>(pulley, h, P);
 
   Vec2T<T> e_D, e_K;  // unit radial vectors of D and K
   auto tangents = [&]() {
@@ -164,6 +169,25 @@ CableGeometry<T> cable_geometry(const Vec3& A, const Vec3& C, const PulleyDesign
     g.theta_K = atan2(e_K.y(), e_K.x());
   }
   return g;
+}
+
+/// Whether cable_geometry() can be built at p, without building it (cheap: no tangents).
+/// For the exact-DR option the lever arm is a fixed point: the full geometry decides.
+inline GeometryStatus geometry_status(const Vec3& A, const Vec3& C, const PulleyDesign& pulley,
+                                      const Vec3& p, bool exact_dr = false) {
+  if (exact_dr && pulley.joint == Joint::kDR) {
+    return cable_geometry<double, GeometryOutputs::kLengths>(A, C, pulley, p, exact_dr).status;
+  }
+  const double h = pulley.joint == Joint::kNone ? 0.0 : pulley.lever_arm;
+  const double r = pulley.joint == Joint::kNone ? 0.0 : pulley.radius;
+  const Vec3 p_AP = p - A;
+  const double s_P = std::hypot(p_AP.x(), p_AP.y());
+  if (!(s_P > 1e-12)) return GeometryStatus::kOnSwivelAxis;
+  const Vec2T<double> P(s_P, p_AP.z());
+  const Vec2T<double> H = detail::pulley_centre<double>(pulley, h, P);
+  const Vec2T<double> Cp(0.0, C.z() - A.z());
+  if (!((P - H).norm() > r) || !((Cp - H).norm() > r)) return GeometryStatus::kInsideSheave;
+  return GeometryStatus::kValid;
 }
 
 }  // namespace cdpr::core

@@ -22,10 +22,12 @@ SolverKind parse_solver(const std::string& text) {
   throw std::invalid_argument(fmt::format("solver \"{}\" is not one of newton, paper", text));
 }
 
+namespace {
+double residual_norm(const DegmState<double>& state);
+}  // namespace
+
 double degm_residual_norm(const DegmProblem& problem, const Vec3& p) {
-  const DegmState<double> state = evaluate_degm<double>(problem, p);
-  if (!state.valid) return std::numeric_limits<double>::infinity();
-  return state.residual.cwiseAbs().maxCoeff();
+  return residual_norm(evaluate_degm<double>(problem, p));
 }
 
 DegmSolution solve_degm(const DegmProblem& problem, const Vec3& start,
@@ -52,11 +54,11 @@ class AnalyticDegmFunction {
     if (!cache_filled_ || p != cached_p_) {
       cached_p_ = p;
       cache_filled_ = true;
-      const DegmState<double> state = evaluate_degm<double>(problem_, p);
-      cached_valid_ = state.valid;
-      if (state.valid) {
-        cached_residual_ = state.residual;
-        cached_jacobian_ = degm_jacobian(problem_, p, state);
+      cached_state_ = evaluate_degm<double>(problem_, p);
+      cached_valid_ = cached_state_.valid;
+      if (cached_valid_) {
+        cached_residual_ = cached_state_.residual;
+        cached_jacobian_ = degm_jacobian(problem_, p, cached_state_);
       }
     }
     if (!cached_valid_) {
@@ -70,11 +72,9 @@ class AnalyticDegmFunction {
     return true;
   }
 
-  /// The residual norm at p when p was the last point evaluated, else nothing.
-  std::optional<double> residual_norm_at(const Vec3& p) const {
-    if (!cache_filled_ || p != cached_p_) return std::nullopt;
-    return cached_valid_ ? cached_residual_.cwiseAbs().maxCoeff()
-                         : std::numeric_limits<double>::infinity();
+  /// The state at p when p was the last point evaluated, else nothing.
+  const DegmState<double>* state_at(const Vec3& p) const {
+    return cache_filled_ && p == cached_p_ ? &cached_state_ : nullptr;
   }
 
  private:
@@ -84,7 +84,12 @@ class AnalyticDegmFunction {
   mutable Vec3 cached_p_;
   mutable Vec3 cached_residual_;
   mutable Eigen::Matrix3d cached_jacobian_;
+  mutable DegmState<double> cached_state_;
 };
+
+double residual_norm(const DegmState<double>& state) {
+  return state.valid ? state.residual.cwiseAbs().maxCoeff() : std::numeric_limits<double>::infinity();
+}
 
 template <typename Function>
 DegmSolution run_tiny_solver(const Function& function, const DegmProblem& problem,
@@ -103,9 +108,10 @@ DegmSolution run_tiny_solver(const Function& function, const DegmProblem& proble
   DegmSolution solution;
   solution.p = x;
   solution.iterations = summary.iterations;
-  std::optional<double> cached;
-  if constexpr (std::is_same_v<Function, AnalyticDegmFunction>) cached = function.residual_norm_at(x);
-  solution.residual = cached ? *cached : degm_residual_norm(problem, x);
+  const DegmState<double>* cached = nullptr;
+  if constexpr (std::is_same_v<Function, AnalyticDegmFunction>) cached = function.state_at(x);
+  solution.state = cached ? *cached : evaluate_degm<double>(problem, x);
+  solution.residual = residual_norm(solution.state);
   solution.converged = solution.residual <= options.residual_tolerance;
   return solution;
 }
@@ -137,7 +143,8 @@ DegmSolution solve_degm_paper(const DegmProblem& problem, const Vec3& start,
   const double r = problem.pulley.joint == Joint::kNone ? 0.0 : problem.pulley.radius;
   auto fail = [&]() {
     solution.p = p;
-    solution.residual = degm_residual_norm(problem, p);
+    solution.state = evaluate_degm<double>(problem, p);
+    solution.residual = residual_norm(solution.state);
     solution.converged = false;
     return solution;
   };
@@ -173,7 +180,8 @@ DegmSolution solve_degm_paper(const DegmProblem& problem, const Vec3& start,
         (Vec3::Ones() + problem.compliance * state.tensions).eval());
   }
   solution.p = p;
-  solution.residual = degm_residual_norm(problem, p);
+  solution.state = evaluate_degm<double>(problem, p);
+  solution.residual = residual_norm(solution.state);
   solution.converged = std::isfinite(solution.residual);
   return solution;
 }

@@ -31,6 +31,7 @@ struct DegmSolution {
   int iterations = 0;     ///< Newton iterations, or geometric steps of the paper scheme
   double residual = 0.0;  ///< max_i |L_TE,i - L0_i (1 + t_i / (E S))| at p, m (inf if invalid)
   Vec3 p = Vec3::Zero();
+  DegmState<double> state;  ///< geometry, tensions and residual at p (state.valid false if none)
 };
 
 /// Solves DEGM_E from `start` (p_des: the low branch near it) with the selected solver.

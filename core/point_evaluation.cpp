@@ -17,21 +17,26 @@ SetResult evaluate_set(const Robot& robot, const CableSet& set, const Vec3& p_de
                        const Vec3& start, const EvaluationOptions& options) {
   SetResult result;
   result.set = set;
+  result.p = p_des;
   const DegmProblem problem = make_degm_problem(robot, set, p_des, options.model);
-  if (!evaluate_degm<double>(problem, p_des).valid) {
-    result.status = SetStatus::kInaccessible;  // e.g. p_des under a pulley
-    result.p = p_des;
-    return result;
+  for (int k = 0; k < 3; ++k) {
+    if (geometry_status(problem.A[k], problem.C[k], problem.pulley, p_des, problem.exact_dr) !=
+        GeometryStatus::kValid) {
+      result.status = SetStatus::kInaccessible;  // e.g. p_des under a pulley
+      return result;
+    }
   }
-  const DegmSolution solution = solve_degm(problem, start, options.solver);
+  DegmSolution solution = solve_degm(problem, start, options.solver);
+  if (!solution.converged && start != p_des) solution = solve_degm(problem, p_des, options.solver);
   result.iterations = solution.iterations;
   result.residual = solution.residual;
   result.p = solution.p;
   result.error = (solution.p - p_des).norm();
-  const DegmState<double> state = evaluate_degm<double>(problem, solution.p);
+  const DegmState<double>& state = solution.state;
   if (state.valid) result.tensions = state.tensions;
   if (!solution.converged) {
-    result.status = state.valid ? SetStatus::kNotConverged : SetStatus::kInaccessible;
+    const bool accessible = state.valid && evaluate_degm<double>(problem, p_des).valid;
+    result.status = accessible ? SetStatus::kNotConverged : SetStatus::kInaccessible;
     return result;
   }
   // Low branch: the platform hangs below every active sheave centre.
@@ -51,14 +56,34 @@ SetResult evaluate_set(const Robot& robot, const CableSet& set, const Vec3& p_de
   return result;
 }
 
+Vec3 WarmStart::start(const CableSet& set, const Vec3& p_des) const {
+  for (const auto& [s, offset] : offsets) {
+    if (s == set) return p_des + offset;
+  }
+  return p_des;
+}
+
+void WarmStart::update(const SetResult& result, const Vec3& p_des) {
+  if (result.status == SetStatus::kNotConverged || result.status == SetStatus::kInaccessible) return;
+  for (auto& [s, offset] : offsets) {
+    if (s == result.set) {
+      offset = result.p - p_des;
+      return;
+    }
+  }
+  offsets.emplace_back(result.set, result.p - p_des);
+}
+
 PointResult evaluate_point(const Robot& robot, const Vec3& p_des,
-                           const EvaluationOptions& options) {
+                           const EvaluationOptions& options, WarmStart* warm) {
   require_inside_frame(robot, p_des);
   PointResult point;
   point.p_des = p_des;
   for (const CableSet& set : candidate_sets(robot, p_des)) {
-    point.candidates.push_back(evaluate_set(robot, set, p_des, p_des, options));
+    const Vec3 start = warm ? warm->start(set, p_des) : p_des;
+    point.candidates.push_back(evaluate_set(robot, set, p_des, start, options));
     const SetResult& added = point.candidates.back();
+    if (warm) warm->update(added, p_des);
     if (added.feasible() &&
         (point.best < 0 || added.error < point.candidates[point.best].error)) {
       point.best = static_cast<int>(point.candidates.size()) - 1;

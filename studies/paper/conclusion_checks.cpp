@@ -1,6 +1,7 @@
 #include "studies/paper/conclusion_checks.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <fmt/ostream.h>
 
 #include <algorithm>
@@ -103,6 +104,12 @@ std::vector<ConclusionCheck> check_conclusions(const nlohmann::json& doe, const 
 }
 
 bool run_conclusion_checks(const StudyContext& ctx, const CheckSettings& settings, std::ostream& out) {
+  const std::vector<std::string> labels = {"J", "h", "r_p", "J:h", "J:r_p", "h:r_p", "J:h:r_p"};
+  if (!settings.flip_effect.empty() &&
+      std::find(labels.begin(), labels.end(), settings.flip_effect) == labels.end()) {
+    throw std::invalid_argument(fmt::format("--flip-effect \"{}\" is not an effect of the plan (one of {})",
+                                            settings.flip_effect, fmt::join(labels, ", ")));
+  }
   StudyContext sub = ctx;
   ExperimentSettings doe_settings;
   doe_settings.points = settings.points;

@@ -28,8 +28,8 @@ struct ConclusionCheck {
 /// Slopes of D_SR and D_DR measured by `cdpr study optimum` at full resolution (N = 250 000,
 /// RW spacing 0.05 m, 12 x 12 map) on the development machine; the reduced run must stay
 /// within kSlopeTolerance of them.
-constexpr double kFullResolutionSlopeSR = 2.203;
-constexpr double kFullResolutionSlopeDR = 1.197;
+constexpr double kFullResolutionSlopeSR = 2.234;
+constexpr double kFullResolutionSlopeDR = 1.198;
 constexpr double kSlopeTolerance = 0.25;
 
 /// Checks the conclusions on the summaries of the doe, optimum and young studies.
