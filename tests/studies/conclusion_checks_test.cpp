@@ -21,7 +21,11 @@ TEST_CASE("cdpr check passes, and fails with a flipped effect", "[studies][check
         {"check", "--out", "test_out/check", "--quiet", "--resume", "--flip-effect", "J:r_p"}, out, err);
     INFO(out.str() << err.str());
     CHECK(code != 0);
-    CHECK_THAT(out.str(), Contains("[FAIL] effect J:r_p is negative") && Contains("[FAIL] |J:r_p| is the largest effect"));
+    // The magnitude is unchanged, so only what depends on the sign fails: the sign check and
+    // the ranking of the tests rebuilt from the effects.
+    CHECK_THAT(out.str(), Contains("[FAIL] effect J:r_p is negative") && Contains("[FAIL] tests 1 and 6 are the lowest") &&
+                              Contains("[pass] |J:r_p| is the largest effect"));
+    CHECK_FALSE(Contains(", 0 failed").match(out.str()));
   }
   {
     std::ostringstream out, err;
