@@ -26,8 +26,7 @@ SetResult evaluate_set(const Robot& robot, const CableSet& set, const Vec3& p_de
       return result;
     }
   }
-  DegmSolution solution = solve_degm(problem, start, options.solver);
-  if (!solution.converged && start != p_des) solution = solve_degm(problem, p_des, options.solver);
+  const DegmSolution solution = solve_degm(problem, start, options.solver);
   result.iterations = solution.iterations;
   result.residual = solution.residual;
   result.p = solution.p;
@@ -56,34 +55,14 @@ SetResult evaluate_set(const Robot& robot, const CableSet& set, const Vec3& p_de
   return result;
 }
 
-Vec3 WarmStart::start(const CableSet& set, const Vec3& p_des) const {
-  for (const auto& [s, offset] : offsets) {
-    if (s == set) return p_des + offset;
-  }
-  return p_des;
-}
-
-void WarmStart::update(const SetResult& result, const Vec3& p_des) {
-  if (result.status == SetStatus::kNotConverged || result.status == SetStatus::kInaccessible) return;
-  for (auto& [s, offset] : offsets) {
-    if (s == result.set) {
-      offset = result.p - p_des;
-      return;
-    }
-  }
-  offsets.emplace_back(result.set, result.p - p_des);
-}
-
 PointResult evaluate_point(const Robot& robot, const Vec3& p_des,
-                           const EvaluationOptions& options, WarmStart* warm) {
+                           const EvaluationOptions& options) {
   require_inside_frame(robot, p_des);
   PointResult point;
   point.p_des = p_des;
   for (const CableSet& set : candidate_sets(robot, p_des)) {
-    const Vec3 start = warm ? warm->start(set, p_des) : p_des;
-    point.candidates.push_back(evaluate_set(robot, set, p_des, start, options));
+    point.candidates.push_back(evaluate_set(robot, set, p_des, p_des, options));
     const SetResult& added = point.candidates.back();
-    if (warm) warm->update(added, p_des);
     if (added.feasible() &&
         (point.best < 0 || added.error < point.candidates[point.best].error)) {
       point.best = static_cast<int>(point.candidates.size()) - 1;

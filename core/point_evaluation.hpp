@@ -46,24 +46,16 @@ struct EvaluationOptions {
   SolverOptions solver;
 };
 
-/// Starting points for nearby poses: the last offset p - p_des solved for each set. Newton
-/// from p_des plus the neighbour's offset needs fewer iterations. Keep one per sequence of
-/// nearby points (one per chunk of a study), so results never depend on thread scheduling.
-struct WarmStart {
-  std::vector<std::pair<CableSet, Vec3>> offsets;
-  Vec3 start(const CableSet& set, const Vec3& p_des) const;
-  void update(const SetResult& result, const Vec3& p_des);
-};
-
-/// Solves and classifies one set; the solver starts from `start` (p_des unless warm-started).
+/// Solves and classifies one set; the solver starts from `start` (evaluate_point uses p_des).
 /// @pre the robot is valid (validate()) and p_des is inside its frame.
 SetResult evaluate_set(const Robot& robot, const CableSet& set, const Vec3& p_des,
                        const Vec3& start, const EvaluationOptions& options);
 
 /// Evaluates every candidate set at p_des and picks the feasible one of smallest error.
-/// A solve that fails from a warm start is retried from p_des.
+/// Every set is solved from p_des itself, never warm-started from a neighbour: near the top
+/// corners DEGM_E has several roots, and a neighbour's offset can lead to another one.
 /// @throws std::invalid_argument when p_des is not finite or outside the frame.
 PointResult evaluate_point(const Robot& robot, const Vec3& p_des,
-                           const EvaluationOptions& options, WarmStart* warm = nullptr);
+                           const EvaluationOptions& options);
 
 }  // namespace cdpr::core

@@ -84,10 +84,9 @@ std::vector<PointRecord> evaluate_points(const core::Robot& robot,
           if (done[chunk] || interrupt_requested()) continue;
           const std::size_t begin = chunk * engine.chunk_size;
           const std::size_t end = std::min(total, begin + engine.chunk_size);
-          core::WarmStart warm;  // per chunk: the same starts whatever thread runs it
           for (std::size_t i = begin; i < end; ++i) {
             records[i] = core::inside_frame(robot, points[i])
-                             ? make_record(core::evaluate_point(robot, points[i], options, &warm))
+                             ? make_record(core::evaluate_point(robot, points[i], options))
                              : outside_frame_record(points[i]);
           }
           if (checkpoint) checkpoint->append(chunk, &records[begin], end - begin);

@@ -1,8 +1,7 @@
 #pragma once
 // The study engine: evaluates many desired poses in parallel (TBB), with progress, Ctrl-C
-// and resume. Results depend only on the inputs, never on the thread count: points go in
-// chunks of fixed size, each solved in order with warm starts from the previous points of
-// its own chunk, and every point is written to its own slot.
+// and resume. Results depend only on the inputs, never on the thread count: every point is
+// solved on its own from its own p_des (as `cdpr point` does), and written to its own slot.
 
 #include <cstdint>
 #include <string>
