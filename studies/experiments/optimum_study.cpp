@@ -42,16 +42,14 @@ nlohmann::json run_optimum_study(const StudyContext& ctx, const OptimumSettings&
     throw std::invalid_argument(fmt::format("optimum map {} x {} must be at least 3 x 3", settings.n_rp, settings.n_h));
   }
   std::filesystem::create_directories(ctx.out_dir);
-  ExperimentResult plan;
-  common_workspace(ctx, paper_experiment(ctx.robot), settings.rw_spacing, &plan);
-  const core::GridSpec grid = index_grid(plan.rw_c, settings.points);
-  const std::vector<core::Vec3> points = grid.nodes();
-  const std::string points_key = box_key(plan.rw_c, settings.points);
+  const PlanIndexPoints domain = plan_index_points(ctx, settings.rw_spacing, settings.points);
+  const std::vector<core::Vec3>& points = domain.points;
+  const std::string& points_key = domain.key;
 
   const auto rp_grid = sensitivity::Grid1D::linspace(settings.rp_min, settings.rp_max, settings.n_rp);
   const auto h_grid = sensitivity::Grid1D::linspace(settings.h_min, settings.h_max, settings.n_h);
   nlohmann::json summary = {{"study", "optimum"},
-                            {"rw_c", box_json(plan.rw_c)},
+                            {"rw_c", box_json(domain.rw_c)},
                             {"index_points", points.size()},
                             {"field", "100 <= h <= 150 mm, 35 <= r_p <= 98 mm, h >= r_p"}};
   for (core::Joint joint : {core::Joint::kSR, core::Joint::kDR}) {
@@ -59,12 +57,7 @@ nlohmann::json run_optimum_study(const StudyContext& ctx, const OptimumSettings&
     std::size_t evaluations = 0;
     auto index = [&](double r_p, double h) {
       StudyContext run = ctx;
-      run.robot = core::preset_robot("cdpr4");
-      run.robot.cable = ctx.robot.cable;
-      run.robot.platform_mass = ctx.robot.platform_mass;
-      run.robot.gravity = ctx.robot.gravity;
-      run.robot.pulley = {joint, h, r_p};
-      core::validate(run.robot);
+      run.robot = paper_cdpr4(ctx.robot, {joint, h, r_p});
       ++evaluations;
       return global_index(run, points, fmt::format("optimum_{}_rp{:.6g}_h{:.6g}", name, r_p * 1e3, h * 1e3),
                           points_key)

@@ -13,6 +13,22 @@
 
 namespace cdpr::studies {
 
+core::Robot paper_cdpr4(const core::Robot& base, const core::PulleyDesign& pulley) {
+  core::Robot robot = core::preset_robot("cdpr4");
+  robot.cable = base.cable;
+  robot.platform_mass = base.platform_mass;
+  robot.gravity = base.gravity;
+  robot.pulley = pulley;
+  core::validate(robot);
+  return robot;
+}
+
+PlanIndexPoints plan_index_points(const StudyContext& ctx, double rw_spacing, std::size_t points) {
+  ExperimentResult plan;
+  common_workspace(ctx, paper_experiment(ctx.robot), rw_spacing, &plan);
+  return {plan.rw_c, index_grid(plan.rw_c, points).nodes(), box_key(plan.rw_c, points)};
+}
+
 RobotExperiment paper_experiment(const core::Robot& base) {
   std::vector<doe::Factor> factors = {doe::Factor::categorical("J", {"sr", "dr"}),
                                       doe::Factor::numeric("h", {0.100, 0.150}),
@@ -20,12 +36,7 @@ RobotExperiment paper_experiment(const core::Robot& base) {
   RobotExperiment experiment{doe::FractionalPlan(std::move(factors)), {}, {}};
   experiment.run_name = [](std::size_t run) { return fmt::format("test {}", paper_test_number(run)); };
   experiment.configure = [base](const doe::FactorialPlan& plan, std::size_t run) {
-    core::Robot robot = core::preset_robot("cdpr4");
-    robot.cable = base.cable;
-    robot.platform_mass = base.platform_mass;
-    robot.gravity = base.gravity;
-    robot.pulley = {core::parse_joint(plan.label(run, 0)), plan.value(run, 1), plan.value(run, 2)};
-    return robot;
+    return paper_cdpr4(base, {core::parse_joint(plan.label(run, 0)), plan.value(run, 1), plan.value(run, 2)});
   };
   return experiment;
 }

@@ -8,6 +8,19 @@
 
 namespace cdpr::studies {
 
+/// CDPR4 with the cable, mass and gravity of `base` and the given pulley: the robot of
+/// every configuration of §4-5.
+core::Robot paper_cdpr4(const core::Robot& base, const core::PulleyDesign& pulley);
+
+/// The points of the global index of §4.3-5: a grid of N points in the RW_C of the paper's
+/// plan (RW_max searched on a grid of spacing `rw_spacing`), and its key for the stage cache.
+struct PlanIndexPoints {
+  core::AxisBox rw_c;
+  std::vector<core::Vec3> points;
+  std::string key;
+};
+PlanIndexPoints plan_index_points(const StudyContext& ctx, double rw_spacing, std::size_t points);
+
 /// The 2^3 plan (factors J, h, r_p, J varying fastest in standard order) on CDPR4 with the
 /// cable, mass and gravity of `base` (Table 1 by default).
 RobotExperiment paper_experiment(const core::Robot& base);

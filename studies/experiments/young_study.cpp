@@ -40,29 +40,22 @@ nlohmann::json run_young_study(const StudyContext& ctx, const YoungSettings& set
                                             settings.e_min, settings.e_max, settings.e_nominal));
   }
   std::filesystem::create_directories(ctx.out_dir);
-  ExperimentResult plan;
-  common_workspace(ctx, paper_experiment(ctx.robot), settings.rw_spacing, &plan);
-  const core::GridSpec grid = index_grid(plan.rw_c, settings.points);
-  const std::vector<core::Vec3> points = grid.nodes();
-  const std::string points_key = box_key(plan.rw_c, settings.points);
+  const PlanIndexPoints domain = plan_index_points(ctx, settings.rw_spacing, settings.points);
+  const std::vector<core::Vec3>& points = domain.points;
+  const std::string& points_key = domain.key;
   const auto e_grid = sensitivity::Grid1D::linspace(settings.e_min, settings.e_max, static_cast<std::size_t>(settings.n_e));
   std::vector<double> s;
   const std::vector<core::Vec3> path = segment_points(settings.path_from, settings.path_to, settings.path_spacing, &s);
 
-  nlohmann::json summary = {{"study", "young"}, {"rw_c", box_json(plan.rw_c)}, {"index_points", points.size()},
+  nlohmann::json summary = {{"study", "young"}, {"rw_c", box_json(domain.rw_c)}, {"index_points", points.size()},
                             {"E", e_grid.values()}};
   std::string fig18_plots;
   for (const core::PulleyDesign& pulley : {settings.sr, settings.dr}) {
     const std::string name = core::to_string(pulley.joint);
     auto robot_at = [&](double E) {
-      core::Robot robot = core::preset_robot("cdpr4");
-      robot.cable = ctx.robot.cable;
-      robot.cable.young_modulus = E;
-      robot.platform_mass = ctx.robot.platform_mass;
-      robot.gravity = ctx.robot.gravity;
-      robot.pulley = pulley;
-      core::validate(robot);
-      return robot;
+      core::Robot base = ctx.robot;
+      base.cable.young_modulus = E;
+      return paper_cdpr4(base, pulley);
     };
     nlohmann::json per_e = nlohmann::json::array();
     std::set<std::size_t> ever_excluded;
