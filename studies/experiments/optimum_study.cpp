@@ -171,9 +171,10 @@ splot "map_{}.dat" using 1:2:3 with pm3d notitle, \
         settings.h_max * 1e3, labels, best_rp * 1e3, best_h * 1e3, name, name, name,
         std::isfinite(slope) ? slope : 0.0, paper.slope));
     if (ctx.log) {
-      fmt::print(*ctx.log, "CDPR4_{}: fitted h = {:.3f} r_p (paper {:.3f}); optimum in the field h = {:.1f} mm, "
+      fmt::print(*ctx.log, "CDPR4_{}: fitted h = {} r_p (paper {:.3f}); optimum in the field h = {:.1f} mm, "
                            "r_p = {:.1f} mm, index {:.2f} mm (paper h = {:g}, r_p = {:g}, {:.2f} mm)\n",
-                 name, slope, paper.slope, best_h * 1e3, best_rp * 1e3, best_index * 1e3, paper.h * 1e3,
+                 name, std::isfinite(slope) ? fmt::format("{:.3f}", slope) : "(none: fewer than 2 interior minima)",
+                 paper.slope, best_h * 1e3, best_rp * 1e3, best_index * 1e3, paper.h * 1e3,
                  paper.r_p * 1e3, paper.index * 1e3);
     }
   }
