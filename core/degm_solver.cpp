@@ -182,7 +182,9 @@ DegmSolution solve_degm_paper(const DegmProblem& problem, const Vec3& start,
   solution.p = p;
   solution.state = evaluate_degm<double>(problem, p);
   solution.residual = residual_norm(solution.state);
-  solution.converged = std::isfinite(solution.residual);
+  // The stop criterion bounds the last step, not the distance to the root: also require the
+  // equations to hold to eps_P (in practice the residual is ~1e-8 m).
+  solution.converged = solution.residual <= options.epsilon_p;
   return solution;
 }
 

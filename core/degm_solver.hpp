@@ -18,8 +18,9 @@ SolverKind parse_solver(const std::string& text);
 
 struct SolverOptions {
   SolverKind kind = SolverKind::kNewton;
-  /// A solve has converged when max_i |residual_i| <= this, m (checked on the result,
-  /// whatever the solver says).
+  /// A Newton solve has converged when max_i |residual_i| <= this, m (checked on the result,
+  /// whatever TinySolver says). The paper's scheme converges when its stop criterion is met
+  /// and max_i |residual_i| <= epsilon_p.
   double residual_tolerance = 1e-9;
   int max_iterations = 50;       ///< Newton iterations
   double epsilon_p = 1e-5;       ///< paper scheme's stop criterion |dp| < eps_P, m (Table 1)

@@ -110,11 +110,13 @@ void validate(const Robot& robot) {
         "pulley lever arm h = {} m must be at least the radius r_p = {} m", pulley.lever_arm,
         pulley.radius));
   }
-  const double height = robot.pulleys[0].z() - robot.winches[0].z();
-  if (pulley.lever_arm + pulley.radius >= height) {
-    throw std::invalid_argument(fmt::format(
-        "pulley h + r_p = {} m must be smaller than the pulley height above its winch, {} m",
-        pulley.lever_arm + pulley.radius, height));
+  for (int i = 0; i < m; ++i) {
+    const double height = robot.pulleys[i].z() - robot.winches[i].z();
+    if (pulley.lever_arm + pulley.radius >= height) {
+      throw std::invalid_argument(fmt::format(
+          "pulley h + r_p = {} m must be smaller than the height of pulleys[{}] above its winch, {} m",
+          pulley.lever_arm + pulley.radius, i, height));
+    }
   }
 }
 

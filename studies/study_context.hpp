@@ -8,6 +8,7 @@
 
 #include "core/point_evaluation.hpp"
 #include "studies/engine/evaluate_points.hpp"
+#include "studies/engine/interruption.hpp"
 #include "studies/stage_cache.hpp"
 
 namespace cdpr::studies {
@@ -40,6 +41,7 @@ struct StudyContext {
     }
     nlohmann::json result = compute();
     if (stages) stages->store(name, key, result);
+    throw_if_interrupted();  // after the stage is stored: --resume starts with the next one
     return result;
   }
 };

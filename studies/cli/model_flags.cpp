@@ -65,13 +65,13 @@ std::string describe(const core::Robot& robot, const core::EvaluationOptions& op
                      core::to_string(options.solver.kind), options.model.strict ? ", strict" : "");
 }
 
-core::Vec3 parse_point(const std::string& text, const std::string& flag) {
-  core::Vec3 p;
-  std::stringstream in(text);
-  std::string item;
-  int count = 0;
-  while (std::getline(in, item, ',')) {
-    if (count >= 3) break;
+std::vector<double> parse_numbers(const std::string& text, std::size_t count, const std::string& flag,
+                                  const std::string& expected) {
+  std::vector<double> values;
+  std::size_t begin = 0;
+  for (;;) {
+    const std::size_t comma = text.find(',', begin);
+    const std::string item = text.substr(begin, comma == std::string::npos ? std::string::npos : comma - begin);
     std::size_t used = 0;
     double value = 0.0;
     try {
@@ -81,15 +81,22 @@ core::Vec3 parse_point(const std::string& text, const std::string& flag) {
     }
     if (used == 0 || used != item.size()) {
       throw std::invalid_argument(
-          fmt::format("{} \"{}\": \"{}\" is not a number (expected X,Y,Z in m)", flag, text, item));
+          fmt::format("{} \"{}\": \"{}\" is not a number (expected {})", flag, text, item, expected));
     }
-    p[count++] = value;
+    values.push_back(value);
+    if (comma == std::string::npos) break;
+    begin = comma + 1;
   }
-  if (count != 3 || in.rdbuf()->in_avail() > 0 || text.back() == ',') {
-    throw std::invalid_argument(
-        fmt::format("{} \"{}\" must be three comma-separated numbers X,Y,Z (m)", flag, text));
+  if (values.size() != count) {
+    throw std::invalid_argument(fmt::format("{} \"{}\" must be {} comma-separated numbers {}", flag, text,
+                                            count, expected));
   }
-  return p;
+  return values;
+}
+
+core::Vec3 parse_point(const std::string& text, const std::string& flag) {
+  const std::vector<double> v = parse_numbers(text, 3, flag, "X,Y,Z (m)");
+  return core::Vec3(v[0], v[1], v[2]);
 }
 
 }  // namespace cdpr::cli

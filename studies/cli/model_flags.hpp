@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "core/point_evaluation.hpp"
 #include "core/robot.hpp"
@@ -32,6 +33,11 @@ struct ModelFlags {
 
 /// One-line description of a robot and its pulleys, for human-readable output.
 std::string describe(const core::Robot& robot, const core::EvaluationOptions& options);
+
+/// Parses exactly `count` comma-separated numbers; `expected` describes them in messages.
+/// @throws std::invalid_argument naming the flag.
+std::vector<double> parse_numbers(const std::string& text, std::size_t count, const std::string& flag,
+                                  const std::string& expected);
 
 /// Parses "x,y,z". @throws std::invalid_argument naming the flag.
 core::Vec3 parse_point(const std::string& text, const std::string& flag);

@@ -4,6 +4,7 @@
 #include <fmt/ostream.h>
 
 #include <filesystem>
+#include <map>
 #include <memory>
 
 #include "studies/cli/model_flags.hpp"
@@ -14,6 +15,7 @@
 #include "studies/experiments/young_study.hpp"
 #include "studies/paper/conclusion_checks.hpp"
 #include "studies/paper/paper_study.hpp"
+#include "studies/engine/interruption.hpp"
 #include "studies/workspace_study.hpp"
 
 namespace cdpr::cli {
@@ -22,7 +24,7 @@ namespace {
 
 struct StudyFlags {
   ModelFlags model;
-  std::string out;
+  std::map<std::string, std::string> out_by_command;  ///< --out of each subcommand
   int threads = 0;
   bool resume = false;
   bool quiet = false;
@@ -41,35 +43,33 @@ struct StudyFlags {
 };
 
 core::PulleyDesign parse_pulley(const std::string& text, core::Joint joint, const std::string& flag) {
-  const auto comma = text.find(',');
-  try {
-    if (comma == std::string::npos) throw std::invalid_argument("");
-    return {joint, std::stod(text.substr(0, comma)), std::stod(text.substr(comma + 1))};
-  } catch (const std::exception&) {
-    throw std::invalid_argument(fmt::format("{} \"{}\" must be H,RP in m (e.g. 0.1077,0.035)", flag, text));
-  }
+  const std::vector<double> v = parse_numbers(text, 2, flag, "H,RP in m (e.g. 0.1077,0.035)");
+  return {joint, v[0], v[1]};
 }
 
 void add_engine_flags(CLI::App& cmd, StudyFlags& flags, const std::string& default_out) {
-  flags.out = default_out;
-  cmd.add_option("--out", flags.out, "output folder (CSV, summary.json, figures)")->capture_default_str();
+  // One --out per subcommand: each has its own default folder.
+  std::string& out = flags.out_by_command[cmd.get_name()];
+  out = default_out;
+  cmd.add_option("--out", out, "output folder (CSV, summary.json, figures)")->capture_default_str();
   cmd.add_option("--threads", flags.threads, "worker threads (0: all cores)")->capture_default_str();
   cmd.add_flag("--resume", flags.resume, "go on from the checkpoint an interrupted run left in --out");
   cmd.add_flag("--quiet", flags.quiet, "no progress on stderr");
   cmd.add_flag("--timing", flags.timing, "print the time and rate of every evaluation");
 }
 
-studies::StudyContext context(const StudyFlags& flags, std::ostream& out) {
+studies::StudyContext context(const StudyFlags& flags, const std::string& command, std::ostream& out) {
+  const std::string& out_dir = flags.out_by_command.at(command);
   studies::StudyContext ctx;
   ctx.robot = flags.model.robot_model();
   ctx.options = flags.model.evaluation_options();
   ctx.engine.threads = flags.threads;
   ctx.engine.resume = flags.resume;
   ctx.engine.progress = !flags.quiet && studies::Progress::stderr_is_terminal();
-  ctx.out_dir = flags.out;
+  ctx.out_dir = out_dir;
   ctx.log = &out;
   ctx.verbose_timing = flags.timing;
-  ctx.stages = std::make_shared<studies::StageCache>(flags.out + "/.checkpoint/stages.json", flags.resume);
+  ctx.stages = std::make_shared<studies::StageCache>(out_dir + "/.checkpoint/stages.json", flags.resume);
   return ctx;
 }
 
@@ -137,10 +137,32 @@ std::function<int(std::ostream& out)> add_study_command(CLI::App& app) {
     cmd->add_flag("--no-check", flags->no_check, "skip the half-spacing convergence check");
   }
 
-  return [flags, path, plane, volume, section3, workspace, doe, optimum, young, paper, check](std::ostream& out) -> int {
-    const bool any = *path || *plane || *volume || *section3 || *workspace || *doe || *optimum || *young || *paper || *check;
-    if (!any) return -1;
-    studies::StudyContext ctx = context(*flags, out);
+  const std::vector<CLI::App*> commands = {path, plane, volume, section3, workspace, doe, optimum, young, paper, check};
+  return [flags, commands, path, plane, volume, section3, workspace, doe, optimum, young, paper,
+          check](std::ostream& out) -> int {
+    CLI::App* fired = nullptr;
+    for (CLI::App* cmd : commands) {
+      if (*cmd) fired = cmd;
+    }
+    if (!fired) return -1;
+    // The studies of §3 fix the robots, those of §4-5 also the pulleys: say so rather than
+    // accept a flag and ignore it.
+    std::vector<std::string> fixed;
+    if (fired == section3) fixed = {"--robot", "--joint"};
+    if (fired == doe || fired == optimum || fired == paper || fired == check) fixed = {"--robot", "--joint", "--h", "--rp"};
+    if (fired == young) fixed = {"--robot", "--joint", "--h", "--rp", "--E"};
+    if (fired == paper) fixed.insert(fixed.end(), {"--exact-dr"});
+    for (const std::string& flag : fixed) {
+      if (fired->count(flag) > 0) {
+        throw std::invalid_argument(fmt::format(
+            "cdpr {}: {} is not used here ({}); it applies to point, path, plane, volume and workspace",
+            fired == check ? "check" : "study " + fired->get_name(), flag,
+            fired == section3 ? "the study runs CDPR3 and CDPR4 with SR and DR pulleys"
+            : fired == young  ? "the study sweeps E for the pulleys SR* and DR* (--sr-star, --dr-star)"
+                              : "the plan sets the robot (CDPR4) and its pulleys"));
+      }
+    }
+    studies::StudyContext ctx = context(*flags, fired->get_name(), out);
     studies::Section3Settings settings = flags->settings;
     if (!flags->limits.empty()) settings.volume.limits = flags->limits;
     settings.volume.convergence_check = !flags->no_check;
@@ -156,6 +178,7 @@ std::function<int(std::ostream& out)> add_study_command(CLI::App& app) {
       studies::run_volume_study(ctx, settings.volume);
     } else if (*check) {
       const bool passed = studies::run_conclusion_checks(ctx, flags->check, out);
+      studies::throw_if_interrupted();
       std::filesystem::remove_all(ctx.out_dir + "/.checkpoint");
       return passed ? 0 : 3;
     } else if (*paper) {
@@ -174,6 +197,7 @@ std::function<int(std::ostream& out)> add_study_command(CLI::App& app) {
     } else {
       studies::run_section3_study(ctx, settings);
     }
+    studies::throw_if_interrupted();  // a Ctrl-C after the last evaluation still counts
     std::filesystem::remove_all(ctx.out_dir + "/.checkpoint");  // complete: nothing to resume
     fmt::print(out, "wrote {}\n", ctx.out_dir);
     return 0;

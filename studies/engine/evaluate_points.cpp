@@ -75,8 +75,9 @@ std::vector<PointRecord> evaluate_points(const core::Robot& robot,
   }
 
   Progress progress(engine.label, total, engine.progress);
-  progress.advance(resumed);
+  progress.resumed(resumed);
   std::atomic<std::size_t> finished_chunks{0};
+  std::atomic<std::size_t> evaluated{0};
   tbb::parallel_for(
       tbb::blocked_range<std::size_t>(0, chunks, 1),
       [&](const tbb::blocked_range<std::size_t>& range) {
@@ -91,6 +92,7 @@ std::vector<PointRecord> evaluate_points(const core::Robot& robot,
           }
           if (checkpoint) checkpoint->append(chunk, &records[begin], end - begin);
           progress.advance(end - begin);
+          evaluated += end - begin;
           const std::size_t n = ++finished_chunks;
           if (engine.interrupt_after_chunks > 0 && n >= engine.interrupt_after_chunks) {
             request_interrupt();
@@ -99,6 +101,7 @@ std::vector<PointRecord> evaluate_points(const core::Robot& robot,
       },
       tbb::simple_partitioner());
 
+  if (engine.report) *engine.report = {resumed, evaluated.load()};
   if (interrupt_requested()) {
     clear_interrupt();
     throw Interrupted(fmt::format(

@@ -11,6 +11,12 @@
 
 namespace cdpr::studies {
 
+/// What a run did: points taken from the checkpoint and points evaluated now.
+struct EngineReport {
+  std::size_t resumed_points = 0;
+  std::size_t evaluated_points = 0;
+};
+
 struct EngineOptions {
   int threads = 0;               ///< 0: all cores
   bool progress = false;         ///< draw progress on stderr
@@ -20,6 +26,7 @@ struct EngineOptions {
   std::size_t chunk_size = 4096;
   /// Tests only: request an interruption once this many chunks have finished (0: never).
   std::size_t interrupt_after_chunks = 0;
+  EngineReport* report = nullptr;  ///< filled when not null
 };
 
 /// Evaluates every point (nodes outside the frame get kOutsideFrame, not evaluated).

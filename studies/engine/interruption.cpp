@@ -26,4 +26,11 @@ bool interrupt_requested() { return g_interrupt.load(); }
 void request_interrupt() { g_interrupt.store(true); }
 void clear_interrupt() { g_interrupt.store(false); }
 
+void throw_if_interrupted() {
+  if (g_interrupt.exchange(false)) {
+    throw Interrupted("interrupted between stages: finished stages are kept in the output folder's "
+                      ".checkpoint; run the same command with --resume to go on");
+  }
+}
+
 }  // namespace cdpr::studies

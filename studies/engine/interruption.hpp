@@ -19,5 +19,8 @@ bool interrupt_requested();
 /// Requests a stop (what the signal handler does); clear_interrupt() undoes it.
 void request_interrupt();
 void clear_interrupt();
+/// Throws Interrupted (and clears the request) when a stop was requested: called between
+/// stages, so that a Ctrl-C outside the point evaluations stops the study too.
+void throw_if_interrupted();
 
 }  // namespace cdpr::studies

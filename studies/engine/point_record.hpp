@@ -36,6 +36,7 @@ struct PointRecord {
   std::int32_t iterations = 0;
   std::int32_t candidates = 0;  ///< candidate sets tried
   std::int32_t feasible_candidates = 0;
+  std::int32_t reserved = 0;  ///< explicit, so that the record has no padding bytes
 
   bool feasible() const { return status == PointStatus::kConverged; }
 };
@@ -43,6 +44,8 @@ struct PointRecord {
 // (its copy constructor only copies them), and the record has no pointers.
 static_assert(std::is_standard_layout_v<PointRecord>);
 static_assert(sizeof(core::Vec3) == 3 * sizeof(double));
+static_assert(sizeof(PointRecord) == 3 * sizeof(core::Vec3) + 2 * sizeof(double) + 8 * sizeof(std::int32_t),
+              "PointRecord must have no padding: checkpoints and tests compare its bytes");
 
 /// The record of an evaluated point: the chosen set when feasible, else the candidate
 /// carrying the most telling failure (over tension, slack, not converged, inaccessible).

@@ -19,10 +19,15 @@ Progress::~Progress() {
 
 bool Progress::stderr_is_terminal() { return isatty(fileno(stderr)) == 1; }
 
+void Progress::resumed(std::size_t count) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  done_ += count;
+  done_at_start_ = done_;
+}
+
 void Progress::advance(std::size_t count) {
   if (!enabled_) return;
   std::lock_guard<std::mutex> lock(mutex_);
-  if (done_ == 0 && count > 0 && done_at_start_ == 0) start_ = std::chrono::steady_clock::now();
   done_ += count;
   const auto now = std::chrono::steady_clock::now();
   if (now - last_draw_ > std::chrono::milliseconds(250) || done_ == total_) {

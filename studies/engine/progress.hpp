@@ -18,6 +18,8 @@ class Progress {
 
   /// Records `count` more finished items (thread-safe); redraws at most 4 times a second.
   void advance(std::size_t count);
+  /// Items already finished by an earlier run: counted as done, not in the rate.
+  void resumed(std::size_t count);
 
   static bool stderr_is_terminal();
 

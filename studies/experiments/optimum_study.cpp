@@ -55,13 +55,18 @@ nlohmann::json run_optimum_study(const StudyContext& ctx, const OptimumSettings&
   for (core::Joint joint : {core::Joint::kSR, core::Joint::kDR}) {
     const std::string name = core::to_string(joint);
     std::size_t evaluations = 0;
+    nlohmann::json cells = nlohmann::json::array();  // every evaluation, with what it left out
+    std::size_t excluded_total = 0;
     auto index = [&](double r_p, double h) {
       StudyContext run = ctx;
       run.robot = paper_cdpr4(ctx.robot, {joint, h, r_p});
       ++evaluations;
-      return global_index(run, points, fmt::format("optimum_{}_rp{:.6g}_h{:.6g}", name, r_p * 1e3, h * 1e3),
-                          points_key)
-          .index;
+      const GlobalIndex g = global_index(run, points, fmt::format("optimum_{}_rp{:.6g}_h{:.6g}", name, r_p * 1e3, h * 1e3),
+                                         points_key);
+      cells.push_back({{"r_p", r_p}, {"h", h}, {"index", std::isfinite(g.index) ? nlohmann::json(g.index) : nlohmann::json()},
+                       {"excluded", points.size() - g.feasible}, {"statuses", status_counts_json(g.counts)}});
+      excluded_total += points.size() - g.feasible;
+      return g.index;
     };
     // Each cell runs the parallel engine itself: cells go one after the other.
     const sensitivity::Map2D map = sensitivity::sweep_2d(
@@ -94,8 +99,12 @@ nlohmann::json run_optimum_study(const StudyContext& ctx, const OptimumSettings&
     // search the line inside the field and the two edges nearest the origin (h = 100 mm,
     // r_p = 35 mm) by golden section, and keep the best of these and of the grid nodes.
     const sensitivity::GridOptimum node = sensitivity::constrained_optimum(map, in_study_field);
-    nlohmann::json optimum = {{"grid", {{"r_p", node.x}, {"h", node.y}, {"index", node.value}}}};
-    double best_rp = node.x, best_h = node.y, best_index = node.value;
+    nlohmann::json optimum = nlohmann::json::object();
+    double best_rp = NAN, best_h = NAN, best_index = std::numeric_limits<double>::infinity();
+    if (node.found) {
+      optimum["grid"] = {{"r_p", node.x}, {"h", node.y}, {"index", node.value}};
+      best_rp = node.x, best_h = node.y, best_index = node.value;
+    }
     std::string best_from = "grid";
     if (settings.refine) {
       sensitivity::LineSearchOptions options;
@@ -111,6 +120,9 @@ nlohmann::json run_optimum_study(const StudyContext& ctx, const OptimumSettings&
       consider("on_edge_h_100", sensitivity::minimize_on_segment(index, {0.035, 0.100}, {0.098, 0.100}, {}, options));
       consider("on_edge_rp_35", sensitivity::minimize_on_segment(index, {0.035, 0.100}, {0.035, 0.150}, {}, options));
     }
+    if (!std::isfinite(best_index)) {
+      throw std::invalid_argument(fmt::format("optimum study: no finite global index of CDPR4_{} in the field", name));
+    }
     optimum["found_by"] = best_from;
     optimum["r_p"] = best_rp;
     optimum["h"] = best_h;
@@ -124,6 +136,8 @@ nlohmann::json run_optimum_study(const StudyContext& ctx, const OptimumSettings&
     }
     summary["optima"][name] = optimum;
     summary["evaluations"][name] = evaluations;
+    summary["evaluated"][name] = cells;
+    summary["excluded_points"][name] = excluded_total;
 
     // Map data (mm) and figure.
     {

@@ -7,6 +7,8 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include "studies/output/gnuplot.hpp"
 
@@ -18,6 +20,28 @@ double top_view_distance(const core::Vec3& a, double x, double y) { return std::
 
 nlohmann::json check(const std::string& name, bool holds, const std::string& detail) {
   return {{"check", name}, {"holds", holds}, {"detail", detail}};
+}
+
+struct PlaneNode {
+  double x = 0.0, y = 0.0, error = 0.0;
+  bool feasible = false;
+};
+
+// The nodes of a plane study's CSV (written by write_records_csv), in grid order.
+std::vector<PlaneNode> read_plane_nodes(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot read " + path);
+  std::vector<PlaneNode> nodes;
+  std::string line;
+  std::getline(in, line);  // header: x_des,y_des,z_des,x,y,z,error,set,t1,t2,t3,status,...
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::stringstream row(line);
+    for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
+    if (cells.size() < 12) throw std::runtime_error("malformed row in " + path + ": " + line);
+    nodes.push_back({std::stod(cells[0]), std::stod(cells[1]), std::stod(cells[6]), cells[11] == "converged"});
+  }
+  return nodes;
 }
 
 }  // namespace
@@ -69,6 +93,11 @@ nlohmann::json run_section3_study(const StudyContext& base, const Section3Settin
         max_to_corner = std::min(max_to_corner, top_view_distance(a, max_x, max_y));
       }
       const double min_to_centre = std::hypot(min_x, min_y), max_to_centre = std::hypot(max_x, max_y);
+      if (plane["corner_error"].is_null() || plane["centre_error"].is_null()) {
+        checks.push_back(check(name + ": orderings of Fig. 12", false,
+                               "not evaluated: no feasible node near the centre or within 0.75 m of a corner"));
+        continue;
+      }
       const double centre = plane["centre_error"], corner = plane["corner_error"];
       if (joint == core::Joint::kSR) {
         checks.push_back(check(name + ": smallest error at the centre, largest towards the corners",
@@ -94,9 +123,28 @@ nlohmann::json run_section3_study(const StudyContext& base, const Section3Settin
     const nlohmann::json& dr = summary["configurations"][std::string(preset) + "_dr"];
     if (sr["plane"]["max_error"].is_null() || dr["plane"]["max_error"].is_null()) continue;
     const double sr_min = sr["plane"]["min_error"], dr_max = dr["plane"]["max_error"];
-    checks.push_back(check(std::string(preset) + ": DR errors below SR errors over the plane",
+    checks.push_back(check(std::string(preset) + ": the largest DR error below the smallest SR error over the plane",
                            dr_max < sr_min,
                            fmt::format("DR max {:.1f} mm vs SR min {:.1f} mm", dr_max * 1e3, sr_min * 1e3)));
+    // Node by node on the same grid (the planes' CSVs): where is DR above SR?
+    const std::vector<PlaneNode> sr_nodes = read_plane_nodes(base.out_dir + "/" + preset + "_sr/plane/plane.csv");
+    const std::vector<PlaneNode> dr_nodes = read_plane_nodes(base.out_dir + "/" + preset + "_dr/plane/plane.csv");
+    std::size_t both = 0, dr_above = 0;
+    double farthest = 0.0;
+    for (std::size_t i = 0; i < std::min(sr_nodes.size(), dr_nodes.size()); ++i) {
+      if (!sr_nodes[i].feasible || !dr_nodes[i].feasible) continue;
+      ++both;
+      if (dr_nodes[i].error > sr_nodes[i].error) {
+        ++dr_above;
+        farthest = std::max(farthest, std::hypot(sr_nodes[i].x, sr_nodes[i].y));
+      }
+    }
+    summary["plane_comparison"][preset] = {{"nodes_feasible_in_both", both}, {"nodes_dr_above_sr", dr_above},
+                                           {"farthest_dr_above_sr_from_origin", farthest}};
+    checks.push_back(check(std::string(preset) + ": DR error below SR error at every node of the plane", dr_above == 0,
+                           dr_above == 0 ? fmt::format("DR below SR on all {} nodes", both)
+                                         : fmt::format("DR above SR on {} of {} nodes, all within {:.2f} m of the centre",
+                                                       dr_above, both, farthest)));
     for (const auto& [limit, rv_sr] : sr["volume"]["R_V"].items()) {
       const double rv_dr = dr["volume"]["R_V"][limit];
       checks.push_back(check(fmt::format("{}: R_V({}) of DR above SR", preset, limit),

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <limits>
 
 #include "core/workspace.hpp"
 #include "studies/output/gnuplot.hpp"
@@ -90,6 +91,13 @@ nlohmann::json run_volume_study(const StudyContext& ctx, const VolumeSettings& s
     const double V_L = limited_volume(records, cell_volume, limit);
     summary["V_L"][limit_key(limit)] = V_L;
     summary["R_V"][limit_key(limit)] = V_L / V_T;
+    // Where V_L lies in height: the lowest and highest cell centres in it.
+    double z_lo = std::numeric_limits<double>::infinity(), z_hi = -z_lo;
+    for (const PointRecord& r : records) {
+      if (r.feasible() && r.error <= limit) z_lo = std::min(z_lo, r.p_des.z()), z_hi = std::max(z_hi, r.p_des.z());
+    }
+    summary["V_L_z_range"][limit_key(limit)] =
+        V_L > 0 ? nlohmann::json::array({z_lo, z_hi}) : nlohmann::json();
     if (const auto paper = paper::fig13_rv(ctx.robot.name, ctx.robot.pulley.joint, limit)) {
       summary["paper"]["R_V"][limit_key(limit)] = beside_paper(V_L / V_T, *paper, "paper Fig. 13");
     }

@@ -18,7 +18,7 @@ TEST_CASE("cdpr check passes, and fails with a flipped effect", "[studies][check
   {
     std::ostringstream out, err;
     const int code = cdpr::cli::run_cli(
-        {"check", "--out", "test_out/check", "--quiet", "--resume", "--flip-effect", "J:r_p"}, out, err);
+        {"check", "--out", "test_out/check", "--quiet", "--flip-effect", "J:r_p"}, out, err);
     INFO(out.str() << err.str());
     CHECK(code != 0);
     // The magnitude is unchanged, so only what depends on the sign fails: the sign check and
@@ -29,7 +29,7 @@ TEST_CASE("cdpr check passes, and fails with a flipped effect", "[studies][check
   }
   {
     std::ostringstream out, err;
-    CHECK(cdpr::cli::run_cli({"check", "--out", "test_out/check", "--resume", "--flip-effect", "K"}, out, err) != 0);
+    CHECK(cdpr::cli::run_cli({"check", "--out", "test_out/check", "--flip-effect", "K"}, out, err) != 0);
     CHECK_THAT(err.str(), Contains("--flip-effect \"K\" is not an effect of the plan"));
   }
 }

@@ -70,15 +70,23 @@ TEST_CASE("Engine: an interrupted run resumes without losing work and ends ident
   const auto size_after_stop = std::filesystem::file_size(path);
   CHECK(size_after_stop > 5 * 100 * sizeof(studies::PointRecord));
 
-  // A kill in the middle of a write leaves a torn block: it must be dropped, not read.
-  { std::ofstream(path, std::ios::app | std::ios::binary) << "torn block"; }
+  // A kill in the middle of a write leaves a torn block: cut the last block short; it must
+  // be dropped (and evaluated again), the blocks before it kept.
+  std::filesystem::resize_file(path, size_after_stop - 50);
 
   studies::EngineOptions resumed = plain;
   resumed.checkpoint = path;
   resumed.resume = true;
   resumed.threads = 1;
+  studies::EngineReport report;
+  resumed.report = &report;
   const auto finished = studies::evaluate_points(cdpr4_sr(), points, {}, resumed);
   CHECK(bitwise_equal(finished, reference));
+  // The finished chunks were read back, not recomputed; the torn one was recomputed.
+  CHECK(report.resumed_points >= 4 * 100);
+  CHECK(report.resumed_points % 100 == 0);
+  CHECK(report.resumed_points + report.evaluated_points == points.size());
+  CHECK(report.evaluated_points > 0);
 
   // A checkpoint of other inputs is refused, not mixed in.
   auto other = points;
