@@ -1,6 +1,7 @@
 // The `cdpr` command line driven in-process, like a user would.
 #include <catch2/catch.hpp>
 
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -119,4 +120,14 @@ TEST_CASE("cdpr bench solver --json reports the benchmark fields", "[cli]") {
     CHECK(doc.contains(key));
   }
   CHECK(doc["max_pose_gap_m"].get<double>() < 2e-5);
+}
+
+TEST_CASE("cdpr study: each subcommand writes to its own default folder", "[cli]") {
+  std::filesystem::remove_all("out/path");
+  const Run run = run_cdpr({"study", "path", "--quiet"});
+  REQUIRE(run.code == 0);
+  CHECK(std::filesystem::exists("out/path/summary.json"));
+  CHECK(std::filesystem::exists("out/path/path.csv"));
+  CHECK_FALSE(std::filesystem::exists("out/path/.checkpoint"));
+  CHECK_THAT(run.out, Contains("wrote out/path"));
 }
