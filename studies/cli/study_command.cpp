@@ -151,7 +151,6 @@ std::function<int(std::ostream& out)> add_study_command(CLI::App& app) {
     if (fired == section3) fixed = {"--robot", "--joint"};
     if (fired == doe || fired == optimum || fired == paper || fired == check) fixed = {"--robot", "--joint", "--h", "--rp"};
     if (fired == young) fixed = {"--robot", "--joint", "--h", "--rp", "--E"};
-    if (fired == paper) fixed.insert(fixed.end(), {"--exact-dr"});
     for (const std::string& flag : fixed) {
       if (fired->count(flag) > 0) {
         throw std::invalid_argument(fmt::format(
