@@ -128,8 +128,10 @@ nlohmann::json run_paper_doe_study(const StudyContext& ctx, const ExperimentSett
 
   {
     auto out = fmt::output_file(ctx.out_dir + "/fig15_responses.dat");
-    out.print("# test index_mm\n");
-    for (int t = 1; t <= 8; ++t) out.print("{} {:.6g}\n", t, index[t] * 1e3);
+    out.print("# test index_mm paper_mm (Fig. 15 gives tests 1 and 7 only)\n");
+    for (int t = 1; t <= 8; ++t) {
+      out.print("{} {:.6g} {}\n", t, index[t] * 1e3, t == 1 ? "50" : t == 7 ? "290" : "NaN");
+    }
     auto effects_out = fmt::output_file(ctx.out_dir + "/fig16_effects.dat");
     effects_out.print("# effect value_mm\n");
     for (const auto& e : result.effects.effects) effects_out.print("\"{}\" {:.6g}\n", e.label, e.value * 1e3);
@@ -140,9 +142,12 @@ set boxwidth 0.6
 set xlabel "test"
 set ylabel "mean ||dp|| in RW_C (mm)"
 set xrange [0.3:8.7]
+set yrange [0:*]
+set key top left
 set xtics 1
 set grid ytics
-plot "fig15_responses.dat" using 1:2 with boxes notitle, "" using 1:2:(sprintf("%.1f", $2)) with labels offset 0,1 notitle
+plot "fig15_responses.dat" using 1:2 with boxes title "ours", "" using 1:2:(sprintf("%.1f", $2)) with labels offset 0,1 notitle, \
+     "" using 1:3 with points pt 7 ps 1.5 lc rgb "red" title "paper (about)"
 )gp");
   write_figure(ctx.out_dir, "fig16_effects", R"gp(set title "Effects and interactions (Fig. 16): mean at +1 minus mean at -1"
 set style fill solid 0.7 border -1
