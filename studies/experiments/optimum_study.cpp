@@ -151,6 +151,12 @@ nlohmann::json run_optimum_study(const StudyContext& ctx, const OptimumSettings&
         }
         out.print("\n");
       }
+      auto lines_out = fmt::output_file(ctx.out_dir + "/lines_" + name + ".dat");
+      lines_out.print("# r_p_mm h_fitted_mm h_paper_mm\n");
+      for (int k = 0; k <= 100; ++k) {
+        const double r = settings.rp_max * 1e3 * k / 100.0;
+        lines_out.print("{:.6g} {:.6g} {:.6g}\n", r, std::isfinite(slope) ? r * slope : NAN, r * paper.slope);
+      }
       auto locus_out = fmt::output_file(ctx.out_dir + "/locus_" + name + ".dat");
       locus_out.print("# r_p_mm h_mm (interior minima)\n");
       for (std::size_t k = 0; k < rp_interior.size(); ++k) locus_out.print("{:.6g} {:.6g}\n", rp_interior[k] * 1e3, h_interior[k] * 1e3);
@@ -171,19 +177,20 @@ set view map
 set pm3d map
 set contour base
 set cntrparam levels auto 15
+unset clabel
+set key top left opaque
 set palette rgbformulae 33,13,10
 set cblabel "mean ||dp|| (mm)"
 set object 1 polygon from 35,100 to 98,100 to 98,150 to 35,150 to 35,100 front fs empty border lc rgb "white" lw 2
 {}set label "optimum" at {:g},{:g} point pt 6 ps 2 lc rgb "white" front
 splot "map_{}.dat" using 1:2:3 with pm3d notitle, \
       "map_{}.dat" using 1:2:3 with lines nosurface lc rgb "black" notitle, \
-      "locus_{}.dat" using 1:2:(0) with points pt 2 lc rgb "white" title "minima", \
-      x * {:.9g} with lines lw 2 lc rgb "white" title "fitted line", \
-      x * {:.9g} with lines dashtype 2 lw 2 lc rgb "gray" title "paper's line"
+      "locus_{}.dat" using 1:2:(0) nocontours with points pt 2 lc rgb "white" title "minima", \
+      "lines_{}.dat" using 1:2:(0) nocontours with lines lw 2 lc rgb "white" title "fitted line", \
+      "lines_{}.dat" using 1:3:(0) nocontours with lines dashtype 2 lw 2 lc rgb "black" title "paper's line"
 )gp",
         name == "sr" ? "SR" : "DR", std::isfinite(slope) ? slope : 0.0, paper.slope, settings.rp_max * 1e3,
-        settings.h_max * 1e3, labels, best_rp * 1e3, best_h * 1e3, name, name, name,
-        std::isfinite(slope) ? slope : 0.0, paper.slope));
+        settings.h_max * 1e3, labels, best_rp * 1e3, best_h * 1e3, name, name, name, name, name));
     if (ctx.log) {
       fmt::print(*ctx.log, "CDPR4_{}: fitted h = {} r_p (paper {:.3f}); optimum in the field h = {:.1f} mm, "
                            "r_p = {:.1f} mm, index {:.2f} mm (paper h = {:g}, r_p = {:g}, {:.2f} mm)\n",
