@@ -22,14 +22,6 @@ SolverKind parse_solver(const std::string& text) {
   throw std::invalid_argument(fmt::format("solver \"{}\" is not one of newton, paper", text));
 }
 
-namespace {
-double residual_norm(const DegmState<double>& state);
-}  // namespace
-
-double degm_residual_norm(const DegmProblem& problem, const Vec3& p) {
-  return residual_norm(evaluate_degm<double>(problem, p));
-}
-
 DegmSolution solve_degm(const DegmProblem& problem, const Vec3& start,
                         const SolverOptions& options) {
   return options.kind == SolverKind::kNewton ? solve_degm_newton(problem, start, options)
@@ -55,19 +47,15 @@ class AnalyticDegmFunction {
       cached_p_ = p;
       cache_filled_ = true;
       cached_state_ = evaluate_degm<double>(problem_, p);
-      cached_valid_ = cached_state_.valid;
-      if (cached_valid_) {
-        cached_residual_ = cached_state_.residual;
-        cached_jacobian_ = degm_jacobian(problem_, p, cached_state_);
-      }
+      if (cached_state_.valid) cached_jacobian_ = degm_jacobian(problem_, p, cached_state_);
     }
-    if (!cached_valid_) {
+    if (!cached_state_.valid) {
       for (int k = 0; k < 3; ++k) residual[k] = DegmResidualFunctor::kInvalidResidual;
       if (jacobian) Eigen::Map<Eigen::Matrix3d>{jacobian}.setIdentity();
       return false;
     }
     Eigen::Map<Vec3> residual_out(residual);
-    residual_out = cached_residual_;
+    residual_out = cached_state_.residual;
     if (jacobian) Eigen::Map<Eigen::Matrix3d>{jacobian} = cached_jacobian_;  // column-major
     return true;
   }
@@ -80,9 +68,7 @@ class AnalyticDegmFunction {
  private:
   const DegmProblem& problem_;
   mutable bool cache_filled_ = false;
-  mutable bool cached_valid_ = false;
   mutable Vec3 cached_p_;
-  mutable Vec3 cached_residual_;
   mutable Eigen::Matrix3d cached_jacobian_;
   mutable DegmState<double> cached_state_;
 };

@@ -44,7 +44,4 @@ DegmSolution solve_degm_newton(const DegmProblem& problem, const Vec3& start,
 DegmSolution solve_degm_paper(const DegmProblem& problem, const Vec3& start,
                               const SolverOptions& options);
 
-/// max_i |residual_i| of DEGM_E at p; +inf where the geometry is invalid.
-double degm_residual_norm(const DegmProblem& problem, const Vec3& p);
-
 }  // namespace cdpr::core

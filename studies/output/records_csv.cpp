@@ -5,11 +5,13 @@
 
 #include <stdexcept>
 
+#include "core/cable_sets.hpp"
+
 namespace cdpr::studies {
 
 std::string set_label(const PointRecord& record) {
   if (record.set[0] < 0) return "";
-  return fmt::format("A{}{}{}", record.set[0] + 1, record.set[1] + 1, record.set[2] + 1);
+  return core::set_label({record.set[0], record.set[1], record.set[2]});
 }
 
 void write_records_csv(const std::string& path, const std::vector<PointRecord>& records,
