@@ -183,11 +183,12 @@ set xrange [{:g}:{:g}]
 set yrange [{:g}:{:g}]
 set zrange [{:g}:{:g}]
 set view 60, 30
+set xyplane at {:g}
 set palette rgbformulae 33,13,10
 set cblabel "||dp|| (mm)"
 splot "{}.dat" using 1:2:3:4 with points pt 7 ps 0.4 lc palette notitle
 )gp", ctx.configuration(), limit, limited_volume(records, cell_volume, limit) / V_T, lo.x(), hi.x(),
-        lo.y(), hi.y(), lo.z(), hi.z(), name));
+        lo.y(), hi.y(), lo.z(), hi.z(), lo.z(), name));
   }
   if (ctx.log) {
     std::string rv;

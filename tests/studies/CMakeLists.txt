@@ -4,5 +4,6 @@ cdpr_add_test_suite(studies_tests
     conclusion_checks_test.cpp
     doe_study_test.cpp
     engine_test.cpp
+    paper_study_test.cpp
     section3_test.cpp
   LIBS cdpr::studies)
