@@ -59,16 +59,23 @@ PointResult evaluate_point(const Robot& robot, const Vec3& p_des,
                            const EvaluationOptions& options) {
   require_inside_frame(robot, p_des);
   PointResult point;
-  point.p_des = p_des;
-  for (const CableSet& set : candidate_sets(robot, p_des)) {
-    point.candidates.push_back(evaluate_set(robot, set, p_des, p_des, options));
-    const SetResult& added = point.candidates.back();
-    if (added.feasible() &&
-        (point.best < 0 || added.error < point.candidates[point.best].error)) {
-      point.best = static_cast<int>(point.candidates.size()) - 1;
-    }
-  }
+  evaluate_point(robot, p_des, options, &point);
   return point;
+}
+
+void evaluate_point(const Robot& robot, const Vec3& p_des, const EvaluationOptions& options,
+                    PointResult* point) {
+  point->p_des = p_des;
+  point->candidates.clear();  // keeps its capacity
+  point->best = -1;
+  for_each_candidate_set(robot, p_des, [&](const CableSet& set) {
+    point->candidates.push_back(evaluate_set(robot, set, p_des, p_des, options));
+    const SetResult& added = point->candidates.back();
+    if (added.feasible() &&
+        (point->best < 0 || added.error < point->candidates[point->best].error)) {
+      point->best = static_cast<int>(point->candidates.size()) - 1;
+    }
+  });
 }
 
 }  // namespace cdpr::core

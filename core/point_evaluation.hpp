@@ -58,4 +58,9 @@ SetResult evaluate_set(const Robot& robot, const CableSet& set, const Vec3& p_de
 PointResult evaluate_point(const Robot& robot, const Vec3& p_des,
                            const EvaluationOptions& options);
 
+/// The same into `point`, reusing its storage (no allocation once it has grown), for the
+/// study engine. @pre p_des is inside the frame (checked by the caller, e.g. with a Frame).
+void evaluate_point(const Robot& robot, const Vec3& p_des, const EvaluationOptions& options,
+                    PointResult* point);
+
 }  // namespace cdpr::core

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "core/convex_hull.hpp"
+#include "core/frame.hpp"
 
 namespace cdpr::core {
 
@@ -139,59 +139,10 @@ Robot preset_robot(const std::string& name) {
   return robot;
 }
 
-namespace {
+double envelope_volume(const Robot& robot) { return Frame(robot).volume(); }
 
-std::vector<Eigen::Vector2d> top_view(const Robot& robot) {
-  std::vector<Eigen::Vector2d> points;
-  for (const Vec3& a : robot.pulleys) points.emplace_back(a.x(), a.y());
-  return points;
-}
+bool inside_frame(const Robot& robot, const Vec3& p) { return Frame(robot).contains(p); }
 
-double floor_height(const Robot& robot) {
-  double z = robot.winches.front().z();
-  for (const Vec3& c : robot.winches) z = std::min(z, c.z());
-  return z;
-}
-
-double ceiling_height(const Robot& robot) {
-  double z = robot.pulleys.front().z();
-  for (const Vec3& a : robot.pulleys) z = std::min(z, a.z());
-  return z;
-}
-
-}  // namespace
-
-double envelope_volume(const Robot& robot) {
-  const ConvexPolygon hull(top_view(robot));
-  return hull.area() * (ceiling_height(robot) - floor_height(robot));
-}
-
-bool inside_frame(const Robot& robot, const Vec3& p) {
-  if (!p.allFinite()) return false;
-  constexpr double kTolerance = 1e-9;
-  if (p.z() < floor_height(robot) - kTolerance || p.z() > ceiling_height(robot) + kTolerance) {
-    return false;
-  }
-  return ConvexPolygon(top_view(robot)).contains({p.x(), p.y()}, kTolerance);
-}
-
-void require_inside_frame(const Robot& robot, const Vec3& p) {
-  if (!p.allFinite()) {
-    throw std::invalid_argument(
-        fmt::format("point ({}, {}, {}) has a non-finite coordinate", p.x(), p.y(), p.z()));
-  }
-  const double floor = floor_height(robot);
-  const double ceiling = ceiling_height(robot);
-  if (p.z() < floor - 1e-9 || p.z() > ceiling + 1e-9) {
-    throw std::invalid_argument(
-        fmt::format("point z = {} m is outside the frame of robot \"{}\": limits [{}, {}] m",
-                    p.z(), robot.name, floor, ceiling));
-  }
-  if (!inside_frame(robot, p)) {
-    throw std::invalid_argument(fmt::format(
-        "point ({}, {}) m is outside the top view of robot \"{}\" (the convex hull of its pulleys)",
-        p.x(), p.y(), robot.name));
-  }
-}
+void require_inside_frame(const Robot& robot, const Vec3& p) { Frame(robot).require(p); }
 
 }  // namespace cdpr::core

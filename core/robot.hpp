@@ -71,7 +71,8 @@ double envelope_volume(const Robot& robot);
 /// @throws std::invalid_argument naming the coordinate and the limit.
 void require_inside_frame(const Robot& robot, const Vec3& p);
 
-/// True when p is finite and inside the frame (see require_inside_frame).
+/// True when p is finite and inside the frame (see require_inside_frame). For many points,
+/// build a Frame (core/frame.hpp) once instead.
 bool inside_frame(const Robot& robot, const Vec3& p);
 
 }  // namespace cdpr::core

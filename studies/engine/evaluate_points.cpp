@@ -9,6 +9,7 @@
 #include <memory>
 #include <optional>
 
+#include "core/frame.hpp"
 #include "core/robot_file.hpp"
 #include "studies/engine/checkpoint.hpp"
 #include "studies/engine/interruption.hpp"
@@ -74,6 +75,7 @@ std::vector<PointRecord> evaluate_points(const core::Robot& robot,
     }
   }
 
+  const core::Frame frame(robot);
   Progress progress(engine.label, total, engine.progress);
   progress.resumed(resumed);
   std::atomic<std::size_t> finished_chunks{0};
@@ -85,10 +87,14 @@ std::vector<PointRecord> evaluate_points(const core::Robot& robot,
           if (done[chunk] || interrupt_requested()) continue;
           const std::size_t begin = chunk * engine.chunk_size;
           const std::size_t end = std::min(total, begin + engine.chunk_size);
+          core::PointResult scratch;  // reused: no allocation per point
           for (std::size_t i = begin; i < end; ++i) {
-            records[i] = core::inside_frame(robot, points[i])
-                             ? make_record(core::evaluate_point(robot, points[i], options))
-                             : outside_frame_record(points[i]);
+            if (frame.contains(points[i])) {
+              core::evaluate_point(robot, points[i], options, &scratch);
+              records[i] = make_record(scratch);
+            } else {
+              records[i] = outside_frame_record(points[i]);
+            }
           }
           if (checkpoint) checkpoint->append(chunk, &records[begin], end - begin);
           progress.advance(end - begin);

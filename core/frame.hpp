@@ -1,0 +1,29 @@
+#pragma once
+// The frame of a robot: the top-view convex hull of its pulleys between the lowest winch and
+// the lowest pulley. Built once and shared, so that checking a pose allocates nothing.
+
+#include "core/convex_hull.hpp"
+#include "core/robot.hpp"
+
+namespace cdpr::core {
+
+class Frame {
+ public:
+  explicit Frame(const Robot& robot);
+
+  /// True when p is finite and inside (boundary included, within 1e-9 m).
+  bool contains(const Vec3& p) const;
+  /// @throws std::invalid_argument naming the coordinate and the limit when p is not inside.
+  void require(const Vec3& p) const;
+  /// Volume of the envelope, m^3.
+  double volume() const { return top_.area() * (ceiling_ - floor_); }
+  double floor() const { return floor_; }
+  double ceiling() const { return ceiling_; }
+
+ private:
+  std::string robot_name_;
+  ConvexPolygon top_;
+  double floor_ = 0.0, ceiling_ = 0.0;
+};
+
+}  // namespace cdpr::core
