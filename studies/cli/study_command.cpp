@@ -33,6 +33,7 @@ struct StudyFlags {
   studies::Section3Settings settings;
   std::vector<double> limits;
   bool no_check = false;
+  bool no_volume_csv = false;
   studies::WorkspaceSettings workspace;
   studies::ExperimentSettings experiment;
   studies::OptimumSettings optimum;
@@ -136,6 +137,10 @@ std::function<int(std::ostream& out)> add_study_command(CLI::App& app) {
     cmd->add_option("--cell", flags->settings.volume.spacing, "volume cell side, m")->capture_default_str();
     cmd->add_flag("--no-check", flags->no_check, "skip the half-spacing convergence check");
   }
+  for (CLI::App* cmd : {volume, section3, paper}) {
+    cmd->add_flag("--no-volume-csv", flags->no_volume_csv,
+                  "do not write volume.csv (one row per cell, about 100 MB per volume at 5 cm cells)");
+  }
 
   const std::vector<CLI::App*> commands = {path, plane, volume, section3, workspace, doe, optimum, young, paper, check};
   return [flags, commands, path, plane, volume, section3, workspace, doe, optimum, young, paper,
@@ -165,6 +170,7 @@ std::function<int(std::ostream& out)> add_study_command(CLI::App& app) {
     studies::Section3Settings settings = flags->settings;
     if (!flags->limits.empty()) settings.volume.limits = flags->limits;
     settings.volume.convergence_check = !flags->no_check;
+    settings.volume.write_csv = !flags->no_volume_csv;
     if (*path) {
       if (!flags->from.empty()) settings.path.from = parse_point(flags->from, "--from");
       if (!flags->to.empty()) settings.path.to = parse_point(flags->to, "--to");
@@ -181,7 +187,9 @@ std::function<int(std::ostream& out)> add_study_command(CLI::App& app) {
       std::filesystem::remove_all(ctx.out_dir + "/.checkpoint");
       return passed ? 0 : 3;
     } else if (*paper) {
-      studies::run_paper_study(ctx, flags->paper);
+      studies::PaperStudySettings paper_settings = flags->paper;
+      paper_settings.volume_csv = !flags->no_volume_csv;
+      studies::run_paper_study(ctx, paper_settings);
     } else if (*optimum) {
       studies::run_optimum_study(ctx, flags->optimum);
     } else if (*young) {

@@ -28,6 +28,7 @@ nlohmann::json run_paper_study(const StudyContext& ctx, const PaperStudySettings
 
   Section3Settings section3;
   if (settings.quick) section3.volume.spacing = 0.1;
+  section3.volume.write_csv = settings.volume_csv;
   sub.out_dir = ctx.out_dir + "/section3";
   summary["section3"] = run_section3_study(sub, section3);
 

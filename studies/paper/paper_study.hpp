@@ -10,6 +10,7 @@ namespace cdpr::studies {
 
 struct PaperStudySettings {
   bool quick = false;  ///< reduced resolution (N = 8000, coarse grids): under a minute
+  bool volume_csv = true;  ///< the per-cell CSVs of the volume studies (most of the output's size)
 };
 
 /// Runs §3 (section3), §4.1-4.2 (doe), §4.3 (optimum) and §5 (young, on the optima found)

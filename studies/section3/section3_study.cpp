@@ -76,9 +76,9 @@ nlohmann::json run_section3_study(const StudyContext& base, const Section3Settin
       ctx.out_dir = base.out_dir + "/" + name + "/volume";
       entry["volume"] = ctx.stage(
           name + "/volume",
-          fmt::format("volume cell {} limits {} check {} curve {} {}", settings.volume.spacing,
+          fmt::format("volume cell {} limits {} check {} curve {} {} csv {}", settings.volume.spacing,
                       fmt::join(settings.volume.limits, ","), settings.volume.convergence_check,
-                      settings.volume.curve_max, settings.volume.curve_step),
+                      settings.volume.curve_max, settings.volume.curve_step, settings.volume.write_csv),
           [&] { return run_volume_study(ctx, settings.volume); });
       summary["configurations"][name] = entry;
 

@@ -145,7 +145,7 @@ nlohmann::json run_volume_study(const StudyContext& ctx, const VolumeSettings& s
     summary["convergence"] = check;
   }
   write_json(ctx.out_dir + "/summary.json", summary);
-  write_records_csv(ctx.out_dir + "/volume.csv", records);
+  if (settings.write_csv) write_records_csv(ctx.out_dir + "/volume.csv", records);
 
   // Figures: R_V(lim) (Fig. 14) and V_L as a point cloud, every other cell (Fig. 13).
   std::string limit_arrows;

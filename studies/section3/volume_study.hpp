@@ -16,6 +16,7 @@ struct VolumeSettings {
   bool convergence_check = true;
   double curve_max = 0.3;    ///< R_V(lim) for lim in [0, curve_max]
   double curve_step = 0.005;
+  bool write_csv = true;  ///< volume.csv, one row per cell (about 100 MB at 5 cm cells)
 };
 
 /// Cell centres filling the box [lo, hi] with cells of side at most `spacing` (every side
