@@ -24,6 +24,16 @@ Frame::Frame(const Robot& robot) : robot_name_(robot.name), top_(top_view(robot)
   for (const Vec3& c : robot.winches) floor_ = std::min(floor_, c.z());
   ceiling_ = robot.pulleys.front().z();
   for (const Vec3& a : robot.pulleys) ceiling_ = std::min(ceiling_, a.z());
+  box_min_ = box_max_ = robot.pulleys.front();
+  centre_ = Vec3::Zero();
+  for (const Vec3& a : robot.pulleys) {
+    box_min_ = box_min_.cwiseMin(a);
+    box_max_ = box_max_.cwiseMax(a);
+    centre_ += a;
+  }
+  centre_ /= static_cast<double>(robot.pulleys.size());
+  box_min_.z() = floor_;
+  box_max_.z() = ceiling_;
 }
 
 bool Frame::contains(const Vec3& p) const {

@@ -19,11 +19,17 @@ class Frame {
   double volume() const { return top_.area() * (ceiling_ - floor_); }
   double floor() const { return floor_; }
   double ceiling() const { return ceiling_; }
+  /// Corners of the bounding box: the top view's extent, from the floor to the ceiling.
+  const Vec3& box_min() const { return box_min_; }
+  const Vec3& box_max() const { return box_max_; }
+  /// Mean of the pulleys' positions: the centre of the preset robots' top view.
+  const Vec3& centre() const { return centre_; }
 
  private:
   std::string robot_name_;
   ConvexPolygon top_;
   double floor_ = 0.0, ceiling_ = 0.0;
+  Vec3 box_min_, box_max_, centre_;
 };
 
 }  // namespace cdpr::core

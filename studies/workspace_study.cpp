@@ -5,14 +5,13 @@
 
 #include <filesystem>
 
+#include "core/frame.hpp"
+
 namespace cdpr::studies {
 
 core::GridSpec frame_grid(const core::Robot& robot, double spacing) {
-  core::Vec3 lo = robot.pulleys.front(), hi = lo;
-  for (const core::Vec3& a : robot.pulleys) lo = lo.cwiseMin(a), hi = hi.cwiseMax(a);
-  for (const core::Vec3& c : robot.winches) lo.z() = std::min(lo.z(), c.z());
-  for (const core::Vec3& a : robot.pulleys) hi.z() = std::min(hi.z(), a.z());
-  return core::grid_over_box(lo, hi, spacing);
+  const core::Frame frame(robot);
+  return core::grid_over_box(frame.box_min(), frame.box_max(), spacing);
 }
 
 Workspace compute_workspace(const StudyContext& ctx, const WorkspaceSettings& settings,

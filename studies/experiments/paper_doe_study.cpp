@@ -47,14 +47,6 @@ int paper_test_number(std::size_t standard_run) {
   return 1 + 4 * j + 2 * h + r;
 }
 
-namespace {
-
-nlohmann::json check(const std::string& name, bool holds, const std::string& detail) {
-  return {{"check", name}, {"holds", holds}, {"detail", detail}};
-}
-
-}  // namespace
-
 nlohmann::json run_paper_doe_study(const StudyContext& ctx, const ExperimentSettings& settings) {
   std::filesystem::create_directories(ctx.out_dir);
   const RobotExperiment experiment = paper_experiment(ctx.robot);
@@ -102,23 +94,23 @@ nlohmann::json run_paper_doe_study(const StudyContext& ctx, const ExperimentSett
   }
   const double smallest_second = std::min({magnitude("J:h"), magnitude("J:r_p"), magnitude("h:r_p")});
   nlohmann::json checks = nlohmann::json::array();
-  checks.push_back(check("tests 1 and 6 lowest", (ranked[0] == 1 || ranked[0] == 6) && (ranked[1] == 1 || ranked[1] == 6),
+  checks.push_back(paper_check("tests 1 and 6 lowest", (ranked[0] == 1 || ranked[0] == 6) && (ranked[1] == 1 || ranked[1] == 6),
                          fmt::format("lowest: test {} ({:.1f} mm), test {} ({:.1f} mm)", ranked[0],
                                      index[ranked[0]] * 1e3, ranked[1], index[ranked[1]] * 1e3)));
-  checks.push_back(check("test 7 highest", ranked[7] == 7,
+  checks.push_back(paper_check("test 7 highest", ranked[7] == 7,
                          fmt::format("highest: test {} ({:.1f} mm)", ranked[7], index[ranked[7]] * 1e3)));
-  checks.push_back(check("test 2 the worst SR", std::max({index[1], index[3], index[4]}) < index[2],
+  checks.push_back(paper_check("test 2 the worst SR", std::max({index[1], index[3], index[4]}) < index[2],
                          fmt::format("SR tests 1-4: {:.1f}, {:.1f}, {:.1f}, {:.1f} mm", index[1] * 1e3,
                                      index[2] * 1e3, index[3] * 1e3, index[4] * 1e3)));
-  checks.push_back(check("|J:r_p| the largest effect", largest == "J:r_p",
+  checks.push_back(paper_check("|J:r_p| the largest effect", largest == "J:r_p",
                          fmt::format("largest |effect|: {} = {:.1f} mm", largest, largest_value * 1e3)));
-  checks.push_back(check("J alone small", magnitude("J") < magnitude("J:r_p") && magnitude("J") < magnitude("J:h"),
+  checks.push_back(paper_check("J alone small", magnitude("J") < magnitude("J:r_p") && magnitude("J") < magnitude("J:h"),
                          fmt::format("|J| = {:.1f} mm, |J:h| = {:.1f} mm, |J:r_p| = {:.1f} mm", magnitude("J") * 1e3,
                                      magnitude("J:h") * 1e3, magnitude("J:r_p") * 1e3)));
-  checks.push_back(check("third order weakest interaction", magnitude("J:h:r_p") < smallest_second,
+  checks.push_back(paper_check("third order weakest interaction", magnitude("J:h:r_p") < smallest_second,
                          fmt::format("|J:h:r_p| = {:.1f} mm, smallest second order {:.1f} mm",
                                      magnitude("J:h:r_p") * 1e3, smallest_second * 1e3)));
-  checks.push_back(check("RW_C is the RW_max of test 6", paper_test_number(smallest_rw) == 6 &&
+  checks.push_back(paper_check("RW_C is the RW_max of test 6", paper_test_number(smallest_rw) == 6 &&
                              std::abs(result.runs[smallest_rw].rw_max->volume() - result.rw_c.volume()) < 1e-9,
                          fmt::format("smallest RW_max: test {} ({:.2f} m^3); RW_C {:.2f} m^3",
                                      paper_test_number(smallest_rw), result.runs[smallest_rw].rw_max->volume(),

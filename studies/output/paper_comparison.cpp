@@ -16,6 +16,10 @@ nlohmann::json beside_paper(double ours, double paper, const std::string& source
   return out;
 }
 
+nlohmann::json paper_check(const std::string& name, bool holds, const std::string& detail) {
+  return {{"check", name}, {"holds", holds}, {"detail", detail}};
+}
+
 std::string format_beside_paper(double ours, double paper, const std::string& unit) {
   if (paper == 0.0) return fmt::format("{:.4g}{} (paper 0{}, diff {:+.3g})", ours, unit, unit, ours);
   return fmt::format("{:.4g}{} (paper {:g}{}, {:+.1f} %)", ours, unit, paper, unit,

@@ -9,6 +9,9 @@ namespace cdpr::studies {
 /// {"ours": ours, "paper": paper, "relative_difference": (ours - paper) / paper, "source": ...}
 nlohmann::json beside_paper(double ours, double paper, const std::string& source);
 
+/// {"check": name, "holds": holds, "detail": detail}: one of the paper's claims, tested.
+nlohmann::json paper_check(const std::string& name, bool holds, const std::string& detail);
+
 /// "0.0912 (paper 0.09, +1.3 %)" for human-readable summaries.
 std::string format_beside_paper(double ours, double paper, const std::string& unit = "");
 

@@ -11,6 +11,7 @@
 #include "studies/experiments/optimum_study.hpp"
 #include "studies/experiments/paper_doe_study.hpp"
 #include "studies/experiments/young_study.hpp"
+#include "studies/output/paper_comparison.hpp"
 #include "studies/paper/conclusion_checks.hpp"
 #include "studies/paper/paper_report.hpp"
 #include "studies/section3/section3_study.hpp"
@@ -56,7 +57,7 @@ nlohmann::json run_paper_study(const StudyContext& ctx, const PaperStudySettings
 
   nlohmann::json checks = nlohmann::json::array();
   for (const ConclusionCheck& c : check_conclusions(summary["doe"], summary["optimum"], summary["young"])) {
-    checks.push_back({{"check", c.name}, {"holds", c.holds}, {"detail", c.detail}});
+    checks.push_back(paper_check(c.name, c.holds, c.detail));
   }
   summary["conclusions"] = checks;
   summary["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

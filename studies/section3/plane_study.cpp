@@ -9,6 +9,7 @@
 #include <limits>
 #include <map>
 
+#include "core/frame.hpp"
 #include "core/workspace.hpp"
 #include "studies/output/gnuplot.hpp"
 #include "studies/output/paper_comparison.hpp"
@@ -18,19 +19,6 @@
 namespace cdpr::studies {
 
 namespace {
-
-core::Vec3 frame_min(const core::Robot& robot) {
-  core::Vec3 lo = robot.pulleys.front();
-  for (const core::Vec3& a : robot.pulleys) lo = lo.cwiseMin(a);
-  for (const core::Vec3& c : robot.winches) lo.z() = std::min(lo.z(), c.z());
-  return lo;
-}
-
-core::Vec3 frame_max(const core::Robot& robot) {
-  core::Vec3 hi = robot.pulleys.front();
-  for (const core::Vec3& a : robot.pulleys) hi = hi.cwiseMax(a);
-  return hi;
-}
 
 // Distance in top view to the nearest pulley.
 double distance_to_corner(const core::Robot& robot, const core::Vec3& p) {
@@ -45,9 +33,10 @@ core::GridSpec plane_grid(const core::Robot& robot, const PlaneSettings& setting
   if (settings.n < 2) {
     throw std::invalid_argument(fmt::format("plane grid n = {} must be at least 2", settings.n));
   }
-  const core::Vec3 lo = frame_min(robot), hi = frame_max(robot);
-  double ceiling = hi.z();
-  for (const core::Vec3& a : robot.pulleys) ceiling = std::min(ceiling, a.z());
+  const core::Frame frame(robot);
+  const core::Vec3& lo = frame.box_min();
+  const core::Vec3& hi = frame.box_max();
+  const double ceiling = frame.ceiling();
   if (!std::isfinite(settings.z) || settings.z < lo.z() || settings.z > ceiling) {
     throw std::invalid_argument(fmt::format(
         "plane z = {} m is outside the frame of robot \"{}\": limits [{}, {}] m", settings.z,
@@ -67,9 +56,7 @@ nlohmann::json run_plane_study(const StudyContext& ctx, const PlaneSettings& set
   write_records_csv(ctx.out_dir + "/plane.csv", records);
 
   // Centre: the top-view centroid of the pulleys.
-  core::Vec3 centroid = core::Vec3::Zero();
-  for (const core::Vec3& a : ctx.robot.pulleys) centroid += a;
-  centroid /= ctx.robot.cable_count();
+  const core::Vec3 centroid = core::Frame(ctx.robot).centre();
 
   double min_error = std::numeric_limits<double>::infinity(), max_error = -min_error;
   core::Vec3 min_at = core::Vec3::Zero(), max_at = core::Vec3::Zero();

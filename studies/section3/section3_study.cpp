@@ -11,16 +11,13 @@
 #include <sstream>
 
 #include "studies/output/gnuplot.hpp"
+#include "studies/output/paper_comparison.hpp"
 
 namespace cdpr::studies {
 
 namespace {
 
 double top_view_distance(const core::Vec3& a, double x, double y) { return std::hypot(a.x() - x, a.y() - y); }
-
-nlohmann::json check(const std::string& name, bool holds, const std::string& detail) {
-  return {{"check", name}, {"holds", holds}, {"detail", detail}};
-}
 
 struct PlaneNode {
   double x = 0.0, y = 0.0, error = 0.0;
@@ -94,13 +91,13 @@ nlohmann::json run_section3_study(const StudyContext& base, const Section3Settin
       }
       const double min_to_centre = std::hypot(min_x, min_y), max_to_centre = std::hypot(max_x, max_y);
       if (plane["corner_error"].is_null() || plane["centre_error"].is_null()) {
-        checks.push_back(check(name + ": orderings of Fig. 12", false,
+        checks.push_back(paper_check(name + ": orderings of Fig. 12", false,
                                "not evaluated: no feasible node near the centre or within 0.75 m of a corner"));
         continue;
       }
       const double centre = plane["centre_error"], corner = plane["corner_error"];
       if (joint == core::Joint::kSR) {
-        checks.push_back(check(name + ": smallest error at the centre, largest towards the corners",
+        checks.push_back(paper_check(name + ": smallest error at the centre, largest towards the corners",
                                min_to_centre < 1.0 && max_to_corner < max_to_centre && corner > centre,
                                fmt::format("min {:.1f} mm at {:.2f} m from the centre; max {:.1f} mm at "
                                            "{:.2f} m from a corner; centre {:.1f} mm, corners {:.1f} mm",
@@ -108,7 +105,7 @@ nlohmann::json run_section3_study(const StudyContext& base, const Section3Settin
                                            plane["max_error"].get<double>() * 1e3, max_to_corner,
                                            centre * 1e3, corner * 1e3)));
       } else if (std::string(preset) == "cdpr4") {
-        checks.push_back(check(name + ": largest error at the centre, smallest towards the corners",
+        checks.push_back(paper_check(name + ": largest error at the centre, smallest towards the corners",
                                max_to_centre < 1.0 && min_to_corner < min_to_centre && corner < centre,
                                fmt::format("max {:.1f} mm at {:.2f} m from the centre; min {:.1f} mm at "
                                            "{:.2f} m from a corner; centre {:.1f} mm, corners {:.1f} mm",
@@ -123,7 +120,7 @@ nlohmann::json run_section3_study(const StudyContext& base, const Section3Settin
     const nlohmann::json& dr = summary["configurations"][std::string(preset) + "_dr"];
     if (sr["plane"]["max_error"].is_null() || dr["plane"]["max_error"].is_null()) continue;
     const double sr_min = sr["plane"]["min_error"], dr_max = dr["plane"]["max_error"];
-    checks.push_back(check(std::string(preset) + ": the largest DR error below the smallest SR error over the plane",
+    checks.push_back(paper_check(std::string(preset) + ": the largest DR error below the smallest SR error over the plane",
                            dr_max < sr_min,
                            fmt::format("DR max {:.1f} mm vs SR min {:.1f} mm", dr_max * 1e3, sr_min * 1e3)));
     // Node by node on the same grid (the planes' CSVs): where is DR above SR?
@@ -141,13 +138,13 @@ nlohmann::json run_section3_study(const StudyContext& base, const Section3Settin
     }
     summary["plane_comparison"][preset] = {{"nodes_feasible_in_both", both}, {"nodes_dr_above_sr", dr_above},
                                            {"farthest_dr_above_sr_from_origin", farthest}};
-    checks.push_back(check(std::string(preset) + ": DR error below SR error at every node of the plane", dr_above == 0,
+    checks.push_back(paper_check(std::string(preset) + ": DR error below SR error at every node of the plane", dr_above == 0,
                            dr_above == 0 ? fmt::format("DR below SR on all {} nodes", both)
                                          : fmt::format("DR above SR on {} of {} nodes, all within {:.2f} m of the centre",
                                                        dr_above, both, farthest)));
     for (const auto& [limit, rv_sr] : sr["volume"]["R_V"].items()) {
       const double rv_dr = dr["volume"]["R_V"][limit];
-      checks.push_back(check(fmt::format("{}: R_V({}) of DR above SR", preset, limit),
+      checks.push_back(paper_check(fmt::format("{}: R_V({}) of DR above SR", preset, limit),
                              rv_dr > rv_sr.get<double>(),
                              fmt::format("DR {:.3f} vs SR {:.3f}", rv_dr, rv_sr.get<double>())));
     }

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <limits>
 
+#include "core/frame.hpp"
 #include "core/workspace.hpp"
 #include "studies/output/gnuplot.hpp"
 #include "studies/output/paper_comparison.hpp"
@@ -46,14 +47,6 @@ namespace {
 
 std::string limit_key(double limit) { return fmt::format("{:g}", limit); }
 
-void frame_box(const core::Robot& robot, core::Vec3* lo, core::Vec3* hi) {
-  *lo = robot.pulleys.front();
-  *hi = *lo;
-  for (const core::Vec3& a : robot.pulleys) *lo = lo->cwiseMin(a), *hi = hi->cwiseMax(a);
-  for (const core::Vec3& c : robot.winches) lo->z() = std::min(lo->z(), c.z());
-  for (const core::Vec3& a : robot.pulleys) hi->z() = std::min(hi->z(), a.z());
-}
-
 }  // namespace
 
 nlohmann::json run_volume_study(const StudyContext& ctx, const VolumeSettings& settings) {
@@ -67,12 +60,12 @@ nlohmann::json run_volume_study(const StudyContext& ctx, const VolumeSettings& s
     throw std::invalid_argument("volume study: the R_V curve needs step > 0 and max >= 0");
   }
   std::filesystem::create_directories(ctx.out_dir);
-  core::Vec3 lo, hi;
-  frame_box(ctx.robot, &lo, &hi);
+  const core::Frame frame(ctx.robot);
+  const core::Vec3 lo = frame.box_min(), hi = frame.box_max();
   double cell_volume = 0.0;
   const core::GridSpec grid = cell_grid(lo, hi, settings.spacing, &cell_volume);
   const std::vector<PointRecord> records = ctx.evaluate("volume", grid.nodes());
-  const double V_T = core::envelope_volume(ctx.robot);
+  const double V_T = frame.volume();
   const StatusCounts counts = count_statuses(records);
   const double envelope_cells = static_cast<double>(records.size() - counts.by_status[5]) * cell_volume;
 
@@ -119,9 +112,7 @@ nlohmann::json run_volume_study(const StudyContext& ctx, const VolumeSettings& s
     // A column through the centre, floor to ceiling, which every V_L boundary crosses (the
     // error varies most with height): count it at the study spacing and at half of it; the
     // change says how far the count has converged.
-    core::Vec3 centroid = core::Vec3::Zero();
-    for (const core::Vec3& a : ctx.robot.pulleys) centroid += a;
-    centroid /= ctx.robot.cable_count();
+    const core::Vec3& centroid = frame.centre();
     const double half_side = std::min(0.5, 0.1 * std::min(hi.x() - lo.x(), hi.y() - lo.y()));
     const core::Vec3 sub_lo(centroid.x() - half_side, centroid.y() - half_side, lo.z());
     const core::Vec3 sub_hi(centroid.x() + half_side, centroid.y() + half_side, hi.z());
