@@ -18,9 +18,10 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 
 add_library(cdpr_warnings INTERFACE)
-target_compile_options(cdpr_warnings INTERFACE -Wall -Wextra -Wpedantic)
+# -Werror=switch: a new enumerator (a joint, a status) must be handled by every switch.
+target_compile_options(cdpr_warnings INTERFACE -Wall -Wextra -Wpedantic -Werror=switch)
 
-foreach(folder core doe sensitivity studies)
+foreach(folder core doe sensitivity engine studies paper app)
   if(EXISTS ${PROJECT_SOURCE_DIR}/${folder}/CMakeLists.txt)
     add_subdirectory(${folder})
   endif()

@@ -4,6 +4,7 @@ add_library(cdpr_core
   convex_hull.cpp
   degm_problem.cpp
   degm_solver.cpp
+  pulley.cpp
   frame.cpp
   point_evaluation.cpp
   random_points.cpp

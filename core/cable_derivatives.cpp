@@ -17,18 +17,8 @@ CableDerivatives cable_derivatives(const Vec3& A, const Vec3& C, const PulleyDes
   lift.col(0) = u_h;
   lift.col(1) = Vec3::UnitZ();
 
-  // d H / d P in plane coordinates (zero for SR and none: H is fixed in the plane).
-  Mat2 dH_dP = Mat2::Zero();
-  if (pulley.joint == Joint::kDR) {
-    const Vec2 P(s_P, p_AP.z());
-    const double norm_P = P.norm();
-    const Vec2 p_hat = P / norm_P;
-    const Vec2 w = Vec2(0.0, -1.0) + p_hat;
-    const double norm_w = w.norm();
-    const Vec2 b = w / norm_w;
-    dH_dP = pulley.lever_arm * (Mat2::Identity() - b * b.transpose()) / norm_w *
-            (Mat2::Identity() - p_hat * p_hat.transpose()) / norm_P;
-  }
+  // d H / d P in plane coordinates (zero where H is fixed in the plane).
+  const Mat2 dH_dP = pulley_centre_derivative(pulley, Vec2(s_P, p_AP.z()));
 
   const Vec2 u(lift.transpose() * geometry.u_E);
   const Vec2 u_KC(lift.transpose() * (C - geometry.K) / geometry.l_d);

@@ -71,16 +71,6 @@ bool tangent_radial(const Vec2T<T>& v_HQ, double radius, double sign, Vec2T<T>* 
   return true;
 }
 
-/// Pulley centre H in the plane coordinates of P (MODEL.md §3): (h, 0) for SR; for DR, on
-/// the bisector of the rays A->C (straight down) and A->P (the paper's equilibrium).
-template <typename T>
-Vec2T<T> pulley_centre(const PulleyDesign& pulley, double h, const Vec2T<T>& P) {
-  if (pulley.joint == Joint::kDR) {
-    return h * unit_2d<T>(Vec2T<T>(T(0.0), T(-1.0)) + unit_2d<T>(P));
-  }
-  return Vec2T<T>(T(h), T(0.0));
-}
-
 }  // namespace detail
 
 /// Which outputs to build: the solver needs lengths and directions only.
@@ -97,8 +87,8 @@ CableGeometry<T> cable_geometry(const Vec3& A, const Vec3& C, const PulleyDesign
   using std::atan2;
   using std::sqrt;
   CableGeometry<T> g;
-  const double h = pulley.joint == Joint::kNone ? 0.0 : pulley.lever_arm;
-  const double r = pulley.joint == Joint::kNone ? 0.0 : pulley.radius;
+  const double h = effective_lever_arm(pulley);
+  const double r = effective_radius(pulley);
 
   const Vec3T<T> p_AP = p - A.cast<T>();
   const T s_P = sqrt(p_AP.x() * p_AP.x() + p_AP.y() * p_AP.y());
@@ -112,7 +102,7 @@ CableGeometry<T> cable_geometry(const Vec3& A, const Vec3& C, const PulleyDesign
   const Vec2T<T> P(s_P, p_AP.z());
   const Vec2T<T> Cp(T(0.0), T(C.z() - A.z()));
 
-  Vec2T<T> H = detail::pulley_centre<T>(pulley, h, P);
+  Vec2T<T> H = pulley_centre<T>(pulley, P);
 
   Vec2T<T> e_D, e_K;  // unit radial vectors of D and K
   auto tangents = [&]() {
@@ -123,7 +113,7 @@ CableGeometry<T> cable_geometry(const Vec3& A, const Vec3& C, const PulleyDesign
     g.status = GeometryStatus::kInsideSheave;
     return g;
   }
-  if (pulley.joint == Joint::kDR && exact_dr) {
+  if (exact_dr && has_exact_equilibrium(pulley.joint)) {
     // Fixed point: H = h * unit(unit(C - K) + unit(P - D)); a contraction (the tangent points
     // move far less than H), converged to round-off, which also converges Jet derivatives.
     constexpr int kMaxExactIterations = 100;
@@ -164,7 +154,7 @@ CableGeometry<T> cable_geometry(const Vec3& A, const Vec3& C, const PulleyDesign
 
   if constexpr (kOutputs == GeometryOutputs::kAll) {
     g.alpha = atan2(-u_y, u_x);
-    g.beta = pulley.joint == Joint::kDR ? atan2(H.y(), H.x()) : T(0.0);
+    g.beta = centre_moves_in_plane(pulley.joint) ? atan2(H.y(), H.x()) : T(0.0);
     g.theta = atan2(e_D.y(), e_D.x());
     g.theta_K = atan2(e_K.y(), e_K.x());
   }
@@ -175,16 +165,15 @@ CableGeometry<T> cable_geometry(const Vec3& A, const Vec3& C, const PulleyDesign
 /// For the exact-DR option the lever arm is a fixed point: the full geometry decides.
 inline GeometryStatus geometry_status(const Vec3& A, const Vec3& C, const PulleyDesign& pulley,
                                       const Vec3& p, bool exact_dr = false) {
-  if (exact_dr && pulley.joint == Joint::kDR) {
+  if (exact_dr && has_exact_equilibrium(pulley.joint)) {
     return cable_geometry<double, GeometryOutputs::kLengths>(A, C, pulley, p, exact_dr).status;
   }
-  const double h = pulley.joint == Joint::kNone ? 0.0 : pulley.lever_arm;
-  const double r = pulley.joint == Joint::kNone ? 0.0 : pulley.radius;
+  const double r = effective_radius(pulley);
   const Vec3 p_AP = p - A;
   const double s_P = std::hypot(p_AP.x(), p_AP.y());
   if (!(s_P > 1e-12)) return GeometryStatus::kOnSwivelAxis;
   const Vec2T<double> P(s_P, p_AP.z());
-  const Vec2T<double> H = detail::pulley_centre<double>(pulley, h, P);
+  const Vec2T<double> H = pulley_centre<double>(pulley, P);
   const Vec2T<double> Cp(0.0, C.z() - A.z());
   if (!((P - H).norm() > r) || !((Cp - H).norm() > r)) return GeometryStatus::kInsideSheave;
   return GeometryStatus::kValid;

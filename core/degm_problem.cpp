@@ -11,7 +11,7 @@ DegmProblem make_degm_problem(const Robot& robot, const CableSet& set, const Vec
   DegmProblem problem;
   problem.set = set;
   problem.pulley = robot.pulley;
-  problem.exact_dr = options.exact_dr && robot.pulley.joint == Joint::kDR;
+  problem.exact_dr = options.exact_dr && has_exact_equilibrium(robot.pulley.joint);
   problem.w_ext = robot.external_force();
   problem.compliance = options.elastic ? 1.0 / robot.cable.axial_stiffness() : 0.0;
   for (int k = 0; k < 3; ++k) {

@@ -14,7 +14,13 @@
 
 namespace cdpr::core {
 
-std::string to_string(SolverKind kind) { return kind == SolverKind::kNewton ? "newton" : "paper"; }
+std::string to_string(SolverKind kind) {
+  switch (kind) {
+    case SolverKind::kNewton: return "newton";
+    case SolverKind::kPaper: return "paper";
+  }
+  throw std::logic_error("unknown solver kind");
+}
 
 SolverKind parse_solver(const std::string& text) {
   if (text == "newton") return SolverKind::kNewton;
@@ -24,8 +30,11 @@ SolverKind parse_solver(const std::string& text) {
 
 DegmSolution solve_degm(const DegmProblem& problem, const Vec3& start,
                         const SolverOptions& options) {
-  return options.kind == SolverKind::kNewton ? solve_degm_newton(problem, start, options)
-                                             : solve_degm_paper(problem, start, options);
+  switch (options.kind) {
+    case SolverKind::kNewton: return solve_degm_newton(problem, start, options);
+    case SolverKind::kPaper: return solve_degm_paper(problem, start, options);
+  }
+  throw std::logic_error("unknown solver kind");
 }
 
 namespace {
@@ -126,7 +135,7 @@ DegmSolution solve_degm_paper(const DegmProblem& problem, const Vec3& start,
   Vec3 p = start;
   Vec3 lengths = problem.unstretched_length;  // the first pass is the rigid DGM_E
   Vec3 p_previous_pass = p;
-  const double r = problem.pulley.joint == Joint::kNone ? 0.0 : problem.pulley.radius;
+  const double r = effective_radius(problem.pulley);
   auto fail = [&]() {
     solution.p = p;
     solution.state = evaluate_degm<double>(problem, p);

@@ -2,34 +2,12 @@
 
 #include <fmt/format.h>
 
-#include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <stdexcept>
 
 #include "core/frame.hpp"
 
 namespace cdpr::core {
-
-std::string to_string(Joint joint) {
-  switch (joint) {
-    case Joint::kNone: return "none";
-    case Joint::kSR: return "sr";
-    case Joint::kDR: return "dr";
-  }
-  return "?";
-}
-
-Joint parse_joint(const std::string& text) {
-  std::string lower = text;
-  std::transform(lower.begin(), lower.end(), lower.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  if (lower == "none") return Joint::kNone;
-  if (lower == "sr") return Joint::kSR;
-  if (lower == "dr") return Joint::kDR;
-  throw std::invalid_argument(
-      fmt::format("joint \"{}\" is not one of none, sr, dr", text));
-}
 
 double CableSpec::area() const { return M_PI * diameter * diameter / 4.0; }
 
@@ -96,26 +74,14 @@ void validate(const Robot& robot) {
   require_positive("cable.diameter", robot.cable.diameter);
   require_positive("cable.max_tension", robot.cable.max_tension);
   const PulleyDesign& pulley = robot.pulley;
-  if (pulley.joint == Joint::kNone) {
-    if (pulley.lever_arm != 0.0 || pulley.radius != 0.0) {
-      throw std::invalid_argument(fmt::format(
-          "joint none models fixed exit points: lever arm h = {} m and radius r_p = {} m must be 0",
-          pulley.lever_arm, pulley.radius));
-    }
-    return;
-  }
-  require_positive("pulley.radius r_p", pulley.radius);
-  if (!std::isfinite(pulley.lever_arm) || pulley.lever_arm < pulley.radius) {
-    throw std::invalid_argument(fmt::format(
-        "pulley lever arm h = {} m must be at least the radius r_p = {} m", pulley.lever_arm,
-        pulley.radius));
-  }
+  validate(pulley);
+  const double reach = effective_lever_arm(pulley) + effective_radius(pulley);
   for (int i = 0; i < m; ++i) {
     const double height = robot.pulleys[i].z() - robot.winches[i].z();
-    if (pulley.lever_arm + pulley.radius >= height) {
+    if (reach >= height) {
       throw std::invalid_argument(fmt::format(
           "pulley h + r_p = {} m must be smaller than the height of pulleys[{}] above its winch, {} m",
-          pulley.lever_arm + pulley.radius, i, height));
+          reach, i, height));
     }
   }
 }

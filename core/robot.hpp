@@ -6,25 +6,11 @@
 #include <string>
 #include <vector>
 
+#include "core/pulley.hpp"
+
 namespace cdpr::core {
 
 using Vec3 = Eigen::Vector3d;
-
-/// Pulley architecture (paper §2.2): none = fixed exit point A_i (standard model),
-/// sr = single revolute (swivel) joint, dr = double revolute (universal) joint.
-enum class Joint { kNone, kSR, kDR };
-
-/// "none", "sr" or "dr".
-std::string to_string(Joint joint);
-/// Parses "none", "sr" or "dr" (case-insensitive). @throws std::invalid_argument otherwise.
-Joint parse_joint(const std::string& text);
-
-/// Pulley geometry shared by every cable: lever arm h = |A_i H_i| and sheave radius r_p.
-struct PulleyDesign {
-  Joint joint = Joint::kSR;
-  double lever_arm = 0.100;  ///< h, m
-  double radius = 0.0665;    ///< r_p, m
-};
 
 /// Cable properties (Table 1).
 struct CableSpec {

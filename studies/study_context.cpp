@@ -5,17 +5,26 @@
 
 #include <chrono>
 #include <filesystem>
-#include <fstream>
-#include <nlohmann/json.hpp>
-#include <stdexcept>
 
-#include "studies/engine/checkpoint.hpp"
+#include "studies/evaluation/evaluate_points.hpp"
 
 namespace cdpr::studies {
 
+StudyContext StudyContext::with_robot(core::Robot other) const {
+  StudyContext ctx = *this;
+  ctx.robot = std::move(other);
+  return ctx;
+}
+
+StudyContext StudyContext::in(std::string dir) const {
+  StudyContext ctx = *this;
+  ctx.out_dir = std::move(dir);
+  return ctx;
+}
+
 std::vector<PointRecord> StudyContext::evaluate(const std::string& name,
                                                 const std::vector<core::Vec3>& points) const {
-  EngineOptions settings = engine;
+  engine::EngineOptions settings = engine;
   settings.label = name;
   settings.checkpoint = out_dir + "/.checkpoint/" + name + ".bin";
   const auto start = std::chrono::steady_clock::now();
@@ -30,39 +39,15 @@ std::vector<PointRecord> StudyContext::evaluate(const std::string& name,
 }
 
 std::string StudyContext::stage_key(const std::string& extra) const {
-  const std::vector<core::Vec3> none;
-  return fmt::format("{:016x}|{}", study_key(robot, options, none), extra);
+  return fmt::format("{:016x}|{}", study_key(robot, options, {}), extra);
 }
 
 std::string StudyContext::configuration() const {
   return robot.name + "_" + core::to_string(robot.pulley.joint);
 }
 
-void write_json(const std::string& path, const nlohmann::json& json) {
-  std::ofstream out(path);
-  if (!out) throw std::runtime_error("cannot write " + path);
-  out << json.dump(2) << '\n';
-}
-
-nlohmann::json status_counts_json(const StatusCounts& counts) {
-  nlohmann::json out = nlohmann::json::object();
-  for (int s = 0; s < kPointStatusCount; ++s) {
-    if (counts.by_status[s] > 0) out[to_string(static_cast<PointStatus>(s))] = counts.by_status[s];
-  }
-  return out;
-}
-
-}  // namespace cdpr::studies
-
-namespace cdpr::studies {
-
-StatusCounts status_counts_from_json(const nlohmann::json& json) {
-  StatusCounts counts;
-  for (int s = 0; s < kPointStatusCount; ++s) {
-    const std::string name = to_string(static_cast<PointStatus>(s));
-    if (json.contains(name)) counts.by_status[s] = json[name].get<std::size_t>();
-  }
-  return counts;
+void StudyContext::require_memory(const std::string& what, double points) const {
+  engine::require_memory(what, points, kBytesPerPoint, memory_budget);
 }
 
 }  // namespace cdpr::studies

@@ -1,26 +1,38 @@
 #pragma once
-// What every study needs: the robot, the model options, the engine settings, where to write.
+// What every study needs: the robot, the model options, the engine settings, where to write,
+// and the stage cache of the whole command.
 
-#include <nlohmann/json.hpp>
 #include <memory>
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include "core/point_evaluation.hpp"
-#include "studies/engine/evaluate_points.hpp"
-#include "studies/engine/interruption.hpp"
-#include "studies/stage_cache.hpp"
+#include "engine/engine_options.hpp"
+#include "engine/interruption.hpp"
+#include "engine/memory_budget.hpp"
+#include "engine/stage_cache.hpp"
+#include "studies/evaluation/point_record.hpp"
 
 namespace cdpr::studies {
+
+/// Bytes a study holds per evaluated point: the point and its record.
+constexpr double kBytesPerPoint = sizeof(core::Vec3) + sizeof(PointRecord);
 
 struct StudyContext {
   core::Robot robot;
   core::EvaluationOptions options;
-  EngineOptions engine;
-  std::string out_dir;          ///< created if missing
+  engine::EngineOptions engine;
+  std::string out_dir;          ///< created by the writers if missing
   std::ostream* log = nullptr;  ///< human-readable summary lines (may be null)
   bool verbose_timing = false;  ///< log the time and rate of every evaluation
-  std::shared_ptr<StageCache> stages;  ///< finished stages of the whole command (may be null)
+  double memory_budget = engine::kDefaultMemoryBudget;  ///< bytes, per point set
+  std::shared_ptr<engine::StageCache> stages;  ///< finished stages of the whole command (may be null)
+
+  /// The same context for another robot.
+  StudyContext with_robot(core::Robot other) const;
+  /// The same context writing into `dir`.
+  StudyContext in(std::string dir) const;
 
   /// Evaluates points with the engine, checkpointed in out_dir/.checkpoint/<name>.bin
   /// (resumed with engine.resume), which is removed once the points are all done.
@@ -30,27 +42,27 @@ struct StudyContext {
   std::string configuration() const;
   /// Key of the model inputs (robot, options) for the stage cache, plus `extra`.
   std::string stage_key(const std::string& extra) const;
+  /// @throws std::invalid_argument when `points` points would exceed the memory budget.
+  void require_memory(const std::string& what, double points) const;
 
   /// The result of stage `name`: from the stage cache when it finished before with the same
-  /// inputs, else computed (and stored).
-  template <typename Compute>
-  nlohmann::json stage(const std::string& name, const std::string& extra_key, Compute compute) const {
+  /// inputs, else computed (and stored). Result needs encode(const Result&) -> std::string
+  /// and decode(const std::string&, Result*), found next to it (its stage-cache codec).
+  template <typename Result, typename Compute>
+  Result stage(const std::string& name, const std::string& extra_key, Compute compute) const {
     const std::string key = stage_key(extra_key);
+    Result result;
     if (stages) {
-      if (auto cached = stages->find(name, key)) return *cached;
+      if (auto cached = stages->find(name, key)) {
+        decode(*cached, &result);
+        return result;
+      }
     }
-    nlohmann::json result = compute();
-    if (stages) stages->store(name, key, result);
-    throw_if_interrupted();  // after the stage is stored: --resume starts with the next one
+    result = compute();
+    if (stages) stages->store(name, key, encode(result));
+    engine::throw_if_interrupted();  // after the stage is stored: --resume starts with the next one
     return result;
   }
 };
-
-/// Writes `json` (pretty) to `path`. @throws std::runtime_error when it cannot.
-void write_json(const std::string& path, const nlohmann::json& json);
-
-/// {"converged": n, "over_tension": n, ...} for every status with a non-zero count.
-nlohmann::json status_counts_json(const StatusCounts& counts);
-StatusCounts status_counts_from_json(const nlohmann::json& json);
 
 }  // namespace cdpr::studies

@@ -6,7 +6,7 @@
 #include <iostream>
 #include <string>
 
-#include "studies/experiments/robot_experiment.hpp"
+#include "studies/experiment/robot_experiment.hpp"
 
 int main(int argc, char** argv) {
   using namespace cdpr;

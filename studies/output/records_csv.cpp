@@ -5,14 +5,8 @@
 
 #include <stdexcept>
 
-#include "core/cable_sets.hpp"
 
 namespace cdpr::studies {
-
-std::string set_label(const PointRecord& record) {
-  if (record.set[0] < 0) return "";
-  return core::set_label({record.set[0], record.set[1], record.set[2]});
-}
 
 void write_records_csv(const std::string& path, const std::vector<PointRecord>& records,
                        const std::string& leading_name, const std::vector<double>& leading) {

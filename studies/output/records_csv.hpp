@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "studies/engine/point_record.hpp"
+#include "studies/evaluation/point_record.hpp"
 
 namespace cdpr::studies {
 
@@ -13,8 +13,5 @@ namespace cdpr::studies {
 void write_records_csv(const std::string& path, const std::vector<PointRecord>& records,
                        const std::string& leading_name = {},
                        const std::vector<double>& leading = {});
-
-/// "A234" (1-based), or "" for no set.
-std::string set_label(const PointRecord& record);
 
 }  // namespace cdpr::studies

@@ -36,7 +36,7 @@ double equation_defect(const core::Robot& robot, const core::SetResult& r, const
 
 }  // namespace
 
-TEST_CASE("DEGM_E: solved poses satisfy the equations to 1e-9 m; solvers agree to 2e-5 m",
+TEST_CASE("DEGM_E: solved poses satisfy the equations to 1e-9 m, solvers agree to 2e-5 m",
           "[core][solver]") {
   int compared = 0, paper_failures = 0;
   for (const char* preset : {"cdpr3", "cdpr4"}) {

@@ -67,7 +67,7 @@ TEST_CASE("DEGM_E Jacobian: analytic = Jet = central differences", "[core][deriv
   }
 }
 
-TEST_CASE("Cable derivatives: grad L_TE is u_E for SR; du_E/dp matches Jets",
+TEST_CASE("Cable derivatives: grad L_TE is u_E for SR, du_E/dp matches Jets",
           "[core][derivatives]") {
   for (core::Joint joint : {core::Joint::kSR, core::Joint::kDR}) {
     const core::Robot robot = test::make_robot("cdpr4", joint);

@@ -1,9 +1,8 @@
 cdpr_add_test_suite(studies_tests
   SOURCES
-    cli_test.cpp
-    conclusion_checks_test.cpp
-    doe_study_test.cpp
-    engine_test.cpp
-    paper_study_test.cpp
-    section3_test.cpp
+    evaluate_points_test.cpp
+    path_study_test.cpp
+    plane_study_test.cpp
+    volume_study_test.cpp
+    workspace_study_test.cpp
   LIBS cdpr::studies)

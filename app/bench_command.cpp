@@ -1,0 +1,148 @@
+#include "app/bench_command.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ostream.h>
+
+#include <chrono>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "core/random_points.hpp"
+#include "app/model_flags.hpp"
+
+namespace cdpr::app {
+
+namespace {
+
+struct BenchFlags {
+  ModelFlags model;
+  int points = 2000;
+  std::uint64_t seed = 1;
+  double min_seconds = 0.5;
+  bool json = false;
+};
+
+struct Case {
+  core::DegmProblem problem;
+  core::Vec3 p_des;
+};
+
+// Runs `body` over every case, repeating until at least `min_seconds` have passed;
+// returns nanoseconds per case.
+template <typename Body>
+double time_per_case(const std::vector<Case>& cases, double min_seconds, Body body) {
+  using Clock = std::chrono::steady_clock;
+  long long runs = 0;
+  const auto start = Clock::now();
+  double elapsed = 0.0;
+  do {
+    for (const Case& c : cases) body(c);
+    runs += static_cast<long long>(cases.size());
+    elapsed = std::chrono::duration<double>(Clock::now() - start).count();
+  } while (elapsed < min_seconds);
+  return elapsed * 1e9 / static_cast<double>(runs);
+}
+
+int run_bench(const BenchFlags& flags, std::ostream& out) {
+  if (flags.points < 1) {
+    throw std::invalid_argument(fmt::format("--points = {} must be at least 1", flags.points));
+  }
+  const core::Robot robot = flags.model.robot_model();
+  const core::EvaluationOptions options = flags.model.evaluation_options();
+  // Cases: every (p_des, set) pair the default solver solves feasibly.
+  std::vector<Case> cases;
+  for (const core::Vec3& p : core::random_frame_points(robot, flags.points, flags.seed)) {
+    for (const core::CableSet& set : core::candidate_sets(robot, p)) {
+      const core::SetResult r = core::evaluate_set(robot, set, p, p, options);
+      if (r.feasible()) cases.push_back({core::make_degm_problem(robot, set, p, options.model), p});
+    }
+  }
+  if (cases.empty()) throw std::invalid_argument("bench: no feasible (point, set) pair to time");
+
+  double sink = 0.0;
+  const double igm_ns = time_per_case(cases, flags.min_seconds, [&](const Case& c) {
+    for (int k = 0; k < 3; ++k) {
+      sink += core::cable_geometry<double>(c.problem.A[k], c.problem.C[k], c.problem.pulley,
+                                           c.p_des, c.problem.exact_dr)
+                  .L_TE;
+    }
+  });
+  core::SolverOptions newton = options.solver;
+  newton.kind = core::SolverKind::kNewton;
+  core::SolverOptions paper = options.solver;
+  paper.kind = core::SolverKind::kPaper;
+  const double newton_ns = time_per_case(cases, flags.min_seconds, [&](const Case& c) {
+    sink += core::solve_degm(c.problem, c.p_des, newton).p.z();
+  });
+  const double paper_ns = time_per_case(cases, flags.min_seconds, [&](const Case& c) {
+    sink += core::solve_degm(c.problem, c.p_des, paper).p.z();
+  });
+  // Same answer? Largest distance between the two solvers' poses, and their work.
+  double max_gap = 0.0, newton_iterations = 0.0, paper_steps = 0.0;
+  int paper_failures = 0;
+  for (const Case& c : cases) {
+    const core::DegmSolution a = core::solve_degm(c.problem, c.p_des, newton);
+    const core::DegmSolution b = core::solve_degm(c.problem, c.p_des, paper);
+    if (b.converged) {
+      max_gap = std::max(max_gap, (a.p - b.p).norm());
+    } else {
+      ++paper_failures;
+    }
+    newton_iterations += a.iterations;
+    paper_steps += b.iterations;
+  }
+  newton_iterations /= static_cast<double>(cases.size());
+  paper_steps /= static_cast<double>(cases.size());
+
+  if (flags.json) {
+    nlohmann::json doc = {{"igm_e_ns", igm_ns},
+                          {"solve_newton_ns", newton_ns},
+                          {"solve_paper_ns", paper_ns},
+                          {"newton_over_igm_e", newton_ns / igm_ns},
+                          {"paper_over_newton", paper_ns / newton_ns},
+                          {"threads", 1},
+                          {"points", flags.points},
+                          {"cases", cases.size()},
+                          {"seed", flags.seed},
+                          {"robot", robot.name},
+                          {"joint", core::to_string(robot.pulley.joint)},
+                          {"newton_mean_iterations", newton_iterations},
+                          {"paper_mean_steps", paper_steps},
+                          {"max_pose_gap_m", max_gap},
+                          {"paper_failures", paper_failures},
+                          {"checksum", sink}};
+    out << doc.dump(2) << '\n';
+    return 0;
+  }
+  fmt::print(out, "{}\n", describe(robot, options));
+  fmt::print(out, "{} random points (seed {}), {} feasible (point, set) pairs, 1 thread\n",
+             flags.points, flags.seed, cases.size());
+  fmt::print(out, "IGM_E, 3 cables     {:10.1f} ns\n", igm_ns);
+  fmt::print(out, "solve, newton       {:10.1f} ns  = {:.2f} IGM_E  ({:.2f} iterations)\n",
+             newton_ns, newton_ns / igm_ns, newton_iterations);
+  fmt::print(out, "solve, paper        {:10.1f} ns  = {:.2f} x newton  ({:.1f} geometric steps)\n",
+             paper_ns, paper_ns / newton_ns, paper_steps);
+  fmt::print(out, "largest |p_newton - p_paper| = {:.2e} m (paper eps_P = {:g} m); the paper's "
+             "scheme failed on {} of {} pairs\n",
+             max_gap, paper.epsilon_p, paper_failures, cases.size());
+  return 0;
+}
+
+}  // namespace
+
+std::function<int(std::ostream& out)> add_bench_command(CLI::App& app) {
+  auto flags = std::make_shared<BenchFlags>();
+  CLI::App* bench = app.add_subcommand("bench", "benchmarks (timings, never tests)");
+  bench->require_subcommand(1);
+  CLI::App* solver = bench->add_subcommand(
+      "solver", "time of one IGM_E evaluation and one DEGM_E solve with each solver");
+  flags->model.add_to(*solver);
+  solver->add_option("--points", flags->points, "random workspace points")->capture_default_str();
+  solver->add_option("--seed", flags->seed, "seed of the random points")->capture_default_str();
+  solver->add_option("--min-seconds", flags->min_seconds, "minimum time per measurement")
+      ->capture_default_str();
+  solver->add_flag("--json", flags->json, "machine-readable output");
+  return [flags, solver](std::ostream& out) { return *solver ? run_bench(*flags, out) : -1; };
+}
+
+}  // namespace cdpr::app

@@ -1,0 +1,67 @@
+#include "app/model_flags.hpp"
+
+#include <fmt/format.h>
+
+#include <stdexcept>
+
+#include "core/robot_file.hpp"
+
+namespace cdpr::app {
+
+void ModelFlags::add_to(CLI::App& app) {
+  app.add_option("--robot", robot, "cdpr3, cdpr4 or a robot file (JSON)")->capture_default_str();
+  app.add_option("--joint", joint, "pulley joint: none, sr or dr (default: the robot's)");
+  app.add_option("--h", lever_arm, "pulley lever arm h, m (default 0.1)");
+  app.add_option("--rp", radius, "pulley radius r_p, m (default 0.0665)");
+  app.add_option("--E", young_modulus, "cable Young's modulus, Pa (default 102.2e9)");
+  app.add_option("--mass", mass, "platform mass, kg (default 300)");
+  app.add_option("--solver", solver, "DEGM_E solver: newton or paper (the paper's scheme)")
+      ->capture_default_str();
+  app.add_flag("--strict", strict, "feasibility also requires every active tension > 0");
+  app.add_flag("--exact-dr", exact_dr,
+               "exact universal-joint equilibrium (lever arm bisects the cable directions)");
+  app.add_flag("--rigid", rigid, "rigid cables (no elasticity): the DGM_E alone");
+}
+
+core::Robot ModelFlags::robot_model() const {
+  core::Robot model = core::robot_from_spec(robot);
+  if (joint) {
+    model.pulley.joint = core::parse_joint(*joint);
+    if (model.pulley.joint == core::Joint::kNone) {
+      model.pulley.lever_arm = 0.0;
+      model.pulley.radius = 0.0;
+    } else if (model.pulley.radius == 0.0 && model.pulley.lever_arm == 0.0) {
+      model.pulley = core::PulleyDesign{model.pulley.joint};  // a none file made sr/dr: Table 1
+    }
+  }
+  if (lever_arm) model.pulley.lever_arm = *lever_arm;
+  if (radius) model.pulley.radius = *radius;
+  if (young_modulus) model.cable.young_modulus = *young_modulus;
+  if (mass) model.platform_mass = *mass;
+  core::validate(model);
+  return model;
+}
+
+core::EvaluationOptions ModelFlags::evaluation_options() const {
+  core::EvaluationOptions options;
+  options.model.strict = strict;
+  options.model.exact_dr = exact_dr;
+  options.model.elastic = !rigid;
+  options.solver.kind = core::parse_solver(solver);
+  return options;
+}
+
+std::string describe(const core::Robot& robot, const core::EvaluationOptions& options) {
+  std::string pulley = core::to_string(robot.pulley.joint);
+  if (robot.pulley.joint != core::Joint::kNone) {
+    pulley += fmt::format(" h = {:g} mm, r_p = {:g} mm", robot.pulley.lever_arm * 1e3,
+                          robot.pulley.radius * 1e3);
+    if (robot.pulley.joint == core::Joint::kDR && options.model.exact_dr) pulley += " (exact)";
+  }
+  return fmt::format("{} ({} cables), joint {}, E = {:g} GPa{}, M = {:g} kg, solver {}{}",
+                     robot.name, robot.cable_count(), pulley, robot.cable.young_modulus / 1e9,
+                     options.model.elastic ? "" : " (rigid cables)", robot.platform_mass,
+                     core::to_string(options.solver.kind), options.model.strict ? ", strict" : "");
+}
+
+}  // namespace cdpr::app

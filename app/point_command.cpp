@@ -1,0 +1,106 @@
+#include "app/point_command.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ostream.h>
+
+#include <memory>
+
+#include "core/cable_geometry.hpp"
+#include "app/model_flags.hpp"
+#include "app/point_json.hpp"
+#include "studies/text_input.hpp"
+
+namespace cdpr::app {
+
+namespace {
+
+struct PointFlags {
+  ModelFlags model;
+  std::string at;
+  bool json = false;
+};
+
+std::string format_point(const core::Vec3& p) {
+  return fmt::format("({:.6f}, {:.6f}, {:.6f})", p.x(), p.y(), p.z());
+}
+
+std::string format_lengths(const std::vector<double>& lengths) {
+  std::string text;
+  for (double l : lengths) text += fmt::format("{}{:.6f}", text.empty() ? "" : ", ", l);
+  return text;
+}
+
+int run_point(const PointFlags& flags, std::ostream& out) {
+  const core::Robot robot = flags.model.robot_model();
+  const core::EvaluationOptions options = flags.model.evaluation_options();
+  const core::Vec3 p_des = studies::parse_point(flags.at, "--at");
+  const core::PointResult point = core::evaluate_point(robot, p_des, options);
+
+  // Lengths of every cable at p_des: what the standard model commands, and the extended model.
+  std::vector<double> standard, extended;
+  for (int i = 0; i < robot.cable_count(); ++i) {
+    standard.push_back(core::standard_length<double>(robot.pulleys[i], robot.winches[i], p_des));
+    const auto g = core::cable_geometry<double>(robot.pulleys[i], robot.winches[i], robot.pulley,
+                                                p_des, options.model.exact_dr);
+    extended.push_back(g.valid() ? g.L_TE : std::numeric_limits<double>::quiet_NaN());
+  }
+
+  if (flags.json) {
+    nlohmann::json doc = to_json(point);
+    doc["robot"] = robot.name;
+    doc["joint"] = core::to_string(robot.pulley.joint);
+    doc["h"] = robot.pulley.lever_arm;
+    doc["r_p"] = robot.pulley.radius;
+    doc["young_modulus"] = robot.cable.young_modulus;
+    doc["platform_mass"] = robot.platform_mass;
+    doc["solver"] = core::to_string(options.solver.kind);
+    doc["strict"] = options.model.strict;
+    doc["exact_dr"] = options.model.exact_dr;
+    doc["L_TS"] = standard;
+    doc["L_TE_at_p_des"] = nlohmann::json::array();
+    for (double l : extended) {
+      doc["L_TE_at_p_des"].push_back(std::isfinite(l) ? nlohmann::json(l) : nlohmann::json());
+    }
+    out << doc.dump(2) << '\n';
+    return 0;
+  }
+
+  fmt::print(out, "{}\n", describe(robot, options));
+  fmt::print(out, "p_des          {} m\n", format_point(p_des));
+  fmt::print(out, "L_TS (IGM_S)   {} m\n", format_lengths(standard));
+  fmt::print(out, "L_TE at p_des  {} m\n", format_lengths(extended));
+  if (point.feasible()) {
+    const core::SetResult& c = point.chosen();
+    fmt::print(out, "set            {}\n", core::set_label(c.set));
+    fmt::print(out, "solved p       {} m\n", format_point(c.p));
+    fmt::print(out, "error          {:.3f} mm\n", c.error * 1e3);
+    fmt::print(out, "tensions       {:.1f}, {:.1f}, {:.1f} N\n", c.tensions[0], c.tensions[1],
+               c.tensions[2]);
+  } else {
+    fmt::print(out, "no feasible set at p_des\n");
+  }
+  fmt::print(out, "candidates:\n  {:<6}{:<15}{:>11}  {:<34}{:<26}{:>5}  {}\n", "set", "status",
+             "error mm", "p (m)", "tensions (N)", "iter", "residual m");
+  for (const core::SetResult& c : point.candidates) {
+    fmt::print(out, "  {:<6}{:<15}{:>11.3f}  {:<34}{:<26}{:>5}  {:.1e}\n", core::set_label(c.set),
+               core::to_string(c.status), c.error * 1e3, format_point(c.p),
+               fmt::format("{:.1f}, {:.1f}, {:.1f}", c.tensions[0], c.tensions[1], c.tensions[2]),
+               c.iterations, c.residual);
+  }
+  return 0;
+}
+
+}  // namespace
+
+std::function<int(std::ostream& out)> add_point_command(CLI::App& app) {
+  auto flags = std::make_shared<PointFlags>();
+  CLI::App* cmd = app.add_subcommand("point", "DEGM_E at one desired pose: solved pose, error, "
+                                              "tensions, every candidate cable set");
+  flags->model.add_to(*cmd);
+  cmd->add_option("--at", flags->at, "desired pose X,Y,Z in m (negative values allowed)")
+      ->required();
+  cmd->add_flag("--json", flags->json, "machine-readable output (one JSON object)");
+  return [flags, cmd](std::ostream& out) { return *cmd ? run_point(*flags, out) : -1; };
+}
+
+}  // namespace cdpr::app

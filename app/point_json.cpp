@@ -1,0 +1,45 @@
+#include "app/point_json.hpp"
+
+namespace cdpr::app {
+
+using nlohmann::json;
+
+json to_json(const core::Vec3& v) { return json::array({v.x(), v.y(), v.z()}); }
+
+json set_to_json(const core::CableSet& set) {
+  return json::array({set[0] + 1, set[1] + 1, set[2] + 1});
+}
+
+json to_json(const core::SetResult& result) {
+  return {{"set", set_to_json(result.set)},
+          {"status", core::to_string(result.status)},
+          {"feasible", result.feasible()},
+          {"p", to_json(result.p)},
+          {"error", result.error},
+          {"tensions", to_json(result.tensions)},
+          {"iterations", result.iterations},
+          {"residual", result.residual}};
+}
+
+json to_json(const core::PointResult& point) {
+  json out;
+  out["p_des"] = to_json(point.p_des);
+  out["feasible"] = point.feasible();
+  if (point.feasible()) {
+    const core::SetResult& chosen = point.chosen();
+    out["p"] = to_json(chosen.p);
+    out["error"] = chosen.error;
+    out["set"] = set_to_json(chosen.set);
+    out["tensions"] = to_json(chosen.tensions);
+  } else {
+    out["p"] = nullptr;
+    out["error"] = nullptr;
+    out["set"] = nullptr;
+    out["tensions"] = nullptr;
+  }
+  out["candidates"] = json::array();
+  for (const core::SetResult& c : point.candidates) out["candidates"].push_back(to_json(c));
+  return out;
+}
+
+}  // namespace cdpr::app

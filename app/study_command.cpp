@@ -1,0 +1,114 @@
+#include "app/study_command.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ostream.h>
+
+#include <filesystem>
+#include <memory>
+
+#include "app/model_flags.hpp"
+#include "app/study_options.hpp"
+#include "app/study_registry.hpp"
+#include "engine/interruption.hpp"
+#include "engine/progress.hpp"
+
+namespace cdpr::app {
+
+namespace {
+
+struct EngineFlags {
+  std::string out;
+  int threads = 0;
+  bool resume = false;
+  bool quiet = false;
+  bool timing = false;
+  double max_memory_gib = engine::kDefaultMemoryBudget / (1024.0 * 1024 * 1024);
+};
+
+// One study on the command line: its CLI11 command and everything bound to it.
+struct StudyCommand {
+  std::unique_ptr<studies::Study> study;
+  CLI::App* command = nullptr;
+  ModelFlags model;
+  EngineFlags engine;
+  StudyOptions options;
+};
+
+void add_engine_flags(StudyCommand& c) {
+  CLI::App& cmd = *c.command;
+  c.engine.out = c.study->default_out();
+  cmd.add_option("--out", c.engine.out, "output folder (CSV, summary.json, figures)")->capture_default_str();
+  cmd.add_flag("--resume", c.engine.resume, "go on from the checkpoint an interrupted run left in --out");
+  cmd.add_flag("--quiet", c.engine.quiet, "no progress on stderr");
+  cmd.add_flag("--timing", c.engine.timing, "print the time and rate of every evaluation");
+  c.options.add(cmd, {studies::StudyOption::within("--threads", "worker threads (0: all cores)", &c.engine.threads, 0,
+                                                   engine::kMaxThreads),
+                      studies::StudyOption::above("--max-memory", "largest point set a study may hold, GiB",
+                                                  &c.engine.max_memory_gib, 0.0)});
+}
+
+// The studies that set the robot or its pulleys themselves refuse those flags rather than
+// accept and ignore them.
+void refuse_fixed_flags(const StudyCommand& c) {
+  for (const std::string& flag : c.study->fixed_model_flags()) {
+    if (c.command->count(flag) == 0) continue;
+    throw std::invalid_argument(fmt::format(
+        "cdpr {}{}: {} is not used here ({}); it applies to point, path, plane, volume and workspace",
+        c.study->top_level() ? "" : "study ", c.study->name(), flag, c.study->fixed_reason()));
+  }
+}
+
+studies::StudyContext context(const StudyCommand& c, std::ostream& out) {
+  studies::StudyContext ctx;
+  ctx.robot = c.model.robot_model();
+  ctx.options = c.model.evaluation_options();
+  ctx.engine.threads = c.engine.threads;
+  ctx.engine.resume = c.engine.resume;
+  ctx.engine.progress = !c.engine.quiet && engine::Progress::stderr_is_terminal();
+  ctx.out_dir = c.engine.out;
+  ctx.log = &out;
+  ctx.verbose_timing = c.engine.timing;
+  ctx.memory_budget = c.engine.max_memory_gib * 1024.0 * 1024 * 1024;
+  ctx.stages = std::make_shared<engine::StageCache>(c.engine.out + "/.checkpoint/stages.json", c.engine.resume);
+  engine::validate(ctx.engine);
+  return ctx;
+}
+
+int run_study(StudyCommand& c, std::ostream& out) {
+  refuse_fixed_flags(c);
+  c.options.apply(*c.command);
+  const studies::StudyContext ctx = context(c, out);
+  c.study->validate(ctx);  // every bad value is refused here, before any work
+  const int code = c.study->run(ctx);
+  engine::throw_if_interrupted();  // a Ctrl-C after the last evaluation still counts
+  std::filesystem::remove_all(ctx.out_dir + "/.checkpoint");  // complete: nothing to resume
+  if (!c.study->top_level()) fmt::print(out, "wrote {}\n", ctx.out_dir);
+  return code;
+}
+
+}  // namespace
+
+std::function<int(std::ostream& out)> add_study_commands(CLI::App& app) {
+  auto commands = std::make_shared<std::vector<StudyCommand>>();
+  CLI::App* study = app.add_subcommand("study", "the paper's studies and the workspace study");
+  study->require_subcommand(1);
+  std::vector<std::unique_ptr<studies::Study>> all = registered_studies();
+  commands->resize(all.size());
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    StudyCommand& c = (*commands)[i];
+    c.study = std::move(all[i]);
+    CLI::App& parent = c.study->top_level() ? app : *study;
+    c.command = parent.add_subcommand(c.study->name(), c.study->description());
+    c.model.add_to(*c.command);
+    add_engine_flags(c);
+    c.options.add(*c.command, c.study->options());
+  }
+  return [commands](std::ostream& out) -> int {
+    for (StudyCommand& c : *commands) {
+      if (*c.command) return run_study(c, out);
+    }
+    return -1;
+  };
+}
+
+}  // namespace cdpr::app

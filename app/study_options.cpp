@@ -1,0 +1,122 @@
+#include "app/study_options.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <limits>
+#include <type_traits>
+#include <stdexcept>
+
+#include "studies/text_input.hpp"
+
+namespace cdpr::app {
+
+namespace {
+
+using studies::StudyOption;
+
+std::string default_text(const StudyOption::Target& target) {
+  return std::visit(
+      [](auto* p) -> std::string {
+        using T = std::remove_pointer_t<decltype(p)>;
+        if constexpr (std::is_same_v<T, std::vector<double>>) {
+          std::string text;
+          for (double v : *p) text += (text.empty() ? "" : ",") + fmt::format("{:g}", v);
+          return text;
+        } else if constexpr (std::is_same_v<T, double>) {
+          return fmt::format("{:g}", *p);
+        } else if constexpr (std::is_same_v<T, bool> || std::is_same_v<T, std::string>) {
+          return "";
+        } else {
+          return fmt::format("{}", *p);
+        }
+      },
+      target);
+}
+
+bool integral_target(const StudyOption::Target& target) {
+  return !std::holds_alternative<double*>(target) && !std::holds_alternative<std::vector<double>*>(target);
+}
+
+// The largest value the target's type holds (a count past it would wrap).
+double type_max(const StudyOption::Target& target) {
+  return std::visit(
+      [](auto* p) -> double {
+        using T = std::remove_pointer_t<decltype(p)>;
+        if constexpr (std::is_integral_v<T> && !std::is_same_v<T, bool>) return static_cast<double>(std::numeric_limits<T>::max());
+        return std::numeric_limits<double>::infinity();
+      },
+      target);
+}
+
+double parse_checked(const StudyOption& option, const std::string& text) {
+  const double value = studies::parse_number(text, option.flag);
+  if (integral_target(option.target) && value != std::floor(value)) {
+    throw std::invalid_argument(fmt::format("{} = {} must be a whole number", option.flag, text));
+  }
+  check_limits(option, value, text);
+  if (value > type_max(option.target)) {
+    throw std::invalid_argument(fmt::format("{} = {} must be at most {:.0f}", option.flag, text, type_max(option.target)));
+  }
+  return value;
+}
+
+void store(const StudyOption::Target& target, double value) {
+  std::visit(
+      [value](auto* p) {
+        using T = std::remove_pointer_t<decltype(p)>;
+        if constexpr (std::is_arithmetic_v<T> && !std::is_same_v<T, bool>) *p = static_cast<T>(value);
+      },
+      target);
+}
+
+}  // namespace
+
+void check_limits(const StudyOption& option, double value, const std::string& text) {
+  if (!std::isfinite(value)) {
+    throw std::invalid_argument(fmt::format("{} = {} must be a finite number", option.flag, text));
+  }
+  if (option.exclusive_min && !(value > option.min)) {
+    throw std::invalid_argument(fmt::format("{} = {} must be > {:g}", option.flag, text, option.min));
+  }
+  if (!option.exclusive_min && value < option.min) {
+    throw std::invalid_argument(fmt::format("{} = {} must be at least {:g}", option.flag, text, option.min));
+  }
+  if (value > option.max) {
+    throw std::invalid_argument(fmt::format("{} = {} must be at most {:g}", option.flag, text, option.max));
+  }
+}
+
+void StudyOptions::add(CLI::App& command, const std::vector<StudyOption>& options) {
+  for (const StudyOption& option : options) {
+    if (auto* flag = std::get_if<bool*>(&option.target)) {
+      command.add_flag(option.flag, **flag, option.help);
+    } else if (auto* text = std::get_if<std::string*>(&option.target)) {
+      command.add_option(option.flag, **text, option.help);
+    } else if (std::holds_alternative<std::vector<double>*>(option.target)) {
+      lists_.emplace_back();
+      command.add_option(option.flag, lists_.back(), option.help + " (default " + default_text(option.target) + ")")
+          ->delimiter(',');
+      pending_.push_back({option, nullptr, &lists_.back()});
+    } else {
+      texts_.emplace_back();
+      command.add_option(option.flag, texts_.back(), option.help)->default_str(default_text(option.target));
+      pending_.push_back({option, &texts_.back(), nullptr});
+    }
+  }
+}
+
+void StudyOptions::apply(const CLI::App& command) const {
+  for (const Pending& p : pending_) {
+    if (command.count(p.option.flag) == 0) continue;
+    if (p.text) {
+      store(p.option.target, parse_checked(p.option, *p.text));
+    } else {
+      std::vector<double>& values = *std::get<std::vector<double>*>(p.option.target);
+      values.clear();
+      for (const std::string& item : *p.list) values.push_back(parse_checked(p.option, item));
+    }
+  }
+}
+
+}  // namespace cdpr::app

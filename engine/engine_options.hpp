@@ -1,0 +1,34 @@
+#pragma once
+// Settings of one parallel run of the engine.
+
+#include <cstddef>
+#include <string>
+
+namespace cdpr::engine {
+
+/// What a run did: items taken from the checkpoint and items evaluated now.
+struct EngineReport {
+  std::size_t resumed = 0;
+  std::size_t evaluated = 0;
+};
+
+struct EngineOptions {
+  int threads = 0;               ///< 0: all cores
+  bool progress = false;         ///< draw progress on stderr
+  std::string label = "points";  ///< progress label
+  std::string unit = "points";   ///< what the items are, in the progress line
+  std::string checkpoint;        ///< checkpoint file; empty: none
+  bool resume = false;           ///< reuse the checkpoint's finished chunks
+  std::size_t chunk_size = 4096;
+  /// Tests only: request an interruption once this many chunks have finished (0: never).
+  std::size_t interrupt_after_chunks = 0;
+  EngineReport* report = nullptr;  ///< filled when not null
+};
+
+/// Largest --threads accepted (far beyond any machine's cores, small enough to be a typo).
+constexpr int kMaxThreads = 4096;
+
+/// @throws std::invalid_argument naming --threads or the chunk size and the limit.
+void validate(const EngineOptions& options);
+
+}  // namespace cdpr::engine

@@ -1,0 +1,49 @@
+#include "engine/stage_cache.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+namespace cdpr::engine {
+
+StageCache::StageCache(std::string path, bool resume) : path_(std::move(path)) {
+  if (resume && std::filesystem::exists(path_)) {
+    std::ifstream in(path_);
+    try {
+      stages_ = nlohmann::json::parse(in);
+    } catch (const nlohmann::json::exception& e) {
+      throw std::invalid_argument("checkpoint \"" + path_ + "\" is not valid JSON (" + e.what() +
+                                  "); delete it or run without --resume");
+    }
+  }
+}
+
+std::optional<std::string> StageCache::find(const std::string& name, const std::string& key) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const auto it = stages_.find(name);
+  if (it == stages_.end() || !it->is_object() || it->value("key", "") != key || !it->contains("result")) {
+    return std::nullopt;
+  }
+  return (*it)["result"].dump();
+}
+
+void StageCache::store(const std::string& name, const std::string& key, const std::string& result) {
+  nlohmann::json parsed;
+  try {
+    parsed = nlohmann::json::parse(result);
+  } catch (const nlohmann::json::exception& e) {
+    throw std::invalid_argument("stage \"" + name + "\" result is not JSON: " + e.what());
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  stages_[name] = {{"key", key}, {"result", std::move(parsed)}};
+  const std::filesystem::path parent = std::filesystem::path(path_).parent_path();
+  if (!parent.empty()) std::filesystem::create_directories(parent);
+  const std::string temporary = path_ + ".tmp";
+  {
+    std::ofstream out(temporary);
+    out << stages_.dump();
+  }
+  std::filesystem::rename(temporary, path_);  // atomic: a kill never leaves half a file
+}
+
+}  // namespace cdpr::engine

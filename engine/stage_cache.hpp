@@ -1,0 +1,32 @@
+#pragma once
+// Results of finished stages of a long study (a workspace, a global index, a sub-study),
+// kept in OUT/.checkpoint/stages.json so that `--resume` skips them. The stage that was
+// running when the study stopped resumes from the engine's point checkpoint.
+// A result is stored as the JSON text its study's codec wrote; the cache only keeps it.
+
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+
+namespace cdpr::engine {
+
+class StageCache {
+ public:
+  /// Opens `path`; with `resume` keeps its stages, else starts empty.
+  /// @throws std::invalid_argument when the file exists but is not valid JSON.
+  StageCache(std::string path, bool resume);
+
+  /// The stored result (JSON text) of `name` when it was computed with the same `key`.
+  std::optional<std::string> find(const std::string& name, const std::string& key) const;
+  /// Stores a finished stage (`result`: JSON text) and writes the file.
+  /// @throws std::invalid_argument when `result` is not JSON (a codec bug).
+  void store(const std::string& name, const std::string& key, const std::string& result);
+
+ private:
+  std::string path_;
+  nlohmann::json stages_ = nlohmann::json::object();
+  mutable std::mutex mutex_;
+};
+
+}  // namespace cdpr::engine

@@ -1,0 +1,38 @@
+# The reproduction of the paper: its values in one table, its claims in one list, its
+# studies (§3 robots, the 2^3 plan, the optimum map, the Young's modulus sweep), the report
+# and `cdpr check`, and their commands. Built on studies/; knows nothing of CLI11.
+add_library(cdpr_paper
+  check.cpp
+  claims.cpp
+  claims_output.cpp
+  commands/check_command.cpp
+  commands/doe_command.cpp
+  commands/optimum_command.cpp
+  commands/paper_command.cpp
+  commands/path_command.cpp
+  commands/plan_flags.cpp
+  commands/plane_command.cpp
+  commands/section3_command.cpp
+  commands/volume_command.cpp
+  commands/volume_options.cpp
+  commands/young_command.cpp
+  comparison.cpp
+  doe_output.cpp
+  doe_study.cpp
+  optimum_output.cpp
+  optimum_study.cpp
+  paper_plan.cpp
+  paper_study.cpp
+  paper_values.cpp
+  report.cpp
+  section3.cpp
+  section3_output.cpp
+  section3_studies.cpp
+  young_output.cpp
+  young_study.cpp
+)
+add_library(cdpr::paper ALIAS cdpr_paper)
+target_include_directories(cdpr_paper PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(cdpr_paper
+  PUBLIC cdpr::studies
+  PRIVATE fmt::fmt cdpr_warnings)

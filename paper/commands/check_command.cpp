@@ -1,0 +1,45 @@
+// `cdpr check`: the paper's claims of §4-5 at reduced resolution; exit 3 when one fails.
+#include "paper/check.hpp"
+#include "paper/commands/commands.hpp"
+#include "studies/experiment/robot_experiment.hpp"
+
+namespace cdpr::paper {
+
+namespace {
+
+using studies::StudyContext;
+using studies::StudyOption;
+
+/// Exit code of a check that ran and found a claim that does not hold.
+constexpr int kCheckFailed = 3;
+
+class CheckStudy : public studies::Study {
+ public:
+  std::string name() const override { return "check"; }
+  std::string description() const override {
+    return "the paper's qualitative conclusions at reduced resolution; non-zero exit on any failure";
+  }
+  std::vector<StudyOption> options() override {
+    return {StudyOption::within("--points", "N, points of each global index", &settings_.points,
+                                static_cast<double>(studies::kMinIndexPoints)),
+            StudyOption::plain("--flip-effect", "negate one effect (e.g. J:r_p) before checking, to see the checks fail",
+                               &settings_.flip_effect)};
+  }
+  std::vector<std::string> fixed_model_flags() const override { return plan_fixed_flags(); }
+  std::string fixed_reason() const override { return "the plan sets the robot (CDPR4) and its pulleys"; }
+  bool top_level() const override { return true; }
+  void validate(const StudyContext& ctx) const override { paper::validate(ctx, settings_); }
+  int run(const StudyContext& ctx) override {
+    return run_check(ctx, settings_, ctx.log ? *ctx.log : null_) ? 0 : kCheckFailed;
+  }
+
+ private:
+  CheckSettings settings_;
+  std::ostream null_{nullptr};
+};
+
+}  // namespace
+
+std::unique_ptr<studies::Study> make_check_study() { return std::make_unique<CheckStudy>(); }
+
+}  // namespace cdpr::paper

@@ -1,0 +1,23 @@
+#pragma once
+// The paper's studies as commands (`cdpr study NAME`, `cdpr check`), for app/'s registry.
+
+#include <memory>
+
+#include "studies/study.hpp"
+
+namespace cdpr::paper {
+
+std::unique_ptr<studies::Study> make_path_study();
+std::unique_ptr<studies::Study> make_plane_study();
+std::unique_ptr<studies::Study> make_volume_study();
+std::unique_ptr<studies::Study> make_section3_study();
+std::unique_ptr<studies::Study> make_doe_study();
+std::unique_ptr<studies::Study> make_optimum_study();
+std::unique_ptr<studies::Study> make_young_study();
+std::unique_ptr<studies::Study> make_paper_study();
+std::unique_ptr<studies::Study> make_check_study();
+
+/// The model flags the studies of §4-5 set themselves (the plan fixes robot and pulleys).
+const std::vector<std::string>& plan_fixed_flags();
+
+}  // namespace cdpr::paper

@@ -1,0 +1,41 @@
+// `cdpr study optimum`: the index over (r_p, h), lines D_SR and D_DR, optimal pulleys (Fig. 17, Table 3).
+#include "paper/commands/commands.hpp"
+#include "paper/paper_study.hpp"
+
+namespace cdpr::paper {
+
+namespace {
+
+using studies::StudyContext;
+using studies::StudyOption;
+
+class OptimumStudy : public studies::Study {
+ public:
+  std::string name() const override { return "optimum"; }
+  std::string description() const override {
+    return "global index over (r_p, h), lines D_SR and D_DR, optimal pulleys (Fig. 17, Table 3)";
+  }
+  std::vector<StudyOption> options() override {
+    return {StudyOption::within("--points", "N, points of each global index", &settings_.points,
+                                static_cast<double>(studies::kMinIndexPoints)),
+            StudyOption::above("--rw-spacing", "grid spacing of the RW_max searches, m", &settings_.rw_spacing, 0.0),
+            StudyOption::within("--n-rp", "r_p values", &settings_.n_rp, 3),
+            StudyOption::within("--n-h", "h values", &settings_.n_h, 3)};
+  }
+  std::vector<std::string> fixed_model_flags() const override { return plan_fixed_flags(); }
+  std::string fixed_reason() const override { return "the plan sets the robot (CDPR4) and its pulleys"; }
+  void validate(const StudyContext& ctx) const override { paper::validate(ctx, settings_); }
+  int run(const StudyContext& ctx) override {
+    run_and_write_optimum(ctx, settings_);
+    return 0;
+  }
+
+ private:
+  OptimumSettings settings_;
+};
+
+}  // namespace
+
+std::unique_ptr<studies::Study> make_optimum_study() { return std::make_unique<OptimumStudy>(); }
+
+}  // namespace cdpr::paper

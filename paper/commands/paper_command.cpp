@@ -1,0 +1,47 @@
+// `cdpr study paper`: every study of the paper, all figures, report.md.
+#include "paper/commands/commands.hpp"
+#include "paper/commands/volume_options.hpp"
+#include "paper/paper_study.hpp"
+
+namespace cdpr::paper {
+
+namespace {
+
+using studies::StudyContext;
+using studies::StudyOption;
+
+class PaperStudy : public studies::Study {
+ public:
+  std::string name() const override { return "paper"; }
+  std::string description() const override {
+    return "every study of the paper at its resolution, all figures, report.md beside the paper";
+  }
+  std::vector<StudyOption> options() override {
+    return {StudyOption::plain("--quick", "reduced resolution (N = 8000): under a minute", &settings_.quick),
+            no_volume_csv_option(&no_csv_)};
+  }
+  std::vector<std::string> fixed_model_flags() const override { return plan_fixed_flags(); }
+  std::string fixed_reason() const override { return "the plan sets the robot (CDPR4) and its pulleys"; }
+  std::string default_out() const override { return "out"; }
+  void validate(const StudyContext& ctx) const override { paper::validate(ctx, settings()); }
+  int run(const StudyContext& ctx) override {
+    run_paper_study(ctx, settings());
+    return 0;
+  }
+
+ private:
+  PaperStudySettings settings() const {
+    PaperStudySettings s = settings_;
+    s.volume_csv = !no_csv_;
+    return s;
+  }
+
+  PaperStudySettings settings_;
+  bool no_csv_ = false;
+};
+
+}  // namespace
+
+std::unique_ptr<studies::Study> make_paper_study() { return std::make_unique<PaperStudy>(); }
+
+}  // namespace cdpr::paper

@@ -1,0 +1,172 @@
+#include "paper/optimum_output.hpp"
+
+#include <fmt/format.h>
+#include <fmt/os.h>
+#include <fmt/ostream.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "paper/comparison.hpp"
+#include "paper/paper_plan.hpp"
+#include "paper/paper_values.hpp"
+#include "studies/output/gnuplot.hpp"
+#include "studies/output/json_output.hpp"
+
+namespace cdpr::paper {
+
+namespace {
+
+nlohmann::json line_json(const JointOptimum& j) {
+  nlohmann::json line = {{"locus_points", j.locus.points.size()}, {"interior_points", j.rp_interior.size()}};
+  line["slope"] = j.line ? nlohmann::json(j.line->slope) : nlohmann::json();
+  if (j.line) line["rms_residual"] = j.line->rms_residual;
+  line["locus"] = nlohmann::json::array();
+  for (const auto& p : j.locus.points) {
+    line["locus"].push_back({{"r_p", p.x}, {"h", p.y}, {"index", p.value}, {"on_boundary", p.on_boundary}});
+  }
+  const Optimum paper = *table().optimum(j.joint);
+  if (j.line) line["paper"] = beside_paper(j.line->slope, paper.slope, paper.line_source);
+  return line;
+}
+
+nlohmann::json optima_json(const JointOptimum& j) {
+  nlohmann::json optimum = nlohmann::json::object();
+  for (const OptimumCandidate& c : j.candidates) {
+    optimum[c.label] = {{"r_p", c.r_p}, {"h", c.h}, {"index", c.index}};
+    if (c.on_field_boundary) optimum[c.label]["on_field_boundary"] = *c.on_field_boundary;
+  }
+  optimum["found_by"] = j.best.label;
+  optimum["r_p"] = j.best.r_p;
+  optimum["h"] = j.best.h;
+  optimum["index"] = j.best.index;
+  const Optimum paper = *table().optimum(j.joint);
+  optimum["paper"] = {{"r_p", beside_paper(j.best.r_p, paper.r_p, "Table 3")},
+                      {"h", beside_paper(j.best.h, paper.h, "Table 3")},
+                      {"index", beside_paper(j.best.index, paper.index, "Table 3")}};
+  if (optimum.contains("on_line")) {
+    optimum["paper"]["line_in_field_index"] =
+        beside_paper(optimum["on_line"]["index"].get<double>(), paper.index, "Table 3 (the paper's method)");
+  }
+  return optimum;
+}
+
+nlohmann::json evaluated_json(const JointOptimum& j) {
+  nlohmann::json cells = nlohmann::json::array();
+  for (const EvaluatedCell& c : j.evaluated) {
+    cells.push_back({{"r_p", c.r_p}, {"h", c.h}, {"index", std::isfinite(c.index) ? nlohmann::json(c.index) : nlohmann::json()},
+                     {"excluded", c.excluded}, {"statuses", studies::status_counts_json(c.counts)}});
+  }
+  return cells;
+}
+
+}  // namespace
+
+nlohmann::json optimum_summary_json(const OptimumResult& result) {
+  const PaperTable& t = table();
+  nlohmann::json summary = {{"study", "optimum"},
+                            {"rw_c", studies::box_json(result.rw_c)},
+                            {"index_points", result.index_points},
+                            {"field", fmt::format("{:g} <= h <= {:g} mm, {:g} <= r_p <= {:g} mm, h >= r_p", t.h_low * 1e3,
+                                                  t.h_high * 1e3, t.r_p_low * 1e3, t.r_p_high * 1e3)}};
+  for (const JointOptimum& j : result.joints) {
+    const std::string name = core::to_string(j.joint);
+    summary["lines"][name] = line_json(j);
+    summary["optima"][name] = optima_json(j);
+    summary["evaluations"][name] = j.evaluated.size();
+    summary["evaluated"][name] = evaluated_json(j);
+    summary["excluded_points"][name] = j.excluded_points;
+  }
+  return summary;
+}
+
+namespace {
+
+void write_data(const std::string& dir, const JointOptimum& j, const OptimumSettings& settings) {
+  const std::string name = core::to_string(j.joint);
+  const double paper_slope = table().optimum(j.joint)->slope;
+  auto out = fmt::output_file(dir + "/map_" + name + ".dat");
+  out.print("# r_p_mm h_mm index_mm (NaN outside h >= r_p)\n");
+  for (std::size_t jy = 0; jy < j.map.y.size(); ++jy) {
+    for (std::size_t i = 0; i < j.map.x.size(); ++i) {
+      const double v = j.map.values(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(jy));
+      if (std::isfinite(v)) out.print("{:.6g} {:.6g} {:.6g}\n", j.map.x[i] * 1e3, j.map.y[jy] * 1e3, v * 1e3);
+      else out.print("{:.6g} {:.6g} NaN\n", j.map.x[i] * 1e3, j.map.y[jy] * 1e3);
+    }
+    out.print("\n");
+  }
+  auto lines_out = fmt::output_file(dir + "/lines_" + name + ".dat");
+  lines_out.print("# r_p_mm h_fitted_mm h_paper_mm\n");
+  for (int k = 0; k <= 100; ++k) {
+    const double r = settings.rp_max * 1e3 * k / 100.0;
+    lines_out.print("{:.6g} {:.6g} {:.6g}\n", r, j.line ? r * j.line->slope : NAN, r * paper_slope);
+  }
+  auto locus_out = fmt::output_file(dir + "/locus_" + name + ".dat");
+  locus_out.print("# r_p_mm h_mm (interior minima)\n");
+  for (std::size_t k = 0; k < j.rp_interior.size(); ++k) {
+    locus_out.print("{:.6g} {:.6g}\n", j.rp_interior[k] * 1e3, j.h_interior[k] * 1e3);
+  }
+}
+
+// The plan's tests at the corners of the field: T1-T4 for SR, T5-T8 for DR.
+std::string test_labels(core::Joint joint) {
+  const PaperTable& t = table();
+  const int first_test = first_test_of(joint);
+  const double corners[4][2] = {{t.r_p_low, t.h_low}, {t.r_p_high, t.h_low}, {t.r_p_low, t.h_high}, {t.r_p_high, t.h_high}};
+  std::string labels;
+  for (int k = 0; k < 4; ++k) {
+    labels += fmt::format("set label \"T{}\" at {:g},{:g} point pt 7 ps 1 offset 0.5,0.5 front\n", first_test + k,
+                          corners[k][0] * 1e3, corners[k][1] * 1e3);
+  }
+  return labels;
+}
+
+void plot_joint(const std::string& dir, const JointOptimum& j, const OptimumSettings& settings) {
+  const std::string name = core::to_string(j.joint);
+  const PaperTable& t = table();
+  studies::write_figure(dir, "fig17_" + name, fmt::format(R"gp(set title "CDPR4_{0} global index (mm) over (r_p, h) (Fig. 17): fitted h = {1:.3f} r_p, paper {2:.3f} r_p"
+set xlabel "r_p (mm)"
+set ylabel "h (mm)"
+set xrange [0:{3:g}]
+set yrange [0:{4:g}]
+set view map
+set pm3d map
+set contour base
+set cntrparam levels auto 15
+unset clabel
+set key top left opaque
+set palette rgbformulae 33,13,10
+set cblabel "mean ||dp|| (mm)"
+set object 1 polygon from {5:g},{6:g} to {7:g},{6:g} to {7:g},{8:g} to {5:g},{8:g} to {5:g},{6:g} front fs empty border lc rgb "white" lw 2
+{9}set label "optimum" at {10:g},{11:g} point pt 6 ps 2 lc rgb "white" front
+splot "map_{12}.dat" using 1:2:3 with pm3d notitle, \
+      "map_{12}.dat" using 1:2:3 with lines nosurface lc rgb "black" notitle, \
+      "locus_{12}.dat" using 1:2:(0) nocontours with points pt 2 lc rgb "white" title "minima", \
+      "lines_{12}.dat" using 1:2:(0) nocontours with lines lw 2 lc rgb "white" title "fitted line", \
+      "lines_{12}.dat" using 1:3:(0) nocontours with lines dashtype 2 lw 2 lc rgb "black" title "paper's line"
+)gp",
+        core::display_name(j.joint), j.line ? j.line->slope : 0.0, table().optimum(j.joint)->slope, settings.rp_max * 1e3,
+        settings.h_max * 1e3, t.r_p_low * 1e3, t.h_low * 1e3, t.r_p_high * 1e3, t.h_high * 1e3, test_labels(j.joint),
+        j.best.r_p * 1e3, j.best.h * 1e3, name));
+}
+
+}  // namespace
+
+void write_optimum(const studies::StudyContext& ctx, const OptimumResult& result, const OptimumSettings& settings,
+                   const nlohmann::json& summary) {
+  std::filesystem::create_directories(ctx.out_dir);
+  for (const JointOptimum& j : result.joints) {
+    write_data(ctx.out_dir, j, settings);
+    plot_joint(ctx.out_dir, j, settings);
+    if (!ctx.log) continue;
+    const Optimum paper = *table().optimum(j.joint);
+    fmt::print(*ctx.log, "CDPR4_{}: fitted h = {} r_p (paper {:.3f}); optimum in the field h = {:.1f} mm, "
+                         "r_p = {:.1f} mm, index {:.2f} mm (paper h = {:g}, r_p = {:g}, {:.2f} mm)\n",
+               core::to_string(j.joint), j.line ? fmt::format("{:.3f}", j.line->slope) : "(none: fewer than 2 interior minima)",
+               paper.slope, j.best.h * 1e3, j.best.r_p * 1e3, j.best.index * 1e3, paper.h * 1e3, paper.r_p * 1e3,
+               paper.index * 1e3);
+  }
+  studies::write_json(ctx.out_dir + "/summary.json", summary);
+}
+
+}  // namespace cdpr::paper

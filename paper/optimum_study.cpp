@@ -1,0 +1,124 @@
+#include "paper/optimum_study.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ostream.h>
+
+#include <cmath>
+#include <limits>
+
+#include "paper/paper_plan.hpp"
+#include "paper/paper_values.hpp"
+#include "sensitivity/constrained_optimum.hpp"
+#include "studies/experiment/global_index.hpp"
+
+namespace cdpr::paper {
+
+using studies::StudyContext;
+
+const JointOptimum& OptimumResult::of(core::Joint joint) const {
+  for (const JointOptimum& j : joints) {
+    if (j.joint == joint) return j;
+  }
+  throw std::invalid_argument("optimum study: no result for joint " + core::to_string(joint));
+}
+
+void validate(const StudyContext& ctx, const OptimumSettings& settings) {
+  if (settings.n_rp < 3 || settings.n_h < 3) {
+    throw std::invalid_argument(fmt::format("optimum map {} x {} must be at least 3 x 3", settings.n_rp, settings.n_h));
+  }
+  studies::validate(ctx, studies::ExperimentSettings{settings.points, settings.rw_spacing});
+}
+
+namespace {
+
+// The global index of CDPR4 with a pulley of `joint`, recording every evaluation.
+class IndexEvaluator {
+ public:
+  IndexEvaluator(const StudyContext& ctx, const PlanIndexPoints& domain, core::Joint joint, JointOptimum* out)
+      : ctx_(ctx), domain_(domain), joint_(joint), out_(out) {}
+
+  double operator()(double r_p, double h) const {
+    const StudyContext run = ctx_.with_robot(paper_cdpr4(ctx_.robot, {joint_, h, r_p}));
+    const std::string name = fmt::format("optimum_{}_rp{:.6g}_h{:.6g}", core::to_string(joint_), r_p * 1e3, h * 1e3);
+    const studies::GlobalIndex g = studies::global_index(run, domain_.points, name, domain_.key);
+    const std::size_t excluded = domain_.points.size() - g.feasible;
+    out_->evaluated.push_back({r_p, h, g.index, excluded, g.counts});
+    out_->excluded_points += excluded;
+    return g.index;
+  }
+
+ private:
+  const StudyContext& ctx_;
+  const PlanIndexPoints& domain_;
+  core::Joint joint_;
+  JointOptimum* out_;
+};
+
+void fit_locus(JointOptimum* j) {
+  j->locus = sensitivity::minima_locus(j->map, sensitivity::MinimizeOver::kY);
+  for (const auto& point : j->locus.points) {
+    if (!point.on_boundary) j->rp_interior.push_back(point.x), j->h_interior.push_back(point.y);
+  }
+  if (j->rp_interior.size() >= 2) j->line = sensitivity::fit_line_through_origin(j->rp_interior, j->h_interior);
+}
+
+// The optimum in the field. The paper takes where the fitted line meets the field; the index
+// grows away from the line and with r_p, so the optimum lies on the field's edge: search the
+// line inside the field and the two edges nearest the origin (h = 100 mm, r_p = 35 mm) by
+// golden section, and keep the best of these and of the grid nodes.
+void search_optimum(const IndexEvaluator& index, const OptimumSettings& settings, JointOptimum* j) {
+  const sensitivity::GridOptimum node = sensitivity::constrained_optimum(j->map, in_study_field);
+  if (node.found) j->candidates.push_back({"grid", node.x, node.y, node.value, std::nullopt});
+  if (settings.refine) {
+    sensitivity::LineSearchOptions options;
+    options.golden.tolerance = 2e-4;  // m along the search
+    auto consider = [&](const std::string& label, const sensitivity::SegmentMinimum& m) {
+      if (m.found) j->candidates.push_back({label, m.x, m.y, m.value, m.on_field_boundary});
+    };
+    const PaperTable& t = table();
+    if (j->line) {
+      consider("on_line", sensitivity::minimize_on_origin_line(index, j->line->slope, 0.030, 0.100, in_study_field, options));
+    }
+    consider("on_edge_h_100", sensitivity::minimize_on_segment(index, {t.r_p_low, t.h_low}, {t.r_p_high, t.h_low}, {}, options));
+    consider("on_edge_rp_35", sensitivity::minimize_on_segment(index, {t.r_p_low, t.h_low}, {t.r_p_low, t.h_high}, {}, options));
+  }
+  double best = std::numeric_limits<double>::infinity();
+  for (const OptimumCandidate& c : j->candidates) {
+    if (c.index < best) best = c.index, j->best = c;
+  }
+  if (!std::isfinite(best)) {
+    throw std::invalid_argument(fmt::format("optimum study: no finite global index of CDPR4_{} in the field",
+                                            core::to_string(j->joint)));
+  }
+}
+
+JointOptimum run_joint(const StudyContext& ctx, const PlanIndexPoints& domain, core::Joint joint,
+                       const OptimumSettings& settings) {
+  JointOptimum j;
+  j.joint = joint;
+  const IndexEvaluator index(ctx, domain, joint, &j);
+  const auto rp_grid = sensitivity::Grid1D::linspace(settings.rp_min, settings.rp_max, static_cast<std::size_t>(settings.n_rp));
+  const auto h_grid = sensitivity::Grid1D::linspace(settings.h_min, settings.h_max, static_cast<std::size_t>(settings.n_h));
+  // Each cell runs the parallel engine itself: cells go one after the other.
+  j.map = sensitivity::sweep_2d(rp_grid, h_grid, index, [](double r_p, double h) { return h >= r_p; },
+                                sensitivity::serial_for());
+  fit_locus(&j);
+  search_optimum(index, settings, &j);
+  return j;
+}
+
+}  // namespace
+
+OptimumResult run_optimum(const StudyContext& ctx, const OptimumSettings& settings) {
+  validate(ctx, settings);
+  const PlanIndexPoints domain = plan_index_points(ctx, settings.rw_spacing, settings.points);
+  OptimumResult result;
+  result.rw_c = domain.rw_c;
+  result.index_points = domain.points.size();
+  for (core::Joint joint : {core::Joint::kSR, core::Joint::kDR}) {
+    result.joints.push_back(run_joint(ctx, domain, joint, settings));
+  }
+  return result;
+}
+
+}  // namespace cdpr::paper

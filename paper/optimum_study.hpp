@@ -1,0 +1,68 @@
+#pragma once
+// §4.3, Fig. 17, Table 3: the global index over (r_p, h) in the triangle h >= r_p for SR and
+// DR pulleys on CDPR4, over the RW_C of the paper's plan; the line through the origin fitted
+// to the locus of minima (D_SR, D_DR) and the optimum pulley inside the plan's field.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/workspace.hpp"
+#include "sensitivity/line_fit.hpp"
+#include "sensitivity/minima_locus.hpp"
+#include "sensitivity/sweep.hpp"
+#include "studies/evaluation/status_counts.hpp"
+#include "studies/study_context.hpp"
+
+namespace cdpr::paper {
+
+struct OptimumSettings {
+  std::size_t points = 250000;  ///< N of every global index
+  double rw_spacing = 0.05;     ///< m, for the RW_C of the plan
+  int n_rp = 12, n_h = 12;      ///< map resolution
+  double rp_min = 0.005, rp_max = 0.098;  ///< m
+  double h_min = 0.005, h_max = 0.150;    ///< m
+  bool refine = true;  ///< golden-section search for the optimum along the fitted line in the field
+};
+
+/// One global index evaluated for the map or the search, with what it left out.
+struct EvaluatedCell {
+  double r_p = 0.0, h = 0.0;
+  double index = 0.0;  ///< m, NaN when no point was feasible
+  std::size_t excluded = 0;
+  studies::StatusCounts counts;
+};
+
+/// A candidate optimum: the best grid node of the field, or the best point of a search.
+struct OptimumCandidate {
+  std::string label;  ///< "grid", "on_line", "on_edge_h_100", "on_edge_rp_35"
+  double r_p = 0.0, h = 0.0, index = 0.0;
+  std::optional<bool> on_field_boundary;  ///< for the searches
+};
+
+struct JointOptimum {
+  core::Joint joint = core::Joint::kSR;
+  sensitivity::Map2D map;
+  sensitivity::MinimaLocus locus;
+  std::vector<double> rp_interior, h_interior;  ///< minima not on the map's boundary
+  std::optional<sensitivity::OriginLineFit> line;  ///< h = slope r_p, from >= 2 interior minima
+  std::vector<OptimumCandidate> candidates;  ///< in the order they were found
+  OptimumCandidate best;                     ///< the smallest index among them
+  std::vector<EvaluatedCell> evaluated;      ///< every index, in evaluation order
+  std::size_t excluded_points = 0;
+};
+
+struct OptimumResult {
+  core::AxisBox rw_c;
+  std::size_t index_points = 0;
+  std::vector<JointOptimum> joints;  ///< SR, DR
+  const JointOptimum& of(core::Joint joint) const;
+};
+
+/// @throws std::invalid_argument for a map smaller than 3 x 3 or bad index settings.
+void validate(const studies::StudyContext& ctx, const OptimumSettings& settings);
+
+/// Computes the maps, lines and optima of SR and DR.
+OptimumResult run_optimum(const studies::StudyContext& ctx, const OptimumSettings& settings);
+
+}  // namespace cdpr::paper

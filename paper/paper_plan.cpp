@@ -1,0 +1,56 @@
+#include "paper/paper_plan.hpp"
+
+#include <fmt/format.h>
+
+#include "paper/paper_values.hpp"
+
+namespace cdpr::paper {
+
+core::Robot paper_cdpr4(const core::Robot& base, const core::PulleyDesign& pulley) {
+  core::Robot robot = core::preset_robot("cdpr4");
+  robot.cable = base.cable;
+  robot.platform_mass = base.platform_mass;
+  robot.gravity = base.gravity;
+  robot.pulley = pulley;
+  core::validate(robot);
+  return robot;
+}
+
+studies::RobotExperiment paper_experiment(const core::Robot& base) {
+  const PaperTable& t = table();
+  std::vector<doe::Factor> factors = {doe::Factor::categorical("J", {"sr", "dr"}),
+                                      doe::Factor::numeric("h", {t.h_low, t.h_high}),
+                                      doe::Factor::numeric("r_p", {t.r_p_low, t.r_p_high})};
+  studies::RobotExperiment experiment{doe::FractionalPlan(std::move(factors)), {}, {}};
+  const doe::FactorialPlan plan = experiment.plan.plan();
+  experiment.run_name = [plan](std::size_t run) { return fmt::format("test {}", paper_test_number(plan, run)); };
+  experiment.configure = [base](const doe::FactorialPlan& plan, std::size_t run) {
+    const core::Joint joint = core::parse_joint(plan.label(run, plan.factor_index("J")));
+    return paper_cdpr4(base, {joint, plan.value(run, plan.factor_index("h")), plan.value(run, plan.factor_index("r_p"))});
+  };
+  return experiment;
+}
+
+int paper_test_number(const doe::FactorialPlan& plan, std::size_t run) {
+  const auto level = [&](const char* factor) {
+    return static_cast<int>(plan.level_index(run, plan.factor_index(factor)));
+  };
+  return 1 + 4 * level("J") + 2 * level("h") + level("r_p");
+}
+
+int first_test_of(core::Joint joint) {
+  const studies::RobotExperiment experiment = paper_experiment(core::preset_robot("cdpr4"));
+  const doe::Factor& factor = experiment.plan.factors().at(experiment.plan.plan().factor_index("J"));
+  for (std::size_t level = 0; level < factor.level_count(); ++level) {
+    if (factor.label(level) == core::to_string(joint)) return 1 + 4 * static_cast<int>(level);
+  }
+  throw std::invalid_argument("joint " + core::to_string(joint) + " is not a level of the paper's plan");
+}
+
+PlanIndexPoints plan_index_points(const studies::StudyContext& ctx, double rw_spacing, std::size_t points) {
+  studies::ExperimentResult plan;
+  studies::common_workspace(ctx, paper_experiment(ctx.robot), rw_spacing, &plan);
+  return {plan.rw_c, studies::index_grid(plan.rw_c, points).nodes(), studies::box_key(plan.rw_c, points)};
+}
+
+}  // namespace cdpr::paper

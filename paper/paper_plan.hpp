@@ -1,0 +1,37 @@
+#pragma once
+// The paper's full-factorial plan (§4.1-4.2, Table 2) on CDPR4: factors joint J (SR/DR),
+// lever arm h and radius r_p at the Table 2 levels; and the points of its global index.
+
+#include <string>
+#include <vector>
+
+#include "studies/experiment/robot_experiment.hpp"
+
+namespace cdpr::paper {
+
+/// CDPR4 with the cable, mass and gravity of `base` and the given pulley: the robot of
+/// every configuration of §4-5. @throws std::invalid_argument for an invalid pulley.
+core::Robot paper_cdpr4(const core::Robot& base, const core::PulleyDesign& pulley);
+
+/// The 2^3 plan (J varying fastest in standard order) on CDPR4 with the cable, mass and
+/// gravity of `base` (Table 1 by default); runs are named "test <Table 2 number>".
+studies::RobotExperiment paper_experiment(const core::Robot& base);
+
+/// Table 2's test number of a run (1..8: r_p varies fastest, then h, then J), from the
+/// run's levels in the plan.
+int paper_test_number(const doe::FactorialPlan& plan, std::size_t run);
+
+/// The first Table 2 test with pulleys of `joint` (its four tests are the field's corners).
+/// @throws std::invalid_argument for a joint that is not a level of the plan.
+int first_test_of(core::Joint joint);
+
+/// The points of the global index of §4.3-5: a grid of N points in the RW_C of the paper's
+/// plan (RW_max searched on a grid of spacing `rw_spacing`), and its key for the stage cache.
+struct PlanIndexPoints {
+  core::AxisBox rw_c;
+  std::vector<core::Vec3> points;
+  std::string key;
+};
+PlanIndexPoints plan_index_points(const studies::StudyContext& ctx, double rw_spacing, std::size_t points);
+
+}  // namespace cdpr::paper

@@ -1,0 +1,131 @@
+#include "paper/paper_study.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ostream.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+
+#include "paper/claims.hpp"
+#include "paper/claims_output.hpp"
+#include "paper/doe_output.hpp"
+#include "paper/optimum_output.hpp"
+#include "paper/report.hpp"
+#include "paper/section3_output.hpp"
+#include "paper/young_output.hpp"
+#include "studies/output/json_output.hpp"
+
+namespace cdpr::paper {
+
+using studies::StudyContext;
+
+Section3Result run_and_write_section3(const StudyContext& ctx, const Section3Settings& settings) {
+  Section3Result result = run_section3(ctx, settings);
+  PaperResults results;
+  results.section3 = &result;
+  const std::vector<TestedClaim> claims = test_claims(results, ClaimScope::kSection3);
+  write_section3(ctx, result, section3_summary_json(result, claims), claims);
+  return result;
+}
+
+DoeResult run_and_write_doe(const StudyContext& ctx, const studies::ExperimentSettings& settings) {
+  DoeResult result = run_paper_doe(ctx, settings);
+  PaperResults results;
+  results.doe = &result;
+  const std::vector<TestedClaim> claims = test_claims(results, ClaimScope::kDoe);
+  write_doe(ctx, result, doe_summary_json(result, claims), claims);
+  return result;
+}
+
+OptimumResult run_and_write_optimum(const StudyContext& ctx, const OptimumSettings& settings) {
+  OptimumResult result = run_optimum(ctx, settings);
+  write_optimum(ctx, result, settings, optimum_summary_json(result));
+  return result;
+}
+
+YoungResult run_and_write_young(const StudyContext& ctx, const YoungSettings& settings) {
+  YoungResult result = run_young(ctx, settings);
+  write_young(ctx, result, settings, young_summary_json(result));
+  return result;
+}
+
+PaperResolution paper_resolution(const PaperStudySettings& settings) {
+  return settings.quick ? PaperResolution{8000, 0.1} : PaperResolution{250000, 0.05};
+}
+
+Section3Settings section3_settings(const PaperStudySettings& settings) {
+  Section3Settings section3;
+  if (settings.quick) section3.volume.spacing = 0.1;
+  section3.volume.write_csv = settings.volume_csv;
+  return section3;
+}
+
+OptimumSettings optimum_settings(const PaperResolution& resolution) {
+  OptimumSettings optimum;
+  optimum.points = resolution.points;
+  optimum.rw_spacing = resolution.rw_spacing;
+  return optimum;
+}
+
+YoungSettings young_settings(const PaperResolution& resolution, const OptimumResult& optimum) {
+  YoungSettings young;
+  young.points = resolution.points;
+  young.rw_spacing = resolution.rw_spacing;
+  for (core::PulleyDesign* pulley : {&young.sr, &young.dr}) {
+    const OptimumCandidate& best = optimum.of(pulley->joint).best;
+    pulley->lever_arm = best.h;
+    pulley->radius = best.r_p;
+  }
+  return young;
+}
+
+void validate(const StudyContext& ctx, const PaperStudySettings& settings) {
+  const PaperResolution resolution = paper_resolution(settings);
+  validate(ctx, section3_settings(settings));
+  studies::validate(ctx, studies::ExperimentSettings{resolution.points, resolution.rw_spacing});
+  validate(ctx, optimum_settings(resolution));
+}
+
+namespace {
+
+nlohmann::json all_claims_json(const PaperResults& results) {
+  std::vector<TestedClaim> all;
+  for (ClaimScope scope : {ClaimScope::kSection3, ClaimScope::kDoe, ClaimScope::kOptimum, ClaimScope::kYoung}) {
+    const std::vector<TestedClaim> part = test_claims(results, scope);
+    all.insert(all.end(), part.begin(), part.end());
+  }
+  return claims_json(all);
+}
+
+}  // namespace
+
+nlohmann::json run_paper_study(const StudyContext& ctx, const PaperStudySettings& settings) {
+  validate(ctx, settings);
+  const auto start = std::chrono::steady_clock::now();
+  std::filesystem::create_directories(ctx.out_dir);
+  const PaperResolution resolution = paper_resolution(settings);
+  const Section3Result section3 = run_and_write_section3(ctx.in(ctx.out_dir + "/section3"), section3_settings(settings));
+  const DoeResult doe = run_and_write_doe(ctx.in(ctx.out_dir + "/doe"), {resolution.points, resolution.rw_spacing});
+  const OptimumResult optimum = run_and_write_optimum(ctx.in(ctx.out_dir + "/optimum"), optimum_settings(resolution));
+  const YoungResult young = run_and_write_young(ctx.in(ctx.out_dir + "/young"), young_settings(resolution, optimum));
+
+  const PaperResults results{&section3, &doe, &optimum, &young};
+  nlohmann::json summary = {{"study", "paper"},
+                            {"settings", {{"quick", settings.quick}, {"points", resolution.points},
+                                          {"rw_spacing", resolution.rw_spacing}}}};
+  summary["section3"] = section3_summary_json(section3, test_claims(results, ClaimScope::kSection3));
+  summary["doe"] = doe_summary_json(doe, test_claims(results, ClaimScope::kDoe));
+  summary["optimum"] = optimum_summary_json(optimum);
+  summary["young"] = young_summary_json(young);
+  summary["claims"] = all_claims_json(results);
+  summary["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  studies::write_json(ctx.out_dir + "/summary.json", summary);
+  std::ofstream(ctx.out_dir + "/report.md") << paper_report_markdown(summary);
+  if (ctx.log) {
+    fmt::print(*ctx.log, "paper study done in {:.0f} s: {}/report.md\n", summary["seconds"].get<double>(), ctx.out_dir);
+  }
+  return summary;
+}
+
+}  // namespace cdpr::paper

@@ -1,0 +1,44 @@
+#include "studies/evaluation/evaluate_points.hpp"
+
+#include <fmt/format.h>
+
+#include "core/frame.hpp"
+#include "core/robot_file.hpp"
+#include "engine/chunked_evaluation.hpp"
+#include "engine/hash.hpp"
+
+namespace cdpr::studies {
+
+std::uint64_t study_key(const core::Robot& robot, const core::EvaluationOptions& options,
+                        const std::vector<core::Vec3>& points) {
+  const std::string text = fmt::format(
+      "{}|exact_dr={}|strict={}|elastic={}|solver={}|tol={}|iters={}|eps={}|paper={}",
+      core::robot_to_json(robot), options.model.exact_dr, options.model.strict,
+      options.model.elastic, core::to_string(options.solver.kind),
+      options.solver.residual_tolerance, options.solver.max_iterations, options.solver.epsilon_p,
+      options.solver.max_paper_iterations);
+  const std::uint64_t h = engine::fnv1a(text.data(), text.size());
+  return engine::fnv1a(points.data(), points.size() * sizeof(core::Vec3), h);
+}
+
+std::vector<PointRecord> evaluate_points(const core::Robot& robot,
+                                         const std::vector<core::Vec3>& points,
+                                         const core::EvaluationOptions& options,
+                                         const engine::EngineOptions& engine) {
+  const core::Frame frame(robot);
+  return engine::evaluate_chunks<PointRecord>(
+      points.size(), study_key(robot, options, points), engine,
+      [&](std::size_t begin, std::size_t end, PointRecord* out) {
+        core::PointResult scratch;  // reused: no allocation per point
+        for (std::size_t i = begin; i < end; ++i, ++out) {
+          if (frame.contains(points[i])) {
+            core::evaluate_point(robot, points[i], options, &scratch);
+            *out = make_record(scratch);
+          } else {
+            *out = outside_frame_record(points[i]);
+          }
+        }
+      });
+}
+
+}  // namespace cdpr::studies

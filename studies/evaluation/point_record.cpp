@@ -1,0 +1,81 @@
+#include "studies/evaluation/point_record.hpp"
+
+#include <limits>
+
+#include "core/cable_sets.hpp"
+
+namespace cdpr::studies {
+
+std::string to_string(PointStatus status) {
+  switch (status) {
+    case PointStatus::kConverged: return core::to_string(core::SetStatus::kConverged);
+    case PointStatus::kNotConverged: return core::to_string(core::SetStatus::kNotConverged);
+    case PointStatus::kInaccessible: return core::to_string(core::SetStatus::kInaccessible);
+    case PointStatus::kOverTension: return core::to_string(core::SetStatus::kOverTension);
+    case PointStatus::kSlack: return core::to_string(core::SetStatus::kSlack);
+    case PointStatus::kOutsideFrame: return "outside_frame";
+  }
+  return "?";  // not reached: the switch is exhaustive
+}
+
+namespace {
+
+// Lower is more telling: the tension limit is what bounds the paper's workspaces.
+int failure_rank(core::SetStatus status) {
+  switch (status) {
+    case core::SetStatus::kOverTension: return 0;
+    case core::SetStatus::kSlack: return 1;
+    case core::SetStatus::kNotConverged: return 2;
+    case core::SetStatus::kInaccessible: return 3;
+    case core::SetStatus::kConverged: return -1;
+  }
+  return 4;  // not reached: the switch is exhaustive
+}
+
+}  // namespace
+
+PointRecord make_record(const core::PointResult& point) {
+  PointRecord record;
+  record.p_des = point.p_des;
+  record.candidates = static_cast<std::int32_t>(point.candidates.size());
+  for (const core::SetResult& c : point.candidates) record.feasible_candidates += c.feasible();
+  int reported = point.best;
+  if (reported < 0) {
+    for (std::size_t i = 0; i < point.candidates.size(); ++i) {
+      if (reported < 0 || failure_rank(point.candidates[i].status) <
+                              failure_rank(point.candidates[reported].status)) {
+        reported = static_cast<int>(i);
+      }
+    }
+  }
+  if (reported < 0) {
+    record.status = PointStatus::kInaccessible;  // no candidate set at all
+    record.p = point.p_des;
+    return record;
+  }
+  const core::SetResult& c = point.candidates[reported];
+  record.status = static_cast<PointStatus>(c.status);
+  record.p = c.p;
+  record.tensions = c.tensions;
+  record.error = c.error;
+  record.residual = c.residual;
+  record.iterations = c.iterations;
+  for (int k = 0; k < 3; ++k) record.set[k] = c.set[k];
+  return record;
+}
+
+std::string set_label(const PointRecord& record) {
+  if (record.set[0] < 0) return "";
+  return core::set_label({record.set[0], record.set[1], record.set[2]});
+}
+
+PointRecord outside_frame_record(const core::Vec3& p_des) {
+  PointRecord record;
+  record.p_des = p_des;
+  record.p = core::Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
+  record.error = std::numeric_limits<double>::quiet_NaN();
+  record.status = PointStatus::kOutsideFrame;
+  return record;
+}
+
+}  // namespace cdpr::studies

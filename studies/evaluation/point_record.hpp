@@ -1,0 +1,60 @@
+#pragma once
+// One evaluated pose of a study, fixed-size so that it can be checkpointed as raw bytes.
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <type_traits>
+
+#include "core/point_evaluation.hpp"
+
+namespace cdpr::studies {
+
+/// Status of a study point: the chosen set's (converged) or, when no set is feasible, the
+/// most telling reason among the candidates; kOutsideFrame for grid nodes not evaluated.
+enum class PointStatus : std::int32_t {
+  kConverged = 0,
+  kNotConverged = 1,
+  kInaccessible = 2,
+  kOverTension = 3,
+  kSlack = 4,
+  kOutsideFrame = 5,
+};
+constexpr int kPointStatusCount = 6;
+
+/// "converged", "not_converged", "inaccessible", "over_tension", "slack", "outside_frame".
+std::string to_string(PointStatus status);
+
+struct PointRecord {
+  core::Vec3 p_des = core::Vec3::Zero();
+  core::Vec3 p = core::Vec3::Zero();         ///< solved pose of the reported set, m
+  core::Vec3 tensions = core::Vec3::Zero();  ///< N, set order
+  double error = 0.0;                        ///< ||p - p_des||, m
+  double residual = 0.0;                     ///< final DEGM_E residual, m
+  std::array<std::int32_t, 3> set{{-1, -1, -1}};  ///< 0-based cables, -1 when none
+  PointStatus status = PointStatus::kOutsideFrame;
+  std::int32_t iterations = 0;
+  std::int32_t candidates = 0;  ///< candidate sets tried
+  std::int32_t feasible_candidates = 0;
+  std::int32_t reserved = 0;  ///< explicit, so that the record has no padding bytes
+
+  bool feasible() const { return status == PointStatus::kConverged; }
+};
+// Checkpoints store records as bytes: a fixed-size Eigen vector is a plain array of doubles
+// (its copy constructor only copies them), and the record has no pointers.
+static_assert(std::is_standard_layout_v<PointRecord>);
+static_assert(sizeof(core::Vec3) == 3 * sizeof(double));
+static_assert(sizeof(PointRecord) == 3 * sizeof(core::Vec3) + 2 * sizeof(double) + 8 * sizeof(std::int32_t),
+              "PointRecord must have no padding: checkpoints and tests compare its bytes");
+
+/// The record of an evaluated point: the chosen set when feasible, else the candidate
+/// carrying the most telling failure (over tension, slack, not converged, inaccessible).
+PointRecord make_record(const core::PointResult& point);
+
+/// A grid node outside the frame: not evaluated.
+PointRecord outside_frame_record(const core::Vec3& p_des);
+
+/// "A234" (1-based cable numbers), or "" for no set.
+std::string set_label(const PointRecord& record);
+
+}  // namespace cdpr::studies

@@ -1,0 +1,21 @@
+#pragma once
+// Counts of study points by status: every aggregate says what it left out, and why.
+
+#include <array>
+#include <cstddef>
+#include <vector>
+
+#include "studies/evaluation/point_record.hpp"
+
+namespace cdpr::studies {
+
+struct StatusCounts {
+  std::array<std::size_t, kPointStatusCount> by_status{};
+  std::size_t feasible() const { return of(PointStatus::kConverged); }
+  std::size_t of(PointStatus status) const { return by_status[static_cast<std::size_t>(status)]; }
+  std::size_t total() const;
+};
+
+StatusCounts count_statuses(const std::vector<PointRecord>& records);
+
+}  // namespace cdpr::studies

@@ -1,0 +1,47 @@
+#include "studies/experiment/experiment_output.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "doe/lenth.hpp"
+#include "studies/output/json_output.hpp"
+
+namespace cdpr::studies {
+
+nlohmann::json experiment_json(const RobotExperiment& experiment, const ExperimentResult& result) {
+  nlohmann::json out;
+  out["rw_c"] = box_json(result.rw_c);
+  out["index_grid"] = result.index_grid;
+  out["index_points"] = static_cast<std::size_t>(result.index_grid[0]) * result.index_grid[1] * result.index_grid[2];
+  out["effect_definition"] = doe::kEffectDefinition;
+  out["grand_mean"] = result.effects.grand_mean;
+  out["effects"] = nlohmann::json::object();
+  double max_gap = 0.0;
+  for (std::size_t e = 0; e < result.effects.effects.size(); ++e) {
+    out["effects"][result.effects.effects[e].label] = result.effects.effects[e].value;
+    max_gap = std::max(max_gap, std::abs(result.effects.effects[e].value - result.least_squares.effects[e].value));
+  }
+  out["yates_vs_least_squares_max_difference"] = max_gap;
+  const doe::LenthResult lenth = doe::lenth_analysis(result.effects.values());
+  out["lenth"] = {{"pse", lenth.pse}, {"me", lenth.me}, {"sme", lenth.sme}};
+  const doe::FactorialPlan& plan = experiment.plan.plan();
+  out["runs"] = nlohmann::json::array();
+  for (std::size_t run = 0; run < result.runs.size(); ++run) {
+    nlohmann::json levels = nlohmann::json::object();
+    for (std::size_t f = 0; f < plan.factor_count(); ++f) {
+      const doe::Factor& factor = plan.factors()[f];
+      levels[factor.name()] = factor.is_numeric() ? nlohmann::json(plan.value(run, f))
+                                                  : nlohmann::json(plan.label(run, f));
+    }
+    const RunResult& r = result.runs[run];
+    out["runs"].push_back({{"standard_order", run + 1},
+                           {"levels", levels},
+                           {"index", r.index},
+                           {"averaged_points", r.feasible},
+                           {"statuses", status_counts_json(r.counts)},
+                           {"rw_max", box_json(r.rw_max)}});
+  }
+  return out;
+}
+
+}  // namespace cdpr::studies

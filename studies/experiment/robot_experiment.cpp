@@ -1,0 +1,96 @@
+#include "studies/experiment/robot_experiment.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ostream.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace cdpr::studies {
+
+void validate(const StudyContext& ctx, const ExperimentSettings& settings) {
+  if (settings.points < kMinIndexPoints) {
+    throw std::invalid_argument(fmt::format("--points = {} must be at least {} (2 per axis)", settings.points,
+                                            kMinIndexPoints));
+  }
+  validate(ctx, WorkspaceSettings{settings.rw_spacing});
+  ctx.require_memory(fmt::format("global index grid of {} points", settings.points),
+                     std::pow(std::ceil(std::cbrt(static_cast<double>(settings.points))), 3));
+}
+
+namespace {
+
+std::string run_name(const RobotExperiment& experiment, std::size_t run) {
+  return experiment.run_name ? experiment.run_name(run) : fmt::format("run {}", run + 1);
+}
+
+std::string file_name(const RobotExperiment& experiment, std::size_t run) {
+  std::string n = run_name(experiment, run);
+  std::replace(n.begin(), n.end(), ' ', '_');
+  return n;
+}
+
+void log_rw_max(std::ostream& log, const std::string& run, const StudyContext& ctx, const core::AxisBox& b) {
+  fmt::print(log, "{} {} h = {:g} mm r_p = {:g} mm: RW_max [{:.2f}, {:.2f}] x [{:.2f}, {:.2f}] x [{:.2f}, {:.2f}] m, {:.2f} m^3\n",
+             run, ctx.configuration(), ctx.robot.pulley.lever_arm * 1e3, ctx.robot.pulley.radius * 1e3, b.min.x(),
+             b.max.x(), b.min.y(), b.max.y(), b.min.z(), b.max.z(), b.volume());
+}
+
+}  // namespace
+
+void common_workspace(const StudyContext& base, const RobotExperiment& experiment, double rw_spacing,
+                      ExperimentResult* result) {
+  const std::size_t runs = experiment.plan.run_count();
+  result->runs.resize(runs);
+  for (std::size_t run = 0; run < runs; ++run) {
+    const StudyContext ctx = base.with_robot(experiment.configure(experiment.plan.plan(), run));
+    core::validate(ctx.robot);
+    const Workspace ws = compute_workspace(ctx, {rw_spacing}, "rw_max_" + file_name(experiment, run));
+    if (!ws.rw_max) {
+      throw std::invalid_argument(
+          fmt::format("{} ({}) has no feasible box", run_name(experiment, run), ctx.configuration()));
+    }
+    result->runs[run].robot = ctx.robot;
+    result->runs[run].rw_max = ws.rw_max;
+    result->rw_c = run == 0 ? *ws.rw_max : core::intersect(result->rw_c, *ws.rw_max);
+    if (base.log) log_rw_max(*base.log, run_name(experiment, run), ctx, *ws.rw_max);
+  }
+  if (!(result->rw_c.volume() > 0.0)) {
+    throw std::invalid_argument("the RW_max of the runs do not intersect: RW_C is empty");
+  }
+}
+
+ExperimentResult run_robot_experiment(const StudyContext& base, const RobotExperiment& experiment,
+                                      const ExperimentSettings& settings) {
+  validate(base, settings);
+  ExperimentResult result;
+  common_workspace(base, experiment, settings.rw_spacing, &result);
+  const core::GridSpec grid = index_grid(result.rw_c, settings.points);
+  result.index_grid = grid.n;
+  const std::vector<core::Vec3> points = grid.nodes();
+  const std::size_t runs = result.runs.size();
+  Eigen::VectorXd response(static_cast<Eigen::Index>(runs));
+  for (std::size_t run = 0; run < runs; ++run) {
+    RunResult& r = result.runs[run];
+    const StudyContext ctx = base.with_robot(r.robot);
+    const GlobalIndex g =
+        global_index(ctx, points, "index_" + file_name(experiment, run), box_key(result.rw_c, settings.points));
+    r.counts = g.counts;
+    r.feasible = g.feasible;
+    r.index = g.index;
+    response[static_cast<Eigen::Index>(run)] = r.index;
+    if (base.log) {
+      fmt::print(*base.log, "{} {}: global index {:.2f} mm over {} points ({} excluded)\n",
+                 run_name(experiment, run), ctx.configuration(), r.index * 1e3, r.feasible,
+                 points.size() - r.feasible);
+    }
+  }
+  if (!response.allFinite()) {
+    throw std::invalid_argument("a run has no feasible point in RW_C: its global index is undefined");
+  }
+  result.effects = doe::yates_effects(experiment.plan, response);
+  result.least_squares = doe::least_squares_effects(experiment.plan, response);
+  return result;
+}
+
+}  // namespace cdpr::studies

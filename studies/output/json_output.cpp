@@ -1,0 +1,56 @@
+#include "studies/output/json_output.hpp"
+
+#include <fstream>
+#include <stdexcept>
+
+namespace cdpr::studies {
+
+void write_json(const std::string& path, const nlohmann::json& json) {
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error("cannot write " + path);
+  out << json.dump(2) << '\n';
+}
+
+nlohmann::json status_counts_json(const StatusCounts& counts) {
+  nlohmann::json out = nlohmann::json::object();
+  for (int s = 0; s < kPointStatusCount; ++s) {
+    if (counts.by_status[s] > 0) out[to_string(static_cast<PointStatus>(s))] = counts.by_status[s];
+  }
+  return out;
+}
+
+StatusCounts status_counts_from_json(const nlohmann::json& json) {
+  StatusCounts counts;
+  for (int s = 0; s < kPointStatusCount; ++s) {
+    const std::string name = to_string(static_cast<PointStatus>(s));
+    if (json.contains(name)) counts.by_status[s] = json[name].get<std::size_t>();
+  }
+  return counts;
+}
+
+nlohmann::json box_json(const std::optional<core::AxisBox>& box) {
+  if (!box) return nullptr;
+  return {{"min", vec3_json(box->min)}, {"max", vec3_json(box->max)}, {"volume", box->volume()}};
+}
+
+std::optional<core::AxisBox> box_from_json(const nlohmann::json& json) {
+  if (json.is_null()) return std::nullopt;
+  return core::AxisBox{vec3_from_json(json["min"]), vec3_from_json(json["max"])};
+}
+
+nlohmann::json vec3_json(const core::Vec3& v) { return {v.x(), v.y(), v.z()}; }
+
+core::Vec3 vec3_from_json(const nlohmann::json& json) {
+  return core::Vec3(json[0].get<double>(), json[1].get<double>(), json[2].get<double>());
+}
+
+nlohmann::json optional_json(const std::optional<double>& value) {
+  return value ? nlohmann::json(*value) : nlohmann::json();
+}
+
+std::optional<double> optional_from_json(const nlohmann::json& json) {
+  if (json.is_null()) return std::nullopt;
+  return json.get<double>();
+}
+
+}  // namespace cdpr::studies

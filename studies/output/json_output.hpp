@@ -1,0 +1,32 @@
+#pragma once
+// JSON at the edges: the pieces every summary.json and stage-cache codec shares.
+
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+
+#include "core/workspace.hpp"
+#include "studies/evaluation/status_counts.hpp"
+
+namespace cdpr::studies {
+
+/// Writes `json` (pretty) to `path`. @throws std::runtime_error when it cannot.
+void write_json(const std::string& path, const nlohmann::json& json);
+
+/// {"converged": n, "over_tension": n, ...} for every status with a non-zero count; and back.
+nlohmann::json status_counts_json(const StatusCounts& counts);
+StatusCounts status_counts_from_json(const nlohmann::json& json);
+
+/// {"min": [...], "max": [...], "volume": v}, or null; and back.
+nlohmann::json box_json(const std::optional<core::AxisBox>& box);
+std::optional<core::AxisBox> box_from_json(const nlohmann::json& json);
+
+/// [x, y, z]; and back.
+nlohmann::json vec3_json(const core::Vec3& v);
+core::Vec3 vec3_from_json(const nlohmann::json& json);
+
+/// The number, or null when it is absent (a study's optional aggregate).
+nlohmann::json optional_json(const std::optional<double>& value);
+std::optional<double> optional_from_json(const nlohmann::json& json);
+
+}  // namespace cdpr::studies

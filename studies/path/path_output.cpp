@@ -1,0 +1,84 @@
+#include "studies/path/path_output.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ostream.h>
+
+#include <filesystem>
+
+#include "studies/output/gnuplot.hpp"
+#include "studies/output/json_output.hpp"
+#include "studies/output/records_csv.hpp"
+
+namespace cdpr::studies {
+
+nlohmann::json path_summary_json(const PathSummary& s) {
+  return {{"study", "path"},
+          {"configuration", s.configuration},
+          {"from", vec3_json(s.from)},
+          {"to", vec3_json(s.to)},
+          {"path_length", s.path_length},
+          {"spacing", s.spacing},
+          {"points", s.points},
+          {"reached_length", s.reached_length},
+          {"reached_from", s.reached_from},
+          {"min_error", optional_json(s.min_error)},
+          {"min_error_at", optional_json(s.min_error_at)},
+          {"max_error", optional_json(s.max_error)},
+          {"max_error_at", optional_json(s.max_error_at)},
+          {"statuses", status_counts_json(s.counts)},
+          {"note", "errors over the reached part only: from the first feasible point to the end of "
+                   "its unbroken feasible run; every point and its status is in path.csv"}};
+}
+
+std::string encode(const PathSummary& summary) { return path_summary_json(summary).dump(); }
+
+void decode(const std::string& text, PathSummary* s) {
+  const nlohmann::json j = nlohmann::json::parse(text);
+  s->configuration = j["configuration"];
+  s->from = vec3_from_json(j["from"]);
+  s->to = vec3_from_json(j["to"]);
+  s->path_length = j["path_length"];
+  s->spacing = j["spacing"];
+  s->points = j["points"];
+  s->reached_length = j["reached_length"];
+  s->reached_from = j["reached_from"];
+  s->min_error = optional_from_json(j["min_error"]);
+  s->min_error_at = optional_from_json(j["min_error_at"]);
+  s->max_error = optional_from_json(j["max_error"]);
+  s->max_error_at = optional_from_json(j["max_error_at"]);
+  s->counts = status_counts_from_json(j["statuses"]);
+}
+
+namespace {
+
+void plot_path(const std::string& dir, const PathSummary& s) {
+  const double end = s.min_error ? s.reached_from + s.reached_length : 0.0;
+  write_figure(dir, "path_error", fmt::format(R"gp(set title "{} path error (Fig. 10): ({:g},{:g},{:g}) -> ({:g},{:g},{:g})"
+set xlabel "s along the path (m)"
+set ylabel "||dp|| (mm)"
+set grid
+set datafile separator ","
+set key top left
+set arrow from {:g}, graph 0 to {:g}, graph 1 nohead dashtype 2 lc rgb "red"
+plot "path.csv" using 1:(stringcolumn(13) eq "converged" ? $8*1000 : NaN) with lines lw 2 title "feasible", \
+     "path.csv" using 1:(stringcolumn(13) ne "converged" ? $8*1000 : NaN) with points pt 7 ps 0.3 lc rgb "gray" title "infeasible (status in path.csv)"
+)gp",
+      s.configuration, s.from.x(), s.from.y(), s.from.z(), s.to.x(), s.to.y(), s.to.z(), end, end));
+}
+
+}  // namespace
+
+void write_path(const StudyContext& ctx, const PathResult& result, const nlohmann::json& summary) {
+  std::filesystem::create_directories(ctx.out_dir);
+  write_records_csv(ctx.out_dir + "/path.csv", result.records, "s", result.s);
+  write_json(ctx.out_dir + "/summary.json", summary);
+  plot_path(ctx.out_dir, result.summary);
+  if (ctx.log) {
+    const PathSummary& s = result.summary;
+    fmt::print(*ctx.log, "{} path: {} points over {:.3f} m; reached {:.3f} m; error {:.1f} to {:.1f} mm\n",
+               s.configuration, s.points, s.path_length, s.reached_length,
+               s.min_error.value_or(NAN) * 1e3, s.max_error.value_or(NAN) * 1e3);
+  }
+}
+
+}  // namespace cdpr::studies

@@ -1,0 +1,26 @@
+#include "studies/study.hpp"
+
+namespace cdpr::studies {
+
+StudyOption StudyOption::above(std::string flag, std::string help, Target target, double low,
+                               double high) {
+  StudyOption option{std::move(flag), std::move(help), target};
+  option.min = low;
+  option.max = high;
+  option.exclusive_min = true;
+  return option;
+}
+
+StudyOption StudyOption::within(std::string flag, std::string help, Target target, double low,
+                                double high) {
+  StudyOption option{std::move(flag), std::move(help), target};
+  option.min = low;
+  option.max = high;
+  return option;
+}
+
+StudyOption StudyOption::plain(std::string flag, std::string help, Target target) {
+  return StudyOption{std::move(flag), std::move(help), target};
+}
+
+}  // namespace cdpr::studies

@@ -1,0 +1,164 @@
+#include "studies/volume/volume_output.hpp"
+
+#include <fmt/format.h>
+#include <fmt/os.h>
+#include <fmt/ostream.h>
+
+#include <filesystem>
+
+#include "studies/output/gnuplot.hpp"
+#include "studies/output/json_output.hpp"
+#include "studies/output/records_csv.hpp"
+
+namespace cdpr::studies {
+
+std::string limit_key(double limit) { return fmt::format("{:g}", limit); }
+
+namespace {
+
+nlohmann::json convergence_json(const VolumeConvergence& c, const std::vector<LimitedVolume>& limits) {
+  nlohmann::json check = {{"box", {{"min", vec3_json(c.box_min)}, {"max", vec3_json(c.box_max)}}}};
+  for (std::size_t i = 0; i < limits.size(); ++i) {
+    const auto& [coarse, fine] = c.fractions[i];
+    check["fraction"][limit_key(limits[i].limit)] = {{"spacing", coarse}, {"half_spacing", fine},
+                                                     {"change", fine - coarse}};
+  }
+  return check;
+}
+
+}  // namespace
+
+nlohmann::json volume_summary_json(const VolumeSummary& s) {
+  nlohmann::json out = {{"study", "volume"},
+                        {"configuration", s.configuration},
+                        {"V_T", s.V_T},
+                        {"V_T_counted", s.V_T_counted},
+                        {"cell", vec3_json(s.cell)},
+                        {"cells", s.cells},
+                        {"points", s.counts.total()},
+                        {"statuses", status_counts_json(s.counts)},
+                        {"feasible_volume", s.feasible_volume}};
+  out["R_V"] = nlohmann::json::object();
+  out["V_L"] = nlohmann::json::object();
+  for (const LimitedVolume& v : s.limits) {
+    out["V_L"][limit_key(v.limit)] = v.V_L;
+    out["R_V"][limit_key(v.limit)] = v.R_V;
+    out["V_L_z_range"][limit_key(v.limit)] =
+        v.z_range ? nlohmann::json::array({v.z_range->first, v.z_range->second}) : nlohmann::json();
+  }
+  out["R_V_curve"] = nlohmann::json::array();
+  for (const auto& [limit, rv] : s.curve) out["R_V_curve"].push_back({limit, rv});
+  if (s.convergence) out["convergence"] = convergence_json(*s.convergence, s.limits);
+  return out;
+}
+
+std::string encode(const VolumeSummary& s) { return volume_summary_json(s).dump(); }
+
+void decode(const std::string& text, VolumeSummary* s) {
+  const nlohmann::json j = nlohmann::json::parse(text);
+  s->configuration = j["configuration"];
+  s->V_T = j["V_T"];
+  s->V_T_counted = j["V_T_counted"];
+  s->feasible_volume = j["feasible_volume"];
+  s->cell = vec3_from_json(j["cell"]);
+  s->cells = j["cells"].get<std::array<int, 3>>();
+  s->counts = status_counts_from_json(j["statuses"]);
+  for (const auto& [key, rv] : j["R_V"].items()) {
+    LimitedVolume v{std::stod(key), j["V_L"][key].get<double>(), rv.get<double>(), std::nullopt};
+    const auto& range = j["V_L_z_range"][key];
+    if (!range.is_null()) v.z_range = std::make_pair(range[0].get<double>(), range[1].get<double>());
+    s->limits.push_back(v);
+  }
+  for (const auto& point : j["R_V_curve"]) s->curve.emplace_back(point[0].get<double>(), point[1].get<double>());
+  if (j.contains("convergence")) {
+    VolumeConvergence c;
+    c.box_min = vec3_from_json(j["convergence"]["box"]["min"]);
+    c.box_max = vec3_from_json(j["convergence"]["box"]["max"]);
+    for (const LimitedVolume& v : s->limits) {
+      const auto& f = j["convergence"]["fraction"][limit_key(v.limit)];
+      c.fractions.emplace_back(f["spacing"].get<double>(), f["half_spacing"].get<double>());
+    }
+    s->convergence = c;
+  }
+}
+
+namespace {
+
+void write_curve_data(const std::string& path, const VolumeSummary& s) {
+  auto out = fmt::output_file(path);
+  out.print("# limit_m R_V\n");
+  for (const auto& [limit, rv] : s.curve) out.print("{:.6g} {:.9g}\n", limit, rv);
+}
+
+// V_L as a point cloud, every other cell on each axis.
+void write_cloud_data(const std::string& path, const VolumeResult& result, double limit) {
+  const core::GridSpec& grid = result.grid;
+  auto out = fmt::output_file(path);
+  out.print("# x y z error_mm: cells in V_L (every other cell on each axis)\n");
+  for (int k = 0; k < grid.n[2]; k += 2) {
+    for (int j = 0; j < grid.n[1]; j += 2) {
+      for (int i = 0; i < grid.n[0]; i += 2) {
+        const PointRecord& r = result.records[grid.index(i, j, k)];
+        if (r.feasible() && r.error <= limit) {
+          out.print("{:.4g} {:.4g} {:.4g} {:.4g}\n", r.p_des.x(), r.p_des.y(), r.p_des.z(), r.error * 1e3);
+        }
+      }
+    }
+  }
+}
+
+void plot_curve(const std::string& dir, const VolumeSummary& s) {
+  std::string limit_arrows;
+  for (const LimitedVolume& v : s.limits) {
+    limit_arrows += fmt::format("set arrow from {0:g}, graph 0 to {0:g}, graph 1 nohead dashtype 2\n", v.limit);
+  }
+  write_figure(dir, "rv_curve", fmt::format(R"gp(set title "{} R_V = V_L / V_T (Fig. 14)"
+set xlabel "||dp|| limit (m)"
+set ylabel "R_V"
+set yrange [0:1]
+set grid
+{}plot "rv_curve.dat" using 1:2 with lines lw 2 title "{}"
+)gp", s.configuration, limit_arrows, s.configuration));
+}
+
+void plot_cloud(const std::string& dir, const VolumeResult& result, const LimitedVolume& v) {
+  const std::string name = fmt::format("volume_{}", limit_key(v.limit));
+  write_cloud_data(dir + "/" + name + ".dat", result, v.limit);
+  const core::Vec3 lo = result.grid.origin - 0.5 * result.grid.spacing;
+  const core::Vec3 hi = lo + result.grid.spacing.cwiseProduct(
+                                 core::Vec3(result.grid.n[0], result.grid.n[1], result.grid.n[2]));
+  write_figure(dir, name, fmt::format(R"gp(set title "{} V_L for ||dp|| <= {:g} m: R_V = {:.3f} (Fig. 13)"
+set xlabel "x (m)"
+set ylabel "y (m)"
+set zlabel "z (m)"
+set xrange [{:g}:{:g}]
+set yrange [{:g}:{:g}]
+set zrange [{:g}:{:g}]
+set view 60, 30
+set xyplane at {:g}
+set palette rgbformulae 33,13,10
+set cblabel "||dp|| (mm)"
+splot "{}.dat" using 1:2:3:4 with points pt 7 ps 0.4 lc palette notitle
+)gp", result.summary.configuration, v.limit, v.R_V, lo.x(), hi.x(), lo.y(), hi.y(), lo.z(), hi.z(), lo.z(), name));
+}
+
+}  // namespace
+
+void write_volume(const StudyContext& ctx, const VolumeResult& result, const nlohmann::json& summary,
+                  bool write_csv) {
+  std::filesystem::create_directories(ctx.out_dir);
+  const VolumeSummary& s = result.summary;
+  write_curve_data(ctx.out_dir + "/rv_curve.dat", s);
+  write_json(ctx.out_dir + "/summary.json", summary);
+  if (write_csv) write_records_csv(ctx.out_dir + "/volume.csv", result.records);
+  plot_curve(ctx.out_dir, s);
+  for (const LimitedVolume& v : s.limits) plot_cloud(ctx.out_dir, result, v);
+  if (ctx.log) {
+    std::string rv;
+    for (const LimitedVolume& v : s.limits) rv += fmt::format("  R_V({:g}) = {:.3f}", v.limit, v.R_V);
+    fmt::print(*ctx.log, "{} volume: {} cells of {:.3g} m^3; feasible {:.2f} m^3 of V_T = {:.2f} m^3;{}\n",
+               s.configuration, result.records.size(), s.cell.prod(), s.feasible_volume, s.V_T, rv);
+  }
+}
+
+}  // namespace cdpr::studies

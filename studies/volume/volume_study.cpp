@@ -1,0 +1,127 @@
+#include "studies/volume/volume_study.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <limits>
+
+#include "core/frame.hpp"
+
+namespace cdpr::studies {
+
+core::GridSpec cell_grid(const core::Vec3& lo, const core::Vec3& hi, double spacing,
+                         double* cell_volume) {
+  if (!(spacing > 0.0) || !std::isfinite(spacing)) {
+    throw std::invalid_argument(fmt::format("volume spacing = {} m must be > 0", spacing));
+  }
+  core::GridSpec grid;
+  for (int k = 0; k < 3; ++k) {
+    const double extent = hi[k] - lo[k];
+    if (!(extent > 0.0)) {
+      throw std::invalid_argument(fmt::format("volume box is empty on axis {}: [{}, {}] m",
+                                              "xyz"[k], lo[k], hi[k]));
+    }
+    grid.n[k] = static_cast<int>(std::ceil(extent / spacing - 1e-9));
+    grid.spacing[k] = extent / grid.n[k];
+    grid.origin[k] = lo[k] + 0.5 * grid.spacing[k];
+  }
+  if (cell_volume) *cell_volume = grid.spacing.prod();
+  return grid;
+}
+
+double limited_volume(const std::vector<PointRecord>& records, double cell_volume, double limit) {
+  std::size_t count = 0;
+  for (const PointRecord& r : records) count += r.feasible() && r.error <= limit;
+  return static_cast<double>(count) * cell_volume;
+}
+
+void validate(const StudyContext& ctx, const VolumeSettings& settings) {
+  if (settings.limits.empty()) throw std::invalid_argument("volume study: give at least one --limit");
+  for (double limit : settings.limits) {
+    if (!(limit >= 0.0) || !std::isfinite(limit)) {
+      throw std::invalid_argument(fmt::format("volume --limit = {} m must be >= 0", limit));
+    }
+  }
+  if (!(settings.curve_step > 0.0) || !(settings.curve_max >= 0.0)) {
+    throw std::invalid_argument("volume study: the R_V curve needs step > 0 and max >= 0");
+  }
+  if (!(settings.spacing > 0.0) || !std::isfinite(settings.spacing)) {
+    throw std::invalid_argument(fmt::format("volume spacing = {} m must be > 0", settings.spacing));
+  }
+  const core::Frame frame(ctx.robot);
+  const core::Vec3 extent = frame.box_max() - frame.box_min();
+  double cells = 1.0;
+  for (int k = 0; k < 3; ++k) cells *= std::ceil(extent[k] / settings.spacing);
+  ctx.require_memory(fmt::format("volume grid at {} m cells", settings.spacing), cells);
+}
+
+namespace {
+
+LimitedVolume limited(const std::vector<PointRecord>& records, double cell_volume, double V_T, double limit) {
+  LimitedVolume v;
+  v.limit = limit;
+  v.V_L = limited_volume(records, cell_volume, limit);
+  v.R_V = v.V_L / V_T;
+  double z_lo = std::numeric_limits<double>::infinity(), z_hi = -z_lo;
+  for (const PointRecord& r : records) {
+    if (r.feasible() && r.error <= limit) z_lo = std::min(z_lo, r.p_des.z()), z_hi = std::max(z_hi, r.p_des.z());
+  }
+  if (v.V_L > 0) v.z_range = std::make_pair(z_lo, z_hi);
+  return v;
+}
+
+// A column through the centre, floor to ceiling, which every V_L boundary crosses (the error
+// varies most with height): counted at the study spacing and at half of it, the change says
+// how far the count has converged.
+VolumeConvergence convergence_check(const StudyContext& ctx, const VolumeSettings& settings) {
+  const core::Frame frame(ctx.robot);
+  const core::Vec3 lo = frame.box_min(), hi = frame.box_max();
+  const core::Vec3& centroid = frame.centre();
+  const double half_side = std::min(0.5, 0.1 * std::min(hi.x() - lo.x(), hi.y() - lo.y()));
+  VolumeConvergence check;
+  check.box_min = core::Vec3(centroid.x() - half_side, centroid.y() - half_side, lo.z());
+  check.box_max = core::Vec3(centroid.x() + half_side, centroid.y() + half_side, hi.z());
+  std::vector<std::vector<PointRecord>> levels;
+  std::vector<double> cell_volumes;
+  for (double spacing : {settings.spacing, settings.spacing / 2}) {
+    double v = 0.0;
+    const core::GridSpec sub = cell_grid(check.box_min, check.box_max, spacing, &v);
+    levels.push_back(ctx.evaluate(fmt::format("volume_check_{:g}", spacing), sub.nodes()));
+    cell_volumes.push_back(v);
+  }
+  const double box_volume = (check.box_max - check.box_min).prod();
+  for (double limit : settings.limits) {
+    check.fractions.emplace_back(limited_volume(levels[0], cell_volumes[0], limit) / box_volume,
+                                 limited_volume(levels[1], cell_volumes[1], limit) / box_volume);
+  }
+  return check;
+}
+
+}  // namespace
+
+VolumeResult compute_volume(const StudyContext& ctx, const VolumeSettings& settings) {
+  validate(ctx, settings);
+  const core::Frame frame(ctx.robot);
+  VolumeResult result;
+  VolumeSummary& s = result.summary;
+  double cell_volume = 0.0;
+  result.grid = cell_grid(frame.box_min(), frame.box_max(), settings.spacing, &cell_volume);
+  result.records = ctx.evaluate("volume", result.grid.nodes());
+  s.configuration = ctx.configuration();
+  s.V_T = frame.volume();
+  s.counts = count_statuses(result.records);
+  s.V_T_counted = static_cast<double>(result.records.size() - s.counts.of(PointStatus::kOutsideFrame)) * cell_volume;
+  s.feasible_volume = static_cast<double>(s.counts.feasible()) * cell_volume;
+  s.cell = result.grid.spacing;
+  s.cells = result.grid.n;
+  for (double limit : settings.limits) s.limits.push_back(limited(result.records, cell_volume, s.V_T, limit));
+  const int steps = static_cast<int>(std::floor(settings.curve_max / settings.curve_step + 1e-9));
+  for (int i = 0; i <= steps; ++i) {
+    const double limit = i * settings.curve_step;
+    s.curve.emplace_back(limit, limited_volume(result.records, cell_volume, limit) / s.V_T);
+  }
+  if (settings.convergence_check) s.convergence = convergence_check(ctx, settings);
+  return result;
+}
+
+}  // namespace cdpr::studies

@@ -1,0 +1,73 @@
+#pragma once
+// Error-limited volumes V_L(lim) and R_V = V_L / V_T by counting grid cells (paper §3.3.3,
+// Fig. 13-14), with a convergence check on a column at half the spacing.
+
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/workspace.hpp"
+#include "studies/evaluation/status_counts.hpp"
+#include "studies/study_context.hpp"
+
+namespace cdpr::studies {
+
+struct VolumeSettings {
+  std::vector<double> limits{0.05, 0.15};  ///< m
+  double spacing = 0.05;                   ///< m, cell side at most
+  bool convergence_check = true;
+  double curve_max = 0.3;    ///< R_V(lim) for lim in [0, curve_max]
+  double curve_step = 0.005;
+  bool write_csv = true;  ///< volume.csv, one row per cell (about 100 MB at 5 cm cells)
+};
+
+/// Cell centres filling the box [lo, hi] with cells of side at most `spacing` (every side
+/// divides the box evenly); `cell_volume` receives the volume of one cell.
+/// @throws std::invalid_argument for spacing <= 0 or an empty box.
+core::GridSpec cell_grid(const core::Vec3& lo, const core::Vec3& hi, double spacing,
+                         double* cell_volume);
+
+/// Volume of the cells whose point is feasible with error <= limit (each cell counts once).
+double limited_volume(const std::vector<PointRecord>& records, double cell_volume, double limit);
+
+/// V_L at one limit.
+struct LimitedVolume {
+  double limit = 0.0, V_L = 0.0, R_V = 0.0;
+  std::optional<std::pair<double, double>> z_range;  ///< lowest and highest cell centre in V_L
+};
+
+/// The column counted at the study spacing and at half of it.
+struct VolumeConvergence {
+  core::Vec3 box_min = core::Vec3::Zero(), box_max = core::Vec3::Zero();
+  std::vector<std::pair<double, double>> fractions;  ///< per limit: (spacing, half spacing)
+};
+
+struct VolumeSummary {
+  std::string configuration;
+  double V_T = 0.0, V_T_counted = 0.0, feasible_volume = 0.0;
+  core::Vec3 cell = core::Vec3::Zero();
+  std::array<int, 3> cells{};
+  StatusCounts counts;
+  std::vector<LimitedVolume> limits;
+  std::vector<std::pair<double, double>> curve;  ///< (limit, R_V)
+  std::optional<VolumeConvergence> convergence;
+};
+
+struct VolumeResult {
+  VolumeSummary summary;
+  core::GridSpec grid;
+  std::vector<PointRecord> records;  ///< grid order
+};
+
+/// @throws std::invalid_argument for a bad limit, spacing or curve, or a grid too large.
+void validate(const StudyContext& ctx, const VolumeSettings& settings);
+
+/// Evaluates the frame's cells (checkpointed as "volume") and the convergence column.
+VolumeResult compute_volume(const StudyContext& ctx, const VolumeSettings& settings);
+
+/// Stage-cache codec (defined with the writer).
+std::string encode(const VolumeSummary& summary);
+void decode(const std::string& text, VolumeSummary* summary);
+
+}  // namespace cdpr::studies

@@ -1,0 +1,63 @@
+#include "studies/workspace/workspace_output.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ostream.h>
+
+#include <filesystem>
+
+#include "studies/output/json_output.hpp"
+
+namespace cdpr::studies {
+
+namespace {
+
+double node_fraction(const Workspace& ws) {
+  return static_cast<double>(ws.counts.feasible()) / static_cast<double>(ws.counts.total());
+}
+
+}  // namespace
+
+nlohmann::json workspace_summary_json(const std::string& configuration, const Workspace& ws) {
+  return {{"study", "workspace"},
+          {"configuration", configuration},
+          {"grid", {{"n", ws.grid.n}, {"spacing", vec3_json(ws.grid.spacing)}}},
+          {"statuses", status_counts_json(ws.counts)},
+          {"feasible_node_fraction", node_fraction(ws)},
+          {"rw_max", box_json(ws.rw_max)},
+          {"note", "RW_max: the largest box, faces parallel to the frame, whose grid nodes are all feasible"}};
+}
+
+std::string encode(const Workspace& ws) {
+  return nlohmann::json{{"rw_max", box_json(ws.rw_max)},
+                        {"statuses", status_counts_json(ws.counts)},
+                        {"grid", {{"origin", vec3_json(ws.grid.origin)},
+                                  {"spacing", vec3_json(ws.grid.spacing)},
+                                  {"n", ws.grid.n}}}}
+      .dump();
+}
+
+void decode(const std::string& text, Workspace* ws) {
+  const nlohmann::json j = nlohmann::json::parse(text);
+  ws->rw_max = box_from_json(j["rw_max"]);
+  ws->counts = status_counts_from_json(j["statuses"]);
+  ws->grid.origin = vec3_from_json(j["grid"]["origin"]);
+  ws->grid.spacing = vec3_from_json(j["grid"]["spacing"]);
+  ws->grid.n = j["grid"]["n"].get<std::array<int, 3>>();
+}
+
+void write_workspace(const StudyContext& ctx, const Workspace& ws, const nlohmann::json& summary) {
+  std::filesystem::create_directories(ctx.out_dir);
+  write_json(ctx.out_dir + "/summary.json", summary);
+  if (!ctx.log) return;
+  if (ws.rw_max) {
+    const core::AxisBox& b = *ws.rw_max;
+    fmt::print(*ctx.log, "{} RW_max: [{:.3f}, {:.3f}] x [{:.3f}, {:.3f}] x [{:.3f}, {:.3f}] m, volume {:.3f} m^3 "
+                         "({:.1f} % of the grid nodes feasible)\n",
+               ctx.configuration(), b.min.x(), b.max.x(), b.min.y(), b.max.y(), b.min.z(), b.max.z(), b.volume(),
+               100 * node_fraction(ws));
+  } else {
+    fmt::print(*ctx.log, "{}: no feasible box\n", ctx.configuration());
+  }
+}
+
+}  // namespace cdpr::studies

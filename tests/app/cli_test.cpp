@@ -1,0 +1,162 @@
+// The `cdpr` command line driven in-process, like a user would.
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "app/run_cli.hpp"
+#include "tests/temp_dir.hpp"
+
+using Catch::Matchers::Contains;
+
+namespace {
+
+struct Run {
+  int code;
+  std::string out, err;
+};
+
+Run run_cdpr(const std::vector<std::string>& args) {
+  std::ostringstream out, err;
+  const int code = cdpr::app::run_cli(args, out, err);
+  return {code, out.str(), err.str()};
+}
+
+}  // namespace
+
+TEST_CASE("cdpr point --json follows the schema and MODEL.md §7", "[cli]") {
+  const Run run = run_cdpr({"point", "--robot", "cdpr4", "--joint", "sr", "--at", "0.5,-0.3,1.0",
+                        "--json"});
+  REQUIRE(run.code == 0);
+  const auto doc = nlohmann::json::parse(run.out);
+  CHECK(doc["feasible"] == true);
+  CHECK(doc["set"] == nlohmann::json::array({2, 3, 4}));
+  CHECK(doc["error"].get<double>() == Approx(0.112013).margin(1e-5));
+  CHECK(doc["p"][2].get<double>() == Approx(1.109810).margin(1e-5));
+  CHECK(doc["tensions"][0].get<double>() == Approx(2032.5).margin(0.5));
+  REQUIRE(doc["candidates"].size() == 2);
+  for (const auto& c : doc["candidates"]) {
+    for (const char* key : {"set", "status", "feasible", "p", "error", "tensions", "iterations"}) {
+      CHECK(c.contains(key));
+    }
+  }
+  CHECK(doc["p_des"] == nlohmann::json::array({0.5, -0.3, 1.0}));
+}
+
+TEST_CASE("cdpr point: negative coordinates as users type them", "[cli]") {
+  const Run spaced = run_cdpr({"point", "--at", "-1.2,0.5,2", "--json"});
+  const Run joined = run_cdpr({"point", "--at=-1.2,0.5,2", "--json"});
+  REQUIRE(spaced.code == 0);
+  REQUIRE(joined.code == 0);
+  CHECK(spaced.out == joined.out);
+  CHECK(nlohmann::json::parse(spaced.out)["p_des"][0] == -1.2);
+}
+
+TEST_CASE("cdpr point: no feasible set gives nulls, not a crash", "[cli]") {
+  const Run run = run_cdpr({"point", "--at", "0,-2.4,4.95", "--json"});
+  REQUIRE(run.code == 0);
+  const auto doc = nlohmann::json::parse(run.out);
+  CHECK(doc["feasible"] == false);
+  CHECK(doc["p"].is_null());
+  CHECK(doc["error"].is_null());
+  CHECK(doc["set"].is_null());
+}
+
+TEST_CASE("cdpr point: human-readable output names the set and error", "[cli]") {
+  const Run run = run_cdpr({"point", "--robot", "cdpr3", "--joint", "dr", "--at", "0.3,0.2,2.5"});
+  REQUIRE(run.code == 0);
+  CHECK_THAT(run.out, Contains("set            A123") && Contains("59.750 mm"));
+}
+
+TEST_CASE("cdpr: bad input is rejected with a clear message and a non-zero exit", "[cli]") {
+  struct Case {
+    std::vector<std::string> args;
+    std::string message;
+  };
+  const cdpr::test::TempDir dir;
+  const std::string file = dir.file("bad_robot.json");
+  const std::string out = dir.file("out");
+  std::ofstream(file) << "{ \"name\": \"x\", \"pulleys\": [[0,0,1]] ";
+  const std::vector<Case> cases = {
+      {{"point", "--at", "0,0,1", "--joint", "sr", "--h", "0.03", "--rp", "0.05"},
+       "lever arm h = 0.03 m must be at least the radius r_p = 0.05 m"},
+      {{"point", "--at", "0,0,1", "--rp", "0"}, "r_p = 0 must be finite and > 0"},
+      {{"point", "--at", "0,0,1", "--rp", "-0.01"}, "r_p = -0.01 must be finite and > 0"},
+      {{"point", "--at", "0,0,1", "--E", "0"}, "young_modulus = 0 must be finite and > 0"},
+      {{"point", "--at", "nan,0,1"}, "non-finite coordinate"},
+      {{"point", "--at", "0,0,7"}, "z = 7 m is outside the frame"},
+      {{"point", "--at", "9,0,1"}, "outside the top view"},
+      {{"point", "--at", "1,2"}, "must be 3 comma-separated numbers"},
+      {{"point", "--at", "1,2,3,4"}, "must be 3 comma-separated numbers"},
+      {{"point", "--at", "1,2,"}, "\"\" is not a number"},
+      {{"study", "doe", "--h", "0.12"}, "--h is not used here"},
+      {{"study", "section3", "--joint", "dr"}, "--joint is not used here"},
+      {{"study", "young", "--sr-star", "0.1x,0.03"}, "\"0.1x\" is not a number"},
+      {{"study", "young", "--dr-star", "0.1,0.03,9"}, "must be 2 comma-separated numbers"},
+      {{"study", "plane", "--z", "9", "--out", out}, "plane z = 9 m is outside the frame"},
+      {{"study", "plane", "--n", "100000000", "--out", out}, "plane grid 100000000 x 100000000 has 1e+16 points"},
+      {{"study", "plane", "--n", "1", "--out", out}, "--n = 1 must be at least 2"},
+      {{"study", "plane", "--n", "2.5", "--out", out}, "--n = 2.5 must be a whole number"},
+      {{"study", "plane", "--n", "1e12", "--out", out}, "--n = 1e12 must be at most 2147483647"},
+      {{"study", "doe", "--points", "0", "--out", out}, "--points = 0 must be at least 8"},
+      {{"study", "doe", "--points", "-3", "--out", out}, "--points = -3 must be at least 8"},
+      {{"study", "doe", "--rw-spacing", "0", "--out", out}, "--rw-spacing = 0 must be > 0"},
+      {{"study", "optimum", "--n-rp", "2", "--out", out}, "--n-rp = 2 must be at least 3"},
+      {{"study", "young", "--n-e", "1", "--out", out}, "--n-e = 1 must be at least 2"},
+      {{"study", "young", "--sr-star", "0.02,0.035", "--out", out}, "lever arm h = 0.02 m must be at least the radius"},
+      {{"study", "volume", "--cell", "abc", "--out", out}, "--cell \"abc\": \"abc\" is not a number"},
+      {{"study", "volume", "--limit", "0.05,-0.1", "--out", out}, "--limit = -0.1 must be at least 0"},
+      {{"study", "volume", "--cell", "0.0001", "--out", out}, "volume grid at 0.0001 m cells has"},
+      {{"study", "workspace", "--spacing", "-1", "--out", out}, "--spacing = -1 must be > 0"},
+      {{"study", "workspace", "--threads", "-1", "--out", out}, "--threads = -1 must be at least 0"},
+      {{"study", "workspace", "--max-memory", "0", "--out", out}, "--max-memory = 0 must be > 0"},
+      {{"study", "path", "--from", "0,0,9", "--out", out}, "point z = 9 m is outside the frame"},
+      {{"study", "path", "--spacing", "nan", "--out", out}, "--spacing = nan must be a finite number"},
+      {{"check", "--points", "5", "--out", out}, "--points = 5 must be at least 8"},
+      {{"point", "--at", "1,x,2"}, "\"x\" is not a number"},
+      {{"point", "--at", "0,0,1", "--robot", file}, "malformed JSON"},
+      {{"point", "--at", "0,0,1", "--robot", "nope.json"}, "cannot read robot file"},
+      {{"point", "--at", "0,0,1", "--joint", "ball"}, "joint \"ball\" is not one of"},
+      {{"point", "--at", "0,0,1", "--solver", "magic"}, "solver \"magic\" is not one of"},
+      {{"point", "--at", "0,0,1", "--frobnicate"}, "frobnicate"},
+      {{"point"}, "--at is required"},
+      {{"launch"}, "launch"},
+  };
+  for (const Case& c : cases) {
+    INFO("cdpr " << Catch::Detail::stringify(c.args));
+    const Run run = run_cdpr(c.args);
+    CHECK(run.code != 0);
+    CHECK_THAT(run.err + run.out, Contains(c.message));
+  }
+  // Refused before any work: nothing was written.
+  CHECK_FALSE(std::filesystem::exists(out));
+}
+
+TEST_CASE("cdpr bench solver --json reports the benchmark fields", "[cli]") {
+  const Run run =
+      run_cdpr({"bench", "solver", "--points", "5", "--min-seconds", "0.001", "--json"});
+  REQUIRE(run.code == 0);
+  const auto doc = nlohmann::json::parse(run.out);
+  for (const char* key : {"igm_e_ns", "solve_newton_ns", "solve_paper_ns", "newton_over_igm_e",
+                          "paper_over_newton", "threads", "points"}) {
+    CHECK(doc.contains(key));
+  }
+  CHECK(doc["max_pose_gap_m"].get<double>() < 2e-5);
+}
+
+TEST_CASE("cdpr study: each subcommand writes to its own default folder", "[cli]") {
+  const cdpr::test::TempDir dir;
+  const cdpr::test::WorkingDirectory in(dir.path());
+  const Run run = run_cdpr({"study", "path", "--quiet", "--spacing", "0.05"});
+  REQUIRE(run.code == 0);
+  CHECK(std::filesystem::exists("out/path/summary.json"));
+  CHECK(std::filesystem::exists("out/path/path.csv"));
+  CHECK_FALSE(std::filesystem::exists("out/path/.checkpoint"));
+  CHECK_THAT(run.out, Contains("wrote out/path"));
+  const Run workspace = run_cdpr({"study", "workspace", "--quiet", "--spacing", "0.5"});
+  REQUIRE(workspace.code == 0);
+  CHECK(std::filesystem::exists("out/workspace/summary.json"));
+  CHECK(std::filesystem::exists("out/path/summary.json"));  // the other study's folder is untouched
+}

@@ -1,0 +1,4 @@
+cdpr_add_test_suite(engine_tests
+  SOURCES
+    chunked_evaluation_test.cpp
+  LIBS cdpr::engine)

@@ -1,0 +1,72 @@
+// RW_max: the largest all-feasible box, against synthetic sets and a brute force.
+#include <catch2/catch.hpp>
+
+#include "core/random_points.hpp"
+#include "core/workspace.hpp"
+#include "studies/workspace/workspace_study.hpp"
+#include "tests/studies/study_test_context.hpp"
+#include "tests/temp_dir.hpp"
+
+using namespace cdpr;
+using Catch::Matchers::Contains;
+using core::Vec3;
+
+TEST_CASE("RW_max: the largest all-feasible box of a synthetic set", "[studies][workspace]") {
+  core::GridSpec grid = core::grid_over_box(Vec3(0, 0, 0), Vec3(1, 2, 3), 0.1);
+  REQUIRE(grid.n == std::array<int, 3>{11, 21, 31});
+  // Two overlapping boxes: [0.2,0.9]x[0.1,1.0]x[0,3] (1.89 m^3) and [0,1]x[0,2]x[1,2] (2 m^3).
+  std::vector<std::uint8_t> mask(grid.size());
+  for (std::size_t i = 0; i < grid.size(); ++i) {
+    const Vec3 p = grid.node(i);
+    const bool a = p.x() > 0.19 && p.x() < 0.91 && p.y() > 0.09 && p.y() < 1.01;
+    const bool b = p.z() > 0.99 && p.z() < 2.01;
+    mask[i] = a || b;
+  }
+  const auto box = core::largest_box(grid, mask);
+  REQUIRE(box);
+  const core::AxisBox found = core::to_axis_box(grid, *box);
+  CHECK(found.volume() == Approx(2.0));
+  CHECK((found.min - Vec3(0, 0, 1)).norm() < 1e-9);
+  CHECK((found.max - Vec3(1, 2, 2)).norm() < 1e-9);
+  std::fill(mask.begin(), mask.end(), 0);
+  CHECK_FALSE(core::largest_box(grid, mask));
+}
+
+TEST_CASE("RW_max: equals a brute-force search on random sets", "[studies][workspace]") {
+  core::GridSpec grid;
+  grid.n = {6, 5, 4};
+  grid.spacing = Vec3(0.3, 0.5, 0.7);
+  for (std::uint64_t seed = 0; seed < 30; ++seed) {
+    std::vector<std::uint8_t> mask(grid.size());
+    for (std::size_t i = 0; i < mask.size(); ++i) mask[i] = core::keyed_uniform(seed, i, 0) < 0.85;
+    double brute = 0.0;
+    for (int x0 = 0; x0 < 6; ++x0) for (int x1 = x0; x1 < 6; ++x1)
+    for (int y0 = 0; y0 < 5; ++y0) for (int y1 = y0; y1 < 5; ++y1)
+    for (int z0 = 0; z0 < 4; ++z0) for (int z1 = z0; z1 < 4; ++z1) {
+      bool all = true;
+      for (int i = x0; i <= x1 && all; ++i) for (int j = y0; j <= y1 && all; ++j)
+        for (int k = z0; k <= z1 && all; ++k) all = mask[grid.index(i, j, k)];
+      if (all) brute = std::max(brute, (x1 - x0) * 0.3 * (y1 - y0) * 0.5 * (z1 - z0) * 0.7);
+    }
+    const auto box = core::largest_box(grid, mask);
+    INFO("seed " << seed);
+    CHECK((box ? core::to_axis_box(grid, *box).volume() : 0.0) == Approx(brute));
+  }
+}
+
+TEST_CASE("Workspace study: a cached stage gives the same workspace, bad spacing refused", "[studies][workspace]") {
+  const test::TempDir dir;
+  studies::StudyContext ctx = test::study_context("cdpr4", core::Joint::kSR, dir.path().string());
+  ctx.stages = std::make_shared<engine::StageCache>(dir.file("stages.json"), false);
+  const studies::Workspace first = studies::compute_workspace(ctx, {0.5});
+  const studies::Workspace again = studies::compute_workspace(ctx, {0.5});  // from the cache
+  REQUIRE(first.rw_max);
+  REQUIRE(again.rw_max);
+  CHECK(first.rw_max->min == again.rw_max->min);
+  CHECK(first.rw_max->max == again.rw_max->max);
+  CHECK(first.counts.by_status == again.counts.by_status);
+  CHECK(first.grid.n == again.grid.n);
+  CHECK(first.counts.total() == first.grid.size());
+  CHECK_THROWS_WITH(studies::validate(ctx, {0.0}), Contains("--spacing = 0 m must be > 0"));
+  CHECK_THROWS_WITH(studies::validate(ctx, {1e-4}), Contains("workspace grid at 0.0001 m spacing has"));
+}
