@@ -56,7 +56,7 @@ std::string describe(const core::Robot& robot, const core::EvaluationOptions& op
   if (robot.pulley.joint != core::Joint::kNone) {
     pulley += fmt::format(" h = {:g} mm, r_p = {:g} mm", robot.pulley.lever_arm * 1e3,
                           robot.pulley.radius * 1e3);
-    if (robot.pulley.joint == core::Joint::kDR && options.model.exact_dr) pulley += " (exact)";
+    if (core::has_exact_equilibrium(robot.pulley.joint) && options.model.exact_dr) pulley += " (exact)";
   }
   return fmt::format("{} ({} cables), joint {}, E = {:g} GPa{}, M = {:g} kg, solver {}{}",
                      robot.name, robot.cable_count(), pulley, robot.cable.young_modulus / 1e9,

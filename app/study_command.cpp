@@ -11,6 +11,7 @@
 #include "app/study_registry.hpp"
 #include "engine/interruption.hpp"
 #include "engine/progress.hpp"
+#include "engine/stage_cache.hpp"
 
 namespace cdpr::app {
 

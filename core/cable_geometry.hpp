@@ -76,6 +76,75 @@ bool tangent_radial(const Vec2T<T>& v_HQ, double radius, double sign, Vec2T<T>* 
 /// Which outputs to build: the solver needs lengths and directions only.
 enum class GeometryOutputs { kAll, kLengths };
 
+namespace detail {
+
+/// The sheave of one cable in its pulley plane: centre H and the unit radial vectors of the
+/// tangent points D (towards P) and K (from C).
+template <typename T>
+struct PlaneSheave {
+  Vec2T<T> H, e_D, e_K;
+  /// Places the tangent points for the current H; false when P or C is inside the sheave.
+  bool tangents(const Vec2T<T>& P, const Vec2T<T>& Cp, double r) {
+    return tangent_radial<T>(P - H, r, +1.0, &e_D) && tangent_radial<T>(Cp - H, r, -1.0, &e_K);
+  }
+};
+
+/// The exact universal-joint equilibrium (MODEL.md §3): the fixed point
+/// H = h * unit(unit(C - K) + unit(P - D)); a contraction (the tangent points move far less
+/// than H), converged to round-off, which also converges Jet derivatives.
+/// Returns false when a tangent construction fails on the way.
+template <typename T>
+bool solve_exact_lever_arm(const Vec2T<T>& P, const Vec2T<T>& Cp, double h, double r, PlaneSheave<T>* sheave) {
+  constexpr int kMaxExactIterations = 100;
+  for (int it = 0; it < kMaxExactIterations; ++it) {
+    const Vec2T<T>& H = sheave->H;
+    const Vec2T<T> H_next = h * unit_2d<T>(unit_2d<T>(Cp - (H + r * sheave->e_K)) + unit_2d<T>(P - (H + r * sheave->e_D)));
+    const double change = std::hypot(value_of(H_next.x()) - value_of(H.x()), value_of(H_next.y()) - value_of(H.y()));
+    sheave->H = H_next;
+    if (!sheave->tangents(P, Cp, r)) return false;
+    if (change < 1e-15) break;
+  }
+  return true;
+}
+
+/// Lengths (eq. 5) and the 3-D points and direction of a cable from its plane sheave; u is
+/// the horizontal unit vector of the plane, A its origin.
+template <typename T, GeometryOutputs kOutputs>
+void finish_geometry(const Vec3& A, const Vec2T<T>& P, const Vec2T<T>& Cp, double r, const T& u_x, const T& u_y,
+                     const PlaneSheave<T>& sheave, bool centre_moves, CableGeometry<T>* g) {
+  using std::atan2;
+  using std::sqrt;
+  const Vec2T<T>& H = sheave.H;
+  const Vec2T<T>& e_D = sheave.e_D;
+  const Vec2T<T>& e_K = sheave.e_K;
+  // Wrap angle gamma = (theta_K - theta_D) mod 2 pi, in (0, 2 pi): the angle from e_D to e_K.
+  g->gamma = atan2(e_D.x() * e_K.y() - e_D.y() * e_K.x(), e_D.dot(e_K));
+  if (value_of(g->gamma) <= 0.0) g->gamma += T(2.0 * M_PI);
+
+  const Vec2T<T> D = H + r * e_D;
+  const Vec2T<T> K = H + r * e_K;
+  const Vec2T<T> v_DP = P - D;
+  g->l_E = sqrt(v_DP.squaredNorm());
+  g->l_d = sqrt((K - Cp).squaredNorm());
+  g->L_TE = g->l_E + g->l_d + g->gamma * r;
+
+  // Lift (s, z) to 3-D: X = A + s u + z e_z.
+  auto lift = [&](const Vec2T<T>& q) { return Vec3T<T>(A.x() + q.x() * u_x, A.y() + q.x() * u_y, A.z() + q.y()); };
+  g->H = lift(H);
+  g->D = lift(D);
+  g->K = lift(K);
+  g->u_E = Vec3T<T>(v_DP.x() * u_x, v_DP.x() * u_y, v_DP.y()) / g->l_E;
+
+  if constexpr (kOutputs == GeometryOutputs::kAll) {
+    g->alpha = atan2(-u_y, u_x);
+    g->beta = centre_moves ? atan2(H.y(), H.x()) : T(0.0);
+    g->theta = atan2(e_D.y(), e_D.x());
+    g->theta_K = atan2(e_K.y(), e_K.x());
+  }
+}
+
+}  // namespace detail
+
 /// IGM_E of cable (A, C) at platform position p, for the pulley design `pulley`.
 /// `exact_dr` selects the exact universal-joint equilibrium (MODEL.md §3): the lever arm
 /// bisects the actual cable directions K->C and D->P instead of the rays A->C and A->P.
@@ -84,12 +153,9 @@ enum class GeometryOutputs { kAll, kLengths };
 template <typename T, GeometryOutputs kOutputs = GeometryOutputs::kAll>
 CableGeometry<T> cable_geometry(const Vec3& A, const Vec3& C, const PulleyDesign& pulley,
                                 const Vec3T<T>& p, bool exact_dr = false) {
-  using std::atan2;
   using std::sqrt;
   CableGeometry<T> g;
-  const double h = effective_lever_arm(pulley);
   const double r = effective_radius(pulley);
-
   const Vec3T<T> p_AP = p - A.cast<T>();
   const T s_P = sqrt(p_AP.x() * p_AP.x() + p_AP.y() * p_AP.y());
   if (!(value_of(s_P) > 1e-12)) {
@@ -98,66 +164,18 @@ CableGeometry<T> cable_geometry(const Vec3& A, const Vec3& C, const PulleyDesign
   }
   const T u_x = p_AP.x() / s_P;
   const T u_y = p_AP.y() / s_P;
-
   const Vec2T<T> P(s_P, p_AP.z());
   const Vec2T<T> Cp(T(0.0), T(C.z() - A.z()));
 
-  Vec2T<T> H = pulley_centre<T>(pulley, P);
-
-  Vec2T<T> e_D, e_K;  // unit radial vectors of D and K
-  auto tangents = [&]() {
-    return detail::tangent_radial<T>(P - H, r, +1.0, &e_D) &&
-           detail::tangent_radial<T>(Cp - H, r, -1.0, &e_K);
-  };
-  if (!tangents()) {
+  detail::PlaneSheave<T> sheave;
+  sheave.H = pulley_centre<T>(pulley, P);
+  const bool exact = exact_dr && has_exact_equilibrium(pulley.joint);
+  if (!sheave.tangents(P, Cp, r) ||
+      (exact && !detail::solve_exact_lever_arm<T>(P, Cp, effective_lever_arm(pulley), r, &sheave))) {
     g.status = GeometryStatus::kInsideSheave;
     return g;
   }
-  if (exact_dr && has_exact_equilibrium(pulley.joint)) {
-    // Fixed point: H = h * unit(unit(C - K) + unit(P - D)); a contraction (the tangent points
-    // move far less than H), converged to round-off, which also converges Jet derivatives.
-    constexpr int kMaxExactIterations = 100;
-    for (int it = 0; it < kMaxExactIterations; ++it) {
-      const Vec2T<T> H_next =
-          h * detail::unit_2d<T>(detail::unit_2d<T>(Cp - (H + r * e_K)) +
-                                 detail::unit_2d<T>(P - (H + r * e_D)));
-      const double change = std::hypot(value_of(H_next.x()) - value_of(H.x()),
-                                       value_of(H_next.y()) - value_of(H.y()));
-      H = H_next;
-      if (!tangents()) {
-        g.status = GeometryStatus::kInsideSheave;
-        return g;
-      }
-      if (change < 1e-15) break;
-    }
-  }
-
-  // Wrap angle gamma = (theta_K - theta_D) mod 2 pi, in (0, 2 pi): the angle from e_D to e_K.
-  g.gamma = atan2(e_D.x() * e_K.y() - e_D.y() * e_K.x(), e_D.dot(e_K));
-  if (value_of(g.gamma) <= 0.0) g.gamma += T(2.0 * M_PI);
-
-  const Vec2T<T> D = H + r * e_D;
-  const Vec2T<T> K = H + r * e_K;
-  const Vec2T<T> v_DP = P - D;
-  g.l_E = sqrt(v_DP.squaredNorm());
-  g.l_d = sqrt((K - Cp).squaredNorm());
-  g.L_TE = g.l_E + g.l_d + g.gamma * r;
-
-  // Lift (s, z) to 3-D: X = A + s u + z e_z.
-  auto lift = [&](const Vec2T<T>& q) {
-    return Vec3T<T>(A.x() + q.x() * u_x, A.y() + q.x() * u_y, A.z() + q.y());
-  };
-  g.H = lift(H);
-  g.D = lift(D);
-  g.K = lift(K);
-  g.u_E = Vec3T<T>(v_DP.x() * u_x, v_DP.x() * u_y, v_DP.y()) / g.l_E;
-
-  if constexpr (kOutputs == GeometryOutputs::kAll) {
-    g.alpha = atan2(-u_y, u_x);
-    g.beta = centre_moves_in_plane(pulley.joint) ? atan2(H.y(), H.x()) : T(0.0);
-    g.theta = atan2(e_D.y(), e_D.x());
-    g.theta_K = atan2(e_K.y(), e_K.x());
-  }
+  detail::finish_geometry<T, kOutputs>(A, P, Cp, r, u_x, u_y, sheave, centre_moves_in_plane(pulley.joint), &g);
   return g;
 }
 

@@ -59,6 +59,30 @@ std::vector<Vec3> read_points(const json& value, const std::string& where) {
   return points;
 }
 
+CableSpec read_cable(const json& cable, const std::string& where) {
+  if (!cable.is_object()) throw std::invalid_argument(fmt::format("{} must be an object", where));
+  reject_unknown_keys(cable, where, {"young_modulus", "diameter", "max_tension"});
+  CableSpec spec;
+  spec.young_modulus = read_number(require_key(cable, "young_modulus", where), where + ".young_modulus");
+  spec.diameter = read_number(require_key(cable, "diameter", where), where + ".diameter");
+  spec.max_tension = read_number(require_key(cable, "max_tension", where), where + ".max_tension");
+  return spec;
+}
+
+PulleyDesign read_pulley(const json& pulley, const std::string& where) {
+  if (!pulley.is_object()) throw std::invalid_argument(fmt::format("{} must be an object", where));
+  reject_unknown_keys(pulley, where, {"joint", "lever_arm", "radius"});
+  const json& joint = require_key(pulley, "joint", where);
+  if (!joint.is_string()) {
+    throw std::invalid_argument(fmt::format("{}.joint must be a string, got {}", where, joint.dump()));
+  }
+  PulleyDesign design;
+  design.joint = parse_joint(joint.get<std::string>());
+  design.lever_arm = read_number(require_key(pulley, "lever_arm", where), where + ".lever_arm");
+  design.radius = read_number(require_key(pulley, "radius", where), where + ".radius");
+  return design;
+}
+
 }  // namespace
 
 Robot parse_robot_json(const std::string& text, const std::string& source) {
@@ -85,35 +109,8 @@ Robot parse_robot_json(const std::string& text, const std::string& source) {
       read_number(require_key(doc, "platform_mass", source), source + ": platform_mass");
   if (doc.contains("gravity")) robot.gravity = read_number(doc["gravity"], source + ": gravity");
 
-  const json& cable = require_key(doc, "cable", source);
-  const std::string cable_where = source + ": cable";
-  if (!cable.is_object()) {
-    throw std::invalid_argument(fmt::format("{} must be an object", cable_where));
-  }
-  reject_unknown_keys(cable, cable_where, {"young_modulus", "diameter", "max_tension"});
-  robot.cable.young_modulus = read_number(require_key(cable, "young_modulus", cable_where),
-                                          cable_where + ".young_modulus");
-  robot.cable.diameter =
-      read_number(require_key(cable, "diameter", cable_where), cable_where + ".diameter");
-  robot.cable.max_tension =
-      read_number(require_key(cable, "max_tension", cable_where), cable_where + ".max_tension");
-
-  const json& pulley = require_key(doc, "pulley", source);
-  const std::string pulley_where = source + ": pulley";
-  if (!pulley.is_object()) {
-    throw std::invalid_argument(fmt::format("{} must be an object", pulley_where));
-  }
-  reject_unknown_keys(pulley, pulley_where, {"joint", "lever_arm", "radius"});
-  const json& joint = require_key(pulley, "joint", pulley_where);
-  if (!joint.is_string()) {
-    throw std::invalid_argument(
-        fmt::format("{}.joint must be a string, got {}", pulley_where, joint.dump()));
-  }
-  robot.pulley.joint = parse_joint(joint.get<std::string>());
-  robot.pulley.lever_arm =
-      read_number(require_key(pulley, "lever_arm", pulley_where), pulley_where + ".lever_arm");
-  robot.pulley.radius =
-      read_number(require_key(pulley, "radius", pulley_where), pulley_where + ".radius");
+  robot.cable = read_cable(require_key(doc, "cable", source), source + ": cable");
+  robot.pulley = read_pulley(require_key(doc, "pulley", source), source + ": pulley");
 
   try {
     validate(robot);

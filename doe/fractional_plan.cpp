@@ -98,12 +98,7 @@ FactorialPlan make_runs(const std::vector<Factor>& factors, const std::vector<Ef
   return FactorialPlan(factors, std::move(levels));
 }
 
-// Checks factors and generators, fills the base factors and generator words, and
-// returns the runs.
-FactorialPlan parse_and_build(std::vector<Factor> factors,
-                              const std::vector<std::string>& generators,
-                              std::vector<std::size_t>& base,
-                              std::vector<SignedWord>& generator_words) {
+void require_two_level(const std::vector<Factor>& factors) {
   // An empty factor list and repeated names are rejected by FactorialPlan.
   if (factors.size() > kMaxTwoLevelFactors) {
     throw std::invalid_argument("two-level plan has " + std::to_string(factors.size()) +
@@ -117,10 +112,11 @@ FactorialPlan parse_and_build(std::vector<Factor> factors,
                                   " levels; a two-level plan needs exactly 2");
     }
   }
-  const std::size_t k = factors.size();
-  std::vector<EffectMask> rhs(k, 0);  // per factor: right-hand side of its generator
-  std::vector<int> signs(k, 1);       // per factor: sign of its generator
-  // First pass finds the generated factors, so that right-hand sides can be checked.
+}
+
+// The generated factor and the right-hand side text of every generator, in order.
+std::vector<std::pair<std::size_t, std::string>> split_generators(const std::vector<Factor>& factors,
+                                                                  const std::vector<std::string>& generators) {
   std::vector<std::pair<std::size_t, std::string>> sides;
   for (const std::string& generator : generators) {
     const std::string text = strip_spaces(generator);
@@ -139,37 +135,54 @@ FactorialPlan parse_and_build(std::vector<Factor> factors,
     }
     sides.emplace_back(lhs, text.substr(eq + 1));
   }
+  return sides;
+}
+
+// The right-hand side of `generator` as a signed word of base factors.
+SignedWord parse_right_side(std::string word, const std::vector<Factor>& factors, const std::vector<bool>& generated,
+                            const std::string& generator) {
+  int sign = 1;
+  if (word[0] == '-' || word[0] == '+') {
+    sign = word[0] == '-' ? -1 : 1;
+    word.erase(0, 1);
+  }
+  if (word.empty()) {
+    throw std::invalid_argument("generator '" + generator + "' must have the form 'D=ABC' or 'D=-ABC'");
+  }
+  EffectMask mask = 0;
+  for (const std::size_t i : parse_word(word, factors, generator)) {
+    if (generated[i]) {
+      throw std::invalid_argument("generator '" + generator + "' uses generated factor '" +
+                                  factors[i].name() + "' on its right-hand side");
+    }
+    if ((mask >> i) & 1U) {
+      throw std::invalid_argument("generator '" + generator + "' repeats factor '" + factors[i].name() + "'");
+    }
+    mask |= EffectMask{1} << i;
+  }
+  return {mask, sign};
+}
+
+// Checks factors and generators, fills the base factors and generator words, and
+// returns the runs.
+FactorialPlan parse_and_build(std::vector<Factor> factors,
+                              const std::vector<std::string>& generators,
+                              std::vector<std::size_t>& base,
+                              std::vector<SignedWord>& generator_words) {
+  require_two_level(factors);
+  const std::size_t k = factors.size();
+  std::vector<EffectMask> rhs(k, 0);  // per factor: right-hand side of its generator
+  std::vector<int> signs(k, 1);       // per factor: sign of its generator
+  // First pass finds the generated factors, so that right-hand sides can be checked.
+  const auto sides = split_generators(factors, generators);
   std::vector<bool> generated(k, false);
   for (const auto& side : sides) generated[side.first] = true;
-
   for (std::size_t g = 0; g < sides.size(); ++g) {
-    const std::string& generator = generators[g];
-    std::string word = sides[g].second;
-    int sign = 1;
-    if (word[0] == '-' || word[0] == '+') {
-      sign = word[0] == '-' ? -1 : 1;
-      word.erase(0, 1);
-    }
-    if (word.empty()) {
-      throw std::invalid_argument("generator '" + generator +
-                                  "' must have the form 'D=ABC' or 'D=-ABC'");
-    }
-    EffectMask mask = 0;
-    for (const std::size_t i : parse_word(word, factors, generator)) {
-      if (generated[i]) {
-        throw std::invalid_argument("generator '" + generator + "' uses generated factor '" +
-                                    factors[i].name() + "' on its right-hand side");
-      }
-      if ((mask >> i) & 1U) {
-        throw std::invalid_argument("generator '" + generator + "' repeats factor '" +
-                                    factors[i].name() + "'");
-      }
-      mask |= EffectMask{1} << i;
-    }
+    const SignedWord right = parse_right_side(sides[g].second, factors, generated, generators[g]);
     const std::size_t lhs = sides[g].first;
-    rhs[lhs] = mask;
-    signs[lhs] = sign;
-    generator_words.push_back({mask | (EffectMask{1} << lhs), sign});
+    rhs[lhs] = right.mask;
+    signs[lhs] = right.sign;
+    generator_words.push_back({right.mask | (EffectMask{1} << lhs), right.sign});
   }
   for (std::size_t i = 0; i < k; ++i) {
     if (!generated[i]) base.push_back(i);

@@ -69,9 +69,11 @@ GridOptimum constrained_optimum(const Map2D& map, const CellPredicate& field) {
   return best;
 }
 
-SegmentMinimum minimize_on_segment(const std::function<double(double, double)>& response,
-                                   const Eigen::Vector2d& start, const Eigen::Vector2d& end,
-                                   const CellPredicate& field, const LineSearchOptions& options) {
+namespace {
+
+// @throws std::invalid_argument for an empty response, a degenerate segment or bad options.
+void check_segment(const std::function<double(double, double)>& response, const Eigen::Vector2d& start,
+                   const Eigen::Vector2d& end, const LineSearchOptions& options) {
   if (!response) throw std::invalid_argument("minimize_on_segment: the response function is empty");
   if (!start.allFinite() || !end.allFinite()) {
     throw std::invalid_argument("minimize_on_segment: segment (" + detail::format(start.x()) +
@@ -79,8 +81,7 @@ SegmentMinimum minimize_on_segment(const std::function<double(double, double)>& 
                                 detail::format(end.x()) + ", " + detail::format(end.y()) +
                                 ") must have finite coordinates");
   }
-  const double length = (end - start).norm();
-  if (!(length > 0.0)) {
+  if (!((end - start).norm() > 0.0)) {
     throw std::invalid_argument("minimize_on_segment: segment from (" +
                                 detail::format(start.x()) + ", " + detail::format(start.y()) +
                                 ") to itself has zero length");
@@ -96,6 +97,16 @@ SegmentMinimum minimize_on_segment(const std::function<double(double, double)>& 
                                 std::to_string(options.golden.max_iterations) +
                                 " at least 1");
   }
+}
+
+}  // namespace
+
+SegmentMinimum minimize_on_segment(const std::function<double(double, double)>& response,
+                                   const Eigen::Vector2d& start, const Eigen::Vector2d& end,
+                                   const CellPredicate& field, const LineSearchOptions& options) {
+  check_segment(response, start, end, options);
+  const double length = (end - start).norm();
+  const double tolerance = options.golden.tolerance;
   const Eigen::Vector2d direction = (end - start) / length;
   auto point = [&](double s) -> Eigen::Vector2d { return start + s * direction; };
   auto feasible = [&](double s) {

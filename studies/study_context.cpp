@@ -6,6 +6,7 @@
 #include <chrono>
 #include <filesystem>
 
+#include "engine/stage_cache.hpp"
 #include "studies/evaluation/evaluate_points.hpp"
 
 namespace cdpr::studies {
@@ -44,6 +45,14 @@ std::string StudyContext::stage_key(const std::string& extra) const {
 
 std::string StudyContext::configuration() const {
   return robot.name + "_" + core::to_string(robot.pulley.joint);
+}
+
+std::optional<std::string> StudyContext::find_stage(const std::string& name, const std::string& key) const {
+  return stages ? stages->find(name, key) : std::nullopt;
+}
+
+void StudyContext::store_stage(const std::string& name, const std::string& key, const std::string& result) const {
+  if (stages) stages->store(name, key, result);
 }
 
 void StudyContext::require_memory(const std::string& what, double points) const {

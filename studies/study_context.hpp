@@ -3,6 +3,7 @@
 // and the stage cache of the whole command.
 
 #include <memory>
+#include <optional>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -11,8 +12,11 @@
 #include "engine/engine_options.hpp"
 #include "engine/interruption.hpp"
 #include "engine/memory_budget.hpp"
-#include "engine/stage_cache.hpp"
 #include "studies/evaluation/point_record.hpp"
+
+namespace cdpr::engine {
+class StageCache;
+}  // namespace cdpr::engine
 
 namespace cdpr::studies {
 
@@ -52,17 +56,19 @@ struct StudyContext {
   Result stage(const std::string& name, const std::string& extra_key, Compute compute) const {
     const std::string key = stage_key(extra_key);
     Result result;
-    if (stages) {
-      if (auto cached = stages->find(name, key)) {
-        decode(*cached, &result);
-        return result;
-      }
+    if (const std::optional<std::string> cached = find_stage(name, key)) {
+      decode(*cached, &result);
+      return result;
     }
     result = compute();
-    if (stages) stages->store(name, key, encode(result));
+    store_stage(name, key, encode(result));
     engine::throw_if_interrupted();  // after the stage is stored: --resume starts with the next one
     return result;
   }
+
+ private:
+  std::optional<std::string> find_stage(const std::string& name, const std::string& key) const;
+  void store_stage(const std::string& name, const std::string& key, const std::string& result) const;
 };
 
 }  // namespace cdpr::studies

@@ -15,3 +15,6 @@ foreach(folder core doe sensitivity engine studies paper app)
     add_subdirectory(${folder})
   endif()
 endforeach()
+
+# The rooms of the code base include only what they may (docs/architecture.md).
+add_test(NAME layout_rooms COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_layout.sh)

@@ -3,6 +3,7 @@
 
 #include "core/random_points.hpp"
 #include "core/workspace.hpp"
+#include "engine/stage_cache.hpp"
 #include "studies/workspace/workspace_study.hpp"
 #include "tests/studies/study_test_context.hpp"
 #include "tests/temp_dir.hpp"
