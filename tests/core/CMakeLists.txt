@@ -1,6 +1,7 @@
 cdpr_add_test_suite(core_tests
   SOURCES
     cable_geometry_test.cpp
+    pulley_test.cpp
     degm_solver_test.cpp
     derivatives_test.cpp
     reference_model_test.cpp
