@@ -9,6 +9,7 @@
 
 #include "core/random_points.hpp"
 #include "app/model_flags.hpp"
+#include "app/study_options.hpp"
 
 namespace cdpr::app {
 
@@ -17,10 +18,14 @@ namespace {
 struct BenchFlags {
   ModelFlags model;
   int points = 2000;
-  std::uint64_t seed = 1;
+  std::size_t seed = 1;
   double min_seconds = 0.5;
   bool json = false;
+  StudyOptions options;  ///< the numbers above, checked before any work
 };
+
+/// Longest time per measurement accepted, s.
+constexpr double kMaxMeasurementSeconds = 60.0;
 
 struct Case {
   core::DegmProblem problem;
@@ -136,9 +141,6 @@ void print_text(std::ostream& out, const BenchFlags& flags, std::size_t cases, c
 }
 
 int run_bench(const BenchFlags& flags, std::ostream& out) {
-  if (flags.points < 1) {
-    throw std::invalid_argument(fmt::format("--points = {} must be at least 1", flags.points));
-  }
   const core::Robot robot = flags.model.robot_model();
   const core::EvaluationOptions options = flags.model.evaluation_options();
   const std::vector<Case> cases = feasible_cases(robot, options, flags);
@@ -165,12 +167,16 @@ std::function<int(std::ostream& out)> add_bench_command(CLI::App& app) {
   CLI::App* solver = bench->add_subcommand(
       "solver", "time of one IGM_E evaluation and one DEGM_E solve with each solver");
   flags->model.add_to(*solver);
-  solver->add_option("--points", flags->points, "random workspace points")->capture_default_str();
-  solver->add_option("--seed", flags->seed, "seed of the random points")->capture_default_str();
-  solver->add_option("--min-seconds", flags->min_seconds, "minimum time per measurement")
-      ->capture_default_str();
+  flags->options.add(*solver, {studies::StudyOption::within("--points", "random workspace points", &flags->points, 1),
+                               studies::StudyOption::within("--seed", "seed of the random points", &flags->seed, 0),
+                               studies::StudyOption::above("--min-seconds", "minimum time per measurement, s",
+                                                           &flags->min_seconds, 0.0, kMaxMeasurementSeconds)});
   solver->add_flag("--json", flags->json, "machine-readable output");
-  return [flags, solver](std::ostream& out) { return *solver ? run_bench(*flags, out) : -1; };
+  return [flags, solver](std::ostream& out) {
+    if (!*solver) return -1;
+    flags->options.apply(*solver);
+    return run_bench(*flags, out);
+  };
 }
 
 }  // namespace cdpr::app

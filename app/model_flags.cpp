@@ -8,7 +8,7 @@
 
 namespace cdpr::app {
 
-void ModelFlags::add_to(CLI::App& app) {
+void ModelFlags::add_to(CLI::App& app, const std::vector<std::string>& hidden) {
   app.add_option("--robot", robot, "cdpr3, cdpr4 or a robot file (JSON)")->capture_default_str();
   app.add_option("--joint", joint, "pulley joint: none, sr or dr (default: the robot's)");
   app.add_option("--h", lever_arm, "pulley lever arm h, m (default 0.1)");
@@ -21,6 +21,7 @@ void ModelFlags::add_to(CLI::App& app) {
   app.add_flag("--exact-dr", exact_dr,
                "exact universal-joint equilibrium (lever arm bisects the cable directions)");
   app.add_flag("--rigid", rigid, "rigid cables (no elasticity): the DGM_E alone");
+  for (const std::string& flag : hidden) app.get_option(flag)->group("");
 }
 
 core::Robot ModelFlags::robot_model() const {

@@ -24,8 +24,9 @@ struct ModelFlags {
   bool exact_dr = false;
   bool rigid = false;
 
-  /// Registers the flags on a (sub)command.
-  void add_to(CLI::App& app);
+  /// Registers the flags on a (sub)command; those in `hidden` (set by the command itself)
+  /// are left out of --help but still recognised, so that they can be refused by name.
+  void add_to(CLI::App& app, const std::vector<std::string>& hidden = {});
   /// The robot with every override applied, validated. @throws std::invalid_argument.
   core::Robot robot_model() const;
   core::EvaluationOptions evaluation_options() const;

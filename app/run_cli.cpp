@@ -1,6 +1,10 @@
 #include "app/run_cli.hpp"
 
 #include <CLI/CLI.hpp>
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <sstream>
 #include <cctype>
 #include <functional>
 #include <stdexcept>
@@ -34,6 +38,44 @@ std::vector<std::string> join_negative_values(const std::vector<std::string>& ar
   return joined;
 }
 
+namespace {
+
+// The first word of `args` that should name a subcommand of the command before it and does
+// not, with the names it could be; empty when every such word is known.
+std::string unknown_command(const CLI::App& app, const std::vector<std::string>& args) {
+  const CLI::App* current = &app;
+  std::string path = "cdpr";
+  for (const std::string& word : args) {
+    const std::vector<const CLI::App*> subs = current->get_subcommands({});
+    if (subs.empty() || word.empty() || word[0] == '-') break;
+    const CLI::App* next = nullptr;
+    std::string known;
+    for (const CLI::App* sub : subs) {
+      known += (known.empty() ? "" : ", ") + sub->get_name();
+      if (sub->get_name() == word) next = sub;
+    }
+    if (!next) {
+      return fmt::format("unknown command \"{}\" for {} (expected one of: {}; see {} --help)", word, path, known, path);
+    }
+    current = next;
+    path += " " + word;
+  }
+  return "";
+}
+
+// CLI11 names extra arguments in the reversed order it was given them: put them back.
+std::string in_typed_order(const std::string& message) {
+  const std::size_t colon = message.find(": ");
+  if (colon == std::string::npos) return message;
+  std::vector<std::string> words;
+  std::istringstream list(message.substr(colon + 2));
+  for (std::string w; list >> w;) words.push_back(w);
+  std::reverse(words.begin(), words.end());
+  return fmt::format("unexpected arguments: {} (see --help)", fmt::join(words, " "));
+}
+
+}  // namespace
+
 int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
   CLI::App app{"cdpr: pose errors of cable-driven parallel robots with pulleys and elastic "
                "cables (extended elasto-geometric model, design of experiments, sensitivity)",
@@ -44,23 +86,17 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   commands.push_back(add_bench_command(app));
   commands.push_back(add_study_commands(app));
 
-  if (!args.empty() && !args.front().empty() && args.front()[0] != '-') {
-    std::string known;
-    for (const CLI::App* sub : app.get_subcommands({})) {
-      known += (known.empty() ? "" : ", ") + sub->get_name();
-    }
-    bool found = false;
-    for (const CLI::App* sub : app.get_subcommands({})) found |= sub->get_name() == args.front();
-    if (!found) {
-      err << "error: unknown command \"" << args.front() << "\" (expected one of: " << known
-          << "; see cdpr --help)\n";
-      return 2;
-    }
+  if (const std::string unknown = unknown_command(app, args); !unknown.empty()) {
+    err << "error: " << unknown << '\n';
+    return 2;
   }
   std::vector<std::string> reversed = join_negative_values(args);
   std::reverse(reversed.begin(), reversed.end());  // CLI11 takes them last-first
   try {
     app.parse(reversed);
+  } catch (const CLI::ExtrasError& e) {
+    err << "error: " << in_typed_order(e.what()) << '\n';
+    return e.get_exit_code();
   } catch (const CLI::ParseError& e) {
     return app.exit(e, out, err);
   }

@@ -3,6 +3,9 @@
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
+#include <fmt/ranges.h>
+
+#include <algorithm>
 #include <filesystem>
 #include <memory>
 
@@ -16,6 +19,10 @@
 namespace cdpr::app {
 
 namespace {
+
+/// Largest --max-memory accepted, GiB: beyond any machine this runs on, so that a typo
+/// cannot disable the check.
+constexpr double kMaxMemoryGiB = 1024.0;
 
 struct EngineFlags {
   std::string out;
@@ -45,17 +52,25 @@ void add_engine_flags(StudyCommand& c) {
   c.options.add(cmd, {studies::StudyOption::within("--threads", "worker threads (0: all cores)", &c.engine.threads, 0,
                                                    engine::kMaxThreads),
                       studies::StudyOption::above("--max-memory", "largest point set a study may hold, GiB",
-                                                  &c.engine.max_memory_gib, 0.0)});
+                                                  &c.engine.max_memory_gib, 0.0, kMaxMemoryGiB)});
+}
+
+std::string command_name(const StudyCommand& c) {
+  return (c.study->top_level() ? "" : "study ") + c.study->name();
 }
 
 // The studies that set the robot or its pulleys themselves refuse those flags rather than
-// accept and ignore them.
-void refuse_fixed_flags(const StudyCommand& c) {
+// accept and ignore them, and say which commands take them.
+void refuse_fixed_flags(const StudyCommand& c, const std::vector<StudyCommand>& all) {
   for (const std::string& flag : c.study->fixed_model_flags()) {
     if (c.command->count(flag) == 0) continue;
-    throw std::invalid_argument(fmt::format(
-        "cdpr {}{}: {} is not used here ({}); it applies to point, path, plane, volume and workspace",
-        c.study->top_level() ? "" : "study ", c.study->name(), flag, c.study->fixed_reason()));
+    std::vector<std::string> taking = {"point", "bench solver"};
+    for (const StudyCommand& other : all) {
+      const auto& fixed = other.study->fixed_model_flags();
+      if (std::find(fixed.begin(), fixed.end(), flag) == fixed.end()) taking.push_back(command_name(other));
+    }
+    throw std::invalid_argument(fmt::format("cdpr {}: {} is not used here ({}); it applies to {}", command_name(c), flag,
+                                            c.study->fixed_reason(), fmt::join(taking, ", ")));
   }
 }
 
@@ -75,8 +90,8 @@ studies::StudyContext context(const StudyCommand& c, std::ostream& out) {
   return ctx;
 }
 
-int run_study(StudyCommand& c, std::ostream& out) {
-  refuse_fixed_flags(c);
+int run_study(StudyCommand& c, const std::vector<StudyCommand>& all, std::ostream& out) {
+  refuse_fixed_flags(c, all);
   c.options.apply(*c.command);
   const studies::StudyContext ctx = context(c, out);
   c.study->validate(ctx);  // every bad value is refused here, before any work
@@ -100,13 +115,13 @@ std::function<int(std::ostream& out)> add_study_commands(CLI::App& app) {
     c.study = std::move(all[i]);
     CLI::App& parent = c.study->top_level() ? app : *study;
     c.command = parent.add_subcommand(c.study->name(), c.study->description());
-    c.model.add_to(*c.command);
+    c.model.add_to(*c.command, c.study->fixed_model_flags());
     add_engine_flags(c);
     c.options.add(*c.command, c.study->options());
   }
   return [commands](std::ostream& out) -> int {
     for (StudyCommand& c : *commands) {
-      if (*c.command) return run_study(c, out);
+      if (*c.command) return run_study(c, *commands, out);
     }
     return -1;
   };

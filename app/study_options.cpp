@@ -38,39 +38,15 @@ bool integral_target(const StudyOption::Target& target) {
   return !std::holds_alternative<double*>(target) && !std::holds_alternative<std::vector<double>*>(target);
 }
 
-// The largest value the target's type holds (a count past it would wrap).
-double type_max(const StudyOption::Target& target) {
-  return std::visit(
-      [](auto* p) -> double {
-        using T = std::remove_pointer_t<decltype(p)>;
-        if constexpr (std::is_integral_v<T> && !std::is_same_v<T, bool>) return static_cast<double>(std::numeric_limits<T>::max());
-        return std::numeric_limits<double>::infinity();
-      },
-      target);
+// " (> 0)", " (>= 8)", " (0 to 4096)": the limits for --help.
+std::string limits_text(const StudyOption& option) {
+  const bool low = std::isfinite(option.min), high = std::isfinite(option.max);
+  if (low && high && option.exclusive_min) return fmt::format(" (> {:g}, <= {:g})", option.min, option.max);
+  if (low && high) return fmt::format(" ({:g} to {:g})", option.min, option.max);
+  if (low) return fmt::format(" ({} {:g})", option.exclusive_min ? ">" : ">=", option.min);
+  if (high) return fmt::format(" (<= {:g})", option.max);
+  return "";
 }
-
-double parse_checked(const StudyOption& option, const std::string& text) {
-  const double value = studies::parse_number(text, option.flag);
-  if (integral_target(option.target) && value != std::floor(value)) {
-    throw std::invalid_argument(fmt::format("{} = {} must be a whole number", option.flag, text));
-  }
-  check_limits(option, value, text);
-  if (value > type_max(option.target)) {
-    throw std::invalid_argument(fmt::format("{} = {} must be at most {:.0f}", option.flag, text, type_max(option.target)));
-  }
-  return value;
-}
-
-void store(const StudyOption::Target& target, double value) {
-  std::visit(
-      [value](auto* p) {
-        using T = std::remove_pointer_t<decltype(p)>;
-        if constexpr (std::is_arithmetic_v<T> && !std::is_same_v<T, bool>) *p = static_cast<T>(value);
-      },
-      target);
-}
-
-}  // namespace
 
 void check_limits(const StudyOption& option, double value, const std::string& text) {
   if (!std::isfinite(value)) {
@@ -87,6 +63,46 @@ void check_limits(const StudyOption& option, double value, const std::string& te
   }
 }
 
+// The largest value the target's type holds (a count past it would wrap), and its text.
+std::pair<double, std::string> type_max(const StudyOption::Target& target) {
+  return std::visit(
+      [](auto* p) -> std::pair<double, std::string> {
+        using T = std::remove_pointer_t<decltype(p)>;
+        // 2^digits - 1 is not a double for 64-bit types: refuse from 2^digits on.
+        if constexpr (std::is_integral_v<T> && !std::is_same_v<T, bool>) {
+          return {std::nextafter(std::ldexp(1.0, std::numeric_limits<T>::digits), 0.0),
+                  std::to_string(std::numeric_limits<T>::max())};
+        }
+        return {std::numeric_limits<double>::infinity(), "inf"};
+      },
+      target);
+}
+
+double parse_checked(const StudyOption& option, const std::string& text) {
+  const double value = studies::parse_number(text, option.flag);
+  if (integral_target(option.target) && value != std::floor(value)) {
+    throw std::invalid_argument(fmt::format("{} = {} must be a whole number", option.flag, text));
+  }
+  check_limits(option, value, text);
+  const auto [largest, largest_text] = type_max(option.target);
+  if (value > largest) {
+    throw std::invalid_argument(fmt::format("{} = {} must be at most {}", option.flag, text, largest_text));
+  }
+  return value;
+}
+
+void store(const StudyOption::Target& target, double value) {
+  std::visit(
+      [value](auto* p) {
+        using T = std::remove_pointer_t<decltype(p)>;
+        if constexpr (std::is_arithmetic_v<T> && !std::is_same_v<T, bool>) *p = static_cast<T>(value);
+      },
+      target);
+}
+
+}  // namespace
+
+
 void StudyOptions::add(CLI::App& command, const std::vector<StudyOption>& options) {
   for (const StudyOption& option : options) {
     if (auto* flag = std::get_if<bool*>(&option.target)) {
@@ -95,12 +111,16 @@ void StudyOptions::add(CLI::App& command, const std::vector<StudyOption>& option
       command.add_option(option.flag, **text, option.help);
     } else if (std::holds_alternative<std::vector<double>*>(option.target)) {
       lists_.emplace_back();
-      command.add_option(option.flag, lists_.back(), option.help + " (default " + default_text(option.target) + ")")
-          ->delimiter(',');
+      command.add_option(option.flag, lists_.back(), option.help + limits_text(option) + " (default " +
+                                                        default_text(option.target) + ")")
+          ->delimiter(',')
+          ->type_name("FLOAT,...");
       pending_.push_back({option, nullptr, &lists_.back()});
     } else {
       texts_.emplace_back();
-      command.add_option(option.flag, texts_.back(), option.help)->default_str(default_text(option.target));
+      command.add_option(option.flag, texts_.back(), option.help + limits_text(option))
+          ->default_str(default_text(option.target))
+          ->type_name(integral_target(option.target) ? "INT" : "FLOAT");
       pending_.push_back({option, &texts_.back(), nullptr});
     }
   }

@@ -31,7 +31,4 @@ class StudyOptions {
   std::vector<Pending> pending_;
 };
 
-/// @throws std::invalid_argument when `value` (typed as `text`) breaks the option's limits.
-void check_limits(const studies::StudyOption& option, double value, const std::string& text);
-
 }  // namespace cdpr::app

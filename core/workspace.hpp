@@ -1,6 +1,5 @@
 #pragma once
-// Workspaces on a regular grid (MODEL.md §6): the feasible set and RW_max, the largest box
-// with faces parallel to the frame whose grid nodes are all feasible. No symmetry assumed.
+// Regular grids of desired poses and axis-aligned boxes (MODEL.md §6).
 
 #include <array>
 #include <cstdint>
@@ -39,19 +38,5 @@ struct AxisBox {
 
 /// Intersection of boxes (empty boxes have zero volume: max clamped to min).
 AxisBox intersect(const AxisBox& a, const AxisBox& b);
-
-/// Inclusive node ranges of a box in a grid.
-struct GridBox {
-  std::array<int, 3> lo{}, hi{};
-};
-
-/// The box of nodes, all flagged in `mask` (size grid.size()), of largest volume
-/// prod_k (hi_k - lo_k) spacing_k; nothing when no two nodes on every axis span a box.
-/// For each pair of layers z0 <= z1 the layers in between are AND-ed and the largest
-/// rectangle of the 2-D mask found with the histogram-and-stack method: O(nz^2 nx ny).
-std::optional<GridBox> largest_box(const GridSpec& grid, const std::vector<std::uint8_t>& mask);
-
-/// The box spanned by a GridBox, in metres.
-AxisBox to_axis_box(const GridSpec& grid, const GridBox& box);
 
 }  // namespace cdpr::core

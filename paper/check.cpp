@@ -7,18 +7,35 @@
 #include <algorithm>
 
 #include "paper/claims.hpp"
+#include "paper/paper_plan.hpp"
 #include "paper/paper_study.hpp"
 
 namespace cdpr::paper {
 
 namespace {
 
-const std::vector<std::string> kEffectLabels = {"J", "h", "r_p", "J:h", "J:r_p", "h:r_p", "J:h:r_p"};
-
 OptimumSettings check_optimum_settings(const CheckSettings& settings) {
   OptimumSettings optimum = optimum_settings({settings.points, settings.rw_spacing});
   optimum.n_rp = optimum.n_h = settings.n_map;
   return optimum;
+}
+
+// The pulleys of the E sweep: Table 3's before the optimum is known (for validation), then
+// the optima found.
+struct Table3Pulleys {};
+
+YoungSettings check_young_settings(const CheckSettings& settings, Table3Pulleys) {
+  YoungSettings young;
+  young.points = settings.points;
+  young.rw_spacing = settings.rw_spacing;
+  young.n_e = settings.n_e;
+  return young;
+}
+
+YoungSettings check_young_settings(const CheckSettings& settings, const OptimumResult& optimum) {
+  YoungSettings young = young_settings({settings.points, settings.rw_spacing}, optimum);
+  young.n_e = settings.n_e;
+  return young;
 }
 
 void print_claims(std::ostream& out, const std::vector<TestedClaim>& claims, std::size_t* passed, std::size_t* failed) {
@@ -43,24 +60,20 @@ void print_not_asserted(std::ostream& out, const std::vector<TestedClaim>& claim
 }  // namespace
 
 void validate(const studies::StudyContext& ctx, const CheckSettings& settings) {
-  if (!settings.flip_effect.empty() &&
-      std::find(kEffectLabels.begin(), kEffectLabels.end(), settings.flip_effect) == kEffectLabels.end()) {
+  const std::vector<std::string> labels = plan_effect_labels();
+  if (!settings.flip_effect.empty() && std::find(labels.begin(), labels.end(), settings.flip_effect) == labels.end()) {
     throw std::invalid_argument(fmt::format("--flip-effect \"{}\" is not an effect of the plan (one of {})",
-                                            settings.flip_effect, fmt::join(kEffectLabels, ", ")));
+                                            settings.flip_effect, fmt::join(labels, ", ")));
   }
   validate(ctx, check_optimum_settings(settings));
-  YoungSettings young;
-  young.n_e = settings.n_e;
-  validate(ctx, young);
+  validate(ctx, check_young_settings(settings, Table3Pulleys{}));
 }
 
 bool run_check(const studies::StudyContext& ctx, const CheckSettings& settings, std::ostream& out) {
   validate(ctx, settings);
   DoeResult doe = run_and_write_doe(ctx.in(ctx.out_dir + "/doe"), {settings.points, settings.rw_spacing});
   const OptimumResult optimum = run_and_write_optimum(ctx.in(ctx.out_dir + "/optimum"), check_optimum_settings(settings));
-  YoungSettings young_at = young_settings({settings.points, settings.rw_spacing}, optimum);
-  young_at.n_e = settings.n_e;
-  const YoungResult young = run_and_write_young(ctx.in(ctx.out_dir + "/young"), young_at);
+  const YoungResult young = run_and_write_young(ctx.in(ctx.out_dir + "/young"), check_young_settings(settings, optimum));
   if (!settings.flip_effect.empty()) flip_effect(settings.flip_effect, &doe);
 
   const PaperResults results{nullptr, &doe, &optimum, &young};

@@ -14,14 +14,6 @@ namespace {
 
 using Outcomes = std::vector<ClaimOutcome>;
 
-double top_view_distance(const core::Vec3& a, const Eigen::Vector2d& p) { return std::hypot(a.x() - p.x(), a.y() - p.y()); }
-
-double nearest_corner(const core::Robot& robot, const Eigen::Vector2d& p) {
-  double d = 1e9;
-  for (const core::Vec3& a : robot.pulleys) d = std::min(d, top_view_distance(a, p));
-  return d;
-}
-
 // Fig. 12: where the plane's minimum and maximum lie. `centre_is_min`: SR (smallest error at
 // the centre, largest towards the corners); otherwise CDPR4_DR (the reverse).
 Outcomes plane_ordering(const PaperResults& r, const std::string& preset, core::Joint joint, bool centre_is_min) {
@@ -30,11 +22,12 @@ Outcomes plane_ordering(const PaperResults& r, const std::string& preset, core::
   const studies::PlaneSummary& p = c->plane;
   if (!p.corner_error || !p.centre_error) {
     return {{c->name + ": orderings of Fig. 12", false,
-             "not evaluated: no feasible node near the centre or within 0.75 m of a corner"}};
+             fmt::format("not evaluated: no feasible node near the centre or within {:g} m of a corner",
+                         studies::kCornerRadius)}};
   }
   const Eigen::Vector2d& at_centre = centre_is_min ? p.min_at : p.max_at;
   const Eigen::Vector2d& at_corner = centre_is_min ? p.max_at : p.min_at;
-  const double to_centre = at_centre.norm(), corner_to_corner = nearest_corner(c->robot, at_corner);
+  const double to_centre = at_centre.norm(), corner_to_corner = studies::distance_to_nearest_pulley(c->robot, at_corner);
   const double centre = *p.centre_error, corner = *p.corner_error;
   const bool corners_right = centre_is_min ? corner > centre : corner < centre;
   const bool holds = to_centre < 1.0 && corner_to_corner < at_corner.norm() && corners_right;

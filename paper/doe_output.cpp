@@ -34,8 +34,10 @@ nlohmann::json doe_summary_json(const DoeResult& result, const std::vector<Teste
   const PaperTable& paper = table();
   summary["paper"] = {
       {"rw_c_volume", beside_paper(result.runs.rw_c.volume(), paper.rw_c_volume, "paper §4.2.1")},
-      {"test_1_index", beside_paper(result.test(1).index, paper.test_1_index, "paper Fig. 15 (about 0.05 m)")},
-      {"test_7_index", beside_paper(result.test(7).index, paper.test_7_index, "paper Fig. 15 (about 0.29 m)")},
+      {"test_1_index", beside_paper(result.test(1).index, paper.test_1_index,
+                                    fmt::format("paper Fig. 15 (about {:g} m)", paper.test_1_index))},
+      {"test_7_index", beside_paper(result.test(7).index, paper.test_7_index,
+                                    fmt::format("paper Fig. 15 (about {:g} m)", paper.test_7_index))},
       {"smallest_rw_max_test", {{"ours", result.smallest_rw_max_test}, {"paper", paper.smallest_rw_max_test}}}};
   summary["checks"] = checks_json(claims);
   return summary;

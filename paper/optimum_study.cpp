@@ -76,11 +76,16 @@ void search_optimum(const IndexEvaluator& index, const OptimumSettings& settings
       if (m.found) j->candidates.push_back({label, m.x, m.y, m.value, m.on_field_boundary});
     };
     const PaperTable& t = table();
+    // Along the line, r_p from 30 to 100 mm: a little beyond the field's r_p range.
+    constexpr double kLineRpLow = 0.030, kLineRpHigh = 0.100;
     if (j->line) {
-      consider("on_line", sensitivity::minimize_on_origin_line(index, j->line->slope, 0.030, 0.100, in_study_field, options));
+      consider("on_line", sensitivity::minimize_on_origin_line(index, j->line->slope, kLineRpLow, kLineRpHigh,
+                                                               in_study_field, options));
     }
-    consider("on_edge_h_100", sensitivity::minimize_on_segment(index, {t.r_p_low, t.h_low}, {t.r_p_high, t.h_low}, {}, options));
-    consider("on_edge_rp_35", sensitivity::minimize_on_segment(index, {t.r_p_low, t.h_low}, {t.r_p_low, t.h_high}, {}, options));
+    consider(fmt::format("on_edge_h_{:g}", t.h_low * 1e3),
+             sensitivity::minimize_on_segment(index, {t.r_p_low, t.h_low}, {t.r_p_high, t.h_low}, {}, options));
+    consider(fmt::format("on_edge_rp_{:g}", t.r_p_low * 1e3),
+             sensitivity::minimize_on_segment(index, {t.r_p_low, t.h_low}, {t.r_p_low, t.h_high}, {}, options));
   }
   double best = std::numeric_limits<double>::infinity();
   for (const OptimumCandidate& c : j->candidates) {

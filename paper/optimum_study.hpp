@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/workspace.hpp"
+#include "paper/paper_values.hpp"
 #include "sensitivity/line_fit.hpp"
 #include "sensitivity/minima_locus.hpp"
 #include "sensitivity/sweep.hpp"
@@ -20,8 +21,9 @@ struct OptimumSettings {
   std::size_t points = 250000;  ///< N of every global index
   double rw_spacing = 0.05;     ///< m, for the RW_C of the plan
   int n_rp = 12, n_h = 12;      ///< map resolution
-  double rp_min = 0.005, rp_max = 0.098;  ///< m
-  double h_min = 0.005, h_max = 0.150;    ///< m
+  /// The map spans r_p and h from 5 mm to the plan's high levels (Fig. 17's axes), m.
+  double rp_min = 0.005, rp_max = table().r_p_high;
+  double h_min = 0.005, h_max = table().h_high;
   bool refine = true;  ///< golden-section search for the optimum along the fitted line in the field
 };
 

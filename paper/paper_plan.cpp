@@ -38,6 +38,13 @@ int paper_test_number(const doe::FactorialPlan& plan, std::size_t run) {
   return 1 + 4 * level("J") + 2 * level("h") + level("r_p");
 }
 
+std::vector<std::string> plan_effect_labels() {
+  const studies::RobotExperiment experiment = paper_experiment(core::preset_robot("cdpr4"));
+  std::vector<std::string> labels;
+  for (const auto& chain : experiment.plan.alias_chains()) labels.push_back(experiment.plan.effect_label(chain.words.front().mask));
+  return labels;
+}
+
 int first_test_of(core::Joint joint) {
   const studies::RobotExperiment experiment = paper_experiment(core::preset_robot("cdpr4"));
   const doe::Factor& factor = experiment.plan.factors().at(experiment.plan.plan().factor_index("J"));

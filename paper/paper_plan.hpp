@@ -21,6 +21,9 @@ studies::RobotExperiment paper_experiment(const core::Robot& base);
 /// run's levels in the plan.
 int paper_test_number(const doe::FactorialPlan& plan, std::size_t run);
 
+/// The labels of the plan's effects ("J", "h", "J:h", ...), in Yates order.
+std::vector<std::string> plan_effect_labels();
+
 /// The first Table 2 test with pulleys of `joint` (its four tests are the field's corners).
 /// @throws std::invalid_argument for a joint that is not a level of the plan.
 int first_test_of(core::Joint joint);

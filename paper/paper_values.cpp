@@ -1,6 +1,7 @@
 #include "paper/paper_values.hpp"
 
 #include <cmath>
+#include <stdexcept>
 
 namespace cdpr::paper {
 
@@ -76,6 +77,12 @@ bool in_study_field(double r_p, double h) {
   const PaperTable& t = table();
   return h >= t.h_low - kTolerance && h <= t.h_high + kTolerance && r_p >= t.r_p_low - kTolerance &&
          r_p <= t.r_p_high + kTolerance && h >= r_p - kTolerance;
+}
+
+core::PulleyDesign PaperTable::optimal_pulley(core::Joint joint) const {
+  const auto best = optimum(joint);
+  if (!best) throw std::invalid_argument("the paper has no optimal pulley for joint " + core::to_string(joint));
+  return {joint, best->h, best->r_p};
 }
 
 const PaperTable& table() {

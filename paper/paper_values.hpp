@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "core/pulley.hpp"
 #include "core/robot.hpp"
@@ -42,6 +43,7 @@ struct PaperTable {
   double test_1_index = 0.05;       ///< m, Fig. 15 (about)
   double test_7_index = 0.29;       ///< m, Fig. 15 (about)
   double e_min = 67.2e9, e_nominal = 102.2e9, e_max = 137.2e9;  ///< Pa, §5.1
+  std::vector<double> fig13_limits{0.05, 0.15};  ///< m, the error limits of Fig. 13
   core::Vec3 young_path_from{-2.32, 0.0, 0.0}, young_path_to{2.32, 0.0, 3.75};  ///< §5.2
 
   /// §3.3: the path of a preset, or nothing for another robot.
@@ -56,6 +58,8 @@ struct PaperTable {
   std::optional<Optimum> optimum(core::Joint joint) const;
   /// Fig. 18 and §5.2.
   std::optional<YoungBand> young_band(core::Joint joint) const;
+  /// Table 3's pulley of a joint (SR*, DR*). @throws std::invalid_argument for another joint.
+  core::PulleyDesign optimal_pulley(core::Joint joint) const;
 };
 
 /// True when (r_p, h) lies in the plan's field: the Table 2 levels with h >= r_p (§4.3).

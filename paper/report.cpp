@@ -89,7 +89,7 @@ std::string section3_markdown(const json& summary) {
     md += row("path: min error (Fig. 11)", path["min_error"], std::nullopt, 1e3, 1, "mm");
     md += row("path: max error (Fig. 11)", path["max_error"], std::nullopt, 1e3, 1, "mm");
     const json& plane = c["plane"];
-    md += row("plane z = 2.5 m: error at the centre (Fig. 12)", plane["centre_error"], paper_value(plane, "centre_error"), 1e3, 1, "mm");
+    md += row(fmt::format("plane z = {:g} m: error at the centre (Fig. 12)", plane["z"].get<double>()), plane["centre_error"], paper_value(plane, "centre_error"), 1e3, 1, "mm");
     md += row("plane: min error", plane["min_error"], paper_value(plane, "min_error"), 1e3, 1, "mm");
     md += row("plane: max error", plane["max_error"], paper_value(plane, "max_error"), 1e3, 1, "mm");
     const json& volume = c["volume"];
@@ -157,12 +157,14 @@ std::string optimum_markdown(const json& summary) {
 std::string young_markdown(const json& summary) {
   std::string md;
   const json& young = summary["young"];
-  md += "## §5: Young's modulus, 67.2-137.2 GPa (Fig. 18-19)\n\n" + header();
+  const json& e = young["E"];
+  md += fmt::format("## §5: Young's modulus, {:g}-{:g} GPa (Fig. 18-19)\n\n", e.front().get<double>() / 1e9,
+                    e.back().get<double>() / 1e9) + header();
   for (const char* name : {"sr", "dr"}) {
     const json& y = young[name];
     const std::string label = core::display_name(core::parse_joint(name)) + "*";
-    md += row(label + fmt::format(" (h {:.1f}, r_p {:.1f} mm) index at 102.2 GPa", y["h"].get<double>() * 1e3,
-                                  y["r_p"].get<double>() * 1e3),
+    md += row(label + fmt::format(" (h {:.1f}, r_p {:.1f} mm) index at {:g} GPa", y["h"].get<double>() * 1e3,
+                                  y["r_p"].get<double>() * 1e3, table().e_nominal / 1e9),
               y["nominal"], y["paper"]["nominal"]["paper"].get<double>(), 1e3, 2, "mm");
     md += row(label + " band minus", y["minus"], y["paper"]["minus"]["paper"].get<double>(), 1e3, 2, "mm");
     md += row(label + " band plus", y["plus"], y["paper"]["plus"]["paper"].get<double>(), 1e3, 2, "mm");

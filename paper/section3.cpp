@@ -18,6 +18,12 @@ const Section3Configuration* Section3Result::find(const std::string& preset, cor
   return nullptr;
 }
 
+studies::VolumeSettings fig13_volume_settings() {
+  studies::VolumeSettings volume;
+  volume.limits = table().fig13_limits;
+  return volume;
+}
+
 std::vector<core::Robot> section3_robots(const core::Robot& base) {
   std::vector<core::Robot> robots;
   for (const char* preset : {"cdpr3", "cdpr4"}) {
@@ -25,7 +31,6 @@ std::vector<core::Robot> section3_robots(const core::Robot& base) {
       core::Robot robot = core::preset_robot(preset);
       robot.pulley = base.pulley;
       robot.pulley.joint = joint;
-      if (robot.pulley.radius == 0.0) robot.pulley = core::PulleyDesign{joint};
       robot.cable = base.cable;
       robot.platform_mass = base.platform_mass;
       robot.gravity = base.gravity;
@@ -59,7 +64,7 @@ Section3Configuration run_configuration(const StudyContext& base, const core::Ro
   c.path = ctx.stage<studies::PathSummary>(c.name + "/path", fmt::format("path spacing {}", path.spacing),
                                            [&] { return run_path(ctx.in(dir + "/path"), path); });
   c.plane = ctx.stage<studies::PlaneSummary>(
-      c.name + "/plane", fmt::format("plane z {} n {}", settings.plane.z, settings.plane.n),
+      c.name + "/plane", fmt::format("plane z {} n {}", settings.plane.z.value_or(NAN), settings.plane.n),
       [&] { return run_plane(ctx.in(dir + "/plane"), settings.plane); });
   c.volume = ctx.stage<studies::VolumeSummary>(
       c.name + "/volume",

@@ -5,16 +5,20 @@
 #include <string>
 #include <vector>
 
+#include "paper/paper_values.hpp"
 #include "studies/path/path_study.hpp"
 #include "studies/plane/plane_study.hpp"
 #include "studies/volume/volume_study.hpp"
 
 namespace cdpr::paper {
 
+/// The volume study at Fig. 13's limits.
+studies::VolumeSettings fig13_volume_settings();
+
 struct Section3Settings {
   double path_spacing = 0.01;  ///< m
-  studies::PlaneSettings plane;
-  studies::VolumeSettings volume;
+  studies::PlaneSettings plane{table().plane_z};  ///< Fig. 12's plane
+  studies::VolumeSettings volume = fig13_volume_settings();
 };
 
 struct Section3Configuration {

@@ -39,11 +39,14 @@ nlohmann::json pulley_json(const PulleyYoung& p) {
       {"note", "each index averages the points feasible at that E; points_excluded_at_some_E counts the points "
                "of the RW_C grid that are infeasible for at least one E of the sweep"}};
   const YoungBand paper = *table().young_band(p.pulley.joint);
+  const double sr_width = table().young_band(core::Joint::kSR)->relative_width();
+  const double dr_width = table().young_band(core::Joint::kDR)->relative_width();
   entry["paper"] = {{"nominal", beside_paper(band.nominal, paper.nominal, "Fig. 18")},
                     {"minus", beside_paper(band.minus, paper.minus, "Fig. 18")},
                     {"plus", beside_paper(band.plus, paper.plus, "Fig. 18")},
                     {"relative_width", beside_paper(band.relative_width, paper.relative_width(),
-                                                    "§5.1 (3.33 % SR*, 21.91 % DR*)")}};
+                                                    fmt::format("§5.1 ({:.2f} % SR*, {:.2f} % DR*)", sr_width * 100,
+                                                                dr_width * 100))}};
   if (!p.crossings.points.empty()) {
     entry["paper"]["crossing"] = beside_paper(p.crossings.points.front().s, paper.crossing, "§5.2");
   }

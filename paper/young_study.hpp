@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/workspace.hpp"
+#include "paper/paper_values.hpp"
 #include "sensitivity/crossings.hpp"
 #include "sensitivity/sweep.hpp"
 #include "sensitivity/uncertainty_band.hpp"
@@ -18,11 +19,11 @@ namespace cdpr::paper {
 struct YoungSettings {
   std::size_t points = 250000;
   double rw_spacing = 0.05;
-  double e_min = 67.2e9, e_max = 137.2e9, e_nominal = 102.2e9;  ///< Pa
-  int n_e = 15;  ///< values of E, evenly spaced (15 puts one on the nominal 102.2 GPa)
-  core::PulleyDesign sr{core::Joint::kSR, 0.1077, 0.035};  ///< SR* (Table 3 by default)
-  core::PulleyDesign dr{core::Joint::kDR, 0.100, 0.080};   ///< DR* (Table 3 by default)
-  core::Vec3 path_from{-2.32, 0.0, 0.0}, path_to{2.32, 0.0, 3.75};
+  double e_min = table().e_min, e_max = table().e_max, e_nominal = table().e_nominal;  ///< Pa, §5.1
+  int n_e = 15;  ///< values of E, evenly spaced (15 puts one on the nominal)
+  core::PulleyDesign sr = table().optimal_pulley(core::Joint::kSR);  ///< SR*, Table 3 by default
+  core::PulleyDesign dr = table().optimal_pulley(core::Joint::kDR);  ///< DR*, Table 3 by default
+  core::Vec3 path_from = table().young_path_from, path_to = table().young_path_to;  ///< §5.2
   double path_spacing = 0.01;
 };
 

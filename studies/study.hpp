@@ -25,7 +25,6 @@ struct StudyOption {
   double min = -std::numeric_limits<double>::infinity();
   double max = std::numeric_limits<double>::infinity();
   bool exclusive_min = false;  ///< the value must exceed min (a spacing > 0)
-  bool show_default = true;
 
   /// An option whose value must exceed `low` (e.g. a spacing > 0).
   static StudyOption above(std::string flag, std::string help, Target target, double low,

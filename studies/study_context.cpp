@@ -40,7 +40,10 @@ std::vector<PointRecord> StudyContext::evaluate(const std::string& name,
 }
 
 std::string StudyContext::stage_key(const std::string& extra) const {
-  return fmt::format("{:016x}|{}", study_key(robot, options, {}), extra);
+  // The version names the layout of the stored results: a cache written by another layout
+  // is never matched.
+  constexpr int kStageFormat = 2;
+  return fmt::format("v{}|{:016x}|{}", kStageFormat, study_key(robot, options, {}), extra);
 }
 
 std::string StudyContext::configuration() const {

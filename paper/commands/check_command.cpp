@@ -20,13 +20,12 @@ class CheckStudy : public studies::Study {
     return "the paper's qualitative conclusions at reduced resolution; non-zero exit on any failure";
   }
   std::vector<StudyOption> options() override {
-    return {StudyOption::within("--points", "N, points of each global index", &settings_.points,
-                                static_cast<double>(studies::kMinIndexPoints)),
+    return {index_options(&settings_.points, &settings_.rw_spacing).front(),
             StudyOption::plain("--flip-effect", "negate one effect (e.g. J:r_p) before checking, to see the checks fail",
                                &settings_.flip_effect)};
   }
   std::vector<std::string> fixed_model_flags() const override { return plan_fixed_flags(); }
-  std::string fixed_reason() const override { return "the plan sets the robot (CDPR4) and its pulleys"; }
+  std::string fixed_reason() const override { return plan_fixed_reason(); }
   bool top_level() const override { return true; }
   void validate(const StudyContext& ctx) const override { paper::validate(ctx, settings_); }
   int run(const StudyContext& ctx) override {

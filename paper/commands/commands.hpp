@@ -17,7 +17,11 @@ std::unique_ptr<studies::Study> make_young_study();
 std::unique_ptr<studies::Study> make_paper_study();
 std::unique_ptr<studies::Study> make_check_study();
 
-/// The model flags the studies of §4-5 set themselves (the plan fixes robot and pulleys).
+/// The model flags the studies of §4-5 set themselves (the plan fixes robot and pulleys), and why.
 const std::vector<std::string>& plan_fixed_flags();
+std::string plan_fixed_reason();
+
+/// --points and --rw-spacing of the studies on the plan's RW_C.
+std::vector<studies::StudyOption> index_options(std::size_t* points, double* rw_spacing);
 
 }  // namespace cdpr::paper

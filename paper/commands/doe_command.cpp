@@ -16,12 +16,10 @@ class DoeStudy : public studies::Study {
     return "the paper's 2^3 plan on CDPR4: RW_max, RW_C, global index, effects (Table 2, Fig. 15-16)";
   }
   std::vector<StudyOption> options() override {
-    return {StudyOption::within("--points", "N, points of the global index grid in RW_C", &settings_.points,
-                                static_cast<double>(studies::kMinIndexPoints)),
-            StudyOption::above("--rw-spacing", "grid spacing of the RW_max searches, m", &settings_.rw_spacing, 0.0)};
+    return index_options(&settings_.points, &settings_.rw_spacing);
   }
   std::vector<std::string> fixed_model_flags() const override { return plan_fixed_flags(); }
-  std::string fixed_reason() const override { return "the plan sets the robot (CDPR4) and its pulleys"; }
+  std::string fixed_reason() const override { return plan_fixed_reason(); }
   void validate(const StudyContext& ctx) const override { studies::validate(ctx, settings_); }
   int run(const StudyContext& ctx) override {
     run_and_write_doe(ctx, settings_);

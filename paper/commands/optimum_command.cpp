@@ -16,14 +16,13 @@ class OptimumStudy : public studies::Study {
     return "global index over (r_p, h), lines D_SR and D_DR, optimal pulleys (Fig. 17, Table 3)";
   }
   std::vector<StudyOption> options() override {
-    return {StudyOption::within("--points", "N, points of each global index", &settings_.points,
-                                static_cast<double>(studies::kMinIndexPoints)),
-            StudyOption::above("--rw-spacing", "grid spacing of the RW_max searches, m", &settings_.rw_spacing, 0.0),
-            StudyOption::within("--n-rp", "r_p values", &settings_.n_rp, 3),
-            StudyOption::within("--n-h", "h values", &settings_.n_h, 3)};
+    std::vector<StudyOption> out = index_options(&settings_.points, &settings_.rw_spacing);
+    out.push_back(StudyOption::within("--n-rp", "r_p values", &settings_.n_rp, 3));
+    out.push_back(StudyOption::within("--n-h", "h values", &settings_.n_h, 3));
+    return out;
   }
   std::vector<std::string> fixed_model_flags() const override { return plan_fixed_flags(); }
-  std::string fixed_reason() const override { return "the plan sets the robot (CDPR4) and its pulleys"; }
+  std::string fixed_reason() const override { return plan_fixed_reason(); }
   void validate(const StudyContext& ctx) const override { paper::validate(ctx, settings_); }
   int run(const StudyContext& ctx) override {
     run_and_write_optimum(ctx, settings_);

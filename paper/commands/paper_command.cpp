@@ -21,7 +21,7 @@ class PaperStudy : public studies::Study {
             no_volume_csv_option(&no_csv_)};
   }
   std::vector<std::string> fixed_model_flags() const override { return plan_fixed_flags(); }
-  std::string fixed_reason() const override { return "the plan sets the robot (CDPR4) and its pulleys"; }
+  std::string fixed_reason() const override { return plan_fixed_reason(); }
   std::string default_out() const override { return "out"; }
   void validate(const StudyContext& ctx) const override { paper::validate(ctx, settings()); }
   int run(const StudyContext& ctx) override {

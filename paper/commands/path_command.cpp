@@ -1,4 +1,6 @@
 // `cdpr study path`: the error along a straight path, by default the paper's (§3.3.1).
+#include <fmt/format.h>
+
 #include "core/frame.hpp"
 #include "paper/commands/commands.hpp"
 #include "paper/section3_studies.hpp"
@@ -31,7 +33,11 @@ class PathStudy : public studies::Study {
   std::optional<core::Vec3> endpoint(const StudyContext& ctx, const std::string& text, const char* flag) const {
     if (text.empty()) return std::nullopt;
     const core::Vec3 p = studies::parse_point(text, flag);
-    core::Frame(ctx.robot).require(p);
+    try {
+      core::Frame(ctx.robot).require(p);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(fmt::format("{} {}: {}", flag, text, e.what()));
+    }
     return p;
   }
   studies::PathSettings settings(const StudyContext& ctx) const {

@@ -18,7 +18,7 @@ class Section3Study : public studies::Study {
   }
   std::vector<StudyOption> options() override {
     std::vector<StudyOption> out = {StudyOption::above("--spacing", "path point spacing, m", &settings_.path_spacing, 0.0),
-                                    StudyOption::plain("--z", "plane height, m", &settings_.plane.z),
+                                    StudyOption::plain("--z", "plane height, m", &z_),
                                     StudyOption::within("--n", "plane grid nodes per side", &settings_.plane.n, 2)};
     for (StudyOption& o : volume_options(&settings_.volume, &no_check_, &no_csv_)) out.push_back(o);
     return out;
@@ -34,11 +34,13 @@ class Section3Study : public studies::Study {
  private:
   Section3Settings settings() const {
     Section3Settings s = settings_;
+    s.plane.z = z_;
     s.volume = with_switches(s.volume, no_check_, no_csv_);
     return s;
   }
 
   Section3Settings settings_;
+  double z_ = table().plane_z;
   bool no_check_ = false, no_csv_ = false;
 };
 

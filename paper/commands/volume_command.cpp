@@ -1,6 +1,7 @@
 // `cdpr study volume`: error-limited volumes V_L and R_V (Fig. 13, 14).
 #include "paper/commands/commands.hpp"
 #include "paper/commands/volume_options.hpp"
+#include "paper/section3.hpp"
 #include "paper/section3_studies.hpp"
 
 namespace cdpr::paper {
@@ -23,7 +24,7 @@ class VolumeStudy : public studies::Study {
  private:
   studies::VolumeSettings settings() const { return with_switches(settings_, no_check_, no_csv_); }
 
-  studies::VolumeSettings settings_;
+  studies::VolumeSettings settings_ = fig13_volume_settings();
   bool no_check_ = false, no_csv_ = false;
 };
 

@@ -1,4 +1,6 @@
 // `cdpr study young`: Young's modulus sweep for SR* and DR* (Fig. 18, 19).
+#include <fmt/format.h>
+
 #include "paper/commands/commands.hpp"
 #include "paper/paper_study.hpp"
 #include "studies/text_input.hpp"
@@ -17,12 +19,14 @@ class YoungStudy : public studies::Study {
     return "Young's modulus sweep for SR* and DR*: index bands and path crossings (Fig. 18, 19)";
   }
   std::vector<StudyOption> options() override {
-    return {StudyOption::within("--points", "N, points of each global index", &settings_.points,
-                                static_cast<double>(studies::kMinIndexPoints)),
-            StudyOption::above("--rw-spacing", "grid spacing of the RW_max searches, m", &settings_.rw_spacing, 0.0),
-            StudyOption::within("--n-e", "values of E from 67.2 to 137.2 GPa", &settings_.n_e, 2),
-            StudyOption::plain("--sr-star", "SR* pulley H,RP in m (default Table 3: 0.1077,0.035)", &sr_star_),
-            StudyOption::plain("--dr-star", "DR* pulley H,RP in m (default Table 3: 0.100,0.080)", &dr_star_)};
+    std::vector<StudyOption> out = index_options(&settings_.points, &settings_.rw_spacing);
+    for (StudyOption o : {StudyOption::within("--n-e", fmt::format("values of E from {:g} to {:g} GPa", settings_.e_min / 1e9,
+                                                     settings_.e_max / 1e9), &settings_.n_e, 2),
+            StudyOption::plain("--sr-star", pulley_help("SR*", settings_.sr), &sr_star_),
+            StudyOption::plain("--dr-star", pulley_help("DR*", settings_.dr), &dr_star_)}) {
+      out.push_back(o);
+    }
+    return out;
   }
   std::vector<std::string> fixed_model_flags() const override { return {"--robot", "--joint", "--h", "--rp", "--E"}; }
   std::string fixed_reason() const override {
@@ -35,6 +39,9 @@ class YoungStudy : public studies::Study {
   }
 
  private:
+  static std::string pulley_help(const char* name, const core::PulleyDesign& p) {
+    return fmt::format("{} pulley H,RP in m (default Table 3: {:g},{:g})", name, p.lever_arm, p.radius);
+  }
   static core::PulleyDesign pulley(const std::string& text, core::PulleyDesign fallback, const char* flag) {
     if (text.empty()) return fallback;
     const std::vector<double> v = studies::parse_numbers(text, 2, flag, "H,RP in m (e.g. 0.1077,0.035)");

@@ -8,8 +8,8 @@
 namespace cdpr::studies {
 
 core::GridSpec index_grid(const core::AxisBox& box, std::size_t points) {
-  if (points < 8) {
-    throw std::invalid_argument(fmt::format("--points = {} must be at least 8 (2 per axis)", points));
+  if (points < kMinIndexPoints) {
+    throw std::invalid_argument(fmt::format("--points = {} must be at least {} (2 per axis)", points, kMinIndexPoints));
   }
   const int n = static_cast<int>(std::ceil(std::cbrt(static_cast<double>(points)) - 1e-9));
   core::GridSpec grid;

@@ -11,6 +11,9 @@
 
 namespace cdpr::studies {
 
+/// Smallest N of a global index: two nodes per axis.
+constexpr std::size_t kMinIndexPoints = 8;
+
 /// The regular grid of about `points` nodes (ceil(N^(1/3)) on every axis) spanning `box`.
 /// @throws std::invalid_argument when points < 8 (2 per axis).
 core::GridSpec index_grid(const core::AxisBox& box, std::size_t points);

@@ -15,10 +15,10 @@ std::string encode(const GlobalIndex& g) {
 
 void decode(const std::string& text, GlobalIndex* g) {
   const nlohmann::json j = nlohmann::json::parse(text);
-  g->index = j["index"].is_null() ? std::numeric_limits<double>::quiet_NaN() : j["index"].get<double>();
-  g->feasible = j["feasible"];
-  g->counts = status_counts_from_json(j["statuses"]);
-  g->infeasible = j["infeasible"].get<std::vector<std::size_t>>();
+  g->index = j.at("index").is_null() ? std::numeric_limits<double>::quiet_NaN() : j.at("index").get<double>();
+  g->feasible = j.at("feasible");
+  g->counts = status_counts_from_json(j.at("statuses"));
+  g->infeasible = j.at("infeasible").get<std::vector<std::size_t>>();
 }
 
 }  // namespace cdpr::studies

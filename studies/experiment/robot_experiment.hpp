@@ -28,9 +28,6 @@ struct ExperimentSettings {
   double rw_spacing = 0.05;     ///< m, grid spacing of the RW_max searches
 };
 
-/// Smallest N of a global index: two nodes per axis.
-constexpr std::size_t kMinIndexPoints = 8;
-
 struct RunResult {
   core::Robot robot;
   std::optional<core::AxisBox> rw_max;

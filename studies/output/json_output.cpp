@@ -23,7 +23,7 @@ StatusCounts status_counts_from_json(const nlohmann::json& json) {
   StatusCounts counts;
   for (int s = 0; s < kPointStatusCount; ++s) {
     const std::string name = to_string(static_cast<PointStatus>(s));
-    if (json.contains(name)) counts.by_status[s] = json[name].get<std::size_t>();
+    if (json.contains(name)) counts.by_status[s] = json.at(name).get<std::size_t>();
   }
   return counts;
 }
@@ -35,13 +35,13 @@ nlohmann::json box_json(const std::optional<core::AxisBox>& box) {
 
 std::optional<core::AxisBox> box_from_json(const nlohmann::json& json) {
   if (json.is_null()) return std::nullopt;
-  return core::AxisBox{vec3_from_json(json["min"]), vec3_from_json(json["max"])};
+  return core::AxisBox{vec3_from_json(json.at("min")), vec3_from_json(json.at("max"))};
 }
 
 nlohmann::json vec3_json(const core::Vec3& v) { return {v.x(), v.y(), v.z()}; }
 
 core::Vec3 vec3_from_json(const nlohmann::json& json) {
-  return core::Vec3(json[0].get<double>(), json[1].get<double>(), json[2].get<double>());
+  return core::Vec3(json.at(0).get<double>(), json.at(1).get<double>(), json.at(2).get<double>());
 }
 
 nlohmann::json optional_json(const std::optional<double>& value) {

@@ -34,19 +34,19 @@ std::string encode(const PathSummary& summary) { return path_summary_json(summar
 
 void decode(const std::string& text, PathSummary* s) {
   const nlohmann::json j = nlohmann::json::parse(text);
-  s->configuration = j["configuration"];
-  s->from = vec3_from_json(j["from"]);
-  s->to = vec3_from_json(j["to"]);
-  s->path_length = j["path_length"];
-  s->spacing = j["spacing"];
-  s->points = j["points"];
-  s->reached_length = j["reached_length"];
-  s->reached_from = j["reached_from"];
-  s->min_error = optional_from_json(j["min_error"]);
-  s->min_error_at = optional_from_json(j["min_error_at"]);
-  s->max_error = optional_from_json(j["max_error"]);
-  s->max_error_at = optional_from_json(j["max_error_at"]);
-  s->counts = status_counts_from_json(j["statuses"]);
+  s->configuration = j.at("configuration");
+  s->from = vec3_from_json(j.at("from"));
+  s->to = vec3_from_json(j.at("to"));
+  s->path_length = j.at("path_length");
+  s->spacing = j.at("spacing");
+  s->points = j.at("points");
+  s->reached_length = j.at("reached_length");
+  s->reached_from = j.at("reached_from");
+  s->min_error = optional_from_json(j.at("min_error"));
+  s->min_error_at = optional_from_json(j.at("min_error_at"));
+  s->max_error = optional_from_json(j.at("max_error"));
+  s->max_error_at = optional_from_json(j.at("max_error_at"));
+  s->counts = status_counts_from_json(j.at("statuses"));
 }
 
 namespace {

@@ -17,28 +17,28 @@ core::GridSpec plane_grid(const StudyContext& ctx, const PlaneSettings& settings
   const core::Vec3& lo = frame.box_min();
   const core::Vec3& hi = frame.box_max();
   const double ceiling = frame.ceiling();
-  if (!std::isfinite(settings.z) || settings.z < lo.z() || settings.z > ceiling) {
+  const double z = settings.z.value_or(0.5 * (lo.z() + ceiling));
+  if (!std::isfinite(z) || z < lo.z() || z > ceiling) {
     throw std::invalid_argument(fmt::format(
-        "plane z = {} m is outside the frame of robot \"{}\": limits [{}, {}] m", settings.z,
-        ctx.robot.name, lo.z(), ceiling));
+        "plane z = {} m is outside the frame of robot \"{}\": limits [{}, {}] m", z, ctx.robot.name, lo.z(),
+        ceiling));
   }
   ctx.require_memory(fmt::format("plane grid {} x {}", settings.n, settings.n),
                      static_cast<double>(settings.n) * settings.n);
   core::GridSpec grid;
-  grid.origin = core::Vec3(lo.x(), lo.y(), settings.z);
+  grid.origin = core::Vec3(lo.x(), lo.y(), z);
   grid.n = {settings.n, settings.n, 1};
   grid.spacing = core::Vec3((hi.x() - lo.x()) / (settings.n - 1), (hi.y() - lo.y()) / (settings.n - 1), 0.0);
   return grid;
 }
 
-namespace {
-
-// Distance in top view to the nearest pulley.
-double distance_to_corner(const core::Robot& robot, const core::Vec3& p) {
+double distance_to_nearest_pulley(const core::Robot& robot, const Eigen::Vector2d& xy) {
   double d = std::numeric_limits<double>::infinity();
-  for (const core::Vec3& a : robot.pulleys) d = std::min(d, std::hypot(p.x() - a.x(), p.y() - a.y()));
+  for (const core::Vec3& a : robot.pulleys) d = std::min(d, std::hypot(xy.x() - a.x(), xy.y() - a.y()));
   return d;
 }
+
+namespace {
 
 // Extremes, centre (the node nearest the top-view centroid of the pulleys) and corners.
 void aggregate(const core::Robot& robot, const std::vector<PointRecord>& records, PlaneSummary* s) {
@@ -55,7 +55,7 @@ void aggregate(const core::Robot& robot, const std::vector<PointRecord>& records
     if (r.error > max_error) max_error = r.error, s->max_at = r.p_des.head<2>();
     const double dc = std::hypot(r.p_des.x() - centroid.x(), r.p_des.y() - centroid.y());
     if (dc < centre_distance) centre_distance = dc, centre_error = r.error;
-    if (distance_to_corner(robot, r.p_des) < kCornerRadius) corner_sum += r.error, ++corner_count;
+    if (distance_to_nearest_pulley(robot, r.p_des.head<2>()) < kCornerRadius) corner_sum += r.error, ++corner_count;
     ++s->chosen_sets[set_label(r)];
   }
   if (s->counts.feasible() > 0) {
@@ -73,7 +73,7 @@ PlaneResult compute_plane(const StudyContext& ctx, const PlaneSettings& settings
   PlaneSummary& s = result.summary;
   s.grid = plane_grid(ctx, settings);
   s.configuration = ctx.configuration();
-  s.z = settings.z;
+  s.z = s.grid.origin.z();
   result.records = ctx.evaluate("plane", s.grid.nodes());
   s.counts = count_statuses(result.records);
   aggregate(ctx.robot, result.records, &s);

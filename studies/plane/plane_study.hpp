@@ -14,13 +14,16 @@
 namespace cdpr::studies {
 
 struct PlaneSettings {
-  double z = 2.5;  ///< m
-  int n = 101;     ///< nodes per side over the frame's top-view bounding box (>= 2)
+  std::optional<double> z;  ///< m; none: mid-height of the frame
+  int n = 101;              ///< nodes per side over the frame's top-view bounding box (>= 2)
 };
 
 /// Distance in top view from a node to the nearest pulley below which it counts as "towards
 /// the corners", m.
 constexpr double kCornerRadius = 0.75;
+
+/// Distance in top view from `xy` to the nearest pulley, m.
+double distance_to_nearest_pulley(const core::Robot& robot, const Eigen::Vector2d& xy);
 
 /// The grid of the study. @throws std::invalid_argument when z is outside the frame, n < 2
 /// or n^2 points exceed the memory budget.

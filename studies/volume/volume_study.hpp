@@ -14,7 +14,7 @@
 namespace cdpr::studies {
 
 struct VolumeSettings {
-  std::vector<double> limits{0.05, 0.15};  ///< m
+  std::vector<double> limits;  ///< m, at least one
   double spacing = 0.05;                   ///< m, cell side at most
   bool convergence_check = true;
   double curve_max = 0.3;    ///< R_V(lim) for lim in [0, curve_max]

@@ -38,11 +38,11 @@ std::string encode(const Workspace& ws) {
 
 void decode(const std::string& text, Workspace* ws) {
   const nlohmann::json j = nlohmann::json::parse(text);
-  ws->rw_max = box_from_json(j["rw_max"]);
-  ws->counts = status_counts_from_json(j["statuses"]);
-  ws->grid.origin = vec3_from_json(j["grid"]["origin"]);
-  ws->grid.spacing = vec3_from_json(j["grid"]["spacing"]);
-  ws->grid.n = j["grid"]["n"].get<std::array<int, 3>>();
+  ws->rw_max = box_from_json(j.at("rw_max"));
+  ws->counts = status_counts_from_json(j.at("statuses"));
+  ws->grid.origin = vec3_from_json(j.at("grid").at("origin"));
+  ws->grid.spacing = vec3_from_json(j.at("grid").at("spacing"));
+  ws->grid.n = j.at("grid").at("n").get<std::array<int, 3>>();
 }
 
 void write_workspace(const StudyContext& ctx, const Workspace& ws, const nlohmann::json& summary) {

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/frame.hpp"
+#include "core/largest_box.hpp"
 
 namespace cdpr::studies {
 
@@ -28,13 +29,16 @@ Workspace compute_workspace(const StudyContext& ctx, const WorkspaceSettings& se
                             const std::string& name) {
   validate(ctx, settings);
   const core::GridSpec grid = frame_grid(ctx.robot, settings.spacing);
-  return ctx.stage<Workspace>(name, fmt::format("workspace spacing {}", settings.spacing), [&] {
+  const core::Frame frame(ctx.robot);
+  const core::BoxSearch search{settings.shape, frame.centre().head<2>()};
+  const std::string key = fmt::format("workspace spacing {} shape {}", settings.spacing, core::to_string(settings.shape));
+  return ctx.stage<Workspace>(name, key, [&] {
     Workspace ws;
     ws.grid = grid;
     const std::vector<PointRecord> records = ctx.evaluate(name, grid.nodes());
     std::vector<std::uint8_t> feasible(records.size());
     for (std::size_t i = 0; i < records.size(); ++i) feasible[i] = records[i].feasible();
-    if (const auto box = core::largest_box(grid, feasible)) ws.rw_max = core::to_axis_box(grid, *box);
+    if (const auto box = core::largest_box(grid, feasible, search)) ws.rw_max = core::to_axis_box(grid, *box);
     ws.counts = count_statuses(records);
     return ws;
   });

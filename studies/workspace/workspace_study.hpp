@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 
+#include "core/largest_box.hpp"
 #include "core/workspace.hpp"
 #include "studies/evaluation/status_counts.hpp"
 #include "studies/study_context.hpp"
@@ -13,6 +14,7 @@ namespace cdpr::studies {
 
 struct WorkspaceSettings {
   double spacing = 0.05;  ///< m, node spacing at most
+  core::BoxShape shape = core::BoxShape::kFree;  ///< of RW_max, centred on the frame's centre
 };
 
 struct Workspace {

@@ -76,6 +76,7 @@ TEST_CASE("cdpr: bad input is rejected with a clear message and a non-zero exit"
     std::string message;
   };
   const cdpr::test::TempDir dir;
+  const cdpr::test::WorkingDirectory in(dir.path());  // a regression that wrote ./out would write here
   const std::string file = dir.file("bad_robot.json");
   const std::string out = dir.file("out");
   std::ofstream(file) << "{ \"name\": \"x\", \"pulleys\": [[0,0,1]] ";
@@ -123,6 +124,12 @@ TEST_CASE("cdpr: bad input is rejected with a clear message and a non-zero exit"
       {{"point", "--at", "0,0,1", "--frobnicate"}, "frobnicate"},
       {{"point"}, "--at is required"},
       {{"launch"}, "launch"},
+      {{"study", "foo"}, "unknown command \"foo\" for cdpr study"},
+      {{"study", "plane", "--limit", "0.1"}, "unexpected arguments: --limit 0.1"},
+      {{"study", "path", "--from", "100,0,0"}, "--from 100,0,0: point (100, 0) m is outside the top view"},
+      {{"study", "doe", "--E", "1e11", "--h", "0.2"}, "it applies to point, bench solver, study path"},
+      {{"study", "workspace", "--max-memory", "1e30"}, "--max-memory = 1e30 must be at most 1024"},
+      {{"bench", "solver", "--min-seconds", "inf"}, "--min-seconds = inf must be a finite number"},
   };
   for (const Case& c : cases) {
     INFO("cdpr " << Catch::Detail::stringify(c.args));
@@ -132,6 +139,7 @@ TEST_CASE("cdpr: bad input is rejected with a clear message and a non-zero exit"
   }
   // Refused before any work: nothing was written.
   CHECK_FALSE(std::filesystem::exists(out));
+  CHECK_FALSE(std::filesystem::exists(dir.file("out")));
 }
 
 TEST_CASE("cdpr bench solver --json reports the benchmark fields", "[cli]") {

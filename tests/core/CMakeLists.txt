@@ -4,6 +4,7 @@ cdpr_add_test_suite(core_tests
     pulley_test.cpp
     degm_solver_test.cpp
     derivatives_test.cpp
+    largest_box_test.cpp
     reference_model_test.cpp
     reference_table_test.cpp
     robot_validation_test.cpp

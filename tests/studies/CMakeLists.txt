@@ -3,6 +3,7 @@ cdpr_add_test_suite(studies_tests
     evaluate_points_test.cpp
     path_study_test.cpp
     plane_study_test.cpp
+    stage_codec_test.cpp
     volume_study_test.cpp
     workspace_study_test.cpp
   LIBS cdpr::studies)

@@ -2,7 +2,7 @@
 #include <catch2/catch.hpp>
 
 #include "core/random_points.hpp"
-#include "core/workspace.hpp"
+#include "core/largest_box.hpp"
 #include "engine/stage_cache.hpp"
 #include "studies/workspace/workspace_study.hpp"
 #include "tests/studies/study_test_context.hpp"
@@ -59,8 +59,13 @@ TEST_CASE("Workspace study: a cached stage gives the same workspace, bad spacing
   const test::TempDir dir;
   studies::StudyContext ctx = test::study_context("cdpr4", core::Joint::kSR, dir.path().string());
   ctx.stages = std::make_shared<engine::StageCache>(dir.file("stages.json"), false);
+  engine::EngineReport report;
+  ctx.engine.report = &report;
   const studies::Workspace first = studies::compute_workspace(ctx, {0.5});
-  const studies::Workspace again = studies::compute_workspace(ctx, {0.5});  // from the cache
+  CHECK(report.evaluated == first.grid.size());
+  report.evaluated = 0;
+  const studies::Workspace again = studies::compute_workspace(ctx, {0.5});  // from the cache: no evaluation
+  CHECK(report.evaluated == 0);
   REQUIRE(first.rw_max);
   REQUIRE(again.rw_max);
   CHECK(first.rw_max->min == again.rw_max->min);
