@@ -74,18 +74,18 @@ int run_point(const PointFlags& flags, std::ostream& out) {
     fmt::print(out, "set            {}\n", core::set_label(c.set));
     fmt::print(out, "solved p       {} m\n", format_point(c.p));
     fmt::print(out, "error          {:.3f} mm\n", c.error * 1e3);
-    fmt::print(out, "tensions       {:.1f}, {:.1f}, {:.1f} N\n", c.tensions[0], c.tensions[1],
-               c.tensions[2]);
+    fmt::print(out, "tensions       {:.1f}, {:.1f}, {:.1f} N{}\n", c.tensions[0], c.tensions[1], c.tensions[2],
+               c.pushing() ? "  PUSHING: a tension <= 0, a cable would go slack (--strict refuses such sets)" : "");
   } else {
     fmt::print(out, "no feasible set at p_des\n");
   }
   fmt::print(out, "candidates:\n  {:<6}{:<15}{:>11}  {:<34}{:<26}{:>5}  {}\n", "set", "status",
              "error mm", "p (m)", "tensions (N)", "iter", "residual m");
   for (const core::SetResult& c : point.candidates) {
-    fmt::print(out, "  {:<6}{:<15}{:>11.3f}  {:<34}{:<26}{:>5}  {:.1e}\n", core::set_label(c.set),
+    fmt::print(out, "  {:<6}{:<15}{:>11.3f}  {:<34}{:<26}{:>5}  {:.1e}{}\n", core::set_label(c.set),
                core::to_string(c.status), c.error * 1e3, format_point(c.p),
                fmt::format("{:.1f}, {:.1f}, {:.1f}", c.tensions[0], c.tensions[1], c.tensions[2]),
-               c.iterations, c.residual);
+               c.iterations, c.residual, c.pushing() ? "  pushing" : "");
   }
   return 0;
 }

@@ -18,7 +18,8 @@ json to_json(const core::SetResult& result) {
           {"error", result.error},
           {"tensions", to_json(result.tensions)},
           {"iterations", result.iterations},
-          {"residual", result.residual}};
+          {"residual", result.residual},
+          {"pushing", result.pushing()}};
 }
 
 json to_json(const core::PointResult& point) {
@@ -31,11 +32,13 @@ json to_json(const core::PointResult& point) {
     out["error"] = chosen.error;
     out["set"] = set_to_json(chosen.set);
     out["tensions"] = to_json(chosen.tensions);
+    out["pushing"] = chosen.pushing();
   } else {
     out["p"] = nullptr;
     out["error"] = nullptr;
     out["set"] = nullptr;
     out["tensions"] = nullptr;
+    out["pushing"] = nullptr;
   }
   out["candidates"] = json::array();
   for (const core::SetResult& c : point.candidates) out["candidates"].push_back(to_json(c));

@@ -13,6 +13,17 @@ std::string to_string(SetStatus status) {
   return "?";
 }
 
+bool SetResult::pushing() const {
+  switch (status) {
+    case SetStatus::kConverged:
+    case SetStatus::kOverTension:
+    case SetStatus::kSlack: return !(tensions.minCoeff() > 0.0);
+    case SetStatus::kNotConverged:
+    case SetStatus::kInaccessible: return false;
+  }
+  return false;
+}
+
 SetResult evaluate_set(const Robot& robot, const CableSet& set, const Vec3& p_des,
                        const Vec3& start, const EvaluationOptions& options) {
   SetResult result;

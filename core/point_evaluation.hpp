@@ -31,6 +31,9 @@ struct SetResult {
   double error = 0.0;          ///< ||p - p_des||, m (eq. 14)
   Vec3 tensions = Vec3::Zero();  ///< N, in set order
   bool feasible() const { return status == SetStatus::kConverged; }
+  /// A solved set with a tension <= 0: a cable would push, i.e. go slack, and the platform
+  /// would hang from fewer cables (MODEL.md §6). Feasible unless --strict.
+  bool pushing() const;
 };
 
 struct PointResult {

@@ -195,17 +195,23 @@ std::vector<Claim> doe_claims() {
            on_doe(rw_c_is_test_6)}};
 }
 
-std::optional<double> slope(const OptimumResult& o, core::Joint joint) {
-  const auto& line = o.of(joint).line;
+// The two loci of the same valley: for each r_p the best h, or for each h the best r_p.
+enum class Locus { kPerRp, kPerH };
+
+std::optional<double> slope(const OptimumResult& o, core::Joint joint, Locus locus = Locus::kPerRp) {
+  const JointOptimum& j = o.of(joint);
+  const auto& line = locus == Locus::kPerRp ? j.per_r_p.line : j.per_h.line;
   return line ? std::optional<double>(line->slope) : std::nullopt;
 }
 
-Outcomes slope_near_paper(const OptimumResult& o, core::Joint joint) {
+Outcomes slope_near_paper(const OptimumResult& o, core::Joint joint, Locus locus) {
   constexpr double kTolerance = 0.10;
   const Optimum paper = *table().optimum(joint);
-  const auto ours = slope(o, joint);
+  const auto ours = slope(o, joint, locus);
   const bool holds = ours && std::abs(*ours - paper.slope) <= kTolerance * paper.slope;
-  return {{fmt::format("slope of D_{} within {:.0f} % of the paper's", core::display_name(joint), kTolerance * 100), holds,
+  return {{fmt::format("slope of D_{} ({}) within {:.0f} % of the paper's", core::display_name(joint),
+                       locus == Locus::kPerRp ? "best h for each r_p" : "best r_p for each h", kTolerance * 100),
+           holds,
            fmt::format("{} vs {:.3f} ({}); tolerance {:.0f} %", ours ? fmt::format("{:.3f}", *ours) : "none", paper.slope,
                        paper.line_source, kTolerance * 100)}};
 }
@@ -240,9 +246,15 @@ Outcomes optimum_beats_tests(const PaperResults& r) {
 }
 
 std::vector<Claim> optimum_claims() {
-  return {{ClaimScope::kOptimum, "eq. (17)", "our SR locus of minima bends (README, results beside the paper)",
-           [](const PaperResults& r) { return slope_near_paper(*r.optimum, core::Joint::kSR); }},
-          {ClaimScope::kOptimum, "eq. (18)", "", [](const PaperResults& r) { return slope_near_paper(*r.optimum, core::Joint::kDR); }},
+  const auto slope_claim = [](core::Joint joint, Locus locus) {
+    return [joint, locus](const PaperResults& r) { return slope_near_paper(*r.optimum, joint, locus); };
+  };
+  return {{ClaimScope::kOptimum, "eq. (17)",
+           "the paper's 40/13 is the other locus of the same valley, the best r_p for each h (README)",
+           slope_claim(core::Joint::kSR, Locus::kPerRp)},
+          {ClaimScope::kOptimum, "eq. (17)", "", slope_claim(core::Joint::kSR, Locus::kPerH)},
+          {ClaimScope::kOptimum, "eq. (18)", "", slope_claim(core::Joint::kDR, Locus::kPerRp)},
+          {ClaimScope::kOptimum, "eq. (18)", "", slope_claim(core::Joint::kDR, Locus::kPerH)},
           {ClaimScope::kOptimum, "§4.3", "", [](const PaperResults& r) { return dr_flatter(*r.optimum); }},
           {ClaimScope::kOptimum, "Table 3", "", [](const PaperResults& r) { return dr_star_smaller(*r.optimum); }},
           {ClaimScope::kOptimum, "§4.3", "", optimum_beats_tests}};

@@ -17,16 +17,30 @@ namespace cdpr::paper {
 
 namespace {
 
-nlohmann::json line_json(const JointOptimum& j) {
-  nlohmann::json line = {{"locus_points", j.locus.points.size()}, {"interior_points", j.rp_interior.size()}};
-  line["slope"] = j.line ? nlohmann::json(j.line->slope) : nlohmann::json();
-  if (j.line) line["rms_residual"] = j.line->rms_residual;
-  line["locus"] = nlohmann::json::array();
-  for (const auto& p : j.locus.points) {
-    line["locus"].push_back({{"r_p", p.x}, {"h", p.y}, {"index", p.value}, {"on_boundary", p.on_boundary}});
+nlohmann::json slope_json(const MinimaLine& m) { return m.line ? nlohmann::json(m.line->slope) : nlohmann::json(); }
+
+nlohmann::json locus_json(const MinimaLine& m) {
+  nlohmann::json points = nlohmann::json::array();
+  for (const auto& p : m.locus.points) {
+    points.push_back({{"r_p", p.x}, {"h", p.y}, {"index", p.value}, {"on_boundary", p.on_boundary}});
   }
+  return points;
+}
+
+// `slope` is the line the optimum search follows (for each r_p, the best h: the paper's
+// reading); `slope_per_h` the other locus of the same valley, each beside the paper's.
+nlohmann::json line_json(const JointOptimum& j) {
+  const MinimaLine& m = j.per_r_p;
+  nlohmann::json line = {{"locus_points", m.locus.points.size()}, {"interior_points", m.rp_interior.size()}};
+  line["slope"] = slope_json(m);
+  line["slope_per_r_p"] = slope_json(m);
+  line["slope_per_h"] = slope_json(j.per_h);
+  if (m.line) line["rms_residual"] = m.line->rms_residual;
+  line["locus"] = locus_json(m);
+  line["locus_per_h"] = locus_json(j.per_h);
   const Optimum paper = *table().optimum(j.joint);
-  if (j.line) line["paper"] = beside_paper(j.line->slope, paper.slope, paper.line_source);
+  if (m.line) line["paper"] = beside_paper(m.line->slope, paper.slope, paper.line_source);
+  if (j.per_h.line) line["paper_per_h"] = beside_paper(j.per_h.line->slope, paper.slope, paper.line_source);
   return line;
 }
 
@@ -96,15 +110,18 @@ void write_data(const std::string& dir, const JointOptimum& j, const OptimumSett
     out.print("\n");
   }
   auto lines_out = fmt::output_file(dir + "/lines_" + name + ".dat");
-  lines_out.print("# r_p_mm h_fitted_mm h_paper_mm\n");
+  lines_out.print("# r_p_mm h_fitted_per_r_p_mm h_paper_mm h_fitted_per_h_mm\n");
+  const auto along = [](const MinimaLine& m, double r) { return m.line ? r * m.line->slope : NAN; };
   for (int k = 0; k <= 100; ++k) {
     const double r = settings.rp_max * 1e3 * k / 100.0;
-    lines_out.print("{:.6g} {:.6g} {:.6g}\n", r, j.line ? r * j.line->slope : NAN, r * paper_slope);
+    lines_out.print("{:.6g} {:.6g} {:.6g} {:.6g}\n", r, along(j.per_r_p, r), r * paper_slope, along(j.per_h, r));
   }
-  auto locus_out = fmt::output_file(dir + "/locus_" + name + ".dat");
-  locus_out.print("# r_p_mm h_mm (interior minima)\n");
-  for (std::size_t k = 0; k < j.rp_interior.size(); ++k) {
-    locus_out.print("{:.6g} {:.6g}\n", j.rp_interior[k] * 1e3, j.h_interior[k] * 1e3);
+  for (const auto& [file, m] : {std::pair{"locus_", &j.per_r_p}, std::pair{"locus_per_h_", &j.per_h}}) {
+    auto locus_out = fmt::output_file(dir + "/" + file + name + ".dat");
+    locus_out.print("# r_p_mm h_mm (interior minima)\n");
+    for (std::size_t k = 0; k < m->rp_interior.size(); ++k) {
+      locus_out.print("{:.6g} {:.6g}\n", m->rp_interior[k] * 1e3, m->h_interior[k] * 1e3);
+    }
   }
 }
 
@@ -124,7 +141,7 @@ std::string test_labels(core::Joint joint) {
 void plot_joint(const std::string& dir, const JointOptimum& j, const OptimumSettings& settings) {
   const std::string name = core::to_string(j.joint);
   const PaperTable& t = table();
-  studies::write_figure(dir, "fig17_" + name, fmt::format(R"gp(set title "CDPR4_{0} global index (mm) over (r_p, h) (Fig. 17): fitted h = {1:.3f} r_p, paper {2:.3f} r_p"
+  studies::write_figure(dir, "fig17_" + name, fmt::format(R"gp(set title "CDPR4_{0} global index (mm) over (r_p, h) (Fig. 17): h = {1:.3f} r_p (best h per r_p), {13:.3f} r_p (best r_p per h); paper {2:.3f} r_p"
 set xlabel "r_p (mm)"
 set ylabel "h (mm)"
 set xrange [0:{3:g}]
@@ -141,13 +158,15 @@ set object 1 polygon from {5:g},{6:g} to {7:g},{6:g} to {7:g},{8:g} to {5:g},{8:
 {9}set label "optimum" at {10:g},{11:g} point pt 6 ps 2 lc rgb "white" front
 splot "map_{12}.dat" using 1:2:3 with pm3d notitle, \
       "map_{12}.dat" using 1:2:3 with lines nosurface lc rgb "black" notitle, \
-      "locus_{12}.dat" using 1:2:(0) nocontours with points pt 2 lc rgb "white" title "minima", \
-      "lines_{12}.dat" using 1:2:(0) nocontours with lines lw 2 lc rgb "white" title "fitted line", \
+      "locus_{12}.dat" using 1:2:(0) nocontours with points pt 2 lc rgb "white" title "minima: best h for each r_p", \
+      "locus_per_h_{12}.dat" using 1:2:(0) nocontours with points pt 1 lc rgb "gray" title "minima: best r_p for each h", \
+      "lines_{12}.dat" using 1:2:(0) nocontours with lines lw 2 lc rgb "white" title "fitted line (per r_p)", \
+      "lines_{12}.dat" using 1:4:(0) nocontours with lines lw 2 dashtype 3 lc rgb "gray" title "fitted line (per h)", \
       "lines_{12}.dat" using 1:3:(0) nocontours with lines dashtype 2 lw 2 lc rgb "black" title "paper's line"
 )gp",
         core::display_name(j.joint), j.line ? j.line->slope : 0.0, table().optimum(j.joint)->slope, settings.rp_max * 1e3,
         settings.h_max * 1e3, t.r_p_low * 1e3, t.h_low * 1e3, t.r_p_high * 1e3, t.h_high * 1e3, test_labels(j.joint),
-        j.best.r_p * 1e3, j.best.h * 1e3, name));
+        j.best.r_p * 1e3, j.best.h * 1e3, name, j.per_h.line ? j.per_h.line->slope : 0.0));
 }
 
 }  // namespace

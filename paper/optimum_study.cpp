@@ -54,12 +54,14 @@ class IndexEvaluator {
   JointOptimum* out_;
 };
 
-void fit_locus(JointOptimum* j) {
-  j->locus = sensitivity::minima_locus(j->map, sensitivity::MinimizeOver::kY);
-  for (const auto& point : j->locus.points) {
-    if (!point.on_boundary) j->rp_interior.push_back(point.x), j->h_interior.push_back(point.y);
+MinimaLine fit_locus(const sensitivity::Map2D& map, sensitivity::MinimizeOver over) {
+  MinimaLine m;
+  m.locus = sensitivity::minima_locus(map, over);
+  for (const auto& point : m.locus.points) {
+    if (!point.on_boundary) m.rp_interior.push_back(point.x), m.h_interior.push_back(point.y);
   }
-  if (j->rp_interior.size() >= 2) j->line = sensitivity::fit_line_through_origin(j->rp_interior, j->h_interior);
+  if (m.rp_interior.size() >= 2) m.line = sensitivity::fit_line_through_origin(m.rp_interior, m.h_interior);
+  return m;
 }
 
 // The optimum in the field. The paper takes where the fitted line meets the field; the index
@@ -107,7 +109,9 @@ JointOptimum run_joint(const StudyContext& ctx, const PlanIndexPoints& domain, c
   // Each cell runs the parallel engine itself: cells go one after the other.
   j.map = sensitivity::sweep_2d(rp_grid, h_grid, index, [](double r_p, double h) { return h >= r_p; },
                                 sensitivity::serial_for());
-  fit_locus(&j);
+  j.per_r_p = fit_locus(j.map, sensitivity::MinimizeOver::kY);  // for each r_p, the best h
+  j.per_h = fit_locus(j.map, sensitivity::MinimizeOver::kX);    // for each h, the best r_p
+  j.line = j.per_r_p.line;
   search_optimum(index, settings, &j);
   return j;
 }

@@ -42,12 +42,20 @@ struct OptimumCandidate {
   std::optional<bool> on_field_boundary;  ///< for the searches
 };
 
+/// A locus of minima of the map and the line h = slope r_p through its interior points.
+struct MinimaLine {
+  sensitivity::MinimaLocus locus;
+  std::vector<double> rp_interior, h_interior;  ///< minima not on the map's boundary
+  std::optional<sensitivity::OriginLineFit> line;  ///< from >= 2 interior minima
+};
+
 struct JointOptimum {
   core::Joint joint = core::Joint::kSR;
   sensitivity::Map2D map;
-  sensitivity::MinimaLocus locus;
-  std::vector<double> rp_interior, h_interior;  ///< minima not on the map's boundary
-  std::optional<sensitivity::OriginLineFit> line;  ///< h = slope r_p, from >= 2 interior minima
+  /// The valley is long and flat: for each r_p the best h, and for each h the best r_p, are
+  /// two different loci. The first (per_r_p) is the paper's reading and gives `line`.
+  MinimaLine per_r_p, per_h;
+  std::optional<sensitivity::OriginLineFit> line;  ///< per_r_p's line, the one the optimum search follows
   std::vector<OptimumCandidate> candidates;  ///< in the order they were found
   OptimumCandidate best;                     ///< the smallest index among them
   std::vector<EvaluatedCell> evaluated;      ///< every index, in evaluation order

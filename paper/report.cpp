@@ -135,8 +135,13 @@ std::string optimum_markdown(const json& summary) {
   std::string md;
   const json& optimum = summary["optimum"];
   md += "## §4.3: optimal lines and pulleys (Fig. 17, Table 3)\n\n" + header();
-  md += row("D_SR slope (h = slope r_p)", optimum["lines"]["sr"]["slope"], table().optimum(core::Joint::kSR)->slope, 1, 3, "");
-  md += row("D_DR slope", optimum["lines"]["dr"]["slope"], table().optimum(core::Joint::kDR)->slope, 1, 3, "");
+  for (const core::Joint joint : {core::Joint::kSR, core::Joint::kDR}) {
+    const json& line = optimum["lines"][core::to_string(joint)];
+    const double paper = table().optimum(joint)->slope;
+    const std::string d = "D_" + core::display_name(joint);
+    md += row(d + " slope (h = slope r_p; best h for each r_p)", line["slope_per_r_p"], paper, 1, 3, "");
+    md += row(d + " slope (best r_p for each h)", line["slope_per_h"], paper, 1, 3, "");
+  }
   for (const char* name : {"sr", "dr"}) {
     const json& o = optimum["optima"][name];
     const std::string label = core::display_name(core::parse_joint(name)) + "*";

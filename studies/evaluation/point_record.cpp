@@ -60,6 +60,7 @@ PointRecord make_record(const core::PointResult& point) {
   record.error = c.error;
   record.residual = c.residual;
   record.iterations = c.iterations;
+  if (c.pushing()) record.flags |= PointRecord::kPushingFlag;
   for (int k = 0; k < 3; ++k) record.set[k] = c.set[k];
   return record;
 }

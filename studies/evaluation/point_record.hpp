@@ -36,9 +36,12 @@ struct PointRecord {
   std::int32_t iterations = 0;
   std::int32_t candidates = 0;  ///< candidate sets tried
   std::int32_t feasible_candidates = 0;
-  std::int32_t reserved = 0;  ///< explicit, so that the record has no padding bytes
+  std::int32_t flags = 0;  ///< kPushingFlag; also keeps the record free of padding bytes
 
   bool feasible() const { return status == PointStatus::kConverged; }
+  /// The reported set has a tension <= 0 (core::SetResult::pushing).
+  bool pushing() const { return (flags & kPushingFlag) != 0; }
+  static constexpr std::int32_t kPushingFlag = 1;
 };
 // Checkpoints store records as bytes: a fixed-size Eigen vector is a plain array of doubles
 // (its copy constructor only copies them), and the record has no pointers.

@@ -11,6 +11,8 @@ namespace cdpr::studies {
 
 struct StatusCounts {
   std::array<std::size_t, kPointStatusCount> by_status{};
+  /// Feasible points whose set pushes (a tension <= 0): counted in kConverged too.
+  std::size_t pushing = 0;
   std::size_t feasible() const { return of(PointStatus::kConverged); }
   std::size_t of(PointStatus status) const { return by_status[static_cast<std::size_t>(status)]; }
   std::size_t total() const;

@@ -16,6 +16,7 @@ nlohmann::json status_counts_json(const StatusCounts& counts) {
   for (int s = 0; s < kPointStatusCount; ++s) {
     if (counts.by_status[s] > 0) out[to_string(static_cast<PointStatus>(s))] = counts.by_status[s];
   }
+  if (counts.pushing > 0) out[kPushingKey] = counts.pushing;
   return out;
 }
 
@@ -25,6 +26,7 @@ StatusCounts status_counts_from_json(const nlohmann::json& json) {
     const std::string name = to_string(static_cast<PointStatus>(s));
     if (json.contains(name)) counts.by_status[s] = json.at(name).get<std::size_t>();
   }
+  if (json.contains(kPushingKey)) counts.pushing = json.at(kPushingKey).get<std::size_t>();
   return counts;
 }
 

@@ -13,7 +13,11 @@ namespace cdpr::studies {
 /// Writes `json` (pretty) to `path`. @throws std::runtime_error when it cannot.
 void write_json(const std::string& path, const nlohmann::json& json);
 
-/// {"converged": n, "over_tension": n, ...} for every status with a non-zero count; and back.
+/// The key of the feasible points whose set pushes, inside "statuses" (part of "converged").
+inline constexpr const char* kPushingKey = "converged_pushing";
+
+/// {"converged": n, "over_tension": n, ..., "converged_pushing": n} for every non-zero
+/// count; and back.
 nlohmann::json status_counts_json(const StatusCounts& counts);
 StatusCounts status_counts_from_json(const nlohmann::json& json);
 

@@ -18,6 +18,8 @@ paper::OptimumResult optimum_with(double sr_slope, double dr_slope, double sr_in
     paper::JointOptimum j;
     j.joint = joint;
     j.line = sensitivity::OriginLineFit{slope, 0.0, 0.0};
+    j.per_r_p.line = j.line;
+    j.per_h.line = sensitivity::OriginLineFit{slope * 1.3, 0.0, 0.0};
     j.best = {"grid", 0.05, 0.1, index, std::nullopt};
     o.joints.push_back(j);
   }
@@ -66,8 +68,9 @@ TEST_CASE("Claims of §4.3: the slopes against the paper's with their tolerance"
   paper::PaperResults r;
   r.optimum = &near;
   auto o = outcomes(r, paper::ClaimScope::kOptimum);
-  CHECK(o.at("slope of D_SR within 10 % of the paper's"));
-  CHECK(o.at("slope of D_DR within 10 % of the paper's"));
+  CHECK(o.at("slope of D_SR (best h for each r_p) within 10 % of the paper's"));
+  CHECK(o.at("slope of D_DR (best h for each r_p) within 10 % of the paper's"));
+  CHECK_FALSE(o.at("slope of D_SR (best r_p for each h) within 10 % of the paper's"));
   CHECK(o.at("D_DR is flatter than D_SR"));
   CHECK(o.at("DR* has the smaller optimal index"));
   CHECK(o.count("SR* is at least as good as every SR test of the plan") == 0);  // needs the plan's results
@@ -75,8 +78,8 @@ TEST_CASE("Claims of §4.3: the slopes against the paper's with their tolerance"
   const paper::OptimumResult far = optimum_with(sr * 0.7, sr * 0.8, 0.02, 0.05);
   r.optimum = &far;
   o = outcomes(r, paper::ClaimScope::kOptimum);
-  CHECK_FALSE(o.at("slope of D_SR within 10 % of the paper's"));
-  CHECK_FALSE(o.at("slope of D_DR within 10 % of the paper's"));
+  CHECK_FALSE(o.at("slope of D_SR (best h for each r_p) within 10 % of the paper's"));
+  CHECK_FALSE(o.at("slope of D_DR (best h for each r_p) within 10 % of the paper's"));
   CHECK_FALSE(o.at("D_DR is flatter than D_SR"));
   CHECK_FALSE(o.at("DR* has the smaller optimal index"));
 }

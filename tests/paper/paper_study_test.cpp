@@ -30,7 +30,8 @@ TEST_CASE("cdpr study paper --quick writes the report and every study", "[paper]
   const auto summary = nlohmann::json::parse(std::ifstream(out_dir + "/summary.json"));
   // The report's rows carry the numbers of the run, not constants: RW_C and the slopes.
   CHECK_THAT(report.str(), Contains(fmt::format("| RW_C volume | {:.2f} m³ |", summary["doe"]["rw_c"]["volume"].get<double>())));
-  CHECK_THAT(report.str(), Contains(fmt::format("| D_DR slope | {:.3f}  |", summary["optimum"]["lines"]["dr"]["slope"].get<double>())));
+  CHECK_THAT(report.str(), Contains(fmt::format("| D_DR slope (best r_p for each h) | {:.3f}  |",
+                                                summary["optimum"]["lines"]["dr"]["slope_per_h"].get<double>())));
   CHECK(summary["doe"]["rw_c"]["volume"] == nlohmann::json::parse(std::ifstream(out_dir + "/doe/summary.json"))["rw_c"]["volume"]);
   std::size_t asserted = 0;
   for (const auto& c : summary["claims"]) {
