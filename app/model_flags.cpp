@@ -4,6 +4,7 @@
 
 #include <stdexcept>
 
+#include "core/frame.hpp"
 #include "core/robot_file.hpp"
 
 namespace cdpr::app {
@@ -15,6 +16,11 @@ void ModelFlags::add_to(CLI::App& app, const std::vector<std::string>& hidden) {
   app.add_option("--rp", radius, "pulley radius r_p, m (default 0.0665)");
   app.add_option("--E", young_modulus, "cable Young's modulus, Pa (default 102.2e9)");
   app.add_option("--mass", mass, "platform mass, kg (default 300)");
+  app.add_option("--winch-z", winch_z,
+                 "height of every winch's exit point C_i, m (default: the robot's; the workspace floor stays)");
+  app.add_option("--tension-at", tension_at,
+                 "where feasibility checks the tension limits: solved (the equilibrium reached) or desired (p_des)")
+      ->capture_default_str();
   app.add_option("--solver", solver, "DEGM_E solver: newton or paper (the paper's scheme)")
       ->capture_default_str();
   app.add_flag("--strict", strict, "feasibility also requires every active tension > 0");
@@ -39,6 +45,10 @@ core::Robot ModelFlags::robot_model() const {
   if (radius) model.pulley.radius = *radius;
   if (young_modulus) model.cable.young_modulus = *young_modulus;
   if (mass) model.platform_mass = *mass;
+  if (winch_z) {
+    if (!model.floor) model.floor = core::Frame(model).floor();
+    for (core::Vec3& c : model.winches) c.z() = *winch_z;
+  }
   core::validate(model);
   return model;
 }
@@ -46,6 +56,7 @@ core::Robot ModelFlags::robot_model() const {
 core::EvaluationOptions ModelFlags::evaluation_options() const {
   core::EvaluationOptions options;
   options.model.strict = strict;
+  options.model.tension_check = core::parse_tension_check(tension_at);
   options.model.exact_dr = exact_dr;
   options.model.elastic = !rigid;
   options.solver.kind = core::parse_solver(solver);
@@ -59,10 +70,15 @@ std::string describe(const core::Robot& robot, const core::EvaluationOptions& op
                           robot.pulley.radius * 1e3);
     if (core::has_exact_equilibrium(robot.pulley.joint) && options.model.exact_dr) pulley += " (exact)";
   }
+  std::string conventions = options.model.strict ? ", strict" : "";
+  if (options.model.tension_check != core::TensionCheck::kSolvedPose) {
+    conventions += ", tensions checked at the " + core::to_string(options.model.tension_check) + " pose";
+  }
+  if (robot.floor) conventions += fmt::format(", winches at z = {:g} m", robot.winches.front().z());
   return fmt::format("{} ({} cables), joint {}, E = {:g} GPa{}, M = {:g} kg, solver {}{}",
                      robot.name, robot.cable_count(), pulley, robot.cable.young_modulus / 1e9,
                      options.model.elastic ? "" : " (rigid cables)", robot.platform_mass,
-                     core::to_string(options.solver.kind), options.model.strict ? ", strict" : "");
+                     core::to_string(options.solver.kind), conventions);
 }
 
 }  // namespace cdpr::app

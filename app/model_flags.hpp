@@ -19,8 +19,10 @@ struct ModelFlags {
   std::optional<double> radius;
   std::optional<double> young_modulus;
   std::optional<double> mass;
+  std::optional<double> winch_z;
   std::string solver = "newton";
   bool strict = false;
+  std::string tension_at = "solved";
   bool exact_dr = false;
   bool rigid = false;
 

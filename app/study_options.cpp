@@ -15,20 +15,24 @@ namespace {
 
 using studies::StudyOption;
 
+// The pointed-to type of a numeric target, or void for a Setter.
+template <typename Target>
+using Pointee = std::remove_pointer_t<std::conditional_t<std::is_pointer_v<Target>, Target, void*>>;
+
 std::string default_text(const StudyOption::Target& target) {
   return std::visit(
-      [](auto* p) -> std::string {
-        using T = std::remove_pointer_t<decltype(p)>;
+      [](const auto& p) -> std::string {
+        using T = Pointee<std::decay_t<decltype(p)>>;
         if constexpr (std::is_same_v<T, std::vector<double>>) {
           std::string text;
           for (double v : *p) text += (text.empty() ? "" : ",") + fmt::format("{:g}", v);
           return text;
         } else if constexpr (std::is_same_v<T, double>) {
           return fmt::format("{:g}", *p);
-        } else if constexpr (std::is_same_v<T, bool> || std::is_same_v<T, std::string>) {
-          return "";
-        } else {
+        } else if constexpr (std::is_arithmetic_v<T> && !std::is_same_v<T, bool>) {
           return fmt::format("{}", *p);
+        } else {
+          return "";
         }
       },
       target);
@@ -66,8 +70,8 @@ void check_limits(const StudyOption& option, double value, const std::string& te
 // The largest value the target's type holds (a count past it would wrap), and its text.
 std::pair<double, std::string> type_max(const StudyOption::Target& target) {
   return std::visit(
-      [](auto* p) -> std::pair<double, std::string> {
-        using T = std::remove_pointer_t<decltype(p)>;
+      [](const auto& p) -> std::pair<double, std::string> {
+        using T = Pointee<std::decay_t<decltype(p)>>;
         // 2^digits - 1 is not a double for 64-bit types: refuse from 2^digits on.
         if constexpr (std::is_integral_v<T> && !std::is_same_v<T, bool>) {
           return {std::nextafter(std::ldexp(1.0, std::numeric_limits<T>::digits), 0.0),
@@ -93,8 +97,8 @@ double parse_checked(const StudyOption& option, const std::string& text) {
 
 void store(const StudyOption::Target& target, double value) {
   std::visit(
-      [value](auto* p) {
-        using T = std::remove_pointer_t<decltype(p)>;
+      [value](const auto& p) {
+        using T = Pointee<std::decay_t<decltype(p)>>;
         if constexpr (std::is_arithmetic_v<T> && !std::is_same_v<T, bool>) *p = static_cast<T>(value);
       },
       target);
@@ -109,6 +113,10 @@ void StudyOptions::add(CLI::App& command, const std::vector<StudyOption>& option
       command.add_flag(option.flag, **flag, option.help);
     } else if (auto* text = std::get_if<std::string*>(&option.target)) {
       command.add_option(option.flag, **text, option.help);
+    } else if (std::holds_alternative<StudyOption::Setter>(option.target)) {
+      texts_.emplace_back();
+      command.add_option(option.flag, texts_.back(), option.help)->default_str(option.default_text)->type_name("TEXT");
+      pending_.push_back({option, &texts_.back(), nullptr});
     } else if (std::holds_alternative<std::vector<double>*>(option.target)) {
       lists_.emplace_back();
       command.add_option(option.flag, lists_.back(), option.help + limits_text(option) + " (default " +
@@ -129,7 +137,9 @@ void StudyOptions::add(CLI::App& command, const std::vector<StudyOption>& option
 void StudyOptions::apply(const CLI::App& command) const {
   for (const Pending& p : pending_) {
     if (command.count(p.option.flag) == 0) continue;
-    if (p.text) {
+    if (const auto* set = std::get_if<StudyOption::Setter>(&p.option.target)) {
+      (*set)(*p.text);
+    } else if (p.text) {
       store(p.option.target, parse_checked(p.option, *p.text));
     } else {
       std::vector<double>& values = *std::get<std::vector<double>*>(p.option.target);

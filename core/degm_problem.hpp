@@ -4,6 +4,7 @@
 // where L0_i = L_TS,i(p_des) are the lengths the standard model commands.
 
 #include <array>
+#include <string>
 
 #include "core/cable_geometry.hpp"
 #include "core/robot.hpp"
@@ -11,11 +12,25 @@
 
 namespace cdpr::core {
 
+/// Where the tension limits of feasibility are checked (MODEL.md §6 checks them at the solved
+/// pose; the paper does not say, and the desired pose is what a workspace computed from the
+/// commanded poses would use).
+enum class TensionCheck {
+  kSolvedPose,   ///< the tensions of the equilibrium DEGM_E reaches (MODEL.md §6)
+  kDesiredPose,  ///< the tensions the extended statics give at p_des (eqs. 11-12 at p_des)
+};
+
+/// "solved" or "desired".
+std::string to_string(TensionCheck check);
+/// @throws std::invalid_argument for another name.
+TensionCheck parse_tension_check(const std::string& text);
+
 /// Model choices of a run (MODEL.md §3, §6).
 struct ModelOptions {
   bool exact_dr = false;  ///< exact universal-joint equilibrium instead of the paper's bisector
   bool strict = false;    ///< feasibility also requires every active tension > 0
   bool elastic = true;    ///< false: rigid cables (the DGM_E of the paper)
+  TensionCheck tension_check = TensionCheck::kSolvedPose;
 };
 
 /// Indices (0-based) of the three active cables.

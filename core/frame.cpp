@@ -22,6 +22,7 @@ std::vector<Eigen::Vector2d> top_view(const Robot& robot) {
 Frame::Frame(const Robot& robot) : robot_name_(robot.name), top_(top_view(robot)) {
   floor_ = robot.winches.front().z();
   for (const Vec3& c : robot.winches) floor_ = std::min(floor_, c.z());
+  if (robot.floor) floor_ = *robot.floor;
   ceiling_ = robot.pulleys.front().z();
   for (const Vec3& a : robot.pulleys) ceiling_ = std::min(ceiling_, a.z());
   box_min_ = box_max_ = robot.pulleys.front();

@@ -56,9 +56,18 @@ SetResult evaluate_set(const Robot& robot, const CableSet& set, const Vec3& p_de
       return result;
     }
   }
-  if (result.tensions.maxCoeff() > robot.cable.max_tension) {
+  Vec3 checked = result.tensions;
+  if (options.model.tension_check == TensionCheck::kDesiredPose) {
+    const DegmState<double> at_desired = evaluate_degm<double>(problem, p_des);
+    if (!at_desired.valid) {
+      result.status = SetStatus::kInaccessible;  // the directions at p_des do not span space
+      return result;
+    }
+    checked = at_desired.tensions;
+  }
+  if (checked.maxCoeff() > robot.cable.max_tension) {
     result.status = SetStatus::kOverTension;
-  } else if (options.model.strict && !(result.tensions.minCoeff() > 0.0)) {
+  } else if (options.model.strict && !(checked.minCoeff() > 0.0)) {
     result.status = SetStatus::kSlack;
   } else {
     result.status = SetStatus::kConverged;

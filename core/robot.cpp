@@ -73,6 +73,14 @@ void validate(const Robot& robot) {
   require_positive("cable.young_modulus", robot.cable.young_modulus);
   require_positive("cable.diameter", robot.cable.diameter);
   require_positive("cable.max_tension", robot.cable.max_tension);
+  if (robot.floor) {
+    double lowest_pulley = robot.pulleys.front().z();
+    for (const Vec3& a : robot.pulleys) lowest_pulley = std::min(lowest_pulley, a.z());
+    if (!std::isfinite(*robot.floor) || !(*robot.floor < lowest_pulley)) {
+      throw std::invalid_argument(fmt::format("floor = {} m must be finite and below the lowest pulley, {} m",
+                                              *robot.floor, lowest_pulley));
+    }
+  }
   const PulleyDesign& pulley = robot.pulley;
   validate(pulley);
   const double reach = effective_lever_arm(pulley) + effective_radius(pulley);

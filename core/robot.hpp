@@ -3,6 +3,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,9 @@ struct Robot {
   double gravity = 9.81;         ///< g, m/s^2
   CableSpec cable;
   PulleyDesign pulley;
+  /// Floor of the workspace, m; none: the lowest winch. Set when the winches' exit points
+  /// are above the floor (a shorter dead length) and the platform still reaches the floor.
+  std::optional<double> floor;
 
   int cable_count() const { return static_cast<int>(pulleys.size()); }
   /// External wrench on the point mass, w_ext = (0, 0, -M g), N.
@@ -40,7 +44,8 @@ struct Robot {
 
 /// Checks every field: at least 3 cables, finite coordinates, C_i strictly below A_i on its
 /// vertical, M > 0, g > 0, E > 0, d_c > 0, T_a > 0, and for sr/dr r_p > 0 and h >= r_p
-/// (for none, h = r_p = 0 is enforced by the caller's choice of joint).
+/// (for none, h = r_p = 0 is enforced by the caller's choice of joint); a floor, when set,
+/// finite and below every pulley.
 /// @throws std::invalid_argument naming the field, its value and the limit.
 void validate(const Robot& robot);
 

@@ -96,7 +96,7 @@ Robot parse_robot_json(const std::string& text, const std::string& source) {
     throw std::invalid_argument(fmt::format("{}: a robot file must hold a JSON object", source));
   }
   reject_unknown_keys(doc, source,
-                      {"name", "pulleys", "winches", "platform_mass", "gravity", "cable", "pulley"});
+                      {"name", "pulleys", "winches", "platform_mass", "gravity", "cable", "pulley", "floor"});
   Robot robot;
   const json& name = require_key(doc, "name", source);
   if (!name.is_string()) {
@@ -108,6 +108,7 @@ Robot parse_robot_json(const std::string& text, const std::string& source) {
   robot.platform_mass =
       read_number(require_key(doc, "platform_mass", source), source + ": platform_mass");
   if (doc.contains("gravity")) robot.gravity = read_number(doc["gravity"], source + ": gravity");
+  if (doc.contains("floor")) robot.floor = read_number(doc["floor"], source + ": floor");
 
   robot.cable = read_cable(require_key(doc, "cable", source), source + ": cable");
   robot.pulley = read_pulley(require_key(doc, "pulley", source), source + ": pulley");
@@ -147,6 +148,7 @@ std::string robot_to_json(const Robot& robot) {
                {{"joint", to_string(robot.pulley.joint)},
                 {"lever_arm", robot.pulley.lever_arm},
                 {"radius", robot.pulley.radius}}}};
+  if (robot.floor) doc["floor"] = *robot.floor;
   return doc.dump(2);
 }
 

@@ -7,7 +7,7 @@
 namespace cdpr::engine {
 
 StageCache::StageCache(std::string path, bool resume) : path_(std::move(path)) {
-  if (resume && std::filesystem::exists(path_)) {
+  if (resume && !path_.empty() && std::filesystem::exists(path_)) {
     std::ifstream in(path_);
     try {
       stages_ = nlohmann::json::parse(in);
@@ -36,6 +36,7 @@ void StageCache::store(const std::string& name, const std::string& key, const st
   }
   std::lock_guard<std::mutex> lock(mutex_);
   stages_[name] = {{"key", key}, {"result", std::move(parsed)}};
+  if (path_.empty()) return;
   const std::filesystem::path parent = std::filesystem::path(path_).parent_path();
   if (!parent.empty()) std::filesystem::create_directories(parent);
   const std::string temporary = path_ + ".tmp";

@@ -13,7 +13,8 @@ namespace cdpr::engine {
 
 class StageCache {
  public:
-  /// Opens `path`; with `resume` keeps its stages, else starts empty.
+  /// Opens `path`; with `resume` keeps its stages, else starts empty. An empty path keeps
+  /// the stages in memory only (a cache for one computation, never written).
   /// @throws std::invalid_argument when the file exists but is not valid JSON.
   StageCache(std::string path, bool resume);
 

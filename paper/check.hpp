@@ -5,6 +5,7 @@
 #include <ostream>
 #include <string>
 
+#include "core/largest_box.hpp"
 #include "studies/study_context.hpp"
 
 namespace cdpr::paper {
@@ -12,6 +13,7 @@ namespace cdpr::paper {
 struct CheckSettings {
   std::size_t points = 8000;  ///< N of every global index (20^3)
   double rw_spacing = 0.1;    ///< m
+  core::BoxShape rw_shape = core::BoxShape::kFree;
   int n_map = 12;             ///< (r_p, h) map resolution
   int n_e = 8;                ///< values of E
   std::string flip_effect;    ///< negate this effect before checking (to show a check fails)

@@ -195,9 +195,6 @@ std::vector<Claim> doe_claims() {
            on_doe(rw_c_is_test_6)}};
 }
 
-// The two loci of the same valley: for each r_p the best h, or for each h the best r_p.
-enum class Locus { kPerRp, kPerH };
-
 std::optional<double> slope(const OptimumResult& o, core::Joint joint, Locus locus = Locus::kPerRp) {
   const JointOptimum& j = o.of(joint);
   const auto& line = locus == Locus::kPerRp ? j.per_r_p.line : j.per_h.line;

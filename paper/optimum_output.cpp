@@ -27,19 +27,21 @@ nlohmann::json locus_json(const MinimaLine& m) {
   return points;
 }
 
-// `slope` is the line the optimum search follows (for each r_p, the best h: the paper's
-// reading); `slope_per_h` the other locus of the same valley, each beside the paper's.
+// `slope` is the line the optimum search follows (`locus`); slope_per_r_p and slope_per_h
+// the two loci of the same valley, each beside the paper's.
 nlohmann::json line_json(const JointOptimum& j) {
   const MinimaLine& m = j.per_r_p;
   nlohmann::json line = {{"locus_points", m.locus.points.size()}, {"interior_points", m.rp_interior.size()}};
-  line["slope"] = slope_json(m);
+  line["slope"] = j.line ? nlohmann::json(j.line->slope) : nlohmann::json();
+  line["locus_followed"] = to_string(j.locus);
   line["slope_per_r_p"] = slope_json(m);
   line["slope_per_h"] = slope_json(j.per_h);
-  if (m.line) line["rms_residual"] = m.line->rms_residual;
+  if (j.line) line["rms_residual"] = j.line->rms_residual;
   line["locus"] = locus_json(m);
   line["locus_per_h"] = locus_json(j.per_h);
   const Optimum paper = *table().optimum(j.joint);
-  if (m.line) line["paper"] = beside_paper(m.line->slope, paper.slope, paper.line_source);
+  if (j.line) line["paper"] = beside_paper(j.line->slope, paper.slope, paper.line_source);
+  if (m.line) line["paper_per_r_p"] = beside_paper(m.line->slope, paper.slope, paper.line_source);
   if (j.per_h.line) line["paper_per_h"] = beside_paper(j.per_h.line->slope, paper.slope, paper.line_source);
   return line;
 }

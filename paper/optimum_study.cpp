@@ -15,6 +15,21 @@ namespace cdpr::paper {
 
 using studies::StudyContext;
 
+std::string to_string(Locus locus) {
+  switch (locus) {
+    case Locus::kPerRp: return "per_r_p";
+    case Locus::kPerH: return "per_h";
+  }
+  throw std::logic_error("unknown locus");
+}
+
+Locus parse_locus(const std::string& text) {
+  for (Locus locus : {Locus::kPerRp, Locus::kPerH}) {
+    if (text == to_string(locus)) return locus;
+  }
+  throw std::invalid_argument("locus \"" + text + "\" is not one of per_r_p, per_h");
+}
+
 const JointOptimum& OptimumResult::of(core::Joint joint) const {
   for (const JointOptimum& j : joints) {
     if (j.joint == joint) return j;
@@ -26,7 +41,7 @@ void validate(const StudyContext& ctx, const OptimumSettings& settings) {
   if (settings.n_rp < 3 || settings.n_h < 3) {
     throw std::invalid_argument(fmt::format("optimum map {} x {} must be at least 3 x 3", settings.n_rp, settings.n_h));
   }
-  studies::validate(ctx, studies::ExperimentSettings{settings.points, settings.rw_spacing});
+  studies::validate(ctx, studies::ExperimentSettings{settings.points, settings.rw_spacing, settings.rw_shape});
 }
 
 namespace {
@@ -111,7 +126,8 @@ JointOptimum run_joint(const StudyContext& ctx, const PlanIndexPoints& domain, c
                                 sensitivity::serial_for());
   j.per_r_p = fit_locus(j.map, sensitivity::MinimizeOver::kY);  // for each r_p, the best h
   j.per_h = fit_locus(j.map, sensitivity::MinimizeOver::kX);    // for each h, the best r_p
-  j.line = j.per_r_p.line;
+  j.locus = settings.locus;
+  j.line = (settings.locus == Locus::kPerRp ? j.per_r_p : j.per_h).line;
   search_optimum(index, settings, &j);
   return j;
 }
@@ -120,7 +136,7 @@ JointOptimum run_joint(const StudyContext& ctx, const PlanIndexPoints& domain, c
 
 OptimumResult run_optimum(const StudyContext& ctx, const OptimumSettings& settings) {
   validate(ctx, settings);
-  const PlanIndexPoints domain = plan_index_points(ctx, settings.rw_spacing, settings.points);
+  const PlanIndexPoints domain = plan_index_points(ctx, {settings.points, settings.rw_spacing, settings.rw_shape});
   OptimumResult result;
   result.rw_c = domain.rw_c;
   result.index_points = domain.points.size();

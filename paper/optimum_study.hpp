@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "core/workspace.hpp"
+#include "core/largest_box.hpp"
 #include "paper/paper_values.hpp"
 #include "sensitivity/line_fit.hpp"
 #include "sensitivity/minima_locus.hpp"
@@ -17,14 +17,25 @@
 
 namespace cdpr::paper {
 
+/// The two loci of minima of the same valley: for each r_p the best h (the paper's reading
+/// of Fig. 17), or for each h the best r_p.
+enum class Locus { kPerRp, kPerH };
+
+/// "per_r_p" or "per_h".
+std::string to_string(Locus locus);
+/// @throws std::invalid_argument for another name.
+Locus parse_locus(const std::string& text);
+
 struct OptimumSettings {
   std::size_t points = 250000;  ///< N of every global index
   double rw_spacing = 0.05;     ///< m, for the RW_C of the plan
+  core::BoxShape rw_shape = core::BoxShape::kFree;
   int n_rp = 12, n_h = 12;      ///< map resolution
   /// The map spans r_p and h from 5 mm to the plan's high levels (Fig. 17's axes), m.
   double rp_min = 0.005, rp_max = table().r_p_high;
   double h_min = 0.005, h_max = table().h_high;
   bool refine = true;  ///< golden-section search for the optimum along the fitted line in the field
+  Locus locus = Locus::kPerRp;  ///< the line the search follows and `slope` reports
 };
 
 /// One global index evaluated for the map or the search, with what it left out.
@@ -53,9 +64,10 @@ struct JointOptimum {
   core::Joint joint = core::Joint::kSR;
   sensitivity::Map2D map;
   /// The valley is long and flat: for each r_p the best h, and for each h the best r_p, are
-  /// two different loci. The first (per_r_p) is the paper's reading and gives `line`.
+  /// two different loci.
   MinimaLine per_r_p, per_h;
-  std::optional<sensitivity::OriginLineFit> line;  ///< per_r_p's line, the one the optimum search follows
+  Locus locus = Locus::kPerRp;                     ///< the one the optimum search followed
+  std::optional<sensitivity::OriginLineFit> line;  ///< that locus's line
   std::vector<OptimumCandidate> candidates;  ///< in the order they were found
   OptimumCandidate best;                     ///< the smallest index among them
   std::vector<EvaluatedCell> evaluated;      ///< every index, in evaluation order

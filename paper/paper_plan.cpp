@@ -6,11 +6,19 @@
 
 namespace cdpr::paper {
 
+core::Robot with_base_settings(core::Robot preset, const core::Robot& base) {
+  preset.cable = base.cable;
+  preset.platform_mass = base.platform_mass;
+  preset.gravity = base.gravity;
+  if (base.floor) {
+    preset.floor = base.floor;
+    for (core::Vec3& c : preset.winches) c.z() = base.winches.front().z();
+  }
+  return preset;
+}
+
 core::Robot paper_cdpr4(const core::Robot& base, const core::PulleyDesign& pulley) {
-  core::Robot robot = core::preset_robot("cdpr4");
-  robot.cable = base.cable;
-  robot.platform_mass = base.platform_mass;
-  robot.gravity = base.gravity;
+  core::Robot robot = with_base_settings(core::preset_robot("cdpr4"), base);
   robot.pulley = pulley;
   core::validate(robot);
   return robot;
@@ -54,10 +62,10 @@ int first_test_of(core::Joint joint) {
   throw std::invalid_argument("joint " + core::to_string(joint) + " is not a level of the paper's plan");
 }
 
-PlanIndexPoints plan_index_points(const studies::StudyContext& ctx, double rw_spacing, std::size_t points) {
+PlanIndexPoints plan_index_points(const studies::StudyContext& ctx, const studies::ExperimentSettings& index) {
   studies::ExperimentResult plan;
-  studies::common_workspace(ctx, paper_experiment(ctx.robot), rw_spacing, &plan);
-  return {plan.rw_c, studies::index_grid(plan.rw_c, points).nodes(), studies::box_key(plan.rw_c, points)};
+  studies::common_workspace(ctx, paper_experiment(ctx.robot), index.rw_max(), &plan);
+  return {plan.rw_c, studies::index_grid(plan.rw_c, index.points).nodes(), studies::box_key(plan.rw_c, index.points)};
 }
 
 }  // namespace cdpr::paper

@@ -9,7 +9,11 @@
 
 namespace cdpr::paper {
 
-/// CDPR4 with the cable, mass and gravity of `base` and the given pulley: the robot of
+/// `preset` with what the command line set on `base`: the cable, the mass and gravity, and the
+/// winches' exit height (with the workspace floor kept). Not validated.
+core::Robot with_base_settings(core::Robot preset, const core::Robot& base);
+
+/// CDPR4 with the settings of `base` (with_base_settings) and the given pulley: the robot of
 /// every configuration of §4-5. @throws std::invalid_argument for an invalid pulley.
 core::Robot paper_cdpr4(const core::Robot& base, const core::PulleyDesign& pulley);
 
@@ -29,12 +33,12 @@ std::vector<std::string> plan_effect_labels();
 int first_test_of(core::Joint joint);
 
 /// The points of the global index of §4.3-5: a grid of N points in the RW_C of the paper's
-/// plan (RW_max searched on a grid of spacing `rw_spacing`), and its key for the stage cache.
+/// plan (RW_max searched as `index` says), and its key for the stage cache.
 struct PlanIndexPoints {
   core::AxisBox rw_c;
   std::vector<core::Vec3> points;
   std::string key;
 };
-PlanIndexPoints plan_index_points(const studies::StudyContext& ctx, double rw_spacing, std::size_t points);
+PlanIndexPoints plan_index_points(const studies::StudyContext& ctx, const studies::ExperimentSettings& index);
 
 }  // namespace cdpr::paper

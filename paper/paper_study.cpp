@@ -51,7 +51,7 @@ YoungResult run_and_write_young(const StudyContext& ctx, const YoungSettings& se
 }
 
 PaperResolution paper_resolution(const PaperStudySettings& settings) {
-  return settings.quick ? PaperResolution{8000, 0.1} : PaperResolution{250000, 0.05};
+  return settings.quick ? PaperResolution{8000, 0.1, settings.rw_shape} : PaperResolution{250000, 0.05, settings.rw_shape};
 }
 
 Section3Settings section3_settings(const PaperStudySettings& settings) {
@@ -65,6 +65,7 @@ OptimumSettings optimum_settings(const PaperResolution& resolution) {
   OptimumSettings optimum;
   optimum.points = resolution.points;
   optimum.rw_spacing = resolution.rw_spacing;
+  optimum.rw_shape = resolution.rw_shape;
   return optimum;
 }
 
@@ -72,6 +73,7 @@ YoungSettings young_settings(const PaperResolution& resolution, const OptimumRes
   YoungSettings young;
   young.points = resolution.points;
   young.rw_spacing = resolution.rw_spacing;
+  young.rw_shape = resolution.rw_shape;
   for (core::PulleyDesign* pulley : {&young.sr, &young.dr}) {
     const OptimumCandidate& best = optimum.of(pulley->joint).best;
     pulley->lever_arm = best.h;
@@ -83,7 +85,7 @@ YoungSettings young_settings(const PaperResolution& resolution, const OptimumRes
 void validate(const StudyContext& ctx, const PaperStudySettings& settings) {
   const PaperResolution resolution = paper_resolution(settings);
   validate(ctx, section3_settings(settings));
-  studies::validate(ctx, studies::ExperimentSettings{resolution.points, resolution.rw_spacing});
+  studies::validate(ctx, resolution);
   validate(ctx, optimum_settings(resolution));
 }
 
@@ -106,14 +108,15 @@ nlohmann::json run_paper_study(const StudyContext& ctx, const PaperStudySettings
   std::filesystem::create_directories(ctx.out_dir);
   const PaperResolution resolution = paper_resolution(settings);
   const Section3Result section3 = run_and_write_section3(ctx.in(ctx.out_dir + "/section3"), section3_settings(settings));
-  const DoeResult doe = run_and_write_doe(ctx.in(ctx.out_dir + "/doe"), {resolution.points, resolution.rw_spacing});
+  const DoeResult doe = run_and_write_doe(ctx.in(ctx.out_dir + "/doe"), resolution);
   const OptimumResult optimum = run_and_write_optimum(ctx.in(ctx.out_dir + "/optimum"), optimum_settings(resolution));
   const YoungResult young = run_and_write_young(ctx.in(ctx.out_dir + "/young"), young_settings(resolution, optimum));
 
   const PaperResults results{&section3, &doe, &optimum, &young};
   nlohmann::json summary = {{"study", "paper"},
                             {"settings", {{"quick", settings.quick}, {"points", resolution.points},
-                                          {"rw_spacing", resolution.rw_spacing}}}};
+                                          {"rw_spacing", resolution.rw_spacing},
+                                          {"rw_shape", core::to_string(resolution.rw_shape)}}}};
   summary["section3"] = section3_summary_json(section3, test_claims(results, ClaimScope::kSection3));
   summary["doe"] = doe_summary_json(doe, test_claims(results, ClaimScope::kDoe));
   summary["optimum"] = optimum_summary_json(optimum);

@@ -21,13 +21,11 @@ YoungResult run_and_write_young(const studies::StudyContext& ctx, const YoungSet
 struct PaperStudySettings {
   bool quick = false;  ///< reduced resolution (N = 8000, coarse grids): under a minute
   bool volume_csv = true;  ///< the per-cell CSVs of the volume studies (most of the output's size)
+  core::BoxShape rw_shape = core::BoxShape::kFree;  ///< of every RW_max
 };
 
-/// The resolution of the paper study: N and the RW_max grid spacing.
-struct PaperResolution {
-  std::size_t points;
-  double rw_spacing;
-};
+/// The resolution of the paper study (N, the RW_max grid spacing) and the RW_max shape.
+using PaperResolution = studies::ExperimentSettings;
 PaperResolution paper_resolution(const PaperStudySettings& settings);
 
 /// The sub-studies' settings at the study's resolution.

@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "paper/paper_plan.hpp"
 #include "paper/section3_studies.hpp"
 
 namespace cdpr::paper {
@@ -28,12 +29,9 @@ std::vector<core::Robot> section3_robots(const core::Robot& base) {
   std::vector<core::Robot> robots;
   for (const char* preset : {"cdpr3", "cdpr4"}) {
     for (core::Joint joint : {core::Joint::kSR, core::Joint::kDR}) {
-      core::Robot robot = core::preset_robot(preset);
+      core::Robot robot = with_base_settings(core::preset_robot(preset), base);
       robot.pulley = base.pulley;
       robot.pulley.joint = joint;
-      robot.cable = base.cable;
-      robot.platform_mass = base.platform_mass;
-      robot.gravity = base.gravity;
       core::validate(robot);
       robots.push_back(robot);
     }
@@ -61,17 +59,24 @@ Section3Configuration run_configuration(const StudyContext& base, const core::Ro
   const std::string dir = base.out_dir + "/" + c.name;
   const studies::PathSettings path = path_settings(robot, std::nullopt, std::nullopt, settings.path_spacing);
   const studies::VolumeSettings& volume = settings.volume;
-  c.path = ctx.stage<studies::PathSummary>(c.name + "/path", fmt::format("path spacing {}", path.spacing),
-                                           [&] { return run_path(ctx.in(dir + "/path"), path); });
+  const bool write = settings.write;
+  c.path = ctx.stage<studies::PathSummary>(c.name + "/path", fmt::format("path spacing {} write {}", path.spacing, write), [&] {
+    return write ? run_path(ctx.in(dir + "/path"), path) : studies::compute_path(ctx.in(dir + "/path"), path).summary;
+  });
   c.plane = ctx.stage<studies::PlaneSummary>(
-      c.name + "/plane", fmt::format("plane z {} n {}", settings.plane.z.value_or(NAN), settings.plane.n),
-      [&] { return run_plane(ctx.in(dir + "/plane"), settings.plane); });
+      c.name + "/plane", fmt::format("plane z {} n {} write {}", settings.plane.z.value_or(NAN), settings.plane.n, write), [&] {
+        return write ? run_plane(ctx.in(dir + "/plane"), settings.plane)
+                     : studies::compute_plane(ctx.in(dir + "/plane"), settings.plane).summary;
+      });
   c.volume = ctx.stage<studies::VolumeSummary>(
       c.name + "/volume",
       fmt::format("volume cell {} limits {} check {} curve {} {} csv {}", volume.spacing,
                   fmt::join(volume.limits, ","), volume.convergence_check, volume.curve_max, volume.curve_step,
-                  volume.write_csv),
-      [&] { return run_volume(ctx.in(dir + "/volume"), volume); });
+                  volume.write_csv && write),
+      [&] {
+        return write ? run_volume(ctx.in(dir + "/volume"), volume)
+                     : studies::compute_volume(ctx.in(dir + "/volume"), volume).summary;
+      });
   return c;
 }
 

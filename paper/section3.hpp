@@ -19,6 +19,7 @@ struct Section3Settings {
   double path_spacing = 0.01;  ///< m
   studies::PlaneSettings plane{table().plane_z};  ///< Fig. 12's plane
   studies::VolumeSettings volume = fig13_volume_settings();
+  bool write = true;  ///< false: compute only (no CSV, summaries or figures of the sub-studies)
 };
 
 struct Section3Configuration {

@@ -28,7 +28,7 @@ void validate(const StudyContext& ctx, const YoungSettings& settings) {
                                             settings.e_min, settings.e_max, settings.e_nominal));
   }
   for (const core::PulleyDesign& pulley : {settings.sr, settings.dr}) paper_cdpr4(ctx.robot, pulley);
-  studies::validate(ctx, studies::ExperimentSettings{settings.points, settings.rw_spacing});
+  studies::validate(ctx, studies::ExperimentSettings{settings.points, settings.rw_spacing, settings.rw_shape});
 }
 
 namespace {
@@ -80,7 +80,7 @@ void path_curves(const StudyContext& ctx, const YoungSettings& settings, PulleyY
 
 YoungResult run_young(const StudyContext& ctx, const YoungSettings& settings) {
   validate(ctx, settings);
-  const PlanIndexPoints domain = plan_index_points(ctx, settings.rw_spacing, settings.points);
+  const PlanIndexPoints domain = plan_index_points(ctx, {settings.points, settings.rw_spacing, settings.rw_shape});
   const auto e_grid = sensitivity::Grid1D::linspace(settings.e_min, settings.e_max, static_cast<std::size_t>(settings.n_e));
   YoungResult result;
   result.rw_c = domain.rw_c;

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "core/workspace.hpp"
+#include "core/largest_box.hpp"
 #include "paper/paper_values.hpp"
 #include "sensitivity/crossings.hpp"
 #include "sensitivity/sweep.hpp"
@@ -19,6 +19,7 @@ namespace cdpr::paper {
 struct YoungSettings {
   std::size_t points = 250000;
   double rw_spacing = 0.05;
+  core::BoxShape rw_shape = core::BoxShape::kFree;
   double e_min = table().e_min, e_max = table().e_max, e_nominal = table().e_nominal;  ///< Pa, §5.1
   int n_e = 15;  ///< values of E, evenly spaced (15 puts one on the nominal)
   core::PulleyDesign sr = table().optimal_pulley(core::Joint::kSR);  ///< SR*, Table 3 by default

@@ -19,6 +19,12 @@ StudyOption StudyOption::within(std::string flag, std::string help, Target targe
   return option;
 }
 
+StudyOption StudyOption::parsed(std::string flag, std::string help, Setter set, std::string default_text) {
+  StudyOption option{std::move(flag), std::move(help), std::move(set)};
+  option.default_text = std::move(default_text);
+  return option;
+}
+
 StudyOption StudyOption::plain(std::string flag, std::string help, Target target) {
   return StudyOption{std::move(flag), std::move(help), target};
 }

@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <string>
 #include <variant>
@@ -17,11 +18,15 @@ namespace cdpr::studies {
 /// One option of a study. Numbers are parsed strictly and checked against [min, max]
 /// before the study starts; the message names the flag, the value and the limit.
 struct StudyOption {
+  /// Takes the text of an option the study parses itself (a name among choices); throws
+  /// std::invalid_argument naming what is allowed.
+  using Setter = std::function<void(const std::string& text)>;
   using Target = std::variant<double*, int*, std::size_t*, bool*, std::string*,
-                              std::vector<double>*>;
+                              std::vector<double>*, Setter>;
   std::string flag;  ///< "--spacing"
   std::string help;
   Target target;
+  std::string default_text;  ///< shown in --help for a Setter
   double min = -std::numeric_limits<double>::infinity();
   double max = std::numeric_limits<double>::infinity();
   bool exclusive_min = false;  ///< the value must exceed min (a spacing > 0)
@@ -34,6 +39,8 @@ struct StudyOption {
                             double high = std::numeric_limits<double>::infinity());
   /// A flag or text option (no numeric limit).
   static StudyOption plain(std::string flag, std::string help, Target target);
+  /// A text the study parses with `set` (called only when the option is given).
+  static StudyOption parsed(std::string flag, std::string help, Setter set, std::string default_text);
 };
 
 class Study {

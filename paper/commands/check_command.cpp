@@ -20,7 +20,8 @@ class CheckStudy : public studies::Study {
     return "the paper's qualitative conclusions at reduced resolution; non-zero exit on any failure";
   }
   std::vector<StudyOption> options() override {
-    return {index_options(&settings_.points, &settings_.rw_spacing).front(),
+    return {index_options(&settings_.points, &settings_.rw_spacing, &settings_.rw_shape).front(),
+            shape_option("--rw-shape", &settings_.rw_shape),
             StudyOption::plain("--flip-effect", "negate one effect (e.g. J:r_p) before checking, to see the checks fail",
                                &settings_.flip_effect)};
   }

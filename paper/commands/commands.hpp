@@ -3,6 +3,7 @@
 
 #include <memory>
 
+#include "core/largest_box.hpp"
 #include "studies/study.hpp"
 
 namespace cdpr::paper {
@@ -21,7 +22,10 @@ std::unique_ptr<studies::Study> make_check_study();
 const std::vector<std::string>& plan_fixed_flags();
 std::string plan_fixed_reason();
 
-/// --points and --rw-spacing of the studies on the plan's RW_C.
-std::vector<studies::StudyOption> index_options(std::size_t* points, double* rw_spacing);
+/// --points, --rw-spacing and --rw-shape of the studies on the plan's RW_C.
+std::vector<studies::StudyOption> index_options(std::size_t* points, double* rw_spacing, core::BoxShape* rw_shape);
+
+/// --rw-shape (or another flag name) bound to `shape`.
+studies::StudyOption shape_option(const std::string& flag, core::BoxShape* shape);
 
 }  // namespace cdpr::paper

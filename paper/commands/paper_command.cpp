@@ -18,7 +18,7 @@ class PaperStudy : public studies::Study {
   }
   std::vector<StudyOption> options() override {
     return {StudyOption::plain("--quick", "reduced resolution (N = 8000): under a minute", &settings_.quick),
-            no_volume_csv_option(&no_csv_)};
+            no_volume_csv_option(&no_csv_), shape_option("--rw-shape", &settings_.rw_shape)};
   }
   std::vector<std::string> fixed_model_flags() const override { return plan_fixed_flags(); }
   std::string fixed_reason() const override { return plan_fixed_reason(); }

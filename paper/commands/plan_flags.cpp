@@ -11,10 +11,17 @@ const std::vector<std::string>& plan_fixed_flags() {
 
 std::string plan_fixed_reason() { return "the plan sets the robot (CDPR4) and its pulleys"; }
 
-std::vector<studies::StudyOption> index_options(std::size_t* points, double* rw_spacing) {
+studies::StudyOption shape_option(const std::string& flag, core::BoxShape* shape) {
+  return studies::StudyOption::parsed(
+      flag, "shape of RW_max: free, centred (on the frame's axis) or centred_square",
+      [shape](const std::string& text) { *shape = core::parse_box_shape(text); }, core::to_string(*shape));
+}
+
+std::vector<studies::StudyOption> index_options(std::size_t* points, double* rw_spacing, core::BoxShape* rw_shape) {
   return {studies::StudyOption::within("--points", "N, points of each global index (a grid in RW_C)", points,
                                        static_cast<double>(studies::kMinIndexPoints)),
-          studies::StudyOption::above("--rw-spacing", "grid spacing of the RW_max searches, m", rw_spacing, 0.0)};
+          studies::StudyOption::above("--rw-spacing", "grid spacing of the RW_max searches, m", rw_spacing, 0.0),
+          shape_option("--rw-shape", rw_shape)};
 }
 
 }  // namespace cdpr::paper

@@ -12,9 +12,9 @@ namespace cdpr::studies {
 std::uint64_t study_key(const core::Robot& robot, const core::EvaluationOptions& options,
                         const std::vector<core::Vec3>& points) {
   const std::string text = fmt::format(
-      "{}|exact_dr={}|strict={}|elastic={}|solver={}|tol={}|iters={}|eps={}|paper={}",
+      "{}|exact_dr={}|strict={}|elastic={}|tension_check={}|solver={}|tol={}|iters={}|eps={}|paper={}",
       core::robot_to_json(robot), options.model.exact_dr, options.model.strict,
-      options.model.elastic, core::to_string(options.solver.kind),
+      options.model.elastic, core::to_string(options.model.tension_check), core::to_string(options.solver.kind),
       options.solver.residual_tolerance, options.solver.max_iterations, options.solver.epsilon_p,
       options.solver.max_paper_iterations);
   const std::uint64_t h = engine::fnv1a(text.data(), text.size());

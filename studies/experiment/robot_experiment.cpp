@@ -13,7 +13,7 @@ void validate(const StudyContext& ctx, const ExperimentSettings& settings) {
     throw std::invalid_argument(fmt::format("--points = {} must be at least {} (2 per axis)", settings.points,
                                             kMinIndexPoints));
   }
-  validate(ctx, WorkspaceSettings{settings.rw_spacing});
+  validate(ctx, settings.rw_max());
   ctx.require_memory(fmt::format("global index grid of {} points", settings.points),
                      std::pow(std::ceil(std::cbrt(static_cast<double>(settings.points))), 3));
 }
@@ -38,14 +38,14 @@ void log_rw_max(std::ostream& log, const std::string& run, const StudyContext& c
 
 }  // namespace
 
-void common_workspace(const StudyContext& base, const RobotExperiment& experiment, double rw_spacing,
+void common_workspace(const StudyContext& base, const RobotExperiment& experiment, const WorkspaceSettings& rw_max,
                       ExperimentResult* result) {
   const std::size_t runs = experiment.plan.run_count();
   result->runs.resize(runs);
   for (std::size_t run = 0; run < runs; ++run) {
     const StudyContext ctx = base.with_robot(experiment.configure(experiment.plan.plan(), run));
     core::validate(ctx.robot);
-    const Workspace ws = compute_workspace(ctx, {rw_spacing}, "rw_max_" + file_name(experiment, run));
+    const Workspace ws = compute_workspace(ctx, rw_max, "rw_max_" + file_name(experiment, run));
     if (!ws.rw_max) {
       throw std::invalid_argument(
           fmt::format("{} ({}) has no feasible box", run_name(experiment, run), ctx.configuration()));
@@ -64,7 +64,7 @@ ExperimentResult run_robot_experiment(const StudyContext& base, const RobotExper
                                       const ExperimentSettings& settings) {
   validate(base, settings);
   ExperimentResult result;
-  common_workspace(base, experiment, settings.rw_spacing, &result);
+  common_workspace(base, experiment, settings.rw_max(), &result);
   const core::GridSpec grid = index_grid(result.rw_c, settings.points);
   result.index_grid = grid.n;
   const std::vector<core::Vec3> points = grid.nodes();

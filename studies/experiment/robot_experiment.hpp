@@ -26,6 +26,8 @@ struct RobotExperiment {
 struct ExperimentSettings {
   std::size_t points = 250000;  ///< N: a grid of ceil(N^(1/3)) nodes per axis in RW_C
   double rw_spacing = 0.05;     ///< m, grid spacing of the RW_max searches
+  core::BoxShape rw_shape = core::BoxShape::kFree;  ///< of every RW_max
+  WorkspaceSettings rw_max() const { return {rw_spacing, rw_shape}; }
 };
 
 struct RunResult {
@@ -50,7 +52,7 @@ void validate(const StudyContext& ctx, const ExperimentSettings& settings);
 
 /// RW_max of every run and RW_C, their intersection (§4.1.1); fills runs[i].robot and rw_max.
 /// @throws std::invalid_argument when a run has no feasible box or RW_C is empty.
-void common_workspace(const StudyContext& base, const RobotExperiment& experiment, double rw_spacing,
+void common_workspace(const StudyContext& base, const RobotExperiment& experiment, const WorkspaceSettings& rw_max,
                       ExperimentResult* result);
 
 /// Runs the experiment: RW_max per run, RW_C, the global index per run, the effects.
