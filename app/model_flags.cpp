@@ -23,7 +23,8 @@ void ModelFlags::add_to(CLI::App& app, const std::vector<std::string>& hidden) {
       ->capture_default_str();
   app.add_option("--solver", solver, "DEGM_E solver: newton or paper (the paper's scheme)")
       ->capture_default_str();
-  app.add_flag("--strict", strict, "feasibility also requires every active tension > 0");
+  app.add_flag("--strict,!--no-strict", strict,
+               fmt::format("feasibility also requires every active tension > 0 (default here: {})", strict ? "on" : "off"));
   app.add_flag("--exact-dr", exact_dr,
                "exact universal-joint equilibrium (lever arm bisects the cable directions)");
   app.add_flag("--rigid", rigid, "rigid cables (no elasticity): the DGM_E alone");

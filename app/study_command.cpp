@@ -115,6 +115,7 @@ std::function<int(std::ostream& out)> add_study_commands(CLI::App& app) {
     c.study = std::move(all[i]);
     CLI::App& parent = c.study->top_level() ? app : *study;
     c.command = parent.add_subcommand(c.study->name(), c.study->description());
+    c.model.strict = c.study->model_defaults().strict;
     c.model.add_to(*c.command, c.study->fixed_model_flags());
     add_engine_flags(c);
     c.options.add(*c.command, c.study->options());

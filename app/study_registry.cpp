@@ -16,6 +16,7 @@ std::vector<std::unique_ptr<studies::Study>> registered_studies() {
   all.push_back(paper::make_optimum_study());
   all.push_back(paper::make_young_study());
   all.push_back(paper::make_paper_study());
+  all.push_back(paper::make_conventions_study());
   all.push_back(paper::make_check_study());
   return all;
 }

@@ -6,6 +6,7 @@ add_library(cdpr_paper
   claims.cpp
   claims_output.cpp
   commands/check_command.cpp
+  commands/conventions_command.cpp
   commands/doe_command.cpp
   commands/optimum_command.cpp
   commands/paper_command.cpp
@@ -17,6 +18,9 @@ add_library(cdpr_paper
   commands/volume_options.cpp
   commands/young_command.cpp
   comparison.cpp
+  conventions.cpp
+  conventions_output.cpp
+  conventions_report.cpp
   doe_output.cpp
   doe_study.cpp
   optimum_output.cpp

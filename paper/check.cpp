@@ -15,7 +15,7 @@ namespace cdpr::paper {
 namespace {
 
 OptimumSettings check_optimum_settings(const CheckSettings& settings) {
-  OptimumSettings optimum = optimum_settings({settings.points, settings.rw_spacing, settings.rw_shape});
+  OptimumSettings optimum = optimum_settings({settings.points, settings.rw_spacing, settings.rw_shape}, settings.locus);
   optimum.n_rp = optimum.n_h = settings.n_map;
   return optimum;
 }

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "core/largest_box.hpp"
+#include "paper/optimum_study.hpp"
 #include "studies/study_context.hpp"
 
 namespace cdpr::paper {
@@ -14,6 +15,7 @@ struct CheckSettings {
   std::size_t points = 8000;  ///< N of every global index (20^3)
   double rw_spacing = 0.1;    ///< m
   core::BoxShape rw_shape = core::BoxShape::kFree;
+  Locus locus = Locus::kPerH;  ///< as `cdpr study paper` (docs/conventions.md)
   int n_map = 12;             ///< (r_p, h) map resolution
   int n_e = 8;                ///< values of E
   std::string flip_effect;    ///< negate this effect before checking (to show a check fails)

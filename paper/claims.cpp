@@ -191,7 +191,7 @@ std::vector<Claim> doe_claims() {
           {ClaimScope::kDoe, "Fig. 15", "", on_doe(test_7_highest)},
           {ClaimScope::kDoe, "§4.2.2", "", on_doe(test_2_worst_sr)},
           {ClaimScope::kDoe, "§4.2.1",
-           "our smallest RW_max is test 2's: feasibility at the solved pose keeps sagging high poses feasible (README)",
+           "another test's RW_max is smaller in our model, and RW_C is the intersection of several (README, docs/conventions.md)",
            on_doe(rw_c_is_test_6)}};
 }
 
@@ -213,8 +213,13 @@ Outcomes slope_near_paper(const OptimumResult& o, core::Joint joint, Locus locus
                        paper.line_source, kTolerance * 100)}};
 }
 
+// On the locus the optimum search followed.
 Outcomes dr_flatter(const OptimumResult& o) {
-  const double sr = slope(o, core::Joint::kSR).value_or(NAN), dr = slope(o, core::Joint::kDR).value_or(NAN);
+  const auto followed = [&](core::Joint joint) {
+    const auto& line = o.of(joint).line;
+    return line ? line->slope : NAN;
+  };
+  const double sr = followed(core::Joint::kSR), dr = followed(core::Joint::kDR);
   return {{"D_DR is flatter than D_SR", dr < sr, fmt::format("DR {:.3f} < SR {:.3f}", dr, sr)}};
 }
 

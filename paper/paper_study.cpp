@@ -61,8 +61,9 @@ Section3Settings section3_settings(const PaperStudySettings& settings) {
   return section3;
 }
 
-OptimumSettings optimum_settings(const PaperResolution& resolution) {
+OptimumSettings optimum_settings(const PaperResolution& resolution, Locus locus) {
   OptimumSettings optimum;
+  optimum.locus = locus;
   optimum.points = resolution.points;
   optimum.rw_spacing = resolution.rw_spacing;
   optimum.rw_shape = resolution.rw_shape;
@@ -86,7 +87,7 @@ void validate(const StudyContext& ctx, const PaperStudySettings& settings) {
   const PaperResolution resolution = paper_resolution(settings);
   validate(ctx, section3_settings(settings));
   studies::validate(ctx, resolution);
-  validate(ctx, optimum_settings(resolution));
+  validate(ctx, optimum_settings(resolution, settings.locus));
 }
 
 namespace {
@@ -109,14 +110,17 @@ nlohmann::json run_paper_study(const StudyContext& ctx, const PaperStudySettings
   const PaperResolution resolution = paper_resolution(settings);
   const Section3Result section3 = run_and_write_section3(ctx.in(ctx.out_dir + "/section3"), section3_settings(settings));
   const DoeResult doe = run_and_write_doe(ctx.in(ctx.out_dir + "/doe"), resolution);
-  const OptimumResult optimum = run_and_write_optimum(ctx.in(ctx.out_dir + "/optimum"), optimum_settings(resolution));
+  const OptimumResult optimum = run_and_write_optimum(ctx.in(ctx.out_dir + "/optimum"), optimum_settings(resolution, settings.locus));
   const YoungResult young = run_and_write_young(ctx.in(ctx.out_dir + "/young"), young_settings(resolution, optimum));
 
   const PaperResults results{&section3, &doe, &optimum, &young};
   nlohmann::json summary = {{"study", "paper"},
                             {"settings", {{"quick", settings.quick}, {"points", resolution.points},
                                           {"rw_spacing", resolution.rw_spacing},
-                                          {"rw_shape", core::to_string(resolution.rw_shape)}}}};
+                                          {"rw_shape", core::to_string(resolution.rw_shape)},
+                                          {"locus", to_string(settings.locus)},
+                                          {"strict", ctx.options.model.strict},
+                                          {"tension_check", core::to_string(ctx.options.model.tension_check)}}}};
   summary["section3"] = section3_summary_json(section3, test_claims(results, ClaimScope::kSection3));
   summary["doe"] = doe_summary_json(doe, test_claims(results, ClaimScope::kDoe));
   summary["optimum"] = optimum_summary_json(optimum);

@@ -22,6 +22,7 @@ struct PaperStudySettings {
   bool quick = false;  ///< reduced resolution (N = 8000, coarse grids): under a minute
   bool volume_csv = true;  ///< the per-cell CSVs of the volume studies (most of the output's size)
   core::BoxShape rw_shape = core::BoxShape::kFree;  ///< of every RW_max
+  Locus locus = Locus::kPerH;  ///< the locus of minima the optimum search follows (docs/conventions.md)
 };
 
 /// The resolution of the paper study (N, the RW_max grid spacing) and the RW_max shape.
@@ -30,7 +31,7 @@ PaperResolution paper_resolution(const PaperStudySettings& settings);
 
 /// The sub-studies' settings at the study's resolution.
 Section3Settings section3_settings(const PaperStudySettings& settings);
-OptimumSettings optimum_settings(const PaperResolution& resolution);
+OptimumSettings optimum_settings(const PaperResolution& resolution, Locus locus = Locus::kPerRp);
 /// SR* and DR* from an optimum result, at the resolution.
 YoungSettings young_settings(const PaperResolution& resolution, const OptimumResult& optimum);
 

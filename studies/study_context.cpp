@@ -58,6 +58,13 @@ void StudyContext::store_stage(const std::string& name, const std::string& key, 
   if (stages) stages->store(name, key, result);
 }
 
+void StudyContext::unreadable_stage(const std::string& name, const std::string& why) const {
+  throw std::invalid_argument(fmt::format(
+      "the checkpoint's stage \"{}\" cannot be read ({}): it was written by another version of cdpr; "
+      "delete {}/.checkpoint or run without --resume",
+      name, why, out_dir));
+}
+
 void StudyContext::require_memory(const std::string& what, double points) const {
   engine::require_memory(what, points, kBytesPerPoint, memory_budget);
 }

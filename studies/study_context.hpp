@@ -57,7 +57,11 @@ struct StudyContext {
     const std::string key = stage_key(extra_key);
     Result result;
     if (const std::optional<std::string> cached = find_stage(name, key)) {
-      decode(*cached, &result);
+      try {
+        decode(*cached, &result);
+      } catch (const std::exception& e) {
+        unreadable_stage(name, e.what());
+      }
       return result;
     }
     result = compute();
@@ -69,6 +73,7 @@ struct StudyContext {
  private:
   std::optional<std::string> find_stage(const std::string& name, const std::string& key) const;
   void store_stage(const std::string& name, const std::string& key, const std::string& result) const;
+  [[noreturn]] void unreadable_stage(const std::string& name, const std::string& why) const;
 };
 
 }  // namespace cdpr::studies

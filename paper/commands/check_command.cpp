@@ -21,11 +21,12 @@ class CheckStudy : public studies::Study {
   }
   std::vector<StudyOption> options() override {
     return {index_options(&settings_.points, &settings_.rw_spacing, &settings_.rw_shape).front(),
-            shape_option("--rw-shape", &settings_.rw_shape),
+            shape_option("--rw-shape", &settings_.rw_shape), locus_option(&settings_.locus),
             StudyOption::plain("--flip-effect", "negate one effect (e.g. J:r_p) before checking, to see the checks fail",
                                &settings_.flip_effect)};
   }
   std::vector<std::string> fixed_model_flags() const override { return plan_fixed_flags(); }
+  core::ModelOptions model_defaults() const override { return paper_model_defaults(); }
   std::string fixed_reason() const override { return plan_fixed_reason(); }
   bool top_level() const override { return true; }
   void validate(const StudyContext& ctx) const override { paper::validate(ctx, settings_); }

@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "core/largest_box.hpp"
+#include "paper/optimum_study.hpp"
 #include "studies/study.hpp"
 
 namespace cdpr::paper {
@@ -17,6 +18,7 @@ std::unique_ptr<studies::Study> make_optimum_study();
 std::unique_ptr<studies::Study> make_young_study();
 std::unique_ptr<studies::Study> make_paper_study();
 std::unique_ptr<studies::Study> make_check_study();
+std::unique_ptr<studies::Study> make_conventions_study();
 
 /// The model flags the studies of §4-5 set themselves (the plan fixes robot and pulleys), and why.
 const std::vector<std::string>& plan_fixed_flags();
@@ -24,6 +26,13 @@ std::string plan_fixed_reason();
 
 /// --points, --rw-spacing and --rw-shape of the studies on the plan's RW_C.
 std::vector<studies::StudyOption> index_options(std::size_t* points, double* rw_spacing, core::BoxShape* rw_shape);
+
+/// The conventions `cdpr study paper` and `cdpr check` start from: a positive lower tension
+/// bound (docs/conventions.md).
+core::ModelOptions paper_model_defaults();
+
+/// --locus bound to `locus`.
+studies::StudyOption locus_option(Locus* locus);
 
 /// --rw-shape (or another flag name) bound to `shape`.
 studies::StudyOption shape_option(const std::string& flag, core::BoxShape* shape);

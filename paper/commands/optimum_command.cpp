@@ -19,6 +19,7 @@ class OptimumStudy : public studies::Study {
     std::vector<StudyOption> out = index_options(&settings_.points, &settings_.rw_spacing, &settings_.rw_shape);
     out.push_back(StudyOption::within("--n-rp", "r_p values", &settings_.n_rp, 3));
     out.push_back(StudyOption::within("--n-h", "h values", &settings_.n_h, 3));
+    out.push_back(locus_option(&settings_.locus));
     return out;
   }
   std::vector<std::string> fixed_model_flags() const override { return plan_fixed_flags(); }

@@ -18,9 +18,10 @@ class PaperStudy : public studies::Study {
   }
   std::vector<StudyOption> options() override {
     return {StudyOption::plain("--quick", "reduced resolution (N = 8000): under a minute", &settings_.quick),
-            no_volume_csv_option(&no_csv_), shape_option("--rw-shape", &settings_.rw_shape)};
+            no_volume_csv_option(&no_csv_), shape_option("--rw-shape", &settings_.rw_shape), locus_option(&settings_.locus)};
   }
   std::vector<std::string> fixed_model_flags() const override { return plan_fixed_flags(); }
+  core::ModelOptions model_defaults() const override { return paper_model_defaults(); }
   std::string fixed_reason() const override { return plan_fixed_reason(); }
   std::string default_out() const override { return "out"; }
   void validate(const StudyContext& ctx) const override { paper::validate(ctx, settings()); }

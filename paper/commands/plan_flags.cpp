@@ -11,6 +11,18 @@ const std::vector<std::string>& plan_fixed_flags() {
 
 std::string plan_fixed_reason() { return "the plan sets the robot (CDPR4) and its pulleys"; }
 
+core::ModelOptions paper_model_defaults() {
+  core::ModelOptions options;
+  options.strict = true;
+  return options;
+}
+
+studies::StudyOption locus_option(Locus* locus) {
+  return studies::StudyOption::parsed(
+      "--locus", "locus of minima the optimum search follows: per_r_p (best h for each r_p) or per_h (best r_p for each h)",
+      [locus](const std::string& text) { *locus = parse_locus(text); }, to_string(*locus));
+}
+
 studies::StudyOption shape_option(const std::string& flag, core::BoxShape* shape) {
   return studies::StudyOption::parsed(
       flag, "shape of RW_max: free, centred (on the frame's axis) or centred_square",

@@ -3,6 +3,7 @@ cdpr_add_test_suite(core_tests
     cable_geometry_test.cpp
     pulley_test.cpp
     degm_solver_test.cpp
+    conventions_test.cpp
     derivatives_test.cpp
     largest_box_test.cpp
     reference_model_test.cpp
