@@ -274,25 +274,42 @@ Outcomes dr_below_for_every_e(const YoungResult& y) {
            fmt::format("DR* max {:.2f} mm < SR* min {:.2f} mm", dr_max * 1e3, sr_min * 1e3)}};
 }
 
-Outcomes crossing_near_paper(const YoungResult& y) {
-  constexpr double kTolerance = 0.2;  // m along the path
+// §5.2: below the crossing E_max gives the larger error, above it E_min; once along the path.
+Outcomes single_inversion(const YoungResult& y) {
   Outcomes out;
   for (const PulleyYoung& p : y.pulleys) {
-    const double paper = table().young_band(p.pulley.joint)->crossing;
     const std::string name = core::display_name(p.pulley.joint) + "*";
-    const bool any = !p.crossings.points.empty();
-    const double ours = any ? p.crossings.points.front().s : NAN;
-    out.push_back({fmt::format("{}: E_min and E_max cross near the paper's {:g} m", name, paper),
-                   any && std::abs(ours - paper) <= kTolerance,
-                   fmt::format("first crossing at {} m; tolerance {:g} m", any ? fmt::format("{:.2f}", ours) : "none", kTolerance)});
+    const auto& c = p.crossings.points;
+    // The curves are (E_min, E_max): E_max above below the crossing means E_min - E_max goes from < 0 to > 0.
+    const bool holds = c.size() == 1 && c.front().direction > 0;
+    out.push_back({name + ": E_max gives the larger error low on the path, E_min above one crossing", holds,
+                   fmt::format("{} crossing(s){}", c.size(),
+                               c.empty() ? "" : fmt::format(", the first at {:.2f} m, direction {:+d}", c.front().s,
+                                                            c.front().direction))});
   }
   return out;
+}
+
+Outcomes crossing_near_paper(const PulleyYoung& p) {
+  constexpr double kTolerance = 0.2;  // m along the path
+  const double paper = table().young_band(p.pulley.joint)->crossing;
+  const std::string name = core::display_name(p.pulley.joint) + "*";
+  const bool any = !p.crossings.points.empty();
+  const double ours = any ? p.crossings.points.front().s : NAN;
+  return {{fmt::format("{}: E_min and E_max cross near the paper's {:g} m", name, paper),
+           any && std::abs(ours - paper) <= kTolerance,
+           fmt::format("first crossing at {} m; tolerance {:g} m", any ? fmt::format("{:.2f}", ours) : "none", kTolerance)}};
 }
 
 std::vector<Claim> young_claims() {
   return {{ClaimScope::kYoung, "§5.1", "", [](const PaperResults& r) { return sr_less_sensitive(*r.young); }},
           {ClaimScope::kYoung, "§5.1", "", [](const PaperResults& r) { return dr_below_for_every_e(*r.young); }},
-          {ClaimScope::kYoung, "§5.2", "", [](const PaperResults& r) { return crossing_near_paper(*r.young); }}};
+          {ClaimScope::kYoung, "§5.2", "", [](const PaperResults& r) { return single_inversion(*r.young); }},
+          {ClaimScope::kYoung, "§5.2", "",
+           [](const PaperResults& r) { return crossing_near_paper(r.young->of(core::Joint::kSR)); }},
+          {ClaimScope::kYoung, "§5.2",
+           "with a positive lower tension bound our DR* crossing lies 0.2 m further along the path (README)",
+           [](const PaperResults& r) { return crossing_near_paper(r.young->of(core::Joint::kDR)); }}};
 }
 
 bool has_results(const PaperResults& r, ClaimScope scope) {

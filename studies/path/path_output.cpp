@@ -21,13 +21,14 @@ nlohmann::json path_summary_json(const PathSummary& s) {
           {"points", s.points},
           {"reached_length", s.reached_length},
           {"reached_from", s.reached_from},
+          {"feasible_runs", s.feasible_runs},
           {"min_error", optional_json(s.min_error)},
           {"min_error_at", optional_json(s.min_error_at)},
           {"max_error", optional_json(s.max_error)},
           {"max_error_at", optional_json(s.max_error_at)},
           {"statuses", status_counts_json(s.counts)},
-          {"note", "errors over the reached part only: from the first feasible point to the end of "
-                   "its unbroken feasible run; every point and its status is in path.csv"}};
+          {"note", "errors over the reached part only: the longest unbroken run of feasible points; every "
+                   "point and its status is in path.csv"}};
 }
 
 std::string encode(const PathSummary& summary) { return path_summary_json(summary).dump(); }
@@ -42,6 +43,7 @@ void decode(const std::string& text, PathSummary* s) {
   s->points = j.at("points");
   s->reached_length = j.at("reached_length");
   s->reached_from = j.at("reached_from");
+  s->feasible_runs = j.at("feasible_runs");
   s->min_error = optional_from_json(j.at("min_error"));
   s->min_error_at = optional_from_json(j.at("min_error_at"));
   s->max_error = optional_from_json(j.at("max_error"));

@@ -29,14 +29,16 @@ std::vector<core::Vec3> segment_points(const core::Vec3& from, const core::Vec3&
 
 ReachedPart reached_part(const std::vector<PointRecord>& records) {
   ReachedPart part;
-  for (std::size_t i = 0; i < records.size(); ++i) {
+  for (std::size_t i = 0; i < records.size();) {
     if (!records[i].feasible()) {
-      if (part.any) break;
+      ++i;
       continue;
     }
-    if (!part.any) part.first = i;
-    part.any = true;
-    part.last = i;
+    std::size_t last = i;
+    while (last + 1 < records.size() && records[last + 1].feasible()) ++last;
+    ++part.runs;
+    if (!part.any || last - i > part.last - part.first) part.first = i, part.last = last, part.any = true;
+    i = last + 1;
   }
   return part;
 }
@@ -89,6 +91,7 @@ PathResult compute_path(const StudyContext& ctx, const PathSettings& settings) {
   summary.points = points.size();
   summary.counts = count_statuses(result.records);
   const ReachedPart part = reached_part(result.records);
+  summary.feasible_runs = part.runs;
   if (part.any) {
     summary.reached_length = result.s[part.last] - result.s[part.first];
     summary.reached_from = result.s[part.first];

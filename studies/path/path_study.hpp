@@ -21,11 +21,13 @@ struct PathSettings {
 std::vector<core::Vec3> segment_points(const core::Vec3& from, const core::Vec3& to,
                                        double spacing, std::vector<double>* arc_lengths);
 
-/// Where the path stays feasible: from the first feasible point to the last point of the
-/// unbroken feasible run that follows it.
+/// Where the path stays feasible: its longest unbroken feasible run (the first of equal
+/// ones). A short gap near a wall (a cable that would push, under --strict) does not hide the
+/// run up to the tension limit.
 struct ReachedPart {
   std::size_t first = 0, last = 0;  ///< indices; valid only when `any`
   bool any = false;
+  std::size_t runs = 0;  ///< unbroken feasible runs along the path
 };
 ReachedPart reached_part(const std::vector<PointRecord>& records);
 
@@ -35,7 +37,8 @@ struct PathSummary {
   core::Vec3 from = core::Vec3::Zero(), to = core::Vec3::Zero();
   double path_length = 0.0, spacing = 0.0;
   std::size_t points = 0;
-  double reached_length = 0.0, reached_from = 0.0;  ///< m along the path
+  double reached_length = 0.0, reached_from = 0.0;  ///< m along the path: the longest feasible run
+  std::size_t feasible_runs = 0;                     ///< unbroken feasible runs along the path
   /// Over the reached part; absent when no point is feasible.
   std::optional<double> min_error, min_error_at, max_error, max_error_at;
   StatusCounts counts;

@@ -47,12 +47,15 @@ TEST_CASE("Path study: bad input is rejected clearly", "[studies][path]") {
   CHECK_THROWS_WITH(studies::segment_points(Vec3(0, 0, 1), Vec3(0, 0, 2), 0.0, nullptr), Contains("must be > 0"));
 }
 
-TEST_CASE("Path study: the reached part is the first unbroken feasible run", "[studies][path]") {
-  std::vector<studies::PointRecord> records(8);
-  for (int i : {2, 3, 4, 6}) records[i].status = studies::PointStatus::kConverged;
+TEST_CASE("Path study: the reached part is the longest unbroken feasible run", "[studies][path]") {
+  std::vector<studies::PointRecord> records(12);
+  for (int i : {1, 2, 4, 5, 6, 8, 9, 10}) records[i].status = studies::PointStatus::kConverged;
   const studies::ReachedPart part = studies::reached_part(records);
   CHECK(part.any);
-  CHECK(part.first == 2);
-  CHECK(part.last == 4);
+  CHECK(part.first == 4);  // 4-6 and 8-10 are equally long: the first
+  CHECK(part.last == 6);
+  CHECK(part.runs == 3);
+  records[11].status = studies::PointStatus::kConverged;
+  CHECK(studies::reached_part(records).first == 8);
   CHECK_FALSE(studies::reached_part(std::vector<studies::PointRecord>(3)).any);
 }
