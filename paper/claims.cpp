@@ -101,7 +101,8 @@ std::vector<int> tests_by_index(const DoeResult& d) {
 
 std::vector<Claim> section3_claims() {
   const std::string cdpr4_dr_above =
-      "CDPR4_DR is above CDPR4_SR near the centre of the plane (README, results beside the paper)";
+      "with the winches at the floor (MODEL.md §1) CDPR4_DR is above CDPR4_SR near the centre of the plane; it holds "
+      "with the winches at 2.5 m or higher (docs/conventions.md)";
   std::vector<Claim> out = {
       {ClaimScope::kSection3, "Fig. 12", "", [](const PaperResults& r) { return plane_ordering(r, "cdpr3", core::Joint::kSR, true); }},
       {ClaimScope::kSection3, "Fig. 12", "", [](const PaperResults& r) { return plane_ordering(r, "cdpr4", core::Joint::kSR, true); }},
