@@ -76,8 +76,13 @@ std::string describe(const core::Robot& robot, const core::EvaluationOptions& op
     conventions += ", tensions checked at the " + core::to_string(options.model.tension_check) + " pose";
   }
   if (robot.floor) conventions += fmt::format(", winches at z = {:g} m", robot.winches.front().z());
-  return fmt::format("{} ({} cables), joint {}, E = {:g} GPa{}, M = {:g} kg, solver {}{}",
-                     robot.name, robot.cable_count(), pulley, robot.cable.young_modulus / 1e9,
+  std::string E = fmt::format("{:g}", robot.cable.young_modulus / 1e9);
+  if (!robot.cable_young_modulus.empty()) {
+    E.clear();
+    for (double e : robot.cable_young_modulus) E += fmt::format("{}{:g}", E.empty() ? "" : "/", e / 1e9);
+  }
+  return fmt::format("{} ({} cables), joint {}, E = {} GPa{}, M = {:g} kg, solver {}{}",
+                     robot.name, robot.cable_count(), pulley, E,
                      options.model.elastic ? "" : " (rigid cables)", robot.platform_mass,
                      core::to_string(options.solver.kind), conventions);
 }

@@ -29,11 +29,11 @@ DegmProblem make_degm_problem(const Robot& robot, const CableSet& set, const Vec
   problem.pulley = robot.pulley;
   problem.exact_dr = options.exact_dr && has_exact_equilibrium(robot.pulley.joint);
   problem.w_ext = robot.external_force();
-  problem.compliance = options.elastic ? 1.0 / robot.cable.axial_stiffness() : 0.0;
   for (int k = 0; k < 3; ++k) {
     problem.A[k] = robot.pulleys[set[k]];
     problem.C[k] = robot.winches[set[k]];
     problem.unstretched_length[k] = standard_length<double>(problem.A[k], problem.C[k], p_des);
+    problem.compliance[k] = options.elastic ? 1.0 / robot.axial_stiffness(set[k]) : 0.0;
   }
   return problem;
 }
@@ -53,7 +53,7 @@ Eigen::Matrix3d degm_jacobian(const DegmProblem& problem, const Vec3& p,
   Eigen::Matrix3d J;
   for (int k = 0; k < 3; ++k) {
     J.row(k) = d[k].grad_L_TE -
-               problem.unstretched_length[k] * problem.compliance * dt_dp.row(k);
+               problem.unstretched_length[k] * problem.compliance[k] * dt_dp.row(k);
   }
   return J;
 }

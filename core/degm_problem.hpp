@@ -44,7 +44,7 @@ struct DegmProblem {
   bool exact_dr = false;
   Vec3 w_ext = Vec3::Zero();
   Vec3 unstretched_length = Vec3::Zero();  ///< L0 of the set's cables, m
-  double compliance = 0.0;                 ///< 1 / (E S), 1/N; 0 for rigid cables
+  Vec3 compliance = Vec3::Zero();          ///< 1 / (E S) of each cable of the set, 1/N; 0 for rigid cables
 };
 
 /// Builds the problem of `set` for the standard lengths commanded at p_des.
@@ -76,7 +76,7 @@ DegmState<T> evaluate_degm(const DegmProblem& problem, const Vec3T<T>& p) {
   for (int k = 0; k < 3; ++k) {
     state.residual[k] = state.cables[k].L_TE -
                         problem.unstretched_length[k] *
-                            (T(1.0) + state.tensions[k] * problem.compliance);
+                            (T(1.0) + state.tensions[k] * problem.compliance[k]);
   }
   state.valid = true;
   return state;

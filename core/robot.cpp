@@ -71,6 +71,15 @@ void validate(const Robot& robot) {
   require_positive("platform_mass", robot.platform_mass);
   require_positive("gravity", robot.gravity);
   require_positive("cable.young_modulus", robot.cable.young_modulus);
+  if (!robot.cable_young_modulus.empty()) {
+    if (robot.cable_young_modulus.size() != robot.pulleys.size()) {
+      throw std::invalid_argument(fmt::format("cable.young_modulus_per_cable has {} values for {} cables",
+                                              robot.cable_young_modulus.size(), robot.pulleys.size()));
+    }
+    for (std::size_t i = 0; i < robot.cable_young_modulus.size(); ++i) {
+      require_positive(fmt::format("cable.young_modulus[{}]", i + 1).c_str(), robot.cable_young_modulus[i]);
+    }
+  }
   require_positive("cable.diameter", robot.cable.diameter);
   require_positive("cable.max_tension", robot.cable.max_tension);
   if (robot.floor) {

@@ -32,12 +32,20 @@ struct Robot {
   double platform_mass = 300.0;  ///< M, kg
   double gravity = 9.81;         ///< g, m/s^2
   CableSpec cable;
+  /// Young's modulus of each cable, Pa, when they differ; empty: cable.young_modulus for all.
+  std::vector<double> cable_young_modulus;
   PulleyDesign pulley;
   /// Floor of the workspace, m; none: the lowest winch. Set when the winches' exit points
   /// are above the floor (a shorter dead length) and the platform still reaches the floor.
   std::optional<double> floor;
 
   int cable_count() const { return static_cast<int>(pulleys.size()); }
+  /// E of cable i (0-based), Pa.
+  double young_modulus(int i) const {
+    return cable_young_modulus.empty() ? cable.young_modulus : cable_young_modulus[static_cast<std::size_t>(i)];
+  }
+  /// Axial stiffness E S of cable i, N.
+  double axial_stiffness(int i) const { return young_modulus(i) * cable.area(); }
   /// External wrench on the point mass, w_ext = (0, 0, -M g), N.
   Vec3 external_force() const { return Vec3(0.0, 0.0, -platform_mass * gravity); }
 };

@@ -61,7 +61,7 @@ std::vector<Vec3> read_points(const json& value, const std::string& where) {
 
 CableSpec read_cable(const json& cable, const std::string& where) {
   if (!cable.is_object()) throw std::invalid_argument(fmt::format("{} must be an object", where));
-  reject_unknown_keys(cable, where, {"young_modulus", "diameter", "max_tension"});
+  reject_unknown_keys(cable, where, {"young_modulus", "diameter", "max_tension", "young_modulus_per_cable"});
   CableSpec spec;
   spec.young_modulus = read_number(require_key(cable, "young_modulus", where), where + ".young_modulus");
   spec.diameter = read_number(require_key(cable, "diameter", where), where + ".diameter");
@@ -111,6 +111,14 @@ Robot parse_robot_json(const std::string& text, const std::string& source) {
   if (doc.contains("floor")) robot.floor = read_number(doc["floor"], source + ": floor");
 
   robot.cable = read_cable(require_key(doc, "cable", source), source + ": cable");
+  if (const json& cable = doc["cable"]; cable.contains("young_modulus_per_cable")) {
+    const json& values = cable["young_modulus_per_cable"];
+    const std::string where = source + ": cable.young_modulus_per_cable";
+    if (!values.is_array()) throw std::invalid_argument(fmt::format("{} must be an array of numbers, one per cable", where));
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      robot.cable_young_modulus.push_back(read_number(values[i], fmt::format("{}[{}]", where, i + 1)));
+    }
+  }
   robot.pulley = read_pulley(require_key(doc, "pulley", source), source + ": pulley");
 
   try {
@@ -149,6 +157,7 @@ std::string robot_to_json(const Robot& robot) {
                 {"lever_arm", robot.pulley.lever_arm},
                 {"radius", robot.pulley.radius}}}};
   if (robot.floor) doc["floor"] = *robot.floor;
+  if (!robot.cable_young_modulus.empty()) doc["cable"]["young_modulus_per_cable"] = robot.cable_young_modulus;
   return doc.dump(2);
 }
 

@@ -8,6 +8,7 @@ namespace cdpr::paper {
 
 core::Robot with_base_settings(core::Robot preset, const core::Robot& base) {
   preset.cable = base.cable;
+  if (base.cable_young_modulus.size() == preset.pulleys.size()) preset.cable_young_modulus = base.cable_young_modulus;
   preset.platform_mass = base.platform_mass;
   preset.gravity = base.gravity;
   if (base.floor) {

@@ -35,7 +35,8 @@ namespace {
 
 core::Robot robot_at(const StudyContext& ctx, const core::PulleyDesign& pulley, double E) {
   core::Robot base = ctx.robot;
-  base.cable.young_modulus = E;
+  base.cable.young_modulus = E;  // every cable: §5 moves E equally on all four
+  base.cable_young_modulus.clear();
   return paper_cdpr4(base, pulley);
 }
 

@@ -82,3 +82,28 @@ TEST_CASE("Conventions: raising the winches moves only the elastic part of the e
   CHECK(sag_raised < sag_floor);
   CHECK(sag_floor - sag_raised > 3 * rigid_change);
 }
+
+TEST_CASE("Per-cable Young's modulus: equal values are the shared one, different ones solve each cable's law", "[core][cables]") {
+  core::Robot shared = test::make_robot("cdpr4", core::Joint::kDR);
+  core::Robot each = shared;
+  each.cable_young_modulus.assign(4, shared.cable.young_modulus);
+  const Vec3 p(0.3, -0.4, 2.0);
+  const core::SetResult a = core::evaluate_set(shared, {0, 1, 2}, p, p, {});
+  const core::SetResult b = core::evaluate_set(each, {0, 1, 2}, p, p, {});
+  CHECK(a.p == b.p);  // bit for bit
+  each.cable_young_modulus = {60e9, 102.2e9, 150e9, 80e9};
+  REQUIRE_NOTHROW(core::validate(each));
+  const core::SetResult c = core::evaluate_set(each, {0, 1, 2}, p, p, {});
+  REQUIRE(c.feasible());
+  CHECK((c.p - a.p).norm() > 1e-4);
+  // The solved pose satisfies every cable's own elastic law, eq. (13) with E_i.
+  for (int k = 0; k < 3; ++k) {
+    const auto g = core::cable_geometry<double>(each.pulleys[k], each.winches[k], each.pulley, c.p);
+    const double L0 = core::standard_length<double>(each.pulleys[k], each.winches[k], p);
+    CHECK(g.L_TE == Approx(L0 * (1 + c.tensions[k] / each.axial_stiffness(k))).margin(1e-9));
+  }
+  each.cable_young_modulus = {60e9, 102.2e9};
+  CHECK_THROWS_WITH(core::validate(each), Catch::Matchers::Contains("has 2 values for 4 cables"));
+  each.cable_young_modulus = {60e9, -1, 1e11, 1e11};
+  CHECK_THROWS_WITH(core::validate(each), Catch::Matchers::Contains("cable.young_modulus[2] = -1 must be finite and > 0"));
+}
