@@ -1,5 +1,5 @@
 # Design of experiments: factors, plans, run order and effect analysis.
-# Knows nothing about robots; depends only on Eigen and the standard library.
+# Knows nothing about robots; depends on Eigen and Boost.Math (the distributions).
 add_library(cdpr_doe
   anova.cpp
   distributions.cpp
@@ -14,5 +14,5 @@ add_library(cdpr_doe
 )
 add_library(cdpr::doe ALIAS cdpr_doe)
 target_include_directories(cdpr_doe PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(cdpr_doe PUBLIC Eigen3::Eigen PRIVATE cdpr_warnings)
+target_link_libraries(cdpr_doe PUBLIC Eigen3::Eigen PRIVATE Boost::headers cdpr_warnings)
 target_compile_features(cdpr_doe PUBLIC cxx_std_17)
