@@ -6,6 +6,7 @@ add_library(cdpr_app
   point_command.cpp
   point_json.cpp
   run_cli.cpp
+  run_command.cpp
   study_command.cpp
   study_options.cpp
   study_registry.cpp

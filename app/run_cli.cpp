@@ -11,6 +11,7 @@
 
 #include "app/bench_command.hpp"
 #include "app/point_command.hpp"
+#include "app/run_command.hpp"
 #include "app/study_command.hpp"
 #include "engine/interruption.hpp"
 
@@ -85,6 +86,7 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   commands.push_back(add_point_command(app));
   commands.push_back(add_bench_command(app));
   commands.push_back(add_study_commands(app));
+  commands.push_back(add_run_command(app));
 
   if (const std::string unknown = unknown_command(app, args); !unknown.empty()) {
     err << "error: " << unknown << '\n';

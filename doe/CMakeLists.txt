@@ -2,14 +2,18 @@
 # Knows nothing about robots; depends on Eigen and Boost.Math (the distributions).
 add_library(cdpr_doe
   anova.cpp
+  detail/response_check.cpp
   distributions.cpp
   effect_word.cpp
   effects.cpp
   factor.cpp
+  factorial_anova.cpp
   factorial_plan.cpp
   fractional_plan.cpp
   half_normal.cpp
   lenth.cpp
+  minimum_aberration.cpp
+  plackett_burman.cpp
   run_order.cpp
 )
 add_library(cdpr::doe ALIAS cdpr_doe)

@@ -5,21 +5,13 @@
 
 #include <Eigen/QR>
 
+#include "doe/detail/response_check.hpp"
+
 namespace cdpr::doe {
 namespace {
 
 void check_response(const FractionalPlan& plan, const Eigen::VectorXd& response) {
-  if (static_cast<std::size_t>(response.size()) != plan.run_count()) {
-    throw std::invalid_argument("response vector has " + std::to_string(response.size()) +
-                                " entries; the plan has " + std::to_string(plan.run_count()) +
-                                " runs");
-  }
-  for (Eigen::Index i = 0; i < response.size(); ++i) {
-    if (!std::isfinite(response(i))) {
-      throw std::invalid_argument("response of run " + std::to_string(i) + " = " +
-                                  std::to_string(response(i)) + " is not finite");
-    }
-  }
+  detail::require_response(plan.run_count(), response);
 }
 
 EffectTable labelled_table(const FractionalPlan& plan) {

@@ -14,11 +14,21 @@ add_library(cdpr_studies
   output/records_csv.cpp
   path/path_output.cpp
   path/path_study.cpp
+  plan/parameters.cpp
+  plan/plan.cpp
+  plan/plan_analysis.cpp
+  plan/plan_figures.cpp
+  plan/plan_file.cpp
+  plan/plan_output.cpp
+  plan/plan_report.cpp
+  plan/plan_responses.cpp
+  plan/plan_run.cpp
   plane/plane_output.cpp
   plane/plane_study.cpp
   study.cpp
   study_context.cpp
   text_input.cpp
+  text_suggestion.cpp
   volume/volume_output.cpp
   volume/volume_study.cpp
   workspace/workspace_command.cpp
@@ -29,7 +39,7 @@ add_library(cdpr::studies ALIAS cdpr_studies)
 target_include_directories(cdpr_studies PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(cdpr_studies
   PUBLIC cdpr::core cdpr::engine cdpr::doe cdpr::sensitivity nlohmann_json::nlohmann_json
-  PRIVATE fmt::fmt cdpr_warnings)
+  PRIVATE fmt::fmt tomlplusplus::tomlplusplus cdpr_warnings)
 
 # A user-defined plan in a few lines of C++ (shown in the README).
 add_executable(doe_example examples/doe_example.cpp)

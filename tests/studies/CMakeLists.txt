@@ -2,8 +2,10 @@ cdpr_add_test_suite(studies_tests
   SOURCES
     evaluate_points_test.cpp
     path_study_test.cpp
+    plan_test.cpp
     plane_study_test.cpp
     stage_codec_test.cpp
     volume_study_test.cpp
     workspace_study_test.cpp
-  LIBS cdpr::studies)
+  LIBS cdpr::studies cdpr::paper cdpr::app)
+target_compile_definitions(studies_tests PRIVATE CDPR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,43 @@
+#include "studies/plan/plan.hpp"
+
+#include <stdexcept>
+
+namespace cdpr::studies {
+
+std::string to_string(DesignType type) {
+  switch (type) {
+    case DesignType::kFull: return "full";
+    case DesignType::kFractional: return "fractional";
+    case DesignType::kPlackettBurman: return "plackett_burman";
+  }
+  throw std::logic_error("unknown design type");
+}
+
+std::string to_string(ResponseKind kind) {
+  switch (kind) {
+    case ResponseKind::kGlobalIndex: return "global_index";
+    case ResponseKind::kRwMaxVolume: return "rw_max_volume";
+    case ResponseKind::kMaxError: return "max_error";
+    case ResponseKind::kRV: return "r_v";
+    case ResponseKind::kErrorsAt: return "errors_at";
+    case ResponseKind::kMeanErrorAt: return "mean_error_at";
+    case ResponseKind::kPathReach: return "path_reach";
+  }
+  throw std::logic_error("unknown response kind");
+}
+
+std::vector<std::string> PlanResponse::value_names() const {
+  if (kind != ResponseKind::kErrorsAt) return {name};
+  std::vector<std::string> names;
+  for (std::size_t i = 0; i < at.size(); ++i) names.push_back(name + "[" + std::to_string(i + 1) + "]");
+  return names;
+}
+
+bool Plan::needs_rw_c() const {
+  for (const PlanResponse& r : responses) {
+    if (r.kind == ResponseKind::kGlobalIndex && r.region_rw_c) return true;
+  }
+  return false;
+}
+
+}  // namespace cdpr::studies

@@ -1,0 +1,96 @@
+#pragma once
+// A designed experiment on robots, as a plan file describes it (`cdpr run PLAN.toml`) or as
+// C++ builds it: the robot and model, the design, the factors (any robot or model
+// parameter), and the responses measured on every run.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/largest_box.hpp"
+#include "core/point_evaluation.hpp"
+#include "core/workspace.hpp"
+
+namespace cdpr::studies {
+
+/// One factor: a named parameter of the robot or model and its levels (numbers, or labels
+/// for a categorical parameter such as pulley.joint).
+struct PlanFactor {
+  std::string name;       ///< as the effects label it ("J", "h", ...)
+  std::string parameter;  ///< e.g. "pulley.lever_arm", "cable.young_modulus[2]" (see parameters.hpp)
+  std::vector<double> levels;       ///< numeric levels, or empty
+  std::vector<std::string> labels;  ///< categorical levels, or empty
+  bool categorical() const { return !labels.empty(); }
+  std::size_t level_count() const { return categorical() ? labels.size() : levels.size(); }
+};
+
+enum class DesignType {
+  kFull,            ///< every level combination (two-level or mixed-level)
+  kFractional,      ///< a regular 2^(k-p) fraction from generators or a resolution
+  kPlackettBurman,  ///< a Plackett-Burman screening design (12, 20 or 24 runs)
+};
+
+/// "full", "fractional", "plackett_burman".
+std::string to_string(DesignType type);
+
+struct PlanDesign {
+  DesignType type = DesignType::kFull;
+  std::vector<std::string> generators;  ///< fractional: "D=ABC" (factor names), or
+  std::optional<int> resolution;        ///< fractional: the minimum aberration plan of this resolution
+  int replicates = 1;
+  int center_points = 0;   ///< runs at the centre of numeric two-level factors
+  std::uint64_t seed = 1;  ///< of the run order
+};
+
+enum class ResponseKind {
+  kGlobalIndex,  ///< mean error over N points of a region (RW_C or a box), eq. (15)
+  kRwMaxVolume,  ///< volume of the run's RW_max, m^3
+  kMaxError,     ///< largest error over N points of a box, m
+  kRV,           ///< R_V(limit) = V_L / V_T over the frame's cells
+  kErrorsAt,     ///< the error at each of a list of poses (one response per pose)
+  kMeanErrorAt,  ///< the mean error over a list of poses
+  kPathReach,    ///< the reached length of a straight path, m
+};
+
+/// "global_index", "rw_max_volume", "max_error", "r_v", "errors_at", "mean_error_at", "path_reach".
+std::string to_string(ResponseKind kind);
+
+struct PlanResponse {
+  std::string name;
+  ResponseKind kind = ResponseKind::kGlobalIndex;
+  bool region_rw_c = true;  ///< global_index: over RW_C (else over `box`)
+  core::AxisBox box;        ///< global_index, max_error
+  std::size_t points = 8000;            ///< global_index, max_error: N of the grid
+  double limit = 0.05;                  ///< r_v: the error limit, m
+  double cell = 0.1;                    ///< r_v: the cell side, m
+  std::vector<core::Vec3> at;           ///< errors_at, mean_error_at
+  core::Vec3 from = core::Vec3::Zero(), to = core::Vec3::Zero();  ///< path_reach
+  double spacing = 0.01;                ///< path_reach, m
+  /// The names of its values: `name`, or name[1], name[2], ... for errors_at.
+  std::vector<std::string> value_names() const;
+};
+
+/// A parameter set to one value on every run (a plan's [fixed] table).
+struct FixedParameter {
+  std::string parameter;
+  std::optional<double> value;  ///< or
+  std::string label;
+};
+
+struct Plan {
+  std::string name;
+  std::string source;  ///< the file it was read from, for messages ("" when built in C++)
+  std::string robot;   ///< "cdpr3", "cdpr4" or a robot file (relative to the plan file's folder)
+  core::EvaluationOptions options;
+  double rw_spacing = 0.05;  ///< grid of every RW_max search, m
+  core::BoxShape rw_shape = core::BoxShape::kFree;
+  std::vector<FixedParameter> fixed;  ///< applied to the robot before the factors
+  PlanDesign design;
+  std::vector<PlanFactor> factors;
+  std::vector<PlanResponse> responses;
+  /// True when a response needs RW_C (every run's RW_max first).
+  bool needs_rw_c() const;
+};
+
+}  // namespace cdpr::studies

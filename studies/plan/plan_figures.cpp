@@ -1,0 +1,155 @@
+#include "studies/plan/plan_figures.hpp"
+
+#include <fmt/format.h>
+#include <fmt/os.h>
+
+#include <cctype>
+#include <map>
+
+#include "doe/half_normal.hpp"
+#include "studies/output/gnuplot.hpp"
+
+namespace cdpr::studies {
+
+std::string file_safe(const std::string& name) {
+  std::string out;
+  for (char c : name) out += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+  return out;
+}
+
+namespace {
+
+constexpr std::size_t kMaxInteractionFactors = 6;  // 15 panels at most
+
+void effects_chart(const std::string& dir, const ValueAnalysis& a) {
+  const std::string name = "effects_" + file_safe(a.name);
+  {
+    auto out = fmt::output_file(dir + "/" + name + ".dat");
+    out.print("# effect value\n");
+    for (const doe::EffectEstimate& e : a.effects->effects) out.print("\"{}\" {:.10g}\n", e.label, e.value);
+  }
+  std::string margins;
+  if (a.lenth) {
+    margins = fmt::format("set arrow from graph 0, first {0:g} to graph 1, first {0:g} nohead dashtype 2 lc rgb \"red\"\n"
+                          "set arrow from graph 0, first -{0:g} to graph 1, first -{0:g} nohead dashtype 2 lc rgb \"red\"\n"
+                          "set arrow from graph 0, first {1:g} to graph 1, first {1:g} nohead dashtype 3 lc rgb \"black\"\n"
+                          "set arrow from graph 0, first -{1:g} to graph 1, first -{1:g} nohead dashtype 3 lc rgb \"black\"\n",
+                          a.lenth->me, a.lenth->sme);
+  }
+  write_figure(dir, name, fmt::format(R"gp(set title "Effects on {} (mean at +1 minus mean at -1); dashed: Lenth ME, dotted: SME"
+set style fill solid 0.7 border -1
+set boxwidth 0.6
+set grid ytics
+set xzeroaxis
+set xtics rotate by -45
+{}plot "{}.dat" using 0:2:xtic(1) with boxes notitle
+)gp", a.name, margins, name));
+}
+
+void half_normal(const std::string& dir, const ValueAnalysis& a) {
+  const std::string name = "halfnormal_" + file_safe(a.name);
+  {
+    auto out = fmt::output_file(dir + "/" + name + ".dat");
+    out.print("# quantile abs_effect label\n");
+    for (const doe::HalfNormalPoint& p : doe::half_normal_plot(*a.effects)) {
+      out.print("{:.6g} {:.10g} \"{}\"\n", p.quantile, p.abs_effect, p.label);
+    }
+  }
+  write_figure(dir, name, fmt::format(R"gp(set title "Half-normal plot of the effects on {}"
+set xlabel "half-normal quantile"
+set ylabel "|effect|"
+set grid
+plot "{}.dat" using 1:2 with points pt 7 ps 1.2 notitle, "" using 1:2:3 with labels offset 1,0.5 left notitle
+)gp", a.name, name));
+}
+
+// Mean of `value` over the factorial runs at each level of factor f.
+std::vector<double> level_means(const PlanResult& r, std::size_t value, std::size_t f) {
+  const std::size_t levels = r.plan.factors[f].level_count();
+  std::vector<double> sum(levels, 0.0), count(levels, 0.0);
+  for (const PlanRun& run : r.runs) {
+    if (run.centre) continue;
+    const std::size_t level = r.design.rows.level_index(run.row, f);
+    sum[level] += run.values[value], count[level] += 1;
+  }
+  for (std::size_t l = 0; l < levels; ++l) sum[l] /= count[l];
+  return sum;
+}
+
+std::string level_label(const PlanFactor& f, std::size_t level) {
+  return f.categorical() ? f.labels[level] : fmt::format("{:g}", f.levels[level]);
+}
+
+void main_effects(const std::string& dir, const PlanResult& r, std::size_t value) {
+  const std::string name = "main_" + file_safe(r.value_names[value]);
+  std::string plots;
+  auto out = fmt::output_file(dir + "/" + name + ".dat");
+  out.print("# factor block: level_index mean label\n");
+  for (std::size_t f = 0; f < r.plan.factors.size(); ++f) {
+    const std::vector<double> means = level_means(r, value, f);
+    for (std::size_t l = 0; l < means.size(); ++l) out.print("{} {:.10g} \"{}\"\n", l + 1, means[l], level_label(r.plan.factors[f], l));
+    out.print("\n\n");
+    plots += fmt::format("set title \"{}\"\nplot \"{}.dat\" index {} using 1:2:xtic(3) with linespoints lw 2 pt 7 notitle\n",
+                         r.plan.factors[f].name, name, f);
+  }
+  out.close();
+  write_figure(dir, name, fmt::format(R"gp(set multiplot layout 1,{} title "Main effects on {}"
+set grid
+{}unset multiplot
+)gp", r.plan.factors.size(), r.value_names[value], plots));
+}
+
+void interactions(const std::string& dir, const PlanResult& r, std::size_t value) {
+  const std::size_t k = std::min(r.plan.factors.size(), kMaxInteractionFactors);
+  if (k < 2) return;
+  const std::string name = "interactions_" + file_safe(r.value_names[value]);
+  auto out = fmt::output_file(dir + "/" + name + ".dat");
+  std::string plots;
+  std::size_t block = 0;
+  for (std::size_t i = 0; i < k; ++i) {
+    for (std::size_t j = i + 1; j < k; ++j) {
+      std::map<std::pair<std::size_t, std::size_t>, std::pair<double, double>> cell;  // (level i, level j) -> sum, n
+      for (const PlanRun& run : r.runs) {
+        if (run.centre) continue;
+        auto& c = cell[{r.design.rows.level_index(run.row, i), r.design.rows.level_index(run.row, j)}];
+        c.first += run.values[value], c.second += 1;
+      }
+      std::string lines;
+      for (std::size_t lj = 0; lj < r.plan.factors[j].level_count(); ++lj, ++block) {
+        for (std::size_t li = 0; li < r.plan.factors[i].level_count(); ++li) {
+          const auto it = cell.find({li, lj});
+          out.print("{} {} \"{}\"\n", li + 1, it == cell.end() ? "NaN" : fmt::format("{:.10g}", it->second.first / it->second.second),
+                    level_label(r.plan.factors[i], li));
+        }
+        out.print("\n\n");
+        lines += fmt::format("{}\"{}.dat\" index {} using 1:2:xtic(3) with linespoints lw 2 title \"{} = {}\"",
+                             lines.empty() ? "" : ", ", name, block, r.plan.factors[j].name, level_label(r.plan.factors[j], lj));
+      }
+      plots += fmt::format("set title \"{} x {}\"\nplot {}\n", r.plan.factors[i].name, r.plan.factors[j].name, lines);
+    }
+  }
+  out.close();
+  const std::size_t panels = k * (k - 1) / 2, columns = std::min<std::size_t>(panels, 3);
+  write_figure(dir, name, fmt::format(R"gp(set multiplot layout {},{} title "Interaction plots of {} (means; parallel lines: no interaction)"
+set grid
+set key top left font ",8"
+{}unset multiplot
+)gp", (panels + columns - 1) / columns, columns, r.value_names[value], plots));
+}
+
+}  // namespace
+
+void write_plan_figures(const std::string& dir, const PlanResult& r) {
+  for (std::size_t v = 0; v < r.analyses.size(); ++v) {
+    const ValueAnalysis& a = r.analyses[v];
+    if (!a.not_analysed.empty()) continue;
+    if (a.effects) {
+      effects_chart(dir, a);
+      half_normal(dir, a);
+    }
+    main_effects(dir, r, v);
+    interactions(dir, r, v);
+  }
+}
+
+}  // namespace cdpr::studies

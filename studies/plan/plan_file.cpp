@@ -1,0 +1,324 @@
+#include "studies/plan/plan_file.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <toml++/toml.h>
+
+#include "studies/text_suggestion.hpp"
+
+namespace cdpr::studies {
+
+namespace {
+
+// Where a node is, for messages: "plan.toml:12:3".
+std::string where(const std::string& source, const toml::source_region& r) {
+  return fmt::format("{}:{}:{}", source, r.begin.line, r.begin.column);
+}
+
+std::string where(const std::string& source, const toml::node& node) { return where(source, node.source()); }
+
+[[noreturn]] void fail(const std::string& source, const toml::node& node, const std::string& key,
+                       const std::string& message) {
+  throw std::invalid_argument(fmt::format("{}: {}: {}", where(source, node), key, message));
+}
+
+void reject_unknown(const std::string& source, const toml::table& table, const std::string& section,
+                    const std::vector<std::string>& allowed) {
+  for (const auto& [key, value] : table) {
+    const std::string name(key.str());
+    if (std::find(allowed.begin(), allowed.end(), name) == allowed.end()) {
+      (void)value;
+      throw std::invalid_argument(fmt::format("{}: {}: unknown key{} (allowed: {})", where(source, key.source()),
+                                              section.empty() ? name : section + "." + name, did_you_mean(name, allowed),
+                                              fmt::join(allowed, ", ")));
+    }
+  }
+}
+
+// A reader of one table, naming its keys in messages.
+class Section {
+ public:
+  Section(const std::string& source, const toml::table& table, std::string name)
+      : source_(source), table_(table), name_(std::move(name)) {}
+
+  const toml::node* find(const std::string& key) const { return table_.get(key); }
+  std::string key(const std::string& k) const { return name_.empty() ? k : name_ + "." + k; }
+
+  std::string text(const std::string& k) const {
+    const toml::node& n = require(k);
+    if (!n.is_string()) fail(source_, n, key(k), "must be a string");
+    return std::string(*n.value<std::string>());
+  }
+  std::optional<std::string> optional_text(const std::string& k) const {
+    return find(k) ? std::optional<std::string>(text(k)) : std::nullopt;
+  }
+  double number(const std::string& k) const { return as_number(require(k), key(k)); }
+  double number_or(const std::string& k, double fallback) const { return find(k) ? number(k) : fallback; }
+  std::int64_t integer_or(const std::string& k, std::int64_t fallback, std::int64_t low) const {
+    const toml::node* n = find(k);
+    if (!n) return fallback;
+    if (!n->is_integer()) fail(source_, *n, key(k), "must be an integer");
+    const std::int64_t v = *n->value<std::int64_t>();
+    if (v < low) fail(source_, *n, key(k), fmt::format("{} must be at least {}", v, low));
+    return v;
+  }
+  bool flag_or(const std::string& k, bool fallback) const {
+    const toml::node* n = find(k);
+    if (!n) return fallback;
+    if (!n->is_boolean()) fail(source_, *n, key(k), "must be true or false");
+    return *n->value<bool>();
+  }
+  core::Vec3 point(const std::string& k) const { return as_point(require(k), key(k)); }
+  const toml::node& require(const std::string& k) const {
+    const toml::node* n = find(k);
+    if (!n) fail(source_, table_, key(k), "missing (required)");
+    return *n;
+  }
+  double as_number(const toml::node& n, const std::string& k) const {
+    if (!n.is_number()) fail(source_, n, k, "must be a number");
+    const double v = *n.value<double>();
+    if (!std::isfinite(v)) fail(source_, n, k, "must be finite");
+    return v;
+  }
+  core::Vec3 as_point(const toml::node& n, const std::string& k) const {
+    const toml::array* a = n.as_array();
+    if (!a || a->size() != 3) fail(source_, n, k, "must be a point [x, y, z] (m)");
+    return core::Vec3(as_number(*a->get(0), k), as_number(*a->get(1), k), as_number(*a->get(2), k));
+  }
+  const std::string& source() const { return source_; }
+  const toml::table& table() const { return table_; }
+  const std::string& name() const { return name_; }
+
+ private:
+  const std::string& source_;
+  const toml::table& table_;
+  std::string name_;
+};
+
+void read_model(const Section& s, Plan* plan) {
+  reject_unknown(s.source(), s.table(), "model", {"solver", "exact_dr", "rigid", "strict", "tension_check"});
+  core::EvaluationOptions& o = plan->options;
+  if (const auto solver = s.optional_text("solver")) {
+    try {
+      o.solver.kind = core::parse_solver(*solver);
+    } catch (const std::invalid_argument& e) {
+      fail(s.source(), s.require("solver"), s.key("solver"), e.what());
+    }
+  }
+  o.model.exact_dr = s.flag_or("exact_dr", false);
+  o.model.elastic = !s.flag_or("rigid", false);
+  o.model.strict = s.flag_or("strict", false);
+  if (const auto check = s.optional_text("tension_check")) {
+    try {
+      o.model.tension_check = core::parse_tension_check(*check);
+    } catch (const std::invalid_argument& e) {
+      fail(s.source(), s.require("tension_check"), s.key("tension_check"), e.what());
+    }
+  }
+}
+
+void read_rw_max(const Section& s, Plan* plan) {
+  reject_unknown(s.source(), s.table(), "rw_max", {"spacing", "shape"});
+  plan->rw_spacing = s.number_or("spacing", plan->rw_spacing);
+  if (!(plan->rw_spacing > 0.0)) fail(s.source(), s.require("spacing"), s.key("spacing"), "must be > 0 (m)");
+  if (const auto shape = s.optional_text("shape")) {
+    try {
+      plan->rw_shape = core::parse_box_shape(*shape);
+    } catch (const std::invalid_argument& e) {
+      fail(s.source(), s.require("shape"), s.key("shape"), e.what());
+    }
+  }
+}
+
+void read_design(const Section& s, PlanDesign* d) {
+  reject_unknown(s.source(), s.table(), "design", {"type", "generators", "resolution", "replicates", "center_points", "seed"});
+  const std::string type = s.text("type");
+  const std::vector<std::string> types = {"full", "fractional", "plackett_burman"};
+  if (type == "full") d->type = DesignType::kFull;
+  else if (type == "fractional") d->type = DesignType::kFractional;
+  else if (type == "plackett_burman") d->type = DesignType::kPlackettBurman;
+  else fail(s.source(), s.require("type"), s.key("type"), fmt::format("\"{}\" is not a design{} (allowed: {})", type, did_you_mean(type, types), fmt::join(types, ", ")));
+  if (const toml::node* g = s.find("generators")) {
+    const toml::array* a = g->as_array();
+    if (!a) fail(s.source(), *g, s.key("generators"), "must be an array of strings such as [\"D=ABC\"]");
+    for (const toml::node& item : *a) {
+      if (!item.is_string()) fail(s.source(), item, s.key("generators"), "must be an array of strings such as [\"D=ABC\"]");
+      d->generators.push_back(std::string(*item.value<std::string>()));
+    }
+  }
+  if (s.find("resolution")) d->resolution = static_cast<int>(s.integer_or("resolution", 3, 3));
+  if (d->type == DesignType::kFractional && d->generators.empty() == !d->resolution) {
+    fail(s.source(), s.table(), "design", "a fractional design needs either generators or resolution (not both)");
+  }
+  if (d->type != DesignType::kFractional && (!d->generators.empty() || d->resolution)) {
+    fail(s.source(), s.table(), "design", "generators and resolution apply to type = \"fractional\" only");
+  }
+  d->replicates = static_cast<int>(s.integer_or("replicates", 1, 1));
+  d->center_points = static_cast<int>(s.integer_or("center_points", 0, 0));
+  d->seed = static_cast<std::uint64_t>(s.integer_or("seed", 1, 0));
+}
+
+PlanFactor read_factor(const Section& s) {
+  reject_unknown(s.source(), s.table(), s.name(), {"name", "parameter", "levels"});
+  PlanFactor f;
+  f.name = s.text("name");
+  f.parameter = s.text("parameter");
+  const toml::node& levels = s.require("levels");
+  const toml::array* a = levels.as_array();
+  if (!a || a->size() < 2) fail(s.source(), levels, s.key("levels"), "must be an array of at least 2 levels");
+  for (const toml::node& level : *a) {
+    if (level.is_string()) f.labels.push_back(std::string(*level.value<std::string>()));
+    else f.levels.push_back(s.as_number(level, s.key("levels")));
+  }
+  if (!f.labels.empty() && !f.levels.empty()) fail(s.source(), levels, s.key("levels"), "must be all numbers or all labels");
+  return f;
+}
+
+ResponseKind response_kind(const Section& s) {
+  const std::string kind = s.text("kind");
+  std::vector<std::string> kinds;
+  for (ResponseKind k : {ResponseKind::kGlobalIndex, ResponseKind::kRwMaxVolume, ResponseKind::kMaxError, ResponseKind::kRV,
+                         ResponseKind::kErrorsAt, ResponseKind::kMeanErrorAt, ResponseKind::kPathReach}) {
+    if (kind == to_string(k)) return k;
+    kinds.push_back(to_string(k));
+  }
+  fail(s.source(), s.require("kind"), s.key("kind"), fmt::format("\"{}\" is not a response kind{} (allowed: {})", kind, did_you_mean(kind, kinds), fmt::join(kinds, ", ")));
+}
+
+void read_region(const Section& s, PlanResponse* r) {
+  const toml::node& region = s.require("region");
+  if (region.is_string() && *region.value<std::string>() == "rw_c") return;
+  const toml::table* box = region.as_table();
+  if (!box) fail(s.source(), region, s.key("region"), "must be \"rw_c\" or a box { min = [x, y, z], max = [x, y, z] }");
+  const Section b(s.source(), *box, s.key("region"));
+  reject_unknown(s.source(), *box, s.key("region"), {"min", "max"});
+  r->region_rw_c = false;
+  r->box = {b.point("min"), b.point("max")};
+  if (!((r->box.max - r->box.min).minCoeff() > 0.0)) fail(s.source(), region, s.key("region"), "max must exceed min on every axis");
+}
+
+std::vector<std::string> response_keys(ResponseKind kind) {
+  switch (kind) {
+    case ResponseKind::kGlobalIndex: return {"name", "kind", "region", "points"};
+    case ResponseKind::kRwMaxVolume: return {"name", "kind"};
+    case ResponseKind::kMaxError: return {"name", "kind", "region", "points"};
+    case ResponseKind::kRV: return {"name", "kind", "limit", "cell"};
+    case ResponseKind::kErrorsAt:
+    case ResponseKind::kMeanErrorAt: return {"name", "kind", "points"};
+    case ResponseKind::kPathReach: return {"name", "kind", "from", "to", "spacing"};
+  }
+  return {};
+}
+
+PlanResponse read_response(const Section& s) {
+  PlanResponse r;
+  r.name = s.text("name");
+  r.kind = response_kind(s);
+  reject_unknown(s.source(), s.table(), s.name(), response_keys(r.kind));
+  switch (r.kind) {
+    case ResponseKind::kGlobalIndex:
+    case ResponseKind::kMaxError:
+      read_region(s, &r);
+      if (r.kind == ResponseKind::kMaxError && r.region_rw_c) fail(s.source(), s.require("region"), s.key("region"), "max_error needs a box");
+      r.points = static_cast<std::size_t>(s.integer_or("points", static_cast<std::int64_t>(r.points), 8));
+      break;
+    case ResponseKind::kRwMaxVolume: break;
+    case ResponseKind::kRV:
+      r.limit = s.number("limit");
+      r.cell = s.number_or("cell", r.cell);
+      if (!(r.limit >= 0.0)) fail(s.source(), s.require("limit"), s.key("limit"), "must be >= 0 (m)");
+      if (!(r.cell > 0.0)) fail(s.source(), s.require("cell"), s.key("cell"), "must be > 0 (m)");
+      break;
+    case ResponseKind::kErrorsAt:
+    case ResponseKind::kMeanErrorAt: {
+      const toml::node& points = s.require("points");
+      const toml::array* a = points.as_array();
+      if (!a || a->empty()) fail(s.source(), points, s.key("points"), "must be a list of poses [[x, y, z], ...]");
+      for (const toml::node& p : *a) r.at.push_back(s.as_point(p, s.key("points")));
+      break;
+    }
+    case ResponseKind::kPathReach:
+      r.from = s.point("from");
+      r.to = s.point("to");
+      r.spacing = s.number_or("spacing", r.spacing);
+      if (!(r.spacing > 0.0)) fail(s.source(), s.require("spacing"), s.key("spacing"), "must be > 0 (m)");
+      break;
+  }
+  return r;
+}
+
+// The array of tables `key` ([[factor]], [[response]]), at least one.
+template <typename Read>
+auto read_array(const std::string& source, const toml::table& doc, const std::string& key, Read read) {
+  const toml::node* node = doc.get(key);
+  if (!node) fail(source, doc, "[[" + key + "]]", "missing: give at least one");
+  const toml::array* a = node->as_array();
+  if (!a || !a->is_array_of_tables()) fail(source, *node, key, fmt::format("must be tables: write [[{}]]", key));
+  std::vector<decltype(read(std::declval<Section>()))> out;
+  for (std::size_t i = 0; i < a->size(); ++i) {
+    out.push_back(read(Section(source, *a->get(i)->as_table(), fmt::format("{}[{}]", key, i + 1))));
+  }
+  return out;
+}
+
+std::string robot_spec(const std::string& source, const std::string& robot) {
+  if (robot == "cdpr3" || robot == "cdpr4") return robot;
+  const std::filesystem::path path(robot);
+  if (path.is_absolute()) return robot;
+  return (std::filesystem::path(source).parent_path() / path).string();  // relative to the plan
+}
+
+}  // namespace
+
+Plan parse_plan(const std::string& text, const std::string& source) {
+  toml::table doc;
+  try {
+    doc = toml::parse(text, source);
+  } catch (const toml::parse_error& e) {
+    throw std::invalid_argument(fmt::format("{}:{}:{}: malformed TOML: {}", source, e.source().begin.line,
+                                            e.source().begin.column, e.description()));
+  }
+  reject_unknown(source, doc, "", {"name", "robot", "model", "rw_max", "fixed", "design", "factor", "response"});
+  const Section top(source, doc, "");
+  Plan plan;
+  plan.source = source;
+  plan.name = top.text("name");
+  plan.robot = robot_spec(source, top.text("robot"));
+  for (const auto& [name, read] : std::vector<std::pair<std::string, void (*)(const Section&, Plan*)>>{
+           {"model", read_model}, {"rw_max", read_rw_max}}) {
+    if (const toml::node* n = doc.get(name)) {
+      if (!n->is_table()) fail(source, *n, name, "must be a table: write [" + name + "]");
+      read(Section(source, *n->as_table(), name), &plan);
+    }
+  }
+  if (const toml::node* n = doc.get("fixed")) {
+    if (!n->is_table()) fail(source, *n, "fixed", "must be a table: write [fixed] with \"parameter\" = value lines");
+    for (const auto& [key, value] : *n->as_table()) {
+      FixedParameter f{std::string(key.str()), std::nullopt, {}};
+      if (value.is_string()) f.label = std::string(*value.value<std::string>());
+      else f.value = top.as_number(value, "fixed." + f.parameter);
+      plan.fixed.push_back(f);
+    }
+  }
+  const toml::node& design = top.require("design");
+  if (!design.is_table()) fail(source, design, "design", "must be a table: write [design]");
+  read_design(Section(source, *design.as_table(), "design"), &plan.design);
+  plan.factors = read_array(source, doc, "factor", read_factor);
+  plan.responses = read_array(source, doc, "response", read_response);
+  return plan;
+}
+
+Plan load_plan_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::invalid_argument(fmt::format("cannot read plan file \"{}\"", path));
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_plan(text.str(), path);
+}
+
+}  // namespace cdpr::studies

@@ -1,0 +1,19 @@
+#pragma once
+// What `cdpr run` writes: runs.csv (one row per run), summary.json, report.md and, per
+// response, the effects bar chart, the half-normal plot, the main-effect and interaction
+// plots (as FrF2 draws them).
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "studies/plan/plan_run.hpp"
+
+namespace cdpr::studies {
+
+nlohmann::json plan_summary_json(const PlanResult& result);
+std::string plan_report_markdown(const PlanResult& result);
+
+/// Writes runs.csv, summary.json, report.md and the figures into ctx.out_dir.
+void write_plan(const StudyContext& ctx, const PlanResult& result);
+
+}  // namespace cdpr::studies

@@ -1,0 +1,112 @@
+#include "studies/plan/plan_responses.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <limits>
+
+#include "core/frame.hpp"
+#include "studies/experiment/global_index.hpp"
+#include "studies/path/path_study.hpp"
+#include "studies/volume/volume_study.hpp"
+
+namespace cdpr::studies {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+double largest_error(const StudyContext& ctx, const PlanResponse& r, const std::string& tag) {
+  const std::vector<PointRecord> records = ctx.evaluate(tag, index_grid(r.box, r.points).nodes());
+  double largest = kNaN;
+  for (const PointRecord& p : records) {
+    if (p.feasible() && !(p.error <= largest)) largest = p.error;
+  }
+  return largest;
+}
+
+double r_v(const StudyContext& ctx, const PlanResponse& r) {
+  VolumeSettings settings;
+  settings.limits = {r.limit};
+  settings.spacing = r.cell;
+  settings.convergence_check = false;
+  settings.write_csv = false;
+  settings.curve_max = 0.0;
+  return compute_volume(ctx, settings).summary.limits.front().R_V;
+}
+
+void errors_at(const StudyContext& ctx, const PlanResponse& r, const std::string& tag, bool mean,
+               std::vector<double>* out) {
+  const std::vector<PointRecord> records = ctx.evaluate(tag, r.at);
+  double sum = 0.0;
+  std::size_t feasible = 0;
+  for (const PointRecord& p : records) {
+    if (!mean) out->push_back(p.feasible() ? p.error : kNaN);
+    if (p.feasible()) sum += p.error, ++feasible;
+  }
+  if (mean) out->push_back(feasible ? sum / static_cast<double>(feasible) : kNaN);
+}
+
+void measure(const StudyContext& ctx, const PlanResponse& r, const PlanDomain& domain, const Workspace& ws,
+             const std::string& tag, std::vector<double>* out) {
+  const std::string name = tag + "_" + r.name;
+  switch (r.kind) {
+    case ResponseKind::kGlobalIndex: {
+      const core::AxisBox box = r.region_rw_c ? *domain.rw_c : r.box;
+      out->push_back(global_index(ctx, index_grid(box, r.points).nodes(), name, box_key(box, r.points)).index);
+      return;
+    }
+    case ResponseKind::kRwMaxVolume: out->push_back(ws.rw_max ? ws.rw_max->volume() : 0.0); return;
+    case ResponseKind::kMaxError: out->push_back(largest_error(ctx, r, name)); return;
+    case ResponseKind::kRV: out->push_back(r_v(ctx, r)); return;
+    case ResponseKind::kErrorsAt: errors_at(ctx, r, name, false, out); return;
+    case ResponseKind::kMeanErrorAt: errors_at(ctx, r, name, true, out); return;
+    case ResponseKind::kPathReach:
+      out->push_back(compute_path(ctx, {r.from, r.to, r.spacing}).summary.reached_length);
+      return;
+  }
+}
+
+}  // namespace
+
+std::vector<double> measure_responses(const StudyContext& ctx, const Plan& plan, const PlanDomain& domain,
+                                      const Workspace& workspace, const std::string& tag) {
+  std::vector<double> values;
+  for (const PlanResponse& r : plan.responses) measure(ctx, r, domain, workspace, tag, &values);
+  return values;
+}
+
+void validate_responses(const StudyContext& ctx, const Plan& plan) {
+  const core::Frame frame(ctx.robot);
+  const auto inside_box = [&](const core::Vec3& p) {
+    return (p.array() >= frame.box_min().array() - 1e-9).all() && (p.array() <= frame.box_max().array() + 1e-9).all();
+  };
+  for (const PlanResponse& r : plan.responses) {
+    const std::string what = fmt::format("response \"{}\"", r.name);
+    if ((r.kind == ResponseKind::kGlobalIndex && !r.region_rw_c) || r.kind == ResponseKind::kMaxError) {
+      if (!inside_box(r.box.min) || !inside_box(r.box.max)) {
+        throw std::invalid_argument(fmt::format("{}: its box is not inside the frame's bounding box [{}, {}] x [{}, {}] x "
+                                                "[{}, {}] m", what, frame.box_min().x(), frame.box_max().x(),
+                                                frame.box_min().y(), frame.box_max().y(), frame.box_min().z(),
+                                                frame.box_max().z()));
+      }
+    }
+    if (r.kind == ResponseKind::kGlobalIndex || r.kind == ResponseKind::kMaxError) {
+      if (r.points < kMinIndexPoints) {
+        throw std::invalid_argument(fmt::format("{}: points = {} must be at least {}", what, r.points, kMinIndexPoints));
+      }
+      ctx.require_memory(what, std::pow(std::ceil(std::cbrt(static_cast<double>(r.points))), 3));
+    }
+    for (const core::Vec3& p : r.at) {
+      try {
+        frame.require(p);
+      } catch (const std::invalid_argument& e) {
+        throw std::invalid_argument(fmt::format("{}: {}", what, e.what()));
+      }
+    }
+    if (r.kind == ResponseKind::kRV) validate(ctx, VolumeSettings{{r.limit}, r.cell, false, 0.0, 0.005, false});
+    if (r.kind == ResponseKind::kPathReach) validate(ctx, PathSettings{r.from, r.to, r.spacing});
+  }
+}
+
+}  // namespace cdpr::studies

@@ -1,0 +1,287 @@
+#include "studies/plan/plan_run.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ostream.h>
+
+#include <fmt/ranges.h>
+
+#include <cmath>
+#include <limits>
+
+#include "core/robot_file.hpp"
+#include "doe/minimum_aberration.hpp"
+#include "doe/plackett_burman.hpp"
+#include "doe/run_order.hpp"
+#include "studies/plan/parameters.hpp"
+#include "studies/experiment/global_index.hpp"
+#include "studies/plan/plan_analysis.hpp"
+#include "studies/plan/plan_responses.hpp"
+#include "studies/workspace/workspace_study.hpp"
+
+namespace cdpr::studies {
+
+namespace {
+
+std::vector<doe::Factor> doe_factors(const Plan& plan) {
+  std::vector<doe::Factor> out;
+  for (const PlanFactor& f : plan.factors) {
+    out.push_back(f.categorical() ? doe::Factor::categorical(f.name, f.labels) : doe::Factor::numeric(f.name, f.levels));
+  }
+  return out;
+}
+
+bool all_two_level(const Plan& plan) {
+  for (const PlanFactor& f : plan.factors) {
+    if (f.level_count() != 2) return false;
+  }
+  return true;
+}
+
+void require_two_level(const Plan& plan, const char* design) {
+  for (const PlanFactor& f : plan.factors) {
+    if (f.level_count() != 2) {
+      throw std::invalid_argument(fmt::format("{}: a {} design needs two-level factors; factor \"{}\" has {} levels",
+                                              plan.source, design, f.name, f.level_count()));
+    }
+  }
+}
+
+std::vector<std::string> factor_names(const Plan& plan) {
+  std::vector<std::string> names;
+  for (const PlanFactor& f : plan.factors) names.push_back(f.name);
+  return names;
+}
+
+// The text of a factor's level in row `row` (or its centre).
+std::string level_text(const PlanFactor& f, const doe::FactorialPlan& rows, std::size_t row, std::size_t column, bool centre) {
+  if (centre) return fmt::format("{:g}", 0.5 * (f.levels[0] + f.levels[1]));
+  const std::size_t level = rows.level_index(row, column);
+  return f.categorical() ? f.labels[level] : fmt::format("{}", f.levels[level]);  // shortest text that reads back exactly
+}
+
+// The robot and options of a run: the base with each factor's level applied, in factor order.
+void configure(const Plan& plan, const core::Robot& base, const std::vector<std::string>& levels, PlanRun* run) {
+  run->robot = base;
+  run->options = plan_options(plan);
+  for (std::size_t f = 0; f < plan.factors.size(); ++f) {
+    const PlanFactor& factor = plan.factors[f];
+    const Parameter parameter(factor.parameter, base.cable_count());
+    try {
+      if (factor.categorical()) parameter.apply(levels[f], &run->robot, &run->options);
+      else parameter.apply(std::stod(levels[f]), &run->robot, &run->options);
+      core::validate(run->robot);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(fmt::format("{}: factor \"{}\" ({}) at level {}: {}", plan.source, factor.name,
+                                              factor.parameter, levels[f], e.what()));
+    }
+  }
+}
+
+std::vector<PlanRun> design_runs(const Plan& plan, const DesignTable& design, const core::Robot& base) {
+  std::vector<PlanRun> runs;
+  const std::size_t rows = design.rows.run_count();
+  for (int replicate = 0; replicate < plan.design.replicates; ++replicate) {
+    for (std::size_t row = 0; row < rows; ++row) {
+      PlanRun run;
+      run.row = row;
+      run.replicate = replicate;
+      for (std::size_t f = 0; f < plan.factors.size(); ++f) run.levels.push_back(level_text(plan.factors[f], design.rows, row, f, false));
+      runs.push_back(run);
+    }
+  }
+  for (int c = 0; c < plan.design.center_points; ++c) {
+    PlanRun run;
+    run.row = rows;  // the centre: one distinct run past the rows
+    run.centre = true;
+    run.replicate = c;
+    for (std::size_t f = 0; f < plan.factors.size(); ++f) run.levels.push_back(level_text(plan.factors[f], design.rows, 0, f, true));
+    runs.push_back(run);
+  }
+  const doe::RunOrder order = doe::RunOrder::randomised(runs.size(), plan.design.seed);
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    runs[i].standard_order = i;
+    runs[i].run_order = order.position(i);
+    configure(plan, base, runs[i].levels, &runs[i]);
+  }
+  return runs;
+}
+
+}  // namespace
+
+DesignTable design_table(const Plan& plan) {
+  DesignTable t{doe_factors(plan), std::nullopt, doe::full_factorial(doe_factors(plan)), false};
+  switch (plan.design.type) {
+    case DesignType::kFull:
+      if (all_two_level(plan)) t.two_level.emplace(t.factors);
+      break;
+    case DesignType::kFractional: {
+      require_two_level(plan, "fractional");
+      const std::vector<std::string> generators =
+          plan.design.resolution ? doe::minimum_aberration_generators(factor_names(plan), *plan.design.resolution)
+                                 : plan.design.generators;
+      t.two_level.emplace(t.factors, generators);
+      break;
+    }
+    case DesignType::kPlackettBurman:
+      require_two_level(plan, "plackett_burman");
+      t.rows = doe::plackett_burman(t.factors);
+      t.screening = true;
+      break;
+  }
+  if (t.two_level) t.rows = t.two_level->plan();
+  if (plan.design.center_points > 0) {
+    for (const PlanFactor& f : plan.factors) {
+      if (f.categorical() || f.level_count() != 2) {
+        throw std::invalid_argument(fmt::format("{}: center points need numeric two-level factors; factor \"{}\" is not",
+                                                plan.source, f.name));
+      }
+    }
+  }
+  return t;
+}
+
+core::Robot plan_robot(const Plan& plan) {
+  core::Robot robot = core::robot_from_spec(plan.robot);
+  core::EvaluationOptions ignored;  // model switches in [fixed] go through plan_options
+  for (const FixedParameter& f : plan.fixed) {
+    const Parameter parameter(f.parameter, robot.cable_count());
+    try {
+      if (f.value) parameter.apply(*f.value, &robot, &ignored);
+      else parameter.apply(f.label, &robot, &ignored);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(fmt::format("{}: fixed {}: {}", plan.source, f.parameter, e.what()));
+    }
+  }
+  try {
+    core::validate(robot);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(fmt::format("{}: the robot with the [fixed] parameters: {}", plan.source, e.what()));
+  }
+  return robot;
+}
+
+core::EvaluationOptions plan_options(const Plan& plan) {
+  core::EvaluationOptions options = plan.options;
+  core::Robot scratch = core::robot_from_spec(plan.robot);
+  for (const FixedParameter& f : plan.fixed) {
+    const Parameter parameter(f.parameter, scratch.cable_count());
+    if (parameter.categorical() && !f.value) parameter.apply(f.label, &scratch, &options);
+  }
+  return options;
+}
+
+void validate_plan(const StudyContext& ctx, const Plan& plan) {
+  const core::Robot base = plan_robot(plan);
+  for (const PlanFactor& f : plan.factors) {
+    Parameter parameter(f.parameter, base.cable_count());  // throws with the nearest name
+    if (parameter.categorical() != f.categorical()) {
+      throw std::invalid_argument(fmt::format("{}: factor \"{}\": parameter {} takes {}", plan.source, f.name, f.parameter,
+                                              parameter.categorical() ? "labels: " + fmt::format("{}", fmt::join(parameter.labels(), ", ")) : "numbers"));
+    }
+  }
+  const DesignTable design = design_table(plan);
+  design_runs(plan, design, base);  // every level applied and validated
+  validate_responses(ctx.with_robot(base), plan);
+  validate(ctx.with_robot(base), WorkspaceSettings{plan.rw_spacing, plan.rw_shape});
+}
+
+namespace {
+
+// What a run's stage depends on besides its robot: the responses and the region they use.
+std::string responses_key(const Plan& plan, const std::optional<core::AxisBox>& rw_c) {
+  std::string key = fmt::format("rw {} {}", plan.rw_spacing, core::to_string(plan.rw_shape));
+  if (rw_c) key += " rw_c " + box_key(*rw_c, 0);
+  for (const PlanResponse& r : plan.responses) {
+    key += fmt::format("|{} {} {} {} {} {} {}", r.name, to_string(r.kind), r.region_rw_c, box_key(r.box, r.points), r.limit,
+                       r.cell, r.spacing);
+    for (const core::Vec3& p : r.at) key += fmt::format(" {:.17g},{:.17g},{:.17g}", p.x(), p.y(), p.z());
+    key += fmt::format(" {:.17g},{:.17g},{:.17g}>{:.17g},{:.17g},{:.17g}", r.from.x(), r.from.y(), r.from.z(), r.to.x(),
+                       r.to.y(), r.to.z());
+  }
+  return key;
+}
+
+bool needs_workspace(const Plan& plan) {
+  if (plan.needs_rw_c()) return true;
+  for (const PlanResponse& r : plan.responses) {
+    if (r.kind == ResponseKind::kRwMaxVolume) return true;
+  }
+  return false;
+}
+
+// The first run of each distinct configuration (a replicate repeats its row).
+std::vector<const PlanRun*> distinct_runs(const std::vector<PlanRun>& runs) {
+  std::vector<const PlanRun*> out;
+  for (const PlanRun& run : runs) {
+    if (run.replicate == 0) out.push_back(&run);
+  }
+  return out;
+}
+
+StudyContext run_context(const StudyContext& ctx, const PlanRun& run) {
+  StudyContext out = ctx.with_robot(run.robot);
+  out.options = run.options;
+  return out;
+}
+
+std::string run_tag(const PlanRun& run) { return run.centre ? "centre" : fmt::format("run_{}", run.row + 1); }
+
+// RW_max of every distinct run and RW_C, their intersection (§4.1.1), in standard order.
+std::vector<Workspace> workspaces(const StudyContext& ctx, const Plan& plan, const std::vector<const PlanRun*>& runs,
+                                  std::optional<core::AxisBox>* rw_c) {
+  std::vector<Workspace> out;
+  for (const PlanRun* run : runs) {
+    out.push_back(compute_workspace(run_context(ctx, *run), {plan.rw_spacing, plan.rw_shape}, "rw_max_" + run_tag(*run)));
+    if (!plan.needs_rw_c()) continue;
+    if (!out.back().rw_max) {
+      throw std::invalid_argument(fmt::format("{}: {} ({}) has no feasible box, so RW_C is empty", plan.source,
+                                              run_tag(*run), run_context(ctx, *run).configuration()));
+    }
+    *rw_c = rw_c->has_value() ? core::intersect(**rw_c, *out.back().rw_max) : *out.back().rw_max;
+  }
+  if (*rw_c && !((*rw_c)->volume() > 0.0)) {
+    throw std::invalid_argument(fmt::format("{}: the RW_max of the runs do not intersect: RW_C is empty", plan.source));
+  }
+  return out;
+}
+
+void measure_runs(const StudyContext& ctx, PlanResult* result) {
+  const Plan& plan = result->plan;
+  const std::vector<const PlanRun*> distinct = distinct_runs(result->runs);
+  std::vector<Workspace> ws(distinct.size());
+  if (needs_workspace(plan)) ws = workspaces(ctx, plan, distinct, &result->rw_c);
+  const PlanDomain domain{result->rw_c};
+  const std::string key = responses_key(plan, result->rw_c);
+  std::vector<PlanRunValues> values;
+  for (std::size_t d = 0; d < distinct.size(); ++d) {
+    const StudyContext run = run_context(ctx, *distinct[d]);
+    values.push_back(run.stage<PlanRunValues>("values_" + run_tag(*distinct[d]), key, [&] {
+      return PlanRunValues{measure_responses(run, plan, domain, ws[d], run_tag(*distinct[d])), ws[d].rw_max};
+    }));
+    if (ctx.log) {
+      fmt::print(*ctx.log, "{} {} ({}): {}\n", plan.name, run_tag(*distinct[d]), fmt::join(distinct[d]->levels, ", "),
+                 fmt::join(values.back().values, ", "));
+    }
+  }
+  for (PlanRun& run : result->runs) {
+    const PlanRunValues& v = values[run.centre ? distinct.size() - 1 : run.row];
+    run.values = v.values;
+    run.rw_max = v.rw_max;
+  }
+}
+
+}  // namespace
+
+PlanResult run_plan(const StudyContext& ctx, const Plan& plan) {
+  validate_plan(ctx, plan);
+  PlanResult result{plan, design_table(plan), {}, std::nullopt, {}, {}};
+  result.runs = design_runs(plan, result.design, plan_robot(plan));
+  for (const PlanResponse& r : plan.responses) {
+    for (const std::string& name : r.value_names()) result.value_names.push_back(name);
+  }
+  measure_runs(ctx, &result);
+  for (std::size_t v = 0; v < result.value_names.size(); ++v) result.analyses.push_back(analyse_value(result, v));
+  return result;
+}
+
+}  // namespace cdpr::studies

@@ -1,0 +1,88 @@
+#pragma once
+// Running a plan: the design's runs (replicates and centre points included), each run's
+// robot with its factors' levels, RW_C when a response needs it, every response, and the
+// analysis of each: effects and Lenth's margins for two-level designs, the ANOVA of main
+// effects and two-factor interactions for mixed-level or replicated ones.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "doe/effects.hpp"
+#include "doe/factorial_anova.hpp"
+#include "doe/fractional_plan.hpp"
+#include "doe/lenth.hpp"
+#include "studies/plan/plan.hpp"
+#include "studies/study_context.hpp"
+
+namespace cdpr::studies {
+
+/// The runs of a design in standard order and how to analyse them.
+struct DesignTable {
+  std::vector<doe::Factor> factors;
+  std::optional<doe::FractionalPlan> two_level;  ///< full two-level or fractional: Yates and aliases
+  doe::FactorialPlan rows;                       ///< the distinct runs (standard order)
+  bool screening = false;                        ///< Plackett-Burman: main effects only
+};
+
+/// @throws std::invalid_argument for a design its factors cannot have (a fraction of
+///         non-two-level factors, centre points of a categorical factor, ...).
+DesignTable design_table(const Plan& plan);
+
+/// What is measured on a distinct run (the stage-cache value of a run).
+struct PlanRunValues {
+  std::vector<double> values;
+  std::optional<core::AxisBox> rw_max;
+};
+
+/// Stage-cache codec (defined with the writer).
+std::string encode(const PlanRunValues& v);
+void decode(const std::string& text, PlanRunValues* v);
+
+struct PlanRun {
+  std::size_t standard_order = 0;  ///< 0-based, over every run (replicates, then centre points)
+  std::size_t run_order = 0;       ///< position in the randomised run order
+  std::size_t row = 0;             ///< the distinct run it repeats (centre points: past the rows)
+  int replicate = 0;
+  bool centre = false;
+  std::vector<std::string> levels;  ///< of each factor, as written
+  core::Robot robot;
+  core::EvaluationOptions options;
+  std::optional<core::AxisBox> rw_max;
+  std::vector<double> values;  ///< every response value (Plan value names), NaN if none
+};
+
+/// The analysis of one response value.
+struct ValueAnalysis {
+  std::string name;
+  std::optional<doe::EffectTable> effects;    ///< two-level designs
+  std::optional<doe::LenthResult> lenth;
+  std::optional<doe::FactorialAnova> anova;   ///< mixed-level or replicated designs
+  std::optional<double> curvature;            ///< mean at the centre points - mean of the others
+  std::string not_analysed;                   ///< why, when a run has no value
+};
+
+struct PlanResult {
+  Plan plan;
+  DesignTable design;
+  std::vector<PlanRun> runs;  ///< standard order
+  std::optional<core::AxisBox> rw_c;
+  std::vector<std::string> value_names;
+  std::vector<ValueAnalysis> analyses;
+};
+
+/// Checks the whole plan against its robot before any run: parameters and their levels
+/// (each level applied to the robot and validated), the design, the responses.
+/// @throws std::invalid_argument naming the factor or response, the value and the limit.
+void validate_plan(const StudyContext& ctx, const Plan& plan);
+
+/// The robot of the plan (preset or file) with its [fixed] parameters, validated.
+/// @throws std::invalid_argument naming the parameter, the value and the limit.
+core::Robot plan_robot(const Plan& plan);
+/// The plan's model options with its [fixed] model switches.
+core::EvaluationOptions plan_options(const Plan& plan);
+
+/// Runs the plan (validated first); every run is a stage of ctx's cache.
+PlanResult run_plan(const StudyContext& ctx, const Plan& plan);
+
+}  // namespace cdpr::studies

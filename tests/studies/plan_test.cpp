@@ -1,0 +1,187 @@
+// Plans from files: the example plans run; the paper's plan is `cdpr study doe` bit for bit;
+// a new factor, response and fractional design need no C++; a broken plan gets a located
+// message and no run; a changed plan is not mixed with its checkpoint.
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "app/run_cli.hpp"
+#include "paper/doe_study.hpp"
+#include "studies/plan/plan_file.hpp"
+#include "studies/plan/plan_run.hpp"
+#include "tests/temp_dir.hpp"
+
+using namespace cdpr;
+using Catch::Matchers::Contains;
+
+namespace {
+
+const std::string kPlans = std::string(CDPR_SOURCE_DIR) + "/plans/";
+
+studies::StudyContext context(const std::string& out) {
+  studies::StudyContext ctx;
+  ctx.robot = core::preset_robot("cdpr4");
+  ctx.out_dir = out;
+  return ctx;
+}
+
+std::string plan_error(const std::string& text) {
+  try {
+    const studies::Plan plan = studies::parse_plan(text, "bad.toml");
+    studies::validate_plan(context("/nonexistent"), plan);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+const char* kSmallPlan = R"(name = "small"
+robot = "cdpr4"
+[rw_max]
+spacing = 0.25
+[design]
+type = "full"
+[[factor]]
+name = "h"
+parameter = "pulley.lever_arm"
+levels = [0.100, 0.150]
+[[factor]]
+name = "r_p"
+parameter = "pulley.radius"
+levels = [0.035, 0.098]
+[[response]]
+name = "index"
+kind = "global_index"
+region = "rw_c"
+points = 1000
+)";
+
+}  // namespace
+
+TEST_CASE("Plan files: the paper's plan gives study doe's RW_C, indices and effects bit for bit", "[studies][plan]") {
+  const test::TempDir dir;
+  studies::Plan plan = studies::load_plan_file(kPlans + "paper_table2.toml");
+  plan.rw_spacing = 0.25;
+  plan.responses.front().points = 1000;
+  const studies::PlanResult result = studies::run_plan(context(dir.file("plan")), plan);
+  const paper::DoeResult doe = paper::run_paper_doe(context(dir.file("doe")), {1000, 0.25});
+  REQUIRE(result.rw_c);
+  CHECK(result.rw_c->min == doe.runs.rw_c.min);
+  CHECK(result.rw_c->max == doe.runs.rw_c.max);
+  REQUIRE(result.runs.size() == doe.runs.runs.size());
+  for (std::size_t i = 0; i < result.runs.size(); ++i) CHECK(result.runs[i].values[0] == doe.runs.runs[i].index);
+  const auto& effects = result.analyses.front().effects->effects;
+  REQUIRE(effects.size() == doe.runs.effects.effects.size());
+  for (std::size_t e = 0; e < effects.size(); ++e) {
+    CHECK(effects[e].label == doe.runs.effects.effects[e].label);
+    CHECK(effects[e].value == doe.runs.effects.effects[e].value);
+  }
+}
+
+TEST_CASE("Plan files: the mass fraction and the per-cable E plans run from the command line", "[studies][plan]") {
+  const test::TempDir dir;
+  for (const char* name : {"mass_fraction", "cable_e_factorial"}) {
+    INFO(name);
+    const std::string out = dir.file(name);
+    std::ostringstream log, err;
+    const int code = app::run_cli({"run", kPlans + name + ".toml", "--out", out, "--quiet", "--points", "27",
+                                   "--rw-spacing", "0.5"}, log, err);
+    INFO(err.str());
+    REQUIRE(code == 0);
+    const auto summary = nlohmann::json::parse(std::ifstream(out + "/summary.json"));
+    CHECK(summary["runs"].size() == (std::string(name) == "mass_fraction" ? 8u : 16u));
+    for (const auto& [response, effects] : summary["effects"].items()) {
+      for (const auto& [label, value] : effects.items()) CHECK(std::isfinite(value.get<double>()));
+    }
+    CHECK(std::filesystem::exists(out + "/runs.csv"));
+    CHECK(std::filesystem::exists(out + "/report.md"));
+    CHECK_FALSE(std::filesystem::exists(out + "/.checkpoint"));
+  }
+  const auto mass = nlohmann::json::parse(std::ifstream(dir.file("mass_fraction") + "/summary.json"));
+  CHECK(mass["design"]["resolution"] == "IV");
+  CHECK(mass["design"]["aliases"].size() == 7);
+  CHECK(mass["lenth"]["index"].contains("pse"));
+}
+
+TEST_CASE("Plan files: a new factor, a new response, a fractional design by resolution, a mixed-level ANOVA", "[studies][plan]") {
+  const test::TempDir dir;
+  const std::string text = R"(name = "new"
+robot = "cdpr4"
+[design]
+type = "fractional"
+resolution = 3
+[[factor]]
+name = "A"
+parameter = "pulleys[1].z"
+levels = [4.8, 5.0]
+[[factor]]
+name = "B"
+parameter = "gravity"
+levels = [9.0, 9.81]
+[[factor]]
+name = "C"
+parameter = "cable.diameter"
+levels = [0.004, 0.005]
+[[response]]
+name = "mean_error"
+kind = "mean_error_at"
+points = [[0.0, 0.0, 1.0], [0.5, 0.5, 2.0]]
+[[response]]
+name = "worst"
+kind = "max_error"
+region = { min = [-1.0, -1.0, 0.5], max = [1.0, 1.0, 3.0] }
+points = 27
+)";
+  const studies::PlanResult fraction = studies::run_plan(context(dir.file("a")), studies::parse_plan(text, "new.toml"));
+  CHECK(fraction.runs.size() == 4);  // 2^(3-1), resolution III
+  CHECK(fraction.design.two_level->resolution_label() == "III");
+  CHECK(fraction.value_names == std::vector<std::string>{"mean_error", "worst"});
+  CHECK(fraction.analyses[0].effects->effects.size() == 3);
+
+  std::string mixed = kSmallPlan;
+  mixed.replace(mixed.find("levels = [0.100, 0.150]"), 23, "levels = [0.100, 0.125, 0.150]");
+  const studies::PlanResult multi = studies::run_plan(context(dir.file("b")), studies::parse_plan(mixed, "mixed.toml"));
+  CHECK(multi.runs.size() == 6);
+  REQUIRE(multi.analyses[0].anova);
+  CHECK(multi.analyses[0].anova->terms.size() == 3);  // h, r_p, h:r_p
+  CHECK_FALSE(multi.analyses[0].effects);
+}
+
+TEST_CASE("Plan files: a broken plan gets a located message and no run", "[studies][plan]") {
+  std::string bad = kSmallPlan;
+  CHECK_THAT(plan_error("name = \"x\"\nrobot = \"cdpr4\"\n[design\n"), Contains("bad.toml:3:") && Contains("malformed TOML"));
+  bad = kSmallPlan;
+  bad.replace(bad.find("pulley.radius"), 13, "pulley.radios");
+  CHECK_THAT(plan_error(bad), Contains("unknown parameter \"pulley.radios\" (did you mean \"pulley.radius\"?)"));
+  bad = kSmallPlan;
+  bad.replace(bad.find("points = 1000"), 13, "pionts = 1000");
+  CHECK_THAT(plan_error(bad), Contains("bad.toml:19:1: response[1].pionts: unknown key (did you mean \"points\"?)"));
+  bad = kSmallPlan;
+  bad.replace(bad.find("[0.035, 0.098]"), 14, "[0.035, 0.120]");
+  CHECK_THAT(plan_error(bad), Contains("factor \"r_p\" (pulley.radius) at level 0.12") &&
+                                  Contains("lever arm h = 0.1 m must be at least the radius r_p = 0.12 m"));
+  bad = kSmallPlan;
+  bad.replace(bad.find("type = \"full\""), 13, "type = \"fractionl\"");
+  CHECK_THAT(plan_error(bad), Contains("design.type") && Contains("(did you mean \"fractional\"?)"));
+  bad = kSmallPlan;
+  bad.replace(bad.find("region = \"rw_c\""), 15, "region = { min = [-3, 0, 0], max = [0, 1, 1] }");
+  CHECK_THAT(plan_error(bad), Contains("response \"index\": its box is not inside the frame"));
+  bad = kSmallPlan;
+  bad.replace(bad.find("parameter = \"pulley.lever_arm\""), 30, "parameter = \"winches[5].z\"");
+  CHECK_THAT(plan_error(bad), Contains("index 5 must be between 1 and 4"));
+}
+
+TEST_CASE("Plan files: a plan changed since the checkpoint is refused, not mixed", "[studies][plan]") {
+  const test::TempDir dir;
+  const std::string plan = dir.file("plan.toml"), out = dir.file("out");
+  std::ofstream(plan) << kSmallPlan;
+  std::filesystem::create_directories(out + "/.checkpoint");
+  std::ofstream(out + "/.checkpoint/plan.hash") << "0123456789abcdef\n";  // a checkpoint of another plan
+  std::ostringstream log, err;
+  CHECK(app::run_cli({"run", plan, "--out", out, "--quiet", "--resume"}, log, err) != 0);
+  CHECK_THAT(err.str(), Contains("the plan file changed since the checkpoint"));
+  CHECK(app::run_cli({"run", plan, "--out", out, "--quiet"}, log, err) == 0);  // without --resume: a new run
+}
