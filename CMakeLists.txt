@@ -16,7 +16,7 @@ find_package(TBB REQUIRED)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
-find_package(Boost 1.74 REQUIRED)          # Boost.Math: distributions of the ANOVA and Lenth's t
+find_package(Boost 1.74 REQUIRED)          # Boost.Math: distributions (ANOVA, Lenth); Boost.Random: Sobol points
 find_package(tomlplusplus 3 REQUIRED)     # plan files
 
 add_library(cdpr_warnings INTERFACE)

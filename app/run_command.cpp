@@ -76,7 +76,7 @@ int run_plan_command(RunFlags& flags, const CLI::App& command, std::ostream& out
   flags.options.apply(command);
   studies::Plan plan = studies::load_plan_file(flags.plan);
   if (flags.points > 0) {
-    for (studies::PlanResponse& r : plan.responses) r.points = flags.points;
+    for (studies::PlanResponse& r : plan.responses) r.index.points = flags.points;
   }
   if (flags.rw_spacing > 0.0) plan.rw_spacing = flags.rw_spacing;
   if (flags.out.empty()) flags.out = "out/" + plan.name;

@@ -19,8 +19,21 @@ void for_each_candidate_set(const Robot& robot, const Vec3& p_des, F&& f);
 /// lexicographic order; for CDPR4 these are among A1A2A3, A1A2A4, A1A3A4, A2A3A4.
 std::vector<CableSet> candidate_sets(const Robot& robot, const Vec3& p_des);
 
+/// Every set some desired pose may use: {0, 1, 2} for m = 3; for m >= 4 every triple whose
+/// top-view triangle has a non-zero area, in lexicographic order.
+std::vector<CableSet> all_cable_sets(const Robot& robot);
+
+/// True when `set` is a candidate (for_each_candidate_set) at some point of the top-view
+/// rectangle [lo, hi]: for m >= 4, its triangle meets the rectangle (edges included, within
+/// the same 1e-9 m); for m = 3, always.
+bool candidate_in_rectangle(const Robot& robot, const CableSet& set, const Eigen::Vector2d& lo,
+                            const Eigen::Vector2d& hi);
+
 /// "A234"-style label of a set (1-based cable numbers).
 std::string set_label(const CableSet& set);
+
+/// How far outside a top-view triangle p_des may lie and still count as inside, m.
+constexpr double kCandidateEdgeTolerance = 1e-9;
 
 template <typename F>
 void for_each_candidate_set(const Robot& robot, const Vec3& p_des, F&& f) {
@@ -29,7 +42,7 @@ void for_each_candidate_set(const Robot& robot, const Vec3& p_des, F&& f) {
     f(CableSet{0, 1, 2});
     return;
   }
-  constexpr double kEdgeTolerance = 1e-9;  // m
+  constexpr double kEdgeTolerance = kCandidateEdgeTolerance;
   const Eigen::Vector2d q(p_des.x(), p_des.y());
   auto top = [&](int i) { return Eigen::Vector2d(robot.pulleys[i].x(), robot.pulleys[i].y()); };
   for (int i = 0; i < m; ++i) {

@@ -65,6 +65,7 @@ SetResult evaluate_set(const Robot& robot, const CableSet& set, const Vec3& p_de
     }
     checked = at_desired.tensions;
   }
+  result.checked_tensions = checked;
   if (checked.maxCoeff() > robot.cable.max_tension) {
     result.status = SetStatus::kOverTension;
   } else if (options.model.strict && !(checked.minCoeff() > 0.0)) {

@@ -30,6 +30,9 @@ struct SetResult {
   Vec3 p = Vec3::Zero();       ///< solved pose, m
   double error = 0.0;          ///< ||p - p_des||, m (eq. 14)
   Vec3 tensions = Vec3::Zero();  ///< N, in set order
+  /// The tensions the limits were checked on: `tensions`, or those at p_des with
+  /// TensionCheck::kDesiredPose; zero when the set was not solved.
+  Vec3 checked_tensions = Vec3::Zero();
   bool feasible() const { return status == SetStatus::kConverged; }
   /// A solved set with a tension <= 0: a cable would push, i.e. go slack, and the platform
   /// would hang from fewer cables (MODEL.md §6). Feasible unless --strict.

@@ -7,12 +7,13 @@
 
 #include "core/largest_box.hpp"
 #include "paper/optimum_study.hpp"
+#include "studies/index/index_settings.hpp"
 #include "studies/study_context.hpp"
 
 namespace cdpr::paper {
 
 struct CheckSettings {
-  std::size_t points = 8000;  ///< N of every global index (20^3)
+  studies::IndexSettings index{studies::IndexRule::kGrid, 8000};  ///< of every global index (N = 20^3)
   double rw_spacing = 0.1;    ///< m
   core::BoxShape rw_shape = core::BoxShape::kFree;
   Locus locus = Locus::kPerH;  ///< as `cdpr study paper` (docs/conventions.md)

@@ -32,7 +32,7 @@ struct Convention {
 };
 
 struct ConventionsSettings {
-  std::size_t points = 1000;     ///< N of every global index
+  studies::IndexSettings index{studies::IndexRule::kGrid, 1000};  ///< of every global index
   double rw_spacing = 0.125;     ///< m, RW_max grids
   int n_map = 8;                 ///< (r_p, h) map resolution
   int n_e = 5;                   ///< values of E

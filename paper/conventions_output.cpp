@@ -10,6 +10,7 @@
 #include <functional>
 #include <map>
 
+#include "studies/index/index_output.hpp"
 #include "studies/output/gnuplot.hpp"
 #include "studies/output/json_output.hpp"
 
@@ -144,7 +145,7 @@ nlohmann::json conventions_summary_json(const ConventionsResult& result, const C
     combinations.push_back(row);
   }
   return {{"study", "conventions"},
-          {"settings", {{"points", s.points}, {"rw_spacing", s.rw_spacing}, {"n_map", s.n_map}, {"n_e", s.n_e},
+          {"settings", {{"index", studies::index_settings_json(s.index)}, {"rw_spacing", s.rw_spacing}, {"n_map", s.n_map}, {"n_e", s.n_e},
                         {"plane_n", s.plane_n}, {"path_spacing", s.path_spacing}, {"volume_spacing", s.volume_spacing},
                         {"winch_heights", s.winch_heights}}},
           {"distance", "root mean square over the numbers the paper gives of (ours - paper) / paper, "

@@ -126,11 +126,11 @@ std::string failures(const ConventionsResult& result) {
 
 std::string conventions_report_markdown(const ConventionsResult& result, const ConventionsSettings& s) {
   std::string md = "# The paper's conventions, measured\n\n";
-  md += fmt::format("{} combinations of the choices the paper leaves open, each run at reduced resolution (N = {}, "
+  md += fmt::format("{} combinations of the choices the paper leaves open, each run at reduced resolution (index: {}, "
                     "RW_max grid {:g} m, map {} x {}, {} values of E, plane {} x {}, cells {:g} m). The distance is the "
                     "root mean square over the {} numbers the paper gives of (ours − paper) / paper (ours − paper "
                     "where the paper gives 0). Every number is in `summary.json` and `conventions.csv`.\n\n",
-                    result.rows.size(), s.points, s.rw_spacing, s.n_map, s.n_map, s.n_e, s.plane_n, s.plane_n,
+                    result.rows.size(), studies::describe(s.index), s.rw_spacing, s.n_map, s.n_map, s.n_e, s.plane_n, s.plane_n,
                     s.volume_spacing,
                     result.rows.empty() ? 0 : std::count_if(result.rows.front().numbers.begin(), result.rows.front().numbers.end(),
                                                             [](const HeadlineNumber& x) { return x.paper.has_value(); }));

@@ -10,6 +10,7 @@
 #include "paper/comparison.hpp"
 #include "paper/paper_values.hpp"
 #include "studies/experiment/experiment_output.hpp"
+#include "studies/index/index_output.hpp"
 #include "studies/output/gnuplot.hpp"
 #include "studies/output/json_output.hpp"
 
@@ -21,14 +22,14 @@ nlohmann::json doe_summary_json(const DoeResult& result, const std::vector<Teste
   summary["robot"] = "cdpr4";
   nlohmann::json by_test = nlohmann::json::array();
   for (const PlanTest& t : result.tests) {
-    by_test.push_back({{"test", t.test},
-                       {"joint", core::to_string(t.robot.pulley.joint)},
-                       {"h", t.robot.pulley.lever_arm},
-                       {"r_p", t.robot.pulley.radius},
-                       {"index", t.index},
-                       {"averaged_points", t.feasible},
-                       {"statuses", studies::status_counts_json(t.counts)},
-                       {"rw_max", studies::box_json(t.rw_max)}});
+    nlohmann::json entry = {{"test", t.test},
+                            {"joint", core::to_string(t.robot.pulley.joint)},
+                            {"h", t.robot.pulley.lever_arm},
+                            {"r_p", t.robot.pulley.radius}};
+    studies::add_index_json(t.measured, &entry);
+    entry["index"] = t.index;  // rebuilt by --flip-effect
+    entry["rw_max"] = studies::box_json(t.rw_max);
+    by_test.push_back(entry);
   }
   summary["runs"] = by_test;
   const PaperTable& paper = table();

@@ -15,7 +15,7 @@ DoeResult run_paper_doe(const studies::StudyContext& ctx, const studies::Experim
   const doe::FactorialPlan& plan = out.experiment.plan.plan();
   for (std::size_t run = 0; run < out.runs.runs.size(); ++run) {
     const studies::RunResult& r = out.runs.runs[run];
-    out.tests.push_back({paper_test_number(plan, run), run, r.robot, r.index, r.feasible, r.counts, *r.rw_max});
+    out.tests.push_back({paper_test_number(plan, run), run, r.robot, r.index.index, r.index, *r.rw_max});
   }
   std::sort(out.tests.begin(), out.tests.end(), [](const PlanTest& a, const PlanTest& b) { return a.test < b.test; });
   for (const doe::EffectEstimate& e : out.runs.effects.effects) out.effects[e.label] = e.value;

@@ -15,9 +15,8 @@ struct PlanTest {
   int test = 0;  ///< 1..8
   std::size_t run = 0;  ///< standard order
   core::Robot robot;
-  double index = 0.0;  ///< m
-  std::size_t feasible = 0;
-  studies::StatusCounts counts;
+  double index = 0.0;  ///< m (measured.index, or rebuilt by flip_effect)
+  studies::GlobalIndex measured;
   core::AxisBox rw_max;
 };
 

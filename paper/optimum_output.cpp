@@ -10,6 +10,7 @@
 #include "paper/comparison.hpp"
 #include "paper/paper_plan.hpp"
 #include "paper/paper_values.hpp"
+#include "studies/index/index_output.hpp"
 #include "studies/output/gnuplot.hpp"
 #include "studies/output/json_output.hpp"
 
@@ -71,7 +72,9 @@ nlohmann::json evaluated_json(const JointOptimum& j) {
   nlohmann::json cells = nlohmann::json::array();
   for (const EvaluatedCell& c : j.evaluated) {
     cells.push_back({{"r_p", c.r_p}, {"h", c.h}, {"index", std::isfinite(c.index) ? nlohmann::json(c.index) : nlohmann::json()},
-                     {"excluded", c.excluded}, {"statuses", studies::status_counts_json(c.counts)}});
+                     {"index_error", std::isfinite(c.error) ? nlohmann::json(c.error) : nlohmann::json()},
+                     {"index_solves", c.solves}, {"excluded", c.excluded},
+                     {"statuses", studies::status_counts_json(c.counts)}});
   }
   return cells;
 }
@@ -82,7 +85,8 @@ nlohmann::json optimum_summary_json(const OptimumResult& result) {
   const PaperTable& t = table();
   nlohmann::json summary = {{"study", "optimum"},
                             {"rw_c", studies::box_json(result.rw_c)},
-                            {"index_points", result.index_points},
+                            {"index_settings", studies::index_settings_json(result.index)},
+                            {"index_points", static_cast<long long>(studies::index_nodes(result.index))},
                             {"field", fmt::format("{:g} <= h <= {:g} mm, {:g} <= r_p <= {:g} mm, h >= r_p", t.h_low * 1e3,
                                                   t.h_high * 1e3, t.r_p_low * 1e3, t.r_p_high * 1e3)}};
   for (const JointOptimum& j : result.joints) {

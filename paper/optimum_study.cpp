@@ -9,7 +9,7 @@
 #include "paper/paper_plan.hpp"
 #include "paper/paper_values.hpp"
 #include "sensitivity/constrained_optimum.hpp"
-#include "studies/experiment/global_index.hpp"
+#include "studies/index/global_index.hpp"
 
 namespace cdpr::paper {
 
@@ -41,7 +41,7 @@ void validate(const StudyContext& ctx, const OptimumSettings& settings) {
   if (settings.n_rp < 3 || settings.n_h < 3) {
     throw std::invalid_argument(fmt::format("optimum map {} x {} must be at least 3 x 3", settings.n_rp, settings.n_h));
   }
-  studies::validate(ctx, studies::ExperimentSettings{settings.points, settings.rw_spacing, settings.rw_shape});
+  studies::validate(ctx, studies::ExperimentSettings{settings.index, settings.rw_spacing, settings.rw_shape});
 }
 
 namespace {
@@ -49,22 +49,24 @@ namespace {
 // The global index of CDPR4 with a pulley of `joint`, recording every evaluation.
 class IndexEvaluator {
  public:
-  IndexEvaluator(const StudyContext& ctx, const PlanIndexPoints& domain, core::Joint joint, JointOptimum* out)
-      : ctx_(ctx), domain_(domain), joint_(joint), out_(out) {}
+  IndexEvaluator(const StudyContext& ctx, const core::AxisBox& rw_c, const studies::IndexSettings& settings,
+                 core::Joint joint, JointOptimum* out)
+      : ctx_(ctx), rw_c_(rw_c), settings_(settings), joint_(joint), out_(out) {}
 
   double operator()(double r_p, double h) const {
     const StudyContext run = ctx_.with_robot(paper_cdpr4(ctx_.robot, {joint_, h, r_p}));
     const std::string name = fmt::format("optimum_{}_rp{:.6g}_h{:.6g}", core::to_string(joint_), r_p * 1e3, h * 1e3);
-    const studies::GlobalIndex g = studies::global_index(run, domain_.points, name, domain_.key);
-    const std::size_t excluded = domain_.points.size() - g.feasible;
-    out_->evaluated.push_back({r_p, h, g.index, excluded, g.counts});
+    const studies::GlobalIndex g = studies::global_index(run, rw_c_, settings_, name);
+    const std::size_t excluded = g.counts.total() - g.feasible;
+    out_->evaluated.push_back({r_p, h, g.index, g.error, g.solves, excluded, g.counts});
     out_->excluded_points += excluded;
     return g.index;
   }
 
  private:
   const StudyContext& ctx_;
-  const PlanIndexPoints& domain_;
+  const core::AxisBox& rw_c_;
+  const studies::IndexSettings& settings_;
   core::Joint joint_;
   JointOptimum* out_;
 };
@@ -114,11 +116,11 @@ void search_optimum(const IndexEvaluator& index, const OptimumSettings& settings
   }
 }
 
-JointOptimum run_joint(const StudyContext& ctx, const PlanIndexPoints& domain, core::Joint joint,
+JointOptimum run_joint(const StudyContext& ctx, const core::AxisBox& rw_c, core::Joint joint,
                        const OptimumSettings& settings) {
   JointOptimum j;
   j.joint = joint;
-  const IndexEvaluator index(ctx, domain, joint, &j);
+  const IndexEvaluator index(ctx, rw_c, settings.index, joint, &j);
   const auto rp_grid = sensitivity::Grid1D::linspace(settings.rp_min, settings.rp_max, static_cast<std::size_t>(settings.n_rp));
   const auto h_grid = sensitivity::Grid1D::linspace(settings.h_min, settings.h_max, static_cast<std::size_t>(settings.n_h));
   // Each cell runs the parallel engine itself: cells go one after the other.
@@ -136,12 +138,11 @@ JointOptimum run_joint(const StudyContext& ctx, const PlanIndexPoints& domain, c
 
 OptimumResult run_optimum(const StudyContext& ctx, const OptimumSettings& settings) {
   validate(ctx, settings);
-  const PlanIndexPoints domain = plan_index_points(ctx, {settings.points, settings.rw_spacing, settings.rw_shape});
   OptimumResult result;
-  result.rw_c = domain.rw_c;
-  result.index_points = domain.points.size();
+  result.rw_c = plan_rw_c(ctx, {settings.rw_spacing, settings.rw_shape});
+  result.index = settings.index;
   for (core::Joint joint : {core::Joint::kSR, core::Joint::kDR}) {
-    result.joints.push_back(run_joint(ctx, domain, joint, settings));
+    result.joints.push_back(run_joint(ctx, result.rw_c, joint, settings));
   }
   return result;
 }

@@ -13,6 +13,7 @@
 #include "sensitivity/minima_locus.hpp"
 #include "sensitivity/sweep.hpp"
 #include "studies/evaluation/status_counts.hpp"
+#include "studies/index/index_settings.hpp"
 #include "studies/study_context.hpp"
 
 namespace cdpr::paper {
@@ -27,7 +28,7 @@ std::string to_string(Locus locus);
 Locus parse_locus(const std::string& text);
 
 struct OptimumSettings {
-  std::size_t points = 250000;  ///< N of every global index
+  studies::IndexSettings index;  ///< of every global index (a grid of N = 250000 by default)
   double rw_spacing = 0.05;     ///< m, for the RW_C of the plan
   core::BoxShape rw_shape = core::BoxShape::kFree;
   int n_rp = 12, n_h = 12;      ///< map resolution
@@ -42,7 +43,9 @@ struct OptimumSettings {
 struct EvaluatedCell {
   double r_p = 0.0, h = 0.0;
   double index = 0.0;  ///< m, NaN when no point was feasible
-  std::size_t excluded = 0;
+  double error = 0.0;  ///< m, the rule's estimate
+  std::size_t solves = 0;
+  std::size_t excluded = 0;  ///< nodes
   studies::StatusCounts counts;
 };
 
@@ -76,7 +79,7 @@ struct JointOptimum {
 
 struct OptimumResult {
   core::AxisBox rw_c;
-  std::size_t index_points = 0;
+  studies::IndexSettings index;
   std::vector<JointOptimum> joints;  ///< SR, DR
   const JointOptimum& of(core::Joint joint) const;
 };

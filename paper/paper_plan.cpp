@@ -63,10 +63,10 @@ int first_test_of(core::Joint joint) {
   throw std::invalid_argument("joint " + core::to_string(joint) + " is not a level of the paper's plan");
 }
 
-PlanIndexPoints plan_index_points(const studies::StudyContext& ctx, const studies::ExperimentSettings& index) {
+core::AxisBox plan_rw_c(const studies::StudyContext& ctx, const studies::WorkspaceSettings& rw_max) {
   studies::ExperimentResult plan;
-  studies::common_workspace(ctx, paper_experiment(ctx.robot), index.rw_max(), &plan);
-  return {plan.rw_c, studies::index_grid(plan.rw_c, index.points).nodes(), studies::box_key(plan.rw_c, index.points)};
+  studies::common_workspace(ctx, paper_experiment(ctx.robot), rw_max, &plan);
+  return plan.rw_c;
 }
 
 }  // namespace cdpr::paper

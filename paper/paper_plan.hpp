@@ -32,13 +32,8 @@ std::vector<std::string> plan_effect_labels();
 /// @throws std::invalid_argument for a joint that is not a level of the plan.
 int first_test_of(core::Joint joint);
 
-/// The points of the global index of §4.3-5: a grid of N points in the RW_C of the paper's
-/// plan (RW_max searched as `index` says), and its key for the stage cache.
-struct PlanIndexPoints {
-  core::AxisBox rw_c;
-  std::vector<core::Vec3> points;
-  std::string key;
-};
-PlanIndexPoints plan_index_points(const studies::StudyContext& ctx, const studies::ExperimentSettings& index);
+/// The box of the global index of §4.3-5: the RW_C of the paper's plan, with RW_max searched
+/// as `rw_max` says.
+core::AxisBox plan_rw_c(const studies::StudyContext& ctx, const studies::WorkspaceSettings& rw_max);
 
 }  // namespace cdpr::paper

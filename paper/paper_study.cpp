@@ -14,6 +14,7 @@
 #include "paper/report.hpp"
 #include "paper/section3_output.hpp"
 #include "paper/young_output.hpp"
+#include "studies/index/index_output.hpp"
 #include "studies/output/json_output.hpp"
 
 namespace cdpr::paper {
@@ -51,7 +52,9 @@ YoungResult run_and_write_young(const StudyContext& ctx, const YoungSettings& se
 }
 
 PaperResolution paper_resolution(const PaperStudySettings& settings) {
-  return settings.quick ? PaperResolution{8000, 0.1, settings.rw_shape} : PaperResolution{250000, 0.05, settings.rw_shape};
+  studies::IndexSettings index = settings.index;
+  index.points = settings.quick ? 8000 : 250000;
+  return {index, settings.quick ? 0.1 : 0.05, settings.rw_shape};
 }
 
 Section3Settings section3_settings(const PaperStudySettings& settings) {
@@ -64,7 +67,7 @@ Section3Settings section3_settings(const PaperStudySettings& settings) {
 OptimumSettings optimum_settings(const PaperResolution& resolution, Locus locus) {
   OptimumSettings optimum;
   optimum.locus = locus;
-  optimum.points = resolution.points;
+  optimum.index = resolution.index;
   optimum.rw_spacing = resolution.rw_spacing;
   optimum.rw_shape = resolution.rw_shape;
   return optimum;
@@ -72,7 +75,7 @@ OptimumSettings optimum_settings(const PaperResolution& resolution, Locus locus)
 
 YoungSettings young_settings(const PaperResolution& resolution, const OptimumResult& optimum) {
   YoungSettings young;
-  young.points = resolution.points;
+  young.index = resolution.index;
   young.rw_spacing = resolution.rw_spacing;
   young.rw_shape = resolution.rw_shape;
   for (core::PulleyDesign* pulley : {&young.sr, &young.dr}) {
@@ -115,7 +118,7 @@ nlohmann::json run_paper_study(const StudyContext& ctx, const PaperStudySettings
 
   const PaperResults results{&section3, &doe, &optimum, &young};
   nlohmann::json summary = {{"study", "paper"},
-                            {"settings", {{"quick", settings.quick}, {"points", resolution.points},
+                            {"settings", {{"quick", settings.quick}, {"index", studies::index_settings_json(resolution.index)},
                                           {"rw_spacing", resolution.rw_spacing},
                                           {"rw_shape", core::to_string(resolution.rw_shape)},
                                           {"locus", to_string(settings.locus)},

@@ -23,9 +23,11 @@ struct PaperStudySettings {
   bool volume_csv = true;  ///< the per-cell CSVs of the volume studies (most of the output's size)
   core::BoxShape rw_shape = core::BoxShape::kFree;  ///< of every RW_max
   Locus locus = Locus::kPerH;  ///< the locus of minima the optimum search follows (docs/conventions.md)
+  /// The rule of every global index; its N is the resolution's (250000, or 8000 when quick).
+  studies::IndexSettings index;
 };
 
-/// The resolution of the paper study (N, the RW_max grid spacing) and the RW_max shape.
+/// The resolution of the paper study (the index, the RW_max grid spacing) and the RW_max shape.
 using PaperResolution = studies::ExperimentSettings;
 PaperResolution paper_resolution(const PaperStudySettings& settings);
 

@@ -65,10 +65,10 @@ std::string intro_markdown(const json& summary) {
   std::string md;
   const json& settings = summary["settings"];
   md += "# cdpr: the paper, reproduced\n\n";
-  md += fmt::format("Resolution: N = {} points per global index, RW_max grid spacing {:g} m{}. "
+  md += fmt::format("Resolution: global index by {}, RW_max grid spacing {:g} m{}. "
                     "Model choices: `../shared/MODEL.md`. Every number below is in the summary.json of its "
                     "folder; the paper's values are those MODEL.md §7 lists.\n\n",
-                    settings["points"].get<std::size_t>(), settings["rw_spacing"].get<double>(),
+                    settings["index"]["description"].get<std::string>(), settings["rw_spacing"].get<double>(),
                     settings["quick"].get<bool>() ? " (**--quick**: reduced resolution, for a fast look)" : "");
   if (summary.contains("seconds")) md += fmt::format("Run time: {:.0f} s.\n\n", summary["seconds"].get<double>());
 

@@ -8,6 +8,7 @@
 
 #include "paper/comparison.hpp"
 #include "paper/paper_values.hpp"
+#include "studies/index/index_output.hpp"
 #include "studies/output/gnuplot.hpp"
 #include "studies/output/json_output.hpp"
 
@@ -24,7 +25,8 @@ nlohmann::json crossings_json(const PulleyYoung& p) {
 nlohmann::json pulley_json(const PulleyYoung& p) {
   nlohmann::json per_e = nlohmann::json::array();
   for (const IndexAtE& e : p.per_e) {
-    per_e.push_back({{"E", e.E}, {"index", e.index}, {"averaged_points", e.averaged}, {"excluded", e.excluded},
+    per_e.push_back({{"E", e.E}, {"index", e.index}, {"index_error", e.error}, {"index_solves", e.solves},
+                     {"averaged_points", e.averaged}, {"excluded", e.excluded},
                      {"statuses", studies::status_counts_json(e.counts)}});
   }
   const sensitivity::UncertaintyBand& band = p.band;
@@ -36,8 +38,8 @@ nlohmann::json pulley_json(const PulleyYoung& p) {
       {"per_E", per_e},
       {"points_excluded_at_some_E", p.excluded_at_some_e},
       {"points_excluded_at_worst_E", p.excluded_at_worst_e},
-      {"note", "each index averages the points feasible at that E; points_excluded_at_some_E counts the points "
-               "of the RW_C grid that are infeasible for at least one E of the sweep"}};
+      {"note", "each index averages over what is feasible at that E; points_excluded_at_some_E counts the nodes "
+               "of the index (the RW_C grid, or the surrogate's lattice) that are infeasible for at least one E"}};
   const YoungBand paper = *table().young_band(p.pulley.joint);
   const double sr_width = table().young_band(core::Joint::kSR)->relative_width();
   const double dr_width = table().young_band(core::Joint::kDR)->relative_width();
@@ -57,7 +59,9 @@ nlohmann::json pulley_json(const PulleyYoung& p) {
 
 nlohmann::json young_summary_json(const YoungResult& result) {
   nlohmann::json summary = {{"study", "young"}, {"rw_c", studies::box_json(result.rw_c)},
-                            {"index_points", result.index_points}, {"E", result.e_values}};
+                            {"index_settings", studies::index_settings_json(result.index)},
+                            {"index_points", static_cast<long long>(studies::index_nodes(result.index))},
+                            {"E", result.e_values}};
   for (const PulleyYoung& p : result.pulleys) summary[core::to_string(p.pulley.joint)] = pulley_json(p);
   return summary;
 }

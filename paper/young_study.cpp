@@ -6,7 +6,7 @@
 #include <set>
 
 #include "paper/paper_plan.hpp"
-#include "studies/experiment/global_index.hpp"
+#include "studies/index/global_index.hpp"
 #include "studies/path/path_study.hpp"
 
 namespace cdpr::paper {
@@ -28,7 +28,7 @@ void validate(const StudyContext& ctx, const YoungSettings& settings) {
                                             settings.e_min, settings.e_max, settings.e_nominal));
   }
   for (const core::PulleyDesign& pulley : {settings.sr, settings.dr}) paper_cdpr4(ctx.robot, pulley);
-  studies::validate(ctx, studies::ExperimentSettings{settings.points, settings.rw_spacing, settings.rw_shape});
+  studies::validate(ctx, studies::ExperimentSettings{settings.index, settings.rw_spacing, settings.rw_shape});
 }
 
 namespace {
@@ -40,15 +40,15 @@ core::Robot robot_at(const StudyContext& ctx, const core::PulleyDesign& pulley, 
   return paper_cdpr4(base, pulley);
 }
 
-void sweep_index(const StudyContext& ctx, const PlanIndexPoints& domain, const YoungSettings& settings,
+void sweep_index(const StudyContext& ctx, const core::AxisBox& rw_c, const YoungSettings& settings,
                  const sensitivity::Grid1D& e_grid, PulleyYoung* out) {
   const std::string name = core::to_string(out->pulley.joint);
   std::set<std::size_t> ever_excluded;
   auto index_at = [&](double E) {
     const StudyContext run = ctx.with_robot(robot_at(ctx, out->pulley, E));
     const studies::GlobalIndex g =
-        studies::global_index(run, domain.points, fmt::format("young_{}_E{:.6g}", name, E / 1e9), domain.key);
-    out->per_e.push_back({E, g.index, g.feasible, domain.points.size() - g.feasible, g.counts});
+        studies::global_index(run, rw_c, settings.index, fmt::format("young_{}_E{:.6g}", name, E / 1e9));
+    out->per_e.push_back({E, g.index, g.error, g.solves, g.feasible, g.counts.total() - g.feasible, g.counts});
     ever_excluded.insert(g.infeasible.begin(), g.infeasible.end());
     out->excluded_at_worst_e = std::max(out->excluded_at_worst_e, g.infeasible.size());
     return g.index;
@@ -81,16 +81,16 @@ void path_curves(const StudyContext& ctx, const YoungSettings& settings, PulleyY
 
 YoungResult run_young(const StudyContext& ctx, const YoungSettings& settings) {
   validate(ctx, settings);
-  const PlanIndexPoints domain = plan_index_points(ctx, {settings.points, settings.rw_spacing, settings.rw_shape});
+  const core::AxisBox rw_c = plan_rw_c(ctx, {settings.rw_spacing, settings.rw_shape});
   const auto e_grid = sensitivity::Grid1D::linspace(settings.e_min, settings.e_max, static_cast<std::size_t>(settings.n_e));
   YoungResult result;
-  result.rw_c = domain.rw_c;
-  result.index_points = domain.points.size();
+  result.rw_c = rw_c;
+  result.index = settings.index;
   result.e_values = e_grid.values();
   for (const core::PulleyDesign& pulley : {settings.sr, settings.dr}) {
     PulleyYoung p;
     p.pulley = pulley;
-    sweep_index(ctx, domain, settings, e_grid, &p);
+    sweep_index(ctx, rw_c, settings, e_grid, &p);
     path_curves(ctx, settings, &p);
     result.pulleys.push_back(std::move(p));
   }

@@ -12,12 +12,13 @@
 #include "sensitivity/sweep.hpp"
 #include "sensitivity/uncertainty_band.hpp"
 #include "studies/evaluation/status_counts.hpp"
+#include "studies/index/index_settings.hpp"
 #include "studies/study_context.hpp"
 
 namespace cdpr::paper {
 
 struct YoungSettings {
-  std::size_t points = 250000;
+  studies::IndexSettings index;  ///< of every global index (a grid of N = 250000 by default)
   double rw_spacing = 0.05;
   core::BoxShape rw_shape = core::BoxShape::kFree;
   double e_min = table().e_min, e_max = table().e_max, e_nominal = table().e_nominal;  ///< Pa, §5.1
@@ -31,7 +32,9 @@ struct YoungSettings {
 /// The global index at one E.
 struct IndexAtE {
   double E = 0.0, index = 0.0;
-  std::size_t averaged = 0, excluded = 0;
+  double error = 0.0;  ///< m, the rule's estimate
+  std::size_t solves = 0;
+  std::size_t averaged = 0, excluded = 0;  ///< nodes
   studies::StatusCounts counts;
 };
 
@@ -43,13 +46,13 @@ struct PulleyYoung {
   std::vector<double> s;                  ///< arc length along the path, m
   std::vector<Eigen::VectorXd> curves;    ///< error along the path at E_min, E_nominal, E_max (NaN: infeasible)
   sensitivity::Crossings crossings;       ///< of the E_min and E_max curves
-  std::size_t excluded_at_some_e = 0;     ///< RW_C points infeasible for at least one E
+  std::size_t excluded_at_some_e = 0;     ///< RW_C nodes infeasible for at least one E
   std::size_t excluded_at_worst_e = 0;
 };
 
 struct YoungResult {
   core::AxisBox rw_c;
-  std::size_t index_points = 0;
+  studies::IndexSettings index;
   std::vector<double> e_values;
   std::vector<PulleyYoung> pulleys;  ///< SR*, DR*
   const PulleyYoung& of(core::Joint joint) const;

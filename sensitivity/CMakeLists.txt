@@ -1,6 +1,6 @@
 # Sensitivity analysis: sweeps of response functions, loci of minima, line fits, constrained
-# optima, uncertainty bands and curve crossings. Knows nothing about robots; depends only on
-# Eigen, TBB and the standard library.
+# optima, uncertainty bands and curve crossings, quasi-random points. Knows nothing about robots; depends only on
+# Eigen, TBB, Boost.Random and the standard library.
 add_library(cdpr_sensitivity
   constrained_optimum.cpp
   crossings.cpp
@@ -8,10 +8,11 @@ add_library(cdpr_sensitivity
   golden_section.cpp
   line_fit.cpp
   minima_locus.cpp
+  sobol_points.cpp
   sweep.cpp
   uncertainty_band.cpp
 )
 add_library(cdpr::sensitivity ALIAS cdpr_sensitivity)
 target_include_directories(cdpr_sensitivity PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(cdpr_sensitivity PUBLIC Eigen3::Eigen TBB::tbb PRIVATE cdpr_warnings)
+target_link_libraries(cdpr_sensitivity PUBLIC Eigen3::Eigen TBB::tbb PRIVATE Boost::headers cdpr_warnings)
 target_compile_features(cdpr_sensitivity PUBLIC cxx_std_17)

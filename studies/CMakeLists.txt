@@ -4,11 +4,17 @@
 add_library(cdpr_studies
   evaluation/evaluate_points.cpp
   evaluation/point_record.cpp
+  evaluation/set_record.cpp
   evaluation/status_counts.cpp
   experiment/experiment_output.cpp
-  experiment/global_index.cpp
-  experiment/global_index_codec.cpp
   experiment/robot_experiment.cpp
+  index/global_index.cpp
+  index/global_index_codec.cpp
+  index/grid_index.cpp
+  index/index_output.cpp
+  index/index_settings.cpp
+  index/quadratic_cell.cpp
+  index/surrogate_index.cpp
   output/gnuplot.cpp
   output/json_output.cpp
   output/records_csv.cpp

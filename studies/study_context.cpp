@@ -23,26 +23,45 @@ StudyContext StudyContext::in(std::string dir) const {
   return ctx;
 }
 
-std::vector<PointRecord> StudyContext::evaluate(const std::string& name,
-                                                const std::vector<core::Vec3>& points) const {
-  engine::EngineOptions settings = engine;
+namespace {
+
+// Runs `evaluate` with the checkpoint of `name`, logs its rate with --timing, then removes
+// the checkpoint.
+template <typename Records, typename Evaluate>
+Records evaluate_logged(const StudyContext& ctx, const std::string& name, const char* what, Evaluate evaluate) {
+  engine::EngineOptions settings = ctx.engine;
   settings.label = name;
-  settings.checkpoint = out_dir + "/.checkpoint/" + name + ".bin";
+  settings.checkpoint = ctx.out_dir + "/.checkpoint/" + name + ".bin";
   const auto start = std::chrono::steady_clock::now();
-  std::vector<PointRecord> records = evaluate_points(robot, points, options, settings);
+  Records records = evaluate(settings);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (log && verbose_timing) {
-    fmt::print(*log, "  {} {}: {} points in {:.2f} s, {:.0f} points/s\n", configuration(), name,
-               points.size(), seconds, static_cast<double>(points.size()) / seconds);
+  if (ctx.log && ctx.verbose_timing) {
+    fmt::print(*ctx.log, "  {} {}: {} {} in {:.2f} s, {:.0f} {}/s\n", ctx.configuration(), name, records.size(), what,
+               seconds, static_cast<double>(records.size()) / seconds, what);
   }
   std::filesystem::remove(settings.checkpoint);
   return records;
 }
 
+}  // namespace
+
+std::vector<PointRecord> StudyContext::evaluate(const std::string& name,
+                                                const std::vector<core::Vec3>& points) const {
+  return evaluate_logged<std::vector<PointRecord>>(*this, name, "points", [&](const engine::EngineOptions& settings) {
+    return evaluate_points(robot, points, options, settings);
+  });
+}
+
+std::vector<SetRecord> StudyContext::evaluate_sets(const std::string& name, const std::vector<SetJob>& jobs) const {
+  return evaluate_logged<std::vector<SetRecord>>(*this, name, "set solves", [&](const engine::EngineOptions& settings) {
+    return studies::evaluate_sets(robot, jobs, options, settings);
+  });
+}
+
 std::string StudyContext::stage_key(const std::string& extra) const {
   // The version names the layout of the stored results: a cache written by another layout
   // is never matched.
-  constexpr int kStageFormat = 2;
+  constexpr int kStageFormat = 3;
   return fmt::format("v{}|{:016x}|{}", kStageFormat, study_key(robot, options, {}), extra);
 }
 

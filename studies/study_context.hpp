@@ -13,6 +13,7 @@
 #include "engine/interruption.hpp"
 #include "engine/memory_budget.hpp"
 #include "studies/evaluation/point_record.hpp"
+#include "studies/evaluation/set_record.hpp"
 
 namespace cdpr::engine {
 class StageCache;
@@ -42,6 +43,8 @@ struct StudyContext {
   /// (resumed with engine.resume), which is removed once the points are all done.
   std::vector<PointRecord> evaluate(const std::string& name,
                                     const std::vector<core::Vec3>& points) const;
+  /// Solves (pose, set) pairs with the engine, checkpointed like evaluate().
+  std::vector<SetRecord> evaluate_sets(const std::string& name, const std::vector<SetJob>& jobs) const;
   /// "cdpr4_sr"-style name of the configuration.
   std::string configuration() const;
   /// Key of the model inputs (robot, options) for the stage cache, plus `extra`.

@@ -20,10 +20,13 @@ class CheckStudy : public studies::Study {
     return "the paper's qualitative conclusions at reduced resolution; non-zero exit on any failure";
   }
   std::vector<StudyOption> options() override {
-    return {index_options(&settings_.points, &settings_.rw_spacing, &settings_.rw_shape).front(),
-            shape_option("--rw-shape", &settings_.rw_shape), locus_option(&settings_.locus),
-            StudyOption::plain("--flip-effect", "negate one effect (e.g. J:r_p) before checking, to see the checks fail",
-                               &settings_.flip_effect)};
+    std::vector<StudyOption> out = index_rule_options(&settings_.index);
+    out.push_back(shape_option("--rw-shape", &settings_.rw_shape));
+    out.push_back(locus_option(&settings_.locus));
+    out.push_back(StudyOption::plain("--flip-effect",
+                                     "negate one effect (e.g. J:r_p) before checking, to see the checks fail",
+                                     &settings_.flip_effect));
+    return out;
   }
   std::vector<std::string> fixed_model_flags() const override { return plan_fixed_flags(); }
   core::ModelOptions model_defaults() const override { return paper_model_defaults(); }

@@ -5,6 +5,7 @@
 
 #include "core/largest_box.hpp"
 #include "paper/optimum_study.hpp"
+#include "studies/index/index_settings.hpp"
 #include "studies/study.hpp"
 
 namespace cdpr::paper {
@@ -24,8 +25,11 @@ std::unique_ptr<studies::Study> make_conventions_study();
 const std::vector<std::string>& plan_fixed_flags();
 std::string plan_fixed_reason();
 
-/// --points, --rw-spacing and --rw-shape of the studies on the plan's RW_C.
-std::vector<studies::StudyOption> index_options(std::size_t* points, double* rw_spacing, core::BoxShape* rw_shape);
+/// --index-rule, --points, --index-cells and --index-samples of every global index.
+std::vector<studies::StudyOption> index_rule_options(studies::IndexSettings* index);
+/// Those, --rw-spacing and --rw-shape: the options of the studies on the plan's RW_C.
+std::vector<studies::StudyOption> index_options(studies::IndexSettings* index, double* rw_spacing,
+                                                core::BoxShape* rw_shape);
 
 /// The conventions `cdpr study paper` and `cdpr check` start from: a positive lower tension
 /// bound (docs/conventions.md).

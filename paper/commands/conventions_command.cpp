@@ -18,12 +18,14 @@ class ConventionsStudy : public studies::Study {
     return "every combination of the paper's open conventions at reduced resolution, ranked by distance to its numbers";
   }
   std::vector<StudyOption> options() override {
-    return {StudyOption::within("--points", "N, points of each global index", &settings_.points,
-                                static_cast<double>(studies::kMinIndexPoints)),
-            StudyOption::above("--rw-spacing", "grid spacing of the RW_max searches, m", &settings_.rw_spacing, 0.0),
+    std::vector<StudyOption> out = index_rule_options(&settings_.index);
+    for (StudyOption& option : std::vector<StudyOption>{StudyOption::above("--rw-spacing", "grid spacing of the RW_max searches, m", &settings_.rw_spacing, 0.0),
             StudyOption::within("--n-map", "(r_p, h) map values per axis", &settings_.n_map, 3),
             StudyOption::within("--n-e", "values of E", &settings_.n_e, 2),
-            StudyOption::within("--winch-heights", "heights of the winches' exit points to try, m", &settings_.winch_heights, 0.0)};
+            StudyOption::within("--winch-heights", "heights of the winches' exit points to try, m", &settings_.winch_heights, 0.0)}) {
+      out.push_back(std::move(option));
+    }
+    return out;
   }
   std::vector<std::string> fixed_model_flags() const override {
     return {"--robot", "--joint", "--h", "--rp", "--strict", "--tension-at", "--winch-z"};

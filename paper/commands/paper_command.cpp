@@ -17,8 +17,13 @@ class PaperStudy : public studies::Study {
     return "every study of the paper at its resolution, all figures, report.md beside the paper";
   }
   std::vector<StudyOption> options() override {
-    return {StudyOption::plain("--quick", "reduced resolution (N = 8000): under a minute", &settings_.quick),
-            no_volume_csv_option(&no_csv_), shape_option("--rw-shape", &settings_.rw_shape), locus_option(&settings_.locus)};
+    std::vector<StudyOption> out = {
+        StudyOption::plain("--quick", "reduced resolution (N = 8000, RW_max grid 0.1 m): under a minute", &settings_.quick),
+        no_volume_csv_option(&no_csv_), shape_option("--rw-shape", &settings_.rw_shape), locus_option(&settings_.locus)};
+    for (StudyOption& option : index_rule_options(&settings_.index)) {
+      if (option.flag != "--points") out.push_back(std::move(option));  // --quick sets N
+    }
+    return out;
   }
   std::vector<std::string> fixed_model_flags() const override { return plan_fixed_flags(); }
   core::ModelOptions model_defaults() const override { return paper_model_defaults(); }

@@ -1,6 +1,6 @@
 #include "paper/commands/commands.hpp"
 
-#include "studies/experiment/global_index.hpp"
+#include "studies/index/index_settings.hpp"
 
 namespace cdpr::paper {
 
@@ -29,11 +29,29 @@ studies::StudyOption shape_option(const std::string& flag, core::BoxShape* shape
       [shape](const std::string& text) { *shape = core::parse_box_shape(text); }, core::to_string(*shape));
 }
 
-std::vector<studies::StudyOption> index_options(std::size_t* points, double* rw_spacing, core::BoxShape* rw_shape) {
-  return {studies::StudyOption::within("--points", "N, points of each global index (a grid in RW_C)", points,
-                                       static_cast<double>(studies::kMinIndexPoints)),
-          studies::StudyOption::above("--rw-spacing", "grid spacing of the RW_max searches, m", rw_spacing, 0.0),
-          shape_option("--rw-shape", rw_shape)};
+std::vector<studies::StudyOption> index_rule_options(studies::IndexSettings* index) {
+  using studies::StudyOption;
+  return {StudyOption::parsed(
+              "--index-rule",
+              "rule of every global index: grid (the paper's N-point mean), surrogate (the mean as an integral, "
+              "estimated error), or fast (= surrogate)",
+              [index](const std::string& text) { index->rule = studies::parse_index_rule(text); },
+              studies::to_string(index->rule)),
+          StudyOption::within("--points", "grid rule: N, points of each global index (a grid in RW_C)", &index->points,
+                              static_cast<double>(studies::kMinIndexPoints)),
+          StudyOption::within("--index-cells",
+                              "surrogate rule: K cells per axis ((2K+1)^3 nodes), even; its error compares K/2",
+                              &index->cells, 2, studies::kMaxIndexCells),
+          StudyOption::within("--index-samples", "surrogate rule: quasi-random points per cell", &index->samples, 1,
+                              studies::kMaxIndexSamples)};
+}
+
+std::vector<studies::StudyOption> index_options(studies::IndexSettings* index, double* rw_spacing,
+                                                core::BoxShape* rw_shape) {
+  std::vector<studies::StudyOption> out = index_rule_options(index);
+  out.push_back(studies::StudyOption::above("--rw-spacing", "grid spacing of the RW_max searches, m", rw_spacing, 0.0));
+  out.push_back(shape_option("--rw-shape", rw_shape));
+  return out;
 }
 
 }  // namespace cdpr::paper

@@ -41,4 +41,22 @@ std::vector<PointRecord> evaluate_points(const core::Robot& robot,
       });
 }
 
+std::vector<SetRecord> evaluate_sets(const core::Robot& robot, const std::vector<SetJob>& jobs,
+                                     const core::EvaluationOptions& options, const engine::EngineOptions& engine) {
+  std::vector<core::Vec3> points(jobs.size());
+  std::vector<std::int32_t> sets(3 * jobs.size());
+  for (std::size_t i = 0; i < jobs.size(); ++i) {
+    points[i] = jobs[i].p_des;
+    for (int k = 0; k < 3; ++k) sets[3 * i + k] = jobs[i].set[k];
+  }
+  const std::uint64_t key = engine::fnv1a(sets.data(), sets.size() * sizeof(std::int32_t),
+                                          study_key(robot, options, points));
+  return engine::evaluate_chunks<SetRecord>(
+      jobs.size(), key, engine, [&](std::size_t begin, std::size_t end, SetRecord* out) {
+        for (std::size_t i = begin; i < end; ++i, ++out) {
+          *out = make_set_record(core::evaluate_set(robot, jobs[i].set, jobs[i].p_des, jobs[i].p_des, options));
+        }
+      });
+}
+
 }  // namespace cdpr::studies

@@ -26,7 +26,7 @@ int main(int argc, char** argv) {
   ctx.out_dir = argc > 1 ? argv[1] : "out/mass_plan";
   ctx.log = &std::cout;
   studies::ExperimentSettings settings;
-  settings.points = argc > 2 ? std::stoul(argv[2]) : 27000;
+  settings.index.points = argc > 2 ? std::stoul(argv[2]) : 27000;
   const studies::ExperimentResult result = studies::run_robot_experiment(ctx, experiment, settings);
   // The plan is a fraction: print each effect with its alias chain.
   fmt::print("{}, resolution {}\n", experiment.plan.defining_relation_label(), experiment.plan.resolution_label());

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "doe/lenth.hpp"
+#include "studies/index/index_output.hpp"
 #include "studies/output/json_output.hpp"
 
 namespace cdpr::studies {
@@ -11,8 +12,8 @@ namespace cdpr::studies {
 nlohmann::json experiment_json(const RobotExperiment& experiment, const ExperimentResult& result) {
   nlohmann::json out;
   out["rw_c"] = box_json(result.rw_c);
-  out["index_grid"] = result.index_grid;
-  out["index_points"] = static_cast<std::size_t>(result.index_grid[0]) * result.index_grid[1] * result.index_grid[2];
+  out["index_settings"] = index_settings_json(result.index_settings);
+  out["index_points"] = static_cast<std::size_t>(index_nodes(result.index_settings));
   out["effect_definition"] = doe::kEffectDefinition;
   out["grand_mean"] = result.effects.grand_mean;
   out["effects"] = nlohmann::json::object();
@@ -34,12 +35,10 @@ nlohmann::json experiment_json(const RobotExperiment& experiment, const Experime
                                                   : nlohmann::json(plan.label(run, f));
     }
     const RunResult& r = result.runs[run];
-    out["runs"].push_back({{"standard_order", run + 1},
-                           {"levels", levels},
-                           {"index", r.index},
-                           {"averaged_points", r.feasible},
-                           {"statuses", status_counts_json(r.counts)},
-                           {"rw_max", box_json(r.rw_max)}});
+    nlohmann::json entry = {{"standard_order", run + 1}, {"levels", levels}};
+    add_index_json(r.index, &entry);
+    entry["rw_max"] = box_json(r.rw_max);
+    out["runs"].push_back(entry);
   }
   return out;
 }

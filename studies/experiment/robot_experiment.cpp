@@ -9,13 +9,9 @@
 namespace cdpr::studies {
 
 void validate(const StudyContext& ctx, const ExperimentSettings& settings) {
-  if (settings.points < kMinIndexPoints) {
-    throw std::invalid_argument(fmt::format("--points = {} must be at least {} (2 per axis)", settings.points,
-                                            kMinIndexPoints));
-  }
+  validate(settings.index);
   validate(ctx, settings.rw_max());
-  ctx.require_memory(fmt::format("global index grid of {} points", settings.points),
-                     std::pow(std::ceil(std::cbrt(static_cast<double>(settings.points))), 3));
+  ctx.require_memory("global index (" + describe(settings.index) + ")", index_nodes(settings.index));
 }
 
 namespace {
@@ -37,6 +33,12 @@ void log_rw_max(std::ostream& log, const std::string& run, const StudyContext& c
 }
 
 }  // namespace
+
+void log_index(std::ostream& log, const std::string& run, const StudyContext& ctx, const GlobalIndex& g) {
+  fmt::print(log, "{} {}: global index {:.2f} mm (+- {:.3f} mm, {}), {} solves, {} nodes excluded\n", run,
+             ctx.configuration(), g.index * 1e3, g.error * 1e3, to_string(g.rule), g.solves,
+             g.counts.total() - g.feasible);
+}
 
 void common_workspace(const StudyContext& base, const RobotExperiment& experiment, const WorkspaceSettings& rw_max,
                       ExperimentResult* result) {
@@ -65,25 +67,15 @@ ExperimentResult run_robot_experiment(const StudyContext& base, const RobotExper
   validate(base, settings);
   ExperimentResult result;
   common_workspace(base, experiment, settings.rw_max(), &result);
-  const core::GridSpec grid = index_grid(result.rw_c, settings.points);
-  result.index_grid = grid.n;
-  const std::vector<core::Vec3> points = grid.nodes();
+  result.index_settings = settings.index;
   const std::size_t runs = result.runs.size();
   Eigen::VectorXd response(static_cast<Eigen::Index>(runs));
   for (std::size_t run = 0; run < runs; ++run) {
     RunResult& r = result.runs[run];
     const StudyContext ctx = base.with_robot(r.robot);
-    const GlobalIndex g =
-        global_index(ctx, points, "index_" + file_name(experiment, run), box_key(result.rw_c, settings.points));
-    r.counts = g.counts;
-    r.feasible = g.feasible;
-    r.index = g.index;
-    response[static_cast<Eigen::Index>(run)] = r.index;
-    if (base.log) {
-      fmt::print(*base.log, "{} {}: global index {:.2f} mm over {} points ({} excluded)\n",
-                 run_name(experiment, run), ctx.configuration(), r.index * 1e3, r.feasible,
-                 points.size() - r.feasible);
-    }
+    r.index = global_index(ctx, result.rw_c, settings.index, "index_" + file_name(experiment, run));
+    response[static_cast<Eigen::Index>(run)] = r.index.index;
+    if (base.log) log_index(*base.log, run_name(experiment, run), ctx, r.index);
   }
   if (!response.allFinite()) {
     throw std::invalid_argument("a run has no feasible point in RW_C: its global index is undefined");

@@ -1,7 +1,7 @@
 #pragma once
 // A designed experiment on robots (paper §4.1): each run of a plan configures a robot; each
 // robot's RW_max is found; RW_C is their intersection; the response of a run is the global
-// index (eq. 15), the mean pose error over a regular grid of N points in RW_C.
+// index (eq. 15), the mean pose error over RW_C by the rule the settings name.
 
 #include <functional>
 #include <optional>
@@ -9,7 +9,7 @@
 
 #include "doe/effects.hpp"
 #include "doe/fractional_plan.hpp"
-#include "studies/experiment/global_index.hpp"
+#include "studies/index/global_index.hpp"
 #include "studies/study_context.hpp"
 #include "studies/workspace/workspace_study.hpp"
 
@@ -24,7 +24,7 @@ struct RobotExperiment {
 };
 
 struct ExperimentSettings {
-  std::size_t points = 250000;  ///< N: a grid of ceil(N^(1/3)) nodes per axis in RW_C
+  IndexSettings index;          ///< the global index over RW_C (grid of N = 250000 by default)
   double rw_spacing = 0.05;     ///< m, grid spacing of the RW_max searches
   core::BoxShape rw_shape = core::BoxShape::kFree;  ///< of every RW_max
   WorkspaceSettings rw_max() const { return {rw_spacing, rw_shape}; }
@@ -33,22 +33,23 @@ struct ExperimentSettings {
 struct RunResult {
   core::Robot robot;
   std::optional<core::AxisBox> rw_max;
-  double index = 0.0;          ///< mean ||dp|| over the feasible points of the RW_C grid, m
-  std::size_t feasible = 0;    ///< points averaged
-  StatusCounts counts;         ///< every point, by status (excluded ones say why)
+  GlobalIndex index;           ///< over RW_C
 };
 
 struct ExperimentResult {
   std::vector<RunResult> runs;  ///< standard order
   core::AxisBox rw_c;
-  std::array<int, 3> index_grid{};
+  IndexSettings index_settings;
   doe::EffectTable effects;     ///< Yates
   doe::EffectTable least_squares;
 };
 
-/// @throws std::invalid_argument for N below kMinIndexPoints, a spacing <= 0 or grids
+/// @throws std::invalid_argument for invalid index settings, a spacing <= 0 or grids
 ///         beyond the memory budget (checked on the base robot's frame).
 void validate(const StudyContext& ctx, const ExperimentSettings& settings);
+
+/// One line of the log: the index, its estimated error, the rule, its cost and the nodes left out.
+void log_index(std::ostream& log, const std::string& run, const StudyContext& ctx, const GlobalIndex& g);
 
 /// RW_max of every run and RW_C, their intersection (§4.1.1); fills runs[i].robot and rw_max.
 /// @throws std::invalid_argument when a run has no feasible box or RW_C is empty.

@@ -11,6 +11,7 @@
 #include "core/largest_box.hpp"
 #include "core/point_evaluation.hpp"
 #include "core/workspace.hpp"
+#include "studies/index/index_settings.hpp"
 
 namespace cdpr::studies {
 
@@ -61,7 +62,8 @@ struct PlanResponse {
   ResponseKind kind = ResponseKind::kGlobalIndex;
   bool region_rw_c = true;  ///< global_index: over RW_C (else over `box`)
   core::AxisBox box;        ///< global_index, max_error
-  std::size_t points = 8000;            ///< global_index, max_error: N of the grid
+  /// global_index: its rule and resolution; max_error: the grid of index.points nodes.
+  IndexSettings index{IndexRule::kGrid, 8000};
   double limit = 0.05;                  ///< r_v: the error limit, m
   double cell = 0.1;                    ///< r_v: the cell side, m
   std::vector<core::Vec3> at;           ///< errors_at, mean_error_at

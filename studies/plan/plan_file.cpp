@@ -202,9 +202,27 @@ void read_region(const Section& s, PlanResponse* r) {
   if (!((r->box.max - r->box.min).minCoeff() > 0.0)) fail(s.source(), region, s.key("region"), "max must exceed min on every axis");
 }
 
+// rule = "grid" | "surrogate" | "fast", cells = K, samples = points per cell.
+void read_index_rule(const Section& s, IndexSettings* index) {
+  if (const auto rule = s.optional_text("rule")) {
+    try {
+      index->rule = parse_index_rule(*rule);
+    } catch (const std::invalid_argument& e) {
+      fail(s.source(), s.require("rule"), s.key("rule"), e.what());
+    }
+  }
+  index->cells = static_cast<int>(s.integer_or("cells", index->cells, 2));
+  index->samples = static_cast<int>(s.integer_or("samples", index->samples, 1));
+  try {
+    validate(*index);
+  } catch (const std::invalid_argument& e) {
+    fail(s.source(), s.table(), s.name(), e.what());
+  }
+}
+
 std::vector<std::string> response_keys(ResponseKind kind) {
   switch (kind) {
-    case ResponseKind::kGlobalIndex: return {"name", "kind", "region", "points"};
+    case ResponseKind::kGlobalIndex: return {"name", "kind", "region", "points", "rule", "cells", "samples"};
     case ResponseKind::kRwMaxVolume: return {"name", "kind"};
     case ResponseKind::kMaxError: return {"name", "kind", "region", "points"};
     case ResponseKind::kRV: return {"name", "kind", "limit", "cell"};
@@ -225,7 +243,8 @@ PlanResponse read_response(const Section& s) {
     case ResponseKind::kMaxError:
       read_region(s, &r);
       if (r.kind == ResponseKind::kMaxError && r.region_rw_c) fail(s.source(), s.require("region"), s.key("region"), "max_error needs a box");
-      r.points = static_cast<std::size_t>(s.integer_or("points", static_cast<std::int64_t>(r.points), 8));
+      r.index.points = static_cast<std::size_t>(s.integer_or("points", static_cast<std::int64_t>(r.index.points), 8));
+      if (r.kind == ResponseKind::kGlobalIndex) read_index_rule(s, &r.index);
       break;
     case ResponseKind::kRwMaxVolume: break;
     case ResponseKind::kRV:

@@ -45,10 +45,15 @@ nlohmann::json runs_json(const PlanResult& r) {
   for (const PlanRun& run : r.runs) {
     nlohmann::json factors = nlohmann::json::object(), responses = nlohmann::json::object();
     for (std::size_t f = 0; f < r.plan.factors.size(); ++f) factors[r.plan.factors[f].name] = level_json(r.plan.factors[f], run.levels[f]);
-    for (std::size_t v = 0; v < r.value_names.size(); ++v) responses[r.value_names[v]] = number_or_null(run.values[v]);
+    nlohmann::json errors = nlohmann::json::object();
+    for (std::size_t v = 0; v < r.value_names.size(); ++v) {
+      responses[r.value_names[v]] = number_or_null(run.values[v]);
+      if (std::isfinite(run.errors[v])) errors[r.value_names[v]] = run.errors[v];
+    }
     runs.push_back({{"standard_order", run.standard_order + 1}, {"run_order", run.run_order + 1},
                     {"replicate", run.replicate + 1}, {"centre", run.centre}, {"factors", factors},
-                    {"responses", responses}, {"rw_max", box_json(run.rw_max)}});
+                    {"responses", responses}, {"index_error", errors}, {"index_solves", run.index_solves},
+                    {"rw_max", box_json(run.rw_max)}});
   }
   return runs;
 }
@@ -106,30 +111,52 @@ nlohmann::json plan_summary_json(const PlanResult& r) {
 }
 
 std::string encode(const PlanRunValues& v) {
-  nlohmann::json values = nlohmann::json::array();
+  nlohmann::json values = nlohmann::json::array(), errors = nlohmann::json::array();
   for (double x : v.values) values.push_back(number_or_null(x));
-  return nlohmann::json{{"values", values}, {"rw_max", box_json(v.rw_max)}}.dump();
+  for (double x : v.errors) errors.push_back(number_or_null(x));
+  return nlohmann::json{{"values", values}, {"errors", errors}, {"index_solves", v.index_solves},
+                        {"rw_max", box_json(v.rw_max)}}
+      .dump();
 }
 
 void decode(const std::string& text, PlanRunValues* v) {
   const nlohmann::json j = nlohmann::json::parse(text);
   for (const auto& x : j.at("values")) v->values.push_back(x.is_null() ? NAN : x.get<double>());
+  for (const auto& x : j.at("errors")) v->errors.push_back(x.is_null() ? NAN : x.get<double>());
+  v->index_solves = j.at("index_solves");
   v->rw_max = box_from_json(j.at("rw_max"));
 }
 
 namespace {
+
+// The values some run gives an estimated error for (the global indices).
+std::vector<std::size_t> values_with_error(const PlanResult& r) {
+  std::vector<std::size_t> out;
+  for (std::size_t v = 0; v < r.value_names.size(); ++v) {
+    for (const PlanRun& run : r.runs) {
+      if (std::isfinite(run.errors[v])) {
+        out.push_back(v);
+        break;
+      }
+    }
+  }
+  return out;
+}
 
 void write_runs_csv(const std::string& path, const PlanResult& r) {
   auto out = fmt::output_file(path);
   out.print("run_order,standard_order,replicate,centre");
   for (const PlanFactor& f : r.plan.factors) out.print(",{}", f.name);
   for (const std::string& name : r.value_names) out.print(",{}", name);
-  out.print("\\n");
+  const std::vector<std::size_t> with_error = values_with_error(r);
+  for (std::size_t v : with_error) out.print(",{}_error", r.value_names[v]);
+  out.print("\n");
   for (const PlanRun& run : r.runs) {
     out.print("{},{},{},{}", run.run_order + 1, run.standard_order + 1, run.replicate + 1, run.centre ? 1 : 0);
     for (const std::string& level : run.levels) out.print(",{}", level);
     for (double v : run.values) out.print(",{:.10g}", v);
-    out.print("\\n");
+    for (std::size_t v : with_error) out.print(",{:.10g}", run.errors[v]);
+    out.print("\n");
   }
 }
 

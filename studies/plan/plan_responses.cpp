@@ -6,7 +6,7 @@
 #include <limits>
 
 #include "core/frame.hpp"
-#include "studies/experiment/global_index.hpp"
+#include "studies/index/global_index.hpp"
 #include "studies/path/path_study.hpp"
 #include "studies/volume/volume_study.hpp"
 
@@ -17,7 +17,7 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 double largest_error(const StudyContext& ctx, const PlanResponse& r, const std::string& tag) {
-  const std::vector<PointRecord> records = ctx.evaluate(tag, index_grid(r.box, r.points).nodes());
+  const std::vector<PointRecord> records = ctx.evaluate(tag, index_grid(r.box, r.index.points).nodes());
   double largest = kNaN;
   for (const PointRecord& p : records) {
     if (p.feasible() && !(p.error <= largest)) largest = p.error;
@@ -48,30 +48,32 @@ void errors_at(const StudyContext& ctx, const PlanResponse& r, const std::string
 }
 
 void measure(const StudyContext& ctx, const PlanResponse& r, const PlanDomain& domain, const Workspace& ws,
-             const std::string& tag, std::vector<double>* out) {
+             const std::string& tag, ResponseValues* measured) {
   const std::string name = tag + "_" + r.name;
+  std::vector<double>* out = &measured->values;
   switch (r.kind) {
     case ResponseKind::kGlobalIndex: {
-      const core::AxisBox box = r.region_rw_c ? *domain.rw_c : r.box;
-      out->push_back(global_index(ctx, index_grid(box, r.points).nodes(), name, box_key(box, r.points)).index);
+      const GlobalIndex g = global_index(ctx, r.region_rw_c ? *domain.rw_c : r.box, r.index, name);
+      out->push_back(g.index);
+      measured->errors.push_back(g.error);
+      measured->index_solves += g.solves;
       return;
     }
-    case ResponseKind::kRwMaxVolume: out->push_back(ws.rw_max ? ws.rw_max->volume() : 0.0); return;
-    case ResponseKind::kMaxError: out->push_back(largest_error(ctx, r, name)); return;
-    case ResponseKind::kRV: out->push_back(r_v(ctx, r)); return;
-    case ResponseKind::kErrorsAt: errors_at(ctx, r, name, false, out); return;
-    case ResponseKind::kMeanErrorAt: errors_at(ctx, r, name, true, out); return;
-    case ResponseKind::kPathReach:
-      out->push_back(compute_path(ctx, {r.from, r.to, r.spacing}).summary.reached_length);
-      return;
+    case ResponseKind::kRwMaxVolume: out->push_back(ws.rw_max ? ws.rw_max->volume() : 0.0); break;
+    case ResponseKind::kMaxError: out->push_back(largest_error(ctx, r, name)); break;
+    case ResponseKind::kRV: out->push_back(r_v(ctx, r)); break;
+    case ResponseKind::kErrorsAt: errors_at(ctx, r, name, false, out); break;
+    case ResponseKind::kMeanErrorAt: errors_at(ctx, r, name, true, out); break;
+    case ResponseKind::kPathReach: out->push_back(compute_path(ctx, {r.from, r.to, r.spacing}).summary.reached_length); break;
   }
+  measured->errors.resize(out->size(), kNaN);  // these values carry no estimated error
 }
 
 }  // namespace
 
-std::vector<double> measure_responses(const StudyContext& ctx, const Plan& plan, const PlanDomain& domain,
-                                      const Workspace& workspace, const std::string& tag) {
-  std::vector<double> values;
+ResponseValues measure_responses(const StudyContext& ctx, const Plan& plan, const PlanDomain& domain,
+                                 const Workspace& workspace, const std::string& tag) {
+  ResponseValues values;
   for (const PlanResponse& r : plan.responses) measure(ctx, r, domain, workspace, tag, &values);
   return values;
 }
@@ -92,10 +94,14 @@ void validate_responses(const StudyContext& ctx, const Plan& plan) {
       }
     }
     if (r.kind == ResponseKind::kGlobalIndex || r.kind == ResponseKind::kMaxError) {
-      if (r.points < kMinIndexPoints) {
-        throw std::invalid_argument(fmt::format("{}: points = {} must be at least {}", what, r.points, kMinIndexPoints));
+      const IndexSettings grid{IndexRule::kGrid, r.index.points};
+      const IndexSettings& used = r.kind == ResponseKind::kGlobalIndex ? r.index : grid;
+      try {
+        validate(used);
+      } catch (const std::invalid_argument& e) {
+        throw std::invalid_argument(fmt::format("{}: {}", what, e.what()));
       }
-      ctx.require_memory(what, std::pow(std::ceil(std::cbrt(static_cast<double>(r.points))), 3));
+      ctx.require_memory(what, index_nodes(used));
     }
     for (const core::Vec3& p : r.at) {
       try {

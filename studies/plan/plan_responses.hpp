@@ -18,8 +18,13 @@ struct PlanDomain {
 /// The values of every response of `plan` for the run whose robot is ctx.robot (in the order
 /// of the responses and their value_names()), NaN where a response has no feasible point.
 /// `workspace` is the run's RW_max search (for rw_max_volume), `tag` names its stages.
-std::vector<double> measure_responses(const StudyContext& ctx, const Plan& plan, const PlanDomain& domain,
-                                      const Workspace& workspace, const std::string& tag);
+struct ResponseValues {
+  std::vector<double> values;
+  std::vector<double> errors;     ///< each value's estimated error (global indices), else NaN
+  std::size_t index_solves = 0;   ///< desired poses the global indices evaluated
+};
+ResponseValues measure_responses(const StudyContext& ctx, const Plan& plan, const PlanDomain& domain,
+                                 const Workspace& workspace, const std::string& tag);
 
 /// @throws std::invalid_argument when a response's region, poses or path lie outside the
 ///         robot's frame, or its grid exceeds the memory budget.

@@ -13,7 +13,7 @@
 #include "doe/plackett_burman.hpp"
 #include "doe/run_order.hpp"
 #include "studies/plan/parameters.hpp"
-#include "studies/experiment/global_index.hpp"
+#include "studies/index/global_index.hpp"
 #include "studies/plan/plan_analysis.hpp"
 #include "studies/plan/plan_responses.hpp"
 #include "studies/workspace/workspace_study.hpp"
@@ -190,9 +190,9 @@ namespace {
 // What a run's stage depends on besides its robot: the responses and the region they use.
 std::string responses_key(const Plan& plan, const std::optional<core::AxisBox>& rw_c) {
   std::string key = fmt::format("rw {} {}", plan.rw_spacing, core::to_string(plan.rw_shape));
-  if (rw_c) key += " rw_c " + box_key(*rw_c, 0);
+  if (rw_c) key += " rw_c " + index_key(*rw_c, {});
   for (const PlanResponse& r : plan.responses) {
-    key += fmt::format("|{} {} {} {} {} {} {}", r.name, to_string(r.kind), r.region_rw_c, box_key(r.box, r.points), r.limit,
+    key += fmt::format("|{} {} {} {} {} {} {}", r.name, to_string(r.kind), r.region_rw_c, index_key(r.box, r.index), r.limit,
                        r.cell, r.spacing);
     for (const core::Vec3& p : r.at) key += fmt::format(" {:.17g},{:.17g},{:.17g}", p.x(), p.y(), p.z());
     key += fmt::format(" {:.17g},{:.17g},{:.17g}>{:.17g},{:.17g},{:.17g}", r.from.x(), r.from.y(), r.from.z(), r.to.x(),
@@ -256,7 +256,8 @@ void measure_runs(const StudyContext& ctx, PlanResult* result) {
   for (std::size_t d = 0; d < distinct.size(); ++d) {
     const StudyContext run = run_context(ctx, *distinct[d]);
     values.push_back(run.stage<PlanRunValues>("values_" + run_tag(*distinct[d]), key, [&] {
-      return PlanRunValues{measure_responses(run, plan, domain, ws[d], run_tag(*distinct[d])), ws[d].rw_max};
+      ResponseValues measured = measure_responses(run, plan, domain, ws[d], run_tag(*distinct[d]));
+      return PlanRunValues{measured.values, measured.errors, measured.index_solves, ws[d].rw_max};
     }));
     if (ctx.log) {
       fmt::print(*ctx.log, "{} {} ({}): {}\n", plan.name, run_tag(*distinct[d]), fmt::join(distinct[d]->levels, ", "),
@@ -266,6 +267,8 @@ void measure_runs(const StudyContext& ctx, PlanResult* result) {
   for (PlanRun& run : result->runs) {
     const PlanRunValues& v = values[run.centre ? distinct.size() - 1 : run.row];
     run.values = v.values;
+    run.errors = v.errors;
+    run.index_solves = v.index_solves;
     run.rw_max = v.rw_max;
   }
 }

@@ -32,6 +32,8 @@ DesignTable design_table(const Plan& plan);
 /// What is measured on a distinct run (the stage-cache value of a run).
 struct PlanRunValues {
   std::vector<double> values;
+  std::vector<double> errors;  ///< estimated error of each value (global indices), else NaN
+  std::size_t index_solves = 0;
   std::optional<core::AxisBox> rw_max;
 };
 
@@ -50,6 +52,8 @@ struct PlanRun {
   core::EvaluationOptions options;
   std::optional<core::AxisBox> rw_max;
   std::vector<double> values;  ///< every response value (Plan value names), NaN if none
+  std::vector<double> errors;  ///< their estimated errors (global indices), else NaN
+  std::size_t index_solves = 0;  ///< desired poses its global indices evaluated
 };
 
 /// The analysis of one response value.

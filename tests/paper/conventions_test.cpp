@@ -48,7 +48,7 @@ TEST_CASE("Conventions study: a resumed run reads every combination back without
   ctx.out_dir = dir.path().string();
   ctx.stages = std::make_shared<cdpr::engine::StageCache>(dir.file("stages.json"), false);
   cdpr::paper::ConventionsSettings settings;
-  settings.points = 8;
+  settings.index.points = 8;
   settings.rw_spacing = 0.5;
   settings.n_map = 3;
   settings.n_e = 2;
@@ -81,7 +81,7 @@ TEST_CASE("Optimum: the search follows the locus it is asked to, and reports bot
   ctx.robot = cdpr::core::preset_robot("cdpr4");
   ctx.out_dir = dir.path().string();
   cdpr::paper::OptimumSettings settings;
-  settings.points = 8;
+  settings.index.points = 8;
   settings.rw_spacing = 0.5;
   settings.n_rp = settings.n_h = 8;
   std::size_t lines = 0;

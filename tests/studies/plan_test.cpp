@@ -65,14 +65,14 @@ TEST_CASE("Plan files: the paper's plan gives study doe's RW_C, indices and effe
   const test::TempDir dir;
   studies::Plan plan = studies::load_plan_file(kPlans + "paper_table2.toml");
   plan.rw_spacing = 0.25;
-  plan.responses.front().points = 1000;
+  plan.responses.front().index.points = 1000;
   const studies::PlanResult result = studies::run_plan(context(dir.file("plan")), plan);
-  const paper::DoeResult doe = paper::run_paper_doe(context(dir.file("doe")), {1000, 0.25});
+  const paper::DoeResult doe = paper::run_paper_doe(context(dir.file("doe")), {{studies::IndexRule::kGrid, 1000}, 0.25});
   REQUIRE(result.rw_c);
   CHECK(result.rw_c->min == doe.runs.rw_c.min);
   CHECK(result.rw_c->max == doe.runs.rw_c.max);
   REQUIRE(result.runs.size() == doe.runs.runs.size());
-  for (std::size_t i = 0; i < result.runs.size(); ++i) CHECK(result.runs[i].values[0] == doe.runs.runs[i].index);
+  for (std::size_t i = 0; i < result.runs.size(); ++i) CHECK(result.runs[i].values[0] == doe.runs.runs[i].index.index);
   const auto& effects = result.analyses.front().effects->effects;
   REQUIRE(effects.size() == doe.runs.effects.effects.size());
   for (std::size_t e = 0; e < effects.size(); ++e) {

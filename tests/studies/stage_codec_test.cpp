@@ -4,7 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "studies/experiment/global_index.hpp"
+#include "studies/index/global_index.hpp"
 #include "studies/path/path_output.hpp"
 #include "studies/volume/volume_output.hpp"
 #include "studies/workspace/workspace_output.hpp"
@@ -42,12 +42,23 @@ TEST_CASE("Stage codecs: path, volume, workspace and global index round-trip", "
   studies::decode(studies::encode(ws), &ws_back);
   CHECK(studies::workspace_summary_json("x", ws_back) == studies::workspace_summary_json("x", ws));
 
-  const studies::GlobalIndex index = studies::global_index(ctx, {core::Vec3(0, 0, 1), core::Vec3(3, 0, 1)}, "index", "two");
-  studies::GlobalIndex index_back;
-  studies::decode(studies::encode(index), &index_back);
-  CHECK(index_back.index == index.index);
-  CHECK(index_back.infeasible == std::vector<std::size_t>{1});
-  CHECK(index_back.counts.by_status == index.counts.by_status);
+  // A box reaching outside the frame, so that some nodes are left out.
+  const core::AxisBox box{core::Vec3(-2.0, -2.0, 0.5), core::Vec3(3.0, 2.0, 4.0)};
+  for (const studies::IndexSettings& settings :
+       {studies::IndexSettings{studies::IndexRule::kGrid, 64}, studies::IndexSettings{studies::IndexRule::kSurrogate, 0, 2, 16}}) {
+    const studies::GlobalIndex index = studies::global_index(ctx, box, settings, "index");
+    studies::GlobalIndex back;
+    studies::decode(studies::encode(index), &back);
+    CHECK(back.rule == index.rule);
+    CHECK(back.index == index.index);
+    CHECK(back.error == index.error);
+    CHECK(back.solves == index.solves);
+    CHECK(back.set_solves == index.set_solves);
+    CHECK(back.feasible == index.feasible);
+    CHECK(back.feasible_fraction == index.feasible_fraction);
+    CHECK(back.infeasible == index.infeasible);
+    CHECK(back.counts.by_status == index.counts.by_status);
+  }
 }
 
 TEST_CASE("Stage codecs: a payload of another layout is refused, not misread", "[studies][cache]") {

@@ -1,0 +1,17 @@
+#include "studies/index/global_index.hpp"
+
+namespace cdpr::studies {
+
+GlobalIndex global_index(const StudyContext& ctx, const core::AxisBox& box, const IndexSettings& settings,
+                         const std::string& name) {
+  validate(settings);
+  return ctx.stage<GlobalIndex>(name, "global index " + index_key(box, settings), [&] {
+    switch (settings.rule) {
+      case IndexRule::kGrid: return grid_index(ctx, box, settings.points, name);
+      case IndexRule::kSurrogate: return surrogate_index(ctx, box, settings, name);
+    }
+    throw std::logic_error("unknown index rule");
+  });
+}
+
+}  // namespace cdpr::studies

@@ -1,0 +1,43 @@
+#include <nlohmann/json.hpp>
+
+#include "studies/index/global_index.hpp"
+#include "studies/output/json_output.hpp"
+
+namespace cdpr::studies {
+
+namespace {
+
+nlohmann::json number_or_null(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); }
+double number_or_nan(const nlohmann::json& j) {
+  return j.is_null() ? std::numeric_limits<double>::quiet_NaN() : j.get<double>();
+}
+
+}  // namespace
+
+std::string encode(const GlobalIndex& g) {
+  return nlohmann::json{{"rule", to_string(g.rule)},
+                        {"index", number_or_null(g.index)},
+                        {"error", number_or_null(g.error)},
+                        {"solves", g.solves},
+                        {"set_solves", g.set_solves},
+                        {"feasible", g.feasible},
+                        {"feasible_fraction", g.feasible_fraction},
+                        {"statuses", status_counts_json(g.counts)},
+                        {"infeasible", g.infeasible}}
+      .dump();
+}
+
+void decode(const std::string& text, GlobalIndex* g) {
+  const nlohmann::json j = nlohmann::json::parse(text);
+  g->rule = parse_index_rule(j.at("rule"));
+  g->index = number_or_nan(j.at("index"));
+  g->error = number_or_nan(j.at("error"));
+  g->solves = j.at("solves");
+  g->set_solves = j.at("set_solves");
+  g->feasible = j.at("feasible");
+  g->feasible_fraction = j.at("feasible_fraction");
+  g->counts = status_counts_from_json(j.at("statuses"));
+  g->infeasible = j.at("infeasible").get<std::vector<std::size_t>>();
+}
+
+}  // namespace cdpr::studies

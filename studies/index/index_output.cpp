@@ -1,0 +1,39 @@
+#include "studies/index/index_output.hpp"
+
+#include <cmath>
+
+#include "studies/output/json_output.hpp"
+
+namespace cdpr::studies {
+
+namespace {
+
+nlohmann::json number_or_null(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); }
+
+}  // namespace
+
+void add_index_json(const GlobalIndex& g, nlohmann::json* out) {
+  (*out)["index"] = number_or_null(g.index);
+  (*out)["index_rule"] = to_string(g.rule);
+  (*out)["index_error"] = number_or_null(g.error);
+  (*out)["index_solves"] = g.solves;
+  (*out)["index_set_solves"] = g.set_solves;
+  (*out)["averaged_points"] = g.feasible;
+  (*out)["feasible_fraction"] = g.feasible_fraction;
+  (*out)["statuses"] = status_counts_json(g.counts);
+}
+
+nlohmann::json index_settings_json(const IndexSettings& settings) {
+  nlohmann::json out = {{"rule", to_string(settings.rule)}, {"nodes", static_cast<long long>(index_nodes(settings))},
+                      {"description", describe(settings)}};
+  switch (settings.rule) {
+    case IndexRule::kGrid: out["points"] = settings.points; break;
+    case IndexRule::kSurrogate:
+      out["cells"] = settings.cells;
+      out["samples_per_cell"] = settings.samples;
+      break;
+  }
+  return out;
+}
+
+}  // namespace cdpr::studies

@@ -1,0 +1,17 @@
+#pragma once
+// The global index in summary.json: its value, rule, estimated error and cost.
+
+#include <nlohmann/json.hpp>
+
+#include "studies/index/global_index.hpp"
+
+namespace cdpr::studies {
+
+/// Adds index, index_rule, index_error, index_solves, index_set_solves, averaged_points
+/// (feasible nodes), feasible_fraction and statuses (of the nodes) to `out`.
+void add_index_json(const GlobalIndex& index, nlohmann::json* out);
+
+/// {"rule", "points"} or {"rule", "cells", "nodes", "samples_per_cell"}.
+nlohmann::json index_settings_json(const IndexSettings& settings);
+
+}  // namespace cdpr::studies

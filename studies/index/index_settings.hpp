@@ -1,0 +1,54 @@
+#pragma once
+// How a global index (paper eq. 15) is computed: the rule and its resolution.
+
+#include <cstddef>
+#include <string>
+
+#include "core/workspace.hpp"
+
+namespace cdpr::studies {
+
+enum class IndexRule {
+  /// The paper's definition: the mean error over a regular grid of N nodes spanning the
+  /// box, every feasible node weighted alike.
+  kGrid,
+  /// The mean error as an integral over the box: every candidate set's error and tensions
+  /// interpolated (piecewise quadratic) from a lattice of (2K+1)^3 nodes, feasibility and the
+  /// choice of the set applied to the interpolants, integrated by quasi-random points.
+  kSurrogate,
+};
+
+/// "grid", "surrogate".
+std::string to_string(IndexRule rule);
+/// "grid", "surrogate", or "fast" (the recommended integral rule: surrogate).
+/// @throws std::invalid_argument for another name, naming the choices.
+IndexRule parse_index_rule(const std::string& text);
+
+struct IndexSettings {
+  IndexRule rule = IndexRule::kGrid;
+  std::size_t points = 250000;  ///< grid: N, ceil(N^(1/3)) nodes per axis
+  int cells = 6;                ///< surrogate: K cells per axis, (2K+1)^3 nodes; even
+  int samples = 1024;           ///< surrogate: quasi-random points per cell
+};
+
+/// Smallest N of a grid index: two nodes per axis.
+constexpr std::size_t kMinIndexPoints = 8;
+/// Largest K of a surrogate index (a (2K+1)^3 lattice).
+constexpr int kMaxIndexCells = 64;
+/// Largest number of quasi-random points per cell.
+constexpr int kMaxIndexSamples = 1 << 20;
+
+/// @throws std::invalid_argument naming the value and its limit: N < 8, K odd, < 2 or
+///         > kMaxIndexCells, samples < 1 or > kMaxIndexSamples.
+void validate(const IndexSettings& settings);
+
+/// Nodes the rule evaluates (before any is found outside the frame).
+double index_nodes(const IndexSettings& settings);
+
+/// Key text of an index (box, rule and resolution) for the stage cache.
+std::string index_key(const core::AxisBox& box, const IndexSettings& settings);
+
+/// "grid, N = 250047 (63^3)" or "surrogate, K = 6 (2197 nodes), 1024 points per cell".
+std::string describe(const IndexSettings& settings);
+
+}  // namespace cdpr::studies

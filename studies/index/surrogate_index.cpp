@@ -1,0 +1,277 @@
+// The surrogate rule: the index as an integral. Every cable set a cell may use is solved at
+// the cell's 27 nodes; its error and tensions, smooth within the cell, are interpolated;
+// feasibility and the choice of the set (MODEL.md §5-6) are applied to the interpolants at
+// quasi-random points of the cell, so that the kinks and jumps where the chosen set
+// switches fall where the model puts them, not on the nodes. The same rule on the cells of
+// twice the size (every other node) estimates its error.
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "core/cable_sets.hpp"
+#include "core/frame.hpp"
+#include "sensitivity/sobol_points.hpp"
+#include "studies/index/global_index.hpp"
+#include "studies/index/quadratic_cell.hpp"
+
+namespace cdpr::studies {
+
+namespace {
+
+constexpr int kFineStride = 1, kCoarseStride = 2;
+
+// The robot's cable sets, and the index of each.
+class SetIndex {
+ public:
+  explicit SetIndex(const core::Robot& robot)
+      : sets_(core::all_cable_sets(robot)), m_(robot.cable_count()),
+        table_(static_cast<std::size_t>(m_ * m_ * m_), -1) {
+    for (std::size_t s = 0; s < sets_.size(); ++s) table_[key(sets_[s])] = static_cast<int>(s);
+  }
+  const std::vector<core::CableSet>& sets() const { return sets_; }
+  std::size_t size() const { return sets_.size(); }
+  int of(const core::CableSet& set) const { return table_[key(set)]; }
+
+ private:
+  std::size_t key(const core::CableSet& s) const { return static_cast<std::size_t>(s[0] + m_ * (s[1] + m_ * s[2])); }
+  std::vector<core::CableSet> sets_;
+  int m_;
+  std::vector<int> table_;
+};
+
+// The sets that are candidates somewhere in the top view of a cell.
+std::vector<int> cell_sets(const core::Robot& robot, const SetIndex& sets, const core::AxisBox& cell) {
+  std::vector<int> out;
+  for (std::size_t s = 0; s < sets.size(); ++s) {
+    if (core::candidate_in_rectangle(robot, sets.sets()[s], cell.min.head<2>(), cell.max.head<2>())) {
+      out.push_back(static_cast<int>(s));
+    }
+  }
+  return out;
+}
+
+// The lattice with every needed (node, set) pair solved, and the chosen set of every node.
+struct SolvedLattice {
+  core::GridSpec lattice;
+  std::vector<std::int32_t> slot;        ///< node * sets + set: index into results, or -1
+  std::vector<core::SetResult> results;  ///< one per (node, set) solved
+  std::vector<PointRecord> nodes;        ///< as evaluate_point reports each node
+  std::size_t solved_nodes = 0;
+};
+
+// The node's record as evaluate_point makes it: its candidates in order, the feasible one of
+// smallest error chosen.
+PointRecord node_record(const core::Robot& robot, const SetIndex& sets, const SolvedLattice& solved,
+                        std::size_t node) {
+  core::PointResult point;
+  point.p_des = solved.lattice.node(node);
+  core::for_each_candidate_set(robot, point.p_des, [&](const core::CableSet& set) {
+    const std::int32_t slot = solved.slot[node * sets.size() + static_cast<std::size_t>(sets.of(set))];
+    if (slot < 0) throw std::logic_error("surrogate index: a node's candidate set was not solved");
+    point.candidates.push_back(solved.results[static_cast<std::size_t>(slot)]);
+    const core::SetResult& added = point.candidates.back();
+    if (added.feasible() && (point.best < 0 || added.error < point.candidates[point.best].error)) {
+      point.best = static_cast<int>(point.candidates.size()) - 1;
+    }
+  });
+  return make_record(point);
+}
+
+SolvedLattice solve_lattice(const StudyContext& ctx, const core::AxisBox& box, int cells, const SetIndex& sets,
+                            const std::string& name) {
+  SolvedLattice solved;
+  solved.lattice.origin = box.min;
+  solved.lattice.n = {2 * cells + 1, 2 * cells + 1, 2 * cells + 1};
+  solved.lattice.spacing = (box.max - box.min) / (2.0 * cells);
+  const core::Frame frame(ctx.robot);
+  const std::size_t nodes = solved.lattice.size(), set_count = sets.size();
+  std::vector<std::uint8_t> needed(nodes * set_count, 0);
+  for (int stride : {kFineStride, kCoarseStride}) {
+    for (const QuadraticCell& cell : lattice_cells(solved.lattice, stride)) {
+      const std::vector<int> used = cell_sets(ctx.robot, sets, cell.box(solved.lattice));
+      for (std::size_t node : cell.nodes(solved.lattice)) {
+        for (int s : used) needed[node * set_count + static_cast<std::size_t>(s)] = 1;
+      }
+    }
+  }
+  std::vector<SetJob> jobs;
+  solved.slot.assign(nodes * set_count, -1);
+  for (std::size_t node = 0; node < nodes; ++node) {
+    const core::Vec3 p = solved.lattice.node(node);
+    if (!frame.contains(p)) continue;
+    bool any = false;
+    for (std::size_t s = 0; s < set_count; ++s) {
+      if (!needed[node * set_count + s]) continue;
+      solved.slot[node * set_count + s] = static_cast<std::int32_t>(jobs.size());
+      jobs.push_back({p, sets.sets()[s]});
+      any = true;
+    }
+    solved.solved_nodes += any;
+  }
+  const std::vector<SetRecord> records = ctx.evaluate_sets(name, jobs);
+  solved.results.reserve(records.size());
+  for (const SetRecord& r : records) solved.results.push_back(to_set_result(r));
+  solved.nodes.resize(nodes);
+  for (std::size_t node = 0; node < nodes; ++node) {
+    const core::Vec3 p = solved.lattice.node(node);
+    solved.nodes[node] = frame.contains(p) ? node_record(ctx.robot, sets, solved, node) : outside_frame_record(p);
+  }
+  return solved;
+}
+
+// Integrals over a cell of the error where feasible and of the feasible indicator, m^4 and m^3.
+struct CellSums {
+  double error = 0.0, feasible = 0.0;
+};
+
+// The rule on the cells of one stride.
+class SurrogateIntegrator {
+ public:
+  SurrogateIntegrator(const StudyContext& ctx, const SetIndex& sets, const SolvedLattice& solved, int samples)
+      : robot_(ctx.robot), options_(ctx.options), frame_(ctx.robot), sets_(sets), solved_(solved),
+        simpson_(simpson_weights()) {
+    const Eigen::MatrixXd u = sensitivity::sobol_points(static_cast<std::size_t>(samples), 3);
+    for (Eigen::Index i = 0; i < u.rows(); ++i) {
+      const core::Vec3 ui(u(i, 0), u(i, 1), u(i, 2));
+      unit_.push_back(ui);
+      basis_.push_back(quadratic_basis(ui));
+    }
+  }
+
+  // Sums over every cell of the stride, in a fixed order: the same bits whatever the threads.
+  CellSums level(int stride) const {
+    const std::vector<QuadraticCell> cells = lattice_cells(solved_.lattice, stride);
+    std::vector<CellSums> sums(cells.size());
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, cells.size()), [&](const tbb::blocked_range<std::size_t>& r) {
+      for (std::size_t c = r.begin(); c != r.end(); ++c) sums[c] = cell(cells[c]);
+    });
+    CellSums total;
+    for (const CellSums& s : sums) total.error += s.error, total.feasible += s.feasible;
+    return total;
+  }
+
+ private:
+  // One set's interpolation data on a cell: error and checked tensions at the 27 nodes.
+  struct SetValues {
+    int set = -1;
+    std::array<double, 27> error{};
+    std::array<std::array<double, 27>, 3> tension{};
+  };
+
+  CellSums cell(const QuadraticCell& cell) const {
+    const core::AxisBox box = cell.box(solved_.lattice);
+    const std::array<std::size_t, 27> nodes = cell.nodes(solved_.lattice);
+    std::vector<SetValues> values;
+    for (int s : cell_sets(robot_, sets_, box)) {
+      SetValues v;
+      v.set = s;
+      for (std::size_t i = 0; i < 27; ++i) {
+        const std::int32_t slot = solved_.slot[nodes[i] * sets_.size() + static_cast<std::size_t>(s)];
+        if (slot < 0 || !solved(solved_.results[static_cast<std::size_t>(slot)])) return simpson(nodes, box);
+        const core::SetResult& r = solved_.results[static_cast<std::size_t>(slot)];
+        v.error[i] = r.error;
+        for (int k = 0; k < 3; ++k) v.tension[k][i] = r.checked_tensions[k];
+      }
+      values.push_back(v);
+    }
+    return sampled(values, box);
+  }
+
+  // Where a set the cell may use was not solved at one of its nodes (or a node lies outside
+  // the frame), the interpolants are unknown: the tensor Simpson rule on the nodes' records.
+  CellSums simpson(const std::array<std::size_t, 27>& nodes, const core::AxisBox& box) const {
+    CellSums s;
+    for (std::size_t i = 0; i < 27; ++i) {
+      const PointRecord& r = solved_.nodes[nodes[i]];
+      if (!r.feasible()) continue;
+      s.error += simpson_[i] * r.error;
+      s.feasible += simpson_[i];
+    }
+    s.error *= box.volume();
+    s.feasible *= box.volume();
+    return s;
+  }
+
+  CellSums sampled(const std::vector<SetValues>& values, const core::AxisBox& box) const {
+    double error_sum = 0.0, feasible_count = 0.0;
+    const core::Vec3 size = box.max - box.min;
+    for (std::size_t j = 0; j < unit_.size(); ++j) {
+      const core::Vec3 p = box.min + size.cwiseProduct(unit_[j]);
+      if (!frame_.contains(p)) continue;
+      const std::array<double, 27>& b = basis_[j];
+      double best = std::numeric_limits<double>::infinity();
+      core::for_each_candidate_set(robot_, p, [&](const core::CableSet& set) {
+        const int s = sets_.of(set);
+        const auto v = std::find_if(values.begin(), values.end(), [&](const SetValues& x) { return x.set == s; });
+        if (v == values.end()) return;  // a candidate only within the edge tolerance of the cell
+        core::Vec3 t;
+        for (int k = 0; k < 3; ++k) t[k] = dot(b, v->tension[k]);
+        if (!feasible(t)) return;
+        best = std::min(best, dot(b, v->error));
+      });
+      if (std::isinf(best)) continue;
+      error_sum += best;
+      feasible_count += 1.0;
+    }
+    const double weight = box.volume() / static_cast<double>(unit_.size());
+    return {error_sum * weight, feasible_count * weight};
+  }
+
+  // The tension limits of evaluate_set, on interpolated tensions.
+  bool feasible(const core::Vec3& t) const {
+    if (t.maxCoeff() > robot_.cable.max_tension) return false;
+    return !options_.model.strict || t.minCoeff() > 0.0;
+  }
+
+  static double dot(const std::array<double, 27>& a, const std::array<double, 27>& b) {
+    double s = 0.0;
+    for (std::size_t i = 0; i < 27; ++i) s += a[i] * b[i];
+    return s;
+  }
+
+  const core::Robot& robot_;
+  const core::EvaluationOptions& options_;
+  core::Frame frame_;
+  const SetIndex& sets_;
+  const SolvedLattice& solved_;
+  std::array<double, 27> simpson_;
+  std::vector<core::Vec3> unit_;
+  std::vector<std::array<double, 27>> basis_;
+};
+
+double ratio(const CellSums& s) {
+  return s.feasible > 0.0 ? s.error / s.feasible : std::numeric_limits<double>::quiet_NaN();
+}
+
+}  // namespace
+
+GlobalIndex surrogate_index(const StudyContext& ctx, const core::AxisBox& box, const IndexSettings& settings,
+                            const std::string& name) {
+  validate(settings);
+  const SetIndex sets(ctx.robot);
+  const SolvedLattice solved = solve_lattice(ctx, box, settings.cells, sets, name);
+  const SurrogateIntegrator integrator(ctx, sets, solved, settings.samples);
+  const CellSums fine = integrator.level(kFineStride);
+  const CellSums coarse = integrator.level(kCoarseStride);
+  GlobalIndex g;
+  g.rule = IndexRule::kSurrogate;
+  g.index = ratio(fine);
+  g.error = std::abs(g.index - ratio(coarse));
+  g.solves = solved.solved_nodes;
+  g.set_solves = solved.results.size();
+  g.feasible_fraction = fine.feasible / box.volume();
+  for (std::size_t node = 0; node < solved.nodes.size(); ++node) {
+    if (solved.nodes[node].feasible()) {
+      ++g.feasible;
+    } else {
+      g.infeasible.push_back(node);
+    }
+  }
+  g.counts = count_statuses(solved.nodes);
+  return g;
+}
+
+}  // namespace cdpr::studies
