@@ -27,6 +27,7 @@ struct RunFlags {
   int threads = 0;
   bool resume = false;
   bool quiet = false;
+  std::string rw_search = "columns";
   double max_memory_gib = engine::kDefaultMemoryBudget / (1024.0 * 1024 * 1024);
   std::size_t points = 0;   ///< 0: as the plan says
   double rw_spacing = 0.0;  ///< 0: as the plan says
@@ -62,6 +63,7 @@ studies::StudyContext run_context(const RunFlags& flags, const studies::Plan& pl
   ctx.robot = studies::plan_robot(plan);
   ctx.options = studies::plan_options(plan);
   ctx.engine.threads = flags.threads;
+  ctx.rw_search = studies::parse_rw_search(flags.rw_search);
   ctx.engine.resume = flags.resume;
   ctx.engine.progress = !flags.quiet && engine::Progress::stderr_is_terminal();
   ctx.out_dir = flags.out;
@@ -100,6 +102,7 @@ std::function<int(std::ostream& out)> add_run_command(CLI::App& app) {
   cmd->add_option("--out", flags->out, "output folder (default out/<plan name>)");
   cmd->add_flag("--resume", flags->resume, "go on from the checkpoint an interrupted run left in --out");
   cmd->add_flag("--quiet", flags->quiet, "no progress on stderr");
+  add_rw_search_option(*cmd, &flags->rw_search);
   flags->options.add(*cmd, {studies::StudyOption::within("--threads", "worker threads (0: all cores)", &flags->threads, 0,
                                                          engine::kMaxThreads),
                             studies::StudyOption::above("--max-memory", "largest point set a run may hold, GiB",

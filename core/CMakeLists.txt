@@ -6,6 +6,7 @@ add_library(cdpr_core
   degm_solver.cpp
   pulley.cpp
   frame.cpp
+  column_search.cpp
   largest_box.cpp
   point_evaluation.cpp
   random_points.cpp

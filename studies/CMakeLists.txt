@@ -37,6 +37,7 @@ add_library(cdpr_studies
   text_suggestion.cpp
   volume/volume_output.cpp
   volume/volume_study.cpp
+  workspace/rw_search.cpp
   workspace/workspace_command.cpp
   workspace/workspace_output.cpp
   workspace/workspace_study.cpp

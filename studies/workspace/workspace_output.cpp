@@ -12,7 +12,7 @@ namespace cdpr::studies {
 namespace {
 
 double node_fraction(const Workspace& ws) {
-  return static_cast<double>(ws.counts.feasible()) / static_cast<double>(ws.counts.total());
+  return static_cast<double>(ws.feasible_nodes) / static_cast<double>(ws.grid.size());
 }
 
 }  // namespace
@@ -21,14 +21,21 @@ nlohmann::json workspace_summary_json(const std::string& configuration, const Wo
   return {{"study", "workspace"},
           {"configuration", configuration},
           {"grid", {{"n", ws.grid.n}, {"spacing", vec3_json(ws.grid.spacing)}}},
+          {"search", to_string(ws.search)},
+          {"solves", ws.solves},
           {"statuses", status_counts_json(ws.counts)},
           {"feasible_node_fraction", node_fraction(ws)},
           {"rw_max", box_json(ws.rw_max)},
-          {"note", "RW_max: the largest box, faces parallel to the frame, whose grid nodes are all feasible"}};
+          {"note", "RW_max: the largest box, faces parallel to the frame, whose grid nodes are all feasible; search "
+                   "columns: each column's feasible nodes found as one run from its neighbours' (statuses: the "
+                   "probed nodes), exhaustive: every node"}};
 }
 
 std::string encode(const Workspace& ws) {
   return nlohmann::json{{"rw_max", box_json(ws.rw_max)},
+                        {"search", to_string(ws.search)},
+                        {"solves", ws.solves},
+                        {"feasible_nodes", ws.feasible_nodes},
                         {"statuses", status_counts_json(ws.counts)},
                         {"grid", {{"origin", vec3_json(ws.grid.origin)},
                                   {"spacing", vec3_json(ws.grid.spacing)},
@@ -39,6 +46,9 @@ std::string encode(const Workspace& ws) {
 void decode(const std::string& text, Workspace* ws) {
   const nlohmann::json j = nlohmann::json::parse(text);
   ws->rw_max = box_from_json(j.at("rw_max"));
+  ws->search = parse_rw_search(j.at("search").get<std::string>());
+  ws->solves = j.at("solves").get<std::size_t>();
+  ws->feasible_nodes = j.at("feasible_nodes").get<std::size_t>();
   ws->counts = status_counts_from_json(j.at("statuses"));
   ws->grid.origin = vec3_from_json(j.at("grid").at("origin"));
   ws->grid.spacing = vec3_from_json(j.at("grid").at("spacing"));
@@ -52,9 +62,9 @@ void write_workspace(const StudyContext& ctx, const Workspace& ws, const nlohman
   if (ws.rw_max) {
     const core::AxisBox& b = *ws.rw_max;
     fmt::print(*ctx.log, "{} RW_max: [{:.3f}, {:.3f}] x [{:.3f}, {:.3f}] x [{:.3f}, {:.3f}] m, volume {:.3f} m^3 "
-                         "({:.1f} % of the grid nodes feasible)\n",
+                         "({:.1f} % of the grid nodes feasible; {} search, {} solves)\n",
                ctx.configuration(), b.min.x(), b.max.x(), b.min.y(), b.max.y(), b.min.z(), b.max.z(), b.volume(),
-               100 * node_fraction(ws));
+               100 * node_fraction(ws), to_string(ws.search), ws.solves);
   } else {
     fmt::print(*ctx.log, "{}: no feasible box\n", ctx.configuration());
   }

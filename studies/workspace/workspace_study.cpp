@@ -2,12 +2,59 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
+#include "core/column_search.hpp"
 #include "core/frame.hpp"
 #include "core/largest_box.hpp"
+#include "studies/evaluation/evaluate_points.hpp"
 
 namespace cdpr::studies {
+
+namespace {
+
+// The feasible nodes of a grid and what finding them cost.
+struct FeasibleNodes {
+  std::vector<std::uint8_t> mask;
+  std::vector<PointRecord> evaluated;
+};
+
+FeasibleNodes every_node(const StudyContext& ctx, const core::GridSpec& grid, const std::string& name) {
+  FeasibleNodes out;
+  out.evaluated = ctx.evaluate(name, grid.nodes());
+  out.mask.resize(out.evaluated.size());
+  for (std::size_t i = 0; i < out.evaluated.size(); ++i) out.mask[i] = out.evaluated[i].feasible();
+  return out;
+}
+
+// The column search, its probes evaluated in parallel batches (no checkpoint: a search takes
+// seconds, and the stage is cached once done). Nothing when the seed column is empty.
+std::optional<FeasibleNodes> column_nodes(const StudyContext& ctx, const core::GridSpec& grid) {
+  engine::EngineOptions engine = ctx.engine;
+  engine.checkpoint.clear();
+  engine.progress = false;
+  FeasibleNodes out;
+  const core::FeasibilityOracle oracle = [&](const std::vector<std::size_t>& nodes) {
+    std::vector<core::Vec3> points;
+    points.reserve(nodes.size());
+    for (std::size_t n : nodes) points.push_back(grid.node(n));
+    const std::vector<PointRecord> records = evaluate_points(ctx.robot, points, ctx.options, engine);
+    std::vector<std::uint8_t> feasible(records.size());
+    for (std::size_t k = 0; k < records.size(); ++k) feasible[k] = records[k].feasible();
+    out.evaluated.insert(out.evaluated.end(), records.begin(), records.end());
+    return feasible;
+  };
+  const core::Frame frame(ctx.robot);
+  const core::Vec3 seed = (frame.centre() - grid.origin).cwiseQuotient(grid.spacing);
+  const auto index = [&](int k) { return std::clamp(static_cast<int>(std::lround(seed[k])), 0, grid.n[k] - 1); };
+  core::ColumnSearchResult search = core::column_search(grid, index(0), index(1), oracle);
+  if (!search.seed_found) return std::nullopt;
+  out.mask = std::move(search.mask);
+  return out;
+}
+
+}  // namespace
 
 core::GridSpec frame_grid(const core::Robot& robot, double spacing) {
   const core::Frame frame(robot);
@@ -31,15 +78,19 @@ Workspace compute_workspace(const StudyContext& ctx, const WorkspaceSettings& se
   const core::GridSpec grid = frame_grid(ctx.robot, settings.spacing);
   const core::Frame frame(ctx.robot);
   const core::BoxSearch search{settings.shape, frame.centre().head<2>()};
-  const std::string key = fmt::format("workspace spacing {} shape {}", settings.spacing, core::to_string(settings.shape));
+  const std::string key = fmt::format("workspace spacing {} shape {} search {}", settings.spacing,
+                                      core::to_string(settings.shape), to_string(ctx.rw_search));
   return ctx.stage<Workspace>(name, key, [&] {
     Workspace ws;
     ws.grid = grid;
-    const std::vector<PointRecord> records = ctx.evaluate(name, grid.nodes());
-    std::vector<std::uint8_t> feasible(records.size());
-    for (std::size_t i = 0; i < records.size(); ++i) feasible[i] = records[i].feasible();
-    if (const auto box = core::largest_box(grid, feasible, search)) ws.rw_max = core::to_axis_box(grid, *box);
-    ws.counts = count_statuses(records);
+    std::optional<FeasibleNodes> nodes;
+    if (ctx.rw_search == RwSearch::kColumns) nodes = column_nodes(ctx, grid);
+    ws.search = nodes ? RwSearch::kColumns : RwSearch::kExhaustive;
+    if (!nodes) nodes = every_node(ctx, grid, name);
+    if (const auto box = core::largest_box(grid, nodes->mask, search)) ws.rw_max = core::to_axis_box(grid, *box);
+    ws.counts = count_statuses(nodes->evaluated);
+    ws.solves = ws.counts.total() - ws.counts.of(PointStatus::kOutsideFrame);
+    ws.feasible_nodes = static_cast<std::size_t>(std::count(nodes->mask.begin(), nodes->mask.end(), 1));
     return ws;
   });
 }

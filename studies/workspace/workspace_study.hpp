@@ -19,7 +19,10 @@ struct WorkspaceSettings {
 
 struct Workspace {
   core::GridSpec grid;
-  StatusCounts counts;  ///< grid nodes by status
+  RwSearch search = RwSearch::kExhaustive;
+  StatusCounts counts;             ///< the evaluated nodes by status (columns: the probed ones)
+  std::size_t solves = 0;          ///< nodes evaluated inside the frame
+  std::size_t feasible_nodes = 0;  ///< of the grid (columns: in the runs found)
   std::optional<core::AxisBox> rw_max;
 };
 
@@ -29,7 +32,9 @@ core::GridSpec frame_grid(const core::Robot& robot, double spacing);
 /// @throws std::invalid_argument for spacing <= 0 or a grid beyond the memory budget.
 void validate(const StudyContext& ctx, const WorkspaceSettings& settings);
 
-/// Evaluates the frame grid and finds RW_max (a stage named `name`: checkpointed, cached).
+/// Finds the feasible nodes of the frame grid by ctx.rw_search, then RW_max (a stage named
+/// `name`: checkpointed, cached). The column search falls back to every node when the
+/// column under the frame's centre holds no feasible node.
 Workspace compute_workspace(const StudyContext& ctx, const WorkspaceSettings& settings,
                             const std::string& name = "workspace");
 

@@ -5,6 +5,7 @@ cdpr_add_test_suite(core_tests
     degm_solver_test.cpp
     conventions_test.cpp
     derivatives_test.cpp
+    column_search_test.cpp
     largest_box_test.cpp
     reference_model_test.cpp
     reference_table_test.cpp

@@ -59,6 +59,7 @@ TEST_CASE("Workspace study: a cached stage gives the same workspace, bad spacing
   const test::TempDir dir;
   studies::StudyContext ctx = test::study_context("cdpr4", core::Joint::kSR, dir.path().string());
   ctx.stages = std::make_shared<engine::StageCache>(dir.file("stages.json"), false);
+  ctx.rw_search = studies::RwSearch::kExhaustive;
   engine::EngineReport report;
   ctx.engine.report = &report;
   const studies::Workspace first = studies::compute_workspace(ctx, {0.5});
@@ -75,4 +76,31 @@ TEST_CASE("Workspace study: a cached stage gives the same workspace, bad spacing
   CHECK(first.counts.total() == first.grid.size());
   CHECK_THROWS_WITH(studies::validate(ctx, {0.0}), Contains("--spacing = 0 m must be > 0"));
   CHECK_THROWS_WITH(studies::validate(ctx, {1e-4}), Contains("workspace grid at 0.0001 m spacing has"));
+}
+
+TEST_CASE("RW_max: the column search finds the exhaustive search's box on random robots", "[studies][workspace]") {
+  const test::TempDir dir;
+  for (std::uint64_t seed = 0; seed < 8; ++seed) {
+    const auto u = [&](int draw) { return core::keyed_uniform(seed, 7, static_cast<std::uint64_t>(draw)); };
+    studies::StudyContext ctx = test::study_context(seed % 2 ? "cdpr3" : "cdpr4", u(0) < 0.5 ? core::Joint::kSR : core::Joint::kDR,
+                                                    dir.path().string());
+    ctx.robot.pulley.lever_arm = 0.05 + 0.15 * u(1);
+    ctx.robot.pulley.radius = ctx.robot.pulley.lever_arm * (0.2 + 0.75 * u(2));
+    ctx.robot.platform_mass = 100 + 400 * u(3);
+    for (core::Vec3& a : ctx.robot.pulleys) a += 0.3 * core::Vec3(u(4) - 0.5, u(5) - 0.5, 0.0);
+    ctx.options.model.strict = u(6) < 0.5;
+    INFO("seed " << seed << ", " << ctx.configuration() << ", h " << ctx.robot.pulley.lever_arm << ", r_p "
+                 << ctx.robot.pulley.radius << ", strict " << ctx.options.model.strict);
+    ctx.rw_search = studies::RwSearch::kExhaustive;
+    const studies::Workspace every = studies::compute_workspace(ctx, {0.2});
+    ctx.rw_search = studies::RwSearch::kColumns;
+    const studies::Workspace columns = studies::compute_workspace(ctx, {0.2});
+    CHECK(columns.search == studies::RwSearch::kColumns);
+    REQUIRE(every.rw_max.has_value() == columns.rw_max.has_value());
+    if (!every.rw_max) continue;
+    CHECK(columns.rw_max->min == every.rw_max->min);
+    CHECK(columns.rw_max->max == every.rw_max->max);
+    CHECK(columns.solves * 2 < every.solves);
+    CHECK(every.solves == every.counts.total() - every.counts.of(studies::PointStatus::kOutsideFrame));
+  }
 }
