@@ -18,8 +18,9 @@ Eigen::MatrixXd sobol_points(std::size_t n, int dimension) {
                                 std::to_string(kMaxDimension));
   }
   Engine engine(static_cast<std::size_t>(dimension));
-  Eigen::MatrixXd points(static_cast<Eigen::Index>(n), dimension);
-  for (Eigen::Index i = 0; i < points.rows(); ++i) {
+  // Boost's engine starts after the origin; with it, the first 2^m points are a (t, m, d)-net.
+  Eigen::MatrixXd points = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(n), dimension);
+  for (Eigen::Index i = 1; i < points.rows(); ++i) {
     for (int d = 0; d < dimension; ++d) points(i, d) = std::ldexp(static_cast<double>(engine()), -32);
   }
   return points;

@@ -4,6 +4,7 @@ cdpr_add_test_suite(sensitivity_tests
     crossings_test.cpp
     golden_section_test.cpp
     line_fit_test.cpp
+    sobol_points_test.cpp
     minima_locus_test.cpp
     sweep_test.cpp
     uncertainty_band_test.cpp

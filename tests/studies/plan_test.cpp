@@ -185,3 +185,36 @@ TEST_CASE("Plan files: a plan changed since the checkpoint is refused, not mixed
   CHECK_THAT(err.str(), Contains("the plan file changed since the checkpoint"));
   CHECK(app::run_cli({"run", plan, "--out", out, "--quiet"}, log, err) == 0);  // without --resume: a new run
 }
+
+TEST_CASE("Plan files: the index rule key, its errors, and runs.csv with one line a run", "[studies][plan][index]") {
+  std::string fast = kSmallPlan;
+  fast.replace(fast.find("points = 1000"), 13, "rule = \"fast\"\ncells = 2\nsamples = 64");
+  const studies::Plan plan = studies::parse_plan(fast, "fast.toml");
+  CHECK(plan.responses.front().index.rule == studies::IndexRule::kSurrogate);
+  CHECK(plan.responses.front().index.cells == 2);
+  CHECK(plan.responses.front().index.samples == 64);
+  std::string bad = kSmallPlan;
+  bad.replace(bad.find("points = 1000"), 13, "rule = \"gauss\"");
+  CHECK_THAT(plan_error(bad), Contains("bad.toml:19:") && Contains("\"gauss\" is not one of grid, surrogate, fast"));
+  bad.replace(bad.find("rule = \"gauss\""), 14, "rule = \"surrogate\"\ncells = 5");
+  CHECK_THAT(plan_error(bad), Contains("--index-cells = 5 must be even"));
+
+  const test::TempDir dir;
+  const std::string path = dir.file("fast.toml");
+  std::ofstream(path) << fast;
+  std::ostringstream log, err;
+  const std::string out = dir.file("out");
+  REQUIRE(app::run_cli({"run", path, "--out", out, "--quiet", "--rw-spacing", "0.5"}, log, err) == 0);
+  const auto summary = nlohmann::json::parse(std::ifstream(out + "/summary.json"));
+  REQUIRE(summary["runs"].size() == 4);
+  for (const auto& run : summary["runs"]) {
+    CHECK(run["index_solves"].get<std::size_t>() <= 125);  // (2K + 1)^3 nodes
+    CHECK(run["index_solves"].get<std::size_t>() > 0);
+    CHECK(run["index_error"]["index"].get<double>() >= 0.0);
+  }
+  std::ifstream csv(out + "/runs.csv");
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(csv, line);) lines.push_back(line);
+  REQUIRE(lines.size() == 5);  // the header and four runs
+  CHECK_THAT(lines[0], Contains("index_error"));
+}
