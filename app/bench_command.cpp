@@ -10,6 +10,7 @@
 #include "core/random_points.hpp"
 #include "app/model_flags.hpp"
 #include "app/study_options.hpp"
+#include "paper/index_benchmark.hpp"
 
 namespace cdpr::app {
 
@@ -158,6 +159,52 @@ int run_bench(const BenchFlags& flags, std::ostream& out) {
   return 0;
 }
 
+// `cdpr bench index`: RW_max and the global index by today's and the fast methods.
+struct IndexBenchFlags {
+  ModelFlags model;
+  paper::BenchmarkSettings settings;
+  int threads = 0;
+  bool json = false;
+  StudyOptions options;
+};
+
+void add_index_bench(CLI::App& bench, const std::shared_ptr<IndexBenchFlags>& flags) {
+  CLI::App* cmd = bench.add_subcommand(
+      "index", "RW_max (every node vs the column search) and the global index (grid vs fast vs a converged "
+               "reference) on Table 2's tests, SR* and DR*: solves, times and their ratios, in one run");
+  flags->model.strict = true;  // the paper study's convention (docs/conventions.md)
+  flags->model.add_to(*cmd);
+  paper::BenchmarkSettings& s = flags->settings;
+  flags->options.add(*cmd, {studies::StudyOption::within("--points", "nodes of the grid index", &s.grid_points, 8),
+                            studies::StudyOption::within("--index-cells", "K of the fast rule (even)", &s.fast.cells, 2,
+                                                         studies::kMaxIndexCells),
+                            studies::StudyOption::within("--index-samples", "quasi-random points per cell of the fast rule",
+                                                         &s.fast.samples, 1, studies::kMaxIndexSamples),
+                            studies::StudyOption::within("--reference-cells", "first K of the reference (doubled until it settles)",
+                                                         &s.reference_cells, 2, studies::kMaxIndexCells / 2),
+                            studies::StudyOption::above("--tolerance", "the reference settles when it changes by less, m",
+                                                        &s.reference_tolerance, 0.0, 1.0),
+                            studies::StudyOption::above("--rw-spacing", "grid spacing of RW_max, m", &s.rw_spacing, 0.0, 5.0),
+                            studies::StudyOption::within("--robots", "how many of tests 1-8, SR*, DR*", &s.robots, 1, 10),
+                            studies::StudyOption::within("--threads", "worker threads (0: all cores)", &flags->threads, 0,
+                                                         engine::kMaxThreads)});
+  cmd->add_flag("--json", flags->json, "machine-readable output");
+}
+
+int run_index_bench(const IndexBenchFlags& flags, std::ostream& out) {
+  studies::StudyContext ctx;
+  ctx.robot = flags.model.robot_model();
+  ctx.options = flags.model.evaluation_options();
+  ctx.engine.threads = flags.threads;
+  const paper::Benchmark b = paper::run_benchmark(ctx, flags.settings);
+  if (flags.json) {
+    out << paper::benchmark_json(b).dump(2) << '\n';
+  } else {
+    paper::print_benchmark(out, b);
+  }
+  return 0;
+}
+
 }  // namespace
 
 std::function<int(std::ostream& out)> add_bench_command(CLI::App& app) {
@@ -172,7 +219,14 @@ std::function<int(std::ostream& out)> add_bench_command(CLI::App& app) {
                                studies::StudyOption::above("--min-seconds", "minimum time per measurement, s",
                                                            &flags->min_seconds, 0.0, kMaxMeasurementSeconds)});
   solver->add_flag("--json", flags->json, "machine-readable output");
-  return [flags, solver](std::ostream& out) {
+  auto index = std::make_shared<IndexBenchFlags>();
+  add_index_bench(*bench, index);
+  CLI::App* index_cmd = bench->get_subcommand("index");
+  return [flags, solver, index, index_cmd](std::ostream& out) {
+    if (*index_cmd) {
+      index->options.apply(*index_cmd);
+      return run_index_bench(*index, out);
+    }
     if (!*solver) return -1;
     flags->options.apply(*solver);
     return run_bench(*flags, out);

@@ -23,6 +23,7 @@ add_library(cdpr_paper
   conventions_report.cpp
   doe_output.cpp
   doe_study.cpp
+  index_benchmark.cpp
   optimum_output.cpp
   optimum_study.cpp
   paper_plan.cpp

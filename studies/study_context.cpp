@@ -31,7 +31,8 @@ template <typename Records, typename Evaluate>
 Records evaluate_logged(const StudyContext& ctx, const std::string& name, const char* what, Evaluate evaluate) {
   engine::EngineOptions settings = ctx.engine;
   settings.label = name;
-  settings.checkpoint = ctx.out_dir + "/.checkpoint/" + name + ".bin";
+  // A context without an output folder (a benchmark) keeps no checkpoint.
+  if (!ctx.out_dir.empty()) settings.checkpoint = ctx.out_dir + "/.checkpoint/" + name + ".bin";
   const auto start = std::chrono::steady_clock::now();
   Records records = evaluate(settings);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -39,7 +40,7 @@ Records evaluate_logged(const StudyContext& ctx, const std::string& name, const 
     fmt::print(*ctx.log, "  {} {}: {} {} in {:.2f} s, {:.0f} {}/s\n", ctx.configuration(), name, records.size(), what,
                seconds, static_cast<double>(records.size()) / seconds, what);
   }
-  std::filesystem::remove(settings.checkpoint);
+  if (!settings.checkpoint.empty()) std::filesystem::remove(settings.checkpoint);
   return records;
 }
 

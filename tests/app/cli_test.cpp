@@ -154,6 +154,30 @@ TEST_CASE("cdpr bench solver --json reports the benchmark fields", "[cli]") {
   CHECK(doc["max_pose_gap_m"].get<double>() < 2e-5);
 }
 
+TEST_CASE("cdpr bench index --json: the same boxes, fewer solves, the fields a reader needs", "[cli][index]") {
+  const cdpr::test::TempDir dir;
+  const cdpr::test::WorkingDirectory in(dir.path());
+  const Run run = run_cdpr({"bench", "index", "--points", "1000", "--rw-spacing", "0.25", "--index-cells", "2",
+                            "--index-samples", "64", "--reference-cells", "4", "--tolerance", "1e-3", "--robots", "2",
+                            "--json"});
+  INFO(run.err);
+  REQUIRE(run.code == 0);
+  const auto doc = nlohmann::json::parse(run.out);
+  REQUIRE(doc["rw_max"].size() == 8);
+  for (const auto& c : doc["rw_max"]) {
+    CHECK(c["same_box"].get<bool>());
+    CHECK(c["columns_solves"].get<double>() < c["exhaustive_solves"].get<double>());
+  }
+  REQUIRE(doc["index"].size() == 2);
+  for (const auto& c : doc["index"]) {
+    CHECK(c["fast"]["solves"].get<int>() <= 125);
+    CHECK(c["reference"]["converged"].get<bool>());
+    CHECK(std::abs(c["fast_minus_reference"].get<double>()) < 0.01);
+  }
+  CHECK(std::filesystem::is_empty(dir.path()));  // a benchmark writes nothing
+  CHECK_THAT(run_cdpr({"bench", "index", "--index-cells", "3"}).err, Contains("--index-cells = 3 must be even"));
+}
+
 TEST_CASE("cdpr study: each subcommand writes to its own default folder", "[cli]") {
   const cdpr::test::TempDir dir;
   const cdpr::test::WorkingDirectory in(dir.path());

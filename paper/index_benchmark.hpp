@@ -1,0 +1,71 @@
+#pragma once
+// What the fast methods save and what they cost in accuracy, on the paper's robots, measured
+// in one run: RW_max by the column search against every node, and the global index over
+// RW_C by the paper's grid and the fast rule against a converged reference.
+
+#include <nlohmann/json.hpp>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "studies/index/global_index.hpp"
+#include "studies/workspace/workspace_study.hpp"
+
+namespace cdpr::paper {
+
+struct BenchmarkSettings {
+  std::size_t grid_points = 250000;  ///< the paper's grid (63^3 = 250 047 nodes)
+  studies::IndexSettings fast{studies::IndexRule::kSurrogate, 0, 6, 1024};
+  int reference_cells = 12;            ///< first K of the reference; doubled until it settles
+  double reference_tolerance = 1e-5;   ///< m: the reference's last change is below this
+  double rw_spacing = 0.05;            ///< m
+  std::size_t robots = 10;             ///< the first of tests 1-8, SR*, DR* (Table 3's pulleys)
+};
+
+/// @throws std::invalid_argument naming the value and its limit.
+void validate(const BenchmarkSettings& settings);
+
+struct TimedIndex {
+  studies::GlobalIndex index;
+  double seconds = 0.0;
+};
+
+/// The surrogate rule refined (K doubled) until two successive indices differ by less than
+/// the tolerance, or K would pass kMaxIndexCells.
+struct ReferenceIndex {
+  double index = 0.0;  ///< m, at the last K
+  int cells = 0;       ///< the last K
+  double change = 0.0; ///< m, |I_K - I_{K/2}|
+  bool converged = false;
+  std::size_t set_solves = 0;  ///< at the last K
+};
+
+struct IndexCase {
+  std::string label;
+  TimedIndex grid, fast;
+  ReferenceIndex reference;
+};
+
+struct RwMaxCase {
+  std::string label;
+  studies::Workspace exhaustive, columns;
+  double exhaustive_seconds = 0.0, columns_seconds = 0.0;
+  bool same_box() const;
+};
+
+struct Benchmark {
+  BenchmarkSettings settings;
+  int threads = 0;
+  core::AxisBox rw_c;  ///< the intersection of the eight tests' RW_max (column search)
+  std::vector<RwMaxCase> rw_max;
+  std::vector<IndexCase> index;
+};
+
+/// Runs every method on ctx.robot's settings (cable, mass; ctx.stages unused: everything is
+/// measured). @throws std::invalid_argument for invalid settings.
+Benchmark run_benchmark(const studies::StudyContext& ctx, const BenchmarkSettings& settings);
+
+nlohmann::json benchmark_json(const Benchmark& benchmark);
+void print_benchmark(std::ostream& out, const Benchmark& benchmark);
+
+}  // namespace cdpr::paper
