@@ -1,5 +1,7 @@
 #include "studies/index/quadratic_cell.hpp"
 
+#include <algorithm>
+
 #include <stdexcept>
 
 namespace cdpr::studies {
@@ -68,6 +70,14 @@ std::array<double, 27> simpson_weights() {
     }
   }
   return out;
+}
+
+std::pair<double, double> interpolant_bounds(const std::array<double, 27>& values) {
+  // Lebesgue constant of the 1-D quadratic on nodes 0, 1/2, 1: 1.25 (at 1/4 and 3/4).
+  constexpr double kNegativePart = (1.25 * 1.25 * 1.25 - 1.0) / 2.0;
+  const auto [lo, hi] = std::minmax_element(values.begin(), values.end());
+  const double spread = *hi - *lo;
+  return {*lo - kNegativePart * spread, *hi + kNegativePart * spread};
 }
 
 }  // namespace cdpr::studies

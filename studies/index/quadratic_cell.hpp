@@ -27,7 +27,13 @@ std::vector<QuadraticCell> lattice_cells(const core::GridSpec& lattice, int stri
 /// the node order of QuadraticCell::nodes: sum_i basis_i f_i interpolates f.
 std::array<double, 27> quadratic_basis(const core::Vec3& u);
 
-/// The tensor Simpson weights (1/6, 4/6, 1/6 per axis), summing to 1, in the same order.
+/// The tensor Simpson weights (1/6, 4/6, 1/6 per axis), summing to 1, in the same order:
+/// they integrate the interpolant of quadratic_basis exactly.
 std::array<double, 27> simpson_weights();
+
+/// Bounds of the interpolant of `values` over the whole cell: the quadratic Lagrange basis
+/// sums to 1 and its negative part to at most (1.25^3 - 1) / 2, so the interpolant stays
+/// within min - 0.477 (max - min) and max + 0.477 (max - min).
+std::pair<double, double> interpolant_bounds(const std::array<double, 27>& values);
 
 }  // namespace cdpr::studies

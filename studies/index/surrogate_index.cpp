@@ -2,8 +2,10 @@
 // the cell's 27 nodes; its error and tensions, smooth within the cell, are interpolated;
 // feasibility and the choice of the set (MODEL.md §5-6) are applied to the interpolants at
 // quasi-random points of the cell, so that the kinks and jumps where the chosen set
-// switches fall where the model puts them, not on the nodes. The same rule on the cells of
-// twice the size (every other node) estimates its error.
+// switches fall where the model puts them, not on the nodes. A cell that one set covers
+// and keeps feasible throughout needs no points: Simpson's rule integrates its interpolant
+// exactly. The same rule on the cells of twice the size (every other node) estimates the
+// error.
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
@@ -159,6 +161,8 @@ class SurrogateIntegrator {
     int set = -1;
     std::array<double, 27> error{};
     std::array<std::array<double, 27>, 3> tension{};
+    bool candidate_everywhere = false;  ///< a candidate at every point of the cell
+    bool feasible_everywhere = false;   ///< its interpolated tensions pass the limits throughout
   };
 
   CellSums cell(const QuadraticCell& cell) const {
@@ -175,9 +179,73 @@ class SurrogateIntegrator {
         v.error[i] = r.error;
         for (int k = 0; k < 3; ++k) v.tension[k][i] = r.checked_tensions[k];
       }
+      v.candidate_everywhere = candidate_everywhere(sets_.sets()[static_cast<std::size_t>(s)], box);
+      v.feasible_everywhere = feasible_everywhere(v);
       values.push_back(v);
     }
-    return sampled(values, box);
+    const bool inside = inside_frame(box);
+    if (inside) {
+      if (const SetValues* everywhere = chosen_everywhere(values)) return exact(*everywhere, box);
+    }
+    return sampled(values, box, inside);
+  }
+
+  // The set every point of the cell chooses, when the bounds prove it: every set of the cell
+  // is a candidate and feasible throughout, and one has the smaller error throughout.
+  static const SetValues* chosen_everywhere(const std::vector<SetValues>& values) {
+    for (const SetValues& v : values) {
+      if (!v.candidate_everywhere || !v.feasible_everywhere) return nullptr;
+    }
+    for (const SetValues& v : values) {
+      bool smallest = true;
+      for (const SetValues& other : values) {
+        if (&other == &v) continue;
+        std::array<double, 27> difference;
+        for (std::size_t i = 0; i < 27; ++i) difference[i] = v.error[i] - other.error[i];
+        smallest = smallest && interpolant_bounds(difference).second < 0.0;
+      }
+      if (smallest) return &v;
+    }
+    return nullptr;
+  }
+
+  // The cell lies in the frame when its corners do (the frame is a convex prism).
+  bool inside_frame(const core::AxisBox& box) const {
+    for (int corner = 0; corner < 8; ++corner) {
+      const core::Vec3 p((corner & 1) ? box.max.x() : box.min.x(), (corner & 2) ? box.max.y() : box.min.y(),
+                         (corner & 4) ? box.max.z() : box.min.z());
+      if (!frame_.contains(p)) return false;
+    }
+    return true;
+  }
+
+  // The set is a candidate at the cell's four top-view corners: its triangle, convex, holds
+  // the whole cell.
+  bool candidate_everywhere(const core::CableSet& set, const core::AxisBox& box) const {
+    for (int corner = 0; corner < 4; ++corner) {
+      const core::Vec3 p((corner & 1) ? box.max.x() : box.min.x(), (corner & 2) ? box.max.y() : box.min.y(), box.min.z());
+      bool found = false;
+      core::for_each_candidate_set(robot_, p, [&](const core::CableSet& s) { found |= s == set; });
+      if (!found) return false;
+    }
+    return true;
+  }
+
+  // The interpolated tensions, bounded over the whole cell, pass the limits everywhere.
+  bool feasible_everywhere(const SetValues& v) const {
+    for (int k = 0; k < 3; ++k) {
+      const auto [lo, hi] = interpolant_bounds(v.tension[k]);
+      if (hi > robot_.cable.max_tension) return false;
+      if (options_.model.strict && !(lo > 0.0)) return false;
+    }
+    return true;
+  }
+
+  // One set chosen everywhere: the Simpson rule integrates its interpolant exactly.
+  CellSums exact(const SetValues& v, const core::AxisBox& box) const {
+    double error = 0.0;
+    for (std::size_t i = 0; i < 27; ++i) error += simpson_[i] * v.error[i];
+    return {error * box.volume(), box.volume()};
   }
 
   // Where a set the cell may use was not solved at one of its nodes (or a node lies outside
@@ -195,23 +263,34 @@ class SurrogateIntegrator {
     return s;
   }
 
-  CellSums sampled(const std::vector<SetValues>& values, const core::AxisBox& box) const {
+  CellSums sampled(const std::vector<SetValues>& values, const core::AxisBox& box, bool inside) const {
+    // When every set is a candidate throughout, the candidates at a point are the cell's sets.
+    const bool same_candidates =
+        std::all_of(values.begin(), values.end(), [](const SetValues& v) { return v.candidate_everywhere; });
     double error_sum = 0.0, feasible_count = 0.0;
     const core::Vec3 size = box.max - box.min;
     for (std::size_t j = 0; j < unit_.size(); ++j) {
       const core::Vec3 p = box.min + size.cwiseProduct(unit_[j]);
-      if (!frame_.contains(p)) continue;
+      if (!inside && !frame_.contains(p)) continue;
       const std::array<double, 27>& b = basis_[j];
       double best = std::numeric_limits<double>::infinity();
-      core::for_each_candidate_set(robot_, p, [&](const core::CableSet& set) {
-        const int s = sets_.of(set);
-        const auto v = std::find_if(values.begin(), values.end(), [&](const SetValues& x) { return x.set == s; });
-        if (v == values.end()) return;  // a candidate only within the edge tolerance of the cell
-        core::Vec3 t;
-        for (int k = 0; k < 3; ++k) t[k] = dot(b, v->tension[k]);
-        if (!feasible(t)) return;
-        best = std::min(best, dot(b, v->error));
-      });
+      const auto offer = [&](const SetValues& v) {
+        if (!v.feasible_everywhere) {
+          core::Vec3 t;
+          for (int k = 0; k < 3; ++k) t[k] = dot(b, v.tension[k]);
+          if (!feasible(t)) return;
+        }
+        best = std::min(best, dot(b, v.error));
+      };
+      if (same_candidates) {
+        for (const SetValues& v : values) offer(v);
+      } else {
+        core::for_each_candidate_set(robot_, p, [&](const core::CableSet& set) {
+          const int s = sets_.of(set);
+          const auto v = std::find_if(values.begin(), values.end(), [&](const SetValues& x) { return x.set == s; });
+          if (v != values.end()) offer(*v);  // else a candidate only within the edge tolerance of the cell
+        });
+      }
       if (std::isinf(best)) continue;
       error_sum += best;
       feasible_count += 1.0;
@@ -219,6 +298,7 @@ class SurrogateIntegrator {
     const double weight = box.volume() / static_cast<double>(unit_.size());
     return {error_sum * weight, feasible_count * weight};
   }
+
 
   // The tension limits of evaluate_set, on interpolated tensions.
   bool feasible(const core::Vec3& t) const {
