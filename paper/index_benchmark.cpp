@@ -47,7 +47,7 @@ std::vector<Named> paper_robots(const core::Robot& base) {
                                                                          experiment.configure(plan, run)};
   }
   for (core::Joint joint : {core::Joint::kSR, core::Joint::kDR}) {
-    out.push_back({core::to_string(joint) + "* (Table 3)", paper_cdpr4(base, table().optimal_pulley(joint))});
+    out.push_back({joint == core::Joint::kSR ? "SR* (Table 3)" : "DR* (Table 3)", paper_cdpr4(base, table().optimal_pulley(joint))});
   }
   return out;
 }
