@@ -30,6 +30,7 @@ struct RunFlags {
   std::string rw_search = "columns";
   double max_memory_gib = engine::kDefaultMemoryBudget / (1024.0 * 1024 * 1024);
   std::size_t points = 0;   ///< 0: as the plan says
+  std::string index_rule;   ///< empty: as the plan says
   double rw_spacing = 0.0;  ///< 0: as the plan says
   StudyOptions options;
 };
@@ -80,6 +81,12 @@ int run_plan_command(RunFlags& flags, const CLI::App& command, std::ostream& out
   if (flags.points > 0) {
     for (studies::PlanResponse& r : plan.responses) r.index.points = flags.points;
   }
+  if (!flags.index_rule.empty()) {
+    const studies::IndexRule rule = studies::parse_index_rule(flags.index_rule);
+    for (studies::PlanResponse& r : plan.responses) {
+      if (r.kind == studies::ResponseKind::kGlobalIndex) r.index.rule = rule;
+    }
+  }
   if (flags.rw_spacing > 0.0) plan.rw_spacing = flags.rw_spacing;
   if (flags.out.empty()) flags.out = "out/" + plan.name;
   const studies::StudyContext ctx = run_context(flags, plan, out);
@@ -103,6 +110,8 @@ std::function<int(std::ostream& out)> add_run_command(CLI::App& app) {
   cmd->add_flag("--resume", flags->resume, "go on from the checkpoint an interrupted run left in --out");
   cmd->add_flag("--quiet", flags->quiet, "no progress on stderr");
   add_rw_search_option(*cmd, &flags->rw_search);
+  cmd->add_option("--index-rule", flags->index_rule,
+                  "override every global index's rule: grid, surrogate or fast (= surrogate)");
   flags->options.add(*cmd, {studies::StudyOption::within("--threads", "worker threads (0: all cores)", &flags->threads, 0,
                                                          engine::kMaxThreads),
                             studies::StudyOption::above("--max-memory", "largest point set a run may hold, GiB",

@@ -217,4 +217,15 @@ TEST_CASE("Plan files: the index rule key, its errors, and runs.csv with one lin
   for (std::string line; std::getline(csv, line);) lines.push_back(line);
   REQUIRE(lines.size() == 5);  // the header and four runs
   CHECK_THAT(lines[0], Contains("index_error"));
+
+  // --index-rule overrides the plan's; a bad one is refused before any run.
+  const std::string grid_out = dir.file("grid");
+  REQUIRE(app::run_cli({"run", path, "--out", grid_out, "--quiet", "--rw-spacing", "0.5", "--index-rule", "grid",
+                        "--points", "27"}, log, err) == 0);
+  const auto grid = nlohmann::json::parse(std::ifstream(grid_out + "/summary.json"));
+  CHECK(grid["runs"][0]["index_solves"].get<std::size_t>() == 27);
+  std::ostringstream bad_err;
+  CHECK(app::run_cli({"run", path, "--out", dir.file("bad"), "--index-rule", "gaus"}, log, bad_err) != 0);
+  CHECK_THAT(bad_err.str(), Contains("\"gaus\" is not one of grid, surrogate, fast"));
+  CHECK_FALSE(std::filesystem::exists(dir.file("bad") + "/summary.json"));
 }
