@@ -1,16 +1,21 @@
 # Sensitivity analysis: sweeps of response functions, loci of minima, line fits, constrained
-# optima, uncertainty bands and curve crossings, quasi-random points. Knows nothing about robots; depends only on
-# Eigen, TBB, Boost.Random and the standard library.
+# optima, uncertainty bands and curve crossings; input distributions, Monte Carlo, Latin
+# hypercube and Sobol' points, Sobol' indices with bootstrap intervals, Morris screening. Knows nothing about robots; depends only on
+# Eigen, TBB, Boost.Math, Boost.Random and the standard library.
 add_library(cdpr_sensitivity
   constrained_optimum.cpp
   crossings.cpp
   detail/checks.cpp
+  distribution.cpp
   golden_section.cpp
   line_fit.cpp
   minima_locus.cpp
+  morris.cpp
+  sobol_indices.cpp
   sobol_points.cpp
   sweep.cpp
   uncertainty_band.cpp
+  unit_designs.cpp
 )
 add_library(cdpr::sensitivity ALIAS cdpr_sensitivity)
 target_include_directories(cdpr_sensitivity PUBLIC ${PROJECT_SOURCE_DIR})
