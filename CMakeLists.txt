@@ -18,6 +18,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Boost 1.74 REQUIRED)          # Boost.Math: distributions (ANOVA, Lenth); Boost.Random: Sobol points
 find_package(tomlplusplus 3 REQUIRED)     # plan files
+find_package(muparser REQUIRED)           # expression responses of plan files
 
 add_library(cdpr_warnings INTERFACE)
 # -Werror=switch: a new enumerator (a joint, a status) must be handled by every switch.

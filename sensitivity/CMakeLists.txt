@@ -11,6 +11,7 @@ add_library(cdpr_sensitivity
   line_fit.cpp
   minima_locus.cpp
   morris.cpp
+  sample_statistics.cpp
   sobol_indices.cpp
   sobol_points.cpp
   sweep.cpp

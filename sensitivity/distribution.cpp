@@ -117,10 +117,10 @@ void validate(const Distribution& d) {
 }
 
 double Distribution::quantile(double u) const {
-  if (!(u >= 0.0 && u < 1.0)) throw std::invalid_argument("distribution quantile: u = " + format(u) + " must be in [0, 1)");
-  // Unbounded distributions: u = 0 (the first Sobol' point) moves to the middle of its
-  // stratum's first cell rather than to -infinity.
-  const double v = u > 0.0 ? u : 0.5 * std::ldexp(1.0, -32);
+  if (!(u >= 0.0 && u <= 1.0)) throw std::invalid_argument("distribution quantile: u = " + format(u) + " must be in [0, 1]");
+  // Unbounded distributions: u = 0 (the first Sobol' point) and u = 1 (a Morris level) move
+  // in by 2^-33 rather than to infinity.
+  const double v = std::clamp(u, std::ldexp(1.0, -33), 1.0 - std::ldexp(1.0, -33));
   switch (type) {
     case DistributionType::kUniform: return low + (high - low) * u;
     case DistributionType::kNormal: return boost::math::quantile(boost::math::normal(mean, sd), v);

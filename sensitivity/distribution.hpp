@@ -25,7 +25,8 @@ struct Distribution {
   static Distribution truncated_normal(double mean, double sd, double low, double high);
   static Distribution lognormal(double mu, double sigma);
 
-  /// The value of quantile u (0 < u < 1; u = 0 gives low for the bounded ones).
+  /// The value of quantile u in [0, 1] (the bounds for the bounded ones; the unbounded ones
+  /// take u within 2^-33 of 0 and 1).
   double quantile(double u) const;
   /// Mean and standard deviation of the distribution itself (after truncation).
   double distribution_mean() const;

@@ -20,6 +20,7 @@ add_library(cdpr_studies
   output/records_csv.cpp
   path/path_output.cpp
   path/path_study.cpp
+  plan/expression.cpp
   plan/parameters.cpp
   plan/plan.cpp
   plan/plan_analysis.cpp
@@ -29,6 +30,8 @@ add_library(cdpr_studies
   plan/plan_report.cpp
   plan/plan_responses.cpp
   plan/plan_run.cpp
+  plan/sampling_output.cpp
+  plan/sampling_run.cpp
   plane/plane_output.cpp
   plane/plane_study.cpp
   study.cpp
@@ -46,7 +49,7 @@ add_library(cdpr::studies ALIAS cdpr_studies)
 target_include_directories(cdpr_studies PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(cdpr_studies
   PUBLIC cdpr::core cdpr::engine cdpr::doe cdpr::sensitivity nlohmann_json::nlohmann_json
-  PRIVATE fmt::fmt tomlplusplus::tomlplusplus cdpr_warnings)
+  PRIVATE fmt::fmt tomlplusplus::tomlplusplus muparser::muparser cdpr_warnings)
 
 # A user-defined plan in a few lines of C++ (shown in the README).
 add_executable(doe_example examples/doe_example.cpp)

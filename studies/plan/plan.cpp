@@ -9,6 +9,9 @@ std::string to_string(DesignType type) {
     case DesignType::kFull: return "full";
     case DesignType::kFractional: return "fractional";
     case DesignType::kPlackettBurman: return "plackett_burman";
+    case DesignType::kSobol: return "sobol";
+    case DesignType::kMorris: return "morris";
+    case DesignType::kLatinHypercube: return "lhs";
   }
   throw std::logic_error("unknown design type");
 }
@@ -22,6 +25,7 @@ std::string to_string(ResponseKind kind) {
     case ResponseKind::kErrorsAt: return "errors_at";
     case ResponseKind::kMeanErrorAt: return "mean_error_at";
     case ResponseKind::kPathReach: return "path_reach";
+    case ResponseKind::kExpression: return "expression";
   }
   throw std::logic_error("unknown response kind");
 }
@@ -31,6 +35,16 @@ std::vector<std::string> PlanResponse::value_names() const {
   std::vector<std::string> names;
   for (std::size_t i = 0; i < at.size(); ++i) names.push_back(name + "[" + std::to_string(i + 1) + "]");
   return names;
+}
+
+bool Plan::needs_robot() const {
+  for (const PlanFactor& f : factors) {
+    if (!f.free()) return true;
+  }
+  for (const PlanResponse& r : responses) {
+    if (r.kind != ResponseKind::kExpression) return true;
+  }
+  return false;
 }
 
 bool Plan::needs_rw_c() const {

@@ -11,18 +11,22 @@
 #include "core/largest_box.hpp"
 #include "core/point_evaluation.hpp"
 #include "core/workspace.hpp"
+#include "sensitivity/distribution.hpp"
 #include "studies/index/index_settings.hpp"
 
 namespace cdpr::studies {
 
-/// One factor: a named parameter of the robot or model and its levels (numbers, or labels
-/// for a categorical parameter such as pulley.joint).
+/// One factor: a named parameter of the robot or model (or, without one, a free variable of
+/// the expressions) and its levels (numbers, or labels for a categorical parameter such as
+/// pulley.joint) or, in a sampling design, its distribution.
 struct PlanFactor {
   std::string name;       ///< as the effects label it ("J", "h", ...)
-  std::string parameter;  ///< e.g. "pulley.lever_arm", "cable.young_modulus[2]" (see parameters.hpp)
+  std::string parameter;  ///< e.g. "pulley.lever_arm", "cable.young_modulus[2]" (see parameters.hpp); "" = free
   std::vector<double> levels;       ///< numeric levels, or empty
   std::vector<std::string> labels;  ///< categorical levels, or empty
+  std::optional<sensitivity::Distribution> distribution;  ///< sampling designs
   bool categorical() const { return !labels.empty(); }
+  bool free() const { return parameter.empty(); }
   std::size_t level_count() const { return categorical() ? labels.size() : levels.size(); }
 };
 
@@ -30,10 +34,16 @@ enum class DesignType {
   kFull,            ///< every level combination (two-level or mixed-level)
   kFractional,      ///< a regular 2^(k-p) fraction from generators or a resolution
   kPlackettBurman,  ///< a Plackett-Burman screening design (12, 20 or 24 runs)
+  kSobol,           ///< the Saltelli design for Sobol' indices: samples (d + 2) runs
+  kMorris,          ///< Morris trajectories: samples (d + 1) runs
+  kLatinHypercube,  ///< a Latin hypercube of `samples` runs: the responses' distributions
 };
 
-/// "full", "fractional", "plackett_burman".
+/// "full", "fractional", "plackett_burman", "sobol", "morris", "lhs".
 std::string to_string(DesignType type);
+
+/// Largest `samples` of a sampling design (a Sobol' design of d factors runs (d + 2) times it).
+constexpr std::size_t kMaxPlanSamples = 1 << 20;
 
 struct PlanDesign {
   DesignType type = DesignType::kFull;
@@ -41,7 +51,14 @@ struct PlanDesign {
   std::optional<int> resolution;        ///< fractional: the minimum aberration plan of this resolution
   int replicates = 1;
   int center_points = 0;   ///< runs at the centre of numeric two-level factors
-  std::uint64_t seed = 1;  ///< of the run order
+  std::uint64_t seed = 1;  ///< of the run order; of the points of morris and lhs, and of the bootstrap
+  std::size_t samples = 0;      ///< sobol: N; morris: trajectories; lhs: runs
+  int levels = 4;               ///< morris: grid levels (even)
+  std::size_t bootstrap = 1000;  ///< sobol: resamples of the intervals
+  /// Sampling designs draw factor values from distributions (no levels, no effects).
+  bool sampling() const {
+    return type == DesignType::kSobol || type == DesignType::kMorris || type == DesignType::kLatinHypercube;
+  }
 };
 
 enum class ResponseKind {
@@ -52,9 +69,10 @@ enum class ResponseKind {
   kErrorsAt,     ///< the error at each of a list of poses (one response per pose)
   kMeanErrorAt,  ///< the mean error over a list of poses
   kPathReach,    ///< the reached length of a straight path, m
+  kExpression,   ///< a formula of the factors and the other responses (muParser)
 };
 
-/// "global_index", "rw_max_volume", "max_error", "r_v", "errors_at", "mean_error_at", "path_reach".
+/// "global_index", ..., "path_reach", "expression".
 std::string to_string(ResponseKind kind);
 
 struct PlanResponse {
@@ -69,6 +87,7 @@ struct PlanResponse {
   std::vector<core::Vec3> at;           ///< errors_at, mean_error_at
   core::Vec3 from = core::Vec3::Zero(), to = core::Vec3::Zero();  ///< path_reach
   double spacing = 0.01;                ///< path_reach, m
+  std::string expression;               ///< expression: muParser syntax over factor and value names
   /// The names of its values: `name`, or name[1], name[2], ... for errors_at.
   std::vector<std::string> value_names() const;
 };
@@ -83,7 +102,7 @@ struct FixedParameter {
 struct Plan {
   std::string name;
   std::string source;  ///< the file it was read from, for messages ("" when built in C++)
-  std::string robot;   ///< "cdpr3", "cdpr4" or a robot file (relative to the plan file's folder)
+  std::string robot;   ///< "cdpr3", "cdpr4" or a robot file (relative to the plan file's folder); "" when none is needed
   core::EvaluationOptions options;
   double rw_spacing = 0.05;  ///< grid of every RW_max search, m
   core::BoxShape rw_shape = core::BoxShape::kFree;
@@ -93,6 +112,8 @@ struct Plan {
   std::vector<PlanResponse> responses;
   /// True when a response needs RW_C (every run's RW_max first).
   bool needs_rw_c() const;
+  /// True when some factor is a parameter or some response measures a robot.
+  bool needs_robot() const;
 };
 
 }  // namespace cdpr::studies

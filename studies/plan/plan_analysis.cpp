@@ -12,7 +12,7 @@ namespace {
 
 // Runs x replicates of the factorial (non-centre) runs, rows in the design's order.
 Eigen::MatrixXd factorial_values(const PlanResult& r, std::size_t value) {
-  Eigen::MatrixXd y(static_cast<Eigen::Index>(r.design.rows.run_count()), r.plan.design.replicates);
+  Eigen::MatrixXd y(static_cast<Eigen::Index>(r.design->rows.run_count()), r.plan.design.replicates);
   for (const PlanRun& run : r.runs) {
     if (!run.centre) y(static_cast<Eigen::Index>(run.row), run.replicate) = run.values[value];
   }
@@ -31,11 +31,11 @@ std::string missing_value(const PlanResult& r, std::size_t value) {
 
 // Main effects of a screening design as an effect table (one per factor).
 doe::EffectTable screening_effects(const PlanResult& r, const Eigen::VectorXd& y) {
-  const Eigen::VectorXd main = doe::main_effects(r.design.rows, y);
+  const Eigen::VectorXd main = doe::main_effects(r.design->rows, y);
   doe::EffectTable table;
   table.grand_mean = y.mean();
-  for (std::size_t f = 0; f < r.design.factors.size(); ++f) {
-    table.effects.push_back({r.design.factors[f].name(), doe::EffectMask{1} << f, main[static_cast<Eigen::Index>(f)]});
+  for (std::size_t f = 0; f < r.design->factors.size(); ++f) {
+    table.effects.push_back({r.design->factors[f].name(), doe::EffectMask{1} << f, main[static_cast<Eigen::Index>(f)]});
   }
   return table;
 }
@@ -51,11 +51,11 @@ ValueAnalysis analyse_value(const PlanResult& r, std::size_t value) {
   if (!a.not_analysed.empty()) return a;
   const Eigen::MatrixXd y = factorial_values(r, value);
   const Eigen::VectorXd means = y.rowwise().mean();
-  if (r.design.two_level) a.effects = doe::yates_effects(*r.design.two_level, means);
-  if (r.design.screening) a.effects = screening_effects(r, means);
+  if (r.design->two_level) a.effects = doe::yates_effects(*r.design->two_level, means);
+  if (r.design->screening) a.effects = screening_effects(r, means);
   if (a.effects && a.effects->effects.size() >= 2) a.lenth = doe::lenth_analysis(a.effects->values());
-  const bool multi_level = !r.design.two_level && !r.design.screening;
-  if (complete_factorial(r) && (multi_level || r.plan.design.replicates > 1)) a.anova = doe::factorial_anova(r.design.rows, y);
+  const bool multi_level = !r.design->two_level && !r.design->screening;
+  if (complete_factorial(r) && (multi_level || r.plan.design.replicates > 1)) a.anova = doe::factorial_anova(r.design->rows, y);
   if (r.plan.design.center_points > 0) {
     double centre = 0.0;
     std::size_t n = 0;

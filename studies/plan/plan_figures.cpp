@@ -69,7 +69,7 @@ std::vector<double> level_means(const PlanResult& r, std::size_t value, std::siz
   std::vector<double> sum(levels, 0.0), count(levels, 0.0);
   for (const PlanRun& run : r.runs) {
     if (run.centre) continue;
-    const std::size_t level = r.design.rows.level_index(run.row, f);
+    const std::size_t level = r.design->rows.level_index(run.row, f);
     sum[level] += run.values[value], count[level] += 1;
   }
   for (std::size_t l = 0; l < levels; ++l) sum[l] /= count[l];
@@ -111,7 +111,7 @@ void interactions(const std::string& dir, const PlanResult& r, std::size_t value
       std::map<std::pair<std::size_t, std::size_t>, std::pair<double, double>> cell;  // (level i, level j) -> sum, n
       for (const PlanRun& run : r.runs) {
         if (run.centre) continue;
-        auto& c = cell[{r.design.rows.level_index(run.row, i), r.design.rows.level_index(run.row, j)}];
+        auto& c = cell[{r.design->rows.level_index(run.row, i), r.design->rows.level_index(run.row, j)}];
         c.first += run.values[value], c.second += 1;
       }
       std::string lines;

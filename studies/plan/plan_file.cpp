@@ -136,13 +136,16 @@ void read_rw_max(const Section& s, Plan* plan) {
 }
 
 void read_design(const Section& s, PlanDesign* d) {
-  reject_unknown(s.source(), s.table(), "design", {"type", "generators", "resolution", "replicates", "center_points", "seed"});
+  reject_unknown(s.source(), s.table(), "design",
+                 {"type", "generators", "resolution", "replicates", "center_points", "seed", "samples", "levels", "bootstrap"});
   const std::string type = s.text("type");
-  const std::vector<std::string> types = {"full", "fractional", "plackett_burman"};
-  if (type == "full") d->type = DesignType::kFull;
-  else if (type == "fractional") d->type = DesignType::kFractional;
-  else if (type == "plackett_burman") d->type = DesignType::kPlackettBurman;
-  else fail(s.source(), s.require("type"), s.key("type"), fmt::format("\"{}\" is not a design{} (allowed: {})", type, did_you_mean(type, types), fmt::join(types, ", ")));
+  const std::vector<std::string> types = {"full", "fractional", "plackett_burman", "sobol", "morris", "lhs"};
+  bool known = false;
+  for (DesignType t : {DesignType::kFull, DesignType::kFractional, DesignType::kPlackettBurman, DesignType::kSobol,
+                       DesignType::kMorris, DesignType::kLatinHypercube}) {
+    if (type == to_string(t)) d->type = t, known = true;
+  }
+  if (!known) fail(s.source(), s.require("type"), s.key("type"), fmt::format("\"{}\" is not a design{} (allowed: {})", type, did_you_mean(type, types), fmt::join(types, ", ")));
   if (const toml::node* g = s.find("generators")) {
     const toml::array* a = g->as_array();
     if (!a) fail(s.source(), *g, s.key("generators"), "must be an array of strings such as [\"D=ABC\"]");
@@ -161,13 +164,73 @@ void read_design(const Section& s, PlanDesign* d) {
   d->replicates = static_cast<int>(s.integer_or("replicates", 1, 1));
   d->center_points = static_cast<int>(s.integer_or("center_points", 0, 0));
   d->seed = static_cast<std::uint64_t>(s.integer_or("seed", 1, 0));
+  if (d->sampling()) {
+    d->samples = static_cast<std::size_t>(s.integer_or("samples", 0, d->type == DesignType::kMorris ? 2 : 2));
+    if (d->samples == 0) fail(s.source(), s.table(), "design.samples", "missing (required for type = \"" + type + "\")");
+    if (d->samples > kMaxPlanSamples) {
+      fail(s.source(), s.require("samples"), "design.samples", fmt::format("{} is more than {}", d->samples, kMaxPlanSamples));
+    }
+    d->levels = static_cast<int>(s.integer_or("levels", d->levels, 2));
+    if (d->levels % 2 != 0) fail(s.source(), s.require("levels"), "design.levels", "must be even (Morris grid)");
+    d->bootstrap = static_cast<std::size_t>(s.integer_or("bootstrap", static_cast<std::int64_t>(d->bootstrap), 10));
+    if (d->replicates != 1 || d->center_points != 0) {
+      fail(s.source(), s.table(), "design", "replicates and center_points apply to factorial designs only");
+    }
+  } else {
+    for (const char* key : {"samples", "levels", "bootstrap"}) {
+      if (s.find(key)) fail(s.source(), s.require(key), s.key(key), "applies to type = \"sobol\", \"morris\" or \"lhs\" only");
+    }
+  }
+}
+
+sensitivity::Distribution read_distribution(const Section& s) {
+  const toml::node& node = s.require("distribution");
+  const toml::table* t = node.as_table();
+  if (!t) fail(s.source(), node, s.key("distribution"), "must be a table such as { type = \"uniform\", low = 0, high = 1 }");
+  const Section d(s.source(), *t, s.key("distribution"));
+  sensitivity::DistributionType type{};
+  try {
+    type = sensitivity::parse_distribution_type(d.text("type"));
+  } catch (const std::invalid_argument& e) {
+    fail(s.source(), d.require("type"), d.key("type"), e.what());
+  }
+  sensitivity::Distribution out;
+  switch (type) {
+    case sensitivity::DistributionType::kUniform:
+      reject_unknown(s.source(), *t, d.name(), {"type", "low", "high"});
+      out = sensitivity::Distribution::uniform(d.number("low"), d.number("high"));
+      break;
+    case sensitivity::DistributionType::kNormal:
+      reject_unknown(s.source(), *t, d.name(), {"type", "mean", "sd"});
+      out = sensitivity::Distribution::normal(d.number("mean"), d.number("sd"));
+      break;
+    case sensitivity::DistributionType::kTruncatedNormal:
+      reject_unknown(s.source(), *t, d.name(), {"type", "mean", "sd", "low", "high"});
+      out = sensitivity::Distribution::truncated_normal(d.number("mean"), d.number("sd"), d.number("low"), d.number("high"));
+      break;
+    case sensitivity::DistributionType::kLogNormal:
+      reject_unknown(s.source(), *t, d.name(), {"type", "mu", "sigma"});
+      out = sensitivity::Distribution::lognormal(d.number("mu"), d.number("sigma"));
+      break;
+  }
+  try {
+    sensitivity::validate(out);
+  } catch (const std::invalid_argument& e) {
+    fail(s.source(), node, s.key("distribution"), e.what());
+  }
+  return out;
 }
 
 PlanFactor read_factor(const Section& s) {
-  reject_unknown(s.source(), s.table(), s.name(), {"name", "parameter", "levels"});
+  reject_unknown(s.source(), s.table(), s.name(), {"name", "parameter", "levels", "distribution"});
   PlanFactor f;
   f.name = s.text("name");
-  f.parameter = s.text("parameter");
+  if (s.find("parameter")) f.parameter = s.text("parameter");
+  if (s.find("distribution")) {
+    if (s.find("levels")) fail(s.source(), s.require("levels"), s.key("levels"), "give levels or a distribution, not both");
+    f.distribution = read_distribution(s);
+    return f;
+  }
   const toml::node& levels = s.require("levels");
   const toml::array* a = levels.as_array();
   if (!a || a->size() < 2) fail(s.source(), levels, s.key("levels"), "must be an array of at least 2 levels");
@@ -183,7 +246,8 @@ ResponseKind response_kind(const Section& s) {
   const std::string kind = s.text("kind");
   std::vector<std::string> kinds;
   for (ResponseKind k : {ResponseKind::kGlobalIndex, ResponseKind::kRwMaxVolume, ResponseKind::kMaxError, ResponseKind::kRV,
-                         ResponseKind::kErrorsAt, ResponseKind::kMeanErrorAt, ResponseKind::kPathReach}) {
+                         ResponseKind::kErrorsAt, ResponseKind::kMeanErrorAt, ResponseKind::kPathReach,
+                         ResponseKind::kExpression}) {
     if (kind == to_string(k)) return k;
     kinds.push_back(to_string(k));
   }
@@ -229,6 +293,7 @@ std::vector<std::string> response_keys(ResponseKind kind) {
     case ResponseKind::kErrorsAt:
     case ResponseKind::kMeanErrorAt: return {"name", "kind", "points"};
     case ResponseKind::kPathReach: return {"name", "kind", "from", "to", "spacing"};
+    case ResponseKind::kExpression: return {"name", "kind", "expression"};
   }
   return {};
 }
@@ -267,6 +332,7 @@ PlanResponse read_response(const Section& s) {
       r.spacing = s.number_or("spacing", r.spacing);
       if (!(r.spacing > 0.0)) fail(s.source(), s.require("spacing"), s.key("spacing"), "must be > 0 (m)");
       break;
+    case ResponseKind::kExpression: r.expression = s.text("expression"); break;
   }
   return r;
 }
@@ -283,6 +349,23 @@ auto read_array(const std::string& source, const toml::table& doc, const std::st
     out.push_back(read(Section(source, *a->get(i)->as_table(), fmt::format("{}[{}]", key, i + 1))));
   }
   return out;
+}
+
+// Factorial designs take levels, sampling designs distributions; free factors feed expressions only.
+void check_factor_kinds(const Section& top, const Plan& plan) {
+  const toml::array& factors = *top.table().get("factor")->as_array();
+  for (std::size_t i = 0; i < plan.factors.size(); ++i) {
+    const PlanFactor& f = plan.factors[i];
+    const std::string key = fmt::format("factor[{}]", i + 1);
+    if (plan.design.sampling() && !f.distribution) {
+      fail(top.source(), *factors.get(i), key, fmt::format("a {} design needs a distribution for factor \"{}\"",
+                                                           to_string(plan.design.type), f.name));
+    }
+    if (!plan.design.sampling() && f.distribution) {
+      fail(top.source(), *factors.get(i), key, "a distribution needs type = \"sobol\", \"morris\" or \"lhs\"; give levels");
+    }
+    if (f.free() && !plan.design.sampling()) fail(top.source(), *factors.get(i), key, "parameter: missing (required)");
+  }
 }
 
 std::string robot_spec(const std::string& source, const std::string& robot) {
@@ -307,7 +390,7 @@ Plan parse_plan(const std::string& text, const std::string& source) {
   Plan plan;
   plan.source = source;
   plan.name = top.text("name");
-  plan.robot = robot_spec(source, top.text("robot"));
+  if (top.find("robot")) plan.robot = robot_spec(source, top.text("robot"));
   for (const auto& [name, read] : std::vector<std::pair<std::string, void (*)(const Section&, Plan*)>>{
            {"model", read_model}, {"rw_max", read_rw_max}}) {
     if (const toml::node* n = doc.get(name)) {
@@ -329,6 +412,10 @@ Plan parse_plan(const std::string& text, const std::string& source) {
   read_design(Section(source, *design.as_table(), "design"), &plan.design);
   plan.factors = read_array(source, doc, "factor", read_factor);
   plan.responses = read_array(source, doc, "response", read_response);
+  check_factor_kinds(top, plan);
+  if (plan.robot.empty() && plan.needs_robot()) {
+    fail(source, doc, "robot", "missing: a factor with a parameter or a response other than an expression needs a robot");
+  }
   return plan;
 }
 

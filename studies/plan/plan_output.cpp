@@ -11,6 +11,7 @@
 
 #include "studies/output/json_output.hpp"
 #include "studies/plan/plan_figures.hpp"
+#include "studies/plan/sampling_output.hpp"
 
 namespace cdpr::studies {
 
@@ -25,10 +26,10 @@ nlohmann::json level_json(const PlanFactor& f, const std::string& level) {
 nlohmann::json design_json(const PlanResult& r) {
   const Plan& p = r.plan;
   nlohmann::json d = {{"type", to_string(p.design.type)}, {"runs", r.runs.size()},
-                      {"distinct_runs", r.design.rows.run_count() + (p.design.center_points > 0 ? 1 : 0)},
+                      {"distinct_runs", r.design->rows.run_count() + (p.design.center_points > 0 ? 1 : 0)},
                       {"replicates", p.design.replicates}, {"center_points", p.design.center_points},
                       {"seed", p.design.seed}};
-  if (const auto& two = r.design.two_level) {
+  if (const auto& two = r.design->two_level) {
     nlohmann::json generators = nlohmann::json::array(), aliases = nlohmann::json::array();
     for (const doe::SignedWord& w : two->generator_words()) generators.push_back(two->effect_label(w.mask));
     for (const doe::AliasChain& chain : two->alias_chains()) aliases.push_back(two->alias_chain_label(chain));
@@ -101,12 +102,15 @@ nlohmann::json plan_summary_json(const PlanResult& r) {
   for (const PlanFactor& f : r.plan.factors) {
     nlohmann::json levels = f.categorical() ? nlohmann::json(f.labels) : nlohmann::json(f.levels);
     factors.push_back({{"name", f.name}, {"parameter", f.parameter}, {"levels", levels}});
+    if (f.distribution) factors.back()["distribution"] = f.distribution->describe();
   }
   nlohmann::json out = {{"study", "plan"}, {"name", r.plan.name}, {"source", r.plan.source}, {"robot", r.plan.robot},
-                        {"design", design_json(r)}, {"factors", factors}, {"responses", r.value_names},
+                        {"design", r.design ? design_json(r) : sampling_design_json(r)}, {"factors", factors},
+                        {"responses", r.value_names},
                         {"rw_c", box_json(r.rw_c)}, {"runs", runs_json(r)},
                         {"effect_definition", doe::kEffectDefinition}};
-  add_analyses(r, &out);
+  if (r.design) add_analyses(r, &out);
+  else add_sampling_analyses(r, &out);
   return out;
 }
 
@@ -166,8 +170,13 @@ void write_plan(const StudyContext& ctx, const PlanResult& r) {
   std::filesystem::create_directories(ctx.out_dir);
   write_runs_csv(ctx.out_dir + "/runs.csv", r);
   write_json(ctx.out_dir + "/summary.json", plan_summary_json(r));
-  write_plan_figures(ctx.out_dir, r);
-  std::ofstream(ctx.out_dir + "/report.md") << plan_report_markdown(r);
+  if (r.design) {
+    write_plan_figures(ctx.out_dir, r);
+    std::ofstream(ctx.out_dir + "/report.md") << plan_report_markdown(r);
+  } else {
+    write_sampling_figures(ctx.out_dir, r);
+    std::ofstream(ctx.out_dir + "/report.md") << sampling_report_markdown(r);
+  }
 }
 
 }  // namespace cdpr::studies

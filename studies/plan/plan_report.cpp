@@ -13,9 +13,9 @@ namespace {
 std::string design_markdown(const PlanResult& r) {
   const Plan& p = r.plan;
   std::string md = fmt::format("Design: {}, {} runs ({} distinct, {} replicate(s), {} centre point(s)), run order from seed {}.\n\n",
-                               to_string(p.design.type), r.runs.size(), r.design.rows.run_count(), p.design.replicates,
+                               to_string(p.design.type), r.runs.size(), r.design->rows.run_count(), p.design.replicates,
                                p.design.center_points, p.design.seed);
-  if (const auto& two = r.design.two_level) {
+  if (const auto& two = r.design->two_level) {
     md += fmt::format("Defining relation {}, resolution {}.", two->defining_relation_label(), two->resolution_label());
     if (two->generator_count() > 0) {
       md += " Aliases:\n\n";

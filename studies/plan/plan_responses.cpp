@@ -7,6 +7,7 @@
 
 #include "core/frame.hpp"
 #include "studies/index/global_index.hpp"
+#include "studies/plan/expression.hpp"
 #include "studies/path/path_study.hpp"
 #include "studies/volume/volume_study.hpp"
 
@@ -65,17 +66,60 @@ void measure(const StudyContext& ctx, const PlanResponse& r, const PlanDomain& d
     case ResponseKind::kErrorsAt: errors_at(ctx, r, name, false, out); break;
     case ResponseKind::kMeanErrorAt: errors_at(ctx, r, name, true, out); break;
     case ResponseKind::kPathReach: out->push_back(compute_path(ctx, {r.from, r.to, r.spacing}).summary.reached_length); break;
+    case ResponseKind::kExpression: out->push_back(kNaN); break;  // once every value before it is known
   }
   measured->errors.resize(out->size(), kNaN);  // these values carry no estimated error
+}
+
+// The variables of the expression of response `upto`: the numeric factors, then the values
+// of the responses before it.
+std::vector<std::string> expression_variables(const Plan& plan, std::size_t upto) {
+  std::vector<std::string> names;
+  for (const PlanFactor& f : plan.factors) {
+    if (!f.categorical()) names.push_back(f.name);
+  }
+  for (std::size_t r = 0; r < upto; ++r) {
+    for (const std::string& v : plan.responses[r].value_names()) names.push_back(expression_variable(v));
+  }
+  return names;
+}
+
+void evaluate_expressions(const Plan& plan, const std::vector<double>& factors, ResponseValues* v) {
+  std::size_t value = 0;
+  for (std::size_t r = 0; r < plan.responses.size(); ++r) {
+    const PlanResponse& response = plan.responses[r];
+    if (response.kind == ResponseKind::kExpression) {
+      std::vector<double> inputs;
+      for (std::size_t f = 0; f < plan.factors.size(); ++f) {
+        if (!plan.factors[f].categorical()) inputs.push_back(factors[f]);
+      }
+      inputs.insert(inputs.end(), v->values.begin(), v->values.begin() + static_cast<std::ptrdiff_t>(value));
+      v->values[value] = Expression(response.expression, expression_variables(plan, r)).evaluate(inputs);
+    }
+    value += response.value_names().size();
+  }
 }
 
 }  // namespace
 
 ResponseValues measure_responses(const StudyContext& ctx, const Plan& plan, const PlanDomain& domain,
-                                 const Workspace& workspace, const std::string& tag) {
+                                 const Workspace& workspace, const std::string& tag, const std::vector<double>& factors) {
   ResponseValues values;
   for (const PlanResponse& r : plan.responses) measure(ctx, r, domain, workspace, tag, &values);
+  evaluate_expressions(plan, factors, &values);
   return values;
+}
+
+void validate_expressions(const Plan& plan) {
+  for (std::size_t r = 0; r < plan.responses.size(); ++r) {
+    if (plan.responses[r].kind != ResponseKind::kExpression) continue;
+    try {
+      Expression(plan.responses[r].expression, expression_variables(plan, r));
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(fmt::format("{}: response \"{}\": {} (it may use the numeric factors and the "
+                                              "responses listed before it)", plan.source, plan.responses[r].name, e.what()));
+    }
+  }
 }
 
 void validate_responses(const StudyContext& ctx, const Plan& plan) {

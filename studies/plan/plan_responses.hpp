@@ -23,11 +23,17 @@ struct ResponseValues {
   std::vector<double> errors;     ///< each value's estimated error (global indices), else NaN
   std::size_t index_solves = 0;   ///< desired poses the global indices evaluated
 };
+/// `factors` holds the run's value of every factor (NaN for a categorical one), for the
+/// expressions; ctx.robot is unused when the plan needs no robot.
 ResponseValues measure_responses(const StudyContext& ctx, const Plan& plan, const PlanDomain& domain,
-                                 const Workspace& workspace, const std::string& tag);
+                                 const Workspace& workspace, const std::string& tag, const std::vector<double>& factors);
+
+/// Checks every expression: it may use the numeric factors and the values of the responses
+/// listed before it. @throws std::invalid_argument naming the response and muParser's message.
+void validate_expressions(const Plan& plan);
 
 /// @throws std::invalid_argument when a response's region, poses or path lie outside the
-///         robot's frame, or its grid exceeds the memory budget.
+///         robot's frame, or its grid exceeds the memory budget (not the expressions).
 void validate_responses(const StudyContext& ctx, const Plan& plan);
 
 }  // namespace cdpr::studies

@@ -16,6 +16,7 @@
 #include "studies/index/global_index.hpp"
 #include "studies/plan/plan_analysis.hpp"
 #include "studies/plan/plan_responses.hpp"
+#include "studies/plan/sampling_run.hpp"
 #include "studies/workspace/workspace_study.hpp"
 
 namespace cdpr::studies {
@@ -59,12 +60,15 @@ std::string level_text(const PlanFactor& f, const doe::FactorialPlan& rows, std:
   return f.categorical() ? f.labels[level] : fmt::format("{}", f.levels[level]);  // shortest text that reads back exactly
 }
 
-// The robot and options of a run: the base with each factor's level applied, in factor order.
-void configure(const Plan& plan, const core::Robot& base, const std::vector<std::string>& levels, PlanRun* run) {
+}  // namespace
+
+void configure_run(const Plan& plan, const core::Robot& base, PlanRun* run) {
+  const std::vector<std::string>& levels = run->levels;
   run->robot = base;
   run->options = plan_options(plan);
   for (std::size_t f = 0; f < plan.factors.size(); ++f) {
     const PlanFactor& factor = plan.factors[f];
+    if (factor.free()) continue;  // a variable of the expressions only
     const Parameter parameter(factor.parameter, base.cable_count());
     try {
       if (factor.categorical()) parameter.apply(levels[f], &run->robot, &run->options);
@@ -76,6 +80,16 @@ void configure(const Plan& plan, const core::Robot& base, const std::vector<std:
     }
   }
 }
+
+std::vector<double> factor_values(const Plan& plan, const PlanRun& run) {
+  std::vector<double> out;
+  for (std::size_t f = 0; f < plan.factors.size(); ++f) {
+    out.push_back(plan.factors[f].categorical() ? std::numeric_limits<double>::quiet_NaN() : std::stod(run.levels[f]));
+  }
+  return out;
+}
+
+namespace {
 
 std::vector<PlanRun> design_runs(const Plan& plan, const DesignTable& design, const core::Robot& base) {
   std::vector<PlanRun> runs;
@@ -101,7 +115,7 @@ std::vector<PlanRun> design_runs(const Plan& plan, const DesignTable& design, co
   for (std::size_t i = 0; i < runs.size(); ++i) {
     runs[i].standard_order = i;
     runs[i].run_order = order.position(i);
-    configure(plan, base, runs[i].levels, &runs[i]);
+    configure_run(plan, base, &runs[i]);
   }
   return runs;
 }
@@ -127,6 +141,9 @@ DesignTable design_table(const Plan& plan) {
       t.rows = doe::plackett_burman(t.factors);
       t.screening = true;
       break;
+    case DesignType::kSobol:
+    case DesignType::kMorris:
+    case DesignType::kLatinHypercube: throw std::logic_error("design_table: a sampling design has no factorial table");
   }
   if (t.two_level) t.rows = t.two_level->plan();
   if (plan.design.center_points > 0) {
@@ -141,6 +158,7 @@ DesignTable design_table(const Plan& plan) {
 }
 
 core::Robot plan_robot(const Plan& plan) {
+  if (plan.robot.empty()) return core::preset_robot("cdpr4");  // unused: the plan measures no robot
   core::Robot robot = core::robot_from_spec(plan.robot);
   core::EvaluationOptions ignored;  // model switches in [fixed] go through plan_options
   for (const FixedParameter& f : plan.fixed) {
@@ -162,7 +180,7 @@ core::Robot plan_robot(const Plan& plan) {
 
 core::EvaluationOptions plan_options(const Plan& plan) {
   core::EvaluationOptions options = plan.options;
-  core::Robot scratch = core::robot_from_spec(plan.robot);
+  core::Robot scratch = plan.robot.empty() ? core::preset_robot("cdpr4") : core::robot_from_spec(plan.robot);
   for (const FixedParameter& f : plan.fixed) {
     const Parameter parameter(f.parameter, scratch.cable_count());
     if (parameter.categorical() && !f.value) parameter.apply(f.label, &scratch, &options);
@@ -173,21 +191,25 @@ core::EvaluationOptions plan_options(const Plan& plan) {
 void validate_plan(const StudyContext& ctx, const Plan& plan) {
   const core::Robot base = plan_robot(plan);
   for (const PlanFactor& f : plan.factors) {
+    if (f.free()) continue;
     Parameter parameter(f.parameter, base.cable_count());  // throws with the nearest name
     if (parameter.categorical() != f.categorical()) {
       throw std::invalid_argument(fmt::format("{}: factor \"{}\": parameter {} takes {}", plan.source, f.name, f.parameter,
                                               parameter.categorical() ? "labels: " + fmt::format("{}", fmt::join(parameter.labels(), ", ")) : "numbers"));
     }
   }
-  const DesignTable design = design_table(plan);
-  design_runs(plan, design, base);  // every level applied and validated
+  validate_expressions(plan);
+  if (plan.design.sampling()) {
+    validate_sampling_plan(plan, base);
+  } else {
+    const DesignTable design = design_table(plan);
+    design_runs(plan, design, base);  // every level applied and validated
+  }
+  if (!plan.needs_robot()) return;
   validate_responses(ctx.with_robot(base), plan);
   validate(ctx.with_robot(base), WorkspaceSettings{plan.rw_spacing, plan.rw_shape});
 }
 
-namespace {
-
-// What a run's stage depends on besides its robot: the responses and the region they use.
 std::string responses_key(const Plan& plan, const std::optional<core::AxisBox>& rw_c) {
   std::string key = fmt::format("rw {} {}", plan.rw_spacing, core::to_string(plan.rw_shape));
   if (rw_c) key += " rw_c " + index_key(*rw_c, {});
@@ -195,11 +217,13 @@ std::string responses_key(const Plan& plan, const std::optional<core::AxisBox>& 
     key += fmt::format("|{} {} {} {} {} {} {}", r.name, to_string(r.kind), r.region_rw_c, index_key(r.box, r.index), r.limit,
                        r.cell, r.spacing);
     for (const core::Vec3& p : r.at) key += fmt::format(" {:.17g},{:.17g},{:.17g}", p.x(), p.y(), p.z());
-    key += fmt::format(" {:.17g},{:.17g},{:.17g}>{:.17g},{:.17g},{:.17g}", r.from.x(), r.from.y(), r.from.z(), r.to.x(),
-                       r.to.y(), r.to.z());
+    key += fmt::format(" {:.17g},{:.17g},{:.17g}>{:.17g},{:.17g},{:.17g} {}", r.from.x(), r.from.y(), r.from.z(), r.to.x(),
+                       r.to.y(), r.to.z(), r.expression);
   }
   return key;
 }
+
+namespace {
 
 bool needs_workspace(const Plan& plan) {
   if (plan.needs_rw_c()) return true;
@@ -256,7 +280,8 @@ void measure_runs(const StudyContext& ctx, PlanResult* result) {
   for (std::size_t d = 0; d < distinct.size(); ++d) {
     const StudyContext run = run_context(ctx, *distinct[d]);
     values.push_back(run.stage<PlanRunValues>("values_" + run_tag(*distinct[d]), key, [&] {
-      ResponseValues measured = measure_responses(run, plan, domain, ws[d], run_tag(*distinct[d]));
+      ResponseValues measured =
+          measure_responses(run, plan, domain, ws[d], run_tag(*distinct[d]), factor_values(plan, *distinct[d]));
       return PlanRunValues{measured.values, measured.errors, measured.index_solves, ws[d].rw_max};
     }));
     if (ctx.log) {
@@ -277,8 +302,9 @@ void measure_runs(const StudyContext& ctx, PlanResult* result) {
 
 PlanResult run_plan(const StudyContext& ctx, const Plan& plan) {
   validate_plan(ctx, plan);
+  if (plan.design.sampling()) return run_sampling_plan(ctx, plan);
   PlanResult result{plan, design_table(plan), {}, std::nullopt, {}, {}};
-  result.runs = design_runs(plan, result.design, plan_robot(plan));
+  result.runs = design_runs(plan, *result.design, plan_robot(plan));
   for (const PlanResponse& r : plan.responses) {
     for (const std::string& name : r.value_names()) result.value_names.push_back(name);
   }

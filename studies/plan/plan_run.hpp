@@ -12,6 +12,9 @@
 #include "doe/factorial_anova.hpp"
 #include "doe/fractional_plan.hpp"
 #include "doe/lenth.hpp"
+#include "sensitivity/morris.hpp"
+#include "sensitivity/sample_statistics.hpp"
+#include "sensitivity/sobol_indices.hpp"
 #include "studies/plan/plan.hpp"
 #include "studies/study_context.hpp"
 
@@ -63,12 +66,15 @@ struct ValueAnalysis {
   std::optional<doe::LenthResult> lenth;
   std::optional<doe::FactorialAnova> anova;   ///< mixed-level or replicated designs
   std::optional<double> curvature;            ///< mean at the centre points - mean of the others
+  std::optional<sensitivity::SobolResult> sobol;                 ///< sobol designs
+  std::optional<std::vector<sensitivity::MorrisIndex>> morris;   ///< morris designs
+  std::optional<sensitivity::SampleStatistics> statistics;       ///< sampling designs
   std::string not_analysed;                   ///< why, when a run has no value
 };
 
 struct PlanResult {
   Plan plan;
-  DesignTable design;
+  std::optional<DesignTable> design;  ///< factorial designs (sampling designs: sampling_run.hpp)
   std::vector<PlanRun> runs;  ///< standard order
   std::optional<core::AxisBox> rw_c;
   std::vector<std::string> value_names;
@@ -86,7 +92,16 @@ core::Robot plan_robot(const Plan& plan);
 /// The plan's model options with its [fixed] model switches.
 core::EvaluationOptions plan_options(const Plan& plan);
 
-/// Runs the plan (validated first); every run is a stage of ctx's cache.
+/// Runs the plan (validated first); every run is a stage of ctx's cache (sampling designs:
+/// every batch of runs).
 PlanResult run_plan(const StudyContext& ctx, const Plan& plan);
+
+/// The robot and options of a run: `base` with each factor's level (run->levels) applied, in
+/// factor order; free factors are skipped. @throws std::invalid_argument naming the factor.
+void configure_run(const Plan& plan, const core::Robot& base, PlanRun* run);
+/// The run's value of every factor (NaN for a categorical one), for the expressions.
+std::vector<double> factor_values(const Plan& plan, const PlanRun& run);
+/// What a run's stage depends on besides its robot: the responses and the region they use.
+std::string responses_key(const Plan& plan, const std::optional<core::AxisBox>& rw_c);
 
 }  // namespace cdpr::studies

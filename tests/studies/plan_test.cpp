@@ -137,7 +137,7 @@ points = 27
 )";
   const studies::PlanResult fraction = studies::run_plan(context(dir.file("a")), studies::parse_plan(text, "new.toml"));
   CHECK(fraction.runs.size() == 4);  // 2^(3-1), resolution III
-  CHECK(fraction.design.two_level->resolution_label() == "III");
+  CHECK(fraction.design->two_level->resolution_label() == "III");
   CHECK(fraction.value_names == std::vector<std::string>{"mean_error", "worst"});
   CHECK(fraction.analyses[0].effects->effects.size() == 3);
 
