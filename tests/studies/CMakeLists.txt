@@ -5,6 +5,7 @@ cdpr_add_test_suite(studies_tests
     path_study_test.cpp
     plan_test.cpp
     plane_study_test.cpp
+    sampling_plan_test.cpp
     stage_codec_test.cpp
     volume_study_test.cpp
     workspace_study_test.cpp
