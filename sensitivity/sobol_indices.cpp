@@ -118,13 +118,17 @@ SobolResult sobol_indices(const SaltelliDesign& design, const Eigen::VectorXd& y
   if (!y.allFinite()) throw std::invalid_argument("sobol_indices: a response is not finite");
   if (bootstrap.resamples < 10) throw std::invalid_argument("sobol_indices: at least 10 bootstrap resamples");
   if (!(bootstrap.level > 0.0 && bootstrap.level < 1.0)) throw std::invalid_argument("sobol_indices: level must be in (0, 1)");
-  const SplitResponses f(design, y);
+  // Centred on the mean over A and B (as SALib does): the first-order estimator multiplies
+  // f_B by a difference, so an offset of f adds variance without changing the indices.
+  const double centre = y.head(static_cast<Eigen::Index>(2 * design.n)).mean();
+  const Eigen::VectorXd centred = y.array() - centre;
+  const SplitResponses f(design, centred);
   std::vector<std::size_t> all(design.n);
   for (std::size_t j = 0; j < design.n; ++j) all[j] = j;
   SobolResult result;
   estimate(f, all, &result.variance);
   if (!(result.variance > 0.0)) throw std::invalid_argument("sobol_indices: the response has zero variance");
-  result.mean = (y.head(static_cast<Eigen::Index>(2 * design.n))).mean();
+  result.mean = centre;
   result.indices = with_intervals(f, design.n, bootstrap);
   for (std::size_t n = 64; n < design.n; n *= 2) result.convergence.push_back({n, with_intervals(f, n, bootstrap)});
   result.convergence.push_back({design.n, result.indices});

@@ -48,7 +48,9 @@ struct SobolResult {
   std::vector<SobolConvergence> convergence;  ///< n = 64, 128, ... up to the design's n
 };
 
-/// The indices from y = f(points()), in the same row order.
+/// The indices from y = f(points()), in the same row order (centred on the mean over A and
+/// B first, which leaves the indices unchanged and the estimates far less noisy when the
+/// mean is large against the spread).
 /// @throws std::invalid_argument when y has the wrong size or a non-finite value, or the
 ///         variance is zero (a constant response has no indices).
 SobolResult sobol_indices(const SaltelliDesign& design, const Eigen::VectorXd& y, const BootstrapSettings& bootstrap = {});

@@ -109,12 +109,14 @@ bool needs_rw_max(const Plan& plan) {
   return false;
 }
 
-// One run measured without stages of its own (the batch is the stage).
+// One run measured without stages or checkpoints of its own: the batch is the stage (a
+// checkpoint per run would write more than it saves).
 PlanRunValues measure_run(const StudyContext& ctx, const Plan& plan, const PlanRun& run) {
   StudyContext c = ctx.with_robot(run.robot);
   c.options = run.options;
   c.stages = nullptr;
   c.log = nullptr;
+  c.out_dir.clear();
   const std::string tag = fmt::format("run_{}", run.row + 1);
   Workspace ws;
   if (needs_rw_max(plan)) ws = compute_workspace(c, {plan.rw_spacing, plan.rw_shape}, "rw_max_" + tag);

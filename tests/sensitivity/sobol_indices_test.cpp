@@ -94,3 +94,18 @@ TEST_CASE("Sobol indices: bad input refused", "[sensitivity][sobol]") {
   y[3] = std::nan("");
   CHECK_THROWS_WITH(sobol_indices(design, y), Contains("not finite"));
 }
+
+TEST_CASE("Sobol indices: an offset of the response changes nothing", "[sensitivity][sobol]") {
+  // A response of mean 1000 and spread 1: uncentred, the first-order estimator would carry
+  // 10^6 times the variance.
+  const SaltelliDesign design = saltelli_design(1024, 3);
+  Eigen::VectorXd y = evaluate(design.points(), ishigami);
+  const SobolResult plain = sobol_indices(design, y);
+  y.array() = 1000.0 + y.array() * 1e-3;
+  const SobolResult shifted = sobol_indices(design, y);
+  for (int i = 0; i < 3; ++i) {
+    CHECK(shifted.indices[i].S == Approx(plain.indices[i].S).margin(1e-6));
+    CHECK(shifted.indices[i].ST == Approx(plain.indices[i].ST).margin(1e-6));
+  }
+  CHECK(shifted.mean == Approx(1000.0 + 1e-3 * plain.mean));
+}
