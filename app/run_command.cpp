@@ -31,6 +31,7 @@ struct RunFlags {
   double max_memory_gib = engine::kDefaultMemoryBudget / (1024.0 * 1024 * 1024);
   std::size_t points = 0;   ///< 0: as the plan says
   std::string index_rule;   ///< empty: as the plan says
+  std::size_t samples = 0;  ///< 0: as the plan says
   double rw_spacing = 0.0;  ///< 0: as the plan says
   StudyOptions options;
 };
@@ -81,6 +82,13 @@ int run_plan_command(RunFlags& flags, const CLI::App& command, std::ostream& out
   if (flags.points > 0) {
     for (studies::PlanResponse& r : plan.responses) r.index.points = flags.points;
   }
+  if (flags.samples > 0) {
+    if (!plan.design.sampling()) {
+      throw std::invalid_argument(fmt::format("--samples applies to sobol, morris and lhs designs; {} is {}", flags.plan,
+                                              to_string(plan.design.type)));
+    }
+    plan.design.samples = flags.samples;
+  }
   if (!flags.index_rule.empty()) {
     const studies::IndexRule rule = studies::parse_index_rule(flags.index_rule);
     for (studies::PlanResponse& r : plan.responses) {
@@ -119,7 +127,9 @@ std::function<int(std::ostream& out)> add_run_command(CLI::App& app) {
                             studies::StudyOption::within("--points", "override every response's N (0: the plan's)",
                                                          &flags->points, 0),
                             studies::StudyOption::within("--rw-spacing", "override the RW_max grid spacing, m (0: the plan's)",
-                                                         &flags->rw_spacing, 0.0)});
+                                                         &flags->rw_spacing, 0.0),
+                            studies::StudyOption::within("--samples", "override a sampling design's samples (0: the plan's)",
+                                                         &flags->samples, 0, studies::kMaxPlanSamples)});
   return [flags, cmd](std::ostream& out) { return *cmd ? run_plan_command(*flags, *cmd, out) : -1; };
 }
 

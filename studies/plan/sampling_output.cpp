@@ -161,7 +161,7 @@ set xlabel "mu* (mean |elementary effect|)"
 set ylabel "sigma"
 set grid
 set offsets graph 0.05, graph 0.15, graph 0.1, graph 0.05
-plot "{0}.dat" using 2:3 with points pt 7 ps 1.5 notitle, "" using 2:3:1 with labels offset 1,1 left notitle
+plot "{}.dat" using 2:3 with points pt 7 ps 1.5 notitle, "" using 2:3:1 with labels offset 1,1 left notitle
 )gp", a.name, name));
 }
 

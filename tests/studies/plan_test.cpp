@@ -106,6 +106,32 @@ TEST_CASE("Plan files: the mass fraction and the per-cable E plans run from the 
   CHECK(mass["lenth"]["index"].contains("pse"));
 }
 
+TEST_CASE("Plan files: the sensitivity plans run from the command line at a few samples", "[studies][plan][sobol]") {
+  const test::TempDir dir;
+  for (const char* name : {"e_per_cable_sr", "e_per_cable_dr", "tolerances_morris", "e_equal_sr"}) {
+    INFO(name);
+    const std::string out = dir.file(name);
+    std::vector<std::string> args = {"run", kPlans + name + ".toml", "--out", out, "--quiet"};
+    if (std::string(name) != "e_equal_sr") args.insert(args.end(), {"--samples", "2"});
+    std::ostringstream log, err;
+    const int code = app::run_cli(args, log, err);
+    INFO(err.str());
+    REQUIRE(code == 0);
+    const auto summary = nlohmann::json::parse(std::ifstream(out + "/summary.json"));
+    if (std::string(name) == "tolerances_morris") {
+      CHECK(summary["runs"].size() == 2u * 12u);
+      CHECK(summary["morris"]["index"].contains("r_p"));
+    } else if (std::string(name) != "e_equal_sr") {
+      CHECK(summary["runs"].size() == 2u * 6u);
+      CHECK(summary["sobol"]["index"]["E3"].contains("ST_high"));
+    }
+    CHECK(std::filesystem::exists(out + "/report.md"));
+  }
+  std::ostringstream log, err;
+  CHECK(app::run_cli({"run", kPlans + "mass_fraction.toml", "--samples", "4"}, log, err) != 0);
+  CHECK_THAT(err.str(), Contains("--samples applies to sobol, morris and lhs designs"));
+}
+
 TEST_CASE("Plan files: a new factor, a new response, a fractional design by resolution, a mixed-level ANOVA", "[studies][plan]") {
   const test::TempDir dir;
   const std::string text = R"(name = "new"
