@@ -1,4 +1,5 @@
 add_library(cdpr_core
+  all_cable_equilibrium.cpp
   cable_derivatives.cpp
   cable_sets.cpp
   convex_hull.cpp

@@ -1,0 +1,43 @@
+#pragma once
+// The all-cable elastic equilibrium (MODEL.md §8): the winches pay out the standard lengths
+// L0_i = L_TS,i(p_des) of every cable, each cable is linear-elastic and cannot push,
+//   t_i(p) = E_i S max(0, L_TE,i(p) - L0_i) / L0_i,
+// and the platform rests where sum_i t_i(p) u_Ei(p) = (0, 0, -M g). For m = 3 with every
+// tension positive this is DEGM_E; for a redundant robot no set is chosen: the slack
+// cables are those whose path is no longer than their unstretched length.
+
+#include <vector>
+
+#include "core/point_evaluation.hpp"
+
+namespace cdpr::core {
+
+/// Force residual below which the equilibrium is converged, N.
+constexpr double kForceTolerance = 1e-7;
+
+struct AllCableResult {
+  SetStatus status = SetStatus::kNotConverged;  ///< kConverged is feasible
+  Vec3 p_des = Vec3::Zero();
+  Vec3 p = Vec3::Zero();          ///< the equilibrium, m
+  double error = 0.0;             ///< ||p - p_des||, m
+  std::vector<double> tensions;   ///< N, in cable order, 0 for a slack cable
+  std::vector<int> slack;         ///< 0-based numbers of the slack cables
+  double force_residual = 0.0;    ///< ||sum t_i u_Ei - w_ext||, N
+  int iterations = 0;
+  bool feasible() const { return status == SetStatus::kConverged; }
+};
+
+/// The equilibrium of every cable for the lengths commanded at p_des, solved by
+/// Levenberg-Marquardt on the force balance (Ceres TinySolver, Jacobian by Jets) from each
+/// three-cable set's DEGM_E equilibrium in turn, then from p_des (or the first pose below
+/// it with three taut cables) and lower, until one converges. Status:
+/// kInaccessible when a cable's geometry breaks, the pose is not below every pulley or not
+/// inside the frame (through the floor),
+/// kOverTension when a tension exceeds T_a, kNotConverged when the residual stays above
+/// kForceTolerance. Strict mode and the tension check at p_des do not apply (a slack cable
+/// is part of the equilibrium).
+/// @throws std::invalid_argument for rigid cables (the lengths over-determine the pose) or
+///         p_des outside the frame.
+AllCableResult solve_all_cables(const Robot& robot, const Vec3& p_des, const EvaluationOptions& options);
+
+}  // namespace cdpr::core
