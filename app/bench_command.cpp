@@ -7,6 +7,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "core/all_cable_equilibrium.hpp"
 #include "core/random_points.hpp"
 #include "app/model_flags.hpp"
 #include "app/study_options.hpp"
@@ -82,6 +83,29 @@ Timings time_solvers(const std::vector<Case>& cases, const core::SolverOptions& 
   return t;
 }
 
+// Whole desired poses: the paper's model (every candidate set solved, the best kept) against
+// the all-cable equilibrium, on the same random points; 0 when the cables are rigid.
+struct PointTimings {
+  double best3_ns = 0.0, all_cables_ns = 0.0;
+  double sink = 0.0;
+};
+
+PointTimings time_points(const core::Robot& robot, const core::EvaluationOptions& options, const BenchFlags& flags) {
+  std::vector<Case> points;
+  for (const core::Vec3& p : core::random_frame_points(robot, flags.points, flags.seed)) points.push_back({{}, p});
+  PointTimings t;
+  t.best3_ns = time_per_case(points, flags.min_seconds, [&](const Case& c) {
+    const core::PointResult r = core::evaluate_point(robot, c.p_des, options);
+    t.sink += r.feasible() ? r.chosen().error : 0.0;
+  });
+  if (options.model.elastic) {
+    t.all_cables_ns = time_per_case(points, flags.min_seconds, [&](const Case& c) {
+      t.sink += core::solve_all_cables(robot, c.p_des, options).error;
+    });
+  }
+  return t;
+}
+
 // Same answer? Largest distance between the two solvers' poses, and their work.
 struct Agreement {
   double max_gap = 0.0, newton_iterations = 0.0, paper_steps = 0.0;
@@ -108,8 +132,11 @@ Agreement compare_solvers(const std::vector<Case>& cases, const core::SolverOpti
 }
 
 void print_json(std::ostream& out, const BenchFlags& flags, const core::Robot& robot, std::size_t cases,
-                const Timings& t, const Agreement& a) {
+                const Timings& t, const Agreement& a, const PointTimings& points) {
   const nlohmann::json doc = {{"igm_e_ns", t.igm_ns},
+                              {"point_best3_ns", points.best3_ns},
+                              {"point_all_cables_ns", points.all_cables_ns},
+                              {"all_cables_over_best3", points.all_cables_ns / points.best3_ns},
                               {"solve_newton_ns", t.newton_ns},
                               {"solve_paper_ns", t.paper_ns},
                               {"newton_over_igm_e", t.newton_ns / t.igm_ns},
@@ -124,12 +151,12 @@ void print_json(std::ostream& out, const BenchFlags& flags, const core::Robot& r
                               {"paper_mean_steps", a.paper_steps},
                               {"max_pose_gap_m", a.max_gap},
                               {"paper_failures", a.paper_failures},
-                              {"checksum", t.sink}};
+                              {"checksum", t.sink + points.sink}};
   out << doc.dump(2) << '\n';
 }
 
 void print_text(std::ostream& out, const BenchFlags& flags, std::size_t cases, const Timings& t, const Agreement& a,
-                double epsilon_p) {
+                double epsilon_p, const PointTimings& points) {
   fmt::print(out, "{} random points (seed {}), {} feasible (point, set) pairs, 1 thread\n", flags.points, flags.seed, cases);
   fmt::print(out, "IGM_E, 3 cables     {:10.1f} ns\n", t.igm_ns);
   fmt::print(out, "solve, newton       {:10.1f} ns  = {:.2f} IGM_E  ({:.2f} iterations)\n", t.newton_ns,
@@ -139,6 +166,8 @@ void print_text(std::ostream& out, const BenchFlags& flags, std::size_t cases, c
   fmt::print(out, "largest |p_newton - p_paper| = {:.2e} m (paper eps_P = {:g} m); the paper's "
              "scheme failed on {} of {} pairs\n",
              a.max_gap, epsilon_p, a.paper_failures, cases);
+  fmt::print(out, "per desired pose: best3 (every candidate set) {:.1f} us, all cables {:.1f} us = {:.2f} x best3\n",
+             points.best3_ns * 1e-3, points.all_cables_ns * 1e-3, points.all_cables_ns / points.best3_ns);
 }
 
 int run_bench(const BenchFlags& flags, std::ostream& out) {
@@ -150,11 +179,12 @@ int run_bench(const BenchFlags& flags, std::ostream& out) {
   paper.kind = core::SolverKind::kPaper;
   const Timings timings = time_solvers(cases, newton, paper, flags.min_seconds);
   const Agreement agreement = compare_solvers(cases, newton, paper);
+  const PointTimings points = time_points(robot, options, flags);
   if (flags.json) {
-    print_json(out, flags, robot, cases.size(), timings, agreement);
+    print_json(out, flags, robot, cases.size(), timings, agreement, points);
   } else {
     fmt::print(out, "{}\n", describe(robot, options));
-    print_text(out, flags, cases.size(), timings, agreement, paper.epsilon_p);
+    print_text(out, flags, cases.size(), timings, agreement, paper.epsilon_p, points);
   }
   return 0;
 }

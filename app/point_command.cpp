@@ -3,8 +3,12 @@
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
+#include <fmt/ranges.h>
+
+#include <cmath>
 #include <memory>
 
+#include "core/all_cable_equilibrium.hpp"
 #include "core/cable_geometry.hpp"
 #include "app/model_flags.hpp"
 #include "app/point_json.hpp"
@@ -17,6 +21,7 @@ namespace {
 struct PointFlags {
   ModelFlags model;
   std::string at;
+  std::string cables = "best3";
   bool json = false;
 };
 
@@ -30,7 +35,52 @@ std::string format_lengths(const std::vector<double>& lengths) {
   return text;
 }
 
+// --cables all: the equilibrium of every cable (MODEL.md §8), no set chosen.
+int run_all_cables(const PointFlags& flags, std::ostream& out) {
+  const core::Robot robot = flags.model.robot_model();
+  const core::EvaluationOptions options = flags.model.evaluation_options();
+  const core::Vec3 p_des = studies::parse_point(flags.at, "--at");
+  const core::AllCableResult r = core::solve_all_cables(robot, p_des, options);
+  std::vector<int> slack;
+  for (int i : r.slack) slack.push_back(i + 1);
+  if (flags.json) {
+    const auto number_or_null = [](double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); };
+    nlohmann::json doc = {{"cables", "all"},
+                          {"p_des", {p_des.x(), p_des.y(), p_des.z()}},
+                          {"status", core::to_string(r.status)},
+                          {"feasible", r.feasible()},
+                          {"p", {r.p.x(), r.p.y(), r.p.z()}},
+                          {"error", number_or_null(r.error)},
+                          {"tensions", r.tensions},
+                          {"slack", slack},
+                          {"force_residual", number_or_null(r.force_residual)},
+                          {"iterations", r.iterations},
+                          {"robot", robot.name},
+                          {"joint", core::to_string(robot.pulley.joint)},
+                          {"h", robot.pulley.lever_arm},
+                          {"r_p", robot.pulley.radius},
+                          {"young_modulus", robot.cable.young_modulus},
+                          {"platform_mass", robot.platform_mass},
+                          {"exact_dr", options.model.exact_dr}};
+    out << doc.dump(2) << '\n';
+    return 0;
+  }
+  fmt::print(out, "{}, every cable in the equilibrium\n", describe(robot, options));
+  fmt::print(out, "p_des          {} m\n", format_point(p_des));
+  fmt::print(out, "status         {}\n", core::to_string(r.status));
+  fmt::print(out, "solved p       {} m\n", format_point(r.p));
+  fmt::print(out, "error          {:.3f} mm\n", r.error * 1e3);
+  fmt::print(out, "tensions       {} N\n", format_lengths(r.tensions));
+  fmt::print(out, "slack cables   {}\n", slack.empty() ? "none" : fmt::format("{}", fmt::join(slack, ", ")));
+  fmt::print(out, "force residual {:.1e} N after {} iterations\n", r.force_residual, r.iterations);
+  return 0;
+}
+
 int run_point(const PointFlags& flags, std::ostream& out) {
+  if (flags.cables == "all") return run_all_cables(flags, out);
+  if (flags.cables != "best3") {
+    throw std::invalid_argument(fmt::format("--cables \"{}\" is not one of best3, all", flags.cables));
+  }
   const core::Robot robot = flags.model.robot_model();
   const core::EvaluationOptions options = flags.model.evaluation_options();
   const core::Vec3 p_des = studies::parse_point(flags.at, "--at");
@@ -99,6 +149,10 @@ std::function<int(std::ostream& out)> add_point_command(CLI::App& app) {
   flags->model.add_to(*cmd);
   cmd->add_option("--at", flags->at, "desired pose X,Y,Z in m (negative values allowed)")
       ->required();
+  cmd->add_option("--cables", flags->cables,
+                  "best3: the paper's model, three cables of the smallest error; all: every cable in the elastic "
+                  "equilibrium, slack ones at zero (MODEL.md §8)")
+      ->capture_default_str();
   cmd->add_flag("--json", flags->json, "machine-readable output (one JSON object)");
   return [flags, cmd](std::ostream& out) { return *cmd ? run_point(*flags, out) : -1; };
 }

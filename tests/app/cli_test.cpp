@@ -142,6 +142,32 @@ TEST_CASE("cdpr: bad input is rejected with a clear message and a non-zero exit"
   CHECK_FALSE(std::filesystem::exists(dir.file("out")));
 }
 
+TEST_CASE("cdpr point --cables all --json: every cable's tension, the slack ones, the residual", "[cli][all_cables]") {
+  // At the centre all four cables are taut; low in a corner two cables go slack.
+  for (const char* joint : {"sr", "dr"}) {
+    const Run centre = run_cdpr({"point", "--cables", "all", "--joint", joint, "--at", "0,0,2.5", "--json"});
+    REQUIRE(centre.code == 0);
+    const auto doc = nlohmann::json::parse(centre.out);
+    CHECK(doc["status"] == "converged");
+    CHECK(doc["feasible"] == true);
+    REQUIRE(doc["tensions"].size() == 4);
+    for (const auto& t : doc["tensions"]) CHECK(t.get<double>() > 0.0);
+    CHECK(doc["slack"].empty());
+    CHECK(doc["force_residual"].get<double>() <= 1e-7);
+    // The best-three model at the same pose: all cables move the error by more than 1 cm.
+    const auto best3 = nlohmann::json::parse(run_cdpr({"point", "--joint", joint, "--at", "0,0,2.5", "--json"}).out);
+    INFO(joint << ": all " << doc["error"] << " m, best3 " << best3["error"] << " m");
+    CHECK(std::abs(doc["p"][2].get<double>() - best3["p"][2].get<double>()) > 0.01);
+  }
+  const auto wall = nlohmann::json::parse(run_cdpr({"point", "--cables", "all", "--at", "-2.3,-2.3,0.5", "--json"}).out);
+  CHECK(wall["slack"].size() >= 1);
+  for (const auto& i : wall["slack"]) CHECK(wall["tensions"][i.get<int>() - 1].get<double>() == 0.0);
+  const Run bad = run_cdpr({"point", "--cables", "four", "--at", "0,0,1"});
+  CHECK(bad.code != 0);
+  CHECK_THAT(bad.err, Contains("--cables \"four\" is not one of best3, all"));
+  CHECK_THAT(run_cdpr({"point", "--cables", "all", "--rigid", "--at", "0,0,1"}).err, Contains("needs elastic cables"));
+}
+
 TEST_CASE("cdpr bench solver --json reports the benchmark fields", "[cli]") {
   const Run run =
       run_cdpr({"bench", "solver", "--points", "5", "--min-seconds", "0.001", "--json"});
