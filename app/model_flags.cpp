@@ -28,6 +28,10 @@ void ModelFlags::add_to(CLI::App& app, const std::vector<std::string>& hidden) {
   app.add_flag("--exact-dr", exact_dr,
                "exact universal-joint equilibrium (lever arm bisects the cable directions)");
   app.add_flag("--rigid", rigid, "rigid cables (no elasticity): the DGM_E alone");
+  app.add_option("--cables", cables,
+                 "best3: the paper's model, the three cables of smallest error; all: every cable in the elastic "
+                 "equilibrium, slack ones at zero (MODEL.md §8)")
+      ->capture_default_str();
   for (const std::string& flag : hidden) app.get_option(flag)->group("");
 }
 
@@ -60,6 +64,7 @@ core::EvaluationOptions ModelFlags::evaluation_options() const {
   options.model.tension_check = core::parse_tension_check(tension_at);
   options.model.exact_dr = exact_dr;
   options.model.elastic = !rigid;
+  options.model.cables = core::parse_cable_model(cables);
   options.solver.kind = core::parse_solver(solver);
   return options;
 }
@@ -72,6 +77,7 @@ std::string describe(const core::Robot& robot, const core::EvaluationOptions& op
     if (core::has_exact_equilibrium(robot.pulley.joint) && options.model.exact_dr) pulley += " (exact)";
   }
   std::string conventions = options.model.strict ? ", strict" : "";
+  if (options.model.cables == core::CableModel::kAll) conventions += ", every cable in the equilibrium";
   if (options.model.tension_check != core::TensionCheck::kSolvedPose) {
     conventions += ", tensions checked at the " + core::to_string(options.model.tension_check) + " pose";
   }

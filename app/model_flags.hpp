@@ -23,6 +23,7 @@ struct ModelFlags {
   std::string solver = "newton";
   bool strict = false;
   std::string tension_at = "solved";
+  std::string cables = "best3";
   bool exact_dr = false;
   bool rigid = false;
 

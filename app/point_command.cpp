@@ -21,7 +21,6 @@ namespace {
 struct PointFlags {
   ModelFlags model;
   std::string at;
-  std::string cables = "best3";
   bool json = false;
 };
 
@@ -65,7 +64,7 @@ int run_all_cables(const PointFlags& flags, std::ostream& out) {
     out << doc.dump(2) << '\n';
     return 0;
   }
-  fmt::print(out, "{}, every cable in the equilibrium\n", describe(robot, options));
+  fmt::print(out, "{}\n", describe(robot, options));
   fmt::print(out, "p_des          {} m\n", format_point(p_des));
   fmt::print(out, "status         {}\n", core::to_string(r.status));
   fmt::print(out, "solved p       {} m\n", format_point(r.p));
@@ -77,10 +76,7 @@ int run_all_cables(const PointFlags& flags, std::ostream& out) {
 }
 
 int run_point(const PointFlags& flags, std::ostream& out) {
-  if (flags.cables == "all") return run_all_cables(flags, out);
-  if (flags.cables != "best3") {
-    throw std::invalid_argument(fmt::format("--cables \"{}\" is not one of best3, all", flags.cables));
-  }
+  if (flags.model.evaluation_options().model.cables == core::CableModel::kAll) return run_all_cables(flags, out);
   const core::Robot robot = flags.model.robot_model();
   const core::EvaluationOptions options = flags.model.evaluation_options();
   const core::Vec3 p_des = studies::parse_point(flags.at, "--at");
@@ -149,10 +145,6 @@ std::function<int(std::ostream& out)> add_point_command(CLI::App& app) {
   flags->model.add_to(*cmd);
   cmd->add_option("--at", flags->at, "desired pose X,Y,Z in m (negative values allowed)")
       ->required();
-  cmd->add_option("--cables", flags->cables,
-                  "best3: the paper's model, three cables of the smallest error; all: every cable in the elastic "
-                  "equilibrium, slack ones at zero (MODEL.md §8)")
-      ->capture_default_str();
   cmd->add_flag("--json", flags->json, "machine-readable output (one JSON object)");
   return [flags, cmd](std::ostream& out) { return *cmd ? run_point(*flags, out) : -1; };
 }

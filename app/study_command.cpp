@@ -97,6 +97,11 @@ int run_study(StudyCommand& c, const std::vector<StudyCommand>& all, std::ostrea
   refuse_fixed_flags(c, all);
   c.options.apply(*c.command);
   const studies::StudyContext ctx = context(c, out);
+  if (ctx.options.model.cables == core::CableModel::kAll && !c.study->takes_all_cables()) {
+    throw std::invalid_argument(fmt::format("cdpr {}: --cables all is not used here: the paper's studies reproduce its "
+                                            "three-cable model (best3); point, path, plane, volume, workspace and "
+                                            "plan files take it", command_name(c)));
+  }
   c.study->validate(ctx);  // every bad value is refused here, before any work
   const int code = c.study->run(ctx);
   engine::throw_if_interrupted();  // a Ctrl-C after the last evaluation still counts

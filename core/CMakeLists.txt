@@ -1,6 +1,7 @@
 add_library(cdpr_core
   all_cable_equilibrium.cpp
   cable_derivatives.cpp
+  cable_model.cpp
   cable_sets.cpp
   convex_hull.cpp
   degm_problem.cpp

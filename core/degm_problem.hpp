@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/cable_geometry.hpp"
+#include "core/cable_model.hpp"
 #include "core/robot.hpp"
 #include "core/statics.hpp"
 
@@ -31,6 +32,9 @@ struct ModelOptions {
   bool strict = false;    ///< feasibility also requires every active tension > 0
   bool elastic = true;    ///< false: rigid cables (the DGM_E of the paper)
   TensionCheck tension_check = TensionCheck::kSolvedPose;
+  /// best3 or all: read by the study engine (evaluate_points) and `cdpr point`; evaluate_point
+  /// itself is always the paper's best-three model.
+  CableModel cables = CableModel::kBest3;
 };
 
 /// Indices (0-based) of the three active cables.

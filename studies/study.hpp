@@ -56,6 +56,9 @@ class Study {
   /// its command line with fixed_reason() rather than accepted and ignored.
   virtual std::vector<std::string> fixed_model_flags() const { return {}; }
   virtual std::string fixed_reason() const { return {}; }
+  /// False for the paper's studies: they reproduce its three-cable model (best3) and
+  /// refuse --cables all.
+  virtual bool takes_all_cables() const { return true; }
   /// The model options the study starts from, before the command line (--strict, --no-strict).
   virtual core::ModelOptions model_defaults() const { return {}; }
   /// A command of its own (`cdpr check`) rather than `cdpr study NAME`.

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "core/all_cable_equilibrium.hpp"
 #include "core/frame.hpp"
 #include "core/robot_file.hpp"
 #include "engine/chunked_evaluation.hpp"
@@ -12,11 +13,11 @@ namespace cdpr::studies {
 std::uint64_t study_key(const core::Robot& robot, const core::EvaluationOptions& options,
                         const std::vector<core::Vec3>& points) {
   const std::string text = fmt::format(
-      "{}|exact_dr={}|strict={}|elastic={}|tension_check={}|solver={}|tol={}|iters={}|eps={}|paper={}",
+      "{}|exact_dr={}|strict={}|elastic={}|tension_check={}|solver={}|tol={}|iters={}|eps={}|paper={}|cables={}",
       core::robot_to_json(robot), options.model.exact_dr, options.model.strict,
       options.model.elastic, core::to_string(options.model.tension_check), core::to_string(options.solver.kind),
       options.solver.residual_tolerance, options.solver.max_iterations, options.solver.epsilon_p,
-      options.solver.max_paper_iterations);
+      options.solver.max_paper_iterations, core::to_string(options.model.cables));
   const std::uint64_t h = engine::fnv1a(text.data(), text.size());
   return engine::fnv1a(points.data(), points.size() * sizeof(core::Vec3), h);
 }
@@ -31,11 +32,13 @@ std::vector<PointRecord> evaluate_points(const core::Robot& robot,
       [&](std::size_t begin, std::size_t end, PointRecord* out) {
         core::PointResult scratch;  // reused: no allocation per point
         for (std::size_t i = begin; i < end; ++i, ++out) {
-          if (frame.contains(points[i])) {
+          if (!frame.contains(points[i])) {
+            *out = outside_frame_record(points[i]);
+          } else if (options.model.cables == core::CableModel::kAll) {
+            *out = make_record(core::solve_all_cables(robot, points[i], options));
+          } else {
             core::evaluate_point(robot, points[i], options, &scratch);
             *out = make_record(scratch);
-          } else {
-            *out = outside_frame_record(points[i]);
           }
         }
       });

@@ -65,7 +65,22 @@ PointRecord make_record(const core::PointResult& point) {
   return record;
 }
 
+PointRecord make_record(const core::AllCableResult& result) {
+  PointRecord record;
+  record.p_des = result.p_des;
+  record.p = result.p;
+  record.error = result.error;
+  record.residual = result.force_residual;
+  record.iterations = result.iterations;
+  record.status = static_cast<PointStatus>(result.status);
+  record.candidates = static_cast<std::int32_t>(result.tensions.size());
+  record.feasible_candidates = static_cast<std::int32_t>(result.tensions.size() - result.slack.size());
+  record.flags = PointRecord::kAllCablesFlag;
+  return record;
+}
+
 std::string set_label(const PointRecord& record) {
+  if (record.all_cables()) return "all";
   if (record.set[0] < 0) return "";
   return core::set_label({record.set[0], record.set[1], record.set[2]});
 }

@@ -6,6 +6,7 @@
 #include <string>
 #include <type_traits>
 
+#include "core/all_cable_equilibrium.hpp"
 #include "core/point_evaluation.hpp"
 
 namespace cdpr::studies {
@@ -28,20 +29,22 @@ std::string to_string(PointStatus status);
 struct PointRecord {
   core::Vec3 p_des = core::Vec3::Zero();
   core::Vec3 p = core::Vec3::Zero();         ///< solved pose of the reported set, m
-  core::Vec3 tensions = core::Vec3::Zero();  ///< N, set order
+  core::Vec3 tensions = core::Vec3::Zero();  ///< N, set order (all cables: zero, see `cdpr point --cables all`)
   double error = 0.0;                        ///< ||p - p_des||, m
-  double residual = 0.0;                     ///< final DEGM_E residual, m
+  double residual = 0.0;                     ///< final DEGM_E residual, m (all cables: the force residual, N)
   std::array<std::int32_t, 3> set{{-1, -1, -1}};  ///< 0-based cables, -1 when none
   PointStatus status = PointStatus::kOutsideFrame;
   std::int32_t iterations = 0;
-  std::int32_t candidates = 0;  ///< candidate sets tried
-  std::int32_t feasible_candidates = 0;
-  std::int32_t flags = 0;  ///< kPushingFlag; also keeps the record free of padding bytes
+  std::int32_t candidates = 0;  ///< candidate sets tried (all cables: the cable count)
+  std::int32_t feasible_candidates = 0;  ///< (all cables: the taut cables)
+  std::int32_t flags = 0;  ///< kPushingFlag, kAllCablesFlag; also keeps the record free of padding bytes
 
   bool feasible() const { return status == PointStatus::kConverged; }
   /// The reported set has a tension <= 0 (core::SetResult::pushing).
   bool pushing() const { return (flags & kPushingFlag) != 0; }
+  bool all_cables() const { return (flags & kAllCablesFlag) != 0; }
   static constexpr std::int32_t kPushingFlag = 1;
+  static constexpr std::int32_t kAllCablesFlag = 2;  ///< the all-cable equilibrium, no set chosen
 };
 // Checkpoints store records as bytes: a fixed-size Eigen vector is a plain array of doubles
 // (its copy constructor only copies them), and the record has no pointers.
@@ -54,10 +57,13 @@ static_assert(sizeof(PointRecord) == 3 * sizeof(core::Vec3) + 2 * sizeof(double)
 /// carrying the most telling failure (over tension, slack, not converged, inaccessible).
 PointRecord make_record(const core::PointResult& point);
 
+/// The record of the all-cable equilibrium at a point (set {-1, -1, -1}, kAllCablesFlag).
+PointRecord make_record(const core::AllCableResult& result);
+
 /// A grid node outside the frame: not evaluated.
 PointRecord outside_frame_record(const core::Vec3& p_des);
 
-/// "A234" (1-based cable numbers), or "" for no set.
+/// "A234" (1-based cable numbers), "all" for the all-cable equilibrium, or "" for no set.
 std::string set_label(const PointRecord& record);
 
 }  // namespace cdpr::studies

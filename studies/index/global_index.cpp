@@ -5,6 +5,10 @@ namespace cdpr::studies {
 GlobalIndex global_index(const StudyContext& ctx, const core::AxisBox& box, const IndexSettings& settings,
                          const std::string& name) {
   validate(settings);
+  if (settings.rule == IndexRule::kSurrogate && ctx.options.model.cables == core::CableModel::kAll) {
+    throw std::invalid_argument("the surrogate index interpolates each three-cable set; with --cables all use "
+                                "--index-rule grid");
+  }
   return ctx.stage<GlobalIndex>(name, "global index " + index_key(box, settings), [&] {
     switch (settings.rule) {
       case IndexRule::kGrid: return grid_index(ctx, box, settings.points, name);

@@ -32,7 +32,8 @@ struct GlobalIndex {
 core::GridSpec index_grid(const core::AxisBox& box, std::size_t points);
 
 /// The global index of ctx.robot over `box` by `settings`: a stage named `name`
-/// (checkpointed, cached). @throws std::invalid_argument for invalid settings.
+/// (checkpointed, cached). @throws std::invalid_argument for invalid settings, or the
+/// surrogate rule with the all-cable model (it interpolates each set).
 GlobalIndex global_index(const StudyContext& ctx, const core::AxisBox& box, const IndexSettings& settings,
                          const std::string& name);
 

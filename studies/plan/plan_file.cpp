@@ -101,7 +101,14 @@ class Section {
 };
 
 void read_model(const Section& s, Plan* plan) {
-  reject_unknown(s.source(), s.table(), "model", {"solver", "exact_dr", "rigid", "strict", "tension_check"});
+  reject_unknown(s.source(), s.table(), "model", {"solver", "exact_dr", "rigid", "strict", "tension_check", "cables"});
+  if (const auto cables = s.optional_text("cables")) {
+    try {
+      plan->options.model.cables = core::parse_cable_model(*cables);
+    } catch (const std::invalid_argument& e) {
+      fail(s.source(), s.require("cables"), s.key("cables"), e.what());
+    }
+  }
   core::EvaluationOptions& o = plan->options;
   if (const auto solver = s.optional_text("solver")) {
     try {

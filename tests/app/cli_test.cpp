@@ -162,6 +162,19 @@ TEST_CASE("cdpr point --cables all --json: every cable's tension, the slack ones
   const auto wall = nlohmann::json::parse(run_cdpr({"point", "--cables", "all", "--at", "-2.3,-2.3,0.5", "--json"}).out);
   CHECK(wall["slack"].size() >= 1);
   for (const auto& i : wall["slack"]) CHECK(wall["tensions"][i.get<int>() - 1].get<double>() == 0.0);
+  // The studies take it (a path: every point of the all-cable model), the paper's refuse it.
+  const cdpr::test::TempDir dir;
+  const Run path = run_cdpr({"study", "path", "--cables", "all", "--quiet", "--spacing", "0.5", "--out", dir.file("path")});
+  INFO(path.err);
+  REQUIRE(path.code == 0);
+  std::ifstream csv(dir.file("path") + "/path.csv");
+  std::string header, row;
+  std::getline(csv, header);
+  std::getline(csv, row);
+  CHECK_THAT(row, Contains(",all,"));
+  const Run doe = run_cdpr({"study", "doe", "--cables", "all", "--out", dir.file("doe")});
+  CHECK(doe.code != 0);
+  CHECK_THAT(doe.err, Contains("--cables all is not used here"));
   const Run bad = run_cdpr({"point", "--cables", "four", "--at", "0,0,1"});
   CHECK(bad.code != 0);
   CHECK_THAT(bad.err, Contains("--cables \"four\" is not one of best3, all"));

@@ -1,13 +1,19 @@
 // Desired poses through the engine: bitwise identical across thread counts, every status.
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <cstring>
 
+#include "core/all_cable_equilibrium.hpp"
 #include "core/random_points.hpp"
 #include "studies/evaluation/evaluate_points.hpp"
 #include "studies/evaluation/status_counts.hpp"
+#include "studies/index/global_index.hpp"
+#include "studies/study_context.hpp"
+#include "tests/temp_dir.hpp"
 
 using namespace cdpr;
+using Catch::Matchers::Contains;
 
 namespace {
 
@@ -63,4 +69,32 @@ TEST_CASE("Point evaluation: the study key changes with every input", "[studies]
   auto moved = points;
   moved[7].z() += 1e-9;
   CHECK(studies::study_key(cdpr4_sr(), {}, moved) != key);
+}
+
+TEST_CASE("Engine: the all-cable model through the studies", "[studies][engine][all_cables]") {
+  const test::TempDir dir;
+  studies::StudyContext ctx;
+  ctx.robot = core::preset_robot("cdpr4");
+  ctx.out_dir = dir.path().string();
+  ctx.options.model.cables = core::CableModel::kAll;
+  const std::vector<core::Vec3> points = core::random_frame_points(ctx.robot, 50, 4);
+  const std::vector<studies::PointRecord> records = ctx.evaluate("all", points);
+  int feasible = 0;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const core::AllCableResult direct = core::solve_all_cables(ctx.robot, points[i], ctx.options);
+    const studies::PointRecord expected = studies::make_record(direct);
+    CHECK(std::memcmp(&records[i], &expected, sizeof(studies::PointRecord)) == 0);  // the same bits as cdpr point
+    CHECK(studies::set_label(records[i]) == "all");
+    feasible += records[i].feasible();
+  }
+  CHECK(feasible > 40);
+  // The best3 records of the same points differ: the model is in the key and in the result.
+  ctx.options.model.cables = core::CableModel::kBest3;
+  CHECK(ctx.evaluate("best3", points)[0].error != records[0].error);
+  // A grid index works with every cable; the surrogate, built on the sets, is refused.
+  ctx.options.model.cables = core::CableModel::kAll;
+  const core::AxisBox box{core::Vec3(-1, -1, 1), core::Vec3(1, 1, 3)};
+  CHECK(std::isfinite(studies::global_index(ctx, box, {studies::IndexRule::kGrid, 27}, "grid").index));
+  CHECK_THROWS_WITH(studies::global_index(ctx, box, {studies::IndexRule::kSurrogate, 0, 2, 16}, "fast"),
+                    Contains("with --cables all use --index-rule grid"));
 }

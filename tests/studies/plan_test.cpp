@@ -200,6 +200,24 @@ TEST_CASE("Plan files: a broken plan gets a located message and no run", "[studi
   CHECK_THAT(plan_error(bad), Contains("index 5 must be between 1 and 4"));
 }
 
+TEST_CASE("Plan files: the all-cable model from [model]", "[studies][plan][all_cables]") {
+  std::string text = kSmallPlan;
+  text.replace(text.find("[rw_max]"), 8, "[model]\ncables = \"all\"\n[rw_max]");
+  const studies::Plan plan = studies::parse_plan(text, "all.toml");
+  CHECK(plan.options.model.cables == core::CableModel::kAll);
+  const test::TempDir dir;
+  const studies::PlanResult all = studies::run_plan(context(dir.file("all")), plan);
+  const studies::PlanResult best3 = studies::run_plan(context(dir.file("best3")), studies::parse_plan(kSmallPlan, "b.toml"));
+  REQUIRE(all.runs.size() == best3.runs.size());
+  for (std::size_t i = 0; i < all.runs.size(); ++i) {
+    CHECK(std::isfinite(all.runs[i].values[0]));
+    CHECK(all.runs[i].values[0] != best3.runs[i].values[0]);
+  }
+  std::string bad = kSmallPlan;
+  bad.replace(bad.find("[rw_max]"), 8, "[model]\ncables = \"three\"\n[rw_max]");
+  CHECK_THAT(plan_error(bad), Contains("model.cables") && Contains("is not one of best3, all"));
+}
+
 TEST_CASE("Plan files: a plan changed since the checkpoint is refused, not mixed", "[studies][plan]") {
   const test::TempDir dir;
   const std::string plan = dir.file("plan.toml"), out = dir.file("out");
