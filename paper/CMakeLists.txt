@@ -13,6 +13,7 @@ add_library(cdpr_paper
   commands/path_command.cpp
   commands/plan_flags.cpp
   commands/plane_command.cpp
+  commands/redundancy_command.cpp
   commands/section3_command.cpp
   commands/volume_command.cpp
   commands/volume_options.cpp
@@ -29,6 +30,7 @@ add_library(cdpr_paper
   paper_plan.cpp
   paper_study.cpp
   paper_values.cpp
+  redundancy_study.cpp
   report.cpp
   section3.cpp
   section3_output.cpp

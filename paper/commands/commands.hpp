@@ -14,6 +14,7 @@ std::unique_ptr<studies::Study> make_path_study();
 std::unique_ptr<studies::Study> make_plane_study();
 std::unique_ptr<studies::Study> make_volume_study();
 std::unique_ptr<studies::Study> make_section3_study();
+std::unique_ptr<studies::Study> make_redundancy_study();
 std::unique_ptr<studies::Study> make_doe_study();
 std::unique_ptr<studies::Study> make_optimum_study();
 std::unique_ptr<studies::Study> make_young_study();

@@ -5,4 +5,5 @@ cdpr_add_test_suite(paper_tests
     conventions_test.cpp
     doe_study_test.cpp
     paper_study_test.cpp
+    redundancy_test.cpp
   LIBS cdpr::paper cdpr::app fmt::fmt)
