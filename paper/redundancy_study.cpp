@@ -3,10 +3,13 @@
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
+#include <fmt/os.h>
+
 #include <cmath>
 
 #include "paper/paper_plan.hpp"
 #include "paper/paper_values.hpp"
+#include "studies/output/gnuplot.hpp"
 #include "studies/output/json_output.hpp"
 #include "studies/plane/plane_study.hpp"
 #include "studies/volume/volume_study.hpp"
@@ -27,7 +30,9 @@ ModelOutcome measure(const studies::StudyContext& ctx, const RedundancySettings&
   double sum = 0.0;
   std::size_t feasible = 0;
   out.taut.assign(static_cast<std::size_t>(ctx.robot.cable_count()) + 1, 0);
+  out.plane = plane.summary.grid;
   for (const studies::PointRecord& r : plane.records) {
+    out.taut_map.push_back(r.feasible() && r.all_cables() ? r.feasible_candidates : -1);
     if (!r.feasible()) continue;
     sum += r.error;
     ++feasible;
@@ -112,6 +117,34 @@ nlohmann::json redundancy_summary_json(const RedundancyResult& r) {
                    "equilibrium (MODEL.md §8); errors in m"}};
 }
 
+void write_redundancy_figures(const std::string& dir, const RedundancyResult& r) {
+  for (std::size_t k = 0; k < r.cases.size(); ++k) {
+    const ModelOutcome& o = r.cases[k].all;
+    const std::string name = fmt::format("taut_{}", k + 1);
+    {
+      auto out = fmt::output_file(dir + "/" + name + ".dat");
+      out.print("# x y taut_cables (NaN: infeasible), rows of constant y\n");
+      for (int j = 0; j < o.plane.n[1]; ++j) {
+        for (int i = 0; i < o.plane.n[0]; ++i) {
+          const core::Vec3 p = o.plane.node(i, j, 0);
+          const int t = o.taut_map[o.plane.index(i, j, 0)];
+          out.print("{:.6g} {:.6g} {}\n", p.x(), p.y(), t < 0 ? std::string("NaN") : std::to_string(t));
+        }
+        out.print("\n");
+      }
+    }
+    studies::write_figure(dir, name, fmt::format(R"gp(set title "{}: taut cables at z = {:g} m, every cable in the equilibrium"
+set size ratio -1
+set xlabel "x (m)"
+set ylabel "y (m)"
+set palette maxcolors 4
+set cbrange [0.5:4.5]
+set cbtics 1
+plot "{}.dat" using 1:2:3 with image notitle
+)gp", r.cases[k].label, r.plane_z, name));
+  }
+}
+
 std::string redundancy_report_markdown(const RedundancyResult& r) {
   std::string md = fmt::format("# Three cables or all four (CDPR4)\n\nPlane z = {:g} m (Fig. 12), R_V by cells, the global "
                                "index over RW_C ({:.2f} m³, grid). Each cell: best3 / all.\n\n",
@@ -126,7 +159,9 @@ std::string redundancy_report_markdown(const RedundancyResult& r) {
                       1e3 * c.best3.index, 1e3 * c.all.index, t.size() > 4 ? t[4] : 0, t.size() > 3 ? t[3] : 0,
                       t.size() > 2 ? t[2] : 0, t.size() > 1 ? t[1] : 0);
   }
-  return md;
+  md += "\n";
+  for (std::size_t k = 0; k < r.cases.size(); ++k) md += fmt::format("![taut cables, {0}](taut_{1}.png) ", r.cases[k].label, k + 1);
+  return md + "\n";
 }
 
 }  // namespace cdpr::paper

@@ -24,6 +24,8 @@ struct ModelOutcome {
   double rv_005 = 0.0, rv_015 = 0.0;
   double index = 0.0;  ///< m, over RW_C
   std::vector<std::size_t> taut;  ///< all cables: feasible plane nodes by taut cable count (index = count)
+  core::GridSpec plane;           ///< the plane's grid
+  std::vector<int> taut_map;      ///< all cables: taut cables of each plane node, -1 where infeasible
 };
 
 struct RedundancyCase {
@@ -45,5 +47,7 @@ RedundancyResult run_redundancy(const studies::StudyContext& ctx, const Redundan
 
 nlohmann::json redundancy_summary_json(const RedundancyResult& result);
 std::string redundancy_report_markdown(const RedundancyResult& result);
+/// The map of taut cables over the plane of each robot (taut_<n>.dat, .gp, .png) into dir.
+void write_redundancy_figures(const std::string& dir, const RedundancyResult& result);
 
 }  // namespace cdpr::paper

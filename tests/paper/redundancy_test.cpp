@@ -2,6 +2,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <filesystem>
 
 #include "paper/redundancy_study.hpp"
 #include "tests/temp_dir.hpp"
@@ -34,6 +35,10 @@ TEST_CASE("Redundancy: all cables move the centre of the plane up for SR, down f
   CHECK(dr < -0.01);
   CHECK(paper::redundancy_summary_json(r)["cases"].size() == 4);
   CHECK(paper::redundancy_report_markdown(r).find("DR* (Table 3)") != std::string::npos);
+  CHECK(r.cases[0].all.taut_map.size() == 25);
+  CHECK(r.cases[0].all.taut_map[12] == 4);  // the centre: four taut cables
+  paper::write_redundancy_figures(dir.path().string(), r);
+  CHECK(std::filesystem::exists(dir.file("taut_1.dat")));
   settings.index.rule = studies::IndexRule::kSurrogate;
   CHECK_THROWS_WITH(paper::validate(ctx, settings), Catch::Matchers::Contains("needs --index-rule grid"));
 }
