@@ -12,6 +12,7 @@
 #include "core/cable_geometry.hpp"
 #include "app/model_flags.hpp"
 #include "app/point_json.hpp"
+#include "studies/output/json_output.hpp"
 #include "studies/text_input.hpp"
 
 namespace cdpr::app {
@@ -43,16 +44,15 @@ int run_all_cables(const PointFlags& flags, std::ostream& out) {
   std::vector<int> slack;
   for (int i : r.slack) slack.push_back(i + 1);
   if (flags.json) {
-    const auto number_or_null = [](double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); };
     nlohmann::json doc = {{"cables", "all"},
                           {"p_des", {p_des.x(), p_des.y(), p_des.z()}},
                           {"status", core::to_string(r.status)},
                           {"feasible", r.feasible()},
                           {"p", {r.p.x(), r.p.y(), r.p.z()}},
-                          {"error", number_or_null(r.error)},
+                          {"error", studies::number_or_null(r.error)},
                           {"tensions", r.tensions},
                           {"slack", slack},
-                          {"force_residual", number_or_null(r.force_residual)},
+                          {"force_residual", studies::number_or_null(r.force_residual)},
                           {"iterations", r.iterations},
                           {"robot", robot.name},
                           {"joint", core::to_string(robot.pulley.joint)},
@@ -105,7 +105,7 @@ int run_point(const PointFlags& flags, std::ostream& out) {
     doc["L_TS"] = standard;
     doc["L_TE_at_p_des"] = nlohmann::json::array();
     for (double l : extended) {
-      doc["L_TE_at_p_des"].push_back(std::isfinite(l) ? nlohmann::json(l) : nlohmann::json());
+      doc["L_TE_at_p_des"].push_back(studies::number_or_null(l));
     }
     out << doc.dump(2) << '\n';
     return 0;

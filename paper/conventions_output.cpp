@@ -34,7 +34,7 @@ Convention convention_from_json(const nlohmann::json& j) {
 }
 
 nlohmann::json number_json(const HeadlineNumber& x) {
-  nlohmann::json out = {{"ours", std::isfinite(x.ours) ? nlohmann::json(x.ours) : nlohmann::json()}};
+  nlohmann::json out = {{"ours", studies::number_or_null(x.ours)}};
   out["paper"] = x.paper ? nlohmann::json(*x.paper) : nlohmann::json();
   const auto d = x.difference();
   out["difference"] = d && std::isfinite(*d) ? nlohmann::json(*d) : nlohmann::json();
@@ -64,13 +64,13 @@ std::string encode(const std::vector<ConventionRow>& rows) {
   for (const ConventionRow& row : rows) {
     nlohmann::json numbers = nlohmann::json::array(), claims = nlohmann::json::array();
     for (const HeadlineNumber& x : row.numbers) {
-      numbers.push_back({{"name", x.name}, {"ours", std::isfinite(x.ours) ? nlohmann::json(x.ours) : nlohmann::json()},
+      numbers.push_back({{"name", x.name}, {"ours", studies::number_or_null(x.ours)},
                          {"paper", x.paper ? nlohmann::json(*x.paper) : nlohmann::json()}});
     }
     for (const ClaimOutcome& c : row.claims) claims.push_back({{"name", c.name}, {"holds", c.holds}, {"detail", c.detail}});
     out.push_back({{"convention", convention_json(row.convention)}, {"numbers", numbers},
                    {"smallest_rw_max_test", row.smallest_rw_max_test},
-                   {"distance", std::isfinite(row.distance) ? nlohmann::json(row.distance) : nlohmann::json()},
+                   {"distance", studies::number_or_null(row.distance)},
                    {"claims", claims}, {"failure", row.failure}});
   }
   return out.dump();

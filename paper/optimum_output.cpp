@@ -71,8 +71,8 @@ nlohmann::json optima_json(const JointOptimum& j) {
 nlohmann::json evaluated_json(const JointOptimum& j) {
   nlohmann::json cells = nlohmann::json::array();
   for (const EvaluatedCell& c : j.evaluated) {
-    cells.push_back({{"r_p", c.r_p}, {"h", c.h}, {"index", std::isfinite(c.index) ? nlohmann::json(c.index) : nlohmann::json()},
-                     {"index_error", std::isfinite(c.error) ? nlohmann::json(c.error) : nlohmann::json()},
+    cells.push_back({{"r_p", c.r_p}, {"h", c.h}, {"index", studies::number_or_null(c.index)},
+                     {"index_error", studies::number_or_null(c.error)},
                      {"index_solves", c.solves}, {"excluded", c.excluded},
                      {"statuses", studies::status_counts_json(c.counts)}});
   }

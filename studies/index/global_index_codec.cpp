@@ -5,15 +5,6 @@
 
 namespace cdpr::studies {
 
-namespace {
-
-nlohmann::json number_or_null(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); }
-double number_or_nan(const nlohmann::json& j) {
-  return j.is_null() ? std::numeric_limits<double>::quiet_NaN() : j.get<double>();
-}
-
-}  // namespace
-
 std::string encode(const GlobalIndex& g) {
   return nlohmann::json{{"rule", to_string(g.rule)},
                         {"index", number_or_null(g.index)},

@@ -6,12 +6,6 @@
 
 namespace cdpr::studies {
 
-namespace {
-
-nlohmann::json number_or_null(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); }
-
-}  // namespace
-
 void add_index_json(const GlobalIndex& g, nlohmann::json* out) {
   (*out)["index"] = number_or_null(g.index);
   (*out)["index_rule"] = to_string(g.rule);

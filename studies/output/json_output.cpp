@@ -1,6 +1,8 @@
 #include "studies/output/json_output.hpp"
 
+#include <cmath>
 #include <fstream>
+#include <limits>
 #include <stdexcept>
 
 namespace cdpr::studies {
@@ -44,6 +46,12 @@ nlohmann::json vec3_json(const core::Vec3& v) { return {v.x(), v.y(), v.z()}; }
 
 core::Vec3 vec3_from_json(const nlohmann::json& json) {
   return core::Vec3(json.at(0).get<double>(), json.at(1).get<double>(), json.at(2).get<double>());
+}
+
+nlohmann::json number_or_null(double value) { return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(); }
+
+double number_or_nan(const nlohmann::json& json) {
+  return json.is_null() ? std::numeric_limits<double>::quiet_NaN() : json.get<double>();
 }
 
 nlohmann::json optional_json(const std::optional<double>& value) {

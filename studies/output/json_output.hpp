@@ -29,6 +29,10 @@ std::optional<core::AxisBox> box_from_json(const nlohmann::json& json);
 nlohmann::json vec3_json(const core::Vec3& v);
 core::Vec3 vec3_from_json(const nlohmann::json& json);
 
+/// The number, or null when it is not finite (NaN: nothing feasible); and back (null: NaN).
+nlohmann::json number_or_null(double value);
+double number_or_nan(const nlohmann::json& json);
+
 /// The number, or null when it is absent (a study's optional aggregate).
 nlohmann::json optional_json(const std::optional<double>& value);
 std::optional<double> optional_from_json(const nlohmann::json& json);

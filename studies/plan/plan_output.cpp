@@ -17,8 +17,6 @@ namespace cdpr::studies {
 
 namespace {
 
-nlohmann::json number_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
-
 nlohmann::json level_json(const PlanFactor& f, const std::string& level) {
   return f.categorical() ? nlohmann::json(level) : nlohmann::json(std::stod(level));
 }
