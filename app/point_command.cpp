@@ -35,6 +35,17 @@ std::string format_lengths(const std::vector<double>& lengths) {
   return text;
 }
 
+// The robot and model of a result, in both models' JSON.
+void add_model_fields(const core::Robot& robot, const core::EvaluationOptions& options, nlohmann::json* doc) {
+  (*doc)["robot"] = robot.name;
+  (*doc)["joint"] = core::to_string(robot.pulley.joint);
+  (*doc)["h"] = robot.pulley.lever_arm;
+  (*doc)["r_p"] = robot.pulley.radius;
+  (*doc)["young_modulus"] = robot.cable.young_modulus;
+  (*doc)["platform_mass"] = robot.platform_mass;
+  (*doc)["exact_dr"] = options.model.exact_dr;
+}
+
 // --cables all: the equilibrium of every cable (MODEL.md §8), no set chosen.
 int run_all_cables(const PointFlags& flags, std::ostream& out) {
   const core::Robot robot = flags.model.robot_model();
@@ -53,14 +64,8 @@ int run_all_cables(const PointFlags& flags, std::ostream& out) {
                           {"tensions", r.tensions},
                           {"slack", slack},
                           {"force_residual", studies::number_or_null(r.force_residual)},
-                          {"iterations", r.iterations},
-                          {"robot", robot.name},
-                          {"joint", core::to_string(robot.pulley.joint)},
-                          {"h", robot.pulley.lever_arm},
-                          {"r_p", robot.pulley.radius},
-                          {"young_modulus", robot.cable.young_modulus},
-                          {"platform_mass", robot.platform_mass},
-                          {"exact_dr", options.model.exact_dr}};
+                          {"iterations", r.iterations}};
+    add_model_fields(robot, options, &doc);
     out << doc.dump(2) << '\n';
     return 0;
   }
@@ -93,15 +98,9 @@ int run_point(const PointFlags& flags, std::ostream& out) {
 
   if (flags.json) {
     nlohmann::json doc = to_json(point);
-    doc["robot"] = robot.name;
-    doc["joint"] = core::to_string(robot.pulley.joint);
-    doc["h"] = robot.pulley.lever_arm;
-    doc["r_p"] = robot.pulley.radius;
-    doc["young_modulus"] = robot.cable.young_modulus;
-    doc["platform_mass"] = robot.platform_mass;
+    add_model_fields(robot, options, &doc);
     doc["solver"] = core::to_string(options.solver.kind);
     doc["strict"] = options.model.strict;
-    doc["exact_dr"] = options.model.exact_dr;
     doc["L_TS"] = standard;
     doc["L_TE_at_p_des"] = nlohmann::json::array();
     for (double l : extended) {

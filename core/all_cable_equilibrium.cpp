@@ -125,7 +125,8 @@ Solve solve_from(const AllCableProblem& problem, const Vec3& start, int max_iter
   return out;
 }
 
-void classify(const Robot& robot, const AllCableProblem& problem, const Solve& s, AllCableResult* result) {
+void classify(const Robot& robot, const Frame& frame, const AllCableProblem& problem, const Solve& s,
+              AllCableResult* result) {
   result->p = s.p;
   result->error = (s.p - result->p_des).norm();
   result->force_residual = s.residual;
@@ -144,7 +145,7 @@ void classify(const Robot& robot, const AllCableProblem& problem, const Solve& s
   }
   bool below = true;
   for (const Vec3& a : robot.pulleys) below = below && s.p.z() < a.z();
-  if (!below || !Frame(robot).contains(s.p)) result->status = SetStatus::kInaccessible;  // above a pulley, or through the floor
+  if (!below || !frame.contains(s.p)) result->status = SetStatus::kInaccessible;  // above a pulley, or through the floor
   else if (s.residual > kForceTolerance) result->status = SetStatus::kNotConverged;
   else if (*std::max_element(result->tensions.begin(), result->tensions.end()) > robot.cable.max_tension) {
     result->status = SetStatus::kOverTension;
@@ -160,7 +161,8 @@ AllCableResult solve_all_cables(const Robot& robot, const Vec3& p_des, const Eva
     throw std::invalid_argument("the all-cable model needs elastic cables: with rigid cables the commanded lengths "
                                 "over-determine the pose (use --cables best3 with --rigid)");
   }
-  Frame(robot).require(p_des);
+  const Frame frame(robot);  // built once per pose: the hull is the costly part
+  frame.require(p_des);
   const AllCableProblem problem = make_problem(robot, p_des, options);
   AllCableResult result;
   result.p_des = p_des;
@@ -188,7 +190,7 @@ AllCableResult solve_all_cables(const Robot& robot, const Vec3& p_des, const Eva
     if (s.residual <= kForceTolerance) break;
   }
   if (!std::isfinite(s.residual)) s = solve_from(problem, p_des, options.solver.max_iterations);
-  classify(robot, problem, s, &result);
+  classify(robot, frame, problem, s, &result);
   return result;
 }
 

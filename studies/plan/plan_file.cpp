@@ -172,7 +172,7 @@ void read_design(const Section& s, PlanDesign* d) {
   d->center_points = static_cast<int>(s.integer_or("center_points", 0, 0));
   d->seed = static_cast<std::uint64_t>(s.integer_or("seed", 1, 0));
   if (d->sampling()) {
-    d->samples = static_cast<std::size_t>(s.integer_or("samples", 0, d->type == DesignType::kMorris ? 2 : 2));
+    d->samples = static_cast<std::size_t>(s.integer_or("samples", 0, 2));
     if (d->samples == 0) fail(s.source(), s.table(), "design.samples", "missing (required for type = \"" + type + "\")");
     if (d->samples > kMaxPlanSamples) {
       fail(s.source(), s.require("samples"), "design.samples", fmt::format("{} is more than {}", d->samples, kMaxPlanSamples));
