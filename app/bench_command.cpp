@@ -84,11 +84,16 @@ Timings time_solvers(const std::vector<Case>& cases, const core::SolverOptions& 
 }
 
 // Whole desired poses: the paper's model (every candidate set solved, the best kept) against
-// the all-cable equilibrium, on the same random points; 0 when the cables are rigid.
+// the all-cable equilibrium by each of its methods, on the same random points; 0 when the
+// cables are rigid (and for the energy, with the bisector DR it does not apply to).
 struct PointTimings {
-  double best3_ns = 0.0, all_cables_ns = 0.0;
+  double best3_ns = 0.0, all_cables_ns = 0.0, jets_ns = 0.0, energy_ns = 0.0;
   double sink = 0.0;
 };
+
+bool energy_applies(const core::Robot& robot, const core::EvaluationOptions& options) {
+  return options.model.elastic && (robot.pulley.joint != core::Joint::kDR || options.model.exact_dr);
+}
 
 PointTimings time_points(const core::Robot& robot, const core::EvaluationOptions& options, const BenchFlags& flags) {
   std::vector<Case> points;
@@ -98,12 +103,48 @@ PointTimings time_points(const core::Robot& robot, const core::EvaluationOptions
     const core::PointResult r = core::evaluate_point(robot, c.p_des, options);
     t.sink += r.feasible() ? r.chosen().error : 0.0;
   });
+  const auto time_method = [&](core::AllCableMethod method) {
+    return time_per_case(points, flags.min_seconds,
+                         [&](const Case& c) { t.sink += core::solve_all_cables(robot, c.p_des, options, method).error; });
+  };
   if (options.model.elastic) {
-    t.all_cables_ns = time_per_case(points, flags.min_seconds, [&](const Case& c) {
-      t.sink += core::solve_all_cables(robot, c.p_des, options).error;
-    });
+    t.all_cables_ns = time_method(core::AllCableMethod::kForceBalance);
+    t.jets_ns = time_method(core::AllCableMethod::kForceBalanceJets);
   }
+  if (energy_applies(robot, options)) t.energy_ns = time_method(core::AllCableMethod::kEnergy);
   return t;
+}
+
+// How often each all-cable method reaches a feasible equilibrium (force residual <= 1e-7 N),
+// and how far its pose is from the default's where both do.
+struct MethodAgreement {
+  int points = 0, force_balance_feasible = 0, jets_feasible = 0, energy_feasible = 0;
+  double max_jets_gap = 0.0, max_energy_gap = 0.0;
+  double force_balance_iterations = 0.0, energy_iterations = 0.0;
+};
+
+MethodAgreement compare_all_cable_methods(const core::Robot& robot, const core::EvaluationOptions& options,
+                                          const BenchFlags& flags) {
+  MethodAgreement a;
+  if (!options.model.elastic) return a;
+  const bool energy = energy_applies(robot, options);
+  for (const core::Vec3& p : core::random_frame_points(robot, flags.points, flags.seed)) {
+    const core::AllCableResult lm = core::solve_all_cables(robot, p, options);
+    const core::AllCableResult jets = core::solve_all_cables(robot, p, options, core::AllCableMethod::kForceBalanceJets);
+    ++a.points;
+    a.force_balance_feasible += lm.feasible();
+    a.jets_feasible += jets.feasible();
+    a.force_balance_iterations += lm.iterations;
+    if (lm.feasible() && jets.feasible()) a.max_jets_gap = std::max(a.max_jets_gap, (lm.p - jets.p).norm());
+    if (!energy) continue;
+    const core::AllCableResult e = core::solve_all_cables(robot, p, options, core::AllCableMethod::kEnergy);
+    a.energy_feasible += e.feasible();
+    a.energy_iterations += e.iterations;
+    if (lm.feasible() && e.feasible()) a.max_energy_gap = std::max(a.max_energy_gap, (lm.p - e.p).norm());
+  }
+  a.force_balance_iterations /= a.points;
+  a.energy_iterations /= a.points;
+  return a;
 }
 
 // Same answer? Largest distance between the two solvers' poses, and their work.
@@ -131,12 +172,24 @@ Agreement compare_solvers(const std::vector<Case>& cases, const core::SolverOpti
   return a;
 }
 
+nlohmann::json all_cables_json(const PointTimings& t, const MethodAgreement& m) {
+  const auto ratio = [](double a, double b) { return b > 0.0 ? nlohmann::json(a / b) : nlohmann::json(nullptr); };
+  return {{"points", m.points},
+          {"force_balance", {{"ns", t.all_cables_ns}, {"feasible", m.force_balance_feasible},
+                             {"mean_iterations", m.force_balance_iterations}}},
+          {"force_balance_jets", {{"ns", t.jets_ns}, {"feasible", m.jets_feasible}, {"max_pose_gap_m", m.max_jets_gap},
+                                  {"over_force_balance", ratio(t.jets_ns, t.all_cables_ns)}}},
+          {"energy", {{"ns", t.energy_ns}, {"feasible", m.energy_feasible}, {"max_pose_gap_m", m.max_energy_gap},
+                      {"mean_iterations", m.energy_iterations}, {"over_force_balance", ratio(t.energy_ns, t.all_cables_ns)}}}};
+}
+
 void print_json(std::ostream& out, const BenchFlags& flags, const core::Robot& robot, std::size_t cases,
-                const Timings& t, const Agreement& a, const PointTimings& points) {
+                const Timings& t, const Agreement& a, const PointTimings& points, const MethodAgreement& methods) {
   const nlohmann::json doc = {{"igm_e_ns", t.igm_ns},
                               {"point_best3_ns", points.best3_ns},
                               {"point_all_cables_ns", points.all_cables_ns},
                               {"all_cables_over_best3", points.all_cables_ns / points.best3_ns},
+                              {"all_cables_methods", all_cables_json(points, methods)},
                               {"solve_newton_ns", t.newton_ns},
                               {"solve_paper_ns", t.paper_ns},
                               {"newton_over_igm_e", t.newton_ns / t.igm_ns},
@@ -153,6 +206,24 @@ void print_json(std::ostream& out, const BenchFlags& flags, const core::Robot& r
                               {"paper_failures", a.paper_failures},
                               {"checksum", t.sink + points.sink}};
   out << doc.dump(2) << '\n';
+}
+
+void print_all_cable_methods(std::ostream& out, const PointTimings& t, const MethodAgreement& m, bool exact_dr) {
+  if (m.points == 0) return;
+  const std::string name = fmt::format("force balance (LM, {})", exact_dr ? "Jets, exact DR" : "analytic J");
+  fmt::print(out, "all cables, {:<36} {:8.1f} us  feasible {}/{}  ({:.1f} iterations)\n", name, t.all_cables_ns * 1e-3, m.force_balance_feasible, m.points,
+             m.force_balance_iterations);
+  fmt::print(out, "all cables, {:<36} {:8.1f} us  feasible {}/{}  = {:.2f} x analytic, "
+             "largest pose gap {:.1e} m\n",
+             "force balance (LM, Jets)", t.jets_ns * 1e-3, m.jets_feasible, m.points, t.jets_ns / t.all_cables_ns, m.max_jets_gap);
+  if (t.energy_ns <= 0.0) {
+    fmt::print(out, "all cables, potential energy: not the equilibrium with the bisector DR (try --exact-dr)\n");
+    return;
+  }
+  fmt::print(out, "all cables, {:<36} {:8.1f} us  feasible {}/{}  = {:.2f} x analytic, "
+             "largest pose gap {:.1e} m  ({:.1f} iterations)\n",
+             "potential energy (BFGS)", t.energy_ns * 1e-3, m.energy_feasible, m.points, t.energy_ns / t.all_cables_ns, m.max_energy_gap,
+             m.energy_iterations);
 }
 
 void print_text(std::ostream& out, const BenchFlags& flags, std::size_t cases, const Timings& t, const Agreement& a,
@@ -180,11 +251,14 @@ int run_bench(const BenchFlags& flags, std::ostream& out) {
   const Timings timings = time_solvers(cases, newton, paper, flags.min_seconds);
   const Agreement agreement = compare_solvers(cases, newton, paper);
   const PointTimings points = time_points(robot, options, flags);
+  const MethodAgreement methods = compare_all_cable_methods(robot, options, flags);
   if (flags.json) {
-    print_json(out, flags, robot, cases.size(), timings, agreement, points);
+    print_json(out, flags, robot, cases.size(), timings, agreement, points, methods);
   } else {
     fmt::print(out, "{}\n", describe(robot, options));
     print_text(out, flags, cases.size(), timings, agreement, paper.epsilon_p, points);
+    print_all_cable_methods(out, points, methods,
+                            options.model.exact_dr && core::has_exact_equilibrium(robot.pulley.joint));
   }
   return 0;
 }

@@ -1,5 +1,6 @@
 add_library(cdpr_core
   all_cable_equilibrium.cpp
+  all_cable_problem.cpp
   cable_derivatives.cpp
   cable_model.cpp
   cable_sets.cpp

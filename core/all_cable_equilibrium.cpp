@@ -1,5 +1,8 @@
 #include "core/all_cable_equilibrium.hpp"
 
+#include <ceres/autodiff_first_order_function.h>
+#include <ceres/gradient_problem.h>
+#include <ceres/gradient_problem_solver.h>
 #include <ceres/tiny_solver.h>
 #include <ceres/tiny_solver_autodiff_function.h>
 
@@ -9,76 +12,62 @@
 #include <optional>
 #include <stdexcept>
 
-#include "core/cable_geometry.hpp"
+#include "core/all_cable_problem.hpp"
 #include "core/frame.hpp"
 
 namespace cdpr::core {
 
 namespace {
 
-// Everything constant while solving one p_des.
-struct AllCableProblem {
-  const Robot* robot = nullptr;
-  bool exact_dr = false;
-  std::vector<double> L0;         ///< unstretched lengths, m
-  std::vector<double> stiffness;  ///< E_i S / L0_i, N/m
-  Vec3 w_ext = Vec3::Zero();
-};
+// A step into broken geometry gets this residual (N) on every axis, so the solver rejects it.
+constexpr double kInvalidResidual = 1e7;
 
-// The force balance sum_i t_i u_Ei - w_ext, N (TinySolver functor, double or Jet).
-struct ForceBalance {
+// The force balance with its analytic Jacobian (TinySolver function; column-major J).
+struct AnalyticForceBalance {
+  using Scalar = double;
   enum { NUM_RESIDUALS = 3, NUM_PARAMETERS = 3 };
   const AllCableProblem* problem;
-  static constexpr double kInvalidResidual = 1e7;  // N: a step into broken geometry is rejected
 
-  template <typename T>
-  bool operator()(const T* x, T* residual) const {
-    const Robot& robot = *problem->robot;
-    const Vec3T<T> p(x[0], x[1], x[2]);
-    Vec3T<T> force = -problem->w_ext.cast<T>();
-    for (int i = 0; i < robot.cable_count(); ++i) {
-      const CableGeometry<T> g = cable_geometry<T, GeometryOutputs::kLengths>(
-          robot.pulleys[static_cast<std::size_t>(i)], robot.winches[static_cast<std::size_t>(i)], robot.pulley, p,
-          problem->exact_dr);
-      if (!g.valid()) {
-        for (int k = 0; k < 3; ++k) residual[k] = T(kInvalidResidual);
-        return false;
-      }
-      const T stretch = g.L_TE - T(problem->L0[static_cast<std::size_t>(i)]);
-      if (stretch > T(0.0)) force += (T(problem->stiffness[static_cast<std::size_t>(i)]) * stretch) * g.u_E;
+  bool operator()(const double* x, double* residual, double* jacobian) const {
+    Vec3 r;
+    Eigen::Matrix3d J;
+    if (!force_balance_with_jacobian(*problem, Vec3(x[0], x[1], x[2]), &r, jacobian != nullptr ? &J : nullptr)) {
+      for (int k = 0; k < 3; ++k) residual[k] = kInvalidResidual;
+      if (jacobian != nullptr) Eigen::Map<Eigen::Matrix3d>{jacobian}.setIdentity();
+      return false;
     }
-    for (int k = 0; k < 3; ++k) residual[k] = force[k];
+    Eigen::Map<Vec3>{residual} = r;
+    if (jacobian != nullptr) Eigen::Map<Eigen::Matrix3d>{jacobian} = J;
     return true;
   }
 };
 
-AllCableProblem make_problem(const Robot& robot, const Vec3& p_des, const EvaluationOptions& options) {
-  AllCableProblem problem;
-  problem.robot = &robot;
-  problem.exact_dr = options.model.exact_dr;
-  problem.w_ext = Vec3(0.0, 0.0, -robot.platform_mass * robot.gravity);
-  for (int i = 0; i < robot.cable_count(); ++i) {
-    const double L0 = standard_length<double>(robot.pulleys[static_cast<std::size_t>(i)],
-                                              robot.winches[static_cast<std::size_t>(i)], p_des);
-    problem.L0.push_back(L0);
-    problem.stiffness.push_back(robot.axial_stiffness(i) / L0);
-  }
-  return problem;
-}
+// The same balance, differentiated by Jets (the exact-DR lever arm is a fixed point).
+struct JetForceBalance {
+  enum { NUM_RESIDUALS = 3, NUM_PARAMETERS = 3 };
+  const AllCableProblem* problem;
 
-// Cables whose path at p is longer than their unstretched length (NaN geometry: none).
-int taut_cables(const AllCableProblem& problem, const Vec3& p) {
-  const Robot& robot = *problem.robot;
-  int taut = 0;
-  for (int i = 0; i < robot.cable_count(); ++i) {
-    const auto k = static_cast<std::size_t>(i);
-    const CableGeometry<double> g =
-        cable_geometry<double, GeometryOutputs::kLengths>(robot.pulleys[k], robot.winches[k], robot.pulley, p, problem.exact_dr);
-    if (!g.valid()) return 0;
-    taut += g.L_TE > problem.L0[k];
+  template <typename T>
+  bool operator()(const T* x, T* residual) const {
+    Vec3T<T> r;
+    if (!force_balance<T>(*problem, Vec3T<T>(x[0], x[1], x[2]), &r)) {
+      for (int k = 0; k < 3; ++k) residual[k] = T(kInvalidResidual);
+      return false;
+    }
+    for (int k = 0; k < 3; ++k) residual[k] = r[k];
+    return true;
   }
-  return taut;
-}
+};
+
+// V(p) for Ceres' line-search minimiser (gradient by Jets).
+struct EnergyFunctor {
+  const AllCableProblem* problem;
+
+  template <typename T>
+  bool operator()(const T* x, T* energy) const {
+    return potential_energy<T>(*problem, Vec3T<T>(x[0], x[1], x[2]), energy);
+  }
+};
 
 // Where the solve starts: p_des, or, when too few cables are taut there for the force
 // balance to have a Jacobian of full rank (with pulleys a cable's path at p_des can be
@@ -105,24 +94,54 @@ struct Solve {
   bool valid = false;
 };
 
-Solve solve_from(const AllCableProblem& problem, const Vec3& start, int max_iterations) {
-  using AutoDiff = ceres::TinySolverAutoDiffFunction<ForceBalance, 3, 3>;
-  ForceBalance functor{&problem};
-  AutoDiff function(functor);
-  ceres::TinySolver<AutoDiff> solver;
+// The pose reached and its force residual, measured the same way whatever the method.
+Solve finish(const AllCableProblem& problem, const Vec3& x, int iterations) {
+  Solve out;
+  out.p = x;
+  out.iterations = iterations;
+  Vec3 r;
+  out.valid = force_balance<double>(problem, x, &r);
+  out.residual = out.valid ? r.norm() : std::numeric_limits<double>::infinity();
+  return out;
+}
+
+template <typename Function>
+Solve levenberg_marquardt(const AllCableProblem& problem, Function& function, const Vec3& start, int max_iterations) {
+  ceres::TinySolver<Function> solver;
   solver.options.max_num_iterations = max_iterations;
   solver.options.gradient_tolerance = 0.0;
   solver.options.parameter_tolerance = 1e-15;
   solver.options.function_tolerance = 0.0;
   Eigen::Vector3d x = start;
   const auto summary = solver.Solve(function, &x);
-  Solve out;
-  out.p = x;
-  out.iterations = summary.iterations;
-  Vec3 r;
-  out.valid = functor(x.data(), r.data());
-  out.residual = out.valid ? r.norm() : std::numeric_limits<double>::infinity();
-  return out;
+  return finish(problem, x, summary.iterations);
+}
+
+Solve minimise_energy(const AllCableProblem& problem, const Vec3& start, int max_iterations) {
+  ceres::GradientProblem energy(new ceres::AutoDiffFirstOrderFunction<EnergyFunctor, 3>(new EnergyFunctor{&problem}));
+  ceres::GradientProblemSolver::Options options;
+  options.max_num_iterations = 20 * max_iterations;  // a line search needs more steps than LM
+  options.function_tolerance = 1e-16;
+  options.parameter_tolerance = 1e-16;
+  options.gradient_tolerance = 0.1 * kForceTolerance;
+  options.logging_type = ceres::SILENT;
+  options.line_search_direction_type = ceres::BFGS;  // three unknowns: the dense update is cheap
+  options.line_search_interpolation_type = ceres::BISECTION;
+  ceres::GradientProblemSolver::Summary summary;
+  Eigen::Vector3d x = start;
+  ceres::Solve(options, energy, x.data(), &summary);
+  return finish(problem, x, static_cast<int>(summary.iterations.size()));
+}
+
+Solve solve_from(const AllCableProblem& problem, AllCableMethod method, const Vec3& start, int max_iterations) {
+  if (method == AllCableMethod::kEnergy) return minimise_energy(problem, start, max_iterations);
+  if (method == AllCableMethod::kForceBalance && !problem.exact_dr) {
+    AnalyticForceBalance function{&problem};
+    return levenberg_marquardt(problem, function, start, max_iterations);
+  }
+  const JetForceBalance functor{&problem};  // the adapter keeps a reference to it
+  ceres::TinySolverAutoDiffFunction<JetForceBalance, 3, 3> function(functor);
+  return levenberg_marquardt(problem, function, start, max_iterations);
 }
 
 void classify(const Robot& robot, const Frame& frame, const AllCableProblem& problem, const Solve& s,
@@ -156,14 +175,28 @@ void classify(const Robot& robot, const Frame& frame, const AllCableProblem& pro
 
 }  // namespace
 
-AllCableResult solve_all_cables(const Robot& robot, const Vec3& p_des, const EvaluationOptions& options) {
+std::string to_string(AllCableMethod method) {
+  switch (method) {
+    case AllCableMethod::kForceBalance: return "force-balance";
+    case AllCableMethod::kForceBalanceJets: return "force-balance-jets";
+    case AllCableMethod::kEnergy: return "energy";
+  }
+  throw std::logic_error("unknown all-cable method");
+}
+
+AllCableResult solve_all_cables(const Robot& robot, const Vec3& p_des, const EvaluationOptions& options,
+                                AllCableMethod method) {
   if (!options.model.elastic) {
     throw std::invalid_argument("the all-cable model needs elastic cables: with rigid cables the commanded lengths "
                                 "over-determine the pose (use --cables best3 with --rigid)");
   }
   const Frame frame(robot);  // built once per pose: the hull is the costly part
   frame.require(p_des);
-  const AllCableProblem problem = make_problem(robot, p_des, options);
+  if (method == AllCableMethod::kEnergy && robot.pulley.joint == Joint::kDR && !options.model.exact_dr) {
+    throw std::invalid_argument("the potential energy is stationary at the equilibrium only for SR pulleys or exact DR "
+                                "(--exact-dr); with the bisector DR solve the force balance");
+  }
+  const AllCableProblem problem = make_all_cable_problem(robot, p_des, options.model.exact_dr);
   AllCableResult result;
   result.p_des = p_des;
   // Starts, in order, until one converges: each three-cable set's DEGM_E equilibrium (the
@@ -185,11 +218,11 @@ AllCableResult solve_all_cables(const Robot& robot, const Vec3& p_des, const Eva
   Solve s;
   s.residual = std::numeric_limits<double>::infinity();
   for (const Vec3& start : starts) {
-    const Solve trial = solve_from(problem, start, options.solver.max_iterations);
+    const Solve trial = solve_from(problem, method, start, options.solver.max_iterations);
     if (trial.valid && trial.residual < s.residual) s = trial;
     if (s.residual <= kForceTolerance) break;
   }
-  if (!std::isfinite(s.residual)) s = solve_from(problem, p_des, options.solver.max_iterations);
+  if (!std::isfinite(s.residual)) s = solve_from(problem, method, p_des, options.solver.max_iterations);
   classify(robot, frame, problem, s, &result);
   return result;
 }

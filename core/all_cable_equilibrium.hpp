@@ -6,6 +6,7 @@
 // tension positive this is DEGM_E; for a redundant robot no set is chosen: the slack
 // cables are those whose path is no longer than their unstretched length.
 
+#include <string>
 #include <vector>
 
 #include "core/point_evaluation.hpp"
@@ -27,8 +28,17 @@ struct AllCableResult {
   bool feasible() const { return status == SetStatus::kConverged; }
 };
 
-/// The equilibrium of every cable for the lengths commanded at p_des, solved by
-/// Levenberg-Marquardt on the force balance (Ceres TinySolver, Jacobian by Jets) from each
+/// How the equilibrium is found. kForceBalance, the default, was chosen on measurements
+/// (`cdpr bench solver`, docs/redundancy.md): Levenberg-Marquardt on the force balance with
+/// the analytic Jacobian (Jets under exact DR). kForceBalanceJets is the same with Jets
+/// everywhere; kEnergy minimises the potential energy with Ceres' line-search solver
+/// (BFGS), for SR pulleys and exact DR only.
+enum class AllCableMethod { kForceBalance, kForceBalanceJets, kEnergy };
+
+std::string to_string(AllCableMethod method);
+
+/// The equilibrium of every cable for the lengths commanded at p_des, solved by `method`
+/// (the force balance by Levenberg-Marquardt, Ceres TinySolver) from each
 /// three-cable set's DEGM_E equilibrium in turn, then from p_des (or the first pose below
 /// it with three taut cables) and lower, until one converges. Status:
 /// kInaccessible when a cable's geometry breaks, the pose is not below every pulley or not
@@ -36,8 +46,9 @@ struct AllCableResult {
 /// kOverTension when a tension exceeds T_a, kNotConverged when the residual stays above
 /// kForceTolerance. Strict mode and the tension check at p_des do not apply (a slack cable
 /// is part of the equilibrium).
-/// @throws std::invalid_argument for rigid cables (the lengths over-determine the pose) or
-///         p_des outside the frame.
-AllCableResult solve_all_cables(const Robot& robot, const Vec3& p_des, const EvaluationOptions& options);
+/// @throws std::invalid_argument for rigid cables (the lengths over-determine the pose),
+///         p_des outside the frame, or kEnergy with the bisector DR.
+AllCableResult solve_all_cables(const Robot& robot, const Vec3& p_des, const EvaluationOptions& options,
+                                AllCableMethod method = AllCableMethod::kForceBalance);
 
 }  // namespace cdpr::core

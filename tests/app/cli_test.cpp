@@ -191,6 +191,12 @@ TEST_CASE("cdpr bench solver --json reports the benchmark fields", "[cli]") {
     CHECK(doc.contains(key));
   }
   CHECK(doc["max_pose_gap_m"].get<double>() < 2e-5);
+  // The all-cable methods on the same points: the analytic and the Jets' Jacobian agree.
+  const auto& methods = doc["all_cables_methods"];
+  CHECK(methods["points"] == 5);
+  CHECK(methods["force_balance"]["feasible"] == methods["force_balance_jets"]["feasible"]);
+  CHECK(methods["force_balance_jets"]["max_pose_gap_m"].get<double>() < 1e-9);
+  CHECK(methods["energy"]["ns"].get<double>() > 0.0);  // the default robot has SR pulleys
 }
 
 TEST_CASE("cdpr bench index --json: the same boxes, fewer solves, the fields a reader needs", "[cli][index]") {

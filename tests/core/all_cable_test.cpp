@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "core/all_cable_equilibrium.hpp"
+#include "core/all_cable_problem.hpp"
 #include "core/random_points.hpp"
 #include "tests/core/reference_model.hpp"
 #include "tests/core/test_robots.hpp"
@@ -134,6 +135,87 @@ TEST_CASE("All cables: stiffer cables approach the rigid pulley error as 1 / E",
     ++compared;
   }
   CHECK(compared > 10);
+}
+
+TEST_CASE("All cables: the analytic Jacobian of the force balance equals the Jets' one", "[core][all_cables]") {
+  using Jet = ceres::Jet<double, 3>;
+  for (core::Joint joint : {core::Joint::kSR, core::Joint::kDR}) {
+    const core::Robot robot = test::make_robot("cdpr4", joint, 0.12, 0.05);
+    int compared = 0;
+    for (const Vec3& p_des : core::random_frame_points(robot, 40, 5)) {
+      const core::AllCableProblem problem = core::make_all_cable_problem(robot, p_des, false);
+      // Below p_des, where three cables are taut (DR paths are centimetres shorter than L0).
+      Vec3 p = p_des;
+      for (double drop = 0.01; drop < 0.5 && core::taut_cables(problem, p) < 3; drop *= 2.0) p = p_des - Vec3(0.0, 0.0, drop);
+      if (core::taut_cables(problem, p) < 3) continue;
+      Vec3 r;
+      Eigen::Matrix3d J;
+      REQUIRE(core::force_balance_with_jacobian(problem, p, &r, &J));
+      core::Vec3T<Jet> r_jet;
+      const core::Vec3T<Jet> p_jet(Jet(p.x(), 0), Jet(p.y(), 1), Jet(p.z(), 2));
+      REQUIRE(core::force_balance<Jet>(problem, p_jet, &r_jet));
+      Eigen::Matrix3d J_jet;
+      for (int k = 0; k < 3; ++k) {
+        CHECK(r[k] == Approx(r_jet[k].a).epsilon(1e-12).margin(1e-9));
+        J_jet.row(k) = r_jet[k].v.transpose();
+      }
+      INFO(core::to_string(joint) << " at " << p.transpose() << ":\n" << J << "\nJets:\n" << J_jet);
+      CHECK((J - J_jet).norm() <= 1e-9 * J_jet.norm());
+      ++compared;
+    }
+    CHECK(compared > 20);
+  }
+}
+
+TEST_CASE("All cables: the energy's gradient is the force balance for SR", "[core][all_cables]") {
+  using Jet = ceres::Jet<double, 3>;
+  const core::Robot robot = test::make_robot("cdpr4", core::Joint::kSR, 0.12, 0.05);
+  const Vec3 p_des(0.4, -0.3, 2.0);
+  const core::AllCableProblem problem = core::make_all_cable_problem(robot, p_des, false);
+  for (double drop : {0.0, 0.005, 0.02}) {
+    const Vec3 p = p_des - Vec3(0.0, 0.0, drop);
+    Jet v;
+    REQUIRE(core::potential_energy<Jet>(problem, core::Vec3T<Jet>(Jet(p.x(), 0), Jet(p.y(), 1), Jet(p.z(), 2)), &v));
+    Vec3 f;
+    REQUIRE(core::force_balance<double>(problem, p, &f));
+    INFO("drop " << drop << ": grad V " << v.v.transpose() << ", force balance " << f.transpose());
+    CHECK((v.v - f).norm() <= 1e-9 * (1.0 + f.norm()));
+  }
+}
+
+TEST_CASE("All cables: the three solvers reach the same equilibrium where they converge", "[core][all_cables]") {
+  for (core::Joint joint : {core::Joint::kSR, core::Joint::kDR}) {
+    const core::Robot robot = test::make_robot("cdpr4", joint, 0.12, 0.05);
+    core::EvaluationOptions options;
+    options.model.exact_dr = joint == core::Joint::kDR;  // the energy needs exact DR
+    int compared = 0, energy_converged = 0;
+    for (const Vec3& p : core::random_frame_points(robot, 40, 9)) {
+      const core::AllCableResult lm = core::solve_all_cables(robot, p, options);
+      if (!lm.feasible()) continue;
+      const core::AllCableResult jets = core::solve_all_cables(robot, p, options, core::AllCableMethod::kForceBalanceJets);
+      const core::AllCableResult energy = core::solve_all_cables(robot, p, options, core::AllCableMethod::kEnergy);
+      INFO(core::to_string(joint) << " at " << p.transpose() << ": " << lm.p.transpose() << " / " << jets.p.transpose()
+                                  << " / " << energy.p.transpose() << ", energy residual " << energy.force_residual);
+      CHECK((lm.p - jets.p).norm() < 1e-9);
+      ++compared;
+      if (!energy.feasible()) continue;  // the line search stalls above 1e-7 N more often (bench solver)
+      ++energy_converged;
+      // Hanging from one SR cable, the platform rests under the sheave's tangent point,
+      // which turns with the swivel: a circle of equilibria at one height.
+      const bool circle = joint == core::Joint::kSR && std::max(lm.slack.size(), energy.slack.size()) >= 3;
+      if (circle) {
+        CHECK(lm.p.z() == Approx(energy.p.z()).margin(1e-6));
+        continue;
+      }
+      CHECK((lm.p - energy.p).norm() < 1e-6);
+      CHECK(lm.slack == energy.slack);
+    }
+    CHECK(compared > 20);
+    CHECK(energy_converged > compared / 2);
+  }
+  const core::Robot dr = test::make_robot("cdpr4", core::Joint::kDR);
+  CHECK_THROWS_WITH(core::solve_all_cables(dr, Vec3(0, 0, 2), {}, core::AllCableMethod::kEnergy),
+                    Contains("only for SR pulleys or exact DR"));
 }
 
 TEST_CASE("All cables: rigid cables and points outside the frame refused", "[core][all_cables]") {

@@ -1,0 +1,68 @@
+#pragma once
+// The all-cable force balance and potential energy of MODEL.md §8, for one commanded pose:
+// what the equilibrium solvers evaluate, with its analytic Jacobian.
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "core/cable_geometry.hpp"
+#include "core/robot.hpp"
+
+namespace cdpr::core {
+
+/// Everything constant while solving one p_des.
+struct AllCableProblem {
+  const Robot* robot = nullptr;
+  bool exact_dr = false;          ///< exact universal-joint equilibrium (MODEL.md §3)
+  std::vector<double> L0;         ///< unstretched lengths L_TS,i(p_des), m
+  std::vector<double> stiffness;  ///< E_i S / L0_i, N/m
+  Vec3 w_ext = Vec3::Zero();      ///< (0, 0, -M g), N
+};
+
+AllCableProblem make_all_cable_problem(const Robot& robot, const Vec3& p_des, bool exact_dr);
+
+/// sum_i t_i(p) u_Ei(p) - w_ext, N, with t_i = k_i max(0, L_TE,i - L0_i); false where a
+/// cable's geometry breaks (the residual is then left unset).
+template <typename T>
+bool force_balance(const AllCableProblem& problem, const Vec3T<T>& p, Vec3T<T>* residual) {
+  const Robot& robot = *problem.robot;
+  Vec3T<T> force = -problem.w_ext.cast<T>();
+  for (std::size_t i = 0; i < robot.pulleys.size(); ++i) {
+    const CableGeometry<T> g = cable_geometry<T, GeometryOutputs::kLengths>(robot.pulleys[i], robot.winches[i], robot.pulley,
+                                                                             p, problem.exact_dr);
+    if (!g.valid()) return false;
+    const T stretch = g.L_TE - T(problem.L0[i]);
+    if (stretch > T(0.0)) force += (T(problem.stiffness[i]) * stretch) * g.u_E;
+  }
+  *residual = force;
+  return true;
+}
+
+/// The force balance and its analytic Jacobian d/dp (core/cable_derivatives.hpp):
+/// J = sum over taut cables of k_i (u_Ei grad L_TE,i + (L_TE,i - L0_i) du_Ei/dp).
+/// @pre the exact-DR option is off (its lever arm is a fixed point: use Jets there).
+bool force_balance_with_jacobian(const AllCableProblem& problem, const Vec3& p, Vec3* residual,
+                                 Eigen::Matrix3d* jacobian);
+
+/// V(p) = sum_i k_i (L_TE,i - L0_i)_+^2 / 2 - w_ext . p, J: its stationary points are the
+/// equilibria for SR pulleys and exact DR (for the bisector DR the force balance is the
+/// definition). False where a cable's geometry breaks.
+template <typename T>
+bool potential_energy(const AllCableProblem& problem, const Vec3T<T>& p, T* energy) {
+  const Robot& robot = *problem.robot;
+  T v = -problem.w_ext.cast<T>().dot(p);
+  for (std::size_t i = 0; i < robot.pulleys.size(); ++i) {
+    const CableGeometry<T> g = cable_geometry<T, GeometryOutputs::kLengths>(robot.pulleys[i], robot.winches[i], robot.pulley,
+                                                                             p, problem.exact_dr);
+    if (!g.valid()) return false;
+    const T stretch = g.L_TE - T(problem.L0[i]);
+    if (stretch > T(0.0)) v += T(0.5 * problem.stiffness[i]) * stretch * stretch;
+  }
+  *energy = v;
+  return true;
+}
+
+/// Cables whose path at p is longer than their unstretched length (0 where geometry breaks).
+int taut_cables(const AllCableProblem& problem, const Vec3& p);
+
+}  // namespace cdpr::core
