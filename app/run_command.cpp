@@ -3,12 +3,17 @@
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
+#include <algorithm>
+#include <csignal>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <memory>
 #include <sstream>
+#include <thread>
 
 #include "app/study_options.hpp"
+#include "engine/cluster.hpp"
 #include "engine/hash.hpp"
 #include "engine/interruption.hpp"
 #include "engine/progress.hpp"
@@ -33,6 +38,7 @@ struct RunFlags {
   std::string index_rule;   ///< empty: as the plan says
   std::size_t samples = 0;  ///< 0: as the plan says
   double rw_spacing = 0.0;  ///< 0: as the plan says
+  double rank_timeout = engine::kDefaultRankTimeout;
   StudyOptions options;
 };
 
@@ -60,24 +66,52 @@ void guard_checkpoint(const std::string& out_dir, const std::string& plan_text, 
   std::ofstream(path) << hash << '\n';
 }
 
-studies::StudyContext run_context(const RunFlags& flags, const studies::Plan& plan, std::ostream& out) {
+// Worker threads of each rank: as asked, or the machine's cores shared by its ranks.
+int rank_threads(int asked, const engine::Cluster& cluster) {
+  if (asked > 0 || cluster.local_size() <= 1) return asked;
+  return std::max(1, static_cast<int>(std::thread::hardware_concurrency()) / cluster.local_size());
+}
+
+// Each rank keeps the stages it computed in a file of its own (OUT/.checkpoint/stages.json
+// in one process, stages.rank<r>.json under MPI).
+std::string stage_file(const std::string& out_dir, const engine::Cluster& cluster) {
+  return cluster.single() ? out_dir + "/.checkpoint/stages.json"
+                          : fmt::format("{}/.checkpoint/stages.rank{}.json", out_dir, cluster.rank());
+}
+
+// Fault injection for the cluster tests: CDPR_FAULT_KILL_RANK=r with
+// CDPR_FAULT_KILL_AFTER_STAGES=n kills rank r (SIGKILL) right after it stored n stages.
+void inject_fault(engine::StageCache* stages, const engine::Cluster& cluster) {
+  const char* rank = std::getenv("CDPR_FAULT_KILL_RANK");
+  const char* after = std::getenv("CDPR_FAULT_KILL_AFTER_STAGES");
+  if (rank == nullptr || after == nullptr || std::atoi(rank) != cluster.rank()) return;
+  auto left = std::make_shared<int>(std::atoi(after));
+  stages->after_store([left] {
+    if (--*left <= 0) std::raise(SIGKILL);
+  });
+}
+
+studies::StudyContext run_context(const RunFlags& flags, const studies::Plan& plan,
+                                  const std::shared_ptr<const engine::Cluster>& cluster, std::ostream& out) {
   studies::StudyContext ctx;
   ctx.robot = studies::plan_robot(plan);
   ctx.options = studies::plan_options(plan);
-  ctx.engine.threads = flags.threads;
+  ctx.engine.threads = rank_threads(flags.threads, *cluster);
   ctx.rw_search = studies::parse_rw_search(flags.rw_search);
   ctx.engine.resume = flags.resume;
-  ctx.engine.progress = !flags.quiet && engine::Progress::stderr_is_terminal();
+  ctx.engine.progress = !flags.quiet && cluster->rank() == 0 && engine::Progress::stderr_is_terminal();
   ctx.out_dir = flags.out;
-  ctx.log = &out;
+  ctx.log = cluster->rank() == 0 ? &out : nullptr;  // one voice: rank 0 speaks for the job
   ctx.memory_budget = flags.max_memory_gib * 1024.0 * 1024 * 1024;
-  ctx.stages = std::make_shared<engine::StageCache>(flags.out + "/.checkpoint/stages.json", flags.resume);
+  auto stages = std::make_shared<engine::StageCache>(stage_file(flags.out, *cluster), flags.resume);
+  inject_fault(stages.get(), *cluster);
+  ctx.stages = stages;
+  ctx.cluster = cluster;
   engine::validate(ctx.engine);
   return ctx;
 }
 
-int run_plan_command(RunFlags& flags, const CLI::App& command, std::ostream& out) {
-  flags.options.apply(command);
+studies::Plan load_plan(const RunFlags& flags) {
   studies::Plan plan = studies::load_plan_file(flags.plan);
   if (flags.points > 0) {
     for (studies::PlanResponse& r : plan.responses) r.index.points = flags.points;
@@ -96,16 +130,42 @@ int run_plan_command(RunFlags& flags, const CLI::App& command, std::ostream& out
     }
   }
   if (flags.rw_spacing > 0.0) plan.rw_spacing = flags.rw_spacing;
+  return plan;
+}
+
+int run_plan_on(RunFlags& flags, const std::shared_ptr<const engine::Cluster>& cluster, std::ostream& out) {
+  const studies::Plan plan = load_plan(flags);
   if (flags.out.empty()) flags.out = "out/" + plan.name;
-  const studies::StudyContext ctx = run_context(flags, plan, out);
+  const studies::StudyContext ctx = run_context(flags, plan, cluster, out);
   studies::validate_plan(ctx, plan);  // a broken plan stops here, before any run
-  guard_checkpoint(flags.out, file_text(flags.plan), flags.resume);
+  if (cluster->rank() == 0) guard_checkpoint(flags.out, file_text(flags.plan), flags.resume);
+  cluster->barrier("the checkpoint folder");
   const studies::PlanResult result = studies::run_plan(ctx, plan);
+  if (cluster->rank() != 0) return 0;  // rank 0 holds every result and writes them
   studies::write_plan(ctx, result);
   engine::throw_if_interrupted();
   std::filesystem::remove_all(flags.out + "/.checkpoint");
+  if (!cluster->single()) {
+    fmt::print(out, "{} ranks × {} threads; rank 0 spent {:.3f} s in collectives and received {} bytes\n", cluster->size(),
+               ctx.engine.threads, cluster->collective_seconds(), cluster->gathered_bytes());
+  }
   fmt::print(out, "wrote {}\n", flags.out);
   return 0;
+}
+
+int run_plan_command(RunFlags& flags, const CLI::App& command, std::ostream& out) {
+  flags.options.apply(command);
+  const std::shared_ptr<const engine::Cluster> cluster = engine::job_cluster(flags.rank_timeout);
+  if (cluster->single()) return run_plan_on(flags, cluster, out);
+  // Under MPI an error on one rank ends the job, naming the rank; the others would wait.
+  try {
+    return run_plan_on(flags, cluster, out);
+  } catch (const engine::Interrupted& e) {
+    cluster->abort(fmt::format("{} (the checkpoint is kept: --resume goes on)", e.what()), 130);
+  } catch (const std::exception& e) {
+    cluster->abort(e.what(), 2);
+  }
+  return 2;  // not reached: abort ends the job
 }
 
 }  // namespace
@@ -129,7 +189,10 @@ std::function<int(std::ostream& out)> add_run_command(CLI::App& app) {
                             studies::StudyOption::within("--rw-spacing", "override the RW_max grid spacing, m (0: the plan's)",
                                                          &flags->rw_spacing, 0.0),
                             studies::StudyOption::within("--samples", "override a sampling design's samples (0: the plan's)",
-                                                         &flags->samples, 0, studies::kMaxPlanSamples)});
+                                                         &flags->samples, 0, studies::kMaxPlanSamples),
+                            studies::StudyOption::above("--rank-timeout",
+                                                        "under MPI, longest wait for the other ranks at a gather, s",
+                                                        &flags->rank_timeout, 0.0, 1e7)});
   return [flags, cmd](std::ostream& out) { return *cmd ? run_plan_command(*flags, *cmd, out) : -1; };
 }
 

@@ -2,6 +2,7 @@
 # interruption, stage cache and memory budget. Knows nothing about robots or the paper.
 add_library(cdpr_engine
   checkpoint.cpp
+  cluster.cpp
   chunked_evaluation.cpp
   hash.cpp
   interruption.cpp
@@ -14,3 +15,10 @@ target_include_directories(cdpr_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(cdpr_engine
   PUBLIC TBB::tbb nlohmann_json::nlohmann_json
   PRIVATE fmt::fmt cdpr_warnings)
+
+# MPI ranks (engine/cluster.hpp): on when MPI is found, off gives the same binary as before.
+if(CDPR_WITH_MPI)
+  target_sources(cdpr_engine PRIVATE mpi_cluster.cpp)
+  target_compile_definitions(cdpr_engine PRIVATE CDPR_WITH_MPI=1)
+  target_link_libraries(cdpr_engine PRIVATE MPI::MPI_CXX)
+endif()

@@ -45,6 +45,7 @@ void StageCache::store(const std::string& name, const std::string& key, const st
     out << stages_.dump();
   }
   std::filesystem::rename(temporary, path_);  // atomic: a kill never leaves half a file
+  if (after_store_) after_store_();
 }
 
 }  // namespace cdpr::engine

@@ -4,6 +4,7 @@
 // running when the study stopped resumes from the engine's point checkpoint.
 // A result is stored as the JSON text its study's codec wrote; the cache only keeps it.
 
+#include <functional>
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -23,11 +24,14 @@ class StageCache {
   /// Stores a finished stage (`result`: JSON text) and writes the file.
   /// @throws std::invalid_argument when `result` is not JSON (a codec bug).
   void store(const std::string& name, const std::string& key, const std::string& result);
+  /// Called after each stage is written (fault injection in the cluster tests).
+  void after_store(std::function<void()> hook) { after_store_ = std::move(hook); }
 
  private:
   std::string path_;
   nlohmann::json stages_ = nlohmann::json::object();
   mutable std::mutex mutex_;
+  std::function<void()> after_store_;
 };
 
 }  // namespace cdpr::engine

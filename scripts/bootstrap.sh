@@ -6,7 +6,7 @@ cd "$(dirname "$0")/.."
 
 packages=(build-essential cmake libeigen3-dev libceres-dev libtbb-dev libfmt-dev catch2
           nlohmann-json3-dev libcli11-dev gnuplot-nox libboost-math-dev libboost-random-dev libtomlplusplus-dev
-          libmuparser-dev)
+          libmuparser-dev libopenmpi-dev openmpi-bin)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -2,6 +2,7 @@
 # workspaces and RW_max, robot experiments and the global index; typed results, and their
 # writers (CSV, summary.json, gnuplot) at the edges. Knows nothing of the paper or of CLI11.
 add_library(cdpr_studies
+  sharded_stages.cpp
   evaluation/evaluate_points.cpp
   evaluation/point_record.cpp
   evaluation/set_record.cpp

@@ -17,6 +17,7 @@
 #include "studies/workspace/rw_search.hpp"
 
 namespace cdpr::engine {
+class Cluster;
 class StageCache;
 }  // namespace cdpr::engine
 
@@ -35,6 +36,9 @@ struct StudyContext {
   double memory_budget = engine::kDefaultMemoryBudget;  ///< bytes, per point set
   std::shared_ptr<engine::StageCache> stages;  ///< finished stages of the whole command (may be null)
   RwSearch rw_search = RwSearch::kColumns;     ///< how every RW_max finds its feasible nodes
+  /// The ranks sharing the command's work items (studies/sharded_stages.hpp); null: this
+  /// process alone.
+  std::shared_ptr<const engine::Cluster> cluster;
 
   /// The same context for another robot.
   StudyContext with_robot(core::Robot other) const;

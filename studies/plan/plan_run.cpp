@@ -17,6 +17,7 @@
 #include "studies/plan/plan_analysis.hpp"
 #include "studies/plan/plan_responses.hpp"
 #include "studies/plan/sampling_run.hpp"
+#include "studies/sharded_stages.hpp"
 #include "studies/workspace/workspace_study.hpp"
 
 namespace cdpr::studies {
@@ -253,20 +254,24 @@ std::string run_tag(const PlanRun& run) { return run.centre ? "centre" : fmt::fo
 // RW_max of every distinct run and RW_C, their intersection (§4.1.1), in standard order.
 std::vector<Workspace> workspaces(const StudyContext& ctx, const Plan& plan, const std::vector<const PlanRun*>& runs,
                                   std::optional<core::AxisBox>* rw_c) {
-  std::vector<Workspace> out;
-  for (const PlanRun* run : runs) {
-    out.push_back(compute_workspace(run_context(ctx, *run), {plan.rw_spacing, plan.rw_shape}, "rw_max_" + run_tag(*run)));
-    if (!plan.needs_rw_c()) continue;
-    if (!out.back().rw_max) {
+  const std::vector<Workspace> out = sharded<Workspace>(ctx, runs.size(), "RW_max of the runs", [&](std::size_t d) {
+    return compute_workspace(run_context(ctx, *runs[d]), {plan.rw_spacing, plan.rw_shape}, "rw_max_" + run_tag(*runs[d]));
+  });
+  for (std::size_t d = 0; d < runs.size() && plan.needs_rw_c(); ++d) {
+    if (!out[d].rw_max) {
       throw std::invalid_argument(fmt::format("{}: {} ({}) has no feasible box, so RW_C is empty", plan.source,
-                                              run_tag(*run), run_context(ctx, *run).configuration()));
+                                              run_tag(*runs[d]), run_context(ctx, *runs[d]).configuration()));
     }
-    *rw_c = rw_c->has_value() ? core::intersect(**rw_c, *out.back().rw_max) : *out.back().rw_max;
+    *rw_c = rw_c->has_value() ? core::intersect(**rw_c, *out[d].rw_max) : *out[d].rw_max;
   }
   if (*rw_c && !((*rw_c)->volume() > 0.0)) {
     throw std::invalid_argument(fmt::format("{}: the RW_max of the runs do not intersect: RW_C is empty", plan.source));
   }
   return out;
+}
+
+void log_values(const StudyContext& ctx, const Plan& plan, const PlanRun& run, const PlanRunValues& values) {
+  if (ctx.log) fmt::print(*ctx.log, "{} {} ({}): {}\n", plan.name, run_tag(run), fmt::join(run.levels, ", "), fmt::join(values.values, ", "));
 }
 
 void measure_runs(const StudyContext& ctx, PlanResult* result) {
@@ -276,19 +281,18 @@ void measure_runs(const StudyContext& ctx, PlanResult* result) {
   if (needs_workspace(plan)) ws = workspaces(ctx, plan, distinct, &result->rw_c);
   const PlanDomain domain{result->rw_c};
   const std::string key = responses_key(plan, result->rw_c);
-  std::vector<PlanRunValues> values;
-  for (std::size_t d = 0; d < distinct.size(); ++d) {
+  const bool alone = !ctx.cluster || ctx.cluster->single();
+  const std::vector<PlanRunValues> values = sharded<PlanRunValues>(ctx, distinct.size(), "the runs' responses", [&](std::size_t d) {
     const StudyContext run = run_context(ctx, *distinct[d]);
-    values.push_back(run.stage<PlanRunValues>("values_" + run_tag(*distinct[d]), key, [&] {
+    const PlanRunValues v = run.stage<PlanRunValues>("values_" + run_tag(*distinct[d]), key, [&] {
       ResponseValues measured =
           measure_responses(run, plan, domain, ws[d], run_tag(*distinct[d]), factor_values(plan, *distinct[d]));
       return PlanRunValues{measured.values, measured.errors, measured.index_solves, ws[d].rw_max};
-    }));
-    if (ctx.log) {
-      fmt::print(*ctx.log, "{} {} ({}): {}\n", plan.name, run_tag(*distinct[d]), fmt::join(distinct[d]->levels, ", "),
-                 fmt::join(values.back().values, ", "));
-    }
-  }
+    });
+    if (alone) log_values(ctx, plan, *distinct[d], v);  // as each run ends
+    return v;
+  });
+  for (std::size_t d = 0; d < distinct.size() && !alone; ++d) log_values(ctx, plan, *distinct[d], values[d]);
   for (PlanRun& run : result->runs) {
     const PlanRunValues& v = values[run.centre ? distinct.size() - 1 : run.row];
     run.values = v.values;

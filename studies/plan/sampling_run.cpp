@@ -10,6 +10,7 @@
 #include "engine/hash.hpp"
 #include "sensitivity/unit_designs.hpp"
 #include "studies/plan/plan_responses.hpp"
+#include "studies/sharded_stages.hpp"
 #include "studies/workspace/workspace_study.hpp"
 
 namespace cdpr::studies {
@@ -125,29 +126,40 @@ PlanRunValues measure_run(const StudyContext& ctx, const Plan& plan, const PlanR
   return {m.values, m.errors, m.index_solves, ws.rw_max};
 }
 
+// The runs this rank owns (every run in one process), measured in batches of
+// kSamplingBatchRuns, each batch a stage named by the runs it holds; then every run's values
+// gathered on every rank.
 void measure_batches(const StudyContext& ctx, PlanResult* result) {
   const Plan& plan = result->plan;
   const std::string key = responses_key(plan, std::nullopt);
   std::vector<PlanRun>& runs = result->runs;
-  for (std::size_t first = 0; first < runs.size(); first += kSamplingBatchRuns) {
-    const std::size_t last = std::min(first + kSamplingBatchRuns, runs.size());
+  const std::vector<std::size_t> mine = owned_items(ctx, runs.size());
+  const std::string every = ctx.cluster && !ctx.cluster->single() ? fmt::format("_every_{}", ctx.cluster->size()) : "";
+  std::vector<PlanRunValues> measured;
+  for (std::size_t first = 0; first < mine.size(); first += kSamplingBatchRuns) {
+    const std::size_t last = std::min(first + kSamplingBatchRuns, mine.size());
     std::string levels;
-    for (std::size_t i = first; i < last; ++i) levels += fmt::format("{}|", fmt::join(runs[i].levels, ","));
+    for (std::size_t i = first; i < last; ++i) levels += fmt::format("{}|", fmt::join(runs[mine[i]].levels, ","));
     const std::string batch_key = fmt::format("{} levels {:016x}", key, engine::fnv1a(levels.data(), levels.size()));
-    const StudyContext batch = plan.needs_robot() ? ctx.with_robot(runs[first].robot) : ctx;
-    const BatchValues values = batch.stage<BatchValues>(fmt::format("values_runs_{}_{}", first + 1, last), batch_key, [&] {
+    const StudyContext batch = plan.needs_robot() ? ctx.with_robot(runs[mine[first]].robot) : ctx;
+    const std::string name = fmt::format("values_runs_{}_{}{}", mine[first] + 1, mine[last - 1] + 1, every);
+    const BatchValues values = batch.stage<BatchValues>(name, batch_key, [&] {
       BatchValues b;
-      for (std::size_t i = first; i < last; ++i) b.runs.push_back(measure_run(ctx, plan, runs[i]));
+      for (std::size_t i = first; i < last; ++i) b.runs.push_back(measure_run(ctx, plan, runs[mine[i]]));
       return b;
     });
-    for (std::size_t i = first; i < last; ++i) {
-      const PlanRunValues& v = values.runs[i - first];
-      runs[i].values = v.values;
-      runs[i].errors = v.errors;
-      runs[i].index_solves = v.index_solves;
-      runs[i].rw_max = v.rw_max;
+    measured.insert(measured.end(), values.runs.begin(), values.runs.end());
+    if (ctx.log) {
+      fmt::print(*ctx.log, "{}: runs {}-{}{} of {} measured\n", plan.name, mine[first] + 1, mine[last - 1] + 1,
+                 every.empty() ? "" : fmt::format(" (this rank's share: one run in {})", ctx.cluster->size()), runs.size());
     }
-    if (ctx.log) fmt::print(*ctx.log, "{}: runs {}-{} of {} measured\n", plan.name, first + 1, last, runs.size());
+  }
+  const std::vector<PlanRunValues> all = gather_owned(ctx, runs.size(), "the runs' responses", std::move(measured));
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    runs[i].values = all[i].values;
+    runs[i].errors = all[i].errors;
+    runs[i].index_solves = all[i].index_solves;
+    runs[i].rw_max = all[i].rw_max;
   }
 }
 
