@@ -13,6 +13,7 @@
 #include "app/point_command.hpp"
 #include "app/run_command.hpp"
 #include "app/study_command.hpp"
+#include "engine/cluster.hpp"
 #include "engine/interruption.hpp"
 
 namespace cdpr::app {
@@ -75,6 +76,25 @@ std::string in_typed_order(const std::string& message) {
   return fmt::format("unexpected arguments: {} (see --help)", fmt::join(words, " "));
 }
 
+// Several processes started by mpirun or srun share one job only in `cdpr run`, and only
+// when built with MPI; anything else would have each rank redo the whole work and write
+// over the others' files.
+std::string launcher_misuse(const CLI::App& app) {
+  const int ranks = engine::launcher_ranks();
+  if (ranks <= 1) return "";
+  if (!app.got_subcommand("run")) {
+    return fmt::format("started as {} processes by an MPI launcher: only `cdpr run PLAN.toml` is distributed; run the "
+                       "other commands as one process",
+                       ranks);
+  }
+  if (!engine::built_with_mpi()) {
+    return fmt::format("started as {} processes by an MPI launcher, but this cdpr was built without MPI "
+                       "(CDPR_WITH_MPI=OFF): install libopenmpi-dev and rebuild, or run it as one process",
+                       ranks);
+  }
+  return "";
+}
+
 }  // namespace
 
 int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
@@ -101,6 +121,10 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
     return e.get_exit_code();
   } catch (const CLI::ParseError& e) {
     return app.exit(e, out, err);
+  }
+  if (const std::string misuse = launcher_misuse(app); !misuse.empty()) {
+    err << "error: " << misuse << '\n';
+    return 2;
   }
   try {
     for (const auto& command : commands) {

@@ -4,6 +4,7 @@
 #include <fmt/ostream.h>
 
 #include <algorithm>
+#include <chrono>
 #include <csignal>
 #include <cstdlib>
 #include <filesystem>
@@ -79,15 +80,20 @@ std::string stage_file(const std::string& out_dir, const engine::Cluster& cluste
                           : fmt::format("{}/.checkpoint/stages.rank{}.json", out_dir, cluster.rank());
 }
 
-// Fault injection for the cluster tests: CDPR_FAULT_KILL_RANK=r with
-// CDPR_FAULT_KILL_AFTER_STAGES=n kills rank r (SIGKILL) right after it stored n stages.
+// Fault injection for the cluster tests: CDPR_FAULT=kill|stall, CDPR_FAULT_RANK=r and
+// CDPR_FAULT_AFTER_STAGES=n make rank r die (SIGKILL) or hang (an hour's sleep) right
+// after it stored n stages.
 void inject_fault(engine::StageCache* stages, const engine::Cluster& cluster) {
-  const char* rank = std::getenv("CDPR_FAULT_KILL_RANK");
-  const char* after = std::getenv("CDPR_FAULT_KILL_AFTER_STAGES");
-  if (rank == nullptr || after == nullptr || std::atoi(rank) != cluster.rank()) return;
+  const char* fault = std::getenv("CDPR_FAULT");
+  const char* rank = std::getenv("CDPR_FAULT_RANK");
+  const char* after = std::getenv("CDPR_FAULT_AFTER_STAGES");
+  if (fault == nullptr || rank == nullptr || after == nullptr || std::atoi(rank) != cluster.rank()) return;
+  const bool kill = std::string(fault) == "kill";
   auto left = std::make_shared<int>(std::atoi(after));
-  stages->after_store([left] {
-    if (--*left <= 0) std::raise(SIGKILL);
+  stages->after_store([left, kill] {
+    if (--*left > 0) return;
+    if (kill) std::raise(SIGKILL);
+    std::this_thread::sleep_for(std::chrono::hours(1));
   });
 }
 

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <iostream>
 #include <stdexcept>
@@ -49,6 +50,13 @@ bool started_by_launcher() {
     if (std::getenv(variable) != nullptr) return true;
   }
   return false;
+}
+
+int launcher_ranks() {
+  for (const char* variable : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "SLURM_STEP_NUM_TASKS"}) {
+    if (const char* value = std::getenv(variable)) return std::max(1, std::atoi(value));
+  }
+  return 1;
 }
 
 #ifndef CDPR_WITH_MPI

@@ -61,5 +61,7 @@ std::shared_ptr<const Cluster> job_cluster(double timeout_seconds = kDefaultRank
 
 /// Whether the environment says an MPI launcher started this process.
 bool started_by_launcher();
+/// How many processes the launcher started, from its environment (1 without one).
+int launcher_ranks();
 
 }  // namespace cdpr::engine
