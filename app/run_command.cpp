@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <csignal>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -147,14 +148,17 @@ int run_plan_on(RunFlags& flags, const std::shared_ptr<const engine::Cluster>& c
   if (cluster->rank() == 0) guard_checkpoint(flags.out, file_text(flags.plan), flags.resume);
   cluster->barrier("the checkpoint folder");
   const studies::PlanResult result = studies::run_plan(ctx, plan);
+  if (!cluster->single()) {
+    // Every rank's account (the smallest collective time is the cost of the gathers alone:
+    // the last rank to arrive waits for nothing else).
+    fmt::print(stderr, "cdpr: {}: {} threads, {:.3f} s in collectives, {} bytes received\n", cluster->describe(),
+               ctx.engine.threads, cluster->collective_seconds(), cluster->gathered_bytes());
+  }
   if (cluster->rank() != 0) return 0;  // rank 0 holds every result and writes them
   studies::write_plan(ctx, result);
   engine::throw_if_interrupted();
   std::filesystem::remove_all(flags.out + "/.checkpoint");
-  if (!cluster->single()) {
-    fmt::print(out, "{} ranks × {} threads; rank 0 spent {:.3f} s in collectives and received {} bytes\n", cluster->size(),
-               ctx.engine.threads, cluster->collective_seconds(), cluster->gathered_bytes());
-  }
+  if (!cluster->single()) fmt::print(out, "{} ranks × {} threads\n", cluster->size(), ctx.engine.threads);
   fmt::print(out, "wrote {}\n", flags.out);
   return 0;
 }

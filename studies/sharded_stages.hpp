@@ -27,6 +27,11 @@ std::vector<Result> gather_owned(const StudyContext& ctx, std::size_t count, con
   return out;
 }
 
+/// The context for `count` work items: with at least as many items as ranks, the items are
+/// shared out (ctx.cluster); with fewer, every rank takes every item and the points of each
+/// of its evaluations are shared out instead (ctx.point_cluster). Unchanged in one process.
+StudyContext share_work(const StudyContext& ctx, std::size_t count);
+
 /// The items of `count` this rank owns, in order (all of them without a cluster).
 std::vector<std::size_t> owned_items(const StudyContext& ctx, std::size_t count);
 

@@ -4,8 +4,11 @@
 #include <fmt/ostream.h>
 
 #include <chrono>
+#include <cstring>
+#include <stdexcept>
 #include <filesystem>
 
+#include "engine/cluster.hpp"
 #include "engine/stage_cache.hpp"
 #include "studies/evaluation/evaluate_points.hpp"
 
@@ -44,18 +47,50 @@ Records evaluate_logged(const StudyContext& ctx, const std::string& name, const 
   return records;
 }
 
+// With ctx.point_cluster, rank r of K evaluates items [n r / K, n (r + 1) / K) under its own
+// checkpoint name, and the blocks are gathered in rank order as the raw bytes the
+// checkpoints store: the records of one process, whatever K.
+template <typename Record, typename Item, typename EvaluateBlock>
+std::vector<Record> evaluate_sharded(const StudyContext& ctx, const std::string& name, const std::vector<Item>& items,
+                                     EvaluateBlock evaluate_block) {
+  if (!ctx.point_cluster || ctx.point_cluster->single()) return evaluate_block(name, items);
+  const engine::Cluster& cluster = *ctx.point_cluster;
+  const auto ranks = static_cast<std::size_t>(cluster.size()), rank = static_cast<std::size_t>(cluster.rank());
+  const std::size_t n = items.size(), begin = n * rank / ranks, end = n * (rank + 1) / ranks;
+  const std::vector<Item> block(items.begin() + static_cast<std::ptrdiff_t>(begin), items.begin() + static_cast<std::ptrdiff_t>(end));
+  std::vector<Record> mine;
+  if (!block.empty()) mine = evaluate_block(fmt::format("{}.rank{}of{}", name, rank, ranks), block);
+  const std::string bytes(reinterpret_cast<const char*>(mine.data()), mine.size() * sizeof(Record));
+  const std::vector<std::string> blocks = cluster.all_gather({bytes}, ranks, "the points of " + name);
+  std::vector<Record> out(n);
+  std::size_t at = 0;
+  for (const std::string& b : blocks) {
+    if (b.size() % sizeof(Record) != 0 || at + b.size() / sizeof(Record) > n) {
+      throw std::runtime_error(fmt::format("{}: a rank sent {} bytes, not whole records of its block", name, b.size()));
+    }
+    std::memcpy(static_cast<void*>(out.data() + at), b.data(), b.size());
+    at += b.size() / sizeof(Record);
+  }
+  if (at != n) throw std::runtime_error(fmt::format("{}: the ranks sent {} of {} records", name, at, n));
+  return out;
+}
+
 }  // namespace
 
 std::vector<PointRecord> StudyContext::evaluate(const std::string& name,
                                                 const std::vector<core::Vec3>& points) const {
-  return evaluate_logged<std::vector<PointRecord>>(*this, name, "points", [&](const engine::EngineOptions& settings) {
-    return evaluate_points(robot, points, options, settings);
+  return evaluate_sharded<PointRecord>(*this, name, points, [&](const std::string& block_name, const std::vector<core::Vec3>& block) {
+    return evaluate_logged<std::vector<PointRecord>>(*this, block_name, "points", [&](const engine::EngineOptions& settings) {
+      return evaluate_points(robot, block, options, settings);
+    });
   });
 }
 
 std::vector<SetRecord> StudyContext::evaluate_sets(const std::string& name, const std::vector<SetJob>& jobs) const {
-  return evaluate_logged<std::vector<SetRecord>>(*this, name, "set solves", [&](const engine::EngineOptions& settings) {
-    return studies::evaluate_sets(robot, jobs, options, settings);
+  return evaluate_sharded<SetRecord>(*this, name, jobs, [&](const std::string& block_name, const std::vector<SetJob>& block) {
+    return evaluate_logged<std::vector<SetRecord>>(*this, block_name, "set solves", [&](const engine::EngineOptions& settings) {
+      return studies::evaluate_sets(robot, block, options, settings);
+    });
   });
 }
 

@@ -39,6 +39,9 @@ struct StudyContext {
   /// The ranks sharing the command's work items (studies/sharded_stages.hpp); null: this
   /// process alone.
   std::shared_ptr<const engine::Cluster> cluster;
+  /// The ranks sharing the points of every evaluation (when a plan has fewer runs than
+  /// ranks, each run is the work of all of them); null: this process evaluates them all.
+  std::shared_ptr<const engine::Cluster> point_cluster;
 
   /// The same context for another robot.
   StudyContext with_robot(core::Robot other) const;
@@ -46,7 +49,9 @@ struct StudyContext {
   StudyContext in(std::string dir) const;
 
   /// Evaluates points with the engine, checkpointed in out_dir/.checkpoint/<name>.bin
-  /// (resumed with engine.resume), which is removed once the points are all done.
+  /// (resumed with engine.resume), which is removed once the points are all done. With a
+  /// point_cluster each rank evaluates a contiguous block (<name>.rank<r>of<K>.bin) and every
+  /// rank receives every record: a collective call.
   std::vector<PointRecord> evaluate(const std::string& name,
                                     const std::vector<core::Vec3>& points) const;
   /// Solves (pose, set) pairs with the engine, checkpointed like evaluate().

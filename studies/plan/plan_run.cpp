@@ -274,9 +274,10 @@ void log_values(const StudyContext& ctx, const Plan& plan, const PlanRun& run, c
   if (ctx.log) fmt::print(*ctx.log, "{} {} ({}): {}\n", plan.name, run_tag(run), fmt::join(run.levels, ", "), fmt::join(values.values, ", "));
 }
 
-void measure_runs(const StudyContext& ctx, PlanResult* result) {
+void measure_runs(const StudyContext& job, PlanResult* result) {
   const Plan& plan = result->plan;
   const std::vector<const PlanRun*> distinct = distinct_runs(result->runs);
+  const StudyContext ctx = share_work(job, distinct.size());
   std::vector<Workspace> ws(distinct.size());
   if (needs_workspace(plan)) ws = workspaces(ctx, plan, distinct, &result->rw_c);
   const PlanDomain domain{result->rw_c};

@@ -129,10 +129,11 @@ PlanRunValues measure_run(const StudyContext& ctx, const Plan& plan, const PlanR
 // The runs this rank owns (every run in one process), measured in batches of
 // kSamplingBatchRuns, each batch a stage named by the runs it holds; then every run's values
 // gathered on every rank.
-void measure_batches(const StudyContext& ctx, PlanResult* result) {
+void measure_batches(const StudyContext& job, PlanResult* result) {
   const Plan& plan = result->plan;
   const std::string key = responses_key(plan, std::nullopt);
   std::vector<PlanRun>& runs = result->runs;
+  const StudyContext ctx = share_work(job, runs.size());
   const std::vector<std::size_t> mine = owned_items(ctx, runs.size());
   const std::string every = ctx.cluster && !ctx.cluster->single() ? fmt::format("_every_{}", ctx.cluster->size()) : "";
   std::vector<PlanRunValues> measured;

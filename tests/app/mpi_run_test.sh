@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # `cdpr run` over MPI ranks against one process (docs/cluster.md). Usage:
 #   mpi_run_test.sh CASE CDPR MPIEXEC SOURCE_DIR
-# CASE: same-bits-2 | same-bits-3 | killed-rank-resumes | stuck-rank-times-out | other-commands-refused
+# CASE: same-bits-2 | same-bits-3 | points-shared-3 | killed-rank-resumes | stuck-rank-times-out | other-commands-refused
 # Works in a temporary folder of its own, removed at the end.
 set -uo pipefail
 case_name=$1 cdpr=$2 mpiexec=$3 source=$4
@@ -30,6 +30,39 @@ case "$case_name" in
     same sampling "$work/mpi_sampling"
     grep -q "$ranks ranks" "$work/f.log" || fail "rank 0 did not report $ranks ranks"
     echo "np $ranks: factorial and sampling outputs identical to one process"
+    ;;
+  points-shared-3)
+    # Two runs on three ranks: every rank takes every run and the points are shared out.
+    cat >"$work/two_runs.toml" <<'PLAN'
+name = "two-runs"
+robot = "cdpr4"
+[rw_max]
+spacing = 0.1
+[design]
+type = "full"
+[[factor]]
+name = "J"
+parameter = "pulley.joint"
+levels = ["sr", "dr"]
+[[response]]
+name = "index"
+kind = "global_index"
+region = "rw_c"
+points = 8000
+[[response]]
+name = "rw_max"
+kind = "rw_max_volume"
+[[response]]
+name = "fast"
+kind = "global_index"
+region = { min = [-2.0, -2.0, 0.2], max = [2.0, 2.0, 3.8] }
+rule = "fast"
+PLAN
+    reference "$work/two_runs.toml" two
+    "${mpirun[@]}" -np 3 "$cdpr" run "$work/two_runs.toml" --out "$work/mpi_two" --quiet >"$work/t.log" 2>&1 ||
+      { cat "$work/t.log"; fail "mpirun -np 3 on two runs"; }
+    same two "$work/mpi_two"
+    echo "two runs on 3 ranks (points shared): identical to one process"
     ;;
   killed-rank-resumes)
     reference "$factorial" factorial
