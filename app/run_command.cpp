@@ -81,6 +81,23 @@ std::string stage_file(const std::string& out_dir, const engine::Cluster& cluste
                           : fmt::format("{}/.checkpoint/stages.rank{}.json", out_dir, cluster.rank());
 }
 
+// Every stage file in the checkpoint but this rank's: a stage is reused on --resume whichever
+// rank (of whichever job) computed it.
+std::vector<std::string> other_stage_files(const std::string& out_dir, const engine::Cluster& cluster) {
+  std::vector<std::string> files;
+  const std::filesystem::path folder = out_dir + "/.checkpoint";
+  if (!std::filesystem::is_directory(folder)) return files;
+  const std::string mine = std::filesystem::path(stage_file(out_dir, cluster)).filename().string();
+  for (const auto& entry : std::filesystem::directory_iterator(folder)) {
+    const std::string name = entry.path().filename().string();
+    if (name != mine && name.rfind("stages", 0) == 0 && entry.path().extension() == ".json") {
+      files.push_back(entry.path().string());
+    }
+  }
+  std::sort(files.begin(), files.end());  // the same order on every rank and every run
+  return files;
+}
+
 // Fault injection for the cluster tests: CDPR_FAULT=kill|stall, CDPR_FAULT_RANK=r and
 // CDPR_FAULT_AFTER_STAGES=n make rank r die (SIGKILL) or hang (an hour's sleep) right
 // after it stored n stages.
@@ -110,7 +127,8 @@ studies::StudyContext run_context(const RunFlags& flags, const studies::Plan& pl
   ctx.out_dir = flags.out;
   ctx.log = cluster->rank() == 0 ? &out : nullptr;  // one voice: rank 0 speaks for the job
   ctx.memory_budget = flags.max_memory_gib * 1024.0 * 1024 * 1024;
-  auto stages = std::make_shared<engine::StageCache>(stage_file(flags.out, *cluster), flags.resume);
+  auto stages = std::make_shared<engine::StageCache>(stage_file(flags.out, *cluster), flags.resume,
+                                                     other_stage_files(flags.out, *cluster));
   inject_fault(stages.get(), *cluster);
   ctx.stages = stages;
   ctx.cluster = cluster;

@@ -6,15 +6,34 @@
 
 namespace cdpr::engine {
 
-StageCache::StageCache(std::string path, bool resume) : path_(std::move(path)) {
-  if (resume && !path_.empty() && std::filesystem::exists(path_)) {
-    std::ifstream in(path_);
-    try {
-      stages_ = nlohmann::json::parse(in);
-    } catch (const nlohmann::json::exception& e) {
-      throw std::invalid_argument("checkpoint \"" + path_ + "\" is not valid JSON (" + e.what() +
-                                  "); delete it or run without --resume");
-    }
+namespace {
+
+nlohmann::json read_stages(const std::string& path) {
+  std::ifstream in(path);
+  try {
+    nlohmann::json stages = nlohmann::json::parse(in);
+    if (!stages.is_object()) throw std::invalid_argument("checkpoint \"" + path + "\" is not a JSON object");
+    return stages;
+  } catch (const nlohmann::json::exception& e) {
+    throw std::invalid_argument("checkpoint \"" + path + "\" is not valid JSON (" + e.what() +
+                                "); delete it or run without --resume");
+  }
+}
+
+}  // namespace
+
+StageCache::StageCache(std::string path, bool resume) : StageCache(std::move(path), resume, {}) {}
+
+StageCache::StageCache(std::string path, bool resume, const std::vector<std::string>& others) : path_(std::move(path)) {
+  if (!resume) return;
+  for (const std::string& other : others) {
+    if (other == path_ || !std::filesystem::exists(other)) continue;
+    const nlohmann::json theirs = read_stages(other);  // kept alive: items() only refers to it
+    for (const auto& [name, stage] : theirs.items()) stages_[name] = stage;
+  }
+  if (!path_.empty() && std::filesystem::exists(path_)) {
+    const nlohmann::json mine = read_stages(path_);
+    for (const auto& [name, stage] : mine.items()) stages_[name] = stage;
   }
 }
 

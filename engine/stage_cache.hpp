@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace cdpr::engine {
 
@@ -18,6 +19,9 @@ class StageCache {
   /// the stages in memory only (a cache for one computation, never written).
   /// @throws std::invalid_argument when the file exists but is not valid JSON.
   StageCache(std::string path, bool resume);
+  /// The same, also reading (never writing) the stages of `others` (other ranks' files;
+  /// those missing are skipped). The stages of `path` win over theirs.
+  StageCache(std::string path, bool resume, const std::vector<std::string>& others);
 
   /// The stored result (JSON text) of `name` when it was computed with the same `key`.
   std::optional<std::string> find(const std::string& name, const std::string& key) const;

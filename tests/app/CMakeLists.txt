@@ -7,7 +7,7 @@ cdpr_add_test_suite(app_tests
 # `cdpr run` over MPI ranks (docs/cluster.md): the same bits as one process, a killed rank
 # resumed, a stuck rank timed out, other commands refused.
 if(CDPR_WITH_MPI AND MPIEXEC_EXECUTABLE)
-  foreach(case same-bits-2 same-bits-3 points-shared-3 killed-rank-resumes stuck-rank-times-out other-commands-refused)
+  foreach(case same-bits-2 same-bits-3 points-shared-3 killed-rank-resumes resumed-on-fewer-ranks stuck-rank-times-out other-commands-refused)
     add_test(NAME mpi_${case}
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi_run_test.sh ${case} $<TARGET_FILE:cdpr> ${MPIEXEC_EXECUTABLE}
                      ${PROJECT_SOURCE_DIR})

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # `cdpr run` over MPI ranks against one process (docs/cluster.md). Usage:
 #   mpi_run_test.sh CASE CDPR MPIEXEC SOURCE_DIR
-# CASE: same-bits-2 | same-bits-3 | points-shared-3 | killed-rank-resumes | stuck-rank-times-out | other-commands-refused
+# CASE: same-bits-2 | same-bits-3 | points-shared-3 | killed-rank-resumes | resumed-on-fewer-ranks | stuck-rank-times-out | other-commands-refused
 # Works in a temporary folder of its own, removed at the end.
 set -uo pipefail
 case_name=$1 cdpr=$2 mpiexec=$3 source=$4
@@ -77,6 +77,19 @@ PLAN
       { cat "$work/resumed.log"; fail "--resume after the kill"; }
     same factorial "$work/mpi"
     echo "killed rank 1 after 2 stages (kept), resumed: identical to one process"
+    ;;
+  resumed-on-fewer-ranks)
+    reference "$factorial" factorial
+    # Three ranks, rank 2 killed after its first stage; resumed on two: stages are found
+    # whichever rank computed them.
+    CDPR_FAULT=kill CDPR_FAULT_RANK=2 CDPR_FAULT_AFTER_STAGES=1 \
+      "${mpirun[@]}" -x CDPR_FAULT -x CDPR_FAULT_RANK -x CDPR_FAULT_AFTER_STAGES -np 3 "$cdpr" run "$factorial" \
+      --out "$work/mpi" --quiet >"$work/killed.log" 2>&1 && fail "the job with a killed rank succeeded"
+    [ -f "$work/mpi/.checkpoint/stages.rank2.json" ] || fail "rank 2 kept no checkpoint"
+    "${mpirun[@]}" -np 2 "$cdpr" run "$factorial" --out "$work/mpi" --resume --quiet >"$work/resumed.log" 2>&1 ||
+      { cat "$work/resumed.log"; fail "--resume on 2 ranks"; }
+    same factorial "$work/mpi"
+    echo "killed on 3 ranks, resumed on 2: identical to one process"
     ;;
   stuck-rank-times-out)
     start=$(date +%s)
