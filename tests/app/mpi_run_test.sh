@@ -7,6 +7,8 @@ set -uo pipefail
 case_name=$1 cdpr=$2 mpiexec=$3 source=$4
 work=$(mktemp -d "${TMPDIR:-/tmp}/cdpr-mpi-test.XXXXXX")
 trap '[ -n "${KEEP:-}" ] || rm -rf "$work"' EXIT
+# Containers often forbid the cross-process reads of OpenMPI's shared-memory transport.
+export OMPI_MCA_btl_vader_single_copy_mechanism=none
 mpirun=("$mpiexec" --allow-run-as-root --oversubscribe)
 [ "$(id -u)" -eq 0 ] || mpirun=("$mpiexec" --oversubscribe)
 factorial="$source/plans/mass_fraction.toml"      # RW_max, RW_C, the index: two gathers
