@@ -26,6 +26,25 @@ if(CDPR_WITH_MPI AND NOT MPI_CXX_FOUND)
 endif()
 message(STATUS "cdpr: MPI ${CDPR_WITH_MPI}")
 
+# Sanitized build (README "Reliability"): every target with AddressSanitizer and
+# UndefinedBehaviorSanitizer, stopping at the first report.
+option(CDPR_SANITIZE "build with -fsanitize=address,undefined" OFF)
+if(CDPR_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# libFuzzer targets (tests/fuzz, README "Reliability"): clang only; every library built
+# with coverage and the sanitizers so that the fuzzer sees inside the parsers.
+option(CDPR_FUZZ "build the libFuzzer targets (CMAKE_CXX_COMPILER=clang++)" OFF)
+if(CDPR_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "CDPR_FUZZ needs clang: CXX=clang++ cmake -DCDPR_FUZZ=ON ...")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 add_library(cdpr_warnings INTERFACE)
 # -Werror=switch: a new enumerator (a joint, a status) must be handled by every switch.
 target_compile_options(cdpr_warnings INTERFACE -Wall -Wextra -Wpedantic -Werror=switch)
@@ -40,4 +59,6 @@ include(CTest)
 if(BUILD_TESTING)
   find_package(Catch2 2 REQUIRED)
   add_subdirectory(tests)
+elseif(CDPR_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

@@ -1,6 +1,7 @@
 # The study engine: parallel evaluation in chunks, checkpoints and resume, progress,
 # interruption, stage cache and memory budget. Knows nothing about robots or the paper.
 add_library(cdpr_engine
+  build_id.cpp
   checkpoint.cpp
   cluster.cpp
   chunked_evaluation.cpp
@@ -11,6 +12,11 @@ add_library(cdpr_engine
   stage_cache.cpp
 )
 add_library(cdpr::engine ALIAS cdpr_engine)
+set(cdpr_build "cdpr ${PROJECT_VERSION}, ${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}, ${CMAKE_BUILD_TYPE}")
+if(CDPR_SANITIZE)
+  string(APPEND cdpr_build ", sanitized")
+endif()
+set_source_files_properties(build_id.cpp PROPERTIES COMPILE_DEFINITIONS "CDPR_BUILD_DESCRIPTION=\"${cdpr_build}\"")
 target_include_directories(cdpr_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(cdpr_engine
   PUBLIC TBB::tbb nlohmann_json::nlohmann_json

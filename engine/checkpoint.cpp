@@ -2,9 +2,11 @@
 
 #include <fmt/format.h>
 
+#include <cstddef>
 #include <filesystem>
 #include <stdexcept>
 
+#include "engine/build_id.hpp"
 #include "engine/hash.hpp"
 
 namespace cdpr::engine {
@@ -12,7 +14,7 @@ namespace cdpr::engine {
 namespace {
 
 constexpr std::uint64_t kMagic = 0x31544b4350524443ULL;  // "CDPRCKT1"
-constexpr std::uint32_t kVersion = 1;
+constexpr std::uint32_t kVersion = 2;  // 2: the build and a checksum of the header
 
 struct Header {
   std::uint64_t magic = kMagic;
@@ -21,12 +23,17 @@ struct Header {
   std::uint64_t key = 0;
   std::uint64_t points = 0;
   std::uint64_t chunk_size = 0;
+  std::uint64_t build = 0;     ///< engine::build_id() of the writer
+  std::uint64_t checksum = 0;  ///< FNV-1a of the fields above
 };
+static_assert(sizeof(Header) == 56, "the header is written as bytes: no padding");
 
 struct BlockHeader {
   std::uint64_t chunk = 0;
   std::uint64_t count = 0;
 };
+
+std::uint64_t header_checksum(const Header& h) { return fnv1a(&h, offsetof(Header, checksum)); }
 
 Header header_of(const CheckpointShape& shape) {
   Header h;
@@ -34,16 +41,35 @@ Header header_of(const CheckpointShape& shape) {
   h.key = shape.key;
   h.points = shape.items;
   h.chunk_size = shape.chunk_size;
+  h.build = build_id();
+  h.checksum = header_checksum(h);
   return h;
-}
-
-bool same_header(const Header& a, const Header& b) {
-  return a.magic == b.magic && a.version == b.version && a.record_size == b.record_size &&
-         a.key == b.key && a.points == b.points && a.chunk_size == b.chunk_size;
 }
 
 std::uint64_t block_checksum(const BlockHeader& block, const void* bytes, std::size_t size) {
   return fnv1a(bytes, size, fnv1a(&block, sizeof block));
+}
+
+[[noreturn]] void refuse(const std::string& path, const std::string& why) {
+  throw std::invalid_argument(
+      fmt::format("checkpoint \"{}\" {}; delete it or run without --resume", path, why));
+}
+
+// Why a header read from a file cannot be resumed with `expected`, or "" when it can.
+std::string header_problem(const Header& found, const Header& expected) {
+  if (found.magic != kMagic) return "is not a cdpr checkpoint";
+  if (found.version != kVersion) {
+    return fmt::format("has format version {}, this cdpr reads version {}", found.version, kVersion);
+  }
+  if (found.checksum != header_checksum(found)) return "has a damaged header (checksum)";
+  if (found.build != expected.build) return fmt::format("was written by another build of cdpr (this one: {})", build_description());
+  if (found.record_size != expected.record_size) {
+    return fmt::format("holds records of {} bytes, this study writes {}", found.record_size, expected.record_size);
+  }
+  if (found.key != expected.key || found.points != expected.points || found.chunk_size != expected.chunk_size) {
+    return "belongs to a different study or settings";
+  }
+  return "";
 }
 
 }  // namespace
@@ -66,27 +92,34 @@ Checkpoint::Checkpoint(std::string path, const CheckpointShape& shape, bool resu
   std::fflush(file_);
 }
 
+// A block cut short at the end of the file is the torn tail of a kill: dropped. A block
+// that is whole but wrong (its checksum, its chunk, its size) is damage: refused.
 void Checkpoint::load(const CheckpointShape& shape) {
   std::FILE* in = std::fopen(path_.c_str(), "rb");
   if (!in) throw std::invalid_argument(fmt::format("cannot read checkpoint \"{}\"", path_));
-  Header found;
-  if (std::fread(&found, sizeof found, 1, in) != 1 || !same_header(found, header_of(shape))) {
+  const auto fail = [&](const std::string& why) {
     std::fclose(in);
-    throw std::invalid_argument(fmt::format(
-        "checkpoint \"{}\" belongs to a different study or settings; delete it or run "
-        "without --resume",
-        path_));
-  }
+    refuse(path_, why);
+  };
+  Header found;
+  if (std::fread(&found, sizeof found, 1, in) != 1) fail(fmt::format("is shorter than its {}-byte header", sizeof(Header)));
+  if (const std::string problem = header_problem(found, header_of(shape)); !problem.empty()) fail(problem);
   valid_end_ = static_cast<long>(sizeof(Header));
+  const std::size_t chunks = shape.chunk_size == 0 ? 0 : (shape.items + shape.chunk_size - 1) / shape.chunk_size;
   for (;;) {
     BlockHeader block;
     if (std::fread(&block, sizeof block, 1, in) != 1) break;
-    if (block.count > shape.chunk_size || block.chunk * shape.chunk_size >= shape.items) break;
+    const std::size_t expected = block.chunk + 1 < chunks ? shape.chunk_size : shape.items - (chunks - 1) * shape.chunk_size;
+    if (block.chunk >= chunks || block.count != expected || finished_.count(block.chunk) != 0) {
+      fail(fmt::format("is damaged at byte {} (block of chunk {} with {} records)", valid_end_, block.chunk, block.count));
+    }
     std::vector<unsigned char> bytes(block.count * shape.record_size);
     std::uint64_t checksum = 0;
     if (std::fread(bytes.data(), 1, bytes.size(), in) != bytes.size()) break;
     if (std::fread(&checksum, sizeof checksum, 1, in) != 1) break;
-    if (checksum != block_checksum(block, bytes.data(), bytes.size())) break;
+    if (checksum != block_checksum(block, bytes.data(), bytes.size())) {
+      fail(fmt::format("is damaged at byte {} (chunk {} fails its checksum)", valid_end_, block.chunk));
+    }
     finished_[block.chunk] = std::move(bytes);
     valid_end_ = std::ftell(in);
   }

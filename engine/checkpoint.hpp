@@ -3,9 +3,11 @@
 // run resumes without losing finished work. Records are fixed-size blobs of bytes: the
 // engine stores trivially copyable records, whatever they describe.
 //
-// File: a header (magic, format version, record size, run key, item count, chunk size),
-// then one block per finished chunk: chunk index, record count, the records' bytes, and an
-// FNV-1a checksum. A block cut short by a kill fails its checksum and is dropped.
+// File: a header (magic, format version, record size, run key, item count, chunk size, the
+// writer's build, a checksum of these), then one block per finished chunk: chunk index,
+// record count, the records' bytes, and an FNV-1a checksum. A block cut short at the end of
+// the file (a kill while writing) is dropped; anything else that does not match (another
+// build, study or format version, a damaged header or block) is refused with a message.
 
 #include <cstdint>
 #include <cstdio>
@@ -26,9 +28,9 @@ struct CheckpointShape {
 
 class Checkpoint {
  public:
-  /// Opens `path`. With `resume`, keeps the valid blocks of an existing file of the same
-  /// shape (and throws std::invalid_argument naming the file if the shape differs);
-  /// without, starts a new file.
+  /// Opens `path`. With `resume`, keeps the blocks of an existing file of the same shape and
+  /// build (std::invalid_argument naming the file and what differs or is damaged
+  /// otherwise); without, starts a new file.
   Checkpoint(std::string path, const CheckpointShape& shape, bool resume);
   ~Checkpoint();
   Checkpoint(const Checkpoint&) = delete;

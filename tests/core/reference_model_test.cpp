@@ -12,29 +12,6 @@ using core::Vec3;
 
 namespace {
 
-// A random robot of the paper's family: pulleys on a ring at a random height, 3 to 5 cables.
-core::Robot random_robot(std::uint64_t seed) {
-  core::Robot robot;
-  robot.name = "random";
-  const int m = 3 + static_cast<int>(core::keyed_uniform(seed, 0, 0) * 3);
-  const double height = 3.0 + 3.0 * core::keyed_uniform(seed, 0, 1);
-  const double winch_z = core::keyed_uniform(seed, 0, 2);
-  for (int i = 0; i < m; ++i) {
-    const double angle = 2 * M_PI * (i + 0.3 * core::keyed_uniform(seed, 1, i)) / m;
-    const double radius = 3.0 + core::keyed_uniform(seed, 2, i);
-    robot.pulleys.emplace_back(radius * std::cos(angle), radius * std::sin(angle), height);
-    robot.winches.emplace_back(radius * std::cos(angle), radius * std::sin(angle), winch_z);
-  }
-  robot.platform_mass = 100 + 400 * core::keyed_uniform(seed, 3, 0);
-  robot.cable.young_modulus = 60e9 + 80e9 * core::keyed_uniform(seed, 3, 1);
-  const double r_p = 0.01 + 0.09 * core::keyed_uniform(seed, 3, 2);
-  const double h = r_p + 0.12 * core::keyed_uniform(seed, 3, 3);
-  const int joint = static_cast<int>(core::keyed_uniform(seed, 3, 4) * 3);
-  robot.pulley = {static_cast<core::Joint>(joint), joint == 0 ? 0.0 : h, joint == 0 ? 0.0 : r_p};
-  core::validate(robot);
-  return robot;
-}
-
 reference::RefRobot to_reference(const core::Robot& robot) {
   reference::RefRobot ref;
   ref.A = robot.pulleys;
@@ -92,7 +69,7 @@ TEST_CASE("Independent implementation agrees on the presets", "[core][reference]
 TEST_CASE("Independent implementation agrees on random robots and parameters",
           "[core][reference]") {
   for (std::uint64_t seed = 1; seed <= 12; ++seed) {
-    const core::Robot robot = random_robot(seed);
+    const core::Robot robot = test::random_robot(seed);
     INFO("robot seed " << seed << ", " << robot.cable_count() << " cables, joint "
                        << core::to_string(robot.pulley.joint));
     compare(robot, core::random_frame_points(robot, 25, 100 + seed, 0.2));

@@ -93,7 +93,7 @@ TEST_CASE("Engine: an interrupted run resumes without losing work and ends ident
     for (std::size_t i = b; i < e; ++i) *out++ = static_cast<double>(i);
   };
   CHECK_THROWS_WITH(engine::evaluate_chunks<double>(kItems, kKey, resumed, as_doubles),
-                    Contains("belongs to a different study"));
+                    Contains("holds records of 16 bytes, this study writes 8"));
 }
 
 TEST_CASE("Engine: bad settings and oversized sets are refused with the value and the limit", "[engine]") {

@@ -1,0 +1,138 @@
+#include "tests/fuzz/fuzz_targets.hpp"
+
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+#include "core/robot_file.hpp"
+#include "engine/build_id.hpp"
+#include "engine/checkpoint.hpp"
+#include "engine/hash.hpp"
+#include "engine/stage_cache.hpp"
+#include "studies/plan/plan_file.hpp"
+#include "studies/plan/plan_run.hpp"
+#include "studies/text_input.hpp"
+
+namespace cdpr::fuzz {
+
+namespace {
+
+std::string text_of(const std::uint8_t* data, std::size_t size) { return std::string(reinterpret_cast<const char*>(data), size); }
+
+// A property that must hold for every input: report it the way a sanitizer would.
+void require(bool holds, const char* what) {
+  if (holds) return;
+  std::fprintf(stderr, "fuzz property violated: %s\n", what);
+  std::abort();
+}
+
+// A file of this process for the readers that take a path (one per process: libFuzzer
+// runs one input at a time).
+std::string scratch_file(const char* name) {
+  static const std::filesystem::path dir = [] {
+    std::string pattern = (std::filesystem::temp_directory_path() / "cdpr_fuzz_XXXXXX").string();
+    if (!mkdtemp(pattern.data())) throw std::runtime_error("cannot create a temporary directory");
+    return std::filesystem::path(pattern);
+  }();
+  return (dir / name).string();
+}
+
+void write_file(const std::string& path, const std::string& bytes) {
+  std::ofstream(path, std::ios::binary | std::ios::trunc).write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+}
+
+}  // namespace
+
+void robot_file(const std::uint8_t* data, std::size_t size) {
+  core::Robot robot;
+  try {
+    robot = core::parse_robot_json(text_of(data, size), "fuzz.json");
+  } catch (const std::invalid_argument&) {
+    return;
+  }
+  // A robot that was read is valid, and writes a file that reads back.
+  try {
+    core::validate(robot);
+    const core::Robot again = core::parse_robot_json(core::robot_to_json(robot), "again.json");
+    require(again.pulleys == robot.pulleys && again.winches == robot.winches, "robot file round trip");
+  } catch (const std::invalid_argument&) {
+    require(false, "a robot read from a file is refused when written back");
+  }
+}
+
+void plan_file(const std::uint8_t* data, std::size_t size) {
+  try {
+    const studies::Plan plan = studies::parse_plan(text_of(data, size), "fuzz.toml");
+    studies::StudyContext ctx;
+    studies::validate_plan(ctx, plan);  // every limit checked before any run or allocation
+  } catch (const std::invalid_argument&) {
+  }
+}
+
+// First byte even: the bytes are the whole file. Odd: they follow a valid header of this
+// build (so that the fuzzer reaches the blocks).
+void checkpoint_file(const std::uint8_t* data, std::size_t size) {
+  const engine::CheckpointShape shape{7, 1000, 100, sizeof(double)};
+  std::string bytes;
+  if (size > 0 && (data[0] & 1) != 0) {
+    const std::string path = scratch_file("header.bin");
+    { engine::Checkpoint fresh(path, shape, false); }
+    std::ifstream in(path, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    bytes += text_of(data + 1, size - 1);
+  } else {
+    bytes = text_of(data, size);
+  }
+  const std::string path = scratch_file("checkpoint.bin");
+  write_file(path, bytes);
+  try {
+    const engine::Checkpoint resumed(path, shape, true);
+    for (const auto& [chunk, records] : resumed.finished()) {
+      require(chunk < 10 && records.size() == 100 * sizeof(double), "a resumed chunk has its shape");
+    }
+  } catch (const std::invalid_argument&) {
+  }
+}
+
+void stage_file(const std::uint8_t* data, std::size_t size) {
+  const std::string path = scratch_file("stages.json");
+  write_file(path, text_of(data, size));
+  try {
+    const engine::StageCache stages(path, true);
+    (void)stages.find("values_run_1", "key");
+  } catch (const std::invalid_argument&) {
+  }
+}
+
+// The text as one number, as "x,y,z" and as a list of four.
+void numbers(const std::uint8_t* data, std::size_t size) {
+  const std::string text = text_of(data, size);
+  try {
+    const double x = studies::parse_number(text, "--fuzz");
+    require(!std::isnan(x) || text.find_first_of("nN") != std::string::npos, "a NaN from text without one");
+  } catch (const std::invalid_argument&) {
+  }
+  try {
+    (void)studies::parse_point(text, "--at");
+  } catch (const std::invalid_argument&) {
+  }
+  try {
+    require(studies::parse_numbers(text, 4, "--fuzz", "four numbers").size() == 4, "four numbers parsed");
+  } catch (const std::invalid_argument&) {
+  }
+}
+
+const std::vector<Target>& targets() {
+  static const std::vector<Target> all = {{"robot_file", robot_file}, {"plan_file", plan_file},
+                                          {"checkpoint_file", checkpoint_file}, {"stage_file", stage_file},
+                                          {"numbers", numbers}};
+  return all;
+}
+
+}  // namespace cdpr::fuzz
