@@ -25,6 +25,25 @@ if(CDPR_WITH_MPI AND NOT MPI_CXX_FOUND)
   message(FATAL_ERROR "CDPR_WITH_MPI is on but no MPI was found: apt-get install libopenmpi-dev openmpi-bin")
 endif()
 message(STATUS "cdpr: MPI ${CDPR_WITH_MPI}")
+# The Python module (python/): Debian's python3 (its NumPy) unless told otherwise.
+if(NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python3 COMPONENTS Interpreter Development.Module NumPy QUIET)
+find_package(pybind11 CONFIG QUIET)
+if(Python3_FOUND AND Python3_NumPy_FOUND AND pybind11_FOUND)
+  set(cdpr_python_found ON)
+else()
+  set(cdpr_python_found OFF)
+endif()
+option(CDPR_WITH_PYTHON "build the Python module (needs python3-dev, python3-numpy, pybind11-dev)" ${cdpr_python_found})
+if(CDPR_WITH_PYTHON AND NOT cdpr_python_found)
+  message(FATAL_ERROR "CDPR_WITH_PYTHON is on but Python 3 with NumPy and pybind11 were not all found: "
+                      "apt-get install python3-dev python3-numpy pybind11-dev")
+endif()
+message(STATUS "cdpr: Python module ${CDPR_WITH_PYTHON}")
+# Position-independent code everywhere, so that the libraries link into the Python module.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 # Sanitized build (README "Reliability"): every target with AddressSanitizer and
 # UndefinedBehaviorSanitizer, stopping at the first report.
@@ -56,6 +75,9 @@ foreach(folder core doe sensitivity engine studies paper app)
 endforeach()
 
 include(CTest)
+if(CDPR_WITH_PYTHON)
+  add_subdirectory(python)
+endif()
 if(BUILD_TESTING)
   find_package(Catch2 2 REQUIRED)
   add_subdirectory(tests)

@@ -4,20 +4,52 @@
 #include <fstream>
 #include <stdexcept>
 
+#include <fmt/format.h>
+
+#include "engine/build_id.hpp"
+#include "engine/hash.hpp"
+
 namespace cdpr::engine {
 
 namespace {
 
+constexpr const char* kFormat = "cdpr-stages-1";
+
+std::string checksum_of(const nlohmann::json& stages) {
+  const std::string text = stages.dump();
+  return fmt::format("{:016x}", fnv1a(text.data(), text.size()));
+}
+
+[[noreturn]] void refuse_stages(const std::string& path, const std::string& why) {
+  throw std::invalid_argument(fmt::format("checkpoint \"{}\" {}; delete it or run without --resume", path, why));
+}
+
+// The stages of a file, sealed as write_stages() wrote them: its format, the build that
+// wrote it and the checksum of the stages must all match, or the file is refused.
 nlohmann::json read_stages(const std::string& path) {
   std::ifstream in(path);
+  nlohmann::json file;
   try {
-    nlohmann::json stages = nlohmann::json::parse(in);
-    if (!stages.is_object()) throw std::invalid_argument("checkpoint \"" + path + "\" is not a JSON object");
-    return stages;
+    file = nlohmann::json::parse(in);
   } catch (const nlohmann::json::exception& e) {
-    throw std::invalid_argument("checkpoint \"" + path + "\" is not valid JSON (" + e.what() +
-                                "); delete it or run without --resume");
+    refuse_stages(path, fmt::format("is not valid JSON ({})", e.what()));
   }
+  if (!file.is_object()) refuse_stages(path, "is not a JSON object");
+  if (file.value("format", "") != kFormat || !file.contains("stages") || !file["stages"].is_object()) {
+    refuse_stages(path, fmt::format("is not a cdpr stage file of format {}", kFormat));
+  }
+  if (file.value("build", "") != build_description()) {
+    refuse_stages(path, fmt::format("was written by another build of cdpr ({}; this one: {})", file.value("build", "?"),
+                             build_description()));
+  }
+  if (file.value("checksum", "") != checksum_of(file["stages"])) refuse_stages(path, "is damaged (its checksum differs)");
+  return file["stages"];
+}
+
+std::string sealed(const nlohmann::json& stages) {
+  return nlohmann::json{{"format", kFormat}, {"build", build_description()}, {"checksum", checksum_of(stages)},
+                        {"stages", stages}}
+      .dump();
 }
 
 }  // namespace
@@ -61,7 +93,7 @@ void StageCache::store(const std::string& name, const std::string& key, const st
   const std::string temporary = path_ + ".tmp";
   {
     std::ofstream out(temporary);
-    out << stages_.dump();
+    out << sealed(stages_);
   }
   std::filesystem::rename(temporary, path_);  // atomic: a kill never leaves half a file
   if (after_store_) after_store_();

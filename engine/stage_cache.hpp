@@ -2,7 +2,9 @@
 // Results of finished stages of a long study (a workspace, a global index, a sub-study),
 // kept in OUT/.checkpoint/stages.json so that `--resume` skips them. The stage that was
 // running when the study stopped resumes from the engine's point checkpoint.
-// A result is stored as the JSON text its study's codec wrote; the cache only keeps it.
+// A result is stored as the JSON text its study's codec wrote; the cache only keeps it. The
+// file is sealed: its format, the build that wrote it and a checksum of the stages; a file
+// that does not match all three is refused (a flipped digit would otherwise be a result).
 
 #include <functional>
 #include <mutex>
@@ -17,7 +19,8 @@ class StageCache {
  public:
   /// Opens `path`; with `resume` keeps its stages, else starts empty. An empty path keeps
   /// the stages in memory only (a cache for one computation, never written).
-  /// @throws std::invalid_argument when the file exists but is not valid JSON.
+  /// @throws std::invalid_argument when the file exists but is not a sealed stage file of
+  ///         this build (malformed JSON, another format or build, a checksum that differs).
   StageCache(std::string path, bool resume);
   /// The same, also reading (never writing) the stages of `others` (other ranks' files;
   /// those missing are skipped). The stages of `path` win over theirs.

@@ -1,12 +1,16 @@
 #!/usr/bin/env bash
 # Installs what cdpr needs on Debian 12 (only the packages that are missing), then
 # configures and builds it in ./build (Release). Safe to run again.
+#   --with-reliability   also clang and its sanitizer and libFuzzer runtimes
+#                        (scripts/reliability.sh, README "Reliability")
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 packages=(build-essential cmake libeigen3-dev libceres-dev libtbb-dev libfmt-dev catch2
           nlohmann-json3-dev libcli11-dev gnuplot-nox libboost-math-dev libboost-random-dev libtomlplusplus-dev
-          libmuparser-dev libopenmpi-dev openmpi-bin)
+          libmuparser-dev libopenmpi-dev openmpi-bin
+          python3-dev python3-numpy pybind11-dev python3-pytest python3-matplotlib)
+[ "${1:-}" = --with-reliability ] && packages+=(clang libclang-rt-14-dev llvm)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "sensitivity/detail/checks.hpp"
+#include "sensitivity/detail/minimisation_key.hpp"
 
 namespace cdpr::sensitivity {
 namespace {
@@ -26,7 +27,6 @@ bool neighbour(const std::vector<double>& axis, std::size_t k, int step, double&
   return true;
 }
 
-double key(double v) { return std::isfinite(v) ? v : std::numeric_limits<double>::infinity(); }
 
 }  // namespace
 
@@ -151,8 +151,8 @@ SegmentMinimum minimize_on_segment(const std::function<double(double, double)>& 
     const ScalarMinimum m = golden_section_minimize(along, lo, hi, options.golden);
     ++best.intervals;
     best.converged = best.converged && m.converged;
-    if (key(m.value) < best_key) {
-      best_key = key(m.value);
+    if (detail::minimisation_key(m.value) < best_key) {
+      best_key = detail::minimisation_key(m.value);
       best.found = true;
       best.s = m.argmin;
       best.value = m.value;

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "sensitivity/detail/checks.hpp"
+#include "sensitivity/detail/minimisation_key.hpp"
 
 namespace cdpr::sensitivity {
 namespace {
@@ -14,7 +15,6 @@ namespace {
 constexpr double kInverseGoldenRatio = 0.61803398874989484820;
 
 // Order on responses with every non-finite value last.
-double key(double v) { return std::isfinite(v) ? v : std::numeric_limits<double>::infinity(); }
 
 }  // namespace
 
@@ -38,7 +38,7 @@ ScalarMinimum golden_section_minimize(const std::function<double(double)>& f, do
 
   ScalarMinimum best;
   auto consider = [&best](double t, double v) {
-    if (key(v) < key(best.value)) {
+    if (detail::minimisation_key(v) < detail::minimisation_key(best.value)) {
       best.argmin = t;
       best.value = v;
     }
@@ -51,7 +51,7 @@ ScalarMinimum golden_section_minimize(const std::function<double(double)>& f, do
   double fd = f(d);
   int iterations = 0;
   while (b - a > options.tolerance && iterations < options.max_iterations) {
-    if (key(fc) <= key(fd)) {
+    if (detail::minimisation_key(fc) <= detail::minimisation_key(fd)) {
       b = d;
       d = c;
       fd = fc;

@@ -11,14 +11,14 @@
 namespace cdpr::sensitivity {
 namespace {
 
-constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
+constexpr double kNoBand = std::numeric_limits<double>::quiet_NaN();
 
 // Response at p, a sweep value or interpolated linearly; NaN if a response used is not finite.
 double response_at(const std::vector<double>& parameters, const Eigen::VectorXd& responses,
                    double p, bool& interpolated) {
   const auto upper = std::lower_bound(parameters.begin(), parameters.end(), p);
   const auto k = static_cast<std::size_t>(std::distance(parameters.begin(), upper));
-  auto finite_or_nan = [](double v) { return std::isfinite(v) ? v : kNan; };
+  auto finite_or_nan = [](double v) { return std::isfinite(v) ? v : kNoBand; };
   interpolated = parameters[k] != p;
   if (!interpolated) return finite_or_nan(responses(static_cast<Eigen::Index>(k)));
   const double p0 = parameters[k - 1];
@@ -45,10 +45,10 @@ UncertaintyBand uncertainty_band(const std::vector<double>& parameters,
   }
   UncertaintyBand band;
   band.nominal = response_at(parameters, responses, nominal_parameter, band.nominal_interpolated);
-  band.min = kNan;
-  band.max = kNan;
-  band.argmin = kNan;
-  band.argmax = kNan;
+  band.min = kNoBand;
+  band.max = kNoBand;
+  band.argmin = kNoBand;
+  band.argmax = kNoBand;
   for (std::size_t k = 0; k < parameters.size(); ++k) {
     const double r = responses(static_cast<Eigen::Index>(k));
     if (!std::isfinite(r)) {

@@ -3,6 +3,7 @@
 # writers (CSV, summary.json, gnuplot) at the edges. Knows nothing of the paper or of CLI11.
 add_library(cdpr_studies
   sharded_stages.cpp
+  evaluation/all_cable_record.cpp
   evaluation/evaluate_points.cpp
   evaluation/point_record.cpp
   evaluation/set_record.cpp

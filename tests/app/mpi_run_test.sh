@@ -73,7 +73,7 @@ PLAN
       "${mpirun[@]}" -x CDPR_FAULT -x CDPR_FAULT_RANK -x CDPR_FAULT_AFTER_STAGES -np 2 "$cdpr" run "$factorial" \
       --out "$work/mpi" --quiet >"$work/killed.log" 2>&1 && fail "the job with a killed rank succeeded"
     grep -qi "rank 1" "$work/killed.log" || { cat "$work/killed.log"; fail "the message does not name rank 1"; }
-    kept=$(grep -o '"key"' "$work/mpi/.checkpoint/stages.rank1.json" | wc -l)
+    kept=$(grep -o '"key":' "$work/mpi/.checkpoint/stages.rank1.json" | wc -l)
     [ "$kept" -eq 2 ] || fail "rank 1's checkpoint holds $kept stages, not the 2 it finished"
     "${mpirun[@]}" -np 2 "$cdpr" run "$factorial" --out "$work/mpi" --resume --quiet >"$work/resumed.log" 2>&1 ||
       { cat "$work/resumed.log"; fail "--resume after the kill"; }

@@ -9,7 +9,7 @@
 
 using namespace cdpr;
 using Catch::Matchers::Contains;
-using Jet = ceres::Jet<double, 2>;
+using Jet2 = ceres::Jet<double, 2>;
 
 TEST_CASE("Pulley: every joint has a name that parses back, and a paper name", "[core][pulley]") {
   std::set<std::string> names, displays;
@@ -45,8 +45,8 @@ TEST_CASE("Pulley: dH/dP matches Jets and central differences for every joint", 
   for (core::Joint joint : core::kJoints) {
     const core::PulleyDesign pulley{joint, joint == core::Joint::kNone ? 0.0 : 0.1, joint == core::Joint::kNone ? 0.0 : 0.04};
     const Eigen::Matrix2d analytic = core::pulley_centre_derivative(pulley, P);
-    const core::Vec2T<Jet> x(Jet(P.x(), 0), Jet(P.y(), 1));
-    const core::Vec2T<Jet> H = core::pulley_centre<Jet>(pulley, x);
+    const core::Vec2T<Jet2> x(Jet2(P.x(), 0), Jet2(P.y(), 1));
+    const core::Vec2T<Jet2> H = core::pulley_centre<Jet2>(pulley, x);
     Eigen::Matrix2d jets, central;
     for (int r = 0; r < 2; ++r) jets.row(r) = H[r].v.transpose();
     const double step = test::kFiniteDifferenceStep;

@@ -4,6 +4,7 @@
 
 #include <fstream>
 
+#include "engine/build_id.hpp"
 #include "engine/cluster.hpp"
 #include "engine/stage_cache.hpp"
 #include "tests/temp_dir.hpp"
@@ -52,6 +53,30 @@ TEST_CASE("Stage cache: a malformed file of another rank is refused with its pat
   std::ofstream(dir.file("stages.rank2.json")) << "[1, 2]";
   CHECK_THROWS_WITH(StageCache(dir.file("stages.rank0.json"), true, {dir.file("stages.rank2.json")}),
                     Contains("not a JSON object"));
+}
+
+TEST_CASE("Stage cache: a flipped digit, another build or a foreign JSON file is refused", "[engine][stages]") {
+  const cdpr::test::TempDir dir;
+  const std::string path = dir.file("stages.json");
+  StageCache(path, false).store("run_1", "k", "[1.5]");
+  const std::string good = text_of(path);
+  CHECK(StageCache(path, true).find("run_1", "k") == "[1.5]");
+  const auto refusal = [&](const std::string& text) {
+    std::ofstream(path) << text;
+    try {
+      StageCache cache(path, true);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  std::string flipped = good;
+  flipped.replace(flipped.find("1.5"), 3, "1.7");
+  CHECK_THAT(refusal(flipped), Contains("is damaged") && Contains(path));
+  std::string other_build = good;
+  other_build.replace(other_build.find(cdpr::engine::build_description()), 4, "xdpr");
+  CHECK_THAT(refusal(other_build), Contains("another build of cdpr"));
+  CHECK_THAT(refusal("{\"run_1\": {\"key\": \"k\", \"result\": [1.5]}}"), Contains("not a cdpr stage file"));
 }
 
 TEST_CASE("Cluster of one process: owns every item, gathers what it holds", "[engine][cluster]") {

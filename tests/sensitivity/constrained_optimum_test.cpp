@@ -15,7 +15,7 @@ using test::kExact;
 using test::kSearch;
 using test::kSearchTolerance;
 
-const LineSearchOptions kOptions{{kSearchTolerance, 200}, 1001};
+const LineSearchOptions kLineSearch{{kSearchTolerance, 200}, 1001};
 
 // Unconstrained minimum at (3, 1); over the triangle y >= x the minimum is the projection
 // onto y = x, (2, 2), with value 2.
@@ -102,7 +102,7 @@ TEST_CASE("non-finite cells of the field are counted, never used", "[sensitivity
 TEST_CASE("a segment minimum is clipped to the field", "[sensitivity][optimum]") {
   // Along x + y = 3 the bowl is smallest at (2.5, 0.5), outside y >= x; inside, the best
   // point is where the segment leaves the field, (1.5, 1.5).
-  const SegmentMinimum m = minimize_on_segment(bowl, {0.0, 3.0}, {3.0, 0.0}, triangle, kOptions);
+  const SegmentMinimum m = minimize_on_segment(bowl, {0.0, 3.0}, {3.0, 0.0}, triangle, kLineSearch);
   REQUIRE(m.found);
   CHECK(m.x == Approx(1.5).margin(kSearch));
   CHECK(m.y == Approx(1.5).margin(kSearch));
@@ -113,7 +113,7 @@ TEST_CASE("a segment minimum is clipped to the field", "[sensitivity][optimum]")
   CHECK(m.intervals == 1);
   CHECK(m.converged);
   // Without the field, the unconstrained minimum along the segment.
-  const SegmentMinimum free = minimize_on_segment(bowl, {0.0, 3.0}, {3.0, 0.0}, {}, kOptions);
+  const SegmentMinimum free = minimize_on_segment(bowl, {0.0, 3.0}, {3.0, 0.0}, {}, kLineSearch);
   CHECK(free.x == Approx(2.5).margin(kSearch));
   CHECK(free.y == Approx(0.5).margin(kSearch));
   CHECK_FALSE(free.on_field_boundary);
@@ -124,14 +124,14 @@ TEST_CASE("the optimum on a fitted line through the origin", "[sensitivity][opti
   // On h = 2.5 r_p the synthetic map is 0.1 r_p^2, smallest at the field's edge r_p = 35.
   auto g = [](double r_p, double h) { return (h - 2.5 * r_p) * (h - 2.5 * r_p) + 0.1 * r_p * r_p; };
   auto field = [](double r_p, double h) { return r_p >= 35.0 && h <= 150.0; };
-  const SegmentMinimum m = minimize_on_origin_line(g, 2.5, 0.0, 100.0, field, kOptions);
+  const SegmentMinimum m = minimize_on_origin_line(g, 2.5, 0.0, 100.0, field, kLineSearch);
   REQUIRE(m.found);
   CHECK(m.x == Approx(35.0).margin(kSearch));
   CHECK(m.y == Approx(87.5).margin(3.0 * kSearch));
   CHECK(m.value == Approx(122.5).margin(1e-5));
   CHECK(m.on_field_boundary);
   // An interior minimum on the line h = r_p: (r_p - 3)^2 + (r_p - 1)^2 is smallest at 2.
-  const SegmentMinimum diagonal = minimize_on_origin_line(bowl, 1.0, 0.0, 5.0, triangle, kOptions);
+  const SegmentMinimum diagonal = minimize_on_origin_line(bowl, 1.0, 0.0, 5.0, triangle, kLineSearch);
   CHECK(diagonal.x == Approx(2.0).margin(kSearch));
   CHECK(diagonal.value == Approx(2.0).margin(kSearch));
   CHECK_FALSE(diagonal.on_field_boundary);
@@ -140,12 +140,12 @@ TEST_CASE("the optimum on a fitted line through the origin", "[sensitivity][opti
 TEST_CASE("a line crossing the field twice is searched on both parts", "[sensitivity][optimum]") {
   auto apart = [](double x, double) { return std::fabs(x - 1.0) > 0.5; };
   const SegmentMinimum m = minimize_on_segment([](double x, double) { return (x - 1.6) * (x - 1.6); },
-                                               {0.0, 0.0}, {3.0, 0.0}, apart, kOptions);
+                                               {0.0, 0.0}, {3.0, 0.0}, apart, kLineSearch);
   CHECK(m.intervals == 2);
   CHECK(m.x == Approx(1.6).margin(kSearch));
   CHECK_FALSE(m.on_field_boundary);
   const SegmentMinimum outside = minimize_on_segment(bowl, {0.0, 0.0}, {3.0, 0.0},
-                                                     [](double, double) { return false; }, kOptions);
+                                                     [](double, double) { return false; }, kLineSearch);
   CHECK_FALSE(outside.found);
   CHECK(outside.intervals == 0);
 }

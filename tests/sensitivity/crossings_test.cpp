@@ -8,13 +8,14 @@
 #include <catch2/catch.hpp>
 
 #include "tests/sensitivity/tolerances.hpp"
+#include "tests/test_values.hpp"
 
 namespace cdpr::sensitivity {
 namespace {
 
 using test::kExact;
 
-constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
+using cdpr::test::kNan;
 
 Eigen::VectorXd on(const std::vector<double>& s, double a, double b) {  // a + b s
   Eigen::VectorXd y(static_cast<Eigen::Index>(s.size()));

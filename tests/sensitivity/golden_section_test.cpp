@@ -14,11 +14,11 @@ namespace {
 using test::kSearch;
 using test::kSearchTolerance;
 
-constexpr GoldenSectionOptions kOptions{kSearchTolerance, 200};
+constexpr GoldenSectionOptions kGolden{kSearchTolerance, 200};
 
 TEST_CASE("golden section finds the minimum of a unimodal function", "[sensitivity][golden]") {
   const ScalarMinimum m =
-      golden_section_minimize([](double t) { return (t - 1.3) * (t - 1.3) + 2.0; }, 0.0, 4.0, kOptions);
+      golden_section_minimize([](double t) { return (t - 1.3) * (t - 1.3) + 2.0; }, 0.0, 4.0, kGolden);
   CHECK(m.converged);
   CHECK(m.argmin == Approx(1.3).margin(kSearch));
   CHECK(m.value == Approx(2.0).margin(kSearch));
@@ -29,12 +29,12 @@ TEST_CASE("golden section finds the minimum of a unimodal function", "[sensitivi
 }
 
 TEST_CASE("golden section returns the end of a monotone function", "[sensitivity][golden]") {
-  const ScalarMinimum up = golden_section_minimize([](double t) { return t; }, 2.0, 3.0, kOptions);
+  const ScalarMinimum up = golden_section_minimize([](double t) { return t; }, 2.0, 3.0, kGolden);
   CHECK(up.argmin == 2.0);
   CHECK(up.value == 2.0);
   CHECK(up.at_lower_end);
   CHECK_FALSE(up.at_upper_end);
-  const ScalarMinimum down = golden_section_minimize([](double t) { return -t; }, 2.0, 3.0, kOptions);
+  const ScalarMinimum down = golden_section_minimize([](double t) { return -t; }, 2.0, 3.0, kGolden);
   CHECK(down.argmin == 3.0);
   CHECK(down.at_upper_end);
 }
@@ -43,16 +43,16 @@ TEST_CASE("golden section treats non-finite values as +inf", "[sensitivity][gold
   auto f = [](double t) {
     return t > 3.0 ? std::numeric_limits<double>::quiet_NaN() : (t - 1.0) * (t - 1.0);
   };
-  const ScalarMinimum m = golden_section_minimize(f, 0.0, 10.0, kOptions);
+  const ScalarMinimum m = golden_section_minimize(f, 0.0, 10.0, kGolden);
   CHECK(m.argmin == Approx(1.0).margin(kSearch));
   const ScalarMinimum nowhere = golden_section_minimize(
-      [](double) { return std::numeric_limits<double>::quiet_NaN(); }, 0.0, 1.0, kOptions);
+      [](double) { return std::numeric_limits<double>::quiet_NaN(); }, 0.0, 1.0, kGolden);
   CHECK(std::isnan(nowhere.value));
 }
 
 TEST_CASE("golden section on a single point and with too few iterations", "[sensitivity][golden]") {
   const ScalarMinimum point =
-      golden_section_minimize([](double t) { return t * t; }, 2.0, 2.0, kOptions);
+      golden_section_minimize([](double t) { return t * t; }, 2.0, 2.0, kGolden);
   CHECK(point.argmin == 2.0);
   CHECK(point.value == 4.0);
   CHECK(point.converged);

@@ -9,13 +9,14 @@
 
 #include "sensitivity/line_fit.hpp"
 #include "tests/sensitivity/tolerances.hpp"
+#include "tests/test_values.hpp"
 
 namespace cdpr::sensitivity {
 namespace {
 
 using test::kExact;
 
-constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
+using cdpr::test::kNan;
 
 // g(x, y) = (y - 2.5 x)^2 + 0.1 x^2: for each x the minimum over y is at y = 2.5 x; for
 // each y the minimum over x is at x = 2.5 y / 6.35, i.e. on y = 2.54 x.

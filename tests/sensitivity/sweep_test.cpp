@@ -8,11 +8,12 @@
 
 #include <catch2/catch.hpp>
 #include <tbb/global_control.h>
+#include "tests/test_values.hpp"
 
 namespace cdpr::sensitivity {
 namespace {
 
-constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
+using cdpr::test::kNan;
 
 // A response with enough floating-point work that any change of evaluation would show,
 // failing (NaN) on a band of cells.

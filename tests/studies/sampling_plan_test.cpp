@@ -18,7 +18,7 @@ using Catch::Matchers::Contains;
 
 namespace {
 
-studies::StudyContext context(const std::string& out) {
+studies::StudyContext sampling_context(const std::string& out) {
   studies::StudyContext ctx;
   ctx.robot = core::preset_robot("cdpr4");
   ctx.out_dir = out;
@@ -30,9 +30,9 @@ std::string factor(const std::string& name, double low, double high) {
          ", high = " + std::to_string(high) + " }\n";
 }
 
-std::string plan_error(const std::string& text) {
+std::string sampling_plan_error(const std::string& text) {
   try {
-    studies::validate_plan(context("/nonexistent"), studies::parse_plan(text, "bad.toml"));
+    studies::validate_plan(sampling_context("/nonexistent"), studies::parse_plan(text, "bad.toml"));
   } catch (const std::invalid_argument& e) {
     return e.what();
   }
@@ -52,7 +52,7 @@ TEST_CASE("Sampling plans: Ishigami's indices through a plan of expressions", "[
   text += "[[response]]\nname = \"y\"\nkind = \"expression\"\nexpression = \"sin(x1) + 7*sin(x2)^2 + 0.1*x3^4*sin(x1)\"\n";
   text += "[[response]]\nname = \"twice\"\nkind = \"expression\"\nexpression = \"2 * y\"\n";
   const test::TempDir dir;
-  const studies::PlanResult r = studies::run_plan(context(dir.path().string()), studies::parse_plan(text, "ishigami.toml"));
+  const studies::PlanResult r = studies::run_plan(sampling_context(dir.path().string()), studies::parse_plan(text, "ishigami.toml"));
   REQUIRE(r.runs.size() == 2048 * 5);
   REQUIRE(r.analyses.size() == 2);
   const double S[3] = {0.3139, 0.4424, 0.0}, ST[3] = {0.5576, 0.4424, 0.2437};
@@ -68,7 +68,7 @@ TEST_CASE("Sampling plans: Ishigami's indices through a plan of expressions", "[
     CHECK(r.analyses[1].sobol->indices[static_cast<std::size_t>(i)].S == Approx(s.S).margin(1e-12));
   }
   CHECK(r.analyses[0].statistics->mean == Approx(3.5).margin(0.1));  // E[y] = a / 2
-  studies::StudyContext ctx = context(dir.file("out"));
+  studies::StudyContext ctx = sampling_context(dir.file("out"));
   studies::write_plan(ctx, r);
   const auto summary = nlohmann::json::parse(std::ifstream(dir.file("out") + "/summary.json"));
   for (const char* key : {"S", "S_low", "S_high", "ST", "ST_low", "ST_high"}) CHECK(summary["sobol"]["y"]["x1"].contains(key));
@@ -82,7 +82,7 @@ TEST_CASE("Sampling plans: Morris ranks an expression's inputs; a Latin hypercub
   for (const char* x : {"x1", "x2", "x3", "x4", "x5"}) text += factor(x, 0.0, 1.0);
   text += "[[response]]\nname = \"y\"\nkind = \"expression\"\nexpression = \"8*x1^2 + 4*x2 + 2*x3*x4 + 0.1*x5\"\n";
   const test::TempDir dir;
-  const studies::PlanResult m = studies::run_plan(context(dir.path().string()), studies::parse_plan(text, "m.toml"));
+  const studies::PlanResult m = studies::run_plan(sampling_context(dir.path().string()), studies::parse_plan(text, "m.toml"));
   REQUIRE(m.runs.size() == 40 * 6);
   const auto& mu = *m.analyses[0].morris;
   CHECK(mu[0].mu_star > mu[1].mu_star);
@@ -94,7 +94,7 @@ TEST_CASE("Sampling plans: Morris ranks an expression's inputs; a Latin hypercub
   const std::string lhs = "name = \"lhs\"\n[design]\ntype = \"lhs\"\nsamples = 2000\nseed = 2\n[[factor]]\nname = \"x\"\n"
                           "distribution = { type = \"normal\", mean = 2.0, sd = 0.5 }\n[[response]]\nname = \"y\"\n"
                           "kind = \"expression\"\nexpression = \"x\"\n";
-  const studies::PlanResult l = studies::run_plan(context(dir.file("lhs")), studies::parse_plan(lhs, "l.toml"));
+  const studies::PlanResult l = studies::run_plan(sampling_context(dir.file("lhs")), studies::parse_plan(lhs, "l.toml"));
   CHECK(l.analyses[0].statistics->mean == Approx(2.0).margin(0.005));
   CHECK(l.analyses[0].statistics->sd == Approx(0.5).margin(0.01));
   CHECK(l.analyses[0].statistics->median == Approx(2.0).margin(0.01));
@@ -133,7 +133,7 @@ kind = "expression"
 expression = "1000 * index + 0 * error_1"
 )";
   const test::TempDir dir;
-  studies::StudyContext ctx = context(dir.path().string());
+  studies::StudyContext ctx = sampling_context(dir.path().string());
   ctx.stages = std::make_shared<engine::StageCache>(dir.file("stages.json"), false);
   const studies::Plan plan = studies::parse_plan(text, "e.toml");
   const studies::PlanResult first = studies::run_plan(ctx, plan);
@@ -155,22 +155,22 @@ expression = "1000 * index + 0 * error_1"
 TEST_CASE("Sampling plans: bad plans refused before any run", "[studies][plan]") {
   const std::string head = "name = \"x\"\n[design]\ntype = \"sobol\"\nsamples = 16\n";
   const std::string y = "[[response]]\nname = \"y\"\nkind = \"expression\"\nexpression = \"x1 + 1\"\n";
-  CHECK_THAT(plan_error(head + "[[factor]]\nname = \"x1\"\nlevels = [0, 1]\n" + y),
+  CHECK_THAT(sampling_plan_error(head + "[[factor]]\nname = \"x1\"\nlevels = [0, 1]\n" + y),
              Contains("a sobol design needs a distribution for factor \"x1\""));
-  CHECK_THAT(plan_error(head + factor("x1", 0, 1) + "[[response]]\nname = \"y\"\nkind = \"expression\"\nexpression = \"x9 + 1\"\n"),
+  CHECK_THAT(sampling_plan_error(head + factor("x1", 0, 1) + "[[response]]\nname = \"y\"\nkind = \"expression\"\nexpression = \"x9 + 1\"\n"),
              Contains("response \"y\"") && Contains("x9"));
-  CHECK_THAT(plan_error(head + factor("x1", 1, 0) + y), Contains("low = 1 must be below high = 0"));
-  CHECK_THAT(plan_error("name = \"x\"\n[design]\ntype = \"sobol\"\n" + factor("x1", 0, 1) + y), Contains("design.samples"));
-  CHECK_THAT(plan_error(head + "[[factor]]\nname = \"E1\"\nparameter = \"cable.young_modulus[1]\"\n"
+  CHECK_THAT(sampling_plan_error(head + factor("x1", 1, 0) + y), Contains("low = 1 must be below high = 0"));
+  CHECK_THAT(sampling_plan_error("name = \"x\"\n[design]\ntype = \"sobol\"\n" + factor("x1", 0, 1) + y), Contains("design.samples"));
+  CHECK_THAT(sampling_plan_error(head + "[[factor]]\nname = \"E1\"\nparameter = \"cable.young_modulus[1]\"\n"
                                "distribution = { type = \"uniform\", low = 1e9, high = 2e9 }\n" + y),
              Contains("robot: missing"));
-  CHECK_THAT(plan_error("name = \"x\"\nrobot = \"cdpr4\"\n" + head.substr(11) + "[[factor]]\nname = \"E1\"\n"
+  CHECK_THAT(sampling_plan_error("name = \"x\"\nrobot = \"cdpr4\"\n" + head.substr(11) + "[[factor]]\nname = \"E1\"\n"
                         "parameter = \"cable.young_modulus[1]\"\ndistribution = { type = \"uniform\", low = -1e9, high = 2e9 }\n" +
                         "[[response]]\nname = \"y\"\nkind = \"expression\"\nexpression = \"E1\"\n"),
              Contains("factor \"E1\"") && Contains("U[-1e+09, 2e+09]"));
-  CHECK_THAT(plan_error("name = \"x\"\nrobot = \"cdpr4\"\n" + head.substr(11) + factor("x1", 0, 1) +
+  CHECK_THAT(sampling_plan_error("name = \"x\"\nrobot = \"cdpr4\"\n" + head.substr(11) + factor("x1", 0, 1) +
                         "[[response]]\nname = \"i\"\nkind = \"global_index\"\nregion = \"rw_c\"\n"),
              Contains("region = \"rw_c\" needs every run's RW_max"));
-  CHECK_THAT(plan_error("name = \"x\"\nrobot = \"cdpr4\"\n[design]\ntype = \"full\"\n" + factor("x1", 0, 1) + y),
+  CHECK_THAT(sampling_plan_error("name = \"x\"\nrobot = \"cdpr4\"\n[design]\ntype = \"full\"\n" + factor("x1", 0, 1) + y),
              Contains("a distribution needs type = \"sobol\""));
 }

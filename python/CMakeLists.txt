@@ -1,0 +1,17 @@
+# The Python module `cdpr` (pybind11, NumPy): importable from the build tree with
+# PYTHONPATH=build/python, installed by `cmake --install` into lib/python3.X/dist-packages.
+pybind11_add_module(cdpr_python MODULE module.cpp robot_bindings.cpp evaluate_bindings.cpp plan_bindings.cpp)
+set_target_properties(cdpr_python PROPERTIES OUTPUT_NAME cdpr LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
+target_include_directories(cdpr_python PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(cdpr_python PRIVATE cdpr::studies cdpr::engine cdpr::core fmt::fmt cdpr_warnings)
+install(TARGETS cdpr_python
+        LIBRARY DESTINATION lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages)
+
+if(BUILD_TESTING)
+  # pytest, without writing a cache or bytecode into the source tree.
+  add_test(NAME python_tests
+           COMMAND ${Python3_EXECUTABLE} -B -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+  set_tests_properties(python_tests PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;CDPR=$<TARGET_FILE:cdpr>;CDPR_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1"
+    TIMEOUT 600 LABELS python)
+endif()

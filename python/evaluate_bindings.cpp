@@ -1,0 +1,177 @@
+// cdpr.evaluate: a batch of desired poses through the study engine (the records of
+// studies/evaluation), the GIL released while the TBB threads work, returned as NumPy arrays.
+#include <fmt/format.h>
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include <cmath>
+
+#include "core/cable_model.hpp"
+#include "core/degm_problem.hpp"
+#include "core/degm_solver.hpp"
+#include "engine/engine_options.hpp"
+#include "python/bindings.hpp"
+#include "studies/evaluation/all_cable_record.hpp"
+#include "studies/evaluation/evaluate_points.hpp"
+
+namespace py = pybind11;
+using Points = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+namespace cdpr::python {
+
+namespace {
+
+struct ModelChoice {
+  std::string cables, tension_at, solver;
+  bool exact_dr = false, rigid = false, strict = false;
+};
+
+core::EvaluationOptions options_of(const ModelChoice& c) {
+  core::EvaluationOptions options;
+  options.model.cables = core::parse_cable_model(c.cables);
+  options.model.tension_check = core::parse_tension_check(c.tension_at);
+  options.solver.kind = core::parse_solver(c.solver);
+  options.model.exact_dr = c.exact_dr;
+  options.model.elastic = !c.rigid;
+  options.model.strict = c.strict;
+  return options;
+}
+
+// Rows of an (N, 3) array, every coordinate finite, before any work.
+std::vector<core::Vec3> desired_poses(const Points& points) {
+  if (points.ndim() != 2 || points.shape(1) != 3) {
+    std::string shape;
+    for (py::ssize_t d = 0; d < points.ndim(); ++d) shape += (d ? ", " : "") + std::to_string(points.shape(d));
+    throw std::invalid_argument(fmt::format("points must be an (N, 3) array of desired poses in m, not of shape ({})", shape));
+  }
+  std::vector<core::Vec3> out;
+  const auto a = points.unchecked<2>();
+  for (py::ssize_t i = 0; i < points.shape(0); ++i) {
+    const core::Vec3 p(a(i, 0), a(i, 1), a(i, 2));
+    if (!p.allFinite()) {
+      throw std::invalid_argument(fmt::format("points[{}] = ({}, {}, {}) is not finite", i, p.x(), p.y(), p.z()));
+    }
+    out.push_back(p);
+  }
+  return out;
+}
+
+template <typename T>
+py::array_t<T> matrix(std::size_t rows, std::size_t cols) {
+  return py::array_t<T>({static_cast<py::ssize_t>(rows), static_cast<py::ssize_t>(cols)});
+}
+
+// The fields every record has, as arrays of N rows.
+py::dict point_arrays(const std::vector<studies::PointRecord>& records) {
+  const std::size_t n = records.size();
+  auto p = matrix<double>(n, 3);
+  py::array_t<double> error(static_cast<py::ssize_t>(n)), residual(static_cast<py::ssize_t>(n));
+  py::array_t<bool> feasible(static_cast<py::ssize_t>(n));
+  py::array_t<int> iterations(static_cast<py::ssize_t>(n));
+  py::list status;
+  auto pa = p.mutable_unchecked<2>();
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto r = static_cast<py::ssize_t>(i);
+    for (py::ssize_t k = 0; k < 3; ++k) pa(r, k) = records[i].p[k];
+    error.mutable_at(r) = records[i].error;
+    residual.mutable_at(r) = records[i].residual;
+    feasible.mutable_at(r) = records[i].feasible();
+    iterations.mutable_at(r) = records[i].iterations;
+    status.append(studies::to_string(records[i].status));
+  }
+  py::dict out;
+  out["p"] = p;
+  out["error"] = error;
+  out["feasible"] = feasible;
+  out["status"] = py::module_::import("numpy").attr("array")(status);
+  out["residual"] = residual;
+  out["iterations"] = iterations;
+  return out;
+}
+
+py::dict best3_arrays(const std::vector<studies::PointRecord>& records) {
+  py::dict out = point_arrays(records);
+  auto tensions = matrix<double>(records.size(), 3);
+  auto set = matrix<int>(records.size(), 3);
+  auto t = tensions.mutable_unchecked<2>();
+  auto s = set.mutable_unchecked<2>();
+  for (std::size_t i = 0; i < records.size(); ++i) {
+    for (py::ssize_t k = 0; k < 3; ++k) {
+      t(static_cast<py::ssize_t>(i), k) = records[i].tensions[k];
+      s(static_cast<py::ssize_t>(i), k) = records[i].set[static_cast<std::size_t>(k)] + 1;  // 1-based, 0: none
+    }
+  }
+  out["tensions"] = tensions;
+  out["set"] = set;
+  return out;
+}
+
+py::dict all_cable_arrays(const std::vector<studies::AllCableRecord>& records, int cables) {
+  std::vector<studies::PointRecord> points;
+  for (const auto& r : records) points.push_back(r.point);
+  py::dict out = point_arrays(points);
+  auto tensions = matrix<double>(records.size(), static_cast<std::size_t>(cables));
+  auto slack = matrix<bool>(records.size(), static_cast<std::size_t>(cables));
+  auto t = tensions.mutable_unchecked<2>();
+  auto s = slack.mutable_unchecked<2>();
+  for (std::size_t i = 0; i < records.size(); ++i) {
+    for (int k = 0; k < cables; ++k) {
+      t(static_cast<py::ssize_t>(i), k) = records[i].tensions[static_cast<std::size_t>(k)];
+      s(static_cast<py::ssize_t>(i), k) = records[i].point.feasible() && records[i].tensions[static_cast<std::size_t>(k)] <= 0.0;
+    }
+  }
+  out["tensions"] = tensions;
+  out["slack"] = slack;
+  return out;
+}
+
+py::dict evaluate(const core::Robot& robot, const Points& points, const ModelChoice& choice, int threads) {
+  core::validate(robot);
+  const core::EvaluationOptions options = options_of(choice);
+  const std::vector<core::Vec3> poses = desired_poses(points);
+  engine::EngineOptions engine;
+  engine.threads = threads;
+  engine::validate(engine);
+  if (options.model.cables == core::CableModel::kAll) {
+    std::vector<studies::AllCableRecord> records;
+    {
+      py::gil_scoped_release release;
+      records = studies::evaluate_all_cables(robot, poses, options, engine);
+    }
+    return all_cable_arrays(records, robot.cable_count());
+  }
+  std::vector<studies::PointRecord> records;
+  {
+    py::gil_scoped_release release;
+    records = studies::evaluate_points(robot, poses, options, engine);
+  }
+  return best3_arrays(records);
+}
+
+}  // namespace
+
+void bind_evaluate(py::module_& m) {
+  m.def(
+      "evaluate",
+      [](const core::Robot& robot, const Points& points, const std::string& cables, int threads, bool exact_dr, bool rigid,
+         bool strict, const std::string& tension_at, const std::string& solver) {
+        return evaluate(robot, points, {cables, tension_at, solver, exact_dr, rigid, strict}, threads);
+      },
+      py::arg("robot"), py::arg("points"), py::kw_only(), py::arg("cables") = "best3", py::arg("threads") = 0,
+      py::arg("exact_dr") = false, py::arg("rigid") = false, py::arg("strict") = false, py::arg("tension_at") = "solved",
+      py::arg("solver") = "newton",
+      R"(Solves every desired pose (row of an (N, 3) array, m) as `cdpr point` does, with the same bits.
+
+Returns a dict of arrays with N rows:
+  p (N, 3) solved pose, m; error (N,) |p - p_des|, m; feasible (N,) bool;
+  status (N,) str: converged, not_converged, inaccessible, over_tension, slack, outside_frame;
+  residual (N,): DEGM_E residual, m (cables="all": force residual, N); iterations (N,);
+  cables="best3": tensions (N, 3) N, of the chosen set, and set (N, 3) its cables, 1-based (0: none);
+  cables="all": tensions (N, m) N, every cable, 0 when slack, and slack (N, m) bool.
+A pose outside the frame is a row with status outside_frame, not an error.
+Options as the command line's: cables best3|all, threads (0: all cores), exact_dr, rigid,
+strict, tension_at solved|desired, solver newton|paper.
+Raises ValueError for an invalid robot, a malformed or non-finite array, an unknown option.)");
+}
+
+}  // namespace cdpr::python

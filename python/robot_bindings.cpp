@@ -1,0 +1,104 @@
+// cdpr.Robot, cdpr.Pulley, cdpr.Cable: core::Robot and its parts, edited in place from Python
+// (robot.pulley.joint = "dr" changes the robot), positions as (m, 3) NumPy arrays.
+#include <fmt/format.h>
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include "core/robot.hpp"
+#include "core/robot_file.hpp"
+#include "python/bindings.hpp"
+
+namespace py = pybind11;
+
+namespace cdpr::python {
+
+namespace {
+
+py::array_t<double> positions_array(const std::vector<core::Vec3>& positions) {
+  py::array_t<double> out({static_cast<py::ssize_t>(positions.size()), py::ssize_t{3}});
+  auto a = out.mutable_unchecked<2>();
+  for (std::size_t i = 0; i < positions.size(); ++i) {
+    for (py::ssize_t k = 0; k < 3; ++k) a(static_cast<py::ssize_t>(i), k) = positions[i][k];
+  }
+  return out;
+}
+
+std::vector<core::Vec3> positions_from(const py::array_t<double, py::array::c_style | py::array::forcecast>& array,
+                                       const char* what) {
+  if (array.ndim() != 2 || array.shape(1) != 3) {
+    throw std::invalid_argument(fmt::format("{} must be an (m, 3) array of positions in m", what));
+  }
+  std::vector<core::Vec3> out;
+  const auto a = array.unchecked<2>();
+  for (py::ssize_t i = 0; i < array.shape(0); ++i) out.emplace_back(a(i, 0), a(i, 1), a(i, 2));
+  return out;
+}
+
+void bind_pulley(py::module_& m) {
+  py::class_<core::PulleyDesign>(m, "Pulley", "The pulley design shared by every cable (MODEL.md §3).")
+      .def_property(
+          "joint", [](const core::PulleyDesign& p) { return core::to_string(p.joint); },
+          [](core::PulleyDesign& p, const std::string& joint) { p.joint = core::parse_joint(joint); },
+          "\"none\" (the standard model), \"sr\" (swivel) or \"dr\" (universal joint)")
+      .def_readwrite("lever_arm", &core::PulleyDesign::lever_arm, "h, m")
+      .def_readwrite("radius", &core::PulleyDesign::radius, "r_p, m")
+      .def("__repr__", [](const core::PulleyDesign& p) {
+        return fmt::format("Pulley(joint={!r}, lever_arm={}, radius={})", core::to_string(p.joint), p.lever_arm, p.radius);
+      });
+}
+
+void bind_cable(py::module_& m) {
+  py::class_<core::CableSpec>(m, "Cable", "The cables' material and limits (MODEL.md §1).")
+      .def_readwrite("young_modulus", &core::CableSpec::young_modulus, "E, Pa")
+      .def_readwrite("diameter", &core::CableSpec::diameter, "d_c, m")
+      .def_readwrite("max_tension", &core::CableSpec::max_tension, "T_a, N")
+      .def_property_readonly("area", &core::CableSpec::area, "cross-section S = pi d_c^2 / 4, m^2")
+      .def("__repr__", [](const core::CableSpec& c) {
+        return fmt::format("Cable(young_modulus={}, diameter={}, max_tension={})", c.young_modulus, c.diameter, c.max_tension);
+      });
+}
+
+}  // namespace
+
+void bind_robot(py::module_& m) {
+  bind_pulley(m);
+  bind_cable(m);
+  py::class_<core::Robot>(m, "Robot",
+                          "A suspended CDPR with a point-mass platform: pulleys A_i, winches C_i, mass, cable, "
+                          "pulley design. Edit it in place; evaluate() validates it first.")
+      .def_static("preset", &core::preset_robot, py::arg("name"), "The paper's robot \"cdpr3\" or \"cdpr4\" (MODEL.md §1).")
+      .def_static("from_file", &core::load_robot_file, py::arg("path"), "A robot file (JSON, docs: core/robot_file.hpp).")
+      .def_static(
+          "from_json", [](const std::string& text) { return core::parse_robot_json(text, "<json>"); }, py::arg("text"),
+          "A robot from the text of a robot file.")
+      .def("to_json", &core::robot_to_json, "The robot as a robot file (JSON text).")
+      .def("validate", static_cast<void (*)(const core::Robot&)>(&core::validate),
+           "Raises ValueError naming the first value outside its limits.")
+      .def("copy", [](const core::Robot& r) { return core::Robot(r); }, "An independent copy.")
+      .def_readwrite("name", &core::Robot::name)
+      .def_property(
+          "pulleys", [](const core::Robot& r) { return positions_array(r.pulleys); },
+          [](core::Robot& r, const py::array_t<double, py::array::c_style | py::array::forcecast>& a) {
+            r.pulleys = positions_from(a, "pulleys");
+          },
+          "A_i, an (m, 3) array, m (a copy: assign a whole array to change it)")
+      .def_property(
+          "winches", [](const core::Robot& r) { return positions_array(r.winches); },
+          [](core::Robot& r, const py::array_t<double, py::array::c_style | py::array::forcecast>& a) {
+            r.winches = positions_from(a, "winches");
+          },
+          "C_i, an (m, 3) array, m (a copy: assign a whole array to change it)")
+      .def_readwrite("platform_mass", &core::Robot::platform_mass, "M, kg")
+      .def_readwrite("gravity", &core::Robot::gravity, "g, m/s^2")
+      .def_readwrite("cable", &core::Robot::cable, "the cables' material (Cable), edited in place")
+      .def_readwrite("cable_young_modulus", &core::Robot::cable_young_modulus,
+                     "each cable's own E, Pa (empty: cable.young_modulus for all)")
+      .def_readwrite("pulley", &core::Robot::pulley, "the pulley design (Pulley), edited in place")
+      .def_property_readonly("cable_count", &core::Robot::cable_count)
+      .def("__repr__", [](const core::Robot& r) {
+        return fmt::format("Robot({!r}: {} cables, {} pulleys h = {} m, r_p = {} m, M = {} kg)", r.name, r.cable_count(),
+                           core::to_string(r.pulley.joint), r.pulley.lever_arm, r.pulley.radius, r.platform_mass);
+      });
+}
+
+}  // namespace cdpr::python

@@ -1,0 +1,120 @@
+"""The Python module against the command line: the same bits as `cdpr point --json`, bad
+input raising ValueError with the command line's message, a plan run."""
+import json
+import os
+import subprocess
+
+import numpy as np
+import pytest
+
+import cdpr
+
+CDPR = os.environ.get("CDPR", "cdpr")
+SOURCE = os.environ.get("CDPR_SOURCE_DIR", os.path.join(os.path.dirname(__file__), "..", ".."))
+
+
+def cdpr_point(*args):
+    out = subprocess.run([CDPR, "point", "--json", *args], check=True, capture_output=True, text=True).stdout
+    return json.loads(out)
+
+
+def random_points(n, seed):
+    rng = np.random.default_rng(seed)
+    return np.column_stack([rng.uniform(-2.3, 2.3, n), rng.uniform(-2.3, 2.3, n), rng.uniform(0.2, 4.5, n)])
+
+
+@pytest.mark.parametrize("joint", ["sr", "dr"])
+def test_evaluate_gives_the_bits_of_cdpr_point(joint):
+    robot = cdpr.Robot.preset("cdpr4")
+    robot.pulley.joint = joint
+    robot.pulley.lever_arm = 0.12
+    robot.pulley.radius = 0.05
+    points = random_points(12, 7)
+    r = cdpr.evaluate(robot, points, threads=2)
+    assert r["p"].shape == (12, 3) and r["tensions"].shape == (12, 3) and r["set"].shape == (12, 3)
+    for i, p in enumerate(points):
+        ref = cdpr_point("--at", ",".join(repr(float(v)) for v in p), "--joint", joint, "--h", "0.12", "--rp", "0.05")
+        assert bool(r["feasible"][i]) == ref["feasible"]
+        if not ref["feasible"]:
+            continue
+        assert r["p"][i].tolist() == ref["p"]  # bitwise: the shortest repr round-trips
+        assert r["error"][i] == ref["error"]
+        assert r["tensions"][i].tolist() == ref["tensions"]
+        assert r["set"][i].tolist() == ref["set"]
+        assert r["status"][i] == "converged"
+
+
+def test_all_cables_gives_every_tension_as_cdpr_point():
+    robot = cdpr.Robot.preset("cdpr4")
+    points = random_points(6, 3)
+    r = cdpr.evaluate(robot, points, cables="all", threads=1)
+    assert r["tensions"].shape == (6, 4) and r["slack"].shape == (6, 4)
+    for i, p in enumerate(points):
+        ref = cdpr_point("--at", ",".join(repr(float(v)) for v in p), "--cables", "all")
+        assert bool(r["feasible"][i]) == ref["feasible"]
+        assert r["p"][i].tolist() == ref["p"]
+        assert r["tensions"][i].tolist() == ref["tensions"]
+        assert [k + 1 for k in np.flatnonzero(r["slack"][i])] == (ref["slack"] if ref["feasible"] else [])
+
+
+def test_threads_do_not_change_a_bit():
+    robot = cdpr.Robot.preset("cdpr3")
+    points = random_points(3000, 11)
+    a = cdpr.evaluate(robot, points, threads=1)
+    b = cdpr.evaluate(robot, points, threads=2)
+    for key in ("p", "error", "tensions", "set", "residual"):
+        assert np.array_equal(a[key], b[key], equal_nan=True), key
+
+
+def test_robot_edits_in_place_and_round_trips():
+    robot = cdpr.Robot.preset("cdpr4")
+    robot.pulley.joint = "dr"
+    robot.cable.young_modulus = 80e9
+    assert robot.pulley.joint == "dr" and robot.cable.young_modulus == 80e9
+    again = cdpr.Robot.from_json(robot.to_json())
+    assert again.pulley.joint == "dr" and np.array_equal(again.pulleys, robot.pulleys)
+    assert robot.pulleys.shape == (4, 3) and robot.cable_count == 4
+
+
+def test_bad_input_raises_value_error_with_the_message():
+    robot = cdpr.Robot.preset("cdpr4")
+    with pytest.raises(ValueError, match=r"\(N, 3\)"):
+        cdpr.evaluate(robot, np.zeros((4, 2)))
+    with pytest.raises(ValueError, match=r"points\[1\] = .* is not finite"):
+        cdpr.evaluate(robot, np.array([[0.0, 0.0, 1.0], [np.nan, 0.0, 1.0]]))
+    with pytest.raises(ValueError, match="best3"):
+        cdpr.evaluate(robot, np.zeros((1, 3)), cables="three")
+    with pytest.raises(ValueError):
+        robot.pulley.joint = "ball"
+    robot.pulley.lever_arm = 0.01  # below r_p: refused before any work
+    with pytest.raises(ValueError, match="lever"):
+        cdpr.evaluate(robot, np.zeros((1, 3)))
+    with pytest.raises(ValueError, match="threads"):
+        cdpr.evaluate(cdpr.Robot.preset("cdpr4"), np.zeros((1, 3)), threads=-1)
+    with pytest.raises(ValueError):
+        cdpr.Robot.from_json("{\"name\": 3}")
+
+
+def test_outside_the_frame_is_a_status():
+    r = cdpr.evaluate(cdpr.Robot.preset("cdpr4"), np.array([[9.0, 0.0, 1.0]]))
+    assert r["status"][0] == "outside_frame" and not r["feasible"][0]
+
+
+def test_run_plan_gives_the_summary_of_cdpr_run(tmp_path):
+    plan = os.path.join(SOURCE, "plans", "mass_fraction.toml")
+    result = cdpr.run_plan(plan, out=str(tmp_path / "mf"), threads=2)
+    assert set(result["effects"]) == {"index", "rw_max"}
+    assert "J:r_p" in result["effects"]["index"]
+    subprocess.run([CDPR, "run", plan, "--out", str(tmp_path / "cli"), "--quiet"], check=True, capture_output=True)
+    with open(tmp_path / "cli" / "summary.json") as f:
+        assert json.load(f) == result
+    with open(tmp_path / "mf" / "summary.json") as f:
+        assert json.load(f) == result
+    with pytest.raises(ValueError, match="samples applies to"):
+        cdpr.run_plan(plan, samples=10)
+
+
+def test_docstrings_on_everything_public():
+    for name in ("evaluate", "run_plan", "Robot", "Pulley", "Cable"):
+        assert getattr(cdpr, name).__doc__
+    assert cdpr.__doc__

@@ -1,0 +1,73 @@
+#!/usr/bin/env bash
+# The reliability checks of CI (README "Reliability"), each runnable alone:
+#   1. the whole test suite built with clang under AddressSanitizer and
+#      UndefinedBehaviorSanitizer (./build-sanitize), failing on the first report;
+#   2. every libFuzzer target of tests/fuzz for a bounded time from its seed corpus;
+#   3. a short soak of scripts/soak.sh on the Release build (./build).
+# Usage: scripts/reliability.sh [--fuzz-seconds N] [--soak-kills K] [--only sanitize|fuzz|soak]
+# Needs: scripts/bootstrap.sh --with-reliability (clang, its runtimes), ./build for the soak.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+fuzz_seconds=15 soak_kills=3 only=
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --fuzz-seconds) fuzz_seconds=$2; shift 2 ;;
+    --soak-kills) soak_kills=$2; shift 2 ;;
+    --only) only=$2; shift 2 ;;
+    *) echo "reliability: unknown option $1 (see the header of $0)" >&2; exit 2 ;;
+  esac
+done
+jobs=$(nproc 2>/dev/null || echo 2)
+san=${CDPR_SANITIZE_DIR:-build-sanitize}
+export ASAN_OPTIONS=abort_on_error=1:detect_leaks=1:strict_string_checks=1
+export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+step() { [ -z "$only" ] || [ "$only" = "$1" ]; }
+seconds_since() { echo $(($(date +%s) - $1)); }
+
+if step sanitize || step fuzz; then
+  start=$(date +%s)
+  # A unity build: the sanitizers slow the compiler down, and most of its time goes to the
+  # same Eigen, Ceres and Catch2 headers in every file.
+  CC=clang CXX=clang++ cmake -S . -B "$san" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
+    -DCDPR_SANITIZE=ON -DCDPR_FUZZ=ON -DCDPR_WITH_PYTHON=OFF -DCMAKE_UNITY_BUILD=ON -DCMAKE_UNITY_BUILD_BATCH_SIZE=16 >/dev/null
+  cmake --build "$san" -j"$jobs"
+  echo "reliability: sanitized build in $(seconds_since "$start") s"
+fi
+
+if step sanitize; then
+  start=$(date +%s)
+  # OpenMPI's own allocations outlive MPI_Finalize: the MPI tests run in the Release suite.
+  # The five slowest tests (10-40x slower here: 30 min together) run the paper's whole studies
+  # and the sampling plans end to end, the same code paths as the others at larger sizes;
+  # they too run in the Release suite only.
+  slow='cdpr check passes|Conventions study: every combination|Conventions study: a resumed run|study paper --quick writes|the sensitivity plans run from the command line'
+  ctest --test-dir "$san" --output-on-failure -j"$jobs" -LE mpi -E "$slow"
+  echo "reliability: the suite under ASan + UBSan passed in $(seconds_since "$start") s"
+fi
+
+if step fuzz; then
+  for target in robot_file plan_file checkpoint_file stage_file numbers; do
+    corpus=$(mktemp -d "${TMPDIR:-/tmp}/cdpr-corpus.XXXXXX")
+    seeds=(tests/fuzz/corpus/$target)
+    [ "$target" = plan_file ] && seeds+=(plans)
+    # New inputs go to the scratch corpus; a crash is written as crash-* in $san/fuzz-crashes.
+    mkdir -p "$san/fuzz-crashes"
+    if ! "$san/tests/fuzz/fuzz_$target" -max_total_time="$fuzz_seconds" -timeout=10 -rss_limit_mb=2048 \
+         -artifact_prefix="$san/fuzz-crashes/$target-" -print_final_stats=1 "$corpus" "${seeds[@]}" \
+         >"$san/fuzz-$target.log" 2>&1; then
+      tail -40 "$san/fuzz-$target.log"
+      for crash in "$san"/fuzz-crashes/"$target"-*; do
+        echo "reliability: $target crashed on $crash (base64 below); add it to tests/fuzz/regressions/$target/"
+        base64 "$crash"
+      done
+      exit 1
+    fi
+    runs=$(grep -o 'stat::number_of_executed_units: [0-9]*' "$san/fuzz-$target.log" | awk '{print $2}')
+    echo "reliability: fuzz_$target: ${runs:-?} inputs in $fuzz_seconds s, no crash"
+    rm -rf "$corpus"
+  done
+fi
+
+if step soak; then
+  scripts/soak.sh --kills "$soak_kills"
+fi
