@@ -68,7 +68,7 @@ py::dict point_arrays(const std::vector<studies::PointRecord>& records) {
   py::array_t<double> error(static_cast<py::ssize_t>(n)), residual(static_cast<py::ssize_t>(n));
   py::array_t<bool> feasible(static_cast<py::ssize_t>(n));
   py::array_t<int> iterations(static_cast<py::ssize_t>(n));
-  py::list status;
+  py::array_t<std::int32_t> codes(static_cast<py::ssize_t>(n));
   auto pa = p.mutable_unchecked<2>();
   for (std::size_t i = 0; i < n; ++i) {
     const auto r = static_cast<py::ssize_t>(i);
@@ -77,13 +77,16 @@ py::dict point_arrays(const std::vector<studies::PointRecord>& records) {
     residual.mutable_at(r) = records[i].residual;
     feasible.mutable_at(r) = records[i].feasible();
     iterations.mutable_at(r) = records[i].iterations;
-    status.append(studies::to_string(records[i].status));
+    codes.mutable_at(r) = static_cast<std::int32_t>(records[i].status);
   }
   py::dict out;
   out["p"] = p;
   out["error"] = error;
   out["feasible"] = feasible;
-  out["status"] = py::module_::import("numpy").attr("array")(status);
+  // The names indexed by the codes: one NumPy gather, not N Python strings.
+  py::list names;
+  for (int c = 0; c < studies::kPointStatusCount; ++c) names.append(studies::to_string(static_cast<studies::PointStatus>(c)));
+  out["status"] = py::module_::import("numpy").attr("array")(names)[codes];
   out["residual"] = residual;
   out["iterations"] = iterations;
   return out;
