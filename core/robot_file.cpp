@@ -89,7 +89,7 @@ Robot parse_robot_json(const std::string& text, const std::string& source) {
   json doc;
   try {
     doc = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // a syntax error, or a number beyond a double (found by fuzzing)
     throw std::invalid_argument(fmt::format("{}: malformed JSON: {}", source, e.what()));
   }
   if (!doc.is_object()) {

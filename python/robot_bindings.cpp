@@ -43,7 +43,7 @@ void bind_pulley(py::module_& m) {
       .def_readwrite("lever_arm", &core::PulleyDesign::lever_arm, "h, m")
       .def_readwrite("radius", &core::PulleyDesign::radius, "r_p, m")
       .def("__repr__", [](const core::PulleyDesign& p) {
-        return fmt::format("Pulley(joint={!r}, lever_arm={}, radius={})", core::to_string(p.joint), p.lever_arm, p.radius);
+        return fmt::format("Pulley(joint='{}', lever_arm={}, radius={})", core::to_string(p.joint), p.lever_arm, p.radius);
       });
 }
 
@@ -96,7 +96,7 @@ void bind_robot(py::module_& m) {
       .def_readwrite("pulley", &core::Robot::pulley, "the pulley design (Pulley), edited in place")
       .def_property_readonly("cable_count", &core::Robot::cable_count)
       .def("__repr__", [](const core::Robot& r) {
-        return fmt::format("Robot({!r}: {} cables, {} pulleys h = {} m, r_p = {} m, M = {} kg)", r.name, r.cable_count(),
+        return fmt::format("Robot('{}': {} cables, {} pulleys h = {} m, r_p = {} m, M = {} kg)", r.name, r.cable_count(),
                            core::to_string(r.pulley.joint), r.pulley.lever_arm, r.pulley.radius, r.platform_mass);
       });
 }

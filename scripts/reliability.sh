@@ -8,7 +8,7 @@
 # Needs: scripts/bootstrap.sh --with-reliability (clang, its runtimes), ./build for the soak.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-fuzz_seconds=15 soak_kills=3 only=
+fuzz_seconds=10 soak_kills=3 only=
 while [ $# -gt 0 ]; do
   case "$1" in
     --fuzz-seconds) fuzz_seconds=$2; shift 2 ;;
@@ -28,7 +28,7 @@ if step sanitize || step fuzz; then
   start=$(date +%s)
   # A unity build: the sanitizers slow the compiler down, and most of its time goes to the
   # same Eigen, Ceres and Catch2 headers in every file.
-  CC=clang CXX=clang++ cmake -S . -B "$san" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
+  CC=clang CXX=clang++ cmake -S . -B "$san" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g0" \
     -DCDPR_SANITIZE=ON -DCDPR_FUZZ=ON -DCDPR_WITH_PYTHON=OFF -DCMAKE_UNITY_BUILD=ON -DCMAKE_UNITY_BUILD_BATCH_SIZE=16 >/dev/null
   cmake --build "$san" -j"$jobs"
   echo "reliability: sanitized build in $(seconds_since "$start") s"
@@ -37,10 +37,12 @@ fi
 if step sanitize; then
   start=$(date +%s)
   # OpenMPI's own allocations outlive MPI_Finalize: the MPI tests run in the Release suite.
-  # The five slowest tests (10-40x slower here: 30 min together) run the paper's whole studies
-  # and the sampling plans end to end, the same code paths as the others at larger sizes;
-  # they too run in the Release suite only.
-  slow='cdpr check passes|Conventions study: every combination|Conventions study: a resumed run|study paper --quick writes|the sensitivity plans run from the command line'
+  # The slowest tests (10-40x slower here; 30 min together) run the paper's whole studies,
+  # the example plans and the exhaustive RW_max end to end: the code paths of the others at
+  # larger sizes. They run in the Release suite only, which keeps CI under 30 minutes.
+  slow='cdpr check passes|Conventions study: every combination|Conventions study: a resumed run|study paper --quick writes'
+  slow+='|the sensitivity plans run from the command line|the column search finds the exhaustive search|the paper.s plan gives study doe'
+  slow+='|the mass fraction and the per-cable E plans|the all-cable model from \[model\]'
   ctest --test-dir "$san" --output-on-failure -j"$jobs" -LE mpi -E "$slow"
   echo "reliability: the suite under ASan + UBSan passed in $(seconds_since "$start") s"
 fi

@@ -118,3 +118,10 @@ def test_docstrings_on_everything_public():
     for name in ("evaluate", "run_plan", "Robot", "Pulley", "Cable"):
         assert getattr(cdpr, name).__doc__
     assert cdpr.__doc__
+
+
+def test_reprs_name_the_robot_and_its_pulley():
+    robot = cdpr.Robot.preset("cdpr4")
+    assert "cdpr4" in repr(robot) and "4 cables" in repr(robot)
+    assert repr(robot.pulley).startswith("Pulley(joint='sr'")
+    assert "young_modulus" in repr(robot.cable)

@@ -39,6 +39,8 @@ TEST_CASE("Robot file: a valid file parses and round-trips", "[core][robot_file]
 TEST_CASE("Robot file: bad input is rejected clearly", "[core][robot_file]") {
   auto parse = [](const std::string& text) { return core::parse_robot_json(text, "bad.json"); };
   REQUIRE_THROWS_WITH(parse("{ not json"), Contains("bad.json: malformed JSON"));
+  // A number beyond a double is a malformed file too, not a crash (found by fuzz_robot_file).
+  REQUIRE_THROWS_WITH(parse("{\"platform_mass\": 1e999}"), Contains("bad.json: malformed JSON"));
   REQUIRE_THROWS_WITH(parse("[1, 2]"), Contains("must hold a JSON object"));
   REQUIRE_THROWS_WITH(parse(replaced(valid_file(), "\"lever_arm\": 0.12", "\"lever_arm\": 0.03")),
                       Contains("lever arm h = 0.03 m must be at least the radius r_p = 0.05 m"));

@@ -34,13 +34,27 @@ void require(bool holds, const char* what) {
 
 // A file of this process for the readers that take a path (one per process: libFuzzer
 // runs one input at a time).
-std::string scratch_file(const char* name) {
-  static const std::filesystem::path dir = [] {
+// The folder is removed at exit, with what the targets wrote into it.
+class ScratchDir {
+ public:
+  ScratchDir() {
     std::string pattern = (std::filesystem::temp_directory_path() / "cdpr_fuzz_XXXXXX").string();
     if (!mkdtemp(pattern.data())) throw std::runtime_error("cannot create a temporary directory");
-    return std::filesystem::path(pattern);
-  }();
-  return (dir / name).string();
+    path_ = pattern;
+  }
+  ~ScratchDir() {
+    std::error_code ignored;
+    std::filesystem::remove_all(path_, ignored);
+  }
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  std::filesystem::path path_;
+};
+
+std::string scratch_file(const char* name) {
+  static const ScratchDir dir;
+  return (dir.path() / name).string();
 }
 
 void write_file(const std::string& path, const std::string& bytes) {
