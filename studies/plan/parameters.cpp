@@ -62,10 +62,12 @@ Parameter::Parameter(const std::string& name, int cable_count) : name_(name) {
                                             did_you_mean(name, patterns()), fmt::join(patterns(), ", ")));
   }
   const std::string base = m[1], axis = m[3];
-  const int index = std::stoi(m[2]);
+  // Digits beyond an int (found by fuzzing: std::stoi threw out_of_range) are out of range too.
+  const std::string digits = m[2];
+  const int index = digits.size() > 6 ? -1 : std::stoi(digits);
   if (index < 1 || index > cable_count) {
     throw std::invalid_argument(fmt::format("parameter \"{}\": index {} must be between 1 and {} (the cables)", name,
-                                            index, cable_count));
+                                            digits, cable_count));
   }
   index_ = index - 1;
   if (base == "cable.young_modulus" && axis.empty()) {

@@ -198,6 +198,10 @@ TEST_CASE("Plan files: a broken plan gets a located message and no run", "[studi
   bad = kSmallPlan;
   bad.replace(bad.find("parameter = \"pulley.lever_arm\""), 30, "parameter = \"winches[5].z\"");
   CHECK_THAT(plan_error(bad), Contains("index 5 must be between 1 and 4"));
+  // An index beyond an int is out of range too, not an uncaught exception (found by fuzzing).
+  bad = kSmallPlan;
+  bad.replace(bad.find("parameter = \"pulley.lever_arm\""), 30, "parameter = \"winches[99999999999].z\"");
+  CHECK_THAT(plan_error(bad), Contains("index 99999999999 must be between 1 and 4"));
 }
 
 TEST_CASE("Plan files: the all-cable model from [model]", "[studies][plan][all_cables]") {
