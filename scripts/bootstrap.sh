@@ -24,5 +24,8 @@ if [ ${#missing[@]} -gt 0 ]; then
 fi
 
 jobs=$(nproc 2>/dev/null || echo 2)
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
+# CDPR_CMAKE_ARGS: more options for the configuration (CI: -DCMAKE_UNITY_BUILD=ON, which
+# compiles several sources per translation unit and builds in about half the time).
+# shellcheck disable=SC2086
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release ${CDPR_CMAKE_ARGS:-}
 cmake --build build -j"$jobs"
