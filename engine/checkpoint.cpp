@@ -50,11 +50,6 @@ std::uint64_t block_checksum(const BlockHeader& block, const void* bytes, std::s
   return fnv1a(bytes, size, fnv1a(&block, sizeof block));
 }
 
-[[noreturn]] void refuse(const std::string& path, const std::string& why) {
-  throw std::invalid_argument(
-      fmt::format("checkpoint \"{}\" {}; delete it or run without --resume", path, why));
-}
-
 // Why a header read from a file cannot be resumed with `expected`, or "" when it can.
 std::string header_problem(const Header& found, const Header& expected) {
   if (found.magic != kMagic) return "is not a cdpr checkpoint";
@@ -73,6 +68,10 @@ std::string header_problem(const Header& found, const Header& expected) {
 }
 
 }  // namespace
+
+void refuse_checkpoint(const std::string& path, const std::string& why) {
+  throw std::invalid_argument(fmt::format("checkpoint \"{}\" {}; delete it or run without --resume", path, why));
+}
 
 Checkpoint::Checkpoint(std::string path, const CheckpointShape& shape, bool resume)
     : path_(std::move(path)), shape_(shape) {
@@ -99,7 +98,7 @@ void Checkpoint::load(const CheckpointShape& shape) {
   if (!in) throw std::invalid_argument(fmt::format("cannot read checkpoint \"{}\"", path_));
   const auto fail = [&](const std::string& why) {
     std::fclose(in);
-    refuse(path_, why);
+    refuse_checkpoint(path_, why);
   };
   Header found;
   if (std::fread(&found, sizeof found, 1, in) != 1) fail(fmt::format("is shorter than its {}-byte header", sizeof(Header)));

@@ -18,6 +18,10 @@
 
 namespace cdpr::engine {
 
+/// Refuses a checkpoint file (this engine checkpoint or a stage file) with `why`, naming it
+/// and the way out. @throws std::invalid_argument
+[[noreturn]] void refuse_checkpoint(const std::string& path, const std::string& why);
+
 /// What a checkpoint must match to be reused.
 struct CheckpointShape {
   std::uint64_t key = 0;        ///< hash of the run's inputs

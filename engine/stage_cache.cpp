@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "engine/build_id.hpp"
+#include "engine/checkpoint.hpp"
 #include "engine/hash.hpp"
 
 namespace cdpr::engine {
@@ -15,16 +16,12 @@ namespace {
 
 constexpr const char* kFormat = "cdpr-stages-1";
 
-std::string checksum_of(const nlohmann::json& stages) {
-  const std::string text = stages.dump();
-  return fmt::format("{:016x}", fnv1a(text.data(), text.size()));
+// Of the stages' text as nlohmann writes it (sorted keys: the same text for the same stages).
+std::string checksum_of(const std::string& stages_text) {
+  return fmt::format("{:016x}", fnv1a(stages_text.data(), stages_text.size()));
 }
 
-[[noreturn]] void refuse_stages(const std::string& path, const std::string& why) {
-  throw std::invalid_argument(fmt::format("checkpoint \"{}\" {}; delete it or run without --resume", path, why));
-}
-
-// The stages of a file, sealed as write_stages() wrote them: its format, the build that
+// The stages of a file, as sealed() wrote them: its format, the build that
 // wrote it and the checksum of the stages must all match, or the file is refused.
 nlohmann::json read_stages(const std::string& path) {
   std::ifstream in(path);
@@ -32,24 +29,28 @@ nlohmann::json read_stages(const std::string& path) {
   try {
     file = nlohmann::json::parse(in);
   } catch (const nlohmann::json::exception& e) {
-    refuse_stages(path, fmt::format("is not valid JSON ({})", e.what()));
+    refuse_checkpoint(path, fmt::format("is not valid JSON ({})", e.what()));
   }
-  if (!file.is_object()) refuse_stages(path, "is not a JSON object");
+  if (!file.is_object()) refuse_checkpoint(path, "is not a JSON object");
   if (file.value("format", "") != kFormat || !file.contains("stages") || !file["stages"].is_object()) {
-    refuse_stages(path, fmt::format("is not a cdpr stage file of format {}", kFormat));
+    refuse_checkpoint(path, fmt::format("is not a cdpr stage file of format {}", kFormat));
   }
   if (file.value("build", "") != build_description()) {
-    refuse_stages(path, fmt::format("was written by another build of cdpr ({}; this one: {})", file.value("build", "?"),
+    refuse_checkpoint(path, fmt::format("was written by another build of cdpr ({}; this one: {})", file.value("build", "?"),
                              build_description()));
   }
-  if (file.value("checksum", "") != checksum_of(file["stages"])) refuse_stages(path, "is damaged (its checksum differs)");
+  if (file.value("checksum", "") != checksum_of(file["stages"].dump())) refuse_checkpoint(path, "is damaged (its checksum differs)");
   return file["stages"];
 }
 
+// The stages are serialised once: their text is both checksummed and written.
 std::string sealed(const nlohmann::json& stages) {
-  return nlohmann::json{{"format", kFormat}, {"build", build_description()}, {"checksum", checksum_of(stages)},
-                        {"stages", stages}}
-      .dump();
+  const std::string text = stages.dump();
+  nlohmann::json head{{"format", kFormat}, {"build", build_description()},
+                      {"checksum", checksum_of(text)}};
+  std::string out = head.dump();
+  out.pop_back();  // the closing brace: the stages go in last
+  return out + ",\"stages\":" + text + "}";
 }
 
 }  // namespace
