@@ -91,10 +91,6 @@ struct PointTimings {
   double sink = 0.0;
 };
 
-bool energy_applies(const core::Robot& robot, const core::EvaluationOptions& options) {
-  return options.model.elastic && (robot.pulley.joint != core::Joint::kDR || options.model.exact_dr);
-}
-
 PointTimings time_points(const core::Robot& robot, const core::EvaluationOptions& options, const BenchFlags& flags) {
   std::vector<Case> points;
   for (const core::Vec3& p : core::random_frame_points(robot, flags.points, flags.seed)) points.push_back({{}, p});
@@ -111,7 +107,7 @@ PointTimings time_points(const core::Robot& robot, const core::EvaluationOptions
     t.all_cables_ns = time_method(core::AllCableMethod::kForceBalance);
     t.jets_ns = time_method(core::AllCableMethod::kForceBalanceJets);
   }
-  if (energy_applies(robot, options)) t.energy_ns = time_method(core::AllCableMethod::kEnergy);
+  if (core::energy_is_equilibrium(robot, options.model)) t.energy_ns = time_method(core::AllCableMethod::kEnergy);
   return t;
 }
 
@@ -127,7 +123,7 @@ MethodAgreement compare_all_cable_methods(const core::Robot& robot, const core::
                                           const BenchFlags& flags) {
   MethodAgreement a;
   if (!options.model.elastic) return a;
-  const bool energy = energy_applies(robot, options);
+  const bool energy = core::energy_is_equilibrium(robot, options.model);
   for (const core::Vec3& p : core::random_frame_points(robot, flags.points, flags.seed)) {
     const core::AllCableResult lm = core::solve_all_cables(robot, p, options);
     const core::AllCableResult jets = core::solve_all_cables(robot, p, options, core::AllCableMethod::kForceBalanceJets);

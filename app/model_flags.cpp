@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "core/frame.hpp"
+#include "core/model_names.hpp"
 #include "core/robot_file.hpp"
 
 namespace cdpr::app {
@@ -59,14 +60,7 @@ core::Robot ModelFlags::robot_model() const {
 }
 
 core::EvaluationOptions ModelFlags::evaluation_options() const {
-  core::EvaluationOptions options;
-  options.model.strict = strict;
-  options.model.tension_check = core::parse_tension_check(tension_at);
-  options.model.exact_dr = exact_dr;
-  options.model.elastic = !rigid;
-  options.model.cables = core::parse_cable_model(cables);
-  options.solver.kind = core::parse_solver(solver);
-  return options;
+  return core::evaluation_options({cables, tension_at, solver, strict, exact_dr, rigid});
 }
 
 std::string describe(const core::Robot& robot, const core::EvaluationOptions& options) {

@@ -3,6 +3,7 @@ add_library(cdpr_core
   all_cable_problem.cpp
   cable_derivatives.cpp
   cable_model.cpp
+  model_names.cpp
   cable_sets.cpp
   convex_hull.cpp
   degm_problem.cpp

@@ -184,6 +184,10 @@ std::string to_string(AllCableMethod method) {
   throw std::logic_error("unknown all-cable method");
 }
 
+bool energy_is_equilibrium(const Robot& robot, const ModelOptions& model) {
+  return model.elastic && (robot.pulley.joint != Joint::kDR || model.exact_dr);
+}
+
 AllCableResult solve_all_cables(const Robot& robot, const Vec3& p_des, const EvaluationOptions& options,
                                 AllCableMethod method) {
   if (!options.model.elastic) {
@@ -192,7 +196,7 @@ AllCableResult solve_all_cables(const Robot& robot, const Vec3& p_des, const Eva
   }
   const Frame frame(robot);  // built once per pose: the hull is the costly part
   frame.require(p_des);
-  if (method == AllCableMethod::kEnergy && robot.pulley.joint == Joint::kDR && !options.model.exact_dr) {
+  if (method == AllCableMethod::kEnergy && !energy_is_equilibrium(robot, options.model)) {
     throw std::invalid_argument("the potential energy is stationary at the equilibrium only for SR pulleys or exact DR "
                                 "(--exact-dr); with the bisector DR solve the force balance");
   }

@@ -37,6 +37,10 @@ enum class AllCableMethod { kForceBalance, kForceBalanceJets, kEnergy };
 
 std::string to_string(AllCableMethod method);
 
+/// Whether the potential energy's minimum is the equilibrium (kEnergy applies): elastic
+/// cables, and SR pulleys or the exact DR (with the bisector DR it is not stationary there).
+bool energy_is_equilibrium(const Robot& robot, const ModelOptions& model);
+
 /// The equilibrium of every cable for the lengths commanded at p_des, solved by `method`
 /// (the force balance by Levenberg-Marquardt, Ceres TinySolver) from each
 /// three-cable set's DEGM_E equilibrium in turn, then from p_des (or the first pose below

@@ -6,9 +6,7 @@
 
 #include <cmath>
 
-#include "core/cable_model.hpp"
-#include "core/degm_problem.hpp"
-#include "core/degm_solver.hpp"
+#include "core/model_names.hpp"
 #include "engine/engine_options.hpp"
 #include "python/bindings.hpp"
 #include "studies/evaluation/all_cable_record.hpp"
@@ -20,22 +18,6 @@ using Points = py::array_t<double, py::array::c_style | py::array::forcecast>;
 namespace cdpr::python {
 
 namespace {
-
-struct ModelChoice {
-  std::string cables, tension_at, solver;
-  bool exact_dr = false, rigid = false, strict = false;
-};
-
-core::EvaluationOptions options_of(const ModelChoice& c) {
-  core::EvaluationOptions options;
-  options.model.cables = core::parse_cable_model(c.cables);
-  options.model.tension_check = core::parse_tension_check(c.tension_at);
-  options.solver.kind = core::parse_solver(c.solver);
-  options.model.exact_dr = c.exact_dr;
-  options.model.elastic = !c.rigid;
-  options.model.strict = c.strict;
-  return options;
-}
 
 // Rows of an (N, 3) array, every coordinate finite, before any work.
 std::vector<core::Vec3> desired_poses(const Points& points) {
@@ -128,9 +110,9 @@ py::dict all_cable_arrays(const std::vector<studies::AllCableRecord>& records, i
   return out;
 }
 
-py::dict evaluate(const core::Robot& robot, const Points& points, const ModelChoice& choice, int threads) {
+py::dict evaluate(const core::Robot& robot, const Points& points, const core::ModelNames& names, int threads) {
   core::validate(robot);
-  const core::EvaluationOptions options = options_of(choice);
+  const core::EvaluationOptions options = core::evaluation_options(names);
   const std::vector<core::Vec3> poses = desired_poses(points);
   engine::EngineOptions engine;
   engine.threads = threads;
@@ -158,7 +140,7 @@ void bind_evaluate(py::module_& m) {
       "evaluate",
       [](const core::Robot& robot, const Points& points, const std::string& cables, int threads, bool exact_dr, bool rigid,
          bool strict, const std::string& tension_at, const std::string& solver) {
-        return evaluate(robot, points, {cables, tension_at, solver, exact_dr, rigid, strict}, threads);
+        return evaluate(robot, points, {cables, tension_at, solver, strict, exact_dr, rigid}, threads);
       },
       py::arg("robot"), py::arg("points"), py::kw_only(), py::arg("cables") = "best3", py::arg("threads") = 0,
       py::arg("exact_dr") = false, py::arg("rigid") = false, py::arg("strict") = false, py::arg("tension_at") = "solved",

@@ -1,7 +1,5 @@
 #include "tests/fuzz/fuzz_targets.hpp"
 
-#include <unistd.h>
-
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -18,6 +16,7 @@
 #include "studies/plan/plan_file.hpp"
 #include "studies/plan/plan_run.hpp"
 #include "studies/text_input.hpp"
+#include "tests/temp_dir.hpp"
 
 namespace cdpr::fuzz {
 
@@ -32,29 +31,11 @@ void require(bool holds, const char* what) {
   std::abort();
 }
 
-// A file of this process for the readers that take a path (one per process: libFuzzer
-// runs one input at a time).
-// The folder is removed at exit, with what the targets wrote into it.
-class ScratchDir {
- public:
-  ScratchDir() {
-    std::string pattern = (std::filesystem::temp_directory_path() / "cdpr_fuzz_XXXXXX").string();
-    if (!mkdtemp(pattern.data())) throw std::runtime_error("cannot create a temporary directory");
-    path_ = pattern;
-  }
-  ~ScratchDir() {
-    std::error_code ignored;
-    std::filesystem::remove_all(path_, ignored);
-  }
-  const std::filesystem::path& path() const { return path_; }
-
- private:
-  std::filesystem::path path_;
-};
-
+// A file of this process for the readers that take a path (libFuzzer runs one input at a
+// time), in one folder per process removed at exit with what the targets wrote into it.
 std::string scratch_file(const char* name) {
-  static const ScratchDir dir;
-  return (dir.path() / name).string();
+  static const test::TempDir dir;
+  return dir.file(name);
 }
 
 void write_file(const std::string& path, const std::string& bytes) {
