@@ -272,7 +272,7 @@ void add_index_bench(CLI::App& bench, const std::shared_ptr<IndexBenchFlags>& fl
   CLI::App* cmd = bench.add_subcommand(
       "index", "RW_max (every node vs the column search) and the global index (grid vs fast vs a converged "
                "reference) on Table 2's tests, SR* and DR*: solves, times and their ratios, in one run");
-  flags->model.strict = true;  // the paper study's convention (docs/conventions.md)
+  flags->model.defaults.strict = true;  // the paper study's convention (docs/conventions.md)
   flags->model.add_to(*cmd);
   paper::BenchmarkSettings& s = flags->settings;
   flags->options.add(*cmd, {studies::StudyOption::within("--points", "nodes of the grid index", &s.grid_points, 8),

@@ -4,63 +4,76 @@
 
 #include <stdexcept>
 
-#include "core/frame.hpp"
-#include "core/model_names.hpp"
 #include "core/robot_file.hpp"
 
 namespace cdpr::app {
 
+namespace {
+
+// "--strict" is on for the paper's studies and off elsewhere: say which.
+std::string flag_help(const core::ParameterEntry& entry, const core::ModelOptions& defaults) {
+  if (entry.pattern == "model.strict") return fmt::format("{} (default here: {})", entry.help, defaults.strict ? "on" : "off");
+  return entry.help;
+}
+
+void add_flag(CLI::App& app, ModelFlags::Given* given, const std::string& help) {
+  const core::ParameterEntry& e = *given->entry;
+  switch (e.flag_style) {
+    case core::FlagStyle::kNone: return;
+    case core::FlagStyle::kValue:
+      if (e.categorical()) {
+        app.add_option(e.flag, given->label, help);
+      } else {
+        app.add_option(e.flag, given->number, help);
+      }
+      return;
+    case core::FlagStyle::kSwitch:
+      app.add_flag_callback(e.flag, [given] { given->label = "on"; }, help);
+      return;
+    case core::FlagStyle::kNegatable:
+      app.add_flag_function(e.flag + ",!--no-" + e.flag.substr(2),
+                            [given](std::int64_t count) { given->label = count > 0 ? "on" : "off"; }, help);
+      return;
+  }
+}
+
+// Applies every flag given for the registry's robot (or option) entries, in registry order.
+void apply_given(const std::deque<ModelFlags::Given>& given, bool options, core::Robot* robot,
+                 core::EvaluationOptions* evaluation) {
+  for (const ModelFlags::Given& g : given) {
+    if (g.entry->option() != options) continue;
+    const core::Parameter parameter(g.entry->pattern, robot->cable_count());
+    if (g.number) parameter.apply(*g.number, robot, evaluation);
+    if (g.label) parameter.apply(*g.label, robot, evaluation);
+  }
+}
+
+}  // namespace
+
 void ModelFlags::add_to(CLI::App& app, const std::vector<std::string>& hidden) {
   app.add_option("--robot", robot, "cdpr3, cdpr4 or a robot file (JSON)")->capture_default_str();
-  app.add_option("--joint", joint, "pulley joint: none, sr or dr (default: the robot's)");
-  app.add_option("--h", lever_arm, "pulley lever arm h, m (default 0.1)");
-  app.add_option("--rp", radius, "pulley radius r_p, m (default 0.0665)");
-  app.add_option("--E", young_modulus, "cable Young's modulus, Pa (default 102.2e9)");
-  app.add_option("--mass", mass, "platform mass, kg (default 300)");
-  app.add_option("--winch-z", winch_z,
-                 "height of every winch's exit point C_i, m (default: the robot's; the workspace floor stays)");
-  app.add_option("--tension-at", tension_at,
-                 "where feasibility checks the tension limits: solved (the equilibrium reached) or desired (p_des)")
-      ->capture_default_str();
-  app.add_option("--solver", solver, "DEGM_E solver: newton or paper (the paper's scheme)")
-      ->capture_default_str();
-  app.add_flag("--strict,!--no-strict", strict,
-               fmt::format("feasibility also requires every active tension > 0 (default here: {})", strict ? "on" : "off"));
-  app.add_flag("--exact-dr", exact_dr,
-               "exact universal-joint equilibrium (lever arm bisects the cable directions)");
-  app.add_flag("--rigid", rigid, "rigid cables (no elasticity): the DGM_E alone");
-  app.add_option("--cables", cables,
-                 "best3: the paper's model, the three cables of smallest error; all: every cable in the elastic "
-                 "equilibrium, slack ones at zero (MODEL.md §8)")
-      ->capture_default_str();
+  for (const core::ParameterEntry& entry : core::parameter_registry()) {
+    if (entry.flag_style == core::FlagStyle::kNone) continue;
+    given.push_back({&entry, std::nullopt, std::nullopt});
+    add_flag(app, &given.back(), flag_help(entry, defaults));
+  }
   for (const std::string& flag : hidden) app.get_option(flag)->group("");
 }
 
 core::Robot ModelFlags::robot_model() const {
   core::Robot model = core::robot_from_spec(robot);
-  if (joint) {
-    model.pulley.joint = core::parse_joint(*joint);
-    if (model.pulley.joint == core::Joint::kNone) {
-      model.pulley.lever_arm = 0.0;
-      model.pulley.radius = 0.0;
-    } else if (model.pulley.radius == 0.0 && model.pulley.lever_arm == 0.0) {
-      model.pulley = core::PulleyDesign{model.pulley.joint};  // a none file made sr/dr: Table 1
-    }
-  }
-  if (lever_arm) model.pulley.lever_arm = *lever_arm;
-  if (radius) model.pulley.radius = *radius;
-  if (young_modulus) model.cable.young_modulus = *young_modulus;
-  if (mass) model.platform_mass = *mass;
-  if (winch_z) {
-    if (!model.floor) model.floor = core::Frame(model).floor();
-    for (core::Vec3& c : model.winches) c.z() = *winch_z;
-  }
+  core::EvaluationOptions unused;
+  apply_given(given, false, &model, &unused);
   core::validate(model);
   return model;
 }
 
 core::EvaluationOptions ModelFlags::evaluation_options() const {
-  return core::evaluation_options({cables, tension_at, solver, strict, exact_dr, rigid});
+  core::EvaluationOptions options;
+  options.model = defaults;
+  core::Robot unused = core::preset_robot("cdpr4");
+  apply_given(given, true, &unused, &options);
+  return options;
 }
 
 std::string describe(const core::Robot& robot, const core::EvaluationOptions& options) {

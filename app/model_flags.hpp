@@ -1,37 +1,39 @@
 #pragma once
-// Command-line flags shared by every command that evaluates the model: which robot, which
-// pulley, which cable, which solver. Flags override the preset or robot file.
+// Command-line flags shared by every command that evaluates the model: which robot, and each
+// entry of the parameter registry (core/parameters.hpp) that has a flag (--joint, --h, --E,
+// --strict, --cables, ...). Flags override the preset or robot file, through the registry.
 
 #include <CLI/CLI.hpp>
+#include <deque>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "core/parameters.hpp"
 #include "core/point_evaluation.hpp"
 #include "core/robot.hpp"
 
 namespace cdpr::app {
 
 struct ModelFlags {
+  /// The value a registry entry's flag was given, if any.
+  struct Given {
+    const core::ParameterEntry* entry = nullptr;
+    std::optional<double> number;
+    std::optional<std::string> label;
+  };
+
   std::string robot = "cdpr4";
-  std::optional<std::string> joint;
-  std::optional<double> lever_arm;
-  std::optional<double> radius;
-  std::optional<double> young_modulus;
-  std::optional<double> mass;
-  std::optional<double> winch_z;
-  std::string solver = "newton";
-  bool strict = false;
-  std::string tension_at = "solved";
-  std::string cables = "best3";
-  bool exact_dr = false;
-  bool rigid = false;
+  /// The model options before the flags: the command's own conventions (a study's defaults).
+  core::ModelOptions defaults;
+  std::deque<Given> given;  ///< one per flagged registry entry (a deque: CLI11 keeps pointers into it)
 
   /// Registers the flags on a (sub)command; those in `hidden` (set by the command itself)
   /// are left out of --help but still recognised, so that they can be refused by name.
   void add_to(CLI::App& app, const std::vector<std::string>& hidden = {});
-  /// The robot with every override applied, validated. @throws std::invalid_argument.
+  /// The robot with every given robot flag applied, validated. @throws std::invalid_argument.
   core::Robot robot_model() const;
+  /// `defaults` with every given model flag applied.
   core::EvaluationOptions evaluation_options() const;
 };
 

@@ -10,6 +10,7 @@
 
 #include "core/all_cable_equilibrium.hpp"
 #include "core/cable_geometry.hpp"
+#include "core/model_serialisation.hpp"
 #include "app/model_flags.hpp"
 #include "app/point_json.hpp"
 #include "studies/output/json_output.hpp"
@@ -44,6 +45,7 @@ void add_model_fields(const core::Robot& robot, const core::EvaluationOptions& o
   (*doc)["young_modulus"] = robot.cable.young_modulus;
   (*doc)["platform_mass"] = robot.platform_mass;
   (*doc)["exact_dr"] = options.model.exact_dr;
+  (*doc)["model"] = nlohmann::json::parse(core::canonical_model(robot, options));  // every field, as in the cache keys
 }
 
 // --cables all: the equilibrium of every cable (MODEL.md §8), no set chosen.

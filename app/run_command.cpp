@@ -34,7 +34,7 @@ struct RunFlags {
   int threads = 0;
   bool resume = false;
   bool quiet = false;
-  std::string rw_search = "columns";
+  std::optional<std::string> rw_search;  ///< none: as the plan says
   double max_memory_gib = engine::kDefaultMemoryBudget / (1024.0 * 1024 * 1024);
   std::size_t points = 0;   ///< 0: as the plan says
   std::string index_rule;   ///< empty: as the plan says
@@ -121,7 +121,6 @@ studies::StudyContext run_context(const RunFlags& flags, const studies::Plan& pl
   ctx.robot = studies::plan_robot(plan);
   ctx.options = studies::plan_options(plan);
   ctx.engine.threads = rank_threads(flags.threads, *cluster);
-  ctx.rw_search = studies::parse_rw_search(flags.rw_search);
   ctx.engine.resume = flags.resume;
   ctx.engine.progress = !flags.quiet && cluster->rank() == 0 && engine::Progress::stderr_is_terminal();
   ctx.out_dir = flags.out;
@@ -155,6 +154,7 @@ studies::Plan load_plan(const RunFlags& flags) {
     }
   }
   if (flags.rw_spacing > 0.0) plan.rw_spacing = flags.rw_spacing;
+  if (flags.rw_search) plan.rw_search = studies::parse_rw_search(*flags.rw_search);
   return plan;
 }
 
@@ -205,7 +205,9 @@ std::function<int(std::ostream& out)> add_run_command(CLI::App& app) {
   cmd->add_option("--out", flags->out, "output folder (default out/<plan name>)");
   cmd->add_flag("--resume", flags->resume, "go on from the checkpoint an interrupted run left in --out");
   cmd->add_flag("--quiet", flags->quiet, "no progress on stderr");
-  add_rw_search_option(*cmd, &flags->rw_search);
+  cmd->add_option("--rw-search", flags->rw_search,
+                  "override how every RW_max finds its feasible nodes: columns or exhaustive (default: the plan's "
+                  "[rw_max] search, columns)");
   cmd->add_option("--index-rule", flags->index_rule,
                   "override every global index's rule: grid, surrogate or fast (= surrogate)");
   flags->options.add(*cmd, {studies::StudyOption::within("--threads", "worker threads (0: all cores)", &flags->threads, 0,

@@ -30,7 +30,6 @@ struct EngineFlags {
   bool resume = false;
   bool quiet = false;
   bool timing = false;
-  std::string rw_search = "columns";
   double max_memory_gib = engine::kDefaultMemoryBudget / (1024.0 * 1024 * 1024);
 };
 
@@ -50,7 +49,6 @@ void add_engine_flags(StudyCommand& c) {
   cmd.add_flag("--resume", c.engine.resume, "go on from the checkpoint an interrupted run left in --out");
   cmd.add_flag("--quiet", c.engine.quiet, "no progress on stderr");
   cmd.add_flag("--timing", c.engine.timing, "print the time and rate of every evaluation");
-  add_rw_search_option(cmd, &c.engine.rw_search);
   c.options.add(cmd, {studies::StudyOption::within("--threads", "worker threads (0: all cores)", &c.engine.threads, 0,
                                                    engine::kMaxThreads),
                       studies::StudyOption::above("--max-memory", "largest point set a study may hold, GiB",
@@ -86,7 +84,6 @@ studies::StudyContext context(const StudyCommand& c, std::ostream& out) {
   ctx.out_dir = c.engine.out;
   ctx.log = &out;
   ctx.verbose_timing = c.engine.timing;
-  ctx.rw_search = studies::parse_rw_search(c.engine.rw_search);
   ctx.memory_budget = c.engine.max_memory_gib * 1024.0 * 1024 * 1024;
   ctx.stages = std::make_shared<engine::StageCache>(c.engine.out + "/.checkpoint/stages.json", c.engine.resume);
   engine::validate(ctx.engine);
@@ -123,7 +120,7 @@ std::function<int(std::ostream& out)> add_study_commands(CLI::App& app) {
     c.study = std::move(all[i]);
     CLI::App& parent = c.study->top_level() ? app : *study;
     c.command = parent.add_subcommand(c.study->name(), c.study->description());
-    c.model.strict = c.study->model_defaults().strict;
+    c.model.defaults = c.study->model_defaults();
     c.model.add_to(*c.command, c.study->fixed_model_flags());
     add_engine_flags(c);
     c.options.add(*c.command, c.study->options());

@@ -149,11 +149,4 @@ void StudyOptions::apply(const CLI::App& command) const {
   }
 }
 
-void add_rw_search_option(CLI::App& command, std::string* text) {
-  command.add_option("--rw-search", *text,
-                     "how RW_max finds its feasible nodes: columns (a few probes per column, the same box when "
-                     "each column's feasible nodes are one run) or exhaustive (every node)")
-      ->capture_default_str();
-}
-
 }  // namespace cdpr::app

@@ -31,7 +31,4 @@ class StudyOptions {
   std::vector<Pending> pending_;
 };
 
-/// --rw-search columns|exhaustive into `text` (parsed, with its error, when the context is made).
-void add_rw_search_option(CLI::App& command, std::string* text);
-
 }  // namespace cdpr::app

@@ -2,8 +2,8 @@ add_library(cdpr_core
   all_cable_equilibrium.cpp
   all_cable_problem.cpp
   cable_derivatives.cpp
-  cable_model.cpp
-  model_names.cpp
+  model_serialisation.cpp
+  parameters.cpp
   cable_sets.cpp
   convex_hull.cpp
   degm_problem.cpp
@@ -17,6 +17,7 @@ add_library(cdpr_core
   workspace.cpp
   robot.cpp
   robot_file.cpp
+  text_suggestion.cpp
   trilateration.cpp
 )
 add_library(cdpr::core ALIAS cdpr_core)

@@ -175,17 +175,8 @@ void classify(const Robot& robot, const Frame& frame, const AllCableProblem& pro
 
 }  // namespace
 
-std::string to_string(AllCableMethod method) {
-  switch (method) {
-    case AllCableMethod::kForceBalance: return "force-balance";
-    case AllCableMethod::kForceBalanceJets: return "force-balance-jets";
-    case AllCableMethod::kEnergy: return "energy";
-  }
-  throw std::logic_error("unknown all-cable method");
-}
-
 bool energy_is_equilibrium(const Robot& robot, const ModelOptions& model) {
-  return model.elastic && (robot.pulley.joint != Joint::kDR || model.exact_dr);
+  return model.elastic && (!has_exact_equilibrium(robot.pulley.joint) || model.exact_dr);
 }
 
 AllCableResult solve_all_cables(const Robot& robot, const Vec3& p_des, const EvaluationOptions& options,

@@ -35,7 +35,12 @@ struct AllCableResult {
 /// (BFGS), for SR pulleys and exact DR only.
 enum class AllCableMethod { kForceBalance, kForceBalanceJets, kEnergy };
 
-std::string to_string(AllCableMethod method);
+inline constexpr auto kAllCableMethodNames =
+    enum_names(std::pair{AllCableMethod::kForceBalance, "force-balance"},
+               std::pair{AllCableMethod::kForceBalanceJets, "force-balance-jets"}, std::pair{AllCableMethod::kEnergy, "energy"});
+static_assert(kAllCableMethodNames.complete(), "name every AllCableMethod in kAllCableMethodNames");
+
+inline std::string to_string(AllCableMethod method) { return kAllCableMethodNames.name(method); }
 
 /// Whether the potential energy's minimum is the equilibrium (kEnergy applies): elastic
 /// cables, and SR pulleys or the exact DR (with the bisector DR it is not stationary there).

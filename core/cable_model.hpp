@@ -4,6 +4,8 @@
 
 #include <string>
 
+#include "core/enum_names.hpp"
+
 namespace cdpr::core {
 
 enum class CableModel {
@@ -11,9 +13,12 @@ enum class CableModel {
   kAll,    ///< every cable, elastic, slack ones at zero (core/all_cable_equilibrium.hpp)
 };
 
+inline constexpr auto kCableModelNames = enum_names(std::pair{CableModel::kBest3, "best3"}, std::pair{CableModel::kAll, "all"});
+static_assert(kCableModelNames.complete(), "name every CableModel in kCableModelNames");
+
 /// "best3", "all".
-std::string to_string(CableModel model);
+inline std::string to_string(CableModel model) { return kCableModelNames.name(model); }
 /// @throws std::invalid_argument for another name, naming the choices.
-CableModel parse_cable_model(const std::string& text);
+inline CableModel parse_cable_model(const std::string& text) { return parse_enum(kCableModelNames, text, "--cables"); }
 
 }  // namespace cdpr::core

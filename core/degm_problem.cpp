@@ -7,21 +7,6 @@
 
 namespace cdpr::core {
 
-std::string to_string(TensionCheck check) {
-  switch (check) {
-    case TensionCheck::kSolvedPose: return "solved";
-    case TensionCheck::kDesiredPose: return "desired";
-  }
-  throw std::logic_error("unknown tension check");
-}
-
-TensionCheck parse_tension_check(const std::string& text) {
-  for (TensionCheck check : {TensionCheck::kSolvedPose, TensionCheck::kDesiredPose}) {
-    if (text == to_string(check)) return check;
-  }
-  throw std::invalid_argument("tension check \"" + text + "\" is not one of solved, desired");
-}
-
 DegmProblem make_degm_problem(const Robot& robot, const CableSet& set, const Vec3& p_des,
                               const ModelOptions& options) {
   DegmProblem problem;

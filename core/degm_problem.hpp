@@ -21,10 +21,16 @@ enum class TensionCheck {
   kDesiredPose,  ///< the tensions the extended statics give at p_des (eqs. 11-12 at p_des)
 };
 
+inline constexpr auto kTensionCheckNames =
+    enum_names(std::pair{TensionCheck::kSolvedPose, "solved"}, std::pair{TensionCheck::kDesiredPose, "desired"});
+static_assert(kTensionCheckNames.complete(), "name every TensionCheck in kTensionCheckNames");
+
 /// "solved" or "desired".
-std::string to_string(TensionCheck check);
+inline std::string to_string(TensionCheck check) { return kTensionCheckNames.name(check); }
 /// @throws std::invalid_argument for another name.
-TensionCheck parse_tension_check(const std::string& text);
+inline TensionCheck parse_tension_check(const std::string& text) {
+  return parse_enum(kTensionCheckNames, text, "tension check");
+}
 
 /// Model choices of a run (MODEL.md §3, §6).
 struct ModelOptions {

@@ -14,20 +14,6 @@
 
 namespace cdpr::core {
 
-std::string to_string(SolverKind kind) {
-  switch (kind) {
-    case SolverKind::kNewton: return "newton";
-    case SolverKind::kPaper: return "paper";
-  }
-  throw std::logic_error("unknown solver kind");
-}
-
-SolverKind parse_solver(const std::string& text) {
-  if (text == "newton") return SolverKind::kNewton;
-  if (text == "paper") return SolverKind::kPaper;
-  throw std::invalid_argument(fmt::format("solver \"{}\" is not one of newton, paper", text));
-}
-
 DegmSolution solve_degm(const DegmProblem& problem, const Vec3& start,
                         const SolverOptions& options) {
   switch (options.kind) {

@@ -12,9 +12,12 @@ enum class SolverKind {
   kPaper,   ///< the paper's nested successive iterations (§2.2.3, Fig. 6), reference
 };
 
-std::string to_string(SolverKind kind);
+inline constexpr auto kSolverNames = enum_names(std::pair{SolverKind::kNewton, "newton"}, std::pair{SolverKind::kPaper, "paper"});
+static_assert(kSolverNames.complete(), "name every SolverKind in kSolverNames");
+
+inline std::string to_string(SolverKind kind) { return kSolverNames.name(kind); }
 /// "newton" or "paper". @throws std::invalid_argument otherwise.
-SolverKind parse_solver(const std::string& text);
+inline SolverKind parse_solver(const std::string& text) { return parse_enum(kSolverNames, text, "solver"); }
 
 struct SolverOptions {
   SolverKind kind = SolverKind::kNewton;

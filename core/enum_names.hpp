@@ -53,7 +53,7 @@ struct EnumNames {
   }
   constexpr const char* name(E value) const { return entries[static_cast<std::size_t>(value)].second; }
   /// The enumerator named `text`, if any (exact match).
-  std::optional<E> find(std::string_view text) const {
+  constexpr std::optional<E> find(std::string_view text) const {
     for (const auto& [value, name] : entries) {
       if (text == name) return value;
     }
@@ -64,7 +64,7 @@ struct EnumNames {
     for (const auto& entry : entries) out.emplace_back(entry.second);
     return out;
   }
-  std::array<E, N> values() const {
+  constexpr std::array<E, N> values() const {
     std::array<E, N> out{};
     for (std::size_t i = 0; i < N; ++i) out[i] = entries[i].first;
     return out;

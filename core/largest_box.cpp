@@ -7,22 +7,6 @@
 
 namespace cdpr::core {
 
-std::string to_string(BoxShape shape) {
-  switch (shape) {
-    case BoxShape::kFree: return "free";
-    case BoxShape::kCentred: return "centred";
-    case BoxShape::kCentredSquare: return "centred_square";
-  }
-  throw std::logic_error("unknown box shape");
-}
-
-BoxShape parse_box_shape(const std::string& text) {
-  for (BoxShape shape : {BoxShape::kFree, BoxShape::kCentred, BoxShape::kCentredSquare}) {
-    if (text == to_string(shape)) return shape;
-  }
-  throw std::invalid_argument(fmt::format("box shape \"{}\" is not one of free, centred, centred_square", text));
-}
-
 namespace {
 
 // A candidate box and its ranking keys (larger volume, then nearer the axis, then more even).

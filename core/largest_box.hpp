@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "core/enum_names.hpp"
 #include "core/workspace.hpp"
 
 namespace cdpr::core {
@@ -21,9 +22,13 @@ enum class BoxShape {
 };
 
 /// "free", "centred", "centred_square".
-std::string to_string(BoxShape shape);
+inline constexpr auto kBoxShapeNames = enum_names(std::pair{BoxShape::kFree, "free"}, std::pair{BoxShape::kCentred, "centred"},
+                                                 std::pair{BoxShape::kCentredSquare, "centred_square"});
+static_assert(kBoxShapeNames.complete(), "name every BoxShape in kBoxShapeNames");
+
+inline std::string to_string(BoxShape shape) { return kBoxShapeNames.name(shape); }
 /// @throws std::invalid_argument for another name.
-BoxShape parse_box_shape(const std::string& text);
+inline BoxShape parse_box_shape(const std::string& text) { return parse_enum(kBoxShapeNames, text, "box shape"); }
 
 /// Inclusive node ranges of a box in a grid.
 struct GridBox {

@@ -2,17 +2,6 @@
 
 namespace cdpr::core {
 
-std::string to_string(SetStatus status) {
-  switch (status) {
-    case SetStatus::kConverged: return "converged";
-    case SetStatus::kNotConverged: return "not_converged";
-    case SetStatus::kInaccessible: return "inaccessible";
-    case SetStatus::kOverTension: return "over_tension";
-    case SetStatus::kSlack: return "slack";
-  }
-  return "?";
-}
-
 bool SetResult::pushing() const {
   switch (status) {
     case SetStatus::kConverged:

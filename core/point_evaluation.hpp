@@ -19,8 +19,14 @@ enum class SetStatus {
   kSlack,         ///< strict mode: an active tension is <= 0
 };
 
+inline constexpr auto kSetStatusNames =
+    enum_names(std::pair{SetStatus::kConverged, "converged"}, std::pair{SetStatus::kNotConverged, "not_converged"},
+               std::pair{SetStatus::kInaccessible, "inaccessible"}, std::pair{SetStatus::kOverTension, "over_tension"},
+               std::pair{SetStatus::kSlack, "slack"});
+static_assert(kSetStatusNames.complete(), "name every SetStatus in kSetStatusNames");
+
 /// "converged", "not_converged", "inaccessible", "over_tension", "slack".
-std::string to_string(SetStatus status);
+inline std::string to_string(SetStatus status) { return kSetStatusNames.name(status); }
 
 struct SetResult {
   CableSet set{};

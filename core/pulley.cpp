@@ -12,15 +12,6 @@ void unknown_joint(Joint joint) {
   throw std::logic_error(fmt::format("unknown pulley joint value {}", static_cast<int>(joint)));
 }
 
-std::string to_string(Joint joint) {
-  switch (joint) {
-    case Joint::kNone: return "none";
-    case Joint::kSR: return "sr";
-    case Joint::kDR: return "dr";
-  }
-  unknown_joint(joint);
-}
-
 std::string display_name(Joint joint) {
   switch (joint) {
     case Joint::kNone: return "none";
@@ -34,10 +25,8 @@ Joint parse_joint(const std::string& text) {
   std::string lower = text;
   std::transform(lower.begin(), lower.end(), lower.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  for (Joint joint : kJoints) {
-    if (lower == to_string(joint)) return joint;
-  }
-  throw std::invalid_argument(fmt::format("joint \"{}\" is not one of none, sr, dr", text));
+  if (const std::optional<Joint> joint = kJointNames.find(lower)) return *joint;
+  return parse_enum(kJointNames, text, "joint");  // throws, naming the choices
 }
 
 void validate(const PulleyDesign& pulley) {

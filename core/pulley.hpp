@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/enum_names.hpp"
 #include "core/scalar.hpp"
 
 namespace cdpr::core {
@@ -17,11 +18,16 @@ namespace cdpr::core {
 /// (swivel) joint, dr = double revolute (universal) joint.
 enum class Joint { kNone, kSR, kDR };
 
+/// File and command-line spelling of every joint.
+inline constexpr auto kJointNames =
+    enum_names(std::pair{Joint::kNone, "none"}, std::pair{Joint::kSR, "sr"}, std::pair{Joint::kDR, "dr"});
+static_assert(kJointNames.complete(), "name every Joint in kJointNames");
+
 /// Every joint, for loops and messages.
-constexpr std::array<Joint, 3> kJoints{Joint::kNone, Joint::kSR, Joint::kDR};
+inline constexpr std::array<Joint, kJointNames.entries.size()> kJoints = kJointNames.values();
 
 /// "none", "sr" or "dr": file and command-line spelling.
-std::string to_string(Joint joint);
+inline std::string to_string(Joint joint) { return kJointNames.name(joint); }
 /// "none", "SR" or "DR": the paper's spelling, for titles and reports.
 std::string display_name(Joint joint);
 /// Parses "none", "sr" or "dr" (case-insensitive). @throws std::invalid_argument otherwise.
@@ -36,23 +42,19 @@ struct PulleyDesign {
 
 [[noreturn]] void unknown_joint(Joint joint);
 
+/// False for joint none (a fixed exit point, h = r_p = 0), true for a sheave on a lever arm.
+inline bool has_dimensions(Joint joint) {
+  switch (joint) {
+    case Joint::kNone: return false;
+    case Joint::kSR:
+    case Joint::kDR: return true;
+  }
+  unknown_joint(joint);
+}
+
 /// The lever arm and radius the geometry uses: 0 for joint none (fixed exit points).
-inline double effective_lever_arm(const PulleyDesign& pulley) {
-  switch (pulley.joint) {
-    case Joint::kNone: return 0.0;
-    case Joint::kSR:
-    case Joint::kDR: return pulley.lever_arm;
-  }
-  unknown_joint(pulley.joint);
-}
-inline double effective_radius(const PulleyDesign& pulley) {
-  switch (pulley.joint) {
-    case Joint::kNone: return 0.0;
-    case Joint::kSR:
-    case Joint::kDR: return pulley.radius;
-  }
-  unknown_joint(pulley.joint);
-}
+inline double effective_lever_arm(const PulleyDesign& pulley) { return has_dimensions(pulley.joint) ? pulley.lever_arm : 0.0; }
+inline double effective_radius(const PulleyDesign& pulley) { return has_dimensions(pulley.joint) ? pulley.radius : 0.0; }
 
 /// True when the sheave centre moves in the pulley plane with the platform (DR: the lever
 /// arm follows the cable), false when it is fixed in the plane (SR, none).

@@ -8,6 +8,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/field_count.hpp"
+
 namespace cdpr::core {
 
 namespace {
@@ -136,6 +138,11 @@ Robot load_robot_file(const std::string& path) {
   text << in.rdbuf();
   return parse_robot_json(text.str(), path);
 }
+
+// A field added to one of these structs must be written below (and read above), and counted.
+static_assert(field_count<Robot>() == 9, "write every Robot field in robot_to_json");
+static_assert(field_count<CableSpec>() == 3, "write every CableSpec field in robot_to_json");
+static_assert(field_count<PulleyDesign>() == 3, "write every PulleyDesign field in robot_to_json");
 
 std::string robot_to_json(const Robot& robot) {
   auto points = [](const std::vector<Vec3>& v) {

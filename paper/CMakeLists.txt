@@ -10,13 +10,9 @@ add_library(cdpr_paper
   commands/doe_command.cpp
   commands/optimum_command.cpp
   commands/paper_command.cpp
-  commands/path_command.cpp
   commands/plan_flags.cpp
-  commands/plane_command.cpp
   commands/redundancy_command.cpp
   commands/section3_command.cpp
-  commands/volume_command.cpp
-  commands/volume_options.cpp
   commands/young_command.cpp
   comparison.cpp
   conventions.cpp

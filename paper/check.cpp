@@ -15,7 +15,7 @@ namespace cdpr::paper {
 namespace {
 
 OptimumSettings check_optimum_settings(const CheckSettings& settings) {
-  OptimumSettings optimum = optimum_settings({settings.index, settings.rw_spacing, settings.rw_shape}, settings.locus);
+  OptimumSettings optimum = optimum_settings({settings.index, settings.rw_max}, settings.locus);
   optimum.n_rp = optimum.n_h = settings.n_map;
   return optimum;
 }
@@ -27,14 +27,13 @@ struct Table3Pulleys {};
 YoungSettings check_young_settings(const CheckSettings& settings, Table3Pulleys) {
   YoungSettings young;
   young.index = settings.index;
-  young.rw_spacing = settings.rw_spacing;
-  young.rw_shape = settings.rw_shape;
+  young.rw_max = settings.rw_max;
   young.n_e = settings.n_e;
   return young;
 }
 
 YoungSettings check_young_settings(const CheckSettings& settings, const OptimumResult& optimum) {
-  YoungSettings young = young_settings({settings.index, settings.rw_spacing, settings.rw_shape}, optimum);
+  YoungSettings young = young_settings({settings.index, settings.rw_max}, optimum);
   young.n_e = settings.n_e;
   return young;
 }
@@ -72,7 +71,7 @@ void validate(const studies::StudyContext& ctx, const CheckSettings& settings) {
 
 bool run_check(const studies::StudyContext& ctx, const CheckSettings& settings, std::ostream& out) {
   validate(ctx, settings);
-  DoeResult doe = run_and_write_doe(ctx.in(ctx.out_dir + "/doe"), {settings.index, settings.rw_spacing, settings.rw_shape});
+  DoeResult doe = run_and_write_doe(ctx.in(ctx.out_dir + "/doe"), {settings.index, settings.rw_max});
   const OptimumResult optimum = run_and_write_optimum(ctx.in(ctx.out_dir + "/optimum"), check_optimum_settings(settings));
   const YoungResult young = run_and_write_young(ctx.in(ctx.out_dir + "/young"), check_young_settings(settings, optimum));
   if (!settings.flip_effect.empty()) flip_effect(settings.flip_effect, &doe);
@@ -85,7 +84,7 @@ bool run_check(const studies::StudyContext& ctx, const CheckSettings& settings, 
   }
   fmt::print(out, "\nThe paper's claims at reduced resolution (index: {}; RW spacing {:g} m){}:\n",
              studies::describe(settings.index),
-             settings.rw_spacing,
+             settings.rw_max.spacing,
              settings.flip_effect.empty() ? "" : fmt::format(", effect {} flipped on purpose", settings.flip_effect));
   std::size_t passed = 0, failed = 0;
   print_claims(out, claims, &passed, &failed);

@@ -7,6 +7,7 @@
 
 #include "core/largest_box.hpp"
 #include "paper/optimum_study.hpp"
+#include "studies/workspace/workspace_study.hpp"
 #include "studies/index/index_settings.hpp"
 #include "studies/study_context.hpp"
 
@@ -14,8 +15,7 @@ namespace cdpr::paper {
 
 struct CheckSettings {
   studies::IndexSettings index{studies::IndexRule::kGrid, 8000};  ///< of every global index (N = 20^3)
-  double rw_spacing = 0.1;    ///< m
-  core::BoxShape rw_shape = core::BoxShape::kFree;
+  studies::WorkspaceSettings rw_max{0.1};  ///< every RW_max search, 0.1 m grid
   Locus locus = Locus::kPerH;  ///< as `cdpr study paper` (docs/conventions.md)
   int n_map = 12;             ///< (r_p, h) map resolution
   int n_e = 8;                ///< values of E

@@ -68,13 +68,13 @@ void validate(const StudyContext& ctx, const ConventionsSettings& settings) {
   }
   OptimumSettings optimum;
   optimum.index = settings.index;
-  optimum.rw_spacing = settings.rw_spacing;
+  optimum.rw_max = {settings.rw_spacing, core::BoxShape::kFree, settings.rw_search};
   optimum.n_rp = optimum.n_h = settings.n_map;
   validate(ctx, optimum);
   YoungSettings young;
   young.n_e = settings.n_e;
   young.index = settings.index;
-  young.rw_spacing = settings.rw_spacing;
+  young.rw_max = optimum.rw_max;
   validate(ctx, young);
   if (settings.plane_n < 2) throw std::invalid_argument(fmt::format("--plane-n = {} must be at least 2", settings.plane_n));
 }
@@ -207,7 +207,7 @@ std::vector<ConventionRow> rows_without_plan(Convention c, const Section3Result&
 std::vector<ConventionRow> run_combination(const StudyContext& ctx, const ConventionsSettings& s, Convention c) {
   const StudyContext run = combination_context(ctx, c, ctx.out_dir + "/.work");
   const Section3Result section3 = run_section3(run, section3_at(s));
-  const studies::ExperimentSettings index{s.index, s.rw_spacing, c.rw_shape};
+  const studies::ExperimentSettings index{s.index, {s.rw_spacing, c.rw_shape, s.rw_search}};
   std::optional<DoeResult> plan;
   try {
     plan.emplace(run_paper_doe(run, index));
@@ -248,7 +248,8 @@ std::vector<std::string> never_reproduced(const std::vector<ConventionRow>& rows
 }
 
 std::string settings_key(const ConventionsSettings& s) {
-  return fmt::format("index {} rw {} map {} e {} plane {} path {} volume {}", studies::index_key({}, s.index), s.rw_spacing, s.n_map, s.n_e,
+  return fmt::format("index {} rw {} {} map {} e {} plane {} path {} volume {}", studies::index_key({}, s.index), s.rw_spacing,
+                     studies::to_string(s.rw_search), s.n_map, s.n_e,
                      s.plane_n, s.path_spacing, s.volume_spacing);
 }
 

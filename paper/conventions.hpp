@@ -34,6 +34,7 @@ struct Convention {
 struct ConventionsSettings {
   studies::IndexSettings index{studies::IndexRule::kGrid, 1000};  ///< of every global index
   double rw_spacing = 0.125;     ///< m, RW_max grids
+  studies::RwSearch rw_search = studies::RwSearch::kColumns;  ///< of every RW_max
   int n_map = 8;                 ///< (r_p, h) map resolution
   int n_e = 5;                   ///< values of E
   int plane_n = 41;              ///< Fig. 12 plane grid

@@ -55,11 +55,11 @@ std::vector<Named> paper_robots(const core::Robot& base) {
 RwMaxCase measure_rw_max(const studies::StudyContext& ctx, const Named& robot, double spacing) {
   RwMaxCase c;
   c.label = robot.label;
-  studies::StudyContext run = measuring(ctx, robot.robot);
-  run.rw_search = studies::RwSearch::kExhaustive;
-  c.exhaustive_seconds = seconds_of([&] { c.exhaustive = studies::compute_workspace(run, {spacing}, "bench_rw_max"); });
-  run.rw_search = studies::RwSearch::kColumns;
-  c.columns_seconds = seconds_of([&] { c.columns = studies::compute_workspace(run, {spacing}, "bench_rw_max"); });
+  const studies::StudyContext run = measuring(ctx, robot.robot);
+  const studies::WorkspaceSettings every_node{spacing, core::BoxShape::kFree, studies::RwSearch::kExhaustive};
+  const studies::WorkspaceSettings columns{spacing, core::BoxShape::kFree, studies::RwSearch::kColumns};
+  c.exhaustive_seconds = seconds_of([&] { c.exhaustive = studies::compute_workspace(run, every_node, "bench_rw_max"); });
+  c.columns_seconds = seconds_of([&] { c.columns = studies::compute_workspace(run, columns, "bench_rw_max"); });
   return c;
 }
 

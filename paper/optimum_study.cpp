@@ -15,21 +15,6 @@ namespace cdpr::paper {
 
 using studies::StudyContext;
 
-std::string to_string(Locus locus) {
-  switch (locus) {
-    case Locus::kPerRp: return "per_r_p";
-    case Locus::kPerH: return "per_h";
-  }
-  throw std::logic_error("unknown locus");
-}
-
-Locus parse_locus(const std::string& text) {
-  for (Locus locus : {Locus::kPerRp, Locus::kPerH}) {
-    if (text == to_string(locus)) return locus;
-  }
-  throw std::invalid_argument("locus \"" + text + "\" is not one of per_r_p, per_h");
-}
-
 const JointOptimum& OptimumResult::of(core::Joint joint) const {
   for (const JointOptimum& j : joints) {
     if (j.joint == joint) return j;
@@ -41,7 +26,7 @@ void validate(const StudyContext& ctx, const OptimumSettings& settings) {
   if (settings.n_rp < 3 || settings.n_h < 3) {
     throw std::invalid_argument(fmt::format("optimum map {} x {} must be at least 3 x 3", settings.n_rp, settings.n_h));
   }
-  studies::validate(ctx, studies::ExperimentSettings{settings.index, settings.rw_spacing, settings.rw_shape});
+  studies::validate(ctx, studies::ExperimentSettings{settings.index, settings.rw_max});
 }
 
 namespace {
@@ -139,7 +124,7 @@ JointOptimum run_joint(const StudyContext& ctx, const core::AxisBox& rw_c, core:
 OptimumResult run_optimum(const StudyContext& ctx, const OptimumSettings& settings) {
   validate(ctx, settings);
   OptimumResult result;
-  result.rw_c = plan_rw_c(ctx, {settings.rw_spacing, settings.rw_shape});
+  result.rw_c = plan_rw_c(ctx, settings.rw_max);
   result.index = settings.index;
   for (core::Joint joint : {core::Joint::kSR, core::Joint::kDR}) {
     result.joints.push_back(run_joint(ctx, result.rw_c, joint, settings));

@@ -12,6 +12,7 @@
 #include "sensitivity/line_fit.hpp"
 #include "sensitivity/minima_locus.hpp"
 #include "sensitivity/sweep.hpp"
+#include "studies/workspace/workspace_study.hpp"
 #include "studies/evaluation/status_counts.hpp"
 #include "studies/index/index_settings.hpp"
 #include "studies/study_context.hpp"
@@ -22,15 +23,17 @@ namespace cdpr::paper {
 /// of Fig. 17), or for each h the best r_p.
 enum class Locus { kPerRp, kPerH };
 
+inline constexpr auto kLocusNames = core::enum_names(std::pair{Locus::kPerRp, "per_r_p"}, std::pair{Locus::kPerH, "per_h"});
+static_assert(kLocusNames.complete(), "name every Locus in kLocusNames");
+
 /// "per_r_p" or "per_h".
-std::string to_string(Locus locus);
+inline std::string to_string(Locus locus) { return kLocusNames.name(locus); }
 /// @throws std::invalid_argument for another name.
-Locus parse_locus(const std::string& text);
+inline Locus parse_locus(const std::string& text) { return core::parse_enum(kLocusNames, text, "locus"); }
 
 struct OptimumSettings {
   studies::IndexSettings index;  ///< of every global index (a grid of N = 250000 by default)
-  double rw_spacing = 0.05;     ///< m, for the RW_C of the plan
-  core::BoxShape rw_shape = core::BoxShape::kFree;
+  studies::WorkspaceSettings rw_max;  ///< for the RW_C of the plan
   int n_rp = 12, n_h = 12;      ///< map resolution
   /// The map spans r_p and h from 5 mm to the plan's high levels (Fig. 17's axes), m.
   double rp_min = 0.005, rp_max = table().r_p_high;

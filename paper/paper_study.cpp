@@ -54,7 +54,7 @@ YoungResult run_and_write_young(const StudyContext& ctx, const YoungSettings& se
 PaperResolution paper_resolution(const PaperStudySettings& settings) {
   studies::IndexSettings index = settings.index;
   index.points = settings.quick ? 8000 : 250000;
-  return {index, settings.quick ? 0.1 : 0.05, settings.rw_shape};
+  return {index, {settings.quick ? 0.1 : 0.05, settings.rw_shape, settings.rw_search}};
 }
 
 Section3Settings section3_settings(const PaperStudySettings& settings) {
@@ -68,16 +68,14 @@ OptimumSettings optimum_settings(const PaperResolution& resolution, Locus locus)
   OptimumSettings optimum;
   optimum.locus = locus;
   optimum.index = resolution.index;
-  optimum.rw_spacing = resolution.rw_spacing;
-  optimum.rw_shape = resolution.rw_shape;
+  optimum.rw_max = resolution.rw_max;
   return optimum;
 }
 
 YoungSettings young_settings(const PaperResolution& resolution, const OptimumResult& optimum) {
   YoungSettings young;
   young.index = resolution.index;
-  young.rw_spacing = resolution.rw_spacing;
-  young.rw_shape = resolution.rw_shape;
+  young.rw_max = resolution.rw_max;
   for (core::PulleyDesign* pulley : {&young.sr, &young.dr}) {
     const OptimumCandidate& best = optimum.of(pulley->joint).best;
     pulley->lever_arm = best.h;
@@ -119,8 +117,8 @@ nlohmann::json run_paper_study(const StudyContext& ctx, const PaperStudySettings
   const PaperResults results{&section3, &doe, &optimum, &young};
   nlohmann::json summary = {{"study", "paper"},
                             {"settings", {{"quick", settings.quick}, {"index", studies::index_settings_json(resolution.index)},
-                                          {"rw_spacing", resolution.rw_spacing},
-                                          {"rw_shape", core::to_string(resolution.rw_shape)},
+                                          {"rw_spacing", resolution.rw_max.spacing},
+                                          {"rw_shape", core::to_string(resolution.rw_max.shape)},
                                           {"locus", to_string(settings.locus)},
                                           {"strict", ctx.options.model.strict},
                                           {"tension_check", core::to_string(ctx.options.model.tension_check)}}}};

@@ -22,6 +22,7 @@ struct PaperStudySettings {
   bool quick = false;  ///< reduced resolution (N = 8000, coarse grids): under a minute
   bool volume_csv = true;  ///< the per-cell CSVs of the volume studies (most of the output's size)
   core::BoxShape rw_shape = core::BoxShape::kFree;  ///< of every RW_max
+  studies::RwSearch rw_search = studies::RwSearch::kColumns;  ///< of every RW_max
   Locus locus = Locus::kPerH;  ///< the locus of minima the optimum search follows (docs/conventions.md)
   /// The rule of every global index; its N is the resolution's (250000, or 8000 when quick).
   studies::IndexSettings index;

@@ -42,7 +42,7 @@ std::vector<core::Robot> section3_robots(const core::Robot& base) {
 void validate(const StudyContext& base, const Section3Settings& settings) {
   for (const core::Robot& robot : section3_robots(base.robot)) {
     const StudyContext ctx = base.with_robot(robot);
-    studies::validate(ctx, path_settings(robot, std::nullopt, std::nullopt, settings.path_spacing));
+    studies::validate(ctx, path_settings(robot, settings.path_spacing));
     studies::plane_grid(ctx, settings.plane);
     studies::validate(ctx, settings.volume);
   }
@@ -57,7 +57,7 @@ Section3Configuration run_configuration(const StudyContext& base, const core::Ro
   const StudyContext ctx = base.with_robot(robot);
   c.name = ctx.configuration();
   const std::string dir = base.out_dir + "/" + c.name;
-  const studies::PathSettings path = path_settings(robot, std::nullopt, std::nullopt, settings.path_spacing);
+  const studies::PathSettings path = path_settings(robot, settings.path_spacing);
   const studies::VolumeSettings& volume = settings.volume;
   const bool write = settings.write;
   c.path = ctx.stage<studies::PathSummary>(c.name + "/path", fmt::format("path spacing {} write {}", path.spacing, write), [&] {

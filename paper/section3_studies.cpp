@@ -14,18 +14,10 @@ namespace cdpr::paper {
 
 using studies::StudyContext;
 
-studies::PathSettings path_settings(const core::Robot& robot, std::optional<core::Vec3> from,
-                                    std::optional<core::Vec3> to, double spacing) {
-  if (!from || !to) {
-    const auto endpoints = table().path(robot.name);
-    if (!endpoints) {
-      throw std::invalid_argument(fmt::format(
-          "robot \"{}\" has no default path: give --from X,Y,Z and --to X,Y,Z", robot.name));
-    }
-    if (!from) from = endpoints->first;
-    if (!to) to = endpoints->second;
-  }
-  return {*from, *to, spacing};
+studies::PathSettings path_settings(const core::Robot& robot, double spacing) {
+  const auto endpoints = table().path(robot.name);
+  if (!endpoints) throw std::invalid_argument(fmt::format("robot \"{}\" has no path in the paper", robot.name));
+  return {endpoints->first, endpoints->second, spacing};
 }
 
 nlohmann::json path_json(const core::Robot& robot, const studies::PathSummary& s) {

@@ -11,10 +11,9 @@
 
 namespace cdpr::paper {
 
-/// The path from `from` to `to`, each defaulting to the paper's path of the robot (§3.3).
-/// @throws std::invalid_argument when an endpoint is missing and the robot is not a preset.
-studies::PathSettings path_settings(const core::Robot& robot, std::optional<core::Vec3> from,
-                                    std::optional<core::Vec3> to, double spacing);
+/// The paper's path of the robot (§3.3).
+/// @throws std::invalid_argument when the robot is not one of the paper's presets.
+studies::PathSettings path_settings(const core::Robot& robot, double spacing);
 
 /// A study's summary.json with a "paper" entry where the paper reports the same quantity:
 /// the length of the paper's path, Fig. 12 at z = 2.5 m, Fig. 13's R_V at 0.05 and 0.15 m.

@@ -5,6 +5,7 @@
 #include <limits>
 #include <set>
 
+#include "core/parameters.hpp"
 #include "paper/paper_plan.hpp"
 #include "studies/index/global_index.hpp"
 #include "studies/path/path_study.hpp"
@@ -28,15 +29,15 @@ void validate(const StudyContext& ctx, const YoungSettings& settings) {
                                             settings.e_min, settings.e_max, settings.e_nominal));
   }
   for (const core::PulleyDesign& pulley : {settings.sr, settings.dr}) paper_cdpr4(ctx.robot, pulley);
-  studies::validate(ctx, studies::ExperimentSettings{settings.index, settings.rw_spacing, settings.rw_shape});
+  studies::validate(ctx, studies::ExperimentSettings{settings.index, settings.rw_max});
 }
 
 namespace {
 
 core::Robot robot_at(const StudyContext& ctx, const core::PulleyDesign& pulley, double E) {
   core::Robot base = ctx.robot;
-  base.cable.young_modulus = E;  // every cable: §5 moves E equally on all four
-  base.cable_young_modulus.clear();
+  core::EvaluationOptions unused;
+  core::Parameter("cable.young_modulus", base.cable_count()).apply(E, &base, &unused);  // §5 moves E equally on all four
   return paper_cdpr4(base, pulley);
 }
 
@@ -81,7 +82,7 @@ void path_curves(const StudyContext& ctx, const YoungSettings& settings, PulleyY
 
 YoungResult run_young(const StudyContext& ctx, const YoungSettings& settings) {
   validate(ctx, settings);
-  const core::AxisBox rw_c = plan_rw_c(ctx, {settings.rw_spacing, settings.rw_shape});
+  const core::AxisBox rw_c = plan_rw_c(ctx, settings.rw_max);
   const auto e_grid = sensitivity::Grid1D::linspace(settings.e_min, settings.e_max, static_cast<std::size_t>(settings.n_e));
   YoungResult result;
   result.rw_c = rw_c;

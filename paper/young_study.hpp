@@ -11,6 +11,7 @@
 #include "sensitivity/crossings.hpp"
 #include "sensitivity/sweep.hpp"
 #include "sensitivity/uncertainty_band.hpp"
+#include "studies/workspace/workspace_study.hpp"
 #include "studies/evaluation/status_counts.hpp"
 #include "studies/index/index_settings.hpp"
 #include "studies/study_context.hpp"
@@ -19,8 +20,7 @@ namespace cdpr::paper {
 
 struct YoungSettings {
   studies::IndexSettings index;  ///< of every global index (a grid of N = 250000 by default)
-  double rw_spacing = 0.05;
-  core::BoxShape rw_shape = core::BoxShape::kFree;
+  studies::WorkspaceSettings rw_max;  ///< for the RW_C of the plan
   double e_min = table().e_min, e_max = table().e_max, e_nominal = table().e_nominal;  ///< Pa, §5.1
   int n_e = 15;  ///< values of E, evenly spaced (15 puts one on the nominal)
   core::PulleyDesign sr = table().optimal_pulley(core::Joint::kSR);  ///< SR*, Table 3 by default

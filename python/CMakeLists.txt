@@ -1,6 +1,6 @@
 # The Python module `cdpr` (pybind11, NumPy): importable from the build tree with
 # PYTHONPATH=build/python, installed by `cmake --install` into lib/python3.X/dist-packages.
-pybind11_add_module(cdpr_python MODULE module.cpp robot_bindings.cpp evaluate_bindings.cpp plan_bindings.cpp)
+pybind11_add_module(cdpr_python MODULE module.cpp parameter_bindings.cpp robot_bindings.cpp evaluate_bindings.cpp plan_bindings.cpp)
 set_target_properties(cdpr_python PROPERTIES OUTPUT_NAME cdpr LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
 target_include_directories(cdpr_python PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(cdpr_python PRIVATE cdpr::studies cdpr::engine cdpr::core fmt::fmt cdpr_warnings)

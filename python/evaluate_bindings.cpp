@@ -6,7 +6,6 @@
 
 #include <cmath>
 
-#include "core/model_names.hpp"
 #include "engine/engine_options.hpp"
 #include "python/bindings.hpp"
 #include "studies/evaluation/all_cable_record.hpp"
@@ -67,7 +66,7 @@ py::dict point_arrays(const std::vector<studies::PointRecord>& records) {
   out["feasible"] = feasible;
   // The names indexed by the codes: one NumPy gather, not N Python strings.
   py::list names;
-  for (int c = 0; c < studies::kPointStatusCount; ++c) names.append(studies::to_string(static_cast<studies::PointStatus>(c)));
+  for (const std::string& name : studies::kPointStatusNames.names()) names.append(name);
   out["status"] = py::module_::import("numpy").attr("array")(names)[codes];
   out["residual"] = residual;
   out["iterations"] = iterations;
@@ -110,9 +109,8 @@ py::dict all_cable_arrays(const std::vector<studies::AllCableRecord>& records, i
   return out;
 }
 
-py::dict evaluate(const core::Robot& robot, const Points& points, const core::ModelNames& names, int threads) {
+py::dict evaluate(const core::Robot& robot, const Points& points, const core::EvaluationOptions& options, int threads) {
   core::validate(robot);
-  const core::EvaluationOptions options = core::evaluation_options(names);
   const std::vector<core::Vec3> poses = desired_poses(points);
   engine::EngineOptions engine;
   engine.threads = threads;
@@ -133,18 +131,39 @@ py::dict evaluate(const core::Robot& robot, const Points& points, const core::Mo
   return best3_arrays(records);
 }
 
+// The keywords of evaluate() are the registry's model options; those given (not None)
+// override `options`.
+core::EvaluationOptions keyword_options(const std::optional<core::EvaluationOptions>& options,
+                                        const std::vector<std::pair<const char*, std::optional<ParameterValue>>>& keywords) {
+  core::EvaluationOptions out = options.value_or(core::EvaluationOptions{});
+  core::Robot unused = core::preset_robot("cdpr4");
+  for (const auto& [name, value] : keywords) {
+    if (value) set_parameter(name, *value, &unused, &out);
+  }
+  return out;
+}
+
 }  // namespace
 
 void bind_evaluate(py::module_& m) {
+  using Keyword = std::optional<ParameterValue>;
   m.def(
       "evaluate",
-      [](const core::Robot& robot, const Points& points, const std::string& cables, int threads, bool exact_dr, bool rigid,
-         bool strict, const std::string& tension_at, const std::string& solver) {
-        return evaluate(robot, points, {cables, tension_at, solver, strict, exact_dr, rigid}, threads);
+      [](const core::Robot& robot, const Points& points, const std::optional<core::EvaluationOptions>& options,
+         const Keyword& cables, int threads, const Keyword& exact_dr, const Keyword& rigid, const Keyword& strict,
+         const Keyword& tension_at, const Keyword& solver) {
+        return evaluate(robot, points,
+                        keyword_options(options, {{"model.cables", cables},
+                                                  {"model.exact_dr", exact_dr},
+                                                  {"model.rigid", rigid},
+                                                  {"model.strict", strict},
+                                                  {"model.tension_check", tension_at},
+                                                  {"model.solver", solver}}),
+                        threads);
       },
-      py::arg("robot"), py::arg("points"), py::kw_only(), py::arg("cables") = "best3", py::arg("threads") = 0,
-      py::arg("exact_dr") = false, py::arg("rigid") = false, py::arg("strict") = false, py::arg("tension_at") = "solved",
-      py::arg("solver") = "newton",
+      py::arg("robot"), py::arg("points"), py::kw_only(), py::arg("options") = py::none(), py::arg("cables") = py::none(),
+      py::arg("threads") = 0, py::arg("exact_dr") = py::none(), py::arg("rigid") = py::none(),
+      py::arg("strict") = py::none(), py::arg("tension_at") = py::none(), py::arg("solver") = py::none(),
       R"(Solves every desired pose (row of an (N, 3) array, m) as `cdpr point` does, with the same bits.
 
 Returns a dict of arrays with N rows:
@@ -154,8 +173,9 @@ Returns a dict of arrays with N rows:
   cables="best3": tensions (N, 3) N, of the chosen set, and set (N, 3) its cables, 1-based (0: none);
   cables="all": tensions (N, m) N, every cable, 0 when slack, and slack (N, m) bool.
 A pose outside the frame is a row with status outside_frame, not an error.
-Options as the command line's: cables best3|all, threads (0: all cores), exact_dr, rigid,
-strict, tension_at solved|desired, solver newton|paper.
+options: a cdpr.Options (default: the command line's defaults); the keywords, when given, override it
+as the command line's flags do: cables best3|all, exact_dr, rigid, strict (True/False),
+tension_at solved|desired, solver newton|paper. threads: 0 for all cores.
 Raises ValueError for an invalid robot, a malformed or non-finite array, an unknown option.)");
 }
 

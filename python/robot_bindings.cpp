@@ -34,26 +34,54 @@ std::vector<core::Vec3> positions_from(const py::array_t<double, py::array::c_st
   return out;
 }
 
+// robot.pulley and robot.cable are views of the robot: their setters go through the
+// parameter registry (robot.pulley.joint = "none" zeroes h and r_p, as --joint none does).
+struct PulleyView {
+  core::Robot* robot;
+};
+struct CableView {
+  core::Robot* robot;
+};
+
+void set_on(core::Robot* robot, const std::string& name, const ParameterValue& value) {
+  core::EvaluationOptions unused;
+  set_parameter(name, value, robot, &unused);
+}
+
 void bind_pulley(py::module_& m) {
-  py::class_<core::PulleyDesign>(m, "Pulley", "The pulley design shared by every cable (MODEL.md §3).")
+  py::class_<PulleyView>(m, "Pulley", "The pulley design shared by every cable (MODEL.md §3), a view of its robot.")
       .def_property(
-          "joint", [](const core::PulleyDesign& p) { return core::to_string(p.joint); },
-          [](core::PulleyDesign& p, const std::string& joint) { p.joint = core::parse_joint(joint); },
-          "\"none\" (the standard model), \"sr\" (swivel) or \"dr\" (universal joint)")
-      .def_readwrite("lever_arm", &core::PulleyDesign::lever_arm, "h, m")
-      .def_readwrite("radius", &core::PulleyDesign::radius, "r_p, m")
-      .def("__repr__", [](const core::PulleyDesign& p) {
+          "joint", [](const PulleyView& p) { return core::to_string(p.robot->pulley.joint); },
+          [](PulleyView& p, const std::string& joint) { set_on(p.robot, "pulley.joint", joint); },
+          "\"none\" (the standard model: h = r_p = 0), \"sr\" (swivel) or \"dr\" (universal joint)")
+      .def_property(
+          "lever_arm", [](const PulleyView& p) { return p.robot->pulley.lever_arm; },
+          [](PulleyView& p, double h) { set_on(p.robot, "pulley.lever_arm", h); }, "h, m")
+      .def_property(
+          "radius", [](const PulleyView& p) { return p.robot->pulley.radius; },
+          [](PulleyView& p, double r) { set_on(p.robot, "pulley.radius", r); }, "r_p, m")
+      .def("__repr__", [](const PulleyView& v) {
+        const core::PulleyDesign& p = v.robot->pulley;
         return fmt::format("Pulley(joint='{}', lever_arm={}, radius={})", core::to_string(p.joint), p.lever_arm, p.radius);
       });
 }
 
 void bind_cable(py::module_& m) {
-  py::class_<core::CableSpec>(m, "Cable", "The cables' material and limits (MODEL.md §1).")
-      .def_readwrite("young_modulus", &core::CableSpec::young_modulus, "E, Pa")
-      .def_readwrite("diameter", &core::CableSpec::diameter, "d_c, m")
-      .def_readwrite("max_tension", &core::CableSpec::max_tension, "T_a, N")
-      .def_property_readonly("area", &core::CableSpec::area, "cross-section S = pi d_c^2 / 4, m^2")
-      .def("__repr__", [](const core::CableSpec& c) {
+  py::class_<CableView>(m, "Cable", "The cables' material and limits (MODEL.md §1), a view of its robot.")
+      .def_property(
+          "young_modulus", [](const CableView& c) { return c.robot->cable.young_modulus; },
+          [](CableView& c, double e) { set_on(c.robot, "cable.young_modulus", e); },
+          "E of every cable, Pa (setting it replaces the per-cable values)")
+      .def_property(
+          "diameter", [](const CableView& c) { return c.robot->cable.diameter; },
+          [](CableView& c, double d) { set_on(c.robot, "cable.diameter", d); }, "d_c, m")
+      .def_property(
+          "max_tension", [](const CableView& c) { return c.robot->cable.max_tension; },
+          [](CableView& c, double t) { set_on(c.robot, "cable.max_tension", t); }, "T_a, N")
+      .def_property_readonly("area", [](const CableView& c) { return c.robot->cable.area(); },
+                             "cross-section S = pi d_c^2 / 4, m^2")
+      .def("__repr__", [](const CableView& v) {
+        const core::CableSpec& c = v.robot->cable;
         return fmt::format("Cable(young_modulus={}, diameter={}, max_tension={})", c.young_modulus, c.diameter, c.max_tension);
       });
 }
@@ -63,10 +91,10 @@ void bind_cable(py::module_& m) {
 void bind_robot(py::module_& m) {
   bind_pulley(m);
   bind_cable(m);
-  py::class_<core::Robot>(m, "Robot",
+  py::class_<core::Robot> robot(m, "Robot",
                           "A suspended CDPR with a point-mass platform: pulleys A_i, winches C_i, mass, cable, "
-                          "pulley design. Edit it in place; evaluate() validates it first.")
-      .def_static("preset", &core::preset_robot, py::arg("name"), "The paper's robot \"cdpr3\" or \"cdpr4\" (MODEL.md §1).")
+                          "pulley design. Edit it in place; evaluate() validates it first.");
+  robot.def_static("preset", &core::preset_robot, py::arg("name"), "The paper's robot \"cdpr3\" or \"cdpr4\" (MODEL.md §1).")
       .def_static("from_file", &core::load_robot_file, py::arg("path"), "A robot file (JSON, docs: core/robot_file.hpp).")
       .def_static(
           "from_json", [](const std::string& text) { return core::parse_robot_json(text, "<json>"); }, py::arg("text"),
@@ -88,17 +116,27 @@ void bind_robot(py::module_& m) {
             r.winches = positions_from(a, "winches");
           },
           "C_i, an (m, 3) array, m (a copy: assign a whole array to change it)")
-      .def_readwrite("platform_mass", &core::Robot::platform_mass, "M, kg")
-      .def_readwrite("gravity", &core::Robot::gravity, "g, m/s^2")
-      .def_readwrite("cable", &core::Robot::cable, "the cables' material (Cable), edited in place")
-      .def_readwrite("cable_young_modulus", &core::Robot::cable_young_modulus,
-                     "each cable's own E, Pa (empty: cable.young_modulus for all)")
-      .def_readwrite("pulley", &core::Robot::pulley, "the pulley design (Pulley), edited in place")
+      .def_property(
+          "platform_mass", [](const core::Robot& r) { return r.platform_mass; },
+          [](core::Robot& r, double m) { set_on(&r, "platform_mass", m); }, "M, kg")
+      .def_property(
+          "gravity", [](const core::Robot& r) { return r.gravity; }, [](core::Robot& r, double g) { set_on(&r, "gravity", g); },
+          "g, m/s^2")
+      .def_property_readonly(
+          "cable", [](core::Robot& r) { return CableView{&r}; }, py::keep_alive<0, 1>(),
+          "the cables' material (Cable), a view: edit it in place")
+      .def_readonly("cable_young_modulus", &core::Robot::cable_young_modulus,
+                    "each cable's own E, Pa (empty: cable.young_modulus for all); set one with "
+                    "robot.set(\"cable.young_modulus[i]\", E)")
+      .def_property_readonly(
+          "pulley", [](core::Robot& r) { return PulleyView{&r}; }, py::keep_alive<0, 1>(),
+          "the pulley design (Pulley), a view: edit it in place")
       .def_property_readonly("cable_count", &core::Robot::cable_count)
       .def("__repr__", [](const core::Robot& r) {
         return fmt::format("Robot('{}': {} cables, {} pulleys h = {} m, r_p = {} m, M = {} kg)", r.name, r.cable_count(),
                            core::to_string(r.pulley.joint), r.pulley.lever_arm, r.pulley.radius, r.platform_mass);
       });
+  bind_robot_setter(robot);
 }
 
 }  // namespace cdpr::python

@@ -20,10 +20,10 @@ add_library(cdpr_studies
   output/gnuplot.cpp
   output/json_output.cpp
   output/records_csv.cpp
+  path/path_command.cpp
   path/path_output.cpp
   path/path_study.cpp
   plan/expression.cpp
-  plan/parameters.cpp
   plan/plan.cpp
   plan/plan_analysis.cpp
   plan/plan_figures.cpp
@@ -34,15 +34,16 @@ add_library(cdpr_studies
   plan/plan_run.cpp
   plan/sampling_output.cpp
   plan/sampling_run.cpp
+  plane/plane_command.cpp
   plane/plane_output.cpp
   plane/plane_study.cpp
   study.cpp
   study_context.cpp
   text_input.cpp
-  text_suggestion.cpp
+  volume/volume_command.cpp
+  volume/volume_options.cpp
   volume/volume_output.cpp
   volume/volume_study.cpp
-  workspace/rw_search.cpp
   workspace/workspace_command.cpp
   workspace/workspace_output.cpp
   workspace/workspace_study.cpp

@@ -14,7 +14,6 @@
 #include "engine/memory_budget.hpp"
 #include "studies/evaluation/point_record.hpp"
 #include "studies/evaluation/set_record.hpp"
-#include "studies/workspace/rw_search.hpp"
 
 namespace cdpr::engine {
 class Cluster;
@@ -35,7 +34,6 @@ struct StudyContext {
   bool verbose_timing = false;  ///< log the time and rate of every evaluation
   double memory_budget = engine::kDefaultMemoryBudget;  ///< bytes, per point set
   std::shared_ptr<engine::StageCache> stages;  ///< finished stages of the whole command (may be null)
-  RwSearch rw_search = RwSearch::kColumns;     ///< how every RW_max finds its feasible nodes
   /// The ranks sharing the command's work items (studies/sharded_stages.hpp); null: this
   /// process alone.
   std::shared_ptr<const engine::Cluster> cluster;

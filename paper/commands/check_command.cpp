@@ -21,7 +21,8 @@ class CheckStudy : public studies::Study {
   }
   std::vector<StudyOption> options() override {
     std::vector<StudyOption> out = index_rule_options(&settings_.index);
-    out.push_back(shape_option("--rw-shape", &settings_.rw_shape));
+    out.push_back(shape_option("--rw-shape", &settings_.rw_max.shape));
+    out.push_back(studies::rw_search_option(&settings_.rw_max.search));
     out.push_back(locus_option(&settings_.locus));
     out.push_back(StudyOption::plain("--flip-effect",
                                      "negate one effect (e.g. J:r_p) before checking, to see the checks fail",

@@ -7,12 +7,10 @@
 #include "paper/optimum_study.hpp"
 #include "studies/index/index_settings.hpp"
 #include "studies/study.hpp"
+#include "studies/workspace/workspace_study.hpp"
 
 namespace cdpr::paper {
 
-std::unique_ptr<studies::Study> make_path_study();
-std::unique_ptr<studies::Study> make_plane_study();
-std::unique_ptr<studies::Study> make_volume_study();
 std::unique_ptr<studies::Study> make_section3_study();
 std::unique_ptr<studies::Study> make_redundancy_study();
 std::unique_ptr<studies::Study> make_doe_study();
@@ -28,9 +26,8 @@ std::string plan_fixed_reason();
 
 /// --index-rule, --points, --index-cells and --index-samples of every global index.
 std::vector<studies::StudyOption> index_rule_options(studies::IndexSettings* index);
-/// Those, --rw-spacing and --rw-shape: the options of the studies on the plan's RW_C.
-std::vector<studies::StudyOption> index_options(studies::IndexSettings* index, double* rw_spacing,
-                                                core::BoxShape* rw_shape);
+/// Those, --rw-spacing, --rw-shape and --rw-search: the options of the studies on the plan's RW_C.
+std::vector<studies::StudyOption> index_options(studies::IndexSettings* index, studies::WorkspaceSettings* rw_max);
 
 /// The conventions `cdpr study paper` and `cdpr check` start from: a positive lower tension
 /// bound (docs/conventions.md).

@@ -16,7 +16,7 @@ class DoeStudy : public studies::Study {
     return "the paper's 2^3 plan on CDPR4: RW_max, RW_C, global index, effects (Table 2, Fig. 15-16)";
   }
   std::vector<StudyOption> options() override {
-    return index_options(&settings_.index, &settings_.rw_spacing, &settings_.rw_shape);
+    return index_options(&settings_.index, &settings_.rw_max);
   }
   bool takes_all_cables() const override { return false; }
   std::vector<std::string> fixed_model_flags() const override { return plan_fixed_flags(); }

@@ -16,7 +16,7 @@ class OptimumStudy : public studies::Study {
     return "global index over (r_p, h), lines D_SR and D_DR, optimal pulleys (Fig. 17, Table 3)";
   }
   std::vector<StudyOption> options() override {
-    std::vector<StudyOption> out = index_options(&settings_.index, &settings_.rw_spacing, &settings_.rw_shape);
+    std::vector<StudyOption> out = index_options(&settings_.index, &settings_.rw_max);
     out.push_back(StudyOption::within("--n-rp", "r_p values", &settings_.n_rp, 3));
     out.push_back(StudyOption::within("--n-h", "h values", &settings_.n_h, 3));
     out.push_back(locus_option(&settings_.locus));

@@ -46,11 +46,11 @@ std::vector<studies::StudyOption> index_rule_options(studies::IndexSettings* ind
                               studies::kMaxIndexSamples)};
 }
 
-std::vector<studies::StudyOption> index_options(studies::IndexSettings* index, double* rw_spacing,
-                                                core::BoxShape* rw_shape) {
+std::vector<studies::StudyOption> index_options(studies::IndexSettings* index, studies::WorkspaceSettings* rw_max) {
   std::vector<studies::StudyOption> out = index_rule_options(index);
-  out.push_back(studies::StudyOption::above("--rw-spacing", "grid spacing of the RW_max searches, m", rw_spacing, 0.0));
-  out.push_back(shape_option("--rw-shape", rw_shape));
+  out.push_back(studies::StudyOption::above("--rw-spacing", "grid spacing of the RW_max searches, m", &rw_max->spacing, 0.0));
+  out.push_back(shape_option("--rw-shape", &rw_max->shape));
+  out.push_back(studies::rw_search_option(&rw_max->search));
   return out;
 }
 

@@ -1,6 +1,6 @@
 // `cdpr study section3`: path, plane and volume for CDPR3/CDPR4 x SR/DR, beside the paper.
 #include "paper/commands/commands.hpp"
-#include "paper/commands/volume_options.hpp"
+#include "studies/volume/volume_options.hpp"
 #include "paper/paper_study.hpp"
 
 namespace cdpr::paper {
@@ -20,7 +20,7 @@ class Section3Study : public studies::Study {
     std::vector<StudyOption> out = {StudyOption::above("--spacing", "path point spacing, m", &settings_.path_spacing, 0.0),
                                     StudyOption::plain("--z", "plane height, m", &z_),
                                     StudyOption::within("--n", "plane grid nodes per side", &settings_.plane.n, 2)};
-    for (StudyOption& o : volume_options(&settings_.volume, &no_check_, &no_csv_)) out.push_back(o);
+    for (StudyOption& o : studies::volume_options(&settings_.volume, &no_check_, &no_csv_)) out.push_back(o);
     return out;
   }
   bool takes_all_cables() const override { return false; }
@@ -36,7 +36,7 @@ class Section3Study : public studies::Study {
   Section3Settings settings() const {
     Section3Settings s = settings_;
     s.plane.z = z_;
-    s.volume = with_switches(s.volume, no_check_, no_csv_);
+    s.volume = studies::with_switches(s.volume, no_check_, no_csv_);
     return s;
   }
 

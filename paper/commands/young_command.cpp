@@ -19,7 +19,7 @@ class YoungStudy : public studies::Study {
     return "Young's modulus sweep for SR* and DR*: index bands and path crossings (Fig. 18, 19)";
   }
   std::vector<StudyOption> options() override {
-    std::vector<StudyOption> out = index_options(&settings_.index, &settings_.rw_spacing, &settings_.rw_shape);
+    std::vector<StudyOption> out = index_options(&settings_.index, &settings_.rw_max);
     for (StudyOption o : {StudyOption::within("--n-e", fmt::format("values of E from {:g} to {:g} GPa", settings_.e_min / 1e9,
                                                      settings_.e_max / 1e9), &settings_.n_e, 2),
             StudyOption::plain("--sr-star", pulley_help("SR*", settings_.sr), &sr_star_),

@@ -125,3 +125,51 @@ def test_reprs_name_the_robot_and_its_pulley():
     assert "cdpr4" in repr(robot) and "4 cables" in repr(robot)
     assert repr(robot.pulley).startswith("Pulley(joint='sr'")
     assert "young_modulus" in repr(robot.cable)
+
+
+# A value each flagged registry entry takes on CDPR4, as tests/app/parameter_paths_test.cpp.
+FLAG_SAMPLES = {"pulley.joint": "dr", "pulley.lever_arm": 0.125, "pulley.radius": 0.05, "cable.young_modulus": 9e10,
+                "platform_mass": 250.0, "winches.z": 0.5, "model.tension_check": "desired", "model.solver": "paper",
+                "model.strict": True, "model.exact_dr": True, "model.rigid": True, "model.cables": "all"}
+
+
+def flag_arguments(entry, value):
+    if isinstance(value, bool):
+        return [entry["flag"] if value else "--no-" + entry["flag"][2:]]
+    return [entry["flag"], repr(value) if isinstance(value, float) else value]
+
+
+def test_every_flag_and_its_python_setter_give_the_same_model():
+    flagged = [e for e in cdpr.parameters() if e["flag"]]
+    assert sorted(e["name"] for e in flagged) == sorted(FLAG_SAMPLES)
+    for entry in flagged:
+        value = FLAG_SAMPLES[entry["name"]]
+        robot, options = cdpr.Robot.preset("cdpr4"), cdpr.Options()
+        (options if entry["option"] else robot).set(entry["name"], value)
+        ref = cdpr_point("--robot", "cdpr4", "--at", "0.5,-0.3,1.0", *flag_arguments(entry, value))
+        assert json.loads(cdpr.model_json(robot, options)) == ref["model"], entry["name"]
+
+
+def test_property_setters_go_through_the_registry():
+    robot = cdpr.Robot.preset("cdpr4")
+    robot.pulley.joint = "none"
+    assert (robot.pulley.lever_arm, robot.pulley.radius) == (0.0, 0.0)  # as --joint none
+    robot.pulley.joint = "sr"
+    assert (robot.pulley.lever_arm, robot.pulley.radius) == (0.1, 0.0665)  # Table 1, as --joint sr on such a design
+    robot.set("cable.young_modulus[2]", 80e9)
+    assert robot.cable_young_modulus == [102.2e9, 80e9, 102.2e9, 102.2e9]
+    robot.cable.young_modulus = 90e9  # every cable, as --E
+    assert robot.cable_young_modulus == []
+    with pytest.raises(ValueError, match="did you mean \"platform_mass\""):
+        robot.set("platform_mas", 200.0)
+    with pytest.raises(ValueError, match="is a model option"):
+        robot.set("model.strict", True)
+
+
+def test_evaluate_takes_options_and_keywords_alike():
+    robot, points = cdpr.Robot.preset("cdpr4"), random_points(5, 11)
+    options = cdpr.Options()
+    options.set("model.cables", "all")
+    by_options = cdpr.evaluate(robot, points, options=options, threads=1)
+    by_keyword = cdpr.evaluate(robot, points, cables="all", threads=1)
+    assert np.array_equal(by_options["p"], by_keyword["p"]) and by_options["tensions"].shape == (5, 4)

@@ -1,10 +1,8 @@
 #include "studies/evaluation/evaluate_points.hpp"
 
-#include <fmt/format.h>
-
 #include "core/all_cable_equilibrium.hpp"
 #include "core/frame.hpp"
-#include "core/robot_file.hpp"
+#include "core/model_serialisation.hpp"
 #include "engine/chunked_evaluation.hpp"
 #include "engine/hash.hpp"
 
@@ -12,13 +10,8 @@ namespace cdpr::studies {
 
 std::uint64_t study_key(const core::Robot& robot, const core::EvaluationOptions& options,
                         const std::vector<core::Vec3>& points) {
-  const std::string text = fmt::format(
-      "{}|exact_dr={}|strict={}|elastic={}|tension_check={}|solver={}|tol={}|iters={}|eps={}|paper={}|cables={}",
-      core::robot_to_json(robot), options.model.exact_dr, options.model.strict,
-      options.model.elastic, core::to_string(options.model.tension_check), core::to_string(options.solver.kind),
-      options.solver.residual_tolerance, options.solver.max_iterations, options.solver.epsilon_p,
-      options.solver.max_paper_iterations, core::to_string(options.model.cables));
-  const std::uint64_t h = engine::fnv1a(text.data(), text.size());
+  const std::string model = core::canonical_model(robot, options);
+  const std::uint64_t h = engine::fnv1a(model.data(), model.size());
   return engine::fnv1a(points.data(), points.size() * sizeof(core::Vec3), h);
 }
 

@@ -6,16 +6,15 @@
 
 namespace cdpr::studies {
 
-std::string to_string(PointStatus status) {
+PointStatus point_status(core::SetStatus status) {
   switch (status) {
-    case PointStatus::kConverged: return core::to_string(core::SetStatus::kConverged);
-    case PointStatus::kNotConverged: return core::to_string(core::SetStatus::kNotConverged);
-    case PointStatus::kInaccessible: return core::to_string(core::SetStatus::kInaccessible);
-    case PointStatus::kOverTension: return core::to_string(core::SetStatus::kOverTension);
-    case PointStatus::kSlack: return core::to_string(core::SetStatus::kSlack);
-    case PointStatus::kOutsideFrame: return "outside_frame";
+    case core::SetStatus::kConverged: return PointStatus::kConverged;
+    case core::SetStatus::kNotConverged: return PointStatus::kNotConverged;
+    case core::SetStatus::kInaccessible: return PointStatus::kInaccessible;
+    case core::SetStatus::kOverTension: return PointStatus::kOverTension;
+    case core::SetStatus::kSlack: return PointStatus::kSlack;
   }
-  return "?";  // not reached: the switch is exhaustive
+  return PointStatus::kNotConverged;  // not reached: the switch is exhaustive
 }
 
 namespace {
@@ -54,7 +53,7 @@ PointRecord make_record(const core::PointResult& point) {
     return record;
   }
   const core::SetResult& c = point.candidates[reported];
-  record.status = static_cast<PointStatus>(c.status);
+  record.status = point_status(c.status);
   record.p = c.p;
   record.tensions = c.tensions;
   record.error = c.error;
@@ -72,7 +71,7 @@ PointRecord make_record(const core::AllCableResult& result) {
   record.error = result.error;
   record.residual = result.force_residual;
   record.iterations = result.iterations;
-  record.status = static_cast<PointStatus>(result.status);
+  record.status = point_status(result.status);
   record.candidates = static_cast<std::int32_t>(result.tensions.size());
   record.feasible_candidates = static_cast<std::int32_t>(result.tensions.size() - result.slack.size());
   record.flags = PointRecord::kAllCablesFlag;

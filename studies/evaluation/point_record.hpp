@@ -21,10 +21,18 @@ enum class PointStatus : std::int32_t {
   kSlack = 4,
   kOutsideFrame = 5,
 };
-constexpr int kPointStatusCount = 6;
+inline constexpr auto kPointStatusNames =
+    core::enum_names(std::pair{PointStatus::kConverged, "converged"}, std::pair{PointStatus::kNotConverged, "not_converged"},
+                     std::pair{PointStatus::kInaccessible, "inaccessible"}, std::pair{PointStatus::kOverTension, "over_tension"},
+                     std::pair{PointStatus::kSlack, "slack"}, std::pair{PointStatus::kOutsideFrame, "outside_frame"});
+static_assert(kPointStatusNames.complete(), "name every PointStatus in kPointStatusNames");
+constexpr int kPointStatusCount = static_cast<int>(kPointStatusNames.entries.size());
 
 /// "converged", "not_converged", "inaccessible", "over_tension", "slack", "outside_frame".
-std::string to_string(PointStatus status);
+inline std::string to_string(PointStatus status) { return kPointStatusNames.name(status); }
+
+/// The study status of a solved set (every set status is a point status).
+PointStatus point_status(core::SetStatus status);
 
 struct PointRecord {
   core::Vec3 p_des = core::Vec3::Zero();

@@ -10,7 +10,7 @@ namespace cdpr::studies {
 
 void validate(const StudyContext& ctx, const ExperimentSettings& settings) {
   validate(settings.index);
-  validate(ctx, settings.rw_max());
+  validate(ctx, settings.rw_max);
   ctx.require_memory("global index (" + describe(settings.index) + ")", index_nodes(settings.index));
 }
 
@@ -66,7 +66,7 @@ ExperimentResult run_robot_experiment(const StudyContext& base, const RobotExper
                                       const ExperimentSettings& settings) {
   validate(base, settings);
   ExperimentResult result;
-  common_workspace(base, experiment, settings.rw_max(), &result);
+  common_workspace(base, experiment, settings.rw_max, &result);
   result.index_settings = settings.index;
   const std::size_t runs = result.runs.size();
   Eigen::VectorXd response(static_cast<Eigen::Index>(runs));

@@ -25,9 +25,7 @@ struct RobotExperiment {
 
 struct ExperimentSettings {
   IndexSettings index;          ///< the global index over RW_C (grid of N = 250000 by default)
-  double rw_spacing = 0.05;     ///< m, grid spacing of the RW_max searches
-  core::BoxShape rw_shape = core::BoxShape::kFree;  ///< of every RW_max
-  WorkspaceSettings rw_max() const { return {rw_spacing, rw_shape}; }
+  WorkspaceSettings rw_max;     ///< every RW_max search (grid spacing 0.05 m by default)
 };
 
 struct RunResult {

@@ -7,19 +7,9 @@
 
 namespace cdpr::studies {
 
-std::string to_string(IndexRule rule) {
-  switch (rule) {
-    case IndexRule::kGrid: return "grid";
-    case IndexRule::kSurrogate: return "surrogate";
-  }
-  throw std::logic_error("unknown index rule");
-}
-
 IndexRule parse_index_rule(const std::string& text) {
   if (text == "fast") return IndexRule::kSurrogate;
-  for (IndexRule rule : {IndexRule::kGrid, IndexRule::kSurrogate}) {
-    if (text == to_string(rule)) return rule;
-  }
+  if (const std::optional<IndexRule> rule = kIndexRuleNames.find(text)) return *rule;
   throw std::invalid_argument(
       fmt::format("index rule \"{}\" is not one of grid, surrogate, fast (= surrogate)", text));
 }

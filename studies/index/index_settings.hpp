@@ -4,6 +4,8 @@
 #include <cstddef>
 #include <string>
 
+#include "core/enum_names.hpp"
+
 #include "core/workspace.hpp"
 
 namespace cdpr::studies {
@@ -19,7 +21,11 @@ enum class IndexRule {
 };
 
 /// "grid", "surrogate".
-std::string to_string(IndexRule rule);
+inline constexpr auto kIndexRuleNames =
+    core::enum_names(std::pair{IndexRule::kGrid, "grid"}, std::pair{IndexRule::kSurrogate, "surrogate"});
+static_assert(kIndexRuleNames.complete(), "name every IndexRule in kIndexRuleNames");
+
+inline std::string to_string(IndexRule rule) { return kIndexRuleNames.name(rule); }
 /// "grid", "surrogate", or "fast" (the recommended integral rule: surrogate).
 /// @throws std::invalid_argument for another name, naming the choices.
 IndexRule parse_index_rule(const std::string& text);

@@ -15,8 +15,8 @@ void write_json(const std::string& path, const nlohmann::json& json) {
 
 nlohmann::json status_counts_json(const StatusCounts& counts) {
   nlohmann::json out = nlohmann::json::object();
-  for (int s = 0; s < kPointStatusCount; ++s) {
-    if (counts.by_status[s] > 0) out[to_string(static_cast<PointStatus>(s))] = counts.by_status[s];
+  for (const PointStatus s : kPointStatusNames.values()) {
+    if (counts.of(s) > 0) out[to_string(s)] = counts.of(s);
   }
   if (counts.pushing > 0) out[kPushingKey] = counts.pushing;
   return out;
@@ -24,9 +24,9 @@ nlohmann::json status_counts_json(const StatusCounts& counts) {
 
 StatusCounts status_counts_from_json(const nlohmann::json& json) {
   StatusCounts counts;
-  for (int s = 0; s < kPointStatusCount; ++s) {
-    const std::string name = to_string(static_cast<PointStatus>(s));
-    if (json.contains(name)) counts.by_status[s] = json.at(name).get<std::size_t>();
+  for (const PointStatus s : kPointStatusNames.values()) {
+    const std::string name = to_string(s);
+    if (json.contains(name)) counts.by_status[static_cast<std::size_t>(s)] = json.at(name).get<std::size_t>();
   }
   if (json.contains(kPushingKey)) counts.pushing = json.at(kPushingKey).get<std::size_t>();
   return counts;

@@ -13,6 +13,7 @@
 #include "core/workspace.hpp"
 #include "sensitivity/distribution.hpp"
 #include "studies/index/index_settings.hpp"
+#include "studies/workspace/rw_search.hpp"
 
 namespace cdpr::studies {
 
@@ -21,7 +22,7 @@ namespace cdpr::studies {
 /// pulley.joint) or, in a sampling design, its distribution.
 struct PlanFactor {
   std::string name;       ///< as the effects label it ("J", "h", ...)
-  std::string parameter;  ///< e.g. "pulley.lever_arm", "cable.young_modulus[2]" (see parameters.hpp); "" = free
+  std::string parameter;  ///< e.g. "pulley.lever_arm", "cable.young_modulus[2]" (see core/parameters.hpp); "" = free
   std::vector<double> levels;       ///< numeric levels, or empty
   std::vector<std::string> labels;  ///< categorical levels, or empty
   std::optional<sensitivity::Distribution> distribution;  ///< sampling designs
@@ -106,6 +107,7 @@ struct Plan {
   core::EvaluationOptions options;
   double rw_spacing = 0.05;  ///< grid of every RW_max search, m
   core::BoxShape rw_shape = core::BoxShape::kFree;
+  RwSearch rw_search = RwSearch::kColumns;  ///< how every RW_max finds its feasible nodes
   std::vector<FixedParameter> fixed;  ///< applied to the robot before the factors
   PlanDesign design;
   std::vector<PlanFactor> factors;

@@ -9,7 +9,8 @@
 #include <stdexcept>
 #include <toml++/toml.h>
 
-#include "studies/text_suggestion.hpp"
+#include "core/parameters.hpp"
+#include "core/text_suggestion.hpp"
 
 namespace cdpr::studies {
 
@@ -34,7 +35,7 @@ void reject_unknown(const std::string& source, const toml::table& table, const s
     if (std::find(allowed.begin(), allowed.end(), name) == allowed.end()) {
       (void)value;
       throw std::invalid_argument(fmt::format("{}: {}: unknown key{} (allowed: {})", where(source, key.source()),
-                                              section.empty() ? name : section + "." + name, did_you_mean(name, allowed),
+                                              section.empty() ? name : section + "." + name, core::did_you_mean(name, allowed),
                                               fmt::join(allowed, ", ")));
     }
   }
@@ -100,37 +101,30 @@ class Section {
   std::string name_;
 };
 
+// [model]: each key is a model option of the parameter registry ("strict" is model.strict),
+// a boolean for the on/off switches or a label.
 void read_model(const Section& s, Plan* plan) {
-  reject_unknown(s.source(), s.table(), "model", {"solver", "exact_dr", "rigid", "strict", "tension_check", "cables"});
-  if (const auto cables = s.optional_text("cables")) {
-    try {
-      plan->options.model.cables = core::parse_cable_model(*cables);
-    } catch (const std::invalid_argument& e) {
-      fail(s.source(), s.require("cables"), s.key("cables"), e.what());
-    }
+  std::vector<std::string> keys;
+  for (const core::ParameterEntry& e : core::parameter_registry()) {
+    if (e.option()) keys.push_back(e.pattern.substr(std::string("model.").size()));
   }
-  core::EvaluationOptions& o = plan->options;
-  if (const auto solver = s.optional_text("solver")) {
+  reject_unknown(s.source(), s.table(), "model", keys);
+  core::Robot unused;
+  for (const std::string& key : keys) {
+    const toml::node* n = s.find(key);
+    if (!n) continue;
+    if (!n->is_string() && !n->is_boolean()) fail(s.source(), *n, s.key(key), "must be a string, or true or false");
+    const std::string label = n->is_boolean() ? (*n->value<bool>() ? "on" : "off") : *n->value<std::string>();
     try {
-      o.solver.kind = core::parse_solver(*solver);
+      core::Parameter("model." + key, 0).apply(label, &unused, &plan->options);
     } catch (const std::invalid_argument& e) {
-      fail(s.source(), s.require("solver"), s.key("solver"), e.what());
-    }
-  }
-  o.model.exact_dr = s.flag_or("exact_dr", false);
-  o.model.elastic = !s.flag_or("rigid", false);
-  o.model.strict = s.flag_or("strict", false);
-  if (const auto check = s.optional_text("tension_check")) {
-    try {
-      o.model.tension_check = core::parse_tension_check(*check);
-    } catch (const std::invalid_argument& e) {
-      fail(s.source(), s.require("tension_check"), s.key("tension_check"), e.what());
+      fail(s.source(), *n, s.key(key), e.what());
     }
   }
 }
 
 void read_rw_max(const Section& s, Plan* plan) {
-  reject_unknown(s.source(), s.table(), "rw_max", {"spacing", "shape"});
+  reject_unknown(s.source(), s.table(), "rw_max", {"spacing", "shape", "search"});
   plan->rw_spacing = s.number_or("spacing", plan->rw_spacing);
   if (!(plan->rw_spacing > 0.0)) fail(s.source(), s.require("spacing"), s.key("spacing"), "must be > 0 (m)");
   if (const auto shape = s.optional_text("shape")) {
@@ -138,6 +132,13 @@ void read_rw_max(const Section& s, Plan* plan) {
       plan->rw_shape = core::parse_box_shape(*shape);
     } catch (const std::invalid_argument& e) {
       fail(s.source(), s.require("shape"), s.key("shape"), e.what());
+    }
+  }
+  if (const auto search = s.optional_text("search")) {
+    try {
+      plan->rw_search = parse_rw_search(*search);
+    } catch (const std::invalid_argument& e) {
+      fail(s.source(), s.require("search"), s.key("search"), e.what());
     }
   }
 }
@@ -152,7 +153,7 @@ void read_design(const Section& s, PlanDesign* d) {
                        DesignType::kMorris, DesignType::kLatinHypercube}) {
     if (type == to_string(t)) d->type = t, known = true;
   }
-  if (!known) fail(s.source(), s.require("type"), s.key("type"), fmt::format("\"{}\" is not a design{} (allowed: {})", type, did_you_mean(type, types), fmt::join(types, ", ")));
+  if (!known) fail(s.source(), s.require("type"), s.key("type"), fmt::format("\"{}\" is not a design{} (allowed: {})", type, core::did_you_mean(type, types), fmt::join(types, ", ")));
   if (const toml::node* g = s.find("generators")) {
     const toml::array* a = g->as_array();
     if (!a) fail(s.source(), *g, s.key("generators"), "must be an array of strings such as [\"D=ABC\"]");
@@ -258,7 +259,7 @@ ResponseKind response_kind(const Section& s) {
     if (kind == to_string(k)) return k;
     kinds.push_back(to_string(k));
   }
-  fail(s.source(), s.require("kind"), s.key("kind"), fmt::format("\"{}\" is not a response kind{} (allowed: {})", kind, did_you_mean(kind, kinds), fmt::join(kinds, ", ")));
+  fail(s.source(), s.require("kind"), s.key("kind"), fmt::format("\"{}\" is not a response kind{} (allowed: {})", kind, core::did_you_mean(kind, kinds), fmt::join(kinds, ", ")));
 }
 
 void read_region(const Section& s, PlanResponse* r) {

@@ -12,7 +12,7 @@
 #include "doe/minimum_aberration.hpp"
 #include "doe/plackett_burman.hpp"
 #include "doe/run_order.hpp"
-#include "studies/plan/parameters.hpp"
+#include "core/parameters.hpp"
 #include "studies/index/global_index.hpp"
 #include "studies/plan/plan_analysis.hpp"
 #include "studies/plan/plan_responses.hpp"
@@ -70,7 +70,7 @@ void configure_run(const Plan& plan, const core::Robot& base, PlanRun* run) {
   for (std::size_t f = 0; f < plan.factors.size(); ++f) {
     const PlanFactor& factor = plan.factors[f];
     if (factor.free()) continue;  // a variable of the expressions only
-    const Parameter parameter(factor.parameter, base.cable_count());
+    const core::Parameter parameter(factor.parameter, base.cable_count());
     try {
       if (factor.categorical()) parameter.apply(levels[f], &run->robot, &run->options);
       else parameter.apply(std::stod(levels[f]), &run->robot, &run->options);
@@ -163,7 +163,7 @@ core::Robot plan_robot(const Plan& plan) {
   core::Robot robot = core::robot_from_spec(plan.robot);
   core::EvaluationOptions ignored;  // model switches in [fixed] go through plan_options
   for (const FixedParameter& f : plan.fixed) {
-    const Parameter parameter(f.parameter, robot.cable_count());
+    const core::Parameter parameter(f.parameter, robot.cable_count());
     try {
       if (f.value) parameter.apply(*f.value, &robot, &ignored);
       else parameter.apply(f.label, &robot, &ignored);
@@ -183,7 +183,7 @@ core::EvaluationOptions plan_options(const Plan& plan) {
   core::EvaluationOptions options = plan.options;
   core::Robot scratch = plan.robot.empty() ? core::preset_robot("cdpr4") : core::robot_from_spec(plan.robot);
   for (const FixedParameter& f : plan.fixed) {
-    const Parameter parameter(f.parameter, scratch.cable_count());
+    const core::Parameter parameter(f.parameter, scratch.cable_count());
     if (parameter.categorical() && !f.value) parameter.apply(f.label, &scratch, &options);
   }
   return options;
@@ -193,7 +193,7 @@ void validate_plan(const StudyContext& ctx, const Plan& plan) {
   const core::Robot base = plan_robot(plan);
   for (const PlanFactor& f : plan.factors) {
     if (f.free()) continue;
-    Parameter parameter(f.parameter, base.cable_count());  // throws with the nearest name
+    core::Parameter parameter(f.parameter, base.cable_count());  // throws with the nearest name
     if (parameter.categorical() != f.categorical()) {
       throw std::invalid_argument(fmt::format("{}: factor \"{}\": parameter {} takes {}", plan.source, f.name, f.parameter,
                                               parameter.categorical() ? "labels: " + fmt::format("{}", fmt::join(parameter.labels(), ", ")) : "numbers"));
@@ -208,7 +208,7 @@ void validate_plan(const StudyContext& ctx, const Plan& plan) {
   }
   if (!plan.needs_robot()) return;
   validate_responses(ctx.with_robot(base), plan);
-  validate(ctx.with_robot(base), WorkspaceSettings{plan.rw_spacing, plan.rw_shape});
+  validate(ctx.with_robot(base), WorkspaceSettings{plan.rw_spacing, plan.rw_shape, plan.rw_search});
 }
 
 std::string responses_key(const Plan& plan, const std::optional<core::AxisBox>& rw_c) {
@@ -255,7 +255,7 @@ std::string run_tag(const PlanRun& run) { return run.centre ? "centre" : fmt::fo
 std::vector<Workspace> workspaces(const StudyContext& ctx, const Plan& plan, const std::vector<const PlanRun*>& runs,
                                   std::optional<core::AxisBox>* rw_c) {
   const std::vector<Workspace> out = sharded<Workspace>(ctx, runs.size(), "RW_max of the runs", [&](std::size_t d) {
-    return compute_workspace(run_context(ctx, *runs[d]), {plan.rw_spacing, plan.rw_shape}, "rw_max_" + run_tag(*runs[d]));
+    return compute_workspace(run_context(ctx, *runs[d]), {plan.rw_spacing, plan.rw_shape, plan.rw_search}, "rw_max_" + run_tag(*runs[d]));
   });
   for (std::size_t d = 0; d < runs.size() && plan.needs_rw_c(); ++d) {
     if (!out[d].rw_max) {

@@ -121,7 +121,7 @@ PlanRunValues measure_run(const StudyContext& ctx, const Plan& plan, const PlanR
   c.out_dir.clear();
   const std::string tag = fmt::format("run_{}", run.row + 1);
   Workspace ws;
-  if (needs_rw_max(plan)) ws = compute_workspace(c, {plan.rw_spacing, plan.rw_shape}, "rw_max_" + tag);
+  if (needs_rw_max(plan)) ws = compute_workspace(c, {plan.rw_spacing, plan.rw_shape, plan.rw_search}, "rw_max_" + tag);
   const ResponseValues m = measure_responses(c, plan, PlanDomain{}, ws, tag, factor_values(plan, run));
   return {m.values, m.errors, m.index_solves, ws.rw_max};
 }

@@ -4,6 +4,8 @@
 
 #include <string>
 
+#include "core/enum_names.hpp"
+
 namespace cdpr::studies {
 
 enum class RwSearch {
@@ -11,9 +13,13 @@ enum class RwSearch {
   kExhaustive,  ///< every node of the grid solved
 };
 
+inline constexpr auto kRwSearchNames =
+    core::enum_names(std::pair{RwSearch::kColumns, "columns"}, std::pair{RwSearch::kExhaustive, "exhaustive"});
+static_assert(kRwSearchNames.complete(), "name every RwSearch in kRwSearchNames");
+
 /// "columns", "exhaustive".
-std::string to_string(RwSearch search);
+inline std::string to_string(RwSearch search) { return kRwSearchNames.name(search); }
 /// @throws std::invalid_argument for another name, naming the choices.
-RwSearch parse_rw_search(const std::string& text);
+inline RwSearch parse_rw_search(const std::string& text) { return core::parse_enum(kRwSearchNames, text, "RW_max search"); }
 
 }  // namespace cdpr::studies

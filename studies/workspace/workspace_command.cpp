@@ -17,7 +17,8 @@ class WorkspaceStudy : public Study {
     return {StudyOption::above("--spacing", "grid spacing, m", &settings_.spacing, 0.0),
             StudyOption::parsed("--shape", "shape of RW_max: free, centred (on the frame's axis) or centred_square",
                                 [this](const std::string& text) { settings_.shape = core::parse_box_shape(text); },
-                                core::to_string(settings_.shape))};
+                                core::to_string(settings_.shape)),
+            rw_search_option(&settings_.search)};
   }
   void validate(const StudyContext& ctx) const override { studies::validate(ctx, settings_); }
   int run(const StudyContext& ctx) override {

@@ -79,12 +79,12 @@ Workspace compute_workspace(const StudyContext& ctx, const WorkspaceSettings& se
   const core::Frame frame(ctx.robot);
   const core::BoxSearch search{settings.shape, frame.centre().head<2>()};
   const std::string key = fmt::format("workspace spacing {} shape {} search {}", settings.spacing,
-                                      core::to_string(settings.shape), to_string(ctx.rw_search));
+                                      core::to_string(settings.shape), to_string(settings.search));
   return ctx.stage<Workspace>(name, key, [&] {
     Workspace ws;
     ws.grid = grid;
     std::optional<FeasibleNodes> nodes;
-    if (ctx.rw_search == RwSearch::kColumns) nodes = column_nodes(ctx, grid);
+    if (settings.search == RwSearch::kColumns) nodes = column_nodes(ctx, grid);
     ws.search = nodes ? RwSearch::kColumns : RwSearch::kExhaustive;
     if (!nodes) nodes = every_node(ctx, grid, name);
     if (const auto box = core::largest_box(grid, nodes->mask, search)) ws.rw_max = core::to_axis_box(grid, *box);
@@ -93,6 +93,13 @@ Workspace compute_workspace(const StudyContext& ctx, const WorkspaceSettings& se
     ws.feasible_nodes = static_cast<std::size_t>(std::count(nodes->mask.begin(), nodes->mask.end(), 1));
     return ws;
   });
+}
+
+StudyOption rw_search_option(RwSearch* search) {
+  return StudyOption::parsed("--rw-search",
+                             "how RW_max finds its feasible nodes: columns (a few probes per column, the same box when "
+                             "each column's feasible nodes are one run) or exhaustive (every node)",
+                             [search](const std::string& text) { *search = parse_rw_search(text); }, to_string(*search));
 }
 
 }  // namespace cdpr::studies

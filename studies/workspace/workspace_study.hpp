@@ -8,14 +8,20 @@
 #include "core/largest_box.hpp"
 #include "core/workspace.hpp"
 #include "studies/evaluation/status_counts.hpp"
+#include "studies/study.hpp"
 #include "studies/study_context.hpp"
+#include "studies/workspace/rw_search.hpp"
 
 namespace cdpr::studies {
 
 struct WorkspaceSettings {
   double spacing = 0.05;  ///< m, node spacing at most
   core::BoxShape shape = core::BoxShape::kFree;  ///< of RW_max, centred on the frame's centre
+  RwSearch search = RwSearch::kColumns;          ///< how the feasible nodes are found
 };
+
+/// --rw-search bound to `search`.
+StudyOption rw_search_option(RwSearch* search);
 
 struct Workspace {
   core::GridSpec grid;
@@ -32,7 +38,7 @@ core::GridSpec frame_grid(const core::Robot& robot, double spacing);
 /// @throws std::invalid_argument for spacing <= 0 or a grid beyond the memory budget.
 void validate(const StudyContext& ctx, const WorkspaceSettings& settings);
 
-/// Finds the feasible nodes of the frame grid by ctx.rw_search, then RW_max (a stage named
+/// Finds the feasible nodes of the frame grid by settings.search, then RW_max (a stage named
 /// `name`: checkpointed, cached). The column search falls back to every node when the
 /// column under the frame's centre holds no feasible node.
 Workspace compute_workspace(const StudyContext& ctx, const WorkspaceSettings& settings,

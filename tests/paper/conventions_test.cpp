@@ -82,7 +82,7 @@ TEST_CASE("Optimum: the search follows the locus it is asked to, and reports bot
   ctx.out_dir = dir.path().string();
   cdpr::paper::OptimumSettings settings;
   settings.index.points = 8;
-  settings.rw_spacing = 0.5;
+  settings.rw_max.spacing = 0.5;
   settings.n_rp = settings.n_h = 8;
   std::size_t lines = 0;
   for (cdpr::paper::Locus locus : {cdpr::paper::Locus::kPerRp, cdpr::paper::Locus::kPerH}) {

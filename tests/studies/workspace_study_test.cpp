@@ -59,13 +59,13 @@ TEST_CASE("Workspace study: a cached stage gives the same workspace, bad spacing
   const test::TempDir dir;
   studies::StudyContext ctx = test::study_context("cdpr4", core::Joint::kSR, dir.path().string());
   ctx.stages = std::make_shared<engine::StageCache>(dir.file("stages.json"), false);
-  ctx.rw_search = studies::RwSearch::kExhaustive;
   engine::EngineReport report;
   ctx.engine.report = &report;
-  const studies::Workspace first = studies::compute_workspace(ctx, {0.5});
+  const studies::WorkspaceSettings every_node{0.5, core::BoxShape::kFree, studies::RwSearch::kExhaustive};
+  const studies::Workspace first = studies::compute_workspace(ctx, every_node);
   CHECK(report.evaluated == first.grid.size());
   report.evaluated = 0;
-  const studies::Workspace again = studies::compute_workspace(ctx, {0.5});  // from the cache: no evaluation
+  const studies::Workspace again = studies::compute_workspace(ctx, every_node);  // from the cache: no evaluation
   CHECK(report.evaluated == 0);
   REQUIRE(first.rw_max);
   REQUIRE(again.rw_max);
@@ -91,10 +91,9 @@ TEST_CASE("RW_max: the column search finds the exhaustive search's box on random
     ctx.options.model.strict = u(6) < 0.5;
     INFO("seed " << seed << ", " << ctx.configuration() << ", h " << ctx.robot.pulley.lever_arm << ", r_p "
                  << ctx.robot.pulley.radius << ", strict " << ctx.options.model.strict);
-    ctx.rw_search = studies::RwSearch::kExhaustive;
-    const studies::Workspace every = studies::compute_workspace(ctx, {0.2});
-    ctx.rw_search = studies::RwSearch::kColumns;
-    const studies::Workspace columns = studies::compute_workspace(ctx, {0.2});
+    const studies::Workspace every =
+        studies::compute_workspace(ctx, {0.2, core::BoxShape::kFree, studies::RwSearch::kExhaustive});
+    const studies::Workspace columns = studies::compute_workspace(ctx, {0.2, core::BoxShape::kFree, studies::RwSearch::kColumns});
     CHECK(columns.search == studies::RwSearch::kColumns);
     REQUIRE(every.rw_max.has_value() == columns.rw_max.has_value());
     if (!every.rw_max) continue;

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-namespace cdpr::studies {
+namespace cdpr::core {
 
 /// The allowed name nearest to `text` by edit distance, when it is near enough to be a typo
 /// (at most a third of the name's length, at least one edit), else "".
@@ -13,4 +13,4 @@ std::string nearest_name(const std::string& text, const std::vector<std::string>
 /// " (did you mean \"NAME\"?)" or "".
 std::string did_you_mean(const std::string& text, const std::vector<std::string>& allowed);
 
-}  // namespace cdpr::studies
+}  // namespace cdpr::core

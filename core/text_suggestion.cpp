@@ -1,8 +1,8 @@
-#include "studies/text_suggestion.hpp"
+#include "core/text_suggestion.hpp"
 
 #include <algorithm>
 
-namespace cdpr::studies {
+namespace cdpr::core {
 
 namespace {
 
@@ -40,4 +40,4 @@ std::string did_you_mean(const std::string& text, const std::vector<std::string>
   return near.empty() ? "" : " (did you mean \"" + near + "\"?)";
 }
 
-}  // namespace cdpr::studies
+}  // namespace cdpr::core
