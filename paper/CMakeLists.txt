@@ -19,6 +19,7 @@ add_library(cdpr_paper
   commands/volume_options.cpp
   commands/young_command.cpp
   comparison.cpp
+  comparison_output.cpp
   conventions.cpp
   conventions_output.cpp
   conventions_report.cpp

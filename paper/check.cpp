@@ -78,11 +78,7 @@ bool run_check(const studies::StudyContext& ctx, const CheckSettings& settings, 
   if (!settings.flip_effect.empty()) flip_effect(settings.flip_effect, &doe);
 
   const PaperResults results{nullptr, &doe, &optimum, &young};
-  std::vector<TestedClaim> claims;
-  for (ClaimScope scope : {ClaimScope::kDoe, ClaimScope::kOptimum, ClaimScope::kYoung}) {
-    const std::vector<TestedClaim> part = test_claims(results, scope);
-    claims.insert(claims.end(), part.begin(), part.end());
-  }
+  const std::vector<TestedClaim> claims = test_all_claims(results);  // without §3: cdpr check does not run it
   fmt::print(out, "\nThe paper's claims at reduced resolution (index: {}; RW spacing {:g} m){}:\n",
              studies::describe(settings.index),
              settings.rw_spacing,

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <map>
 
 #include "paper/paper_values.hpp"
@@ -343,6 +344,22 @@ std::vector<TestedClaim> test_claims(const PaperResults& results, ClaimScope sco
     if (claim.scope != scope) continue;
     for (ClaimOutcome& outcome : claim.evaluate(results)) out.push_back({&claim, std::move(outcome)});
   }
+  return out;
+}
+
+std::vector<TestedClaim> test_all_claims(const PaperResults& results) {
+  std::vector<TestedClaim> out;
+  for (ClaimScope scope : {ClaimScope::kSection3, ClaimScope::kDoe, ClaimScope::kOptimum, ClaimScope::kYoung}) {
+    const std::vector<TestedClaim> part = test_claims(results, scope);
+    out.insert(out.end(), part.begin(), part.end());
+  }
+  return out;
+}
+
+std::vector<TestedClaim> of_scope(const std::vector<TestedClaim>& claims, ClaimScope scope) {
+  std::vector<TestedClaim> out;
+  std::copy_if(claims.begin(), claims.end(), std::back_inserter(out),
+               [scope](const TestedClaim& c) { return c.claim->scope == scope; });
   return out;
 }
 

@@ -52,4 +52,10 @@ struct TestedClaim {
 /// The outcomes of the claims of `scope` whose results are present.
 std::vector<TestedClaim> test_claims(const PaperResults& results, ClaimScope scope);
 
+/// The outcomes of every claim whose results are present, in report order.
+std::vector<TestedClaim> test_all_claims(const PaperResults& results);
+
+/// Those of `claims` of `scope`, in their order.
+std::vector<TestedClaim> of_scope(const std::vector<TestedClaim>& claims, ClaimScope scope);
+
 }  // namespace cdpr::paper

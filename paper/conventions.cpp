@@ -10,6 +10,7 @@
 
 #include "core/frame.hpp"
 #include "engine/stage_cache.hpp"
+#include "paper/comparison.hpp"
 #include "paper/doe_study.hpp"
 #include "paper/paper_study.hpp"
 #include "paper/paper_values.hpp"
@@ -46,7 +47,7 @@ std::vector<Convention> all_conventions(const ConventionsSettings& settings) {
 
 std::optional<double> HeadlineNumber::difference() const {
   if (!paper) return std::nullopt;
-  return *paper != 0.0 ? (ours - *paper) / *paper : ours - *paper;
+  return difference_to_paper(ours, *paper);
 }
 
 const ConventionRow* ConventionsResult::best(bool (Convention::*keep)() const) const {
@@ -161,9 +162,7 @@ double rms_distance(const std::vector<HeadlineNumber>& numbers) {
 
 std::vector<ClaimOutcome> every_claim(const PaperResults& results) {
   std::vector<ClaimOutcome> out;
-  for (ClaimScope scope : {ClaimScope::kSection3, ClaimScope::kDoe, ClaimScope::kOptimum, ClaimScope::kYoung}) {
-    for (TestedClaim& c : test_claims(results, scope)) out.push_back(std::move(c.outcome));
-  }
+  for (TestedClaim& c : test_all_claims(results)) out.push_back(std::move(c.outcome));
   return out;
 }
 

@@ -7,7 +7,7 @@
 #include <filesystem>
 
 #include "paper/claims_output.hpp"
-#include "paper/comparison.hpp"
+#include "paper/comparison_output.hpp"
 #include "paper/paper_values.hpp"
 #include "studies/experiment/experiment_output.hpp"
 #include "studies/index/index_output.hpp"
@@ -32,14 +32,11 @@ nlohmann::json doe_summary_json(const DoeResult& result, const std::vector<Teste
     by_test.push_back(entry);
   }
   summary["runs"] = by_test;
-  const PaperTable& paper = table();
-  summary["paper"] = {
-      {"rw_c_volume", beside_paper(result.runs.rw_c.volume(), paper.rw_c_volume, "paper §4.2.1")},
-      {"test_1_index", beside_paper(result.test(1).index, paper.test_1_index,
-                                    fmt::format("paper Fig. 15 (about {:g} m)", paper.test_1_index))},
-      {"test_7_index", beside_paper(result.test(7).index, paper.test_7_index,
-                                    fmt::format("paper Fig. 15 (about {:g} m)", paper.test_7_index))},
-      {"smallest_rw_max_test", {{"ours", result.smallest_rw_max_test}, {"paper", paper.smallest_rw_max_test}}}};
+  const DoeBesidePaper paper = doe_beside_paper(result);
+  summary["paper"] = {{"rw_c_volume", beside_paper(paper.rw_c_volume)},
+                      {"test_1_index", beside_paper(paper.test_1_index)},
+                      {"test_7_index", beside_paper(paper.test_7_index)},
+                      {"smallest_rw_max_test", {{"ours", result.smallest_rw_max_test}, {"paper", table().smallest_rw_max_test}}}};
   summary["checks"] = checks_json(claims);
   return summary;
 }

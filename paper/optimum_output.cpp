@@ -7,7 +7,7 @@
 #include <cmath>
 #include <filesystem>
 
-#include "paper/comparison.hpp"
+#include "paper/comparison_output.hpp"
 #include "paper/paper_plan.hpp"
 #include "paper/paper_values.hpp"
 #include "studies/index/index_output.hpp"
@@ -40,10 +40,10 @@ nlohmann::json line_json(const JointOptimum& j) {
   if (j.line) line["rms_residual"] = j.line->rms_residual;
   line["locus"] = locus_json(m);
   line["locus_per_h"] = locus_json(j.per_h);
-  const Optimum paper = *table().optimum(j.joint);
-  if (j.line) line["paper"] = beside_paper(j.line->slope, paper.slope, paper.line_source);
-  if (m.line) line["paper_per_r_p"] = beside_paper(m.line->slope, paper.slope, paper.line_source);
-  if (j.per_h.line) line["paper_per_h"] = beside_paper(j.per_h.line->slope, paper.slope, paper.line_source);
+  const LinesBesidePaper paper = lines_beside_paper(j);
+  if (paper.followed) line["paper"] = beside_paper(*paper.followed);
+  if (paper.per_r_p) line["paper_per_r_p"] = beside_paper(*paper.per_r_p);
+  if (paper.per_h) line["paper_per_h"] = beside_paper(*paper.per_h);
   return line;
 }
 
@@ -57,14 +57,9 @@ nlohmann::json optima_json(const JointOptimum& j) {
   optimum["r_p"] = j.best.r_p;
   optimum["h"] = j.best.h;
   optimum["index"] = j.best.index;
-  const Optimum paper = *table().optimum(j.joint);
-  optimum["paper"] = {{"r_p", beside_paper(j.best.r_p, paper.r_p, "Table 3")},
-                      {"h", beside_paper(j.best.h, paper.h, "Table 3")},
-                      {"index", beside_paper(j.best.index, paper.index, "Table 3")}};
-  if (optimum.contains("on_line")) {
-    optimum["paper"]["line_in_field_index"] =
-        beside_paper(optimum["on_line"]["index"].get<double>(), paper.index, "Table 3 (the paper's method)");
-  }
+  const OptimumBesidePaper paper = optimum_beside_paper(j);
+  optimum["paper"] = {{"r_p", beside_paper(paper.r_p)}, {"h", beside_paper(paper.h)}, {"index", beside_paper(paper.index)}};
+  if (paper.line_in_field_index) optimum["paper"]["line_in_field_index"] = beside_paper(*paper.line_in_field_index);
   return optimum;
 }
 

@@ -93,19 +93,6 @@ void validate(const StudyContext& ctx, const PaperStudySettings& settings) {
   validate(ctx, optimum_settings(resolution, settings.locus));
 }
 
-namespace {
-
-nlohmann::json all_claims_json(const PaperResults& results) {
-  std::vector<TestedClaim> all;
-  for (ClaimScope scope : {ClaimScope::kSection3, ClaimScope::kDoe, ClaimScope::kOptimum, ClaimScope::kYoung}) {
-    const std::vector<TestedClaim> part = test_claims(results, scope);
-    all.insert(all.end(), part.begin(), part.end());
-  }
-  return claims_json(all);
-}
-
-}  // namespace
-
 nlohmann::json run_paper_study(const StudyContext& ctx, const PaperStudySettings& settings) {
   validate(ctx, settings);
   const auto start = std::chrono::steady_clock::now();
@@ -117,6 +104,7 @@ nlohmann::json run_paper_study(const StudyContext& ctx, const PaperStudySettings
   const YoungResult young = run_and_write_young(ctx.in(ctx.out_dir + "/young"), young_settings(resolution, optimum));
 
   const PaperResults results{&section3, &doe, &optimum, &young};
+  const std::vector<TestedClaim> claims = test_all_claims(results);
   nlohmann::json summary = {{"study", "paper"},
                             {"settings", {{"quick", settings.quick}, {"index", studies::index_settings_json(resolution.index)},
                                           {"rw_spacing", resolution.rw_spacing},
@@ -124,17 +112,16 @@ nlohmann::json run_paper_study(const StudyContext& ctx, const PaperStudySettings
                                           {"locus", to_string(settings.locus)},
                                           {"strict", ctx.options.model.strict},
                                           {"tension_check", core::to_string(ctx.options.model.tension_check)}}}};
-  summary["section3"] = section3_summary_json(section3, test_claims(results, ClaimScope::kSection3));
-  summary["doe"] = doe_summary_json(doe, test_claims(results, ClaimScope::kDoe));
+  summary["section3"] = section3_summary_json(section3, of_scope(claims, ClaimScope::kSection3));
+  summary["doe"] = doe_summary_json(doe, of_scope(claims, ClaimScope::kDoe));
   summary["optimum"] = optimum_summary_json(optimum);
   summary["young"] = young_summary_json(young);
-  summary["claims"] = all_claims_json(results);
-  summary["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  summary["claims"] = claims_json(claims);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  summary["seconds"] = seconds;
   studies::write_json(ctx.out_dir + "/summary.json", summary);
-  std::ofstream(ctx.out_dir + "/report.md") << paper_report_markdown(summary);
-  if (ctx.log) {
-    fmt::print(*ctx.log, "paper study done in {:.0f} s: {}/report.md\n", summary["seconds"].get<double>(), ctx.out_dir);
-  }
+  std::ofstream(ctx.out_dir + "/report.md") << paper_report_markdown({results, resolution, settings.quick, claims, seconds});
+  if (ctx.log) fmt::print(*ctx.log, "paper study done in {:.0f} s: {}/report.md\n", seconds, ctx.out_dir);
   return summary;
 }
 

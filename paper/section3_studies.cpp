@@ -2,9 +2,7 @@
 
 #include <fmt/format.h>
 
-#include <cmath>
-
-#include "paper/comparison.hpp"
+#include "paper/comparison_output.hpp"
 #include "paper/paper_values.hpp"
 #include "studies/path/path_output.hpp"
 #include "studies/plane/plane_output.hpp"
@@ -30,31 +28,23 @@ studies::PathSettings path_settings(const core::Robot& robot, std::optional<core
 
 nlohmann::json path_json(const core::Robot& robot, const studies::PathSummary& s) {
   nlohmann::json summary = studies::path_summary_json(s);
-  const auto endpoints = table().path(robot.name);
-  if (endpoints && s.from == endpoints->first && s.to == endpoints->second) {
-    summary["paper"]["path_length"] = beside_paper(s.path_length, *table().path_length(robot.name), "paper §3.3.1");
-  }
+  if (const auto length = path_length_beside_paper(robot, s)) summary["paper"]["path_length"] = beside_paper(*length);
   return summary;
 }
 
 nlohmann::json plane_json(const core::Robot& robot, const studies::PlaneSummary& s) {
   nlohmann::json summary = studies::plane_summary_json(s);
-  const auto fig12 = table().fig12(robot.name, robot.pulley.joint);
-  if (fig12 && std::abs(s.z - table().plane_z) < 1e-12 && s.min_error) {
-    summary["paper"]["centre_error"] = beside_paper(*s.centre_error, fig12->centre, "paper Fig. 12");
-    const bool is_max = fig12->extreme_is_maximum;
-    summary["paper"][is_max ? "max_error" : "min_error"] =
-        beside_paper(is_max ? *s.max_error : *s.min_error, fig12->extreme, "paper Fig. 12");
-  }
+  const PlaneBesidePaper paper = plane_beside_paper(robot, s);
+  if (paper.centre_error) summary["paper"]["centre_error"] = beside_paper(*paper.centre_error);
+  if (paper.min_error) summary["paper"]["min_error"] = beside_paper(*paper.min_error);
+  if (paper.max_error) summary["paper"]["max_error"] = beside_paper(*paper.max_error);
   return summary;
 }
 
 nlohmann::json volume_json(const core::Robot& robot, const studies::VolumeSummary& s) {
   nlohmann::json summary = studies::volume_summary_json(s);
   for (const studies::LimitedVolume& v : s.limits) {
-    if (const auto paper = table().fig13_rv(robot.name, robot.pulley.joint, v.limit)) {
-      summary["paper"]["R_V"][studies::limit_key(v.limit)] = beside_paper(v.R_V, *paper, "paper Fig. 13");
-    }
+    if (const auto rv = rv_beside_paper(robot, v)) summary["paper"]["R_V"][studies::limit_key(v.limit)] = beside_paper(*rv);
   }
   return summary;
 }

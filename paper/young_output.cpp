@@ -6,7 +6,7 @@
 
 #include <filesystem>
 
-#include "paper/comparison.hpp"
+#include "paper/comparison_output.hpp"
 #include "paper/paper_values.hpp"
 #include "studies/index/index_output.hpp"
 #include "studies/output/gnuplot.hpp"
@@ -40,18 +40,12 @@ nlohmann::json pulley_json(const PulleyYoung& p) {
       {"points_excluded_at_worst_E", p.excluded_at_worst_e},
       {"note", "each index averages over what is feasible at that E; points_excluded_at_some_E counts the nodes "
                "of the index (the RW_C grid, or the surrogate's lattice) that are infeasible for at least one E"}};
-  const YoungBand paper = *table().young_band(p.pulley.joint);
-  const double sr_width = table().young_band(core::Joint::kSR)->relative_width();
-  const double dr_width = table().young_band(core::Joint::kDR)->relative_width();
-  entry["paper"] = {{"nominal", beside_paper(band.nominal, paper.nominal, "Fig. 18")},
-                    {"minus", beside_paper(band.minus, paper.minus, "Fig. 18")},
-                    {"plus", beside_paper(band.plus, paper.plus, "Fig. 18")},
-                    {"relative_width", beside_paper(band.relative_width, paper.relative_width(),
-                                                    fmt::format("§5.1 ({:.2f} % SR*, {:.2f} % DR*)", sr_width * 100,
-                                                                dr_width * 100))}};
-  if (!p.crossings.points.empty()) {
-    entry["paper"]["crossing"] = beside_paper(p.crossings.points.front().s, paper.crossing, "§5.2");
-  }
+  const YoungBesidePaper paper = young_beside_paper(p);
+  entry["paper"] = {{"nominal", beside_paper(paper.nominal)},
+                    {"minus", beside_paper(paper.minus)},
+                    {"plus", beside_paper(paper.plus)},
+                    {"relative_width", beside_paper(paper.relative_width)}};
+  if (paper.crossing) entry["paper"]["crossing"] = beside_paper(*paper.crossing);
   return entry;
 }
 

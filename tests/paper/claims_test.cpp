@@ -60,6 +60,26 @@ TEST_CASE("Claims: every claim names its source, the ones we do not reproduce sa
   for (auto scope : {paper::ClaimScope::kSection3, paper::ClaimScope::kDoe, paper::ClaimScope::kOptimum, paper::ClaimScope::kYoung}) {
     CHECK(paper::test_claims({}, scope).empty());
   }
+  CHECK(paper::test_all_claims({}).empty());
+}
+
+TEST_CASE("Claims: all of them in report order, and those of one scope", "[paper][claims]") {
+  const paper::OptimumResult optimum = optimum_with(3.0, 1.2, 0.05, 0.02);
+  const paper::YoungResult young = young_with(0.04, 0.17, 1.6);
+  paper::PaperResults r;
+  r.optimum = &optimum;
+  r.young = &young;
+  const std::vector<paper::TestedClaim> all = paper::test_all_claims(r);
+  const std::vector<paper::TestedClaim> of_optimum = paper::test_claims(r, paper::ClaimScope::kOptimum);
+  const std::vector<paper::TestedClaim> of_young = paper::test_claims(r, paper::ClaimScope::kYoung);
+  REQUIRE(all.size() == of_optimum.size() + of_young.size());
+  const std::vector<paper::TestedClaim> only_young = paper::of_scope(all, paper::ClaimScope::kYoung);
+  REQUIRE(only_young.size() == of_young.size());
+  for (std::size_t i = 0; i < of_young.size(); ++i) {
+    CHECK(all[of_optimum.size() + i].claim == of_young[i].claim);
+    CHECK(only_young[i].outcome.name == of_young[i].outcome.name);
+  }
+  CHECK(paper::of_scope(all, paper::ClaimScope::kDoe).empty());
 }
 
 TEST_CASE("Claims of §4.3: the slopes against the paper's with their tolerance", "[paper][claims]") {
