@@ -15,6 +15,7 @@ add_library(cdpr_paper
   commands/section3_command.cpp
   commands/young_command.cpp
   comparison.cpp
+  comparison_output.cpp
   conventions.cpp
   conventions_output.cpp
   conventions_report.cpp
