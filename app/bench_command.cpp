@@ -292,10 +292,11 @@ void add_index_bench(CLI::App& bench, const std::shared_ptr<IndexBenchFlags>& fl
 }
 
 int run_index_bench(const IndexBenchFlags& flags, std::ostream& out) {
-  studies::StudyContext ctx;
-  ctx.robot = flags.model.robot_model();
-  ctx.options = flags.model.evaluation_options();
-  ctx.engine.threads = flags.threads;
+  studies::ContextSettings s;
+  s.robot = flags.model.robot_model();
+  s.options = flags.model.evaluation_options();
+  s.threads = flags.threads;
+  const studies::StudyContext ctx = studies::make_context(s);
   const paper::Benchmark b = paper::run_benchmark(ctx, flags.settings);
   if (flags.json) {
     out << paper::benchmark_json(b).dump(2) << '\n';

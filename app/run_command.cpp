@@ -117,21 +117,20 @@ void inject_fault(engine::StageCache* stages, const engine::Cluster& cluster) {
 
 studies::StudyContext run_context(const RunFlags& flags, const studies::Plan& plan,
                                   const std::shared_ptr<const engine::Cluster>& cluster, std::ostream& out) {
-  studies::StudyContext ctx;
-  ctx.robot = studies::plan_robot(plan);
-  ctx.options = studies::plan_options(plan);
-  ctx.engine.threads = rank_threads(flags.threads, *cluster);
-  ctx.engine.resume = flags.resume;
-  ctx.engine.progress = !flags.quiet && cluster->rank() == 0 && engine::Progress::stderr_is_terminal();
-  ctx.out_dir = flags.out;
-  ctx.log = cluster->rank() == 0 ? &out : nullptr;  // one voice: rank 0 speaks for the job
-  ctx.memory_budget = flags.max_memory_gib * 1024.0 * 1024 * 1024;
-  auto stages = std::make_shared<engine::StageCache>(stage_file(flags.out, *cluster), flags.resume,
-                                                     other_stage_files(flags.out, *cluster));
-  inject_fault(stages.get(), *cluster);
-  ctx.stages = stages;
-  ctx.cluster = cluster;
-  engine::validate(ctx.engine);
+  studies::ContextSettings s;
+  s.robot = studies::plan_robot(plan);
+  s.options = studies::plan_options(plan);
+  s.threads = rank_threads(flags.threads, *cluster);
+  s.resume = flags.resume;
+  s.progress = !flags.quiet && cluster->rank() == 0 && engine::Progress::stderr_is_terminal();
+  s.out_dir = flags.out;
+  s.log = cluster->rank() == 0 ? &out : nullptr;  // one voice: rank 0 speaks for the job
+  s.memory_budget = flags.max_memory_gib * 1024.0 * 1024 * 1024;
+  s.stage_file = stage_file(flags.out, *cluster);
+  s.other_stage_files = other_stage_files(flags.out, *cluster);
+  s.cluster = cluster;
+  studies::StudyContext ctx = studies::make_context(s);
+  inject_fault(ctx.stages.get(), *cluster);
   return ctx;
 }
 

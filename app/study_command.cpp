@@ -75,19 +75,18 @@ void refuse_fixed_flags(const StudyCommand& c, const std::vector<StudyCommand>& 
 }
 
 studies::StudyContext context(const StudyCommand& c, std::ostream& out) {
-  studies::StudyContext ctx;
-  ctx.robot = c.model.robot_model();
-  ctx.options = c.model.evaluation_options();
-  ctx.engine.threads = c.engine.threads;
-  ctx.engine.resume = c.engine.resume;
-  ctx.engine.progress = !c.engine.quiet && engine::Progress::stderr_is_terminal();
-  ctx.out_dir = c.engine.out;
-  ctx.log = &out;
-  ctx.verbose_timing = c.engine.timing;
-  ctx.memory_budget = c.engine.max_memory_gib * 1024.0 * 1024 * 1024;
-  ctx.stages = std::make_shared<engine::StageCache>(c.engine.out + "/.checkpoint/stages.json", c.engine.resume);
-  engine::validate(ctx.engine);
-  return ctx;
+  studies::ContextSettings s;
+  s.robot = c.model.robot_model();
+  s.options = c.model.evaluation_options();
+  s.threads = c.engine.threads;
+  s.resume = c.engine.resume;
+  s.progress = !c.engine.quiet && engine::Progress::stderr_is_terminal();
+  s.out_dir = c.engine.out;
+  s.log = &out;
+  s.verbose_timing = c.engine.timing;
+  s.memory_budget = c.engine.max_memory_gib * 1024.0 * 1024 * 1024;
+  s.stage_file = c.engine.out + "/.checkpoint/stages.json";
+  return studies::make_context(s);
 }
 
 int run_study(StudyCommand& c, const std::vector<StudyCommand>& all, std::ostream& out) {

@@ -30,18 +30,13 @@ void require_finite_point(const std::string& field, const Vec3& v) {
 
 }  // namespace
 
-void validate(const Robot& robot) {
+namespace {
+
+constexpr double kVerticalTolerance = 1e-9;  // m
+
+// Every winch on the vertical below its pulley, and no two pulleys on one vertical.
+void validate_geometry(const Robot& robot) {
   const int m = robot.cable_count();
-  if (m < 3) {
-    throw std::invalid_argument(
-        fmt::format("robot \"{}\" has {} cables; at least 3 are needed for 3 DOF", robot.name, m));
-  }
-  if (robot.winches.size() != robot.pulleys.size()) {
-    throw std::invalid_argument(fmt::format("robot \"{}\" has {} pulleys but {} winches",
-                                            robot.name, robot.pulleys.size(),
-                                            robot.winches.size()));
-  }
-  constexpr double kVerticalTolerance = 1e-9;  // m
   for (int i = 0; i < m; ++i) {
     const Vec3& a = robot.pulleys[i];
     const Vec3& c = robot.winches[i];
@@ -68,6 +63,9 @@ void validate(const Robot& robot) {
       }
     }
   }
+}
+
+void validate_loads_and_cables(const Robot& robot) {
   require_positive("platform_mass", robot.platform_mass);
   require_positive("gravity", robot.gravity);
   require_positive("cable.young_modulus", robot.cable.young_modulus);
@@ -82,18 +80,23 @@ void validate(const Robot& robot) {
   }
   require_positive("cable.diameter", robot.cable.diameter);
   require_positive("cable.max_tension", robot.cable.max_tension);
-  if (robot.floor) {
-    double lowest_pulley = robot.pulleys.front().z();
-    for (const Vec3& a : robot.pulleys) lowest_pulley = std::min(lowest_pulley, a.z());
-    if (!std::isfinite(*robot.floor) || !(*robot.floor < lowest_pulley)) {
-      throw std::invalid_argument(fmt::format("floor = {} m must be finite and below the lowest pulley, {} m",
-                                              *robot.floor, lowest_pulley));
-    }
+}
+
+void validate_floor(const Robot& robot) {
+  if (!robot.floor) return;
+  double lowest_pulley = robot.pulleys.front().z();
+  for (const Vec3& a : robot.pulleys) lowest_pulley = std::min(lowest_pulley, a.z());
+  if (!std::isfinite(*robot.floor) || !(*robot.floor < lowest_pulley)) {
+    throw std::invalid_argument(fmt::format("floor = {} m must be finite and below the lowest pulley, {} m",
+                                            *robot.floor, lowest_pulley));
   }
-  const PulleyDesign& pulley = robot.pulley;
-  validate(pulley);
-  const double reach = effective_lever_arm(pulley) + effective_radius(pulley);
-  for (int i = 0; i < m; ++i) {
+}
+
+// The sheave must fit between the swivel point and the winch.
+void validate_pulley(const Robot& robot) {
+  validate(robot.pulley);
+  const double reach = effective_lever_arm(robot.pulley) + effective_radius(robot.pulley);
+  for (int i = 0; i < robot.cable_count(); ++i) {
     const double height = robot.pulleys[i].z() - robot.winches[i].z();
     if (reach >= height) {
       throw std::invalid_argument(fmt::format(
@@ -101,6 +104,25 @@ void validate(const Robot& robot) {
           reach, i, height));
     }
   }
+}
+
+}  // namespace
+
+void validate(const Robot& robot) {
+  const int m = robot.cable_count();
+  if (m < 3) {
+    throw std::invalid_argument(
+        fmt::format("robot \"{}\" has {} cables; at least 3 are needed for 3 DOF", robot.name, m));
+  }
+  if (robot.winches.size() != robot.pulleys.size()) {
+    throw std::invalid_argument(fmt::format("robot \"{}\" has {} pulleys but {} winches",
+                                            robot.name, robot.pulleys.size(),
+                                            robot.winches.size()));
+  }
+  validate_geometry(robot);
+  validate_loads_and_cables(robot);
+  validate_floor(robot);
+  validate_pulley(robot);
 }
 
 Robot preset_robot(const std::string& name) {

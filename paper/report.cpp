@@ -73,7 +73,7 @@ std::string intro_markdown(const PaperReportInput& in) {
   md += fmt::format("Resolution: global index by {}, RW_max grid spacing {:g} m{}. "
                     "Model choices: `../shared/MODEL.md`. Every number below is in the summary.json of its "
                     "folder; the paper's values are those MODEL.md §7 lists.\n\n",
-                    studies::describe(in.resolution.index), in.resolution.rw_spacing,
+                    studies::describe(in.resolution.index), in.resolution.rw_max.spacing,
                     in.quick ? " (**--quick**: reduced resolution, for a fast look)" : "");
   md += fmt::format("Run time: {:.0f} s.\n\n", in.seconds);
   return md;

@@ -31,14 +31,14 @@ py::dict run_plan(const std::string& path, const std::optional<std::string>& out
   if (points > 0) {
     for (studies::PlanResponse& r : plan.responses) r.index.points = points;
   }
-  studies::StudyContext ctx;
-  ctx.robot = studies::plan_robot(plan);
-  ctx.options = studies::plan_options(plan);
-  ctx.engine.threads = threads;
-  engine::validate(ctx.engine);
   std::ostringstream quiet;
-  ctx.log = verbose ? static_cast<std::ostream*>(&std::cout) : &quiet;
-  if (out) ctx.out_dir = *out;
+  studies::ContextSettings s;
+  s.robot = studies::plan_robot(plan);
+  s.options = studies::plan_options(plan);
+  s.threads = threads;
+  s.log = verbose ? static_cast<std::ostream*>(&std::cout) : &quiet;
+  if (out) s.out_dir = *out;
+  const studies::StudyContext ctx = studies::make_context(s);
   studies::validate_plan(ctx, plan);  // before any run: ValueError naming the factor or response
   std::string summary;
   {

@@ -13,6 +13,7 @@ declare -A allowed=(
   [studies]="core engine doe sensitivity studies"
   [paper]="core engine doe sensitivity studies paper"
   [app]="core engine doe sensitivity studies paper app"
+  [python]="core engine studies python"
 )
 status=0
 for room in "${!allowed[@]}"; do
@@ -24,7 +25,7 @@ for room in "${!allowed[@]}"; do
       status=1
     fi
   done < <(grep -rHE '^#include "[a-z_]+/' "$room" --include='*.hpp' --include='*.cpp' || true)
-  if [[ $room != app ]] && grep -rlE '#include <CLI/' "$room" >/dev/null; then
+  if [[ $room != app ]] && grep -rlE '#include <CLI/' "$room" --include='*.hpp' --include='*.cpp' >/dev/null; then
     echo "$room/ includes CLI11: only app/ may"
     status=1
   fi

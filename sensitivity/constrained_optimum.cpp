@@ -99,6 +99,29 @@ void check_segment(const std::function<double(double, double)>& response, const 
   }
 }
 
+// The abscissae of s->size() samples spread over [0, length], and whether each lies in the field.
+void sample_field(double length, const std::function<bool(double)>& feasible, std::vector<double>* s,
+                  std::vector<bool>* inside) {
+  const std::size_t n = s->size();
+  for (std::size_t k = 0; k < n; ++k) {
+    (*s)[k] = k + 1 == n ? length : length * static_cast<double>(k) / static_cast<double>(n - 1);
+    (*inside)[k] = feasible((*s)[k]);
+  }
+}
+
+// Counts the interval's minimum `m` and keeps it when it beats the best so far.
+void keep_if_better(const ScalarMinimum& m, bool clipped_lo, bool clipped_hi, double* best_key, SegmentMinimum* best) {
+  ++best->intervals;
+  best->converged = best->converged && m.converged;
+  if (!(detail::minimisation_key(m.value) < *best_key)) return;
+  *best_key = detail::minimisation_key(m.value);
+  best->found = true;
+  best->s = m.argmin;
+  best->value = m.value;
+  best->on_field_boundary = (clipped_lo && m.at_lower_end) || (clipped_hi && m.at_upper_end);
+  best->at_segment_end = (!clipped_lo && m.at_lower_end) || (!clipped_hi && m.at_upper_end);
+}
+
 }  // namespace
 
 SegmentMinimum minimize_on_segment(const std::function<double(double, double)>& response,
@@ -129,10 +152,7 @@ SegmentMinimum minimize_on_segment(const std::function<double(double, double)>& 
   const std::size_t n = options.field_samples;
   std::vector<double> s(n);
   std::vector<bool> inside(n);
-  for (std::size_t k = 0; k < n; ++k) {
-    s[k] = k + 1 == n ? length : length * static_cast<double>(k) / static_cast<double>(n - 1);
-    inside[k] = feasible(s[k]);
-  }
+  sample_field(length, feasible, &s, &inside);
 
   SegmentMinimum best;
   best.converged = true;
@@ -149,16 +169,7 @@ SegmentMinimum minimize_on_segment(const std::function<double(double, double)>& 
     const double lo = clipped_lo ? field_edge(s[k - 1], s[k]) : 0.0;
     const double hi = clipped_hi ? field_edge(s[last + 1], s[last]) : length;
     const ScalarMinimum m = golden_section_minimize(along, lo, hi, options.golden);
-    ++best.intervals;
-    best.converged = best.converged && m.converged;
-    if (detail::minimisation_key(m.value) < best_key) {
-      best_key = detail::minimisation_key(m.value);
-      best.found = true;
-      best.s = m.argmin;
-      best.value = m.value;
-      best.on_field_boundary = (clipped_lo && m.at_lower_end) || (clipped_hi && m.at_upper_end);
-      best.at_segment_end = (!clipped_lo && m.at_lower_end) || (!clipped_hi && m.at_upper_end);
-    }
+    keep_if_better(m, clipped_lo, clipped_hi, &best_key, &best);
     k = last + 1;
   }
   if (best.found) {

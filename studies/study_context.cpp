@@ -14,6 +14,23 @@
 
 namespace cdpr::studies {
 
+StudyContext make_context(const ContextSettings& s) {
+  StudyContext ctx;
+  ctx.robot = s.robot;
+  ctx.options = s.options;
+  ctx.engine.threads = s.threads;
+  ctx.engine.resume = s.resume;
+  ctx.engine.progress = s.progress;
+  engine::validate(ctx.engine);
+  ctx.verbose_timing = s.verbose_timing;
+  ctx.out_dir = s.out_dir;
+  ctx.log = s.log;
+  ctx.memory_budget = s.memory_budget;
+  if (!s.stage_file.empty()) ctx.stages = std::make_shared<engine::StageCache>(s.stage_file, s.resume, s.other_stage_files);
+  ctx.cluster = s.cluster;
+  return ctx;
+}
+
 StudyContext StudyContext::with_robot(core::Robot other) const {
   StudyContext ctx = *this;
   ctx.robot = std::move(other);

@@ -88,4 +88,26 @@ struct StudyContext {
   [[noreturn]] void unreadable_stage(const std::string& name, const std::string& why) const;
 };
 
+/// What a command says about a run, from which make_context builds its StudyContext.
+struct ContextSettings {
+  core::Robot robot;
+  core::EvaluationOptions options;
+  int threads = 0;  ///< 0: all cores
+  bool resume = false;
+  bool progress = false;        ///< a progress line on stderr
+  bool verbose_timing = false;  ///< log the time and rate of every evaluation
+  std::string out_dir;          ///< "" for none: no checkpoints
+  std::ostream* log = nullptr;
+  double memory_budget = engine::kDefaultMemoryBudget;  ///< bytes, per point set
+  /// The file this process keeps its finished stages in ("" for no stage cache), and the
+  /// other ranks' files it reads on --resume.
+  std::string stage_file;
+  std::vector<std::string> other_stage_files;
+  std::shared_ptr<const engine::Cluster> cluster;  ///< null: this process alone
+};
+
+/// The context of a run: every command (the study commands, `cdpr run`, Python, the
+/// benchmarks) builds its context here. @throws std::invalid_argument for bad engine settings.
+StudyContext make_context(const ContextSettings& settings);
+
 }  // namespace cdpr::studies

@@ -18,3 +18,8 @@ endforeach()
 
 # The rooms of the code base include only what they may (docs/architecture.md).
 add_test(NAME layout_rooms COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_layout.sh)
+# No switch hides an enumerator behind a default:, and no function runs over 60 lines.
+add_test(NAME layout_switches COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_switches.sh)
+add_test(NAME layout_function_length
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/check_function_length.py core doe sensitivity engine studies paper app python
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
