@@ -40,4 +40,10 @@ std::string did_you_mean(const std::string& text, const std::vector<std::string>
   return near.empty() ? "" : " (did you mean \"" + near + "\"?)";
 }
 
+std::string not_one_of(const std::string& text, const std::string& what, const std::vector<std::string>& allowed) {
+  std::string choices;
+  for (const std::string& name : allowed) choices += (choices.empty() ? "" : ", ") + name;
+  return "\"" + text + "\" is not a " + what + did_you_mean(text, allowed) + " (allowed: " + choices + ")";
+}
+
 }  // namespace cdpr::studies

@@ -13,4 +13,7 @@ std::string nearest_name(const std::string& text, const std::vector<std::string>
 /// " (did you mean \"NAME\"?)" or "".
 std::string did_you_mean(const std::string& text, const std::vector<std::string>& allowed);
 
+/// "\"TEXT\" is not a WHAT (did you mean \"NAME\"?) (allowed: a, b, c)": `text` is none of `allowed`.
+std::string not_one_of(const std::string& text, const std::string& what, const std::vector<std::string>& allowed);
+
 }  // namespace cdpr::studies

@@ -4,17 +4,7 @@
 
 namespace cdpr::studies {
 
-std::string to_string(DesignType type) {
-  switch (type) {
-    case DesignType::kFull: return "full";
-    case DesignType::kFractional: return "fractional";
-    case DesignType::kPlackettBurman: return "plackett_burman";
-    case DesignType::kSobol: return "sobol";
-    case DesignType::kMorris: return "morris";
-    case DesignType::kLatinHypercube: return "lhs";
-  }
-  throw std::logic_error("unknown design type");
-}
+std::string to_string(DesignType type) { return kDesignTypes.name(type); }
 
 std::string to_string(ResponseKind kind) {
   switch (kind) {

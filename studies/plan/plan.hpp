@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/enum_names.hpp"
 #include "core/largest_box.hpp"
 #include "core/point_evaluation.hpp"
 #include "core/workspace.hpp"
@@ -39,7 +40,15 @@ enum class DesignType {
   kLatinHypercube,  ///< a Latin hypercube of `samples` runs: the responses' distributions
 };
 
-/// "full", "fractional", "plackett_burman", "sobol", "morris", "lhs".
+/// The designs' names in plan files: design.type = "full", "fractional", "plackett_burman",
+/// "sobol", "morris", "lhs".
+inline constexpr auto kDesignTypes = core::enum_names(
+    std::pair{DesignType::kFull, "full"}, std::pair{DesignType::kFractional, "fractional"},
+    std::pair{DesignType::kPlackettBurman, "plackett_burman"}, std::pair{DesignType::kSobol, "sobol"},
+    std::pair{DesignType::kMorris, "morris"}, std::pair{DesignType::kLatinHypercube, "lhs"});
+static_assert(kDesignTypes.complete(), "kDesignTypes: name every DesignType, in order");
+
+/// Its name in kDesignTypes.
 std::string to_string(DesignType type);
 
 /// Largest `samples` of a sampling design (a Sobol' design of d factors runs (d + 2) times it).

@@ -146,13 +146,9 @@ void read_design(const Section& s, PlanDesign* d) {
   reject_unknown(s.source(), s.table(), "design",
                  {"type", "generators", "resolution", "replicates", "center_points", "seed", "samples", "levels", "bootstrap"});
   const std::string type = s.text("type");
-  const std::vector<std::string> types = {"full", "fractional", "plackett_burman", "sobol", "morris", "lhs"};
-  bool known = false;
-  for (DesignType t : {DesignType::kFull, DesignType::kFractional, DesignType::kPlackettBurman, DesignType::kSobol,
-                       DesignType::kMorris, DesignType::kLatinHypercube}) {
-    if (type == to_string(t)) d->type = t, known = true;
-  }
-  if (!known) fail(s.source(), s.require("type"), s.key("type"), fmt::format("\"{}\" is not a design{} (allowed: {})", type, did_you_mean(type, types), fmt::join(types, ", ")));
+  const std::optional<DesignType> known = kDesignTypes.find(type);
+  if (!known) fail(s.source(), s.require("type"), s.key("type"), not_one_of(type, "design", kDesignTypes.names()));
+  d->type = *known;
   if (const toml::node* g = s.find("generators")) {
     const toml::array* a = g->as_array();
     if (!a) fail(s.source(), *g, s.key("generators"), "must be an array of strings such as [\"D=ABC\"]");
@@ -258,7 +254,7 @@ ResponseKind response_kind(const Section& s) {
     if (kind == to_string(k)) return k;
     kinds.push_back(to_string(k));
   }
-  fail(s.source(), s.require("kind"), s.key("kind"), fmt::format("\"{}\" is not a response kind{} (allowed: {})", kind, did_you_mean(kind, kinds), fmt::join(kinds, ", ")));
+  fail(s.source(), s.require("kind"), s.key("kind"), not_one_of(kind, "response kind", kinds));
 }
 
 void read_region(const Section& s, PlanResponse* r) {

@@ -30,7 +30,9 @@ SamplingDesign sampling_design(const Plan& plan) {
     case DesignType::kLatinHypercube:
       out.unit = sensitivity::latin_hypercube_points(plan.design.samples, d, plan.design.seed);
       break;
-    default: throw std::logic_error("sampling_design: not a sampling design");
+    case DesignType::kFull:
+    case DesignType::kFractional:
+    case DesignType::kPlackettBurman: throw std::logic_error("sampling_design: not a sampling design");
   }
   return out;
 }
