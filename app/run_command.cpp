@@ -22,6 +22,7 @@
 #include "engine/stage_cache.hpp"
 #include "studies/plan/plan_file.hpp"
 #include "studies/plan/plan_output.hpp"
+#include "studies/plan/plan_overrides.hpp"
 #include "studies/plan/plan_run.hpp"
 
 namespace cdpr::app {
@@ -138,23 +139,7 @@ studies::StudyContext run_context(const RunFlags& flags, const studies::Plan& pl
 
 studies::Plan load_plan(const RunFlags& flags) {
   studies::Plan plan = studies::load_plan_file(flags.plan);
-  if (flags.points > 0) {
-    for (studies::PlanResponse& r : plan.responses) r.index.points = flags.points;
-  }
-  if (flags.samples > 0) {
-    if (!plan.design.sampling()) {
-      throw std::invalid_argument(fmt::format("--samples applies to sobol, morris and lhs designs; {} is {}", flags.plan,
-                                              to_string(plan.design.type)));
-    }
-    plan.design.samples = flags.samples;
-  }
-  if (!flags.index_rule.empty()) {
-    const studies::IndexRule rule = studies::parse_index_rule(flags.index_rule);
-    for (studies::PlanResponse& r : plan.responses) {
-      if (r.kind == studies::ResponseKind::kGlobalIndex) r.index.rule = rule;
-    }
-  }
-  if (flags.rw_spacing > 0.0) plan.rw_spacing = flags.rw_spacing;
+  studies::apply_overrides({flags.points, flags.index_rule, flags.samples, flags.rw_spacing, "--samples"}, &plan);
   return plan;
 }
 
@@ -212,7 +197,8 @@ std::function<int(std::ostream& out)> add_run_command(CLI::App& app) {
                                                          engine::kMaxThreads),
                             studies::StudyOption::above("--max-memory", "largest point set a run may hold, GiB",
                                                         &flags->max_memory_gib, 0.0, 1024.0),
-                            studies::StudyOption::within("--points", "override every response's N (0: the plan's)",
+                            studies::StudyOption::within("--points",
+                                                         "override every global index's and max_error grid's N (0: the plan's)",
                                                          &flags->points, 0),
                             studies::StudyOption::within("--rw-spacing", "override the RW_max grid spacing, m (0: the plan's)",
                                                          &flags->rw_spacing, 0.0),

@@ -1,6 +1,5 @@
 // cdpr.run_plan: a plan file run as `cdpr run` runs it (the same studies, the same bits),
 // its summary.json returned as a dict; the outputs written when `out` is given.
-#include <fmt/format.h>
 #include <pybind11/stl.h>
 
 #include <filesystem>
@@ -10,6 +9,7 @@
 #include "python/bindings.hpp"
 #include "studies/plan/plan_file.hpp"
 #include "studies/plan/plan_output.hpp"
+#include "studies/plan/plan_overrides.hpp"
 #include "studies/plan/plan_run.hpp"
 
 namespace py = pybind11;
@@ -19,18 +19,9 @@ namespace cdpr::python {
 namespace {
 
 py::dict run_plan(const std::string& path, const std::optional<std::string>& out, int threads, std::size_t samples,
-                  std::size_t points, bool verbose) {
+                  std::size_t points, const std::string& index_rule, double rw_spacing, bool verbose) {
   studies::Plan plan = studies::load_plan_file(path);
-  if (samples > 0) {
-    if (!plan.design.sampling()) {
-      throw std::invalid_argument(fmt::format("samples applies to sobol, morris and lhs designs; {} is {}", path,
-                                              studies::to_string(plan.design.type)));
-    }
-    plan.design.samples = samples;
-  }
-  if (points > 0) {
-    for (studies::PlanResponse& r : plan.responses) r.index.points = points;
-  }
+  studies::apply_overrides({points, index_rule, samples, rw_spacing, "samples"}, &plan);
   studies::StudyContext ctx;
   ctx.robot = studies::plan_robot(plan);
   ctx.options = studies::plan_options(plan);
@@ -57,13 +48,16 @@ py::dict run_plan(const std::string& path, const std::optional<std::string>& out
 
 void bind_plan(py::module_& m) {
   m.def("run_plan", &run_plan, py::arg("path"), py::kw_only(), py::arg("out") = py::none(), py::arg("threads") = 0,
-        py::arg("samples") = 0, py::arg("points") = 0, py::arg("verbose") = false,
+        py::arg("samples") = 0, py::arg("points") = 0, py::arg("index_rule") = "", py::arg("rw_spacing") = 0.0,
+        py::arg("verbose") = false,
         R"(Runs a plan file (TOML, see plans/*.toml) as `cdpr run PATH` does and returns its summary.json as a dict:
   result["effects"]["index"]["J:r_p"], result["runs"], result["sobol"], ... (the same keys and numbers).
 out: a folder for runs.csv, summary.json, report.md and the figures (default: write nothing).
-threads: 0 for all cores. samples, points: override a sampling design's N and every index's N
-(0: the plan's). verbose: print a line per run.
-Raises ValueError for a malformed plan, naming the file, the key and the limit.)");
+threads: 0 for all cores. The overrides of `cdpr run`, each keeping the plan's setting at its default:
+samples (--samples): a sampling design's N; points (--points): the N of every global index and
+max_error grid; index_rule (--index-rule): every global index's rule, "grid", "surrogate" or "fast";
+rw_spacing (--rw-spacing): the grid of every RW_max search, m. verbose: print a line per run.
+Raises ValueError for a malformed plan or override, naming the file, the key and the limit.)");
 }
 
 }  // namespace cdpr::python

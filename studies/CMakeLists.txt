@@ -29,9 +29,23 @@ add_library(cdpr_studies
   plan/plan_figures.cpp
   plan/plan_file.cpp
   plan/plan_output.cpp
+  plan/plan_overrides.cpp
   plan/plan_report.cpp
+  plan/plan_response.cpp
   plan/plan_responses.cpp
   plan/plan_run.cpp
+  plan/plan_section.cpp
+  plan/responses/box_region.cpp
+  plan/responses/errors_at_response.cpp
+  plan/responses/expression_response.cpp
+  plan/responses/global_index_response.cpp
+  plan/responses/max_error_response.cpp
+  plan/responses/mean_error_at_response.cpp
+  plan/responses/path_reach_response.cpp
+  plan/responses/pose_list.cpp
+  plan/responses/r_v_response.cpp
+  plan/responses/rw_max_volume_response.cpp
+  plan/responses/settings_json.cpp
   plan/sampling_output.cpp
   plan/sampling_run.cpp
   plane/plane_output.cpp

@@ -114,6 +114,22 @@ def test_run_plan_gives_the_summary_of_cdpr_run(tmp_path):
         cdpr.run_plan(plan, samples=10)
 
 
+def test_run_plan_overrides_as_cdpr_run_does(tmp_path):
+    plan = os.path.join(SOURCE, "plans", "mass_fraction.toml")
+    result = cdpr.run_plan(plan, threads=2, points=27, index_rule="grid", rw_spacing=0.5)
+    subprocess.run([CDPR, "run", plan, "--out", str(tmp_path / "cli"), "--quiet", "--points", "27",
+                    "--index-rule", "grid", "--rw-spacing", "0.5"], check=True, capture_output=True)
+    with open(tmp_path / "cli" / "summary.json") as f:
+        assert json.load(f) == result
+    assert result["runs"][0]["index_solves"] == 27  # the grid rule at N = 27, not the plan's fast rule
+    assert result != cdpr.run_plan(plan, threads=2, points=27, rw_spacing=0.5)
+    with pytest.raises(ValueError, match='"gaus" is not one of grid, surrogate, fast'):
+        cdpr.run_plan(plan, index_rule="gaus")
+    with pytest.raises(ValueError, match="rw_spacing = -1 m must be >= 0"):
+        cdpr.run_plan(plan, rw_spacing=-1.0)
+    assert "index_rule" in cdpr.run_plan.__doc__ and "rw_spacing" in cdpr.run_plan.__doc__
+
+
 def test_docstrings_on_everything_public():
     for name in ("evaluate", "run_plan", "Robot", "Pulley", "Cable"):
         assert getattr(cdpr, name).__doc__

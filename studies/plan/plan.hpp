@@ -14,6 +14,7 @@
 #include "core/workspace.hpp"
 #include "sensitivity/distribution.hpp"
 #include "studies/index/index_settings.hpp"
+#include "studies/plan/plan_response.hpp"
 
 namespace cdpr::studies {
 
@@ -70,37 +71,6 @@ struct PlanDesign {
   }
 };
 
-enum class ResponseKind {
-  kGlobalIndex,  ///< mean error over N points of a region (RW_C or a box), eq. (15)
-  kRwMaxVolume,  ///< volume of the run's RW_max, m^3
-  kMaxError,     ///< largest error over N points of a box, m
-  kRV,           ///< R_V(limit) = V_L / V_T over the frame's cells
-  kErrorsAt,     ///< the error at each of a list of poses (one response per pose)
-  kMeanErrorAt,  ///< the mean error over a list of poses
-  kPathReach,    ///< the reached length of a straight path, m
-  kExpression,   ///< a formula of the factors and the other responses (muParser)
-};
-
-/// "global_index", ..., "path_reach", "expression".
-std::string to_string(ResponseKind kind);
-
-struct PlanResponse {
-  std::string name;
-  ResponseKind kind = ResponseKind::kGlobalIndex;
-  bool region_rw_c = true;  ///< global_index: over RW_C (else over `box`)
-  core::AxisBox box;        ///< global_index, max_error
-  /// global_index: its rule and resolution; max_error: the grid of index.points nodes.
-  IndexSettings index{IndexRule::kGrid, 8000};
-  double limit = 0.05;                  ///< r_v: the error limit, m
-  double cell = 0.1;                    ///< r_v: the cell side, m
-  std::vector<core::Vec3> at;           ///< errors_at, mean_error_at
-  core::Vec3 from = core::Vec3::Zero(), to = core::Vec3::Zero();  ///< path_reach
-  double spacing = 0.01;                ///< path_reach, m
-  std::string expression;               ///< expression: muParser syntax over factor and value names
-  /// The names of its values: `name`, or name[1], name[2], ... for errors_at.
-  std::vector<std::string> value_names() const;
-};
-
 /// A parameter set to one value on every run (a plan's [fixed] table).
 struct FixedParameter {
   std::string parameter;
@@ -121,6 +91,8 @@ struct Plan {
   std::vector<PlanResponse> responses;
   /// True when a response needs RW_C (every run's RW_max first).
   bool needs_rw_c() const;
+  /// True when a response needs every run's RW_max (RW_C or its volume).
+  bool needs_rw_max() const;
   /// True when some factor is a parameter or some response measures a robot.
   bool needs_robot() const;
 };

@@ -1,7 +1,6 @@
 #include "studies/plan/plan_file.hpp"
 
 #include <fmt/format.h>
-#include <fmt/ranges.h>
 
 #include <filesystem>
 #include <fstream>
@@ -9,96 +8,12 @@
 #include <stdexcept>
 #include <toml++/toml.h>
 
+#include "studies/plan/plan_section.hpp"
 #include "studies/text_suggestion.hpp"
 
 namespace cdpr::studies {
 
 namespace {
-
-// Where a node is, for messages: "plan.toml:12:3".
-std::string where(const std::string& source, const toml::source_region& r) {
-  return fmt::format("{}:{}:{}", source, r.begin.line, r.begin.column);
-}
-
-std::string where(const std::string& source, const toml::node& node) { return where(source, node.source()); }
-
-[[noreturn]] void fail(const std::string& source, const toml::node& node, const std::string& key,
-                       const std::string& message) {
-  throw std::invalid_argument(fmt::format("{}: {}: {}", where(source, node), key, message));
-}
-
-void reject_unknown(const std::string& source, const toml::table& table, const std::string& section,
-                    const std::vector<std::string>& allowed) {
-  for (const auto& [key, value] : table) {
-    const std::string name(key.str());
-    if (std::find(allowed.begin(), allowed.end(), name) == allowed.end()) {
-      (void)value;
-      throw std::invalid_argument(fmt::format("{}: {}: unknown key{} (allowed: {})", where(source, key.source()),
-                                              section.empty() ? name : section + "." + name, did_you_mean(name, allowed),
-                                              fmt::join(allowed, ", ")));
-    }
-  }
-}
-
-// A reader of one table, naming its keys in messages.
-class Section {
- public:
-  Section(const std::string& source, const toml::table& table, std::string name)
-      : source_(source), table_(table), name_(std::move(name)) {}
-
-  const toml::node* find(const std::string& key) const { return table_.get(key); }
-  std::string key(const std::string& k) const { return name_.empty() ? k : name_ + "." + k; }
-
-  std::string text(const std::string& k) const {
-    const toml::node& n = require(k);
-    if (!n.is_string()) fail(source_, n, key(k), "must be a string");
-    return std::string(*n.value<std::string>());
-  }
-  std::optional<std::string> optional_text(const std::string& k) const {
-    return find(k) ? std::optional<std::string>(text(k)) : std::nullopt;
-  }
-  double number(const std::string& k) const { return as_number(require(k), key(k)); }
-  double number_or(const std::string& k, double fallback) const { return find(k) ? number(k) : fallback; }
-  std::int64_t integer_or(const std::string& k, std::int64_t fallback, std::int64_t low) const {
-    const toml::node* n = find(k);
-    if (!n) return fallback;
-    if (!n->is_integer()) fail(source_, *n, key(k), "must be an integer");
-    const std::int64_t v = *n->value<std::int64_t>();
-    if (v < low) fail(source_, *n, key(k), fmt::format("{} must be at least {}", v, low));
-    return v;
-  }
-  bool flag_or(const std::string& k, bool fallback) const {
-    const toml::node* n = find(k);
-    if (!n) return fallback;
-    if (!n->is_boolean()) fail(source_, *n, key(k), "must be true or false");
-    return *n->value<bool>();
-  }
-  core::Vec3 point(const std::string& k) const { return as_point(require(k), key(k)); }
-  const toml::node& require(const std::string& k) const {
-    const toml::node* n = find(k);
-    if (!n) fail(source_, table_, key(k), "missing (required)");
-    return *n;
-  }
-  double as_number(const toml::node& n, const std::string& k) const {
-    if (!n.is_number()) fail(source_, n, k, "must be a number");
-    const double v = *n.value<double>();
-    if (!std::isfinite(v)) fail(source_, n, k, "must be finite");
-    return v;
-  }
-  core::Vec3 as_point(const toml::node& n, const std::string& k) const {
-    const toml::array* a = n.as_array();
-    if (!a || a->size() != 3) fail(source_, n, k, "must be a point [x, y, z] (m)");
-    return core::Vec3(as_number(*a->get(0), k), as_number(*a->get(1), k), as_number(*a->get(2), k));
-  }
-  const std::string& source() const { return source_; }
-  const toml::table& table() const { return table_; }
-  const std::string& name() const { return name_; }
-
- private:
-  const std::string& source_;
-  const toml::table& table_;
-  std::string name_;
-};
 
 void read_model(const Section& s, Plan* plan) {
   reject_unknown(s.source(), s.table(), "model", {"solver", "exact_dr", "rigid", "strict", "tension_check", "cables"});
@@ -245,101 +160,6 @@ PlanFactor read_factor(const Section& s) {
   return f;
 }
 
-ResponseKind response_kind(const Section& s) {
-  const std::string kind = s.text("kind");
-  std::vector<std::string> kinds;
-  for (ResponseKind k : {ResponseKind::kGlobalIndex, ResponseKind::kRwMaxVolume, ResponseKind::kMaxError, ResponseKind::kRV,
-                         ResponseKind::kErrorsAt, ResponseKind::kMeanErrorAt, ResponseKind::kPathReach,
-                         ResponseKind::kExpression}) {
-    if (kind == to_string(k)) return k;
-    kinds.push_back(to_string(k));
-  }
-  fail(s.source(), s.require("kind"), s.key("kind"), not_one_of(kind, "response kind", kinds));
-}
-
-void read_region(const Section& s, PlanResponse* r) {
-  const toml::node& region = s.require("region");
-  if (region.is_string() && *region.value<std::string>() == "rw_c") return;
-  const toml::table* box = region.as_table();
-  if (!box) fail(s.source(), region, s.key("region"), "must be \"rw_c\" or a box { min = [x, y, z], max = [x, y, z] }");
-  const Section b(s.source(), *box, s.key("region"));
-  reject_unknown(s.source(), *box, s.key("region"), {"min", "max"});
-  r->region_rw_c = false;
-  r->box = {b.point("min"), b.point("max")};
-  if (!((r->box.max - r->box.min).minCoeff() > 0.0)) fail(s.source(), region, s.key("region"), "max must exceed min on every axis");
-}
-
-// rule = "grid" | "surrogate" | "fast", cells = K, samples = points per cell.
-void read_index_rule(const Section& s, IndexSettings* index) {
-  if (const auto rule = s.optional_text("rule")) {
-    try {
-      index->rule = parse_index_rule(*rule);
-    } catch (const std::invalid_argument& e) {
-      fail(s.source(), s.require("rule"), s.key("rule"), e.what());
-    }
-  }
-  index->cells = static_cast<int>(s.integer_or("cells", index->cells, 2));
-  index->samples = static_cast<int>(s.integer_or("samples", index->samples, 1));
-  try {
-    validate(*index);
-  } catch (const std::invalid_argument& e) {
-    fail(s.source(), s.table(), s.name(), e.what());
-  }
-}
-
-std::vector<std::string> response_keys(ResponseKind kind) {
-  switch (kind) {
-    case ResponseKind::kGlobalIndex: return {"name", "kind", "region", "points", "rule", "cells", "samples"};
-    case ResponseKind::kRwMaxVolume: return {"name", "kind"};
-    case ResponseKind::kMaxError: return {"name", "kind", "region", "points"};
-    case ResponseKind::kRV: return {"name", "kind", "limit", "cell"};
-    case ResponseKind::kErrorsAt:
-    case ResponseKind::kMeanErrorAt: return {"name", "kind", "points"};
-    case ResponseKind::kPathReach: return {"name", "kind", "from", "to", "spacing"};
-    case ResponseKind::kExpression: return {"name", "kind", "expression"};
-  }
-  return {};
-}
-
-PlanResponse read_response(const Section& s) {
-  PlanResponse r;
-  r.name = s.text("name");
-  r.kind = response_kind(s);
-  reject_unknown(s.source(), s.table(), s.name(), response_keys(r.kind));
-  switch (r.kind) {
-    case ResponseKind::kGlobalIndex:
-    case ResponseKind::kMaxError:
-      read_region(s, &r);
-      if (r.kind == ResponseKind::kMaxError && r.region_rw_c) fail(s.source(), s.require("region"), s.key("region"), "max_error needs a box");
-      r.index.points = static_cast<std::size_t>(s.integer_or("points", static_cast<std::int64_t>(r.index.points), 8));
-      if (r.kind == ResponseKind::kGlobalIndex) read_index_rule(s, &r.index);
-      break;
-    case ResponseKind::kRwMaxVolume: break;
-    case ResponseKind::kRV:
-      r.limit = s.number("limit");
-      r.cell = s.number_or("cell", r.cell);
-      if (!(r.limit >= 0.0)) fail(s.source(), s.require("limit"), s.key("limit"), "must be >= 0 (m)");
-      if (!(r.cell > 0.0)) fail(s.source(), s.require("cell"), s.key("cell"), "must be > 0 (m)");
-      break;
-    case ResponseKind::kErrorsAt:
-    case ResponseKind::kMeanErrorAt: {
-      const toml::node& points = s.require("points");
-      const toml::array* a = points.as_array();
-      if (!a || a->empty()) fail(s.source(), points, s.key("points"), "must be a list of poses [[x, y, z], ...]");
-      for (const toml::node& p : *a) r.at.push_back(s.as_point(p, s.key("points")));
-      break;
-    }
-    case ResponseKind::kPathReach:
-      r.from = s.point("from");
-      r.to = s.point("to");
-      r.spacing = s.number_or("spacing", r.spacing);
-      if (!(r.spacing > 0.0)) fail(s.source(), s.require("spacing"), s.key("spacing"), "must be > 0 (m)");
-      break;
-    case ResponseKind::kExpression: r.expression = s.text("expression"); break;
-  }
-  return r;
-}
-
 // The array of tables `key` ([[factor]], [[response]]), at least one.
 template <typename Read>
 auto read_array(const std::string& source, const toml::table& doc, const std::string& key, Read read) {
@@ -414,7 +234,7 @@ Plan parse_plan(const std::string& text, const std::string& source) {
   if (!design.is_table()) fail(source, design, "design", "must be a table: write [design]");
   read_design(Section(source, *design.as_table(), "design"), &plan.design);
   plan.factors = read_array(source, doc, "factor", read_factor);
-  plan.responses = read_array(source, doc, "response", read_response);
+  plan.responses = read_array(source, doc, "response", parse_response);
   check_factor_kinds(top, plan);
   if (plan.robot.empty() && plan.needs_robot()) {
     fail(source, doc, "robot", "missing: a factor with a parameter or a response other than an expression needs a robot");

@@ -13,7 +13,6 @@
 #include "doe/plackett_burman.hpp"
 #include "doe/run_order.hpp"
 #include "studies/plan/parameters.hpp"
-#include "studies/index/global_index.hpp"
 #include "studies/plan/plan_analysis.hpp"
 #include "studies/plan/plan_responses.hpp"
 #include "studies/plan/sampling_run.hpp"
@@ -199,7 +198,7 @@ void validate_plan(const StudyContext& ctx, const Plan& plan) {
                                               parameter.categorical() ? "labels: " + fmt::format("{}", fmt::join(parameter.labels(), ", ")) : "numbers"));
     }
   }
-  validate_expressions(plan);
+  validate_responses(ctx.with_robot(base), plan);
   if (plan.design.sampling()) {
     validate_sampling_plan(plan, base);
   } else {
@@ -207,32 +206,10 @@ void validate_plan(const StudyContext& ctx, const Plan& plan) {
     design_runs(plan, design, base);  // every level applied and validated
   }
   if (!plan.needs_robot()) return;
-  validate_responses(ctx.with_robot(base), plan);
   validate(ctx.with_robot(base), WorkspaceSettings{plan.rw_spacing, plan.rw_shape});
 }
 
-std::string responses_key(const Plan& plan, const std::optional<core::AxisBox>& rw_c) {
-  std::string key = fmt::format("rw {} {}", plan.rw_spacing, core::to_string(plan.rw_shape));
-  if (rw_c) key += " rw_c " + index_key(*rw_c, {});
-  for (const PlanResponse& r : plan.responses) {
-    key += fmt::format("|{} {} {} {} {} {} {}", r.name, to_string(r.kind), r.region_rw_c, index_key(r.box, r.index), r.limit,
-                       r.cell, r.spacing);
-    for (const core::Vec3& p : r.at) key += fmt::format(" {:.17g},{:.17g},{:.17g}", p.x(), p.y(), p.z());
-    key += fmt::format(" {:.17g},{:.17g},{:.17g}>{:.17g},{:.17g},{:.17g} {}", r.from.x(), r.from.y(), r.from.z(), r.to.x(),
-                       r.to.y(), r.to.z(), r.expression);
-  }
-  return key;
-}
-
 namespace {
-
-bool needs_workspace(const Plan& plan) {
-  if (plan.needs_rw_c()) return true;
-  for (const PlanResponse& r : plan.responses) {
-    if (r.kind == ResponseKind::kRwMaxVolume) return true;
-  }
-  return false;
-}
 
 // The first run of each distinct configuration (a replicate repeats its row).
 std::vector<const PlanRun*> distinct_runs(const std::vector<PlanRun>& runs) {
@@ -279,7 +256,7 @@ void measure_runs(const StudyContext& job, PlanResult* result) {
   const std::vector<const PlanRun*> distinct = distinct_runs(result->runs);
   const StudyContext ctx = share_work(job, distinct.size());
   std::vector<Workspace> ws(distinct.size());
-  if (needs_workspace(plan)) ws = workspaces(ctx, plan, distinct, &result->rw_c);
+  if (plan.needs_rw_max()) ws = workspaces(ctx, plan, distinct, &result->rw_c);
   const PlanDomain domain{result->rw_c};
   const std::string key = responses_key(plan, result->rw_c);
   const bool alone = !ctx.cluster || ctx.cluster->single();

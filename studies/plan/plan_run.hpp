@@ -101,7 +101,5 @@ PlanResult run_plan(const StudyContext& ctx, const Plan& plan);
 void configure_run(const Plan& plan, const core::Robot& base, PlanRun* run);
 /// The run's value of every factor (NaN for a categorical one), for the expressions.
 std::vector<double> factor_values(const Plan& plan, const PlanRun& run);
-/// What a run's stage depends on besides its robot: the responses and the region they use.
-std::string responses_key(const Plan& plan, const std::optional<core::AxisBox>& rw_c);
 
 }  // namespace cdpr::studies

@@ -39,7 +39,7 @@ SamplingDesign sampling_design(const Plan& plan) {
 
 void validate_sampling_plan(const Plan& plan, const core::Robot& base) {
   for (const PlanResponse& r : plan.responses) {
-    if (r.kind == ResponseKind::kGlobalIndex && r.region_rw_c) {
+    if (r.needs().rw_c) {
       throw std::invalid_argument(fmt::format("{}: response \"{}\": region = \"rw_c\" needs every run's RW_max; a {} "
                                               "design takes a box region", plan.source, r.name, to_string(plan.design.type)));
     }
@@ -106,13 +106,6 @@ std::vector<PlanRun> sampling_runs(const Plan& plan, const SamplingDesign& desig
   return runs;
 }
 
-bool needs_rw_max(const Plan& plan) {
-  for (const PlanResponse& r : plan.responses) {
-    if (r.kind == ResponseKind::kRwMaxVolume) return true;
-  }
-  return false;
-}
-
 // One run measured without stages or checkpoints of its own: the batch is the stage (a
 // checkpoint per run would write more than it saves).
 PlanRunValues measure_run(const StudyContext& ctx, const Plan& plan, const PlanRun& run) {
@@ -123,7 +116,7 @@ PlanRunValues measure_run(const StudyContext& ctx, const Plan& plan, const PlanR
   c.out_dir.clear();
   const std::string tag = fmt::format("run_{}", run.row + 1);
   Workspace ws;
-  if (needs_rw_max(plan)) ws = compute_workspace(c, {plan.rw_spacing, plan.rw_shape}, "rw_max_" + tag);
+  if (plan.needs_rw_max()) ws = compute_workspace(c, {plan.rw_spacing, plan.rw_shape}, "rw_max_" + tag);
   const ResponseValues m = measure_responses(c, plan, PlanDomain{}, ws, tag, factor_values(plan, run));
   return {m.values, m.errors, m.index_solves, ws.rw_max};
 }

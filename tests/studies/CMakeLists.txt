@@ -3,9 +3,11 @@ cdpr_add_test_suite(studies_tests
     evaluate_points_test.cpp
     global_index_test.cpp
     path_study_test.cpp
+    plan_overrides_test.cpp
     plan_property_test.cpp
     plan_test.cpp
     plane_study_test.cpp
+    responses_key_test.cpp
     sampling_plan_test.cpp
     stage_codec_test.cpp
     volume_study_test.cpp

@@ -59,13 +59,20 @@ region = "rw_c"
 points = 1000
 )";
 
+// The error of kSmallPlan with its response's kind and keys replaced by `kind_and_keys`.
+std::string response_error(const std::string& kind_and_keys) {
+  std::string text = kSmallPlan;
+  const std::size_t kind = text.find("kind = \"global_index\"");
+  return plan_error(text.replace(kind, text.size() - kind, kind_and_keys));
+}
+
 }  // namespace
 
 TEST_CASE("Plan files: the paper's plan gives study doe's RW_C, indices and effects bit for bit", "[studies][plan]") {
   const test::TempDir dir;
   studies::Plan plan = studies::load_plan_file(kPlans + "paper_table2.toml");
   plan.rw_spacing = 0.25;
-  plan.responses.front().index.points = 1000;
+  std::get<studies::GlobalIndexResponse>(plan.responses.front().settings).index.points = 1000;
   const studies::PlanResult result = studies::run_plan(context(dir.file("plan")), plan);
   const paper::DoeResult doe = paper::run_paper_doe(context(dir.file("doe")), {{studies::IndexRule::kGrid, 1000}, 0.25});
   REQUIRE(result.rw_c);
@@ -204,6 +211,25 @@ TEST_CASE("Plan files: a broken plan gets a located message and no run", "[studi
   CHECK_THAT(plan_error(bad), Contains("index 99999999999 must be between 1 and 4"));
 }
 
+TEST_CASE("Plan files: a broken response gets its kind's keys, or every kind with the nearest", "[studies][plan]") {
+  CHECK_THAT(response_error("kind = \"global_idx\"\n"),
+             Contains("bad.toml:17:8: response[1].kind: \"global_idx\" is not a response kind (did you mean "
+                      "\"global_index\"?) (allowed: global_index, rw_max_volume, max_error, r_v, errors_at, "
+                      "mean_error_at, path_reach, expression)"));
+  CHECK_THAT(response_error("kind = \"max_error\"\nregion = \"rw_c\"\n"),
+             Contains("bad.toml:18:10: response[1].region: max_error needs a box"));
+  CHECK_THAT(response_error("kind = \"r_v\"\nlimit = 0.01\npoints = 8\n"),
+             Contains("bad.toml:19:1: response[1].points: unknown key (allowed: name, kind, limit, cell)"));
+  CHECK_THAT(response_error("kind = \"r_v\"\nlimit = -0.01\n"), Contains("bad.toml:18:9: response[1].limit: must be >= 0"));
+  CHECK_THAT(response_error("kind = \"errors_at\"\npoints = [[0, 0, 1], [0, 0, 99]]\n"),
+             Contains("response \"index\": ") && Contains("99"));
+  CHECK_THAT(response_error("kind = \"path_reach\"\nfrom = [0, 0, 1]\nto = [0, 0, 1]\n"),
+             Contains("response \"index\": path --from and --to are the same point"));
+  CHECK_THAT(response_error("kind = \"expression\"\nexpression = \"2 * index\"\n"),
+             Contains("bad.toml: response \"index\": ") && Contains("index") &&
+                 Contains("(it may use the numeric factors and the responses listed before it)"));
+}
+
 TEST_CASE("Plan files: the all-cable model from [model]", "[studies][plan][all_cables]") {
   std::string text = kSmallPlan;
   text.replace(text.find("[rw_max]"), 8, "[model]\ncables = \"all\"\n[rw_max]");
@@ -238,9 +264,10 @@ TEST_CASE("Plan files: the index rule key, its errors, and runs.csv with one lin
   std::string fast = kSmallPlan;
   fast.replace(fast.find("points = 1000"), 13, "rule = \"fast\"\ncells = 2\nsamples = 64");
   const studies::Plan plan = studies::parse_plan(fast, "fast.toml");
-  CHECK(plan.responses.front().index.rule == studies::IndexRule::kSurrogate);
-  CHECK(plan.responses.front().index.cells == 2);
-  CHECK(plan.responses.front().index.samples == 64);
+  const studies::IndexSettings& index = std::get<studies::GlobalIndexResponse>(plan.responses.front().settings).index;
+  CHECK(index.rule == studies::IndexRule::kSurrogate);
+  CHECK(index.cells == 2);
+  CHECK(index.samples == 64);
   std::string bad = kSmallPlan;
   bad.replace(bad.find("points = 1000"), 13, "rule = \"gauss\"");
   CHECK_THAT(plan_error(bad), Contains("bad.toml:19:") && Contains("\"gauss\" is not one of grid, surrogate, fast"));

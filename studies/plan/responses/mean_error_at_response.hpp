@@ -1,0 +1,26 @@
+#pragma once
+// kind = "mean_error_at": the mean error over a list of poses, the feasible ones.
+
+#include <array>
+#include <nlohmann/json_fwd.hpp>
+#include <vector>
+
+#include "core/robot.hpp"
+#include "studies/plan/responses/response_kind.hpp"
+
+namespace cdpr::studies {
+
+struct MeanErrorAtResponse {
+  static constexpr const char* kKind = "mean_error_at";
+  static constexpr std::array<const char*, 1> kKeys = {"points"};
+
+  std::vector<core::Vec3> poses;  ///< points = [[x, y, z], ...]
+
+  static MeanErrorAtResponse parse(const Section& s);
+  void validate(const ResponseCheck& check) const;
+  /// NaN when no pose is feasible.
+  void measure(const ResponseRun& run, ResponseValues* out) const;
+  nlohmann::json to_json() const;
+};
+
+}  // namespace cdpr::studies

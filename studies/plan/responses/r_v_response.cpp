@@ -1,0 +1,43 @@
+#include "studies/plan/responses/r_v_response.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include "core/field_count.hpp"
+#include "studies/plan/plan_section.hpp"
+#include "studies/plan/responses/response_context.hpp"
+#include "studies/volume/volume_study.hpp"
+
+namespace cdpr::studies {
+
+RVResponse RVResponse::parse(const Section& s) {
+  RVResponse r;
+  r.limit = s.number("limit");
+  r.cell = s.number_or("cell", r.cell);
+  if (!(r.limit >= 0.0)) fail(s.source(), s.require("limit"), s.key("limit"), "must be >= 0 (m)");
+  if (!(r.cell > 0.0)) fail(s.source(), s.require("cell"), s.key("cell"), "must be > 0 (m)");
+  return r;
+}
+
+// R_V at the one limit: no convergence check, no curve, no CSV.
+VolumeSettings RVResponse::volume() const {
+  VolumeSettings settings;
+  settings.limits = {limit};
+  settings.spacing = cell;
+  settings.convergence_check = false;
+  settings.write_csv = false;
+  settings.curve_max = 0.0;
+  return settings;
+}
+
+void RVResponse::validate(const ResponseCheck& check) const {
+  check_as(check.what, [&] { studies::validate(check.ctx, volume()); });
+}
+
+void RVResponse::measure(const ResponseRun& run, ResponseValues* out) const {
+  out->values.push_back(compute_volume(run.ctx, volume()).summary.limits.front().R_V);
+}
+
+static_assert(core::field_count<RVResponse>() == 2, "RVResponse::to_json: write every field");
+nlohmann::json RVResponse::to_json() const { return {{"limit", limit}, {"cell", cell}}; }
+
+}  // namespace cdpr::studies

@@ -1,0 +1,30 @@
+#pragma once
+// kind = "r_v": R_V(limit) = V_L / V_T, the share of the frame's volume (in cells) whose
+// error is at most the limit.
+
+#include <array>
+#include <nlohmann/json_fwd.hpp>
+
+#include "studies/plan/responses/response_kind.hpp"
+
+namespace cdpr::studies {
+
+struct VolumeSettings;
+
+struct RVResponse {
+  static constexpr const char* kKind = "r_v";
+  static constexpr std::array<const char*, 2> kKeys = {"limit", "cell"};
+
+  double limit = 0.05;  ///< the error limit, m
+  double cell = 0.1;    ///< the cell side, m
+
+  static RVResponse parse(const Section& s);
+  void validate(const ResponseCheck& check) const;
+  void measure(const ResponseRun& run, ResponseValues* out) const;
+  nlohmann::json to_json() const;
+
+ private:
+  VolumeSettings volume() const;
+};
+
+}  // namespace cdpr::studies
