@@ -23,18 +23,14 @@ using studies::StudyContext;
 
 Section3Result run_and_write_section3(const StudyContext& ctx, const Section3Settings& settings) {
   Section3Result result = run_section3(ctx, settings);
-  PaperResults results;
-  results.section3 = &result;
-  const std::vector<TestedClaim> claims = test_claims(results, ClaimScope::kSection3);
+  const std::vector<TestedClaim> claims = test_claims({&result, nullptr, nullptr, nullptr}, ClaimScope::kSection3);
   write_section3(ctx, result, section3_summary_json(result, claims), claims);
   return result;
 }
 
 DoeResult run_and_write_doe(const StudyContext& ctx, const studies::ExperimentSettings& settings) {
   DoeResult result = run_paper_doe(ctx, settings);
-  PaperResults results;
-  results.doe = &result;
-  const std::vector<TestedClaim> claims = test_claims(results, ClaimScope::kDoe);
+  const std::vector<TestedClaim> claims = test_claims({nullptr, &result, nullptr, nullptr}, ClaimScope::kDoe);
   write_doe(ctx, result, doe_summary_json(result, claims), claims);
   return result;
 }

@@ -31,35 +31,15 @@ DistributionType parse_distribution_type(const std::string& text) {
   throw std::invalid_argument("distribution \"" + text + "\" is not one of uniform, normal, truncated_normal, lognormal");
 }
 
-Distribution Distribution::uniform(double low, double high) {
-  Distribution d;
-  d.type = DistributionType::kUniform;
-  d.low = low;
-  d.high = high;
-  return d;
-}
+Distribution Distribution::uniform(double low, double high) { return {DistributionType::kUniform, low, high, 0.0, 1.0}; }
 
-Distribution Distribution::normal(double mean, double sd) {
-  Distribution d;
-  d.type = DistributionType::kNormal;
-  d.mean = mean;
-  d.sd = sd;
-  return d;
-}
+Distribution Distribution::normal(double mean, double sd) { return {DistributionType::kNormal, 0.0, 1.0, mean, sd}; }
 
 Distribution Distribution::truncated_normal(double mean, double sd, double low, double high) {
-  Distribution d = normal(mean, sd);
-  d.type = DistributionType::kTruncatedNormal;
-  d.low = low;
-  d.high = high;
-  return d;
+  return {DistributionType::kTruncatedNormal, low, high, mean, sd};
 }
 
-Distribution Distribution::lognormal(double mu, double sigma) {
-  Distribution d = normal(mu, sigma);
-  d.type = DistributionType::kLogNormal;
-  return d;
-}
+Distribution Distribution::lognormal(double mu, double sigma) { return {DistributionType::kLogNormal, 0.0, 1.0, mu, sigma}; }
 
 namespace {
 

@@ -103,7 +103,7 @@ TEST_CASE("the flag, the plan factor and the registry give the same model, bit f
   CHECK(flags == 12);  // --joint --h --rp --E --mass --winch-z --tension-at --solver --strict --exact-dr --rigid --cables
 }
 
-TEST_CASE("--E on a robot file with each cable's own E sets every cable", "[parameters]") {
+TEST_CASE("cable.young_modulus (the flag --E) on a robot with each cable's own E sets every cable", "[parameters]") {
   cdpr::core::Robot robot = cdpr::core::preset_robot("cdpr4");
   cdpr::core::EvaluationOptions options;
   cdpr::core::Parameter("cable.young_modulus[3]", 4).apply(80e9, &robot, &options);
@@ -113,7 +113,7 @@ TEST_CASE("--E on a robot file with each cable's own E sets every cable", "[para
   CHECK(robot.cable_young_modulus.empty());
 }
 
-TEST_CASE("joint none zeroes h and r_p; sr or dr on such a design takes Table 1's", "[parameters]") {
+TEST_CASE("joint none zeroes h and r_p, and sr or dr on such a design takes Table 1's", "[parameters]") {
   cdpr::core::PulleyDesign pulley{cdpr::core::Joint::kDR, 0.15, 0.035};
   cdpr::core::set_joint(&pulley, cdpr::core::Joint::kSR);
   CHECK((pulley.lever_arm == 0.15 && pulley.radius == 0.035));  // kept
