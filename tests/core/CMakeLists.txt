@@ -9,8 +9,9 @@ cdpr_add_test_suite(core_tests
     derivatives_test.cpp
     column_search_test.cpp
     largest_box_test.cpp
+    model_serialisation_test.cpp
     reference_model_test.cpp
     reference_table_test.cpp
     robot_validation_test.cpp
     standard_model_test.cpp
-  LIBS cdpr::core fmt::fmt)
+  LIBS cdpr::core fmt::fmt nlohmann_json::nlohmann_json)
