@@ -73,7 +73,7 @@ Timings time_solvers(const std::vector<Case>& cases, const core::SolverOptions& 
   Timings t;
   t.igm_ns = time_per_case(cases, min_seconds, [&](const Case& c) {
     for (int k = 0; k < 3; ++k) {
-      t.sink += core::cable_geometry<double>(c.problem.A[k], c.problem.C[k], c.problem.pulley, c.p_des,
+      t.sink += core::cable_geometry<double>(c.problem.A[k], c.problem.C[k], c.problem.pulleys[k], c.p_des,
                                              c.problem.exact_dr)
                     .L_TE;
     }
@@ -254,7 +254,7 @@ int run_bench(const BenchFlags& flags, std::ostream& out) {
     fmt::print(out, "{}\n", describe(robot, options));
     print_text(out, flags, cases.size(), timings, agreement, paper.epsilon_p, points);
     print_all_cable_methods(out, points, methods,
-                            options.model.exact_dr && core::has_exact_equilibrium(robot.pulley.joint));
+                            options.model.exact_dr && core::has_exact_equilibrium(robot));
   }
   return 0;
 }

@@ -93,7 +93,7 @@ int run_point(const PointFlags& flags, std::ostream& out) {
   std::vector<double> standard, extended;
   for (int i = 0; i < robot.cable_count(); ++i) {
     standard.push_back(core::standard_length<double>(robot.pulleys[i], robot.winches[i], p_des));
-    const auto g = core::cable_geometry<double>(robot.pulleys[i], robot.winches[i], robot.pulley,
+    const auto g = core::cable_geometry<double>(robot.pulleys[i], robot.winches[i], robot.pulley_of(i),
                                                 p_des, options.model.exact_dr);
     extended.push_back(g.valid() ? g.L_TE : std::numeric_limits<double>::quiet_NaN());
   }

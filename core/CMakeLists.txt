@@ -13,9 +13,13 @@ add_library(cdpr_core
   column_search.cpp
   largest_box.cpp
   point_evaluation.cpp
+  presets.cpp
   random_points.cpp
   workspace.cpp
+  rigid_equilibrium.cpp
+  rigid_problem.cpp
   robot.cpp
+  rotation.cpp
   robot_file.cpp
   text_suggestion.cpp
   trilateration.cpp

@@ -157,7 +157,7 @@ void classify(const Robot& robot, const Frame& frame, const AllCableProblem& pro
   for (int i = 0; i < robot.cable_count(); ++i) {
     const auto k = static_cast<std::size_t>(i);
     const CableGeometry<double> g =
-        cable_geometry<double, GeometryOutputs::kLengths>(robot.pulleys[k], robot.winches[k], robot.pulley, s.p, problem.exact_dr);
+        cable_geometry<double, GeometryOutputs::kLengths>(robot.pulleys[k], robot.winches[k], robot.pulley_of(static_cast<int>(k)), s.p, problem.exact_dr);
     const double t = problem.stiffness[k] * std::max(0.0, g.L_TE - problem.L0[k]);
     result->tensions.push_back(t);
     if (t <= 0.0) result->slack.push_back(i);
@@ -176,7 +176,7 @@ void classify(const Robot& robot, const Frame& frame, const AllCableProblem& pro
 }  // namespace
 
 bool energy_is_equilibrium(const Robot& robot, const ModelOptions& model) {
-  return model.elastic && (!has_exact_equilibrium(robot.pulley.joint) || model.exact_dr);
+  return model.elastic && (!has_exact_equilibrium(robot) || model.exact_dr);
 }
 
 AllCableResult solve_all_cables(const Robot& robot, const Vec3& p_des, const EvaluationOptions& options,

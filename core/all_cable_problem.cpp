@@ -9,7 +9,7 @@ namespace cdpr::core {
 AllCableProblem make_all_cable_problem(const Robot& robot, const Vec3& p_des, bool exact_dr) {
   AllCableProblem problem;
   problem.robot = &robot;
-  problem.exact_dr = exact_dr && has_exact_equilibrium(robot.pulley.joint);
+  problem.exact_dr = exact_dr && has_exact_equilibrium(robot);
   problem.w_ext = robot.external_force();
   for (int i = 0; i < robot.cable_count(); ++i) {
     const auto k = static_cast<std::size_t>(i);
@@ -28,14 +28,14 @@ bool force_balance_with_jacobian(const AllCableProblem& problem, const Vec3& p, 
   Eigen::Matrix3d J = Eigen::Matrix3d::Zero();
   for (std::size_t i = 0; i < robot.pulleys.size(); ++i) {
     const CableGeometry<double> g =
-        cable_geometry<double, GeometryOutputs::kLengths>(robot.pulleys[i], robot.winches[i], robot.pulley, p);
+        cable_geometry<double, GeometryOutputs::kLengths>(robot.pulleys[i], robot.winches[i], robot.pulley_of(static_cast<int>(i)), p);
     if (!g.valid()) return false;
     const double stretch = g.L_TE - problem.L0[i];
     if (!(stretch > 0.0)) continue;
     const double k = problem.stiffness[i];
     force += k * stretch * g.u_E;
     if (jacobian != nullptr) {
-      const CableDerivatives d = cable_derivatives(robot.pulleys[i], robot.winches[i], robot.pulley, p, g);
+      const CableDerivatives d = cable_derivatives(robot.pulleys[i], robot.winches[i], robot.pulley_of(static_cast<int>(i)), p, g);
       J += k * (g.u_E * d.grad_L_TE + stretch * d.du_E_dp);
     }
   }
@@ -49,7 +49,7 @@ int taut_cables(const AllCableProblem& problem, const Vec3& p) {
   int taut = 0;
   for (std::size_t i = 0; i < robot.pulleys.size(); ++i) {
     const CableGeometry<double> g =
-        cable_geometry<double, GeometryOutputs::kLengths>(robot.pulleys[i], robot.winches[i], robot.pulley, p, problem.exact_dr);
+        cable_geometry<double, GeometryOutputs::kLengths>(robot.pulleys[i], robot.winches[i], robot.pulley_of(static_cast<int>(i)), p, problem.exact_dr);
     if (!g.valid()) return 0;
     taut += g.L_TE > problem.L0[i];
   }

@@ -28,7 +28,7 @@ bool force_balance(const AllCableProblem& problem, const Vec3T<T>& p, Vec3T<T>* 
   const Robot& robot = *problem.robot;
   Vec3T<T> force = -problem.w_ext.cast<T>();
   for (std::size_t i = 0; i < robot.pulleys.size(); ++i) {
-    const CableGeometry<T> g = cable_geometry<T, GeometryOutputs::kLengths>(robot.pulleys[i], robot.winches[i], robot.pulley,
+    const CableGeometry<T> g = cable_geometry<T, GeometryOutputs::kLengths>(robot.pulleys[i], robot.winches[i], robot.pulley_of(static_cast<int>(i)),
                                                                              p, problem.exact_dr);
     if (!g.valid()) return false;
     const T stretch = g.L_TE - T(problem.L0[i]);
@@ -52,7 +52,7 @@ bool potential_energy(const AllCableProblem& problem, const Vec3T<T>& p, T* ener
   const Robot& robot = *problem.robot;
   T v = -problem.w_ext.cast<T>().dot(p);
   for (std::size_t i = 0; i < robot.pulleys.size(); ++i) {
-    const CableGeometry<T> g = cable_geometry<T, GeometryOutputs::kLengths>(robot.pulleys[i], robot.winches[i], robot.pulley,
+    const CableGeometry<T> g = cable_geometry<T, GeometryOutputs::kLengths>(robot.pulleys[i], robot.winches[i], robot.pulley_of(static_cast<int>(i)),
                                                                              p, problem.exact_dr);
     if (!g.valid()) return false;
     const T stretch = g.L_TE - T(problem.L0[i]);

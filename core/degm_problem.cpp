@@ -11,10 +11,10 @@ DegmProblem make_degm_problem(const Robot& robot, const CableSet& set, const Vec
                               const ModelOptions& options) {
   DegmProblem problem;
   problem.set = set;
-  problem.pulley = robot.pulley;
-  problem.exact_dr = options.exact_dr && has_exact_equilibrium(robot.pulley.joint);
   problem.w_ext = robot.external_force();
   for (int k = 0; k < 3; ++k) {
+    problem.pulleys[k] = robot.pulley_of(set[k]);
+    problem.exact_dr = problem.exact_dr || (options.exact_dr && has_exact_equilibrium(problem.pulleys[k].joint));
     problem.A[k] = robot.pulleys[set[k]];
     problem.C[k] = robot.winches[set[k]];
     problem.unstretched_length[k] = standard_length<double>(problem.A[k], problem.C[k], p_des);
@@ -29,7 +29,7 @@ Eigen::Matrix3d degm_jacobian(const DegmProblem& problem, const Vec3& p,
   Eigen::Matrix3d sum_t_du = Eigen::Matrix3d::Zero();  // sum_i t_i du_Ei/dp
   Eigen::Matrix3d U;
   for (int k = 0; k < 3; ++k) {
-    d[k] = cable_derivatives(problem.A[k], problem.C[k], problem.pulley, p, state.cables[k]);
+    d[k] = cable_derivatives(problem.A[k], problem.C[k], problem.pulleys[k], p, state.cables[k]);
     sum_t_du += state.tensions[k] * d[k].du_E_dp;
     U.col(k) = state.cables[k].u_E;
   }

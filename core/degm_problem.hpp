@@ -41,6 +41,10 @@ struct ModelOptions {
   /// best3 or all: read by the study engine (evaluate_points) and `cdpr point`; evaluate_point
   /// itself is always the paper's best-three model.
   CableModel cables = CableModel::kBest3;
+  /// Rigid platforms: feasibility also requires every tension >= this, N (0: none).
+  double min_tension = 0.0;
+  /// Rigid platforms: the desired orientation of every pose, (roll, pitch, yaw), rad.
+  Vec3 orientation = Vec3::Zero();
 };
 
 /// Indices (0-based) of the three active cables.
@@ -50,8 +54,8 @@ using CableSet = std::array<int, 3>;
 struct DegmProblem {
   CableSet set{};
   std::array<Vec3, 3> A, C;
-  PulleyDesign pulley;
-  bool exact_dr = false;
+  std::array<PulleyDesign, 3> pulleys;  ///< each cable's of the set
+  bool exact_dr = false;  ///< the exact-DR option, where some cable of the set has a DR pulley
   Vec3 w_ext = Vec3::Zero();
   Vec3 unstretched_length = Vec3::Zero();  ///< L0 of the set's cables, m
   Vec3 compliance = Vec3::Zero();          ///< 1 / (E S) of each cable of the set, 1/N; 0 for rigid cables
@@ -76,7 +80,7 @@ DegmState<T> evaluate_degm(const DegmProblem& problem, const Vec3T<T>& p) {
   DegmState<T> state;
   for (int k = 0; k < 3; ++k) {
     state.cables[k] = cable_geometry<T, GeometryOutputs::kLengths>(
-        problem.A[k], problem.C[k], problem.pulley, p, problem.exact_dr);
+        problem.A[k], problem.C[k], problem.pulleys[k], p, problem.exact_dr);
     if (!state.cables[k].valid()) return state;
   }
   if (!solve_tensions<T>(state.cables[0].u_E, state.cables[1].u_E, state.cables[2].u_E,

@@ -121,7 +121,6 @@ DegmSolution solve_degm_paper(const DegmProblem& problem, const Vec3& start,
   Vec3 p = start;
   Vec3 lengths = problem.unstretched_length;  // the first pass is the rigid DGM_E
   Vec3 p_previous_pass = p;
-  const double r = effective_radius(problem.pulley);
   auto fail = [&]() {
     solution.p = p;
     solution.state = evaluate_degm<double>(problem, p);
@@ -137,9 +136,10 @@ DegmSolution solve_degm_paper(const DegmProblem& problem, const Vec3& start,
       for (int k = 0; k < 3; ++k) {
         const CableGeometry<double> g =
             cable_geometry<double, GeometryOutputs::kLengths>(problem.A[k], problem.C[k],
-                                                              problem.pulley, p, problem.exact_dr);
+                                                              problem.pulleys[k], p, problem.exact_dr);
         if (!g.valid()) return fail();
         centres[k] = g.H;
+        const double r = effective_radius(problem.pulleys[k]);
         const double free_length = lengths[k] - g.l_d - g.gamma * r;  // eq. (8)
         radii[k] = std::sqrt(free_length * free_length + r * r);
       }

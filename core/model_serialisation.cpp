@@ -12,7 +12,7 @@ namespace {
 using nlohmann::json;
 
 // A field added to one of these structs must be added below, and to the count.
-static_assert(field_count<ModelOptions>() == 5, "serialise every ModelOptions field in model_json");
+static_assert(field_count<ModelOptions>() == 7, "serialise every ModelOptions field in model_json");
 static_assert(field_count<SolverOptions>() == 5, "serialise every SolverOptions field in solver_json");
 static_assert(field_count<EvaluationOptions>() == 2, "serialise every EvaluationOptions field in options_to_json");
 
@@ -21,7 +21,9 @@ json model_json(const ModelOptions& m) {
           {"strict", m.strict},
           {"elastic", m.elastic},
           {"tension_check", to_string(m.tension_check)},
-          {"cables", to_string(m.cables)}};
+          {"cables", to_string(m.cables)},
+          {"min_tension", m.min_tension},
+          {"orientation", {m.orientation.x(), m.orientation.y(), m.orientation.z()}}};
 }
 
 json solver_json(const SolverOptions& s) {

@@ -8,7 +8,8 @@ bool SetResult::pushing() const {
     case SetStatus::kOverTension:
     case SetStatus::kSlack: return !(tensions.minCoeff() > 0.0);
     case SetStatus::kNotConverged:
-    case SetStatus::kInaccessible: return false;
+    case SetStatus::kInaccessible:
+    case SetStatus::kUnstable: return false;  // a three-cable set is never classified unstable
   }
   return false;
 }
@@ -20,7 +21,7 @@ SetResult evaluate_set(const Robot& robot, const CableSet& set, const Vec3& p_de
   result.p = p_des;
   const DegmProblem problem = make_degm_problem(robot, set, p_des, options.model);
   for (int k = 0; k < 3; ++k) {
-    if (geometry_status(problem.A[k], problem.C[k], problem.pulley, p_des, problem.exact_dr) !=
+    if (geometry_status(problem.A[k], problem.C[k], problem.pulleys[k], p_des, problem.exact_dr) !=
         GeometryStatus::kValid) {
       result.status = SetStatus::kInaccessible;  // e.g. p_des under a pulley
       return result;

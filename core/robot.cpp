@@ -92,17 +92,46 @@ void validate_floor(const Robot& robot) {
   }
 }
 
-// The sheave must fit between the swivel point and the winch.
-void validate_pulley(const Robot& robot) {
+// Each sheave must fit between its swivel point and its winch.
+void validate_pulleys(const Robot& robot) {
   validate(robot.pulley);
-  const double reach = effective_lever_arm(robot.pulley) + effective_radius(robot.pulley);
+  if (!robot.cable_pulleys.empty() && robot.cable_pulleys.size() != robot.pulleys.size()) {
+    throw std::invalid_argument(fmt::format("pulley gives {} designs for {} cables: give one, or one per cable",
+                                            robot.cable_pulleys.size(), robot.pulleys.size()));
+  }
   for (int i = 0; i < robot.cable_count(); ++i) {
+    const PulleyDesign& pulley = robot.pulley_of(i);
+    try {
+      validate(pulley);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(fmt::format("pulley of cable {}: {}", i + 1, e.what()));
+    }
+    const double reach = effective_lever_arm(pulley) + effective_radius(pulley);
     const double height = robot.pulleys[i].z() - robot.winches[i].z();
     if (reach >= height) {
       throw std::invalid_argument(fmt::format(
           "pulley h + r_p = {} m must be smaller than the height of pulleys[{}] above its winch, {} m",
           reach, i, height));
     }
+  }
+}
+
+// A rigid platform: one finite anchor per cable, the centre of mass near the platform.
+void validate_platform(const Robot& robot) {
+  if (!robot.rigid_platform()) return;
+  if (robot.anchors.size() != robot.pulleys.size()) {
+    throw std::invalid_argument(fmt::format("platform.anchors has {} anchors for {} cables: give one per cable",
+                                            robot.anchors.size(), robot.pulleys.size()));
+  }
+  for (std::size_t i = 0; i < robot.anchors.size(); ++i) {
+    require_finite_point(fmt::format("platform.anchors[{}]", i + 1), robot.anchors[i]);
+  }
+  require_finite_point("platform.center_of_mass", robot.center_of_mass);
+  constexpr double kMaxCentreOfMass = 10.0;  // m from P: beyond, a typo rather than a platform
+  if (robot.center_of_mass.norm() > kMaxCentreOfMass) {
+    const Vec3& c = robot.center_of_mass;
+    throw std::invalid_argument(fmt::format("platform.center_of_mass = ({}, {}, {}) is {} m from P: it must be within {} m",
+                                            c.x(), c.y(), c.z(), c.norm(), kMaxCentreOfMass));
   }
 }
 
@@ -122,26 +151,8 @@ void validate(const Robot& robot) {
   validate_geometry(robot);
   validate_loads_and_cables(robot);
   validate_floor(robot);
-  validate_pulley(robot);
-}
-
-Robot preset_robot(const std::string& name) {
-  Robot robot;
-  robot.name = name;
-  if (name == "cdpr4") {
-    robot.pulleys = {{-2.5, -2.5, 5.0}, {2.5, -2.5, 5.0}, {2.5, 2.5, 5.0}, {-2.5, 2.5, 5.0}};
-  } else if (name == "cdpr3") {
-    const double radius = 5.0 / std::sqrt(3.0);  // circumradius of the 5 m triangle
-    for (double degrees : {210.0, 330.0, 90.0}) {
-      const double angle = degrees * M_PI / 180.0;
-      robot.pulleys.emplace_back(radius * std::cos(angle), radius * std::sin(angle), 5.0);
-    }
-  } else {
-    throw std::invalid_argument(
-        fmt::format("unknown robot preset \"{}\" (expected cdpr3 or cdpr4)", name));
-  }
-  for (const Vec3& a : robot.pulleys) robot.winches.emplace_back(a.x(), a.y(), 0.0);
-  return robot;
+  validate_pulleys(robot);
+  validate_platform(robot);
 }
 
 double envelope_volume(const Robot& robot) { return Frame(robot).volume(); }

@@ -1,5 +1,6 @@
 #pragma once
-// A suspended CDPR with a point-mass platform (MODEL.md §1). SI units throughout.
+// A suspended CDPR: a point-mass platform (MODEL.md §1) or a rigid one (§9), its pulleys,
+// winches and cables. SI units throughout.
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -34,12 +35,26 @@ struct Robot {
   CableSpec cable;
   /// Young's modulus of each cable, Pa, when they differ; empty: cable.young_modulus for all.
   std::vector<double> cable_young_modulus;
-  PulleyDesign pulley;
+  PulleyDesign pulley;  ///< every cable's pulley, unless cable_pulleys gives each its own
+  /// Each cable's own pulley design when they differ; empty: `pulley` for all.
+  std::vector<PulleyDesign> cable_pulleys;
   /// Floor of the workspace, m; none: the lowest winch. Set when the winches' exit points
   /// are above the floor (a shorter dead length) and the platform still reaches the floor.
   std::optional<double> floor;
+  /// Rigid platform (MODEL.md §9): b_i, where cable i is attached, in the platform frame
+  /// (origin at the reference point P); empty: a point mass (every b_i = 0, §1).
+  std::vector<Vec3> anchors;
+  Vec3 center_of_mass = Vec3::Zero();  ///< c, G in the platform frame (rigid platforms), m
 
   int cable_count() const { return static_cast<int>(pulleys.size()); }
+  /// True for a rigid platform with six degrees of freedom.
+  bool rigid_platform() const { return !anchors.empty(); }
+  /// The pulley design of cable i (0-based).
+  const PulleyDesign& pulley_of(int i) const {
+    return cable_pulleys.empty() ? pulley : cable_pulleys[static_cast<std::size_t>(i)];
+  }
+  /// b_i of cable i (0-based), m: zero for a point mass.
+  Vec3 anchor(int i) const { return anchors.empty() ? Vec3::Zero() : anchors[static_cast<std::size_t>(i)]; }
   /// E of cable i (0-based), Pa.
   double young_modulus(int i) const {
     return cable_young_modulus.empty() ? cable.young_modulus : cable_young_modulus[static_cast<std::size_t>(i)];
@@ -50,16 +65,30 @@ struct Robot {
   Vec3 external_force() const { return Vec3(0.0, 0.0, -platform_mass * gravity); }
 };
 
+/// True when some cable's pulley has the exact-equilibrium option (a DR pulley).
+inline bool has_exact_equilibrium(const Robot& robot) {
+  for (int i = 0; i < robot.cable_count(); ++i) {
+    if (has_exact_equilibrium(robot.pulley_of(i).joint)) return true;
+  }
+  return false;
+}
+
 /// Checks every field: at least 3 cables, finite coordinates, C_i strictly below A_i on its
 /// vertical, M > 0, g > 0, E > 0, d_c > 0, T_a > 0, and for sr/dr r_p > 0 and h >= r_p
-/// (for none, h = r_p = 0 is enforced by the caller's choice of joint); a floor, when set,
-/// finite and below every pulley.
+/// (for none, h = r_p = 0 is enforced by the caller's choice of joint), for every cable's
+/// pulley; a floor, when set, finite and below every pulley; a rigid platform's anchors one
+/// per cable and finite, its centre of mass within 10 m of P.
 /// @throws std::invalid_argument naming the field, its value and the limit.
 void validate(const Robot& robot);
 
-/// The paper's robots (MODEL.md §1, Table 1): "cdpr3" or "cdpr4".
+/// The paper's robots (MODEL.md §1, Table 1), "cdpr3" or "cdpr4", and "cogiro", LIRMM's
+/// CoGiRo prototype with a rigid platform (core/presets.cpp says which values are the
+/// prototype's and which are assumptions).
 /// @throws std::invalid_argument for an unknown name.
 Robot preset_robot(const std::string& name);
+
+/// The names preset_robot knows.
+const std::vector<std::string>& preset_names();
 
 /// Reference envelope volume V_T of the presets (MODEL.md §1), m^3; for a custom robot the
 /// volume of its frame (pulleys' top-view convex hull times the height), computed.

@@ -87,7 +87,9 @@ PulleyDesign read_pulley(const json& pulley, const std::string& where) {
 
 }  // namespace
 
-Robot parse_robot_json(const std::string& text, const std::string& source) {
+namespace {
+
+json parse_document(const std::string& text, const std::string& source) {
   json doc;
   try {
     doc = json::parse(text);
@@ -98,7 +100,62 @@ Robot parse_robot_json(const std::string& text, const std::string& source) {
     throw std::invalid_argument(fmt::format("{}: a robot file must hold a JSON object", source));
   }
   reject_unknown_keys(doc, source,
-                      {"name", "pulleys", "winches", "platform_mass", "gravity", "cable", "pulley", "floor"});
+                      {"name", "pulleys", "winches", "platform_mass", "platform", "gravity", "cable", "pulley", "floor"});
+  return doc;
+}
+
+// "platform_mass" for a point mass, or "platform": {mass, anchors, center_of_mass} for a rigid one.
+void read_platform(const json& doc, const std::string& source, Robot* robot) {
+  if (doc.contains("platform_mass") && doc.contains("platform")) {
+    throw std::invalid_argument(fmt::format("{}: give platform_mass (a point mass) or platform (a rigid body), not both",
+                                            source));
+  }
+  if (!doc.contains("platform")) {
+    robot->platform_mass = read_number(require_key(doc, "platform_mass", source), source + ": platform_mass");
+    return;
+  }
+  const json& platform = doc["platform"];
+  const std::string where = source + ": platform";
+  if (!platform.is_object()) throw std::invalid_argument(fmt::format("{} must be an object", where));
+  reject_unknown_keys(platform, where, {"mass", "anchors", "center_of_mass"});
+  robot->platform_mass = read_number(require_key(platform, "mass", where), where + ".mass");
+  robot->anchors = read_points(require_key(platform, "anchors", where), where + ".anchors");
+  if (robot->anchors.empty()) throw std::invalid_argument(fmt::format("{}.anchors must give one anchor per cable", where));
+  if (platform.contains("center_of_mass")) {
+    robot->center_of_mass = read_points(json::array({platform["center_of_mass"]}), where + ".center_of_mass").front();
+  }
+}
+
+// "pulley": one design for every cable, or an array of one design per cable.
+void read_pulleys(const json& doc, const std::string& source, Robot* robot) {
+  const json& pulley = require_key(doc, "pulley", source);
+  if (!pulley.is_array()) {
+    robot->pulley = read_pulley(pulley, source + ": pulley");
+    return;
+  }
+  for (std::size_t i = 0; i < pulley.size(); ++i) {
+    robot->cable_pulleys.push_back(read_pulley(pulley[i], fmt::format("{}: pulley[{}]", source, i + 1)));
+  }
+  if (robot->cable_pulleys.empty()) throw std::invalid_argument(fmt::format("{}: pulley must not be an empty array", source));
+  robot->pulley = robot->cable_pulleys.front();
+}
+
+void read_cables(const json& doc, const std::string& source, Robot* robot) {
+  robot->cable = read_cable(require_key(doc, "cable", source), source + ": cable");
+  const json& cable = doc["cable"];
+  if (!cable.contains("young_modulus_per_cable")) return;
+  const json& values = cable["young_modulus_per_cable"];
+  const std::string where = source + ": cable.young_modulus_per_cable";
+  if (!values.is_array()) throw std::invalid_argument(fmt::format("{} must be an array of numbers, one per cable", where));
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    robot->cable_young_modulus.push_back(read_number(values[i], fmt::format("{}[{}]", where, i + 1)));
+  }
+}
+
+}  // namespace
+
+Robot parse_robot_json(const std::string& text, const std::string& source) {
+  const json doc = parse_document(text, source);
   Robot robot;
   const json& name = require_key(doc, "name", source);
   if (!name.is_string()) {
@@ -107,22 +164,11 @@ Robot parse_robot_json(const std::string& text, const std::string& source) {
   robot.name = name.get<std::string>();
   robot.pulleys = read_points(require_key(doc, "pulleys", source), source + ": pulleys");
   robot.winches = read_points(require_key(doc, "winches", source), source + ": winches");
-  robot.platform_mass =
-      read_number(require_key(doc, "platform_mass", source), source + ": platform_mass");
+  read_platform(doc, source, &robot);
   if (doc.contains("gravity")) robot.gravity = read_number(doc["gravity"], source + ": gravity");
   if (doc.contains("floor")) robot.floor = read_number(doc["floor"], source + ": floor");
-
-  robot.cable = read_cable(require_key(doc, "cable", source), source + ": cable");
-  if (const json& cable = doc["cable"]; cable.contains("young_modulus_per_cable")) {
-    const json& values = cable["young_modulus_per_cable"];
-    const std::string where = source + ": cable.young_modulus_per_cable";
-    if (!values.is_array()) throw std::invalid_argument(fmt::format("{} must be an array of numbers, one per cable", where));
-    for (std::size_t i = 0; i < values.size(); ++i) {
-      robot.cable_young_modulus.push_back(read_number(values[i], fmt::format("{}[{}]", where, i + 1)));
-    }
-  }
-  robot.pulley = read_pulley(require_key(doc, "pulley", source), source + ": pulley");
-
+  read_cables(doc, source, &robot);
+  read_pulleys(doc, source, &robot);
   try {
     validate(robot);
   } catch (const std::invalid_argument& e) {
@@ -140,36 +186,53 @@ Robot load_robot_file(const std::string& path) {
 }
 
 // A field added to one of these structs must be written below (and read above), and counted.
-static_assert(field_count<Robot>() == 9, "write every Robot field in robot_to_json");
+static_assert(field_count<Robot>() == 12, "write every Robot field in robot_to_json");
 static_assert(field_count<CableSpec>() == 3, "write every CableSpec field in robot_to_json");
 static_assert(field_count<PulleyDesign>() == 3, "write every PulleyDesign field in robot_to_json");
 
+namespace {
+
+json points_json(const std::vector<Vec3>& v) {
+  json array = json::array();
+  for (const Vec3& p : v) array.push_back({p.x(), p.y(), p.z()});
+  return array;
+}
+
+json pulley_json(const PulleyDesign& p) {
+  return {{"joint", to_string(p.joint)}, {"lever_arm", p.lever_arm}, {"radius", p.radius}};
+}
+
+}  // namespace
+
 std::string robot_to_json(const Robot& robot) {
-  auto points = [](const std::vector<Vec3>& v) {
-    json array = json::array();
-    for (const Vec3& p : v) array.push_back({p.x(), p.y(), p.z()});
-    return array;
-  };
   json doc = {{"name", robot.name},
-              {"pulleys", points(robot.pulleys)},
-              {"winches", points(robot.winches)},
-              {"platform_mass", robot.platform_mass},
+              {"pulleys", points_json(robot.pulleys)},
+              {"winches", points_json(robot.winches)},
               {"gravity", robot.gravity},
               {"cable",
                {{"young_modulus", robot.cable.young_modulus},
                 {"diameter", robot.cable.diameter},
                 {"max_tension", robot.cable.max_tension}}},
-              {"pulley",
-               {{"joint", to_string(robot.pulley.joint)},
-                {"lever_arm", robot.pulley.lever_arm},
-                {"radius", robot.pulley.radius}}}};
+              {"pulley", pulley_json(robot.pulley)}};
+  if (robot.rigid_platform()) {
+    const Vec3& c = robot.center_of_mass;
+    doc["platform"] = {{"mass", robot.platform_mass}, {"anchors", points_json(robot.anchors)}, {"center_of_mass", {c.x(), c.y(), c.z()}}};
+  } else {
+    doc["platform_mass"] = robot.platform_mass;
+  }
+  if (!robot.cable_pulleys.empty()) {
+    doc["pulley"] = json::array();
+    for (const PulleyDesign& p : robot.cable_pulleys) doc["pulley"].push_back(pulley_json(p));
+  }
   if (robot.floor) doc["floor"] = *robot.floor;
   if (!robot.cable_young_modulus.empty()) doc["cable"]["young_modulus_per_cable"] = robot.cable_young_modulus;
   return doc.dump(2);
 }
 
 Robot robot_from_spec(const std::string& preset_or_path) {
-  if (preset_or_path == "cdpr3" || preset_or_path == "cdpr4") return preset_robot(preset_or_path);
+  for (const std::string& name : preset_names()) {
+    if (preset_or_path == name) return preset_robot(name);
+  }
   return load_robot_file(preset_or_path);
 }
 

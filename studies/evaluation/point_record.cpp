@@ -13,6 +13,7 @@ PointStatus point_status(core::SetStatus status) {
     case core::SetStatus::kInaccessible: return PointStatus::kInaccessible;
     case core::SetStatus::kOverTension: return PointStatus::kOverTension;
     case core::SetStatus::kSlack: return PointStatus::kSlack;
+    case core::SetStatus::kUnstable: return PointStatus::kUnstable;
   }
   return PointStatus::kNotConverged;  // not reached: the switch is exhaustive
 }

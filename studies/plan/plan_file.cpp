@@ -193,7 +193,9 @@ void check_factor_kinds(const Section& top, const Plan& plan) {
 }
 
 std::string robot_spec(const std::string& source, const std::string& robot) {
-  if (robot == "cdpr3" || robot == "cdpr4") return robot;
+  for (const std::string& name : core::preset_names()) {
+    if (robot == name) return robot;
+  }
   const std::filesystem::path path(robot);
   if (path.is_absolute()) return robot;
   return (std::filesystem::path(source).parent_path() / path).string();  // relative to the plan

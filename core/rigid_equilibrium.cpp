@@ -1,0 +1,262 @@
+#include "core/rigid_equilibrium.hpp"
+
+#include <ceres/tiny_solver.h>
+#include <ceres/tiny_solver_autodiff_function.h>
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "core/frame.hpp"
+
+namespace cdpr::core {
+
+namespace {
+
+// A step into broken geometry gets this residual on every equation, so the solver rejects it.
+constexpr double kInvalidResidual = 1e7;
+
+void invalid(double* residual, double* jacobian) {
+  for (int k = 0; k < 6; ++k) residual[k] = kInvalidResidual;
+  if (jacobian != nullptr) Eigen::Map<Mat6>{jacobian}.setIdentity();
+}
+
+// The residual with its analytic Jacobian, at R = R_k exp([w]x). The Jacobian is the one at
+// w = 0 about R (the right Jacobian of exp is left out: its effect is second order in w, and
+// the last round of the solve starts from w = 0).
+struct AnalyticWrench {
+  using Scalar = double;
+  enum { NUM_RESIDUALS = 6, NUM_PARAMETERS = 6 };
+  const RigidProblem* problem;
+  Mat3 R_k;
+
+  bool operator()(const double* x, double* residual, double* jacobian) const {
+    const Mat3 R = R_k * rotation_exp(Vec3(x[3], x[4], x[5]));
+    Vec6 r;
+    Mat6 J;
+    if (!platform_wrench_with_jacobian(*problem, Vec3(x[0], x[1], x[2]), R, &r, jacobian != nullptr ? &J : nullptr)) {
+      invalid(residual, jacobian);
+      return false;
+    }
+    Eigen::Map<Vec6>{residual} = r;
+    if (jacobian != nullptr) Eigen::Map<Mat6>{jacobian} = J;
+    return true;
+  }
+};
+
+// The same residual for Jets (exact DR, whose lever arm is a fixed point) and differences.
+struct WrenchFunctor {
+  enum { NUM_RESIDUALS = 6, NUM_PARAMETERS = 6 };
+  const RigidProblem* problem;
+  Mat3 R_k;
+
+  template <typename T>
+  bool operator()(const T* x, T* residual) const {
+    Vec6T<T> r;
+    if (!platform_wrench<T>(*problem, Vec3T<T>(x[0], x[1], x[2]), R_k, Vec3T<T>(x[3], x[4], x[5]), &r)) {
+      for (int k = 0; k < 6; ++k) residual[k] = T(kInvalidResidual);
+      return false;
+    }
+    for (int k = 0; k < 6; ++k) residual[k] = r[k];
+    return true;
+  }
+};
+
+// Forward differences of the residual, step sqrt(machine epsilon) relative to each unknown
+// (how the open-source WireX library differentiates its equilibrium).
+struct ForwardDifferenceWrench {
+  using Scalar = double;
+  enum { NUM_RESIDUALS = 6, NUM_PARAMETERS = 6 };
+  WrenchFunctor wrench;
+
+  bool operator()(const double* x, double* residual, double* jacobian) const {
+    if (!wrench(x, residual)) {
+      invalid(residual, jacobian);
+      return false;
+    }
+    if (jacobian == nullptr) return true;
+    const double step_scale = std::sqrt(std::numeric_limits<double>::epsilon());
+    for (int j = 0; j < 6; ++j) {
+      double shifted[6];
+      std::copy(x, x + 6, shifted);
+      const double step = step_scale * std::max(1.0, std::abs(x[j]));
+      shifted[j] += step;
+      double r[6];
+      if (!wrench(shifted, r)) std::fill(r, r + 6, kInvalidResidual);
+      for (int i = 0; i < 6; ++i) jacobian[i + 6 * j] = (r[i] - residual[i]) / step;
+    }
+    return true;
+  }
+};
+
+struct Solve {
+  Vec3 p = Vec3::Zero();
+  Mat3 R = Mat3::Identity();
+  Vec6 wrench = Vec6::Zero();
+  int iterations = 0;
+  bool valid = false;
+  double residual() const {
+    return valid ? std::max(wrench.head<3>().norm(), wrench.tail<3>().norm()) : std::numeric_limits<double>::infinity();
+  }
+};
+
+template <typename Function>
+int levenberg_marquardt(Function& function, int max_iterations, Vec6* x) {
+  ceres::TinySolver<Function> solver;
+  solver.options.max_num_iterations = max_iterations;
+  solver.options.gradient_tolerance = 0.0;
+  solver.options.parameter_tolerance = 1e-15;
+  solver.options.function_tolerance = 0.0;
+  return solver.Solve(function, x).iterations;
+}
+
+// One round from (p, R): w starts at 0; the rotation found is folded into R.
+int solve_round(const RigidProblem& problem, RigidJacobian method, int max_iterations, Vec3* p, Mat3* R) {
+  Vec6 x;
+  x << *p, Vec3::Zero();
+  int iterations = 0;
+  const WrenchFunctor functor{&problem, *R};
+  if (method == RigidJacobian::kForwardDifferences) {
+    ForwardDifferenceWrench function{functor};
+    iterations = levenberg_marquardt(function, max_iterations, &x);
+  } else if (method == RigidJacobian::kAnalytic && !problem.exact_dr) {
+    AnalyticWrench function{&problem, *R};
+    iterations = levenberg_marquardt(function, max_iterations, &x);
+  } else {
+    ceres::TinySolverAutoDiffFunction<WrenchFunctor, 6, 6> function(functor);  // keeps a reference to functor
+    iterations = levenberg_marquardt(function, max_iterations, &x);
+  }
+  *p = x.head<3>();
+  *R = *R * rotation_exp(x.tail<3>());
+  return iterations;
+}
+
+// Rounds until the residual is below tolerance or stops falling (a rotation folded into R
+// makes the next round's Jacobian exact at its start).
+Solve solve_from(const RigidProblem& problem, RigidJacobian method, const Vec3& start, const Mat3& R_start,
+                 int max_iterations) {
+  constexpr int kRounds = 3;
+  Solve s;
+  s.p = start;
+  s.R = R_start;
+  double last = std::numeric_limits<double>::infinity();
+  for (int round = 0; round < kRounds; ++round) {
+    s.iterations += solve_round(problem, method, max_iterations, &s.p, &s.R);
+    s.valid = platform_wrench<double>(problem, s.p, s.R, Vec3::Zero(), &s.wrench);
+    if (!s.valid || s.residual() <= kWrenchTolerance || !(s.residual() < last)) break;
+    last = s.residual();
+  }
+  return s;
+}
+
+// Where the solves start: the desired pose, or, when too few cables are taut there for the
+// wrench to have a Jacobian of full rank (pulleys can make a cable's path at the desired pose
+// shorter than its standard length), straight below it by doubling drops from 0.1 mm; then
+// lower by one cable's stretch under the whole weight.
+std::vector<Vec3> starts(const RigidProblem& problem, const Vec3& p_des, const Mat3& R_des) {
+  const Robot& robot = *problem.robot;
+  const int wanted = std::min(robot.rigid_platform() ? 6 : 3, robot.cable_count());
+  Vec3 first = p_des;
+  double drop = 1e-4;
+  for (int k = 0; k < 20 && taut_cables(problem, first, R_des) < wanted; ++k, drop *= 2.0) {
+    first = p_des - Vec3(0.0, 0.0, drop);
+  }
+  double largest = 0.0;
+  for (double k : problem.stiffness) largest = std::max(largest, robot.platform_mass * robot.gravity / k);
+  return {first, first - Vec3(0.0, 0.0, largest)};
+}
+
+// Minus the symmetric part of the wrench's Jacobian at the solution: the Hessian of the
+// potential energy where there is one. A point-mass platform has no rotational stiffness.
+double smallest_stiffness(const RigidProblem& problem, const Solve& s) {
+  Mat6 J;
+  Vec6 r;
+  if (problem.exact_dr) {
+    const WrenchFunctor functor{&problem, s.R};
+    ceres::TinySolverAutoDiffFunction<WrenchFunctor, 6, 6> function(functor);
+    Vec6 x;
+    x << s.p, Vec3::Zero();
+    function(x.data(), r.data(), J.data());
+  } else {
+    platform_wrench_with_jacobian(problem, s.p, s.R, &r, &J);
+  }
+  const Mat6 K = -0.5 * (J + J.transpose());
+  const Robot& robot = *problem.robot;
+  bool point = robot.center_of_mass.isZero(0.0);
+  for (const Vec3& b : robot.anchors) point = point && b.isZero(0.0);
+  if (point) return Eigen::SelfAdjointEigenSolver<Mat3>(K.block<3, 3>(0, 0), Eigen::EigenvaluesOnly).eigenvalues()(0);
+  return Eigen::SelfAdjointEigenSolver<Mat6>(K, Eigen::EigenvaluesOnly).eigenvalues()(0);
+}
+
+void measure_cables(const RigidProblem& problem, const Solve& s, RigidResult* result) {
+  const Robot& robot = *problem.robot;
+  for (int i = 0; i < robot.cable_count(); ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    const CableGeometry<double> g = cable_geometry<double, GeometryOutputs::kLengths>(
+        robot.pulleys[k], robot.winches[k], robot.pulley_of(i), attachment(robot, i, s.p, s.R), problem.exact_dr);
+    const double t = problem.stiffness[k] * std::max(0.0, g.L_TE - problem.L0[k]);
+    result->tensions.push_back(t);
+    if (t <= 0.0) result->slack.push_back(i);
+  }
+}
+
+SetStatus status_of(const RigidProblem& problem, const Frame& frame, const ModelOptions& model, const Solve& s,
+                    const RigidResult& result) {
+  const Robot& robot = *problem.robot;
+  if (!s.valid) return SetStatus::kInaccessible;
+  bool below = true;
+  for (const Vec3& a : robot.pulleys) below = below && s.p.z() < a.z();
+  if (!below || !frame.contains(s.p)) return SetStatus::kInaccessible;  // above a pulley, or through the floor
+  if (s.residual() > kWrenchTolerance) return SetStatus::kNotConverged;
+  const auto [lowest, highest] = std::minmax_element(result.tensions.begin(), result.tensions.end());
+  if (*highest > robot.cable.max_tension) return SetStatus::kOverTension;
+  if (*lowest < model.min_tension || (model.strict && *lowest <= 0.0)) return SetStatus::kSlack;
+  if (!(result.min_stiffness_eigenvalue > 0.0)) return SetStatus::kUnstable;
+  return SetStatus::kConverged;
+}
+
+void classify(const RigidProblem& problem, const Frame& frame, const ModelOptions& model, const Solve& s,
+              RigidResult* result) {
+  result->p = s.p;
+  result->R = s.R;
+  result->error = (s.p - result->p_des).norm();
+  result->orientation_error = orientation_error(result->R_des, s.R);
+  result->force_residual = s.valid ? s.wrench.head<3>().norm() : std::numeric_limits<double>::infinity();
+  result->moment_residual = s.valid ? s.wrench.tail<3>().norm() : std::numeric_limits<double>::infinity();
+  result->iterations = s.iterations;
+  if (s.valid) {
+    measure_cables(problem, s, result);
+    result->min_stiffness_eigenvalue = smallest_stiffness(problem, s);
+  }
+  result->status = status_of(problem, frame, model, s, *result);
+}
+
+}  // namespace
+
+RigidResult solve_rigid_platform(const Robot& robot, const Vec3& p_des, const Mat3& R_des,
+                                 const EvaluationOptions& options, RigidJacobian method) {
+  if (!options.model.elastic) {
+    throw std::invalid_argument("the rigid-platform model needs elastic cables: with rigid cables the commanded "
+                                "lengths over-determine the pose");
+  }
+  require_valid_rpy(rpy_from_rotation(R_des), "desired orientation");
+  const Frame frame(robot);
+  frame.require(p_des);
+  const RigidProblem problem = make_rigid_problem(robot, p_des, R_des, options.model.exact_dr);
+  RigidResult result;
+  result.p_des = p_des;
+  result.R_des = R_des;
+  Solve best;
+  for (const Vec3& start : starts(problem, p_des, R_des)) {
+    const Solve trial = solve_from(problem, method, start, R_des, options.solver.max_iterations);
+    if (trial.residual() < best.residual()) best = trial;
+    if (best.residual() <= kWrenchTolerance) break;
+  }
+  if (!best.valid) best = solve_from(problem, method, p_des, R_des, options.solver.max_iterations);
+  classify(problem, frame, options.model, best, &result);
+  return result;
+}
+
+}  // namespace cdpr::core

@@ -1,0 +1,86 @@
+#include "core/rigid_problem.hpp"
+
+#include <cassert>
+
+#include "core/cable_derivatives.hpp"
+
+namespace cdpr::core {
+
+RigidProblem make_rigid_problem(const Robot& robot, const Vec3& p_des, const Mat3& R_des, bool exact_dr) {
+  RigidProblem problem;
+  problem.robot = &robot;
+  problem.exact_dr = exact_dr && has_exact_equilibrium(robot);
+  for (int i = 0; i < robot.cable_count(); ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    // The controller's standard model at the desired pose (MODEL.md §9).
+    const double L0 = standard_length<double>(robot.pulleys[k], robot.winches[k], attachment(robot, i, p_des, R_des));
+    problem.L0.push_back(L0);
+    problem.stiffness.push_back(robot.axial_stiffness(i) / L0);
+  }
+  return problem;
+}
+
+namespace {
+
+// What one taut cable adds to the wrench's Jacobian at w = 0 (derivation in
+// docs/six_dof.md): with K = k (u grad L + s du/dB) the stiffness of the cable at its end,
+// dB/dp = I and dB/dw = -R [b]x.
+void add_cable_jacobian(const Mat3& K, const Mat3& R, const Vec3& b, const Vec3& f_body, Mat6* J) {
+  const Mat3 b_x = skew(b);
+  const Mat3 K_R_b = K * R * b_x;
+  J->block<3, 3>(0, 0) -= K;
+  J->block<3, 3>(0, 3) += K_R_b;
+  J->block<3, 3>(3, 0) -= b_x * R.transpose() * K;
+  J->block<3, 3>(3, 3) += b_x * (skew(f_body) + R.transpose() * K_R_b);
+}
+
+}  // namespace
+
+bool platform_wrench_with_jacobian(const RigidProblem& problem, const Vec3& p, const Mat3& R, Vec6* residual,
+                                   Mat6* jacobian) {
+  assert(!problem.exact_dr);
+  const Robot& robot = *problem.robot;
+  const Vec3 weight(0.0, 0.0, -robot.platform_mass * robot.gravity);
+  Vec3 force = weight;
+  Vec3 moment = (R * robot.center_of_mass).cross(weight);
+  Mat6 J = Mat6::Zero();
+  for (int i = 0; i < robot.cable_count(); ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    const Vec3 arm = R * robot.anchor(i);
+    const Vec3 B = p + arm;
+    const CableGeometry<double> g =
+        cable_geometry<double, GeometryOutputs::kLengths>(robot.pulleys[k], robot.winches[k], robot.pulley_of(i), B);
+    if (!g.valid()) return false;
+    const double stretch = g.L_TE - problem.L0[k];
+    if (!(stretch > 0.0)) continue;
+    const double stiffness = problem.stiffness[k];
+    const Vec3 f = -(stiffness * stretch) * g.u_E;
+    force += f;
+    moment += arm.cross(f);
+    if (jacobian == nullptr) continue;
+    const CableDerivatives d = cable_derivatives(robot.pulleys[k], robot.winches[k], robot.pulley_of(i), B, g);
+    add_cable_jacobian(stiffness * (g.u_E * d.grad_L_TE + stretch * d.du_E_dp), R, robot.anchor(i), R.transpose() * f, &J);
+  }
+  if (jacobian != nullptr) {
+    J.block<3, 3>(3, 3) += skew(robot.center_of_mass) * skew(R.transpose() * weight);
+    *jacobian = J;
+  }
+  residual->head<3>() = force;
+  residual->tail<3>() = R.transpose() * moment;
+  return true;
+}
+
+int taut_cables(const RigidProblem& problem, const Vec3& p, const Mat3& R) {
+  const Robot& robot = *problem.robot;
+  int taut = 0;
+  for (int i = 0; i < robot.cable_count(); ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    const CableGeometry<double> g = cable_geometry<double, GeometryOutputs::kLengths>(
+        robot.pulleys[k], robot.winches[k], robot.pulley_of(i), attachment(robot, i, p, R), problem.exact_dr);
+    if (!g.valid()) return 0;
+    taut += g.L_TE > problem.L0[k];
+  }
+  return taut;
+}
+
+}  // namespace cdpr::core

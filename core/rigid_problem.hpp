@@ -1,0 +1,79 @@
+#pragma once
+// The wrench on a rigid platform (MODEL.md §9) for the lengths commanded at one desired
+// pose: what the six-equation equilibrium solvers evaluate, with its analytic Jacobian.
+//
+// Unknowns: the reference point p and a local rotation w, R = R_k exp([w]x) about the
+// current orientation R_k, so that no Euler angle (and no singularity) enters the solve.
+// Residual: the force F = sum_i f_i + W (N) and the moment about P expressed in the
+// platform frame, R^T M with M = sum_i (R b_i) x f_i + (R c) x W (N m); f_i = -t_i u_Ei
+// pulls B_i = p + R b_i towards the tangent point D_i, W = (0, 0, -M g) acts at G = p + R c.
+// These are the generalised forces of (p, w), minus the gradient of the potential energy
+// where it exists (SR, none, exact DR): the stiffness is minus their Jacobian.
+
+#include <ceres/rotation.h>
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "core/cable_geometry.hpp"
+#include "core/rotation.hpp"
+
+namespace cdpr::core {
+
+template <typename T>
+using Vec6T = Eigen::Matrix<T, 6, 1>;
+using Vec6 = Vec6T<double>;
+using Mat6 = Eigen::Matrix<double, 6, 6>;
+
+struct RigidProblem {
+  const Robot* robot = nullptr;
+  bool exact_dr = false;          ///< exact universal-joint equilibrium (MODEL.md §3)
+  std::vector<double> L0;         ///< |B_i(p_des, R_des) - A_i| + |A_i - C_i|, m
+  std::vector<double> stiffness;  ///< E_i S / L0_i, N/m
+};
+
+RigidProblem make_rigid_problem(const Robot& robot, const Vec3& p_des, const Mat3& R_des, bool exact_dr);
+
+/// B_i = p + R b_i, m.
+inline Vec3 attachment(const Robot& robot, int i, const Vec3& p, const Mat3& R) { return p + R * robot.anchor(i); }
+
+/// The residual [F; R^T M] at (p, R_k exp([w]x)), double or Jet; false where a cable's
+/// geometry breaks (the residual is then left unset).
+template <typename T>
+bool platform_wrench(const RigidProblem& problem, const Vec3T<T>& p, const Mat3& R_k, const Vec3T<T>& w,
+                     Vec6T<T>* residual) {
+  const Robot& robot = *problem.robot;
+  Eigen::Matrix<T, 3, 3> exp_w;
+  ceres::AngleAxisToRotationMatrix(w.data(), ceres::ColumnMajorAdapter3x3(exp_w.data()));
+  const Eigen::Matrix<T, 3, 3> R = R_k.cast<T>() * exp_w;
+  const Vec3T<T> weight(T(0.0), T(0.0), T(-robot.platform_mass * robot.gravity));
+  Vec3T<T> force = weight;
+  Vec3T<T> moment = (R * robot.center_of_mass.cast<T>()).cross(weight);
+  for (int i = 0; i < robot.cable_count(); ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    const Vec3T<T> arm = R * robot.anchor(i).cast<T>();
+    const CableGeometry<T> g = cable_geometry<T, GeometryOutputs::kLengths>(robot.pulleys[k], robot.winches[k],
+                                                                             robot.pulley_of(i), Vec3T<T>(p + arm),
+                                                                             problem.exact_dr);
+    if (!g.valid()) return false;
+    const T stretch = g.L_TE - T(problem.L0[k]);
+    if (!(value_of(stretch) > 0.0)) continue;
+    const Vec3T<T> f = -(T(problem.stiffness[k]) * stretch) * g.u_E;
+    force += f;
+    moment += arm.cross(f);
+  }
+  residual->template head<3>() = force;
+  residual->template tail<3>() = R.transpose() * moment;
+  return true;
+}
+
+/// The residual at (p, R) (w = 0) and its analytic Jacobian d/d(p, w) from each cable's
+/// derivatives with respect to its attachment point (core/cable_derivatives.hpp).
+/// @pre the exact-DR option is off (its lever arm is a fixed point: use Jets there).
+bool platform_wrench_with_jacobian(const RigidProblem& problem, const Vec3& p, const Mat3& R, Vec6* residual,
+                                   Mat6* jacobian);
+
+/// Cables whose path at (p, R) is longer than their unstretched length (0 where geometry breaks).
+int taut_cables(const RigidProblem& problem, const Vec3& p, const Mat3& R);
+
+}  // namespace cdpr::core
