@@ -145,7 +145,7 @@ Solve solve_from(const RigidProblem& problem, RigidJacobian method, const Vec3& 
   for (int round = 0; round < kRounds; ++round) {
     s.iterations += solve_round(problem, method, max_iterations, &s.p, &s.R);
     s.valid = platform_wrench<double>(problem, s.p, s.R, Vec3::Zero(), &s.wrench);
-    if (!s.valid || s.residual() <= kWrenchTolerance || !(s.residual() < last)) break;
+    if (!s.valid || s.residual() <= problem.wrench_tolerance || !(s.residual() < last)) break;
     last = s.residual();
   }
   return s;
@@ -209,7 +209,7 @@ SetStatus status_of(const RigidProblem& problem, const Frame& frame, const Model
   bool below = true;
   for (const Vec3& a : robot.pulleys) below = below && s.p.z() < a.z();
   if (!below || !frame.contains(s.p)) return SetStatus::kInaccessible;  // above a pulley, or through the floor
-  if (s.residual() > kWrenchTolerance) return SetStatus::kNotConverged;
+  if (s.residual() > problem.wrench_tolerance) return SetStatus::kNotConverged;
   const auto [lowest, highest] = std::minmax_element(result.tensions.begin(), result.tensions.end());
   if (*highest > robot.cable.max_tension) return SetStatus::kOverTension;
   if (*lowest < model.min_tension || (model.strict && *lowest <= 0.0)) return SetStatus::kSlack;
@@ -233,6 +233,26 @@ void classify(const RigidProblem& problem, const Frame& frame, const ModelOption
   result->status = status_of(problem, frame, model, s, *result);
 }
 
+// When no start converges (stiff cables make the slack/taut switches abrupt): solve with
+// softer cables, ten times stiffer each time from the pose before, up to the real ones.
+Solve solve_by_continuation(const RigidProblem& problem, RigidJacobian method, const Vec3& p_des, const Mat3& R_des,
+                            int max_iterations) {
+  constexpr double kSoftStiffness = 1e5;  // N/m: a cable of a few mm and tens of m, at a tenth of steel's E
+  const double stiffest = *std::max_element(problem.stiffness.begin(), problem.stiffness.end());
+  double scale = std::min(1.0, kSoftStiffness / stiffest);
+  Solve s;
+  s.p = starts(problem, p_des, R_des).front();
+  s.R = R_des;
+  for (;; scale = std::min(1.0, 10.0 * scale)) {
+    RigidProblem softer = problem;
+    for (double& k : softer.stiffness) k *= scale;
+    const Solve next = solve_from(softer, method, s.p, s.R, max_iterations);
+    if (!next.valid) return next;
+    s = next;
+    if (scale == 1.0) return s;
+  }
+}
+
 }  // namespace
 
 RigidResult solve_rigid_platform(const Robot& robot, const Vec3& p_des, const Mat3& R_des,
@@ -252,7 +272,11 @@ RigidResult solve_rigid_platform(const Robot& robot, const Vec3& p_des, const Ma
   for (const Vec3& start : starts(problem, p_des, R_des)) {
     const Solve trial = solve_from(problem, method, start, R_des, options.solver.max_iterations);
     if (trial.residual() < best.residual()) best = trial;
-    if (best.residual() <= kWrenchTolerance) break;
+    if (best.residual() <= problem.wrench_tolerance) break;
+  }
+  if (!(best.residual() <= problem.wrench_tolerance)) {
+    const Solve ramped = solve_by_continuation(problem, method, p_des, R_des, options.solver.max_iterations);
+    if (ramped.residual() < best.residual()) best = ramped;
   }
   if (!best.valid) best = solve_from(problem, method, p_des, R_des, options.solver.max_iterations);
   classify(problem, frame, options.model, best, &result);

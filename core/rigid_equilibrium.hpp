@@ -13,9 +13,6 @@
 
 namespace cdpr::core {
 
-/// Wrench residual below which the equilibrium is converged, N and N m.
-constexpr double kWrenchTolerance = 1e-7;
-
 struct RigidResult {
   SetStatus status = SetStatus::kNotConverged;  ///< kConverged is feasible
   Vec3 p_des = Vec3::Zero();
@@ -51,7 +48,7 @@ inline std::string to_string(RigidJacobian method) { return kRigidJacobianNames.
 /// (or the first pose below it with enough taut cables) and lower, until one converges.
 /// Status: kInaccessible when a cable's geometry breaks or the platform's reference point is
 /// not below every pulley or outside the frame; kNotConverged when the wrench residual stays
-/// above kWrenchTolerance; kOverTension when a tension exceeds T_a; kSlack when a tension
+/// above kWrenchTolerance (or the round-off of very stiff cables, RigidProblem); kOverTension when a tension exceeds T_a; kSlack when a tension
 /// is below the minimum tension (options.model.min_tension) or, under --strict, is 0;
 /// kUnstable when the stiffness is not positive definite.
 /// @throws std::invalid_argument for rigid cables (the lengths over-determine the pose), an

@@ -1,6 +1,8 @@
 #include "core/rigid_problem.hpp"
 
+#include <algorithm>
 #include <cassert>
+#include <limits>
 
 #include "core/cable_derivatives.hpp"
 
@@ -10,13 +12,16 @@ RigidProblem make_rigid_problem(const Robot& robot, const Vec3& p_des, const Mat
   RigidProblem problem;
   problem.robot = &robot;
   problem.exact_dr = exact_dr && has_exact_equilibrium(robot);
+  double axial = 0.0;
   for (int i = 0; i < robot.cable_count(); ++i) {
+    axial += robot.axial_stiffness(i);
     const auto k = static_cast<std::size_t>(i);
     // The controller's standard model at the desired pose (MODEL.md §9).
     const double L0 = standard_length<double>(robot.pulleys[k], robot.winches[k], attachment(robot, i, p_des, R_des));
     problem.L0.push_back(L0);
     problem.stiffness.push_back(robot.axial_stiffness(i) / L0);
   }
+  problem.wrench_tolerance = std::max(kWrenchTolerance, std::numeric_limits<double>::epsilon() * axial);
   return problem;
 }
 

@@ -10,8 +10,6 @@
 // These are the generalised forces of (p, w), minus the gradient of the potential energy
 // where it exists (SR, none, exact DR): the stiffness is minus their Jacobian.
 
-#include <ceres/rotation.h>
-
 #include <Eigen/Core>
 #include <vector>
 
@@ -30,7 +28,14 @@ struct RigidProblem {
   bool exact_dr = false;          ///< exact universal-joint equilibrium (MODEL.md §3)
   std::vector<double> L0;         ///< |B_i(p_des, R_des) - A_i| + |A_i - C_i|, m
   std::vector<double> stiffness;  ///< E_i S / L0_i, N/m
+  /// The wrench residual of a converged pose, N and N m: kWrenchTolerance, or the round-off
+  /// of the cables' forces (machine epsilon times the sum of E_i S) when that is larger.
+  double wrench_tolerance = 0.0;
 };
+
+/// Wrench residual below which the equilibrium is converged, N and N m, for cables of
+/// ordinary stiffness.
+constexpr double kWrenchTolerance = 1e-7;
 
 RigidProblem make_rigid_problem(const Robot& robot, const Vec3& p_des, const Mat3& R_des, bool exact_dr);
 
@@ -43,9 +48,7 @@ template <typename T>
 bool platform_wrench(const RigidProblem& problem, const Vec3T<T>& p, const Mat3& R_k, const Vec3T<T>& w,
                      Vec6T<T>* residual) {
   const Robot& robot = *problem.robot;
-  Eigen::Matrix<T, 3, 3> exp_w;
-  ceres::AngleAxisToRotationMatrix(w.data(), ceres::ColumnMajorAdapter3x3(exp_w.data()));
-  const Eigen::Matrix<T, 3, 3> R = R_k.cast<T>() * exp_w;
+  const Eigen::Matrix<T, 3, 3> R = R_k.cast<T>() * rotation_exp<T>(w);
   const Vec3T<T> weight(T(0.0), T(0.0), T(-robot.platform_mass * robot.gravity));
   Vec3T<T> force = weight;
   Vec3T<T> moment = (R * robot.center_of_mass.cast<T>()).cross(weight);

@@ -20,18 +20,6 @@ Vec3 rpy_from_rotation(const Mat3& R) {
   return Vec3(std::atan2(R(2, 1), R(2, 2)), pitch, std::atan2(R(1, 0), R(0, 0)));
 }
 
-Mat3 rotation_exp(const Vec3& w) {
-  const double angle = w.norm();
-  if (angle < 1e-300) return Mat3::Identity();
-  return Eigen::AngleAxisd(angle, w / angle).toRotationMatrix();
-}
-
-Mat3 skew(const Vec3& v) {
-  Mat3 m;
-  m << 0.0, -v.z(), v.y(), v.z(), 0.0, -v.x(), -v.y(), v.x(), 0.0;
-  return m;
-}
-
 double orientation_error(const Mat3& R_des, const Mat3& R) {
   // The angle from the quaternion, accurate near 0 where acos((trace - 1) / 2) is not.
   const Eigen::Quaterniond q(R_des.transpose() * R);

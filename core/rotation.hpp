@@ -4,8 +4,10 @@
 // frame's fixed axes x, then y, then z; rad.
 
 #include <Eigen/Core>
+#include <cmath>
 
 #include "core/robot.hpp"
+#include "core/scalar.hpp"
 
 namespace cdpr::core {
 
@@ -18,11 +20,37 @@ Mat3 rotation_from_rpy(const Vec3& rpy);
 /// rotation_from_rpy away from |pitch| = pi/2.
 Vec3 rpy_from_rotation(const Mat3& R);
 
-/// exp([w]x): the rotation by |w| about w (rad).
-Mat3 rotation_exp(const Vec3& w);
-
 /// [v]x, the matrix of v x (.).
-Mat3 skew(const Vec3& v);
+template <typename T>
+Eigen::Matrix<T, 3, 3> skew(const Vec3T<T>& v) {
+  Eigen::Matrix<T, 3, 3> m;
+  m << T(0.0), -v.z(), v.y(), v.z(), T(0.0), -v.x(), -v.y(), v.x(), T(0.0);
+  return m;
+}
+inline Mat3 skew(const Vec3& v) { return skew<double>(v); }
+
+/// exp([w]x) for double or Jet (Rodrigues' formula; its series near w = 0, where the Jets'
+/// first derivatives are those of [w]x).
+template <typename T>
+Eigen::Matrix<T, 3, 3> rotation_exp(const Vec3T<T>& w) {
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
+  const T theta2 = w.squaredNorm();
+  T a, b;  // exp([w]x) = I + a [w]x + b [w]x^2
+  if (value_of(theta2) > 1e-16) {
+    const T theta = sqrt(theta2);
+    a = sin(theta) / theta;
+    b = (T(1.0) - cos(theta)) / theta2;
+  } else {
+    a = T(1.0) - theta2 / T(6.0);
+    b = T(0.5) - theta2 / T(24.0);
+  }
+  const Eigen::Matrix<T, 3, 3> K = skew<T>(w);
+  return Eigen::Matrix<T, 3, 3>::Identity() + a * K + b * K * K;
+}
+/// exp([w]x): the rotation by |w| about w (rad).
+inline Mat3 rotation_exp(const Vec3& w) { return rotation_exp<double>(w); }
 
 /// The angle of R_des^T R, in [0, pi] (rad): the orientation error of MODEL.md §9.
 double orientation_error(const Mat3& R_des, const Mat3& R);

@@ -12,6 +12,7 @@ cdpr_add_test_suite(core_tests
     model_serialisation_test.cpp
     reference_model_test.cpp
     reference_table_test.cpp
+    rigid_platform_test.cpp
     rigid_reference_test.cpp
     robot_validation_test.cpp
     standard_model_test.cpp

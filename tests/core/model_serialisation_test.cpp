@@ -29,7 +29,10 @@ const std::vector<RobotEdit>& robot_edits() {
       [](core::Robot* r) { r->cable.young_modulus *= 1.0 + 1e-12; },
       [](core::Robot* r) { r->cable_young_modulus.assign(4, r->cable.young_modulus); },
       [](core::Robot* r) { r->pulley.lever_arm = 0.12; },
-      [](core::Robot* r) { r->floor = 0.0; }};
+      [](core::Robot* r) { r->floor = 0.0; },
+      [](core::Robot* r) { r->cable_pulleys.assign(4, r->pulley); },
+      [](core::Robot* r) { r->anchors.assign(4, core::Vec3::Zero()); },
+      [](core::Robot* r) { r->center_of_mass.z() = 0.1; r->anchors.assign(4, core::Vec3::Zero()); }};
   return edits;
 }
 const std::vector<RobotEdit>& part_edits() {
@@ -45,6 +48,8 @@ const std::vector<OptionsEdit>& option_edits() {
       [](core::EvaluationOptions* o) { o->model.elastic = false; },
       [](core::EvaluationOptions* o) { o->model.tension_check = core::TensionCheck::kDesiredPose; },
       [](core::EvaluationOptions* o) { o->model.cables = core::CableModel::kAll; },
+      [](core::EvaluationOptions* o) { o->model.min_tension = 10.0; },
+      [](core::EvaluationOptions* o) { o->model.orientation.y() = 1e-3; },
       [](core::EvaluationOptions* o) { o->solver.kind = core::SolverKind::kPaper; },
       [](core::EvaluationOptions* o) { o->solver.residual_tolerance = 1e-10; },
       [](core::EvaluationOptions* o) { o->solver.max_iterations = 51; },
