@@ -2,9 +2,11 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <stdexcept>
 
 #include "core/robot_file.hpp"
+#include "studies/text_input.hpp"
 
 namespace cdpr::app {
 
@@ -57,6 +59,9 @@ void ModelFlags::add_to(CLI::App& app, const std::vector<std::string>& hidden) {
     given.push_back({&entry, std::nullopt, std::nullopt});
     add_flag(app, &given.back(), flag_help(entry, defaults));
   }
+  app.add_option("--rpy", rpy,
+                 "desired orientation of a rigid platform: ROLL,PITCH,YAW in degrees, R = Rz(yaw) Ry(pitch) Rx(roll) "
+                 "(default 0,0,0)");
   for (const std::string& flag : hidden) app.get_option(flag)->group("");
 }
 
@@ -73,17 +78,42 @@ core::EvaluationOptions ModelFlags::evaluation_options() const {
   options.model = defaults;
   core::Robot unused = core::preset_robot("cdpr4");
   apply_given(given, true, &unused, &options);
+  if (rpy) {
+    const std::vector<double> degrees = studies::parse_numbers(*rpy, 3, "--rpy", "ROLL,PITCH,YAW in degrees");
+    const char* angles[] = {"orientation.roll", "orientation.pitch", "orientation.yaw"};
+    for (int k = 0; k < 3; ++k) core::Parameter(angles[k], 0).apply(degrees[k] * M_PI / 180.0, &unused, &options);
+  }
   return options;
 }
 
-std::string describe(const core::Robot& robot, const core::EvaluationOptions& options) {
+namespace {
+
+std::string describe_pulleys(const core::Robot& robot, const core::EvaluationOptions& options) {
+  if (!robot.cable_pulleys.empty()) return "per cable";
   std::string pulley = core::to_string(robot.pulley.joint);
   if (robot.pulley.joint != core::Joint::kNone) {
     pulley += fmt::format(" h = {:g} mm, r_p = {:g} mm", robot.pulley.lever_arm * 1e3,
                           robot.pulley.radius * 1e3);
     if (core::has_exact_equilibrium(robot.pulley.joint) && options.model.exact_dr) pulley += " (exact)";
   }
-  std::string conventions = options.model.strict ? ", strict" : "";
+  return pulley;
+}
+
+std::string describe_platform(const core::Robot& robot, const core::EvaluationOptions& options) {
+  if (!robot.rigid_platform()) return "";
+  const core::Vec3& c = robot.center_of_mass;
+  const core::Vec3 rpy = options.model.orientation * 180.0 / M_PI;
+  std::string out = fmt::format(", rigid platform (G at ({:g}, {:g}, {:g}) m, desired roll/pitch/yaw {:g}/{:g}/{:g} deg",
+                                c.x(), c.y(), c.z(), rpy.x(), rpy.y(), rpy.z());
+  if (options.model.min_tension > 0.0) out += fmt::format(", tensions >= {:g} N", options.model.min_tension);
+  return out + ")";
+}
+
+}  // namespace
+
+std::string describe(const core::Robot& robot, const core::EvaluationOptions& options) {
+  const std::string pulley = describe_pulleys(robot, options);
+  std::string conventions = (options.model.strict ? ", strict" : "") + describe_platform(robot, options);
   if (options.model.cables == core::CableModel::kAll) conventions += ", every cable in the equilibrium";
   if (options.model.tension_check != core::TensionCheck::kSolvedPose) {
     conventions += ", tensions checked at the " + core::to_string(options.model.tension_check) + " pose";

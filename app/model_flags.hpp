@@ -27,6 +27,8 @@ struct ModelFlags {
   /// The model options before the flags: the command's own conventions (a study's defaults).
   core::ModelOptions defaults;
   std::deque<Given> given;  ///< one per flagged registry entry (a deque: CLI11 keeps pointers into it)
+  /// --rpy ROLL,PITCH,YAW in degrees: orientation.roll, .pitch and .yaw of the registry, in rad.
+  std::optional<std::string> rpy;
 
   /// Registers the flags on a (sub)command; those in `hidden` (set by the command itself)
   /// are left out of --help but still recognised, so that they can be refused by name.

@@ -10,9 +10,9 @@
 
 #include "core/all_cable_equilibrium.hpp"
 #include "core/cable_geometry.hpp"
-#include "core/model_serialisation.hpp"
 #include "app/model_flags.hpp"
 #include "app/point_json.hpp"
+#include "app/rigid_point.hpp"
 #include "studies/output/json_output.hpp"
 #include "studies/text_input.hpp"
 
@@ -34,18 +34,6 @@ std::string format_lengths(const std::vector<double>& lengths) {
   std::string text;
   for (double l : lengths) text += fmt::format("{}{:.6f}", text.empty() ? "" : ", ", l);
   return text;
-}
-
-// The robot and model of a result, in both models' JSON.
-void add_model_fields(const core::Robot& robot, const core::EvaluationOptions& options, nlohmann::json* doc) {
-  (*doc)["robot"] = robot.name;
-  (*doc)["joint"] = core::to_string(robot.pulley.joint);
-  (*doc)["h"] = robot.pulley.lever_arm;
-  (*doc)["r_p"] = robot.pulley.radius;
-  (*doc)["young_modulus"] = robot.cable.young_modulus;
-  (*doc)["platform_mass"] = robot.platform_mass;
-  (*doc)["exact_dr"] = options.model.exact_dr;
-  (*doc)["model"] = nlohmann::json::parse(core::canonical_model(robot, options));  // every field, as in the cache keys
 }
 
 // --cables all: the equilibrium of every cable (MODEL.md §8), no set chosen.
@@ -83,6 +71,9 @@ int run_all_cables(const PointFlags& flags, std::ostream& out) {
 }
 
 int run_point(const PointFlags& flags, std::ostream& out) {
+  if (const core::Robot robot = flags.model.robot_model(); robot.rigid_platform()) {
+    return run_rigid_point(robot, flags.model.evaluation_options(), studies::parse_point(flags.at, "--at"), flags.json, out);
+  }
   if (flags.model.evaluation_options().model.cables == core::CableModel::kAll) return run_all_cables(flags, out);
   const core::Robot robot = flags.model.robot_model();
   const core::EvaluationOptions options = flags.model.evaluation_options();

@@ -1,5 +1,7 @@
 #include "app/point_json.hpp"
 
+#include "core/model_serialisation.hpp"
+
 namespace cdpr::app {
 
 using nlohmann::json;
@@ -43,6 +45,17 @@ json to_json(const core::PointResult& point) {
   out["candidates"] = json::array();
   for (const core::SetResult& c : point.candidates) out["candidates"].push_back(to_json(c));
   return out;
+}
+
+void add_model_fields(const core::Robot& robot, const core::EvaluationOptions& options, nlohmann::json* doc) {
+  (*doc)["robot"] = robot.name;
+  (*doc)["joint"] = core::to_string(robot.pulley.joint);
+  (*doc)["h"] = robot.pulley.lever_arm;
+  (*doc)["r_p"] = robot.pulley.radius;
+  (*doc)["young_modulus"] = robot.cable.young_modulus;
+  (*doc)["platform_mass"] = robot.platform_mass;
+  (*doc)["exact_dr"] = options.model.exact_dr;
+  (*doc)["model"] = nlohmann::json::parse(core::canonical_model(robot, options));  // every field, as in the cache keys
 }
 
 }  // namespace cdpr::app

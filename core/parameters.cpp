@@ -3,10 +3,12 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <cmath>
 #include <regex>
 #include <stdexcept>
 
 #include "core/frame.hpp"
+#include "core/rotation.hpp"
 #include "core/text_suggestion.hpp"
 
 namespace cdpr::core {
@@ -44,14 +46,83 @@ void set_pulley_coordinate(double v, int cable, Robot* r, EvaluationOptions*) {
   if (Axis < 2) r->winches[at(cable)][Axis] = v;  // the winch stays on the vertical below its pulley
 }
 
+// Every cable's pulley design, the robot's and each cable's own.
+template <typename Set>
+void for_every_pulley(Robot* r, Set set) {
+  set(&r->pulley);
+  for (PulleyDesign& p : r->cable_pulleys) set(&p);
+}
+
+// Cable i's own design, split from the robot's on first use.
+PulleyDesign* own_pulley(Robot* r, int cable) {
+  if (r->cable_pulleys.empty()) r->cable_pulleys.assign(r->pulleys.size(), r->pulley);
+  return &r->cable_pulleys[at(cable)];
+}
+
 void add_pulley_entries(Entries* out) {
   out->push_back({"pulley.joint", "", kJointNames.names(), "--joint", FlagStyle::kValue,
-                  "pulley joint: none, sr or dr (default: the robot's)", nullptr,
-                  [](const std::string& label, int, Robot* r, EvaluationOptions*) { set_joint(&r->pulley, parse_joint(label)); }});
-  out->push_back({"pulley.lever_arm", "m", {}, "--h", FlagStyle::kValue, "pulley lever arm h, m (default 0.1)",
-                  [](double v, int, Robot* r, EvaluationOptions*) { r->pulley.lever_arm = v; }});
-  out->push_back({"pulley.radius", "m", {}, "--rp", FlagStyle::kValue, "pulley radius r_p, m (default 0.0665)",
-                  [](double v, int, Robot* r, EvaluationOptions*) { r->pulley.radius = v; }});
+                  "pulley joint of every cable: none, sr or dr (default: the robot's)", nullptr,
+                  [](const std::string& label, int, Robot* r, EvaluationOptions*) {
+                    const Joint joint = parse_joint(label);
+                    for_every_pulley(r, [joint](PulleyDesign* p) { set_joint(p, joint); });
+                  }});
+  out->push_back({"pulley.lever_arm", "m", {}, "--h", FlagStyle::kValue, "pulley lever arm h of every cable, m (default 0.1)",
+                  [](double v, int, Robot* r, EvaluationOptions*) { for_every_pulley(r, [v](PulleyDesign* p) { p->lever_arm = v; }); }});
+  out->push_back({"pulley.radius", "m", {}, "--rp", FlagStyle::kValue, "pulley radius r_p of every cable, m (default 0.0665)",
+                  [](double v, int, Robot* r, EvaluationOptions*) { for_every_pulley(r, [v](PulleyDesign* p) { p->radius = v; }); }});
+  out->push_back({"pulleys[i].joint", "", kJointNames.names(), "", FlagStyle::kNone, "pulley joint of cable i", nullptr,
+                  [](const std::string& label, int cable, Robot* r, EvaluationOptions*) {
+                    set_joint(own_pulley(r, cable), parse_joint(label));
+                  }});
+  out->push_back({"pulleys[i].lever_arm", "m", {}, "", FlagStyle::kNone, "pulley lever arm h of cable i, m",
+                  [](double v, int cable, Robot* r, EvaluationOptions*) { own_pulley(r, cable)->lever_arm = v; }});
+  out->push_back({"pulleys[i].radius", "m", {}, "", FlagStyle::kNone, "pulley radius r_p of cable i, m",
+                  [](double v, int cable, Robot* r, EvaluationOptions*) { own_pulley(r, cable)->radius = v; }});
+}
+
+template <int Axis>
+void set_anchor_coordinate(double v, int cable, Robot* r, EvaluationOptions*) {
+  if (r->anchors.empty()) r->anchors.assign(r->pulleys.size(), Vec3::Zero());  // a point mass made rigid
+  r->anchors[at(cable)][Axis] = v;
+}
+
+template <int Axis>
+void set_centre_of_mass(double v, int, Robot* r, EvaluationOptions*) {
+  r->center_of_mass[Axis] = v;
+}
+
+template <int Axis>
+void set_orientation(double v, int, Robot*, EvaluationOptions* o) {
+  Vec3 rpy = o->model.orientation;
+  rpy[Axis] = v;
+  require_valid_rpy(rpy, "orientation");
+  o->model.orientation = rpy;
+}
+
+void add_platform_entries(Entries* out) {
+  out->push_back({"platform.mass", "kg", {}, "", FlagStyle::kNone, "platform mass M, kg (as platform_mass)",
+                  [](double v, int, Robot* r, EvaluationOptions*) { r->platform_mass = v; }});
+  const char* axes[] = {"x", "y", "z"};
+  void (*anchors[])(double, int, Robot*, EvaluationOptions*) = {&set_anchor_coordinate<0>, &set_anchor_coordinate<1>,
+                                                                 &set_anchor_coordinate<2>};
+  void (*centre[])(double, int, Robot*, EvaluationOptions*) = {&set_centre_of_mass<0>, &set_centre_of_mass<1>,
+                                                                &set_centre_of_mass<2>};
+  for (int k = 0; k < 3; ++k) {
+    out->push_back({fmt::format("platform.anchors[i].{}", axes[k]), "m", {}, "", FlagStyle::kNone,
+                    fmt::format("{} of cable i's anchor b_i in the platform frame, m", axes[k]), anchors[k]});
+  }
+  for (int k = 0; k < 3; ++k) {
+    out->push_back({fmt::format("platform.center_of_mass.{}", axes[k]), "m", {}, "", FlagStyle::kNone,
+                    fmt::format("{} of the centre of mass G in the platform frame, m", axes[k]), centre[k]});
+  }
+  const char* angles[] = {"roll", "pitch", "yaw"};
+  void (*orientation[])(double, int, Robot*, EvaluationOptions*) = {&set_orientation<0>, &set_orientation<1>,
+                                                                     &set_orientation<2>};
+  for (int k = 0; k < 3; ++k) {
+    out->push_back({fmt::format("orientation.{}", angles[k]), "rad", {}, "", FlagStyle::kNone,
+                    fmt::format("{} of the desired orientation of every pose, rad (--rpy in degrees)", angles[k]),
+                    orientation[k]});
+  }
 }
 
 void add_cable_entries(Entries* out) {
@@ -117,6 +188,14 @@ void add_model_entries(Entries* out) {
                   nullptr, [](const std::string& l, int, Robot*, EvaluationOptions* o) {
                     o->model.elastic = !parse_switch(l, "model.rigid");
                   }});
+  out->push_back({"model.min_tension", "N", {}, "--min-tension", FlagStyle::kValue,
+                  "rigid platforms: feasibility also requires every tension >= this, N (default 0)",
+                  [](double v, int, Robot*, EvaluationOptions* o) {
+                    if (!(v >= 0.0) || !std::isfinite(v)) {
+                      throw std::invalid_argument(fmt::format("model.min_tension = {} N must be finite and >= 0", v));
+                    }
+                    o->model.min_tension = v;
+                  }});
   out->push_back({"model.cables", "", kCableModelNames.names(), "--cables", FlagStyle::kValue,
                   "best3: the paper's model, the three cables of smallest error; all: every cable in the elastic "
                   "equilibrium, slack ones at zero (MODEL.md §8)",
@@ -128,6 +207,7 @@ Entries make_registry() {
   add_pulley_entries(&entries);
   add_cable_entries(&entries);
   add_robot_entries(&entries);
+  add_platform_entries(&entries);
   add_model_entries(&entries);
   return entries;
 }

@@ -44,8 +44,8 @@ struct ParameterEntry {
 
   bool categorical() const { return set_label != nullptr; }
   bool indexed() const { return pattern.find("[i]") != std::string::npos; }
-  /// True for the model options (model.*), false for the robot's parameters.
-  bool option() const { return pattern.rfind("model.", 0) == 0; }
+  /// True for the model options (model.*, orientation.*), false for the robot's parameters.
+  bool option() const { return pattern.rfind("model.", 0) == 0 || pattern.rfind("orientation.", 0) == 0; }
 };
 
 /// Every entry, in the order of --help and the docs.

@@ -25,6 +25,7 @@ int failure_rank(core::SetStatus status) {
   switch (status) {
     case core::SetStatus::kOverTension: return 0;
     case core::SetStatus::kSlack: return 1;
+    case core::SetStatus::kUnstable: return 2;
     case core::SetStatus::kNotConverged: return 2;
     case core::SetStatus::kInaccessible: return 3;
     case core::SetStatus::kConverged: return -1;

@@ -32,7 +32,8 @@ bool solved(const core::SetResult& result) {
   switch (result.status) {
     case core::SetStatus::kConverged:
     case core::SetStatus::kSlack:
-    case core::SetStatus::kOverTension: return true;
+    case core::SetStatus::kOverTension:
+    case core::SetStatus::kUnstable: return true;
     case core::SetStatus::kNotConverged:
     case core::SetStatus::kInaccessible: return false;
   }

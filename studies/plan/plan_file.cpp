@@ -16,22 +16,34 @@ namespace cdpr::studies {
 
 namespace {
 
-// [model]: each key is a model option of the parameter registry ("strict" is model.strict),
-// a boolean for the on/off switches or a label.
+// One [model] value through the registry: a boolean for the on/off switches, a label, or a number.
+// @throws std::invalid_argument with the registry's message (the caller adds the location).
+void apply_model_value(const std::string& key, const toml::node& n, Plan* plan) {
+  const core::Parameter parameter("model." + key, 0);
+  core::Robot unused;
+  if (n.is_number()) {
+    parameter.apply(*n.value<double>(), &unused, &plan->options);
+  } else if (n.is_string() || n.is_boolean()) {
+    const std::string label = n.is_boolean() ? (*n.value<bool>() ? "on" : "off") : *n.value<std::string>();
+    parameter.apply(label, &unused, &plan->options);
+  } else {
+    throw std::invalid_argument("must be a string, a number, or true or false");
+  }
+}
+
+// [model]: each key is a model.* option of the parameter registry ("strict" is model.strict).
 void read_model(const Section& s, Plan* plan) {
+  const std::string prefix = "model.";
   std::vector<std::string> keys;
   for (const core::ParameterEntry& e : core::parameter_registry()) {
-    if (e.option()) keys.push_back(e.pattern.substr(std::string("model.").size()));
+    if (e.pattern.rfind(prefix, 0) == 0) keys.push_back(e.pattern.substr(prefix.size()));
   }
   reject_unknown(s.source(), s.table(), "model", keys);
-  core::Robot unused;
   for (const std::string& key : keys) {
     const toml::node* n = s.find(key);
     if (!n) continue;
-    if (!n->is_string() && !n->is_boolean()) fail(s.source(), *n, s.key(key), "must be a string, or true or false");
-    const std::string label = n->is_boolean() ? (*n->value<bool>() ? "on" : "off") : *n->value<std::string>();
     try {
-      core::Parameter("model." + key, 0).apply(label, &unused, &plan->options);
+      apply_model_value(key, *n, plan);
     } catch (const std::invalid_argument& e) {
       fail(s.source(), *n, s.key(key), e.what());
     }

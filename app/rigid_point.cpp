@@ -1,0 +1,91 @@
+#include "app/rigid_point.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ostream.h>
+#include <fmt/ranges.h>
+
+#include <cmath>
+
+#include "app/model_flags.hpp"
+#include "app/point_json.hpp"
+#include "core/rigid_equilibrium.hpp"
+#include "studies/output/json_output.hpp"
+
+namespace cdpr::app {
+
+namespace {
+
+constexpr double kDegrees = 180.0 / M_PI;
+
+nlohmann::json rows_json(const core::Mat3& R) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (int i = 0; i < 3; ++i) rows.push_back(to_json(core::Vec3(R.row(i).transpose())));
+  return rows;
+}
+
+std::vector<int> one_based(const std::vector<int>& cables) {
+  std::vector<int> out;
+  for (int i : cables) out.push_back(i + 1);
+  return out;
+}
+
+nlohmann::json rigid_json(const core::RigidResult& r) {
+  return {{"p_des", to_json(r.p_des)},
+          {"R_des", rows_json(r.R_des)},
+          {"rpy_des", to_json(core::rpy_from_rotation(r.R_des))},
+          {"status", core::to_string(r.status)},
+          {"feasible", r.feasible()},
+          {"p", to_json(r.p)},
+          {"R", rows_json(r.R)},
+          {"rpy", to_json(core::rpy_from_rotation(r.R))},
+          {"error", studies::number_or_null(r.error)},
+          {"orientation_error", studies::number_or_null(r.orientation_error)},
+          {"tensions", r.tensions},
+          {"slack", one_based(r.slack)},
+          {"min_stiffness_eigenvalue", studies::number_or_null(r.min_stiffness_eigenvalue)},
+          {"force_residual", studies::number_or_null(r.force_residual)},
+          {"moment_residual", studies::number_or_null(r.moment_residual)},
+          {"iterations", r.iterations}};
+}
+
+std::string angles(const core::Vec3& rpy) {
+  return fmt::format("roll {:.4f}, pitch {:.4f}, yaw {:.4f} deg", rpy.x() * kDegrees, rpy.y() * kDegrees,
+                     rpy.z() * kDegrees);
+}
+
+void print_rigid(const core::RigidResult& r, std::ostream& out) {
+  const auto point = [](const core::Vec3& p) { return fmt::format("({:.6f}, {:.6f}, {:.6f})", p.x(), p.y(), p.z()); };
+  fmt::print(out, "p_des            {} m, {}\n", point(r.p_des), angles(core::rpy_from_rotation(r.R_des)));
+  fmt::print(out, "status           {}\n", core::to_string(r.status));
+  fmt::print(out, "solved p         {} m\n", point(r.p));
+  fmt::print(out, "solved R         {}\n", angles(core::rpy_from_rotation(r.R)));
+  for (int i = 0; i < 3; ++i) fmt::print(out, "                 [{:+.9f} {:+.9f} {:+.9f}]\n", r.R(i, 0), r.R(i, 1), r.R(i, 2));
+  fmt::print(out, "position error   {:.3f} mm\n", r.error * 1e3);
+  fmt::print(out, "orientation err  {:.3f} mrad ({:.4f} deg)\n", r.orientation_error * 1e3, r.orientation_error * kDegrees);
+  std::string tensions;
+  for (double t : r.tensions) tensions += fmt::format("{}{:.1f}", tensions.empty() ? "" : ", ", t);
+  fmt::print(out, "tensions         {} N\n", tensions);
+  fmt::print(out, "slack cables     {}\n", r.slack.empty() ? "none" : fmt::format("{}", fmt::join(one_based(r.slack), ", ")));
+  fmt::print(out, "min stiffness    {:.4g} (smallest eigenvalue; > 0: stable)\n", r.min_stiffness_eigenvalue);
+  fmt::print(out, "residual         {:.1e} N, {:.1e} N m after {} iterations\n", r.force_residual, r.moment_residual,
+             r.iterations);
+}
+
+}  // namespace
+
+int run_rigid_point(const core::Robot& robot, const core::EvaluationOptions& options, const core::Vec3& p_des,
+                    bool json, std::ostream& out) {
+  const core::RigidResult r =
+      core::solve_rigid_platform(robot, p_des, core::rotation_from_rpy(options.model.orientation), options);
+  if (json) {
+    nlohmann::json doc = rigid_json(r);
+    add_model_fields(robot, options, &doc);
+    out << doc.dump(2) << '\n';
+    return 0;
+  }
+  fmt::print(out, "{}\n", describe(robot, options));
+  print_rigid(r, out);
+  return 0;
+}
+
+}  // namespace cdpr::app
