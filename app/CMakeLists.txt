@@ -5,6 +5,7 @@ add_library(cdpr_app
   model_flags.cpp
   point_command.cpp
   point_json.cpp
+  rigid_bench.cpp
   rigid_point.cpp
   run_cli.cpp
   run_command.cpp

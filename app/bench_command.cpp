@@ -10,6 +10,7 @@
 #include "core/all_cable_equilibrium.hpp"
 #include "core/random_points.hpp"
 #include "app/model_flags.hpp"
+#include "app/rigid_bench.hpp"
 #include "app/study_options.hpp"
 #include "paper/index_benchmark.hpp"
 
@@ -240,6 +241,9 @@ void print_text(std::ostream& out, const BenchFlags& flags, std::size_t cases, c
 int run_bench(const BenchFlags& flags, std::ostream& out) {
   const core::Robot robot = flags.model.robot_model();
   const core::EvaluationOptions options = flags.model.evaluation_options();
+  if (robot.rigid_platform()) {
+    return run_rigid_bench(robot, options, {flags.points, flags.seed, flags.min_seconds, flags.json}, out);
+  }
   const std::vector<Case> cases = feasible_cases(robot, options, flags);
   core::SolverOptions newton = options.solver, paper = options.solver;
   newton.kind = core::SolverKind::kNewton;

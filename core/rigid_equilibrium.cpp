@@ -23,25 +23,40 @@ void invalid(double* residual, double* jacobian) {
   if (jacobian != nullptr) Eigen::Map<Mat6>{jacobian}.setIdentity();
 }
 
-// The residual with its analytic Jacobian, at R = R_k exp([w]x). The Jacobian is the one at
-// w = 0 about R (the right Jacobian of exp is left out: its effect is second order in w, and
-// the last round of the solve starts from w = 0).
+// The last point a TinySolver function evaluated: TinySolver evaluates the residual of a trial
+// step, then, once it accepts the step, the residual and Jacobian at that same point.
+struct LastEvaluation {
+  bool stored = false, valid = false;
+  Vec6 x, residual;
+  Mat6 jacobian;
+  bool holds(const double* at) const { return stored && Eigen::Map<const Vec6>(at) == x; }
+};
+
+// The residual with its analytic Jacobian, at R = R_k exp([w]x): the Jacobian about R (a
+// local rotation exp([d]x) after it) times d d / d w, the right Jacobian of exp. Computed
+// together (the derivatives reuse each cable's geometry) and kept for the next call.
 struct AnalyticWrench {
   using Scalar = double;
   enum { NUM_RESIDUALS = 6, NUM_PARAMETERS = 6 };
   const RigidProblem* problem;
   Mat3 R_k;
+  mutable LastEvaluation last;  // a cache: TinySolver calls the function as const
 
   bool operator()(const double* x, double* residual, double* jacobian) const {
-    const Mat3 R = R_k * rotation_exp(Vec3(x[3], x[4], x[5]));
-    Vec6 r;
-    Mat6 J;
-    if (!platform_wrench_with_jacobian(*problem, Vec3(x[0], x[1], x[2]), R, &r, jacobian != nullptr ? &J : nullptr)) {
+    if (!last.holds(x)) {
+      const Vec3 w(x[3], x[4], x[5]);
+      last.x = Eigen::Map<const Vec6>(x);
+      last.stored = true;
+      last.valid = platform_wrench_with_jacobian(*problem, Vec3(x[0], x[1], x[2]), R_k * rotation_exp(w), &last.residual,
+                                                 &last.jacobian);
+      if (last.valid) last.jacobian.rightCols<3>() = last.jacobian.rightCols<3>() * right_jacobian(w);
+    }
+    if (!last.valid) {
       invalid(residual, jacobian);
       return false;
     }
-    Eigen::Map<Vec6>{residual} = r;
-    if (jacobian != nullptr) Eigen::Map<Mat6>{jacobian} = J;
+    Eigen::Map<Vec6>{residual} = last.residual;
+    if (jacobian != nullptr) Eigen::Map<Mat6>{jacobian} = last.jacobian;
     return true;
   }
 };
@@ -65,17 +80,25 @@ struct WrenchFunctor {
 };
 
 // Forward differences of the residual, step sqrt(machine epsilon) relative to each unknown
-// (how the open-source WireX library differentiates its equilibrium).
+// (how the open-source WireX library differentiates its equilibrium); the residual of the
+// last point is kept, as the analytic function keeps its evaluation.
 struct ForwardDifferenceWrench {
   using Scalar = double;
   enum { NUM_RESIDUALS = 6, NUM_PARAMETERS = 6 };
   WrenchFunctor wrench;
+  mutable LastEvaluation last;  // a cache: TinySolver calls the function as const
 
   bool operator()(const double* x, double* residual, double* jacobian) const {
-    if (!wrench(x, residual)) {
+    if (!last.holds(x)) {
+      last.x = Eigen::Map<const Vec6>(x);
+      last.stored = true;
+      last.valid = wrench(x, last.residual.data());
+    }
+    if (!last.valid) {
       invalid(residual, jacobian);
       return false;
     }
+    Eigen::Map<Vec6>{residual} = last.residual;
     if (jacobian == nullptr) return true;
     const double step_scale = std::sqrt(std::numeric_limits<double>::epsilon());
     for (int j = 0; j < 6; ++j) {
@@ -103,12 +126,14 @@ struct Solve {
 };
 
 template <typename Function>
-int levenberg_marquardt(Function& function, int max_iterations, Vec6* x) {
+int levenberg_marquardt(Function& function, int max_iterations, double tolerance, Vec6* x) {
   ceres::TinySolver<Function> solver;
   solver.options.max_num_iterations = max_iterations;
   solver.options.gradient_tolerance = 0.0;
   solver.options.parameter_tolerance = 1e-15;
   solver.options.function_tolerance = 0.0;
+  // Done once |F|^2 + |M|^2 <= (tolerance / 2)^2: both are then within the tolerance.
+  solver.options.cost_threshold = 0.125 * tolerance * tolerance;
   return solver.Solve(function, x).iterations;
 }
 
@@ -120,13 +145,13 @@ int solve_round(const RigidProblem& problem, RigidJacobian method, int max_itera
   const WrenchFunctor functor{&problem, *R};
   if (method == RigidJacobian::kForwardDifferences) {
     ForwardDifferenceWrench function{functor};
-    iterations = levenberg_marquardt(function, max_iterations, &x);
+    iterations = levenberg_marquardt(function, max_iterations, problem.wrench_tolerance, &x);
   } else if (method == RigidJacobian::kAnalytic && !problem.exact_dr) {
     AnalyticWrench function{&problem, *R};
-    iterations = levenberg_marquardt(function, max_iterations, &x);
+    iterations = levenberg_marquardt(function, max_iterations, problem.wrench_tolerance, &x);
   } else {
     ceres::TinySolverAutoDiffFunction<WrenchFunctor, 6, 6> function(functor);  // keeps a reference to functor
-    iterations = levenberg_marquardt(function, max_iterations, &x);
+    iterations = levenberg_marquardt(function, max_iterations, problem.wrench_tolerance, &x);
   }
   *p = x.head<3>();
   *R = *R * rotation_exp(x.tail<3>());

@@ -20,6 +20,14 @@ Vec3 rpy_from_rotation(const Mat3& R) {
   return Vec3(std::atan2(R(2, 1), R(2, 2)), pitch, std::atan2(R(1, 0), R(0, 0)));
 }
 
+Mat3 right_jacobian(const Vec3& w) {
+  const double theta2 = w.squaredNorm();
+  const Mat3 K = skew(w);
+  if (theta2 < 1e-16) return Mat3::Identity() - 0.5 * K + K * K / 6.0;
+  const double theta = std::sqrt(theta2);
+  return Mat3::Identity() - (1.0 - std::cos(theta)) / theta2 * K + (theta - std::sin(theta)) / (theta2 * theta) * K * K;
+}
+
 double orientation_error(const Mat3& R_des, const Mat3& R) {
   // The angle from the quaternion, accurate near 0 where acos((trace - 1) / 2) is not.
   const Eigen::Quaterniond q(R_des.transpose() * R);

@@ -52,6 +52,9 @@ Eigen::Matrix<T, 3, 3> rotation_exp(const Vec3T<T>& w) {
 /// exp([w]x): the rotation by |w| about w (rad).
 inline Mat3 rotation_exp(const Vec3& w) { return rotation_exp<double>(w); }
 
+/// The right Jacobian of exp: exp([w + dw]x) = exp([w]x) exp([Jr(w) dw]x) to first order.
+Mat3 right_jacobian(const Vec3& w);
+
 /// The angle of R_des^T R, in [0, pi] (rad): the orientation error of MODEL.md §9.
 double orientation_error(const Mat3& R_des, const Mat3& R);
 

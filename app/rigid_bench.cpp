@@ -1,0 +1,94 @@
+#include "app/rigid_bench.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ostream.h>
+
+#include <algorithm>
+#include <chrono>
+#include <nlohmann/json.hpp>
+
+#include "app/model_flags.hpp"
+#include "core/random_points.hpp"
+#include "core/rigid_equilibrium.hpp"
+
+namespace cdpr::app {
+
+namespace {
+
+struct MethodRun {
+  core::RigidJacobian method;
+  double ns_per_pose = 0.0;
+  int feasible = 0;
+  double mean_iterations = 0.0;
+  double max_gap = 0.0;  ///< largest distance from the analytic method's pose, m
+};
+
+// Solves every pose once with `method` (feasibility, iterations, agreement), then times the
+// poses the analytic method solved, repeated until min_seconds have passed.
+MethodRun measure(const core::Robot& robot, const core::EvaluationOptions& options, const core::Mat3& R_des,
+                  const std::vector<core::Vec3>& poses, const std::vector<core::RigidResult>& reference,
+                  core::RigidJacobian method, double min_seconds) {
+  MethodRun run{method};
+  std::vector<core::Vec3> timed;
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    const core::RigidResult r = core::solve_rigid_platform(robot, poses[i], R_des, options, method);
+    run.feasible += r.feasible();
+    run.mean_iterations += r.iterations;
+    if (!reference.empty() && r.feasible() && reference[i].feasible()) {
+      run.max_gap = std::max(run.max_gap, (r.p - reference[i].p).norm());
+    }
+    if (reference.empty() ? r.feasible() : reference[i].feasible()) timed.push_back(poses[i]);
+  }
+  run.mean_iterations /= static_cast<double>(std::max<std::size_t>(1, poses.size()));
+  using Clock = std::chrono::steady_clock;
+  long long solves = 0;
+  double sink = 0.0, elapsed = 0.0;
+  const auto start = Clock::now();
+  do {
+    for (const core::Vec3& p : timed) sink += core::solve_rigid_platform(robot, p, R_des, options, method).p.z();
+    solves += static_cast<long long>(timed.size());
+    elapsed = std::chrono::duration<double>(Clock::now() - start).count();
+  } while (elapsed < min_seconds && !timed.empty());
+  run.ns_per_pose = solves > 0 ? elapsed * 1e9 / static_cast<double>(solves) + 0.0 * sink : 0.0;
+  return run;
+}
+
+nlohmann::json run_json(const MethodRun& r, const MethodRun& analytic) {
+  return {{"method", core::to_string(r.method)},
+          {"ns_per_pose", r.ns_per_pose},
+          {"feasible", r.feasible},
+          {"mean_iterations", r.mean_iterations},
+          {"max_pose_gap_m", r.max_gap},
+          {"over_analytic", r.ns_per_pose / analytic.ns_per_pose}};
+}
+
+}  // namespace
+
+int run_rigid_bench(const core::Robot& robot, const core::EvaluationOptions& options, const RigidBenchSettings& settings,
+                    std::ostream& out) {
+  const core::Mat3 R_des = core::rotation_from_rpy(options.model.orientation);
+  const std::vector<core::Vec3> poses = core::random_frame_points(robot, settings.points, settings.seed);
+  std::vector<core::RigidResult> reference;
+  for (const core::Vec3& p : poses) reference.push_back(core::solve_rigid_platform(robot, p, R_des, options));
+  std::vector<MethodRun> runs;
+  for (core::RigidJacobian method : core::kRigidJacobianNames.values()) {
+    runs.push_back(measure(robot, options, R_des, poses, reference, method, settings.min_seconds));
+  }
+  if (settings.json) {
+    nlohmann::json doc = {{"robot", robot.name}, {"points", settings.points}, {"seed", settings.seed}, {"threads", 1}};
+    for (const MethodRun& r : runs) doc["rigid_platform"].push_back(run_json(r, runs.front()));
+    out << doc.dump(2) << '\n';
+    return 0;
+  }
+  fmt::print(out, "{}\n{} random poses (seed {}), 1 thread; times over the poses the analytic method solves\n",
+             describe(robot, options), settings.points, settings.seed);
+  for (const MethodRun& r : runs) {
+    fmt::print(out, "rigid platform, LM, {:<20} {:8.1f} us/pose  = {:5.2f} x analytic  feasible {}/{}  "
+               "({:.1f} iterations, largest pose gap {:.1e} m)\n",
+               core::to_string(r.method) + " J", r.ns_per_pose * 1e-3, r.ns_per_pose / runs.front().ns_per_pose, r.feasible,
+               settings.points, r.mean_iterations, r.max_gap);
+  }
+  return 0;
+}
+
+}  // namespace cdpr::app
