@@ -5,6 +5,7 @@ add_library(cdpr_studies
   sharded_stages.cpp
   evaluation/all_cable_record.cpp
   evaluation/evaluate_points.cpp
+  evaluation/orientation_errors.cpp
   evaluation/point_record.cpp
   evaluation/set_record.cpp
   evaluation/status_counts.cpp

@@ -1,5 +1,6 @@
 #include "studies/evaluation/point_record.hpp"
 
+#include <algorithm>
 #include <limits>
 
 #include "core/cable_sets.hpp"
@@ -84,6 +85,21 @@ std::string set_label(const PointRecord& record) {
   if (record.all_cables()) return "all";
   if (record.set[0] < 0) return "";
   return core::set_label({record.set[0], record.set[1], record.set[2]});
+}
+
+PointRecord make_record(const core::RigidResult& result) {
+  PointRecord record;
+  record.p_des = result.p_des;
+  record.p = result.p;
+  record.error = result.error;
+  record.orientation_error = result.orientation_error;
+  record.residual = std::max(result.force_residual, result.moment_residual);
+  record.iterations = result.iterations;
+  record.status = point_status(result.status);
+  record.candidates = static_cast<std::int32_t>(result.tensions.size());
+  record.feasible_candidates = static_cast<std::int32_t>(result.tensions.size() - result.slack.size());
+  record.flags = PointRecord::kAllCablesFlag | PointRecord::kRigidFlag;
+  return record;
 }
 
 PointRecord outside_frame_record(const core::Vec3& p_des) {

@@ -8,6 +8,7 @@
 
 #include "core/all_cable_equilibrium.hpp"
 #include "core/point_evaluation.hpp"
+#include "core/rigid_equilibrium.hpp"
 
 namespace cdpr::studies {
 
@@ -42,25 +43,28 @@ struct PointRecord {
   core::Vec3 tensions = core::Vec3::Zero();  ///< N, set order (all cables: zero, see `cdpr point --cables all`)
   double error = 0.0;                        ///< ||p - p_des||, m
   double residual = 0.0;                     ///< final DEGM_E residual, m (all cables: the force residual, N)
+  double orientation_error = 0.0;            ///< rigid platforms: angle of R_des^T R, rad (0 for a point mass)
   std::array<std::int32_t, 3> set{{-1, -1, -1}};  ///< 0-based cables, -1 when none
   PointStatus status = PointStatus::kOutsideFrame;
   std::int32_t iterations = 0;
   std::int32_t candidates = 0;  ///< candidate sets tried (all cables: the cable count)
   std::int32_t feasible_candidates = 0;  ///< (all cables: the taut cables)
-  std::int32_t flags = 0;  ///< kPushingFlag, kAllCablesFlag; also keeps the record free of padding bytes
+  std::int32_t flags = 0;  ///< kPushingFlag, kAllCablesFlag, kRigidFlag; also keeps the record free of padding bytes
 
   bool feasible() const { return status == PointStatus::kConverged; }
   /// The reported set has a tension <= 0 (core::SetResult::pushing).
   bool pushing() const { return (flags & kPushingFlag) != 0; }
   bool all_cables() const { return (flags & kAllCablesFlag) != 0; }
+  bool rigid() const { return (flags & kRigidFlag) != 0; }
   static constexpr std::int32_t kPushingFlag = 1;
   static constexpr std::int32_t kAllCablesFlag = 2;  ///< the all-cable equilibrium, no set chosen
+  static constexpr std::int32_t kRigidFlag = 4;      ///< a rigid platform's equilibrium (every cable)
 };
 // Checkpoints store records as bytes: a fixed-size Eigen vector is a plain array of doubles
 // (its copy constructor only copies them), and the record has no pointers.
 static_assert(std::is_standard_layout_v<PointRecord>);
 static_assert(sizeof(core::Vec3) == 3 * sizeof(double));
-static_assert(sizeof(PointRecord) == 3 * sizeof(core::Vec3) + 2 * sizeof(double) + 8 * sizeof(std::int32_t),
+static_assert(sizeof(PointRecord) == 3 * sizeof(core::Vec3) + 3 * sizeof(double) + 8 * sizeof(std::int32_t),
               "PointRecord must have no padding: checkpoints and tests compare its bytes");
 
 /// The record of an evaluated point: the chosen set when feasible, else the candidate
@@ -69,6 +73,10 @@ PointRecord make_record(const core::PointResult& point);
 
 /// The record of the all-cable equilibrium at a point (set {-1, -1, -1}, kAllCablesFlag).
 PointRecord make_record(const core::AllCableResult& result);
+
+/// The record of a rigid platform's equilibrium (set {-1, -1, -1}, kAllCablesFlag | kRigidFlag;
+/// residual: the larger of the force and moment residuals).
+PointRecord make_record(const core::RigidResult& result);
 
 /// A grid node outside the frame: not evaluated.
 PointRecord outside_frame_record(const core::Vec3& p_des);

@@ -9,6 +9,10 @@ GlobalIndex global_index(const StudyContext& ctx, const core::AxisBox& box, cons
     throw std::invalid_argument("the surrogate index interpolates each three-cable set; with --cables all use "
                                 "--index-rule grid");
   }
+  if (settings.rule == IndexRule::kSurrogate && ctx.robot.rigid_platform()) {
+    throw std::invalid_argument("the surrogate index interpolates each three-cable set of a point mass; for a rigid "
+                                "platform use --index-rule grid");
+  }
   return ctx.stage<GlobalIndex>(name, "global index " + index_key(box, settings), [&] {
     switch (settings.rule) {
       case IndexRule::kGrid: return grid_index(ctx, box, settings.points, name);

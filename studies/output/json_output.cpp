@@ -63,4 +63,14 @@ std::optional<double> optional_from_json(const nlohmann::json& json) {
   return json.get<double>();
 }
 
+void add_orientation_errors(const std::optional<OrientationErrors>& errors, nlohmann::json* summary) {
+  if (errors) (*summary)["orientation_error"] = {{"min", errors->min}, {"max", errors->max}, {"mean", errors->mean}};
+}
+
+std::optional<OrientationErrors> orientation_errors_from_json(const nlohmann::json& summary) {
+  if (!summary.contains("orientation_error")) return std::nullopt;
+  const nlohmann::json& j = summary.at("orientation_error");
+  return OrientationErrors{j.at("min").get<double>(), j.at("max").get<double>(), j.at("mean").get<double>()};
+}
+
 }  // namespace cdpr::studies

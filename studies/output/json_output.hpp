@@ -6,6 +6,7 @@
 #include <string>
 
 #include "core/workspace.hpp"
+#include "studies/evaluation/orientation_errors.hpp"
 #include "studies/evaluation/status_counts.hpp"
 
 namespace cdpr::studies {
@@ -35,6 +36,10 @@ double number_or_nan(const nlohmann::json& json);
 
 /// The number, or null when it is absent (a study's optional aggregate).
 nlohmann::json optional_json(const std::optional<double>& value);
+/// {"min", "max", "mean"} (rad), written only for a rigid platform: `summary` is left as it
+/// is without one, so a point mass's summaries keep their keys.
+void add_orientation_errors(const std::optional<OrientationErrors>& errors, nlohmann::json* summary);
+std::optional<OrientationErrors> orientation_errors_from_json(const nlohmann::json& summary);
 std::optional<double> optional_from_json(const nlohmann::json& json);
 
 }  // namespace cdpr::studies

@@ -12,7 +12,7 @@
 namespace cdpr::studies {
 
 nlohmann::json path_summary_json(const PathSummary& s) {
-  return {{"study", "path"},
+  nlohmann::json j = {{"study", "path"},
           {"configuration", s.configuration},
           {"from", vec3_json(s.from)},
           {"to", vec3_json(s.to)},
@@ -29,6 +29,8 @@ nlohmann::json path_summary_json(const PathSummary& s) {
           {"statuses", status_counts_json(s.counts)},
           {"note", "errors over the reached part only: the longest unbroken run of feasible points; every "
                    "point and its status is in path.csv"}};
+  add_orientation_errors(s.orientation, &j);
+  return j;
 }
 
 std::string encode(const PathSummary& summary) { return path_summary_json(summary).dump(); }
@@ -48,6 +50,7 @@ void decode(const std::string& text, PathSummary* s) {
   s->min_error_at = optional_from_json(j.at("min_error_at"));
   s->max_error = optional_from_json(j.at("max_error"));
   s->max_error_at = optional_from_json(j.at("max_error_at"));
+  s->orientation = orientation_errors_from_json(j);
   s->counts = status_counts_from_json(j.at("statuses"));
 }
 
@@ -66,6 +69,15 @@ plot "path.csv" using 1:(stringcolumn(13) eq "converged" ? $8*1000 : NaN) with l
      "path.csv" using 1:(stringcolumn(13) ne "converged" ? $8*1000 : NaN) with points pt 7 ps 0.3 lc rgb "gray" title "infeasible (status in path.csv)"
 )gp",
       s.configuration, s.from.x(), s.from.y(), s.from.z(), s.to.x(), s.to.y(), s.to.z(), end, end));
+  if (!s.orientation) return;
+  write_figure(dir, "path_orientation_error", fmt::format(R"gp(set title "{} orientation error along the path"
+set xlabel "s along the path (m)"
+set ylabel "angle of R_des^T R (mrad)"
+set grid
+set datafile separator ","
+set key top left
+plot "path.csv" using 1:(stringcolumn(13) eq "converged" ? $16*1000 : NaN) with lines lw 2 title "feasible"
+)gp", s.configuration));
 }
 
 }  // namespace

@@ -96,6 +96,7 @@ PathResult compute_path(const StudyContext& ctx, const PathSettings& settings) {
     summary.reached_length = result.s[part.last] - result.s[part.first];
     summary.reached_from = result.s[part.first];
     error_range(result, part, &summary);
+    summary.orientation = orientation_errors(result.records, part.first, part.last + 1);
   }
   return result;
 }

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "studies/evaluation/orientation_errors.hpp"
 #include "studies/evaluation/status_counts.hpp"
 #include "studies/study_context.hpp"
 
@@ -41,6 +42,7 @@ struct PathSummary {
   std::size_t feasible_runs = 0;                     ///< unbroken feasible runs along the path
   /// Over the reached part; absent when no point is feasible.
   std::optional<double> min_error, min_error_at, max_error, max_error_at;
+  std::optional<OrientationErrors> orientation;  ///< a rigid platform's, over the reached part
   StatusCounts counts;
 };
 

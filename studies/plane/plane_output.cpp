@@ -29,7 +29,7 @@ nlohmann::json plane_summary_json(const PlaneSummary& s) {
   nlohmann::json sets = nlohmann::json::object();
   for (const auto& [label, count] : s.chosen_sets) sets[label] = count;
   const core::GridSpec& g = s.grid;
-  return {{"study", "plane"},
+  nlohmann::json j = {{"study", "plane"},
           {"configuration", s.configuration},
           {"z", s.z},
           {"grid", {{"nx", g.n[0]}, {"ny", g.n[1]}, {"x", {g.origin.x(), last_x(g)}}, {"y", {g.origin.y(), last_y(g)}}}},
@@ -45,6 +45,8 @@ nlohmann::json plane_summary_json(const PlaneSummary& s) {
           {"corner_radius", kCornerRadius},
           {"chosen_sets", sets},
           {"note", "aggregates over feasible points only; the others are counted in statuses"}};
+  add_orientation_errors(s.orientation, &j);
+  return j;
 }
 
 std::string encode(const PlaneSummary& s) {
@@ -70,6 +72,7 @@ void decode(const std::string& text, PlaneSummary* s) {
   if (s->min_error) s->min_at = {j.at("min_at")[0].get<double>(), j.at("min_at")[1].get<double>()};
   if (s->max_error) s->max_at = {j.at("max_at")[0].get<double>(), j.at("max_at")[1].get<double>()};
   s->chosen_sets = j.at("chosen_sets").get<std::map<std::string, std::size_t>>();
+  s->orientation = orientation_errors_from_json(j);
   for (const auto& e : j.at("node_errors")) {
     s->node_errors.push_back(e.is_null() ? std::numeric_limits<double>::quiet_NaN() : e.get<double>());
   }
@@ -85,23 +88,41 @@ std::map<std::string, int> set_codes(const PlaneSummary& s) {
   return codes;
 }
 
-// One block per row for gnuplot, NaN where infeasible.
+// One block per row for gnuplot, NaN where infeasible; a rigid platform's orientation error
+// (mrad) as a fifth column.
 void write_grid_data(const std::string& path, const PlaneResult& result) {
   const core::GridSpec& grid = result.summary.grid;
   const std::map<std::string, int> codes = set_codes(result.summary);
+  const bool rigid = result.summary.orientation.has_value();
   auto out = fmt::output_file(path);
-  out.print("# x y error_mm set_code (NaN: not feasible)\n");
+  out.print("# x y error_mm set_code{} (NaN: not feasible)\n", rigid ? " orientation_error_mrad" : "");
   for (int j = 0; j < grid.n[1]; ++j) {
     for (int i = 0; i < grid.n[0]; ++i) {
       const PointRecord& r = result.records[grid.index(i, j, 0)];
       if (r.feasible()) {
-        out.print("{:.6g} {:.6g} {:.9g} {}\n", r.p_des.x(), r.p_des.y(), r.error * 1e3, codes.at(set_label(r)));
+        out.print("{:.6g} {:.6g} {:.9g} {}", r.p_des.x(), r.p_des.y(), r.error * 1e3, codes.at(set_label(r)));
+        if (rigid) out.print(" {:.9g}", r.orientation_error * 1e3);
       } else {
-        out.print("{:.6g} {:.6g} NaN NaN\n", r.p_des.x(), r.p_des.y());
+        out.print("{:.6g} {:.6g} NaN NaN{}", r.p_des.x(), r.p_des.y(), rigid ? " NaN" : "");
       }
+      out.print("\n");
     }
     out.print("\n");
   }
+}
+
+// A rigid platform's orientation error over the plane, as the position error's map.
+void plot_orientation(const std::string& dir, const PlaneSummary& s, const std::string& common) {
+  write_figure(dir, "plane_orientation_error", common + fmt::format(R"gp(set title "{} orientation error (mrad) at z = {:g} m"
+set pm3d map
+set contour base
+set cntrparam levels auto 12
+set cntrlabel onecolor format "%.1f"
+set palette rgbformulae 33,13,10
+set cblabel "angle of R_des^T R (mrad)"
+splot "plane_grid.dat" using 1:2:5 with pm3d notitle, \
+      "plane_grid.dat" using 1:2:5 with lines nosurface lc rgb "black" notitle
+)gp", s.configuration, s.z));
 }
 
 void plot_plane(const std::string& dir, const PlaneSummary& s) {
@@ -133,6 +154,7 @@ set cbtics ({})
 plot "plane_grid.dat" using 1:2:4 with image notitle
 )gp", s.configuration, s.z, std::max<std::size_t>(codes.size(), 1),
       std::max<int>(static_cast<int>(codes.size()) - 1, 0), set_tics));
+  if (s.orientation) plot_orientation(dir, s, common);
 }
 
 }  // namespace

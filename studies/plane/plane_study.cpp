@@ -77,6 +77,7 @@ PlaneResult compute_plane(const StudyContext& ctx, const PlaneSettings& settings
   result.records = ctx.evaluate("plane", s.grid.nodes());
   s.counts = count_statuses(result.records);
   aggregate(ctx.robot, result.records, &s);
+  s.orientation = orientation_errors(result.records);
   return result;
 }
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/workspace.hpp"
+#include "studies/evaluation/orientation_errors.hpp"
 #include "studies/evaluation/status_counts.hpp"
 #include "studies/study_context.hpp"
 
@@ -39,6 +40,7 @@ struct PlaneSummary {
   Eigen::Vector2d min_at = Eigen::Vector2d::Zero(), max_at = Eigen::Vector2d::Zero();
   /// Mean error within kCornerRadius of a pulley's top view; absent when no node is there.
   std::optional<double> corner_error;
+  std::optional<OrientationErrors> orientation;  ///< a rigid platform's, over the feasible nodes
   std::map<std::string, std::size_t> chosen_sets;  ///< feasible nodes by chosen set
   /// Error of every node in grid order, NaN where infeasible (for node-by-node comparisons).
   std::vector<double> node_errors;
