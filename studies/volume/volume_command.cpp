@@ -13,7 +13,14 @@ class VolumeStudy : public Study {
   explicit VolumeStudy(VolumeStudyHooks hooks) : hooks_(std::move(hooks)), settings_(hooks_.defaults) {}
   std::string name() const override { return "volume"; }
   std::string description() const override { return "error-limited volumes V_L and R_V (Fig. 13, 14)"; }
-  std::vector<StudyOption> options() override { return volume_options(&settings_, &no_check_, &no_csv_); }
+  std::vector<StudyOption> options() override {
+    std::vector<StudyOption> out = volume_options(&settings_, &no_check_, &no_csv_);
+    out.push_back(StudyOption::within("--orientation-limit",
+                                      "rigid platforms: orientation error limits, rad (repeat or comma-separate): V_L "
+                                      "and R_V of the orientation error too",
+                                      &settings_.orientation_limits, 0.0));
+    return out;
+  }
   void validate(const StudyContext& ctx) const override { studies::validate(ctx, settings()); }
   int run(const StudyContext& ctx) override {
     const VolumeSettings s = settings();

@@ -49,6 +49,10 @@ nlohmann::json volume_summary_json(const VolumeSummary& s) {
   out["R_V_curve"] = nlohmann::json::array();
   for (const auto& [limit, rv] : s.curve) out["R_V_curve"].push_back({limit, rv});
   if (s.convergence) out["convergence"] = convergence_json(*s.convergence, s.limits);
+  for (const LimitedVolume& v : s.orientation_limits) {  // a rigid platform's, when asked for
+    out["orientation_V_L"][limit_key(v.limit)] = v.V_L;
+    out["orientation_R_V"][limit_key(v.limit)] = v.R_V;
+  }
   return out;
 }
 
@@ -62,6 +66,9 @@ std::string encode(const VolumeSummary& s) {
     if (v.z_range) entry["z_range"] = {v.z_range->first, v.z_range->second};
     if (s.convergence) entry["fraction"] = {s.convergence->fractions[i].first, s.convergence->fractions[i].second};
     j["limits_exact"].push_back(entry);
+  }
+  for (const LimitedVolume& v : s.orientation_limits) {
+    j["orientation_limits_exact"].push_back({{"limit", v.limit}, {"V_L", v.V_L}, {"R_V", v.R_V}});
   }
   return j.dump();
 }
@@ -89,6 +96,11 @@ void decode(const std::string& text, VolumeSummary* s) {
     s->limits.push_back(v);
   }
   if (checked) s->convergence = c;
+  if (!j.contains("orientation_limits_exact")) return;
+  for (const auto& entry : j.at("orientation_limits_exact")) {
+    s->orientation_limits.push_back(
+        {entry.at("limit").get<double>(), entry.at("V_L").get<double>(), entry.at("R_V").get<double>(), std::nullopt});
+  }
 }
 
 namespace {

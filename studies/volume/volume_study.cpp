@@ -29,9 +29,9 @@ core::GridSpec cell_grid(const core::Vec3& lo, const core::Vec3& hi, double spac
   return grid;
 }
 
-double limited_volume(const std::vector<PointRecord>& records, double cell_volume, double limit) {
+double limited_volume(const std::vector<PointRecord>& records, double cell_volume, double limit, ErrorMeasure measure) {
   std::size_t count = 0;
-  for (const PointRecord& r : records) count += r.feasible() && r.error <= limit;
+  for (const PointRecord& r : records) count += r.feasible() && measured_error(r, measure) <= limit;
   return static_cast<double>(count) * cell_volume;
 }
 
@@ -41,6 +41,15 @@ void validate(const StudyContext& ctx, const VolumeSettings& settings) {
     if (!(limit >= 0.0) || !std::isfinite(limit)) {
       throw std::invalid_argument(fmt::format("volume --limit = {} m must be >= 0", limit));
     }
+  }
+  for (double limit : settings.orientation_limits) {
+    if (!(limit >= 0.0) || !std::isfinite(limit)) {
+      throw std::invalid_argument(fmt::format("volume --orientation-limit = {} rad must be >= 0", limit));
+    }
+  }
+  if (!settings.orientation_limits.empty() && !ctx.robot.rigid_platform()) {
+    throw std::invalid_argument(fmt::format("volume --orientation-limit: robot \"{}\" is a point mass, its "
+                                            "orientation is not a result (give a rigid platform)", ctx.robot.name));
   }
   if (!(settings.curve_step > 0.0) || !(settings.curve_max >= 0.0)) {
     throw std::invalid_argument("volume study: the R_V curve needs step > 0 and max >= 0");
@@ -57,14 +66,15 @@ void validate(const StudyContext& ctx, const VolumeSettings& settings) {
 
 namespace {
 
-LimitedVolume limited(const std::vector<PointRecord>& records, double cell_volume, double V_T, double limit) {
+LimitedVolume limited(const std::vector<PointRecord>& records, double cell_volume, double V_T, double limit,
+                      ErrorMeasure measure) {
   LimitedVolume v;
   v.limit = limit;
-  v.V_L = limited_volume(records, cell_volume, limit);
+  v.V_L = limited_volume(records, cell_volume, limit, measure);
   v.R_V = v.V_L / V_T;
   double z_lo = std::numeric_limits<double>::infinity(), z_hi = -z_lo;
   for (const PointRecord& r : records) {
-    if (r.feasible() && r.error <= limit) z_lo = std::min(z_lo, r.p_des.z()), z_hi = std::max(z_hi, r.p_des.z());
+    if (r.feasible() && measured_error(r, measure) <= limit) z_lo = std::min(z_lo, r.p_des.z()), z_hi = std::max(z_hi, r.p_des.z());
   }
   if (v.V_L > 0) v.z_range = std::make_pair(z_lo, z_hi);
   return v;
@@ -114,7 +124,12 @@ VolumeResult compute_volume(const StudyContext& ctx, const VolumeSettings& setti
   s.feasible_volume = static_cast<double>(s.counts.feasible()) * cell_volume;
   s.cell = result.grid.spacing;
   s.cells = result.grid.n;
-  for (double limit : settings.limits) s.limits.push_back(limited(result.records, cell_volume, s.V_T, limit));
+  for (double limit : settings.limits) {
+    s.limits.push_back(limited(result.records, cell_volume, s.V_T, limit, ErrorMeasure::kPosition));
+  }
+  for (double limit : settings.orientation_limits) {
+    s.orientation_limits.push_back(limited(result.records, cell_volume, s.V_T, limit, ErrorMeasure::kOrientation));
+  }
   const int steps = static_cast<int>(std::floor(settings.curve_max / settings.curve_step + 1e-9));
   for (int i = 0; i <= steps; ++i) {
     const double limit = i * settings.curve_step;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/workspace.hpp"
+#include "studies/evaluation/error_measure.hpp"
 #include "studies/evaluation/status_counts.hpp"
 #include "studies/study_context.hpp"
 
@@ -15,6 +16,7 @@ namespace cdpr::studies {
 
 struct VolumeSettings {
   std::vector<double> limits;  ///< m, at least one
+  std::vector<double> orientation_limits;  ///< rad: V_L of the orientation error too (rigid platforms)
   double spacing = 0.05;                   ///< m, cell side at most
   bool convergence_check = true;
   double curve_max = 0.3;    ///< R_V(lim) for lim in [0, curve_max]
@@ -29,7 +31,8 @@ core::GridSpec cell_grid(const core::Vec3& lo, const core::Vec3& hi, double spac
                          double* cell_volume);
 
 /// Volume of the cells whose point is feasible with error <= limit (each cell counts once).
-double limited_volume(const std::vector<PointRecord>& records, double cell_volume, double limit);
+double limited_volume(const std::vector<PointRecord>& records, double cell_volume, double limit,
+                      ErrorMeasure measure = ErrorMeasure::kPosition);
 
 /// V_L at one limit.
 struct LimitedVolume {
@@ -50,6 +53,7 @@ struct VolumeSummary {
   std::array<int, 3> cells{};
   StatusCounts counts;
   std::vector<LimitedVolume> limits;
+  std::vector<LimitedVolume> orientation_limits;  ///< limit in rad
   std::vector<std::pair<double, double>> curve;  ///< (limit, R_V)
   std::optional<VolumeConvergence> convergence;
 };
