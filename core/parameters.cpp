@@ -88,6 +88,7 @@ void set_anchor_coordinate(double v, int cable, Robot* r, EvaluationOptions*) {
 
 template <int Axis>
 void set_centre_of_mass(double v, int, Robot* r, EvaluationOptions*) {
+  if (r->anchors.empty()) r->anchors.assign(r->pulleys.size(), Vec3::Zero());  // an offset G makes a rigid body
   r->center_of_mass[Axis] = v;
 }
 

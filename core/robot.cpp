@@ -118,7 +118,12 @@ void validate_pulleys(const Robot& robot) {
 
 // A rigid platform: one finite anchor per cable, the centre of mass near the platform.
 void validate_platform(const Robot& robot) {
-  if (!robot.rigid_platform()) return;
+  if (!robot.rigid_platform()) {
+    if (!robot.center_of_mass.isZero(0.0)) {
+      throw std::invalid_argument("platform.center_of_mass is set on a point mass: give the platform's anchors too");
+    }
+    return;
+  }
   if (robot.anchors.size() != robot.pulleys.size()) {
     throw std::invalid_argument(fmt::format("platform.anchors has {} anchors for {} cables: give one per cable",
                                             robot.anchors.size(), robot.pulleys.size()));

@@ -10,6 +10,7 @@
 #include "python/bindings.hpp"
 #include "studies/evaluation/all_cable_record.hpp"
 #include "studies/evaluation/evaluate_points.hpp"
+#include "studies/evaluation/rigid_record.hpp"
 
 namespace py = pybind11;
 using Points = py::array_t<double, py::array::c_style | py::array::forcecast>;
@@ -18,19 +19,20 @@ namespace cdpr::python {
 
 namespace {
 
-// Rows of an (N, 3) array, every coordinate finite, before any work.
-std::vector<core::Vec3> desired_poses(const Points& points) {
+// Rows of an (N, 3) array, every coordinate finite, before any work; `what` names it.
+std::vector<core::Vec3> desired_poses(const Points& points, const char* what = "points",
+                                      const char* meaning = "desired poses in m") {
   if (points.ndim() != 2 || points.shape(1) != 3) {
     std::string shape;
     for (py::ssize_t d = 0; d < points.ndim(); ++d) shape += (d ? ", " : "") + std::to_string(points.shape(d));
-    throw std::invalid_argument(fmt::format("points must be an (N, 3) array of desired poses in m, not of shape ({})", shape));
+    throw std::invalid_argument(fmt::format("{} must be an (N, 3) array of {}, not of shape ({})", what, meaning, shape));
   }
   std::vector<core::Vec3> out;
   const auto a = points.unchecked<2>();
   for (py::ssize_t i = 0; i < points.shape(0); ++i) {
     const core::Vec3 p(a(i, 0), a(i, 1), a(i, 2));
     if (!p.allFinite()) {
-      throw std::invalid_argument(fmt::format("points[{}] = ({}, {}, {}) is not finite", i, p.x(), p.y(), p.z()));
+      throw std::invalid_argument(fmt::format("{}[{}] = ({}, {}, {}) is not finite", what, i, p.x(), p.y(), p.z()));
     }
     out.push_back(p);
   }
@@ -109,12 +111,52 @@ py::dict all_cable_arrays(const std::vector<studies::AllCableRecord>& records, i
   return out;
 }
 
-py::dict evaluate(const core::Robot& robot, const Points& points, const core::EvaluationOptions& options, int threads) {
+// A rigid platform's records: those of every cable, and R (N, 3, 3), rpy (N, 3) and
+// orientation_error (N,).
+py::dict rigid_arrays(const std::vector<studies::RigidRecord>& records, int cables) {
+  std::vector<studies::AllCableRecord> all;
+  for (const auto& r : records) all.push_back(r.cables);
+  py::dict out = all_cable_arrays(all, cables);
+  const auto n = static_cast<py::ssize_t>(records.size());
+  py::array_t<double> R({n, py::ssize_t{3}, py::ssize_t{3}});
+  auto rpy = matrix<double>(records.size(), 3);
+  py::array_t<double> orientation_error(n);
+  auto Ra = R.mutable_unchecked<3>();
+  auto ra = rpy.mutable_unchecked<2>();
+  for (py::ssize_t i = 0; i < n; ++i) {
+    const studies::RigidRecord& r = records[static_cast<std::size_t>(i)];
+    const core::Mat3 rotation = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(r.R.data());
+    for (py::ssize_t j = 0; j < 9; ++j) Ra(i, j / 3, j % 3) = rotation(j / 3, j % 3);
+    const core::Vec3 angles = core::rpy_from_rotation(rotation);
+    for (py::ssize_t k = 0; k < 3; ++k) ra(i, k) = angles[k];
+    orientation_error.mutable_at(i) = r.cables.point.orientation_error;
+  }
+  out["R"] = R;
+  out["rpy"] = rpy;
+  out["orientation_error"] = orientation_error;
+  return out;
+}
+
+py::dict evaluate(const core::Robot& robot, const Points& points, const std::optional<Points>& orientations,
+                  const core::EvaluationOptions& options, int threads) {
   core::validate(robot);
   const std::vector<core::Vec3> poses = desired_poses(points);
   engine::EngineOptions engine;
   engine.threads = threads;
   engine::validate(engine);
+  if (orientations && !robot.rigid_platform()) {
+    throw std::invalid_argument("orientations apply to a rigid platform; robot \"" + robot.name + "\" is a point mass");
+  }
+  if (robot.rigid_platform()) {
+    const std::vector<core::Vec3> rpy = orientations ? desired_poses(*orientations, "orientations", "(roll, pitch, yaw) in rad")
+                                                  : std::vector<core::Vec3>{};
+    std::vector<studies::RigidRecord> records;
+    {
+      py::gil_scoped_release release;
+      records = studies::evaluate_rigid(robot, poses, rpy, options, engine);
+    }
+    return rigid_arrays(records, robot.cable_count());
+  }
   if (options.model.cables == core::CableModel::kAll) {
     std::vector<studies::AllCableRecord> records;
     {
@@ -149,10 +191,11 @@ void bind_evaluate(py::module_& m) {
   using Keyword = std::optional<ParameterValue>;
   m.def(
       "evaluate",
-      [](const core::Robot& robot, const Points& points, const std::optional<core::EvaluationOptions>& options,
-         const Keyword& cables, int threads, const Keyword& exact_dr, const Keyword& rigid, const Keyword& strict,
-         const Keyword& tension_at, const Keyword& solver) {
-        return evaluate(robot, points,
+      [](const core::Robot& robot, const Points& points, const std::optional<Points>& orientations,
+         const std::optional<core::EvaluationOptions>& options, const Keyword& cables, int threads,
+         const Keyword& exact_dr, const Keyword& rigid, const Keyword& strict, const Keyword& tension_at,
+         const Keyword& solver) {
+        return evaluate(robot, points, orientations,
                         keyword_options(options, {{"model.cables", cables},
                                                   {"model.exact_dr", exact_dr},
                                                   {"model.rigid", rigid},
@@ -161,7 +204,8 @@ void bind_evaluate(py::module_& m) {
                                                   {"model.solver", solver}}),
                         threads);
       },
-      py::arg("robot"), py::arg("points"), py::kw_only(), py::arg("options") = py::none(), py::arg("cables") = py::none(),
+      py::arg("robot"), py::arg("points"), py::arg("orientations") = py::none(), py::kw_only(),
+      py::arg("options") = py::none(), py::arg("cables") = py::none(),
       py::arg("threads") = 0, py::arg("exact_dr") = py::none(), py::arg("rigid") = py::none(),
       py::arg("strict") = py::none(), py::arg("tension_at") = py::none(), py::arg("solver") = py::none(),
       R"(Solves every desired pose (row of an (N, 3) array, m) as `cdpr point` does, with the same bits.
@@ -172,6 +216,10 @@ Returns a dict of arrays with N rows:
   residual (N,): DEGM_E residual, m (cables="all": force residual, N); iterations (N,);
   cables="best3": tensions (N, 3) N, of the chosen set, and set (N, 3) its cables, 1-based (0: none);
   cables="all": tensions (N, m) N, every cable, 0 when slack, and slack (N, m) bool.
+A rigid platform (robot.anchors given) holds on every cable: tensions (N, m) and slack (N, m) as
+cables="all", and R (N, 3, 3), rpy (N, 3) roll/pitch/yaw (rad, R = Rz(yaw) Ry(pitch) Rx(roll)) and
+orientation_error (N,) rad; orientations: the desired (roll, pitch, yaw) of each point, an (N, 3)
+array in rad (default: the options' orientation, level).
 A pose outside the frame is a row with status outside_frame, not an error.
 options: a cdpr.Options (default: the command line's defaults); the keywords, when given, override it
 as the command line's flags do: cables best3|all, exact_dr, rigid, strict (True/False),

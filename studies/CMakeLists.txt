@@ -7,6 +7,7 @@ add_library(cdpr_studies
   evaluation/evaluate_points.cpp
   evaluation/orientation_errors.cpp
   evaluation/point_record.cpp
+  evaluation/rigid_record.cpp
   evaluation/set_record.cpp
   evaluation/status_counts.cpp
   experiment/experiment_output.cpp
@@ -37,6 +38,7 @@ add_library(cdpr_studies
   plan/plan_run.cpp
   plan/plan_section.cpp
   plan/responses/box_region.cpp
+  plan/responses/error_of.cpp
   plan/responses/errors_at_response.cpp
   plan/responses/expression_response.cpp
   plan/responses/global_index_response.cpp

@@ -146,7 +146,8 @@ def test_reprs_name_the_robot_and_its_pulley():
 # A value each flagged registry entry takes on CDPR4, as tests/app/parameter_paths_test.cpp.
 FLAG_SAMPLES = {"pulley.joint": "dr", "pulley.lever_arm": 0.125, "pulley.radius": 0.05, "cable.young_modulus": 9e10,
                 "platform_mass": 250.0, "winches.z": 0.5, "model.tension_check": "desired", "model.solver": "paper",
-                "model.strict": True, "model.exact_dr": True, "model.rigid": True, "model.cables": "all"}
+                "model.strict": True, "model.exact_dr": True, "model.rigid": True, "model.cables": "all",
+                "model.min_tension": 20.0}
 
 
 def flag_arguments(entry, value):

@@ -8,6 +8,7 @@ namespace cdpr::studies {
 std::string encode(const GlobalIndex& g) {
   return nlohmann::json{{"rule", to_string(g.rule)},
                         {"index", number_or_null(g.index)},
+                        {"orientation_index", number_or_null(g.orientation_index)},
                         {"error", number_or_null(g.error)},
                         {"solves", g.solves},
                         {"set_solves", g.set_solves},
@@ -22,6 +23,7 @@ void decode(const std::string& text, GlobalIndex* g) {
   const nlohmann::json j = nlohmann::json::parse(text);
   g->rule = parse_index_rule(j.at("rule"));
   g->index = number_or_nan(j.at("index"));
+  g->orientation_index = number_or_nan(j.at("orientation_index"));
   g->error = number_or_nan(j.at("error"));
   g->solves = j.at("solves");
   g->set_solves = j.at("set_solves");

@@ -31,7 +31,8 @@ GlobalIndex grid_index(const StudyContext& ctx, const core::AxisBox& box, std::s
   const std::vector<PointRecord> records = ctx.evaluate(name, grid.nodes());
   GlobalIndex g;
   g.rule = IndexRule::kGrid;
-  double sum = 0.0, weighted_sum = 0.0, weights = 0.0;
+  double sum = 0.0, weighted_sum = 0.0, weights = 0.0, orientation_sum = 0.0;
+  bool rigid = false;
   for (int k = 0; k < grid.n[2]; ++k) {
     for (int j = 0; j < grid.n[1]; ++j) {
       for (int i = 0; i < grid.n[0]; ++i) {
@@ -45,6 +46,8 @@ GlobalIndex grid_index(const StudyContext& ctx, const core::AxisBox& box, std::s
         }
         const double w = trapezoid_weight(i, grid.n[0]) * trapezoid_weight(j, grid.n[1]) * trapezoid_weight(k, grid.n[2]);
         sum += r.error;
+        orientation_sum += r.orientation_error;
+        rigid = rigid || r.rigid();
         weighted_sum += w * r.error;
         weights += w;
         ++g.feasible;
@@ -53,6 +56,7 @@ GlobalIndex grid_index(const StudyContext& ctx, const core::AxisBox& box, std::s
   }
   constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
   g.index = g.feasible ? sum / static_cast<double>(g.feasible) : kNaN;
+  if (rigid) g.orientation_index = orientation_sum / static_cast<double>(g.feasible);
   g.error = g.feasible ? std::abs(g.index - weighted_sum / weights) : kNaN;
   g.feasible_fraction = static_cast<double>(g.feasible) / static_cast<double>(records.size());
   g.counts = count_statuses(records);

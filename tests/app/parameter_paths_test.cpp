@@ -26,7 +26,12 @@ const std::map<std::string, std::string>& sample_values() {
       {"winches.z", "0.5"},            {"winches[i].z", "0.25"},        {"pulleys[i].x", "2.4"},
       {"pulleys[i].y", "-2.45"},       {"pulleys[i].z", "4.9"},         {"frame.scale", "1.1"},
       {"model.tension_check", "desired"}, {"model.solver", "paper"},    {"model.strict", "on"},
-      {"model.exact_dr", "on"},        {"model.rigid", "on"},           {"model.cables", "all"}};
+      {"model.exact_dr", "on"},        {"model.rigid", "on"},           {"model.cables", "all"},
+      {"pulleys[i].joint", "dr"},      {"pulleys[i].lever_arm", "0.12"}, {"pulleys[i].radius", "0.06"},
+      {"platform.mass", "120"},        {"platform.anchors[i].x", "0.2"}, {"platform.anchors[i].y", "-0.2"},
+      {"platform.anchors[i].z", "0.1"}, {"platform.center_of_mass.x", "0.05"}, {"platform.center_of_mass.y", "-0.05"},
+      {"platform.center_of_mass.z", "0.3"}, {"orientation.roll", "0.05"}, {"orientation.pitch", "-0.04"},
+      {"orientation.yaw", "0.1"},      {"model.min_tension", "20"}};
   return values;
 }
 
@@ -100,7 +105,7 @@ TEST_CASE("the flag, the plan factor and the registry give the same model, bit f
     CHECK(through_flag(e, value) == expected);
     ++flags;
   }
-  CHECK(flags == 12);  // --joint --h --rp --E --mass --winch-z --tension-at --solver --strict --exact-dr --rigid --cables
+  CHECK(flags == 13);  // --joint --h --rp --E --mass --winch-z --tension-at --solver --strict --exact-dr --rigid --min-tension --cables
 }
 
 TEST_CASE("cable.young_modulus (the flag --E) on a robot with each cable's own E sets every cable", "[parameters]") {

@@ -44,7 +44,8 @@ std::pair<studies::GlobalIndexResponse, std::vector<Perturbation<studies::Global
            {"index", [](R* r) { r->index.rule = studies::IndexRule::kSurrogate; }},
            {"index", [](R* r) { r->index.points = 1001; }},
            {"index", [](R* r) { r->index.cells = 6; }},
-           {"index", [](R* r) { r->index.samples = 257; }}}};
+           {"index", [](R* r) { r->index.samples = 257; }},
+           {"of", [](R* r) { r->of = studies::ErrorMeasure::kOrientation; }}}};
 }
 
 template <>
@@ -58,13 +59,17 @@ std::pair<studies::MaxErrorResponse, std::vector<Perturbation<studies::MaxErrorR
   return {R{kBox, 27},
           {{"box", [](R* r) { r->box.min.x() = -0.5; }},
            {"box", [](R* r) { r->box.max.y() = 0.5; }},
-           {"points", [](R* r) { r->points = 28; }}}};
+           {"points", [](R* r) { r->points = 28; }},
+           {"of", [](R* r) { r->of = studies::ErrorMeasure::kOrientation; }}}};
 }
 
 template <>
 std::pair<studies::RVResponse, std::vector<Perturbation<studies::RVResponse>>> key_cases() {
   using R = studies::RVResponse;
-  return {R{0.05, 0.1}, {{"limit", [](R* r) { r->limit = 0.04; }}, {"cell", [](R* r) { r->cell = 0.2; }}}};
+  return {R{0.05, 0.1},
+          {{"limit", [](R* r) { r->limit = 0.04; }},
+           {"cell", [](R* r) { r->cell = 0.2; }},
+           {"of", [](R* r) { r->of = studies::ErrorMeasure::kOrientation; }}}};
 }
 
 const std::vector<core::Vec3> kPoses = {core::Vec3(0.0, 0.0, 1.0), core::Vec3(0.5, 0.5, 2.0)};
@@ -75,7 +80,8 @@ std::pair<studies::ErrorsAtResponse, std::vector<Perturbation<studies::ErrorsAtR
   return {R{kPoses},
           {{"poses", [](R* r) { r->poses[1].z() = 2.5; }},
            {"poses", [](R* r) { r->poses.pop_back(); }},
-           {"poses", [](R* r) { std::swap(r->poses[0], r->poses[1]); }}}};
+           {"poses", [](R* r) { std::swap(r->poses[0], r->poses[1]); }},
+           {"of", [](R* r) { r->of = studies::ErrorMeasure::kOrientation; }}}};
 }
 
 template <>
@@ -83,7 +89,8 @@ std::pair<studies::MeanErrorAtResponse, std::vector<Perturbation<studies::MeanEr
   using R = studies::MeanErrorAtResponse;
   return {R{kPoses},
           {{"poses", [](R* r) { r->poses[0].x() = 1e-12; }},
-           {"poses", [](R* r) { r->poses.push_back(core::Vec3(0.0, 0.0, 2.0)); }}}};
+           {"poses", [](R* r) { r->poses.push_back(core::Vec3(0.0, 0.0, 2.0)); }},
+           {"of", [](R* r) { r->of = studies::ErrorMeasure::kOrientation; }}}};
 }
 
 template <>

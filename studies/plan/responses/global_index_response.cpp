@@ -6,6 +6,7 @@
 #include "studies/index/global_index.hpp"
 #include "studies/plan/plan_section.hpp"
 #include "studies/plan/responses/box_region.hpp"
+#include "studies/plan/responses/error_of.hpp"
 #include "studies/plan/responses/response_context.hpp"
 #include "studies/plan/responses/settings_json.hpp"
 
@@ -38,24 +39,26 @@ GlobalIndexResponse GlobalIndexResponse::parse(const Section& s) {
   r.box = read_region(s);
   r.index.points = static_cast<std::size_t>(s.integer_or("points", static_cast<std::int64_t>(r.index.points), 8));
   read_index_rule(s, &r.index);
+  r.of = read_error_measure(s);
   return r;
 }
 
 void GlobalIndexResponse::validate(const ResponseCheck& check) const {
+  require_measurable(of, check);
   if (box) require_inside_frame(*box, check);
   require_index_fits(index, check);
 }
 
 void GlobalIndexResponse::measure(const ResponseRun& run, ResponseValues* out) const {
   const GlobalIndex g = global_index(run.ctx, box ? *box : *run.domain.rw_c, index, run.stage);
-  out->values.push_back(g.index);
+  out->values.push_back(of == ErrorMeasure::kOrientation ? g.orientation_index : g.index);
   out->errors.push_back(g.error);
   out->index_solves += g.solves;
 }
 
-static_assert(core::field_count<GlobalIndexResponse>() == 2, "GlobalIndexResponse::to_json: write every field");
+static_assert(core::field_count<GlobalIndexResponse>() == 3, "GlobalIndexResponse::to_json: write every field");
 nlohmann::json GlobalIndexResponse::to_json() const {
-  return {{"box", box ? json_of(*box) : nlohmann::json()}, {"index", json_of(index)}};
+  return {{"box", box ? json_of(*box) : nlohmann::json()}, {"index", json_of(index)}, {"of", to_string(of)}};
 }
 
 void GlobalIndexResponse::apply(const ResponseOverrides& overrides) {

@@ -8,16 +8,18 @@
 
 #include "core/workspace.hpp"
 #include "studies/index/index_settings.hpp"
+#include "studies/evaluation/error_measure.hpp"
 #include "studies/plan/responses/response_kind.hpp"
 
 namespace cdpr::studies {
 
 struct GlobalIndexResponse {
   static constexpr const char* kKind = "global_index";
-  static constexpr std::array<const char*, 5> kKeys = {"region", "points", "rule", "cells", "samples"};
+  static constexpr std::array<const char*, 6> kKeys = {"region", "points", "rule", "cells", "samples", "of"};
 
   std::optional<core::AxisBox> box;             ///< region = { min, max }; nullopt: over RW_C
   IndexSettings index{IndexRule::kGrid, 8000};  ///< its rule and resolution
+  ErrorMeasure of = ErrorMeasure::kPosition;    ///< the mean of which error
 
   static GlobalIndexResponse parse(const Section& s);
   void validate(const ResponseCheck& check) const;

@@ -6,15 +6,17 @@
 #include <vector>
 
 #include "core/robot.hpp"
+#include "studies/evaluation/error_measure.hpp"
 #include "studies/plan/responses/response_kind.hpp"
 
 namespace cdpr::studies {
 
 struct MeanErrorAtResponse {
   static constexpr const char* kKind = "mean_error_at";
-  static constexpr std::array<const char*, 1> kKeys = {"points"};
+  static constexpr std::array<const char*, 2> kKeys = {"points", "of"};
 
   std::vector<core::Vec3> poses;  ///< points = [[x, y, z], ...]
+  ErrorMeasure of = ErrorMeasure::kPosition;  ///< which error
 
   static MeanErrorAtResponse parse(const Section& s);
   void validate(const ResponseCheck& check) const;

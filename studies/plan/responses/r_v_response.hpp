@@ -5,6 +5,7 @@
 #include <array>
 #include <nlohmann/json_fwd.hpp>
 
+#include "studies/evaluation/error_measure.hpp"
 #include "studies/plan/responses/response_kind.hpp"
 
 namespace cdpr::studies {
@@ -13,10 +14,11 @@ struct VolumeSettings;
 
 struct RVResponse {
   static constexpr const char* kKind = "r_v";
-  static constexpr std::array<const char*, 2> kKeys = {"limit", "cell"};
+  static constexpr std::array<const char*, 3> kKeys = {"limit", "cell", "of"};
 
-  double limit = 0.05;  ///< the error limit, m
+  double limit = 0.05;  ///< the error limit, m (of = orientation: rad)
   double cell = 0.1;    ///< the cell side, m
+  ErrorMeasure of = ErrorMeasure::kPosition;  ///< which error the limit bounds
 
   static RVResponse parse(const Section& s);
   void validate(const ResponseCheck& check) const;

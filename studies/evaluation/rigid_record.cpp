@@ -1,0 +1,64 @@
+#include "studies/evaluation/rigid_record.hpp"
+
+#include <fmt/format.h>
+
+#include <stdexcept>
+
+#include "core/frame.hpp"
+#include "engine/chunked_evaluation.hpp"
+#include "engine/hash.hpp"
+#include "studies/evaluation/evaluate_points.hpp"
+
+namespace cdpr::studies {
+
+namespace {
+
+void check_inputs(const core::Robot& robot, const std::vector<core::Vec3>& points,
+                  const std::vector<core::Vec3>& orientations) {
+  if (!robot.rigid_platform()) {
+    throw std::invalid_argument(fmt::format("robot \"{}\" is a point mass: give its platform's anchors", robot.name));
+  }
+  if (robot.cable_count() > kMaxRecordCables) {
+    throw std::invalid_argument(fmt::format("the records hold at most {} cables; the robot has {}", kMaxRecordCables,
+                                            robot.cable_count()));
+  }
+  if (!orientations.empty() && orientations.size() != points.size()) {
+    throw std::invalid_argument(fmt::format("{} orientations for {} points: give one per point", orientations.size(),
+                                            points.size()));
+  }
+  for (std::size_t i = 0; i < orientations.size(); ++i) core::require_valid_rpy(orientations[i], fmt::format("orientations[{}]", i));
+}
+
+RigidRecord record_of(const core::RigidResult& r) {
+  RigidRecord out;
+  out.cables.point = make_record(r);
+  for (std::size_t k = 0; k < r.tensions.size(); ++k) out.cables.tensions[k] = r.tensions[k];
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) out.R[static_cast<std::size_t>(3 * i + j)] = r.R(i, j);
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<RigidRecord> evaluate_rigid(const core::Robot& robot, const std::vector<core::Vec3>& points,
+                                        const std::vector<core::Vec3>& orientations,
+                                        const core::EvaluationOptions& options, const engine::EngineOptions& engine) {
+  check_inputs(robot, points, orientations);
+  const core::Frame frame(robot);
+  std::uint64_t key = engine::fnv1a(orientations.data(), orientations.size() * sizeof(core::Vec3),
+                                    study_key(robot, options, points) ^ 0x51dedULL);  // not a PointRecord checkpoint
+  return engine::evaluate_chunks<RigidRecord>(points.size(), key, engine, [&](std::size_t begin, std::size_t end, RigidRecord* out) {
+    for (std::size_t i = begin; i < end; ++i, ++out) {
+      if (!frame.contains(points[i])) {
+        *out = RigidRecord{};
+        out->cables.point = outside_frame_record(points[i]);
+        continue;
+      }
+      const core::Vec3 rpy = orientations.empty() ? options.model.orientation : orientations[i];
+      *out = record_of(core::solve_rigid_platform(robot, points[i], core::rotation_from_rpy(rpy), options));
+    }
+  });
+}
+
+}  // namespace cdpr::studies
