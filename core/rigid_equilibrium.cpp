@@ -1,5 +1,8 @@
 #include "core/rigid_equilibrium.hpp"
 
+#include <ceres/autodiff_first_order_function.h>
+#include <ceres/gradient_problem.h>
+#include <ceres/gradient_problem_solver.h>
 #include <ceres/tiny_solver.h>
 #include <ceres/tiny_solver_autodiff_function.h>
 
@@ -258,6 +261,40 @@ void classify(const RigidProblem& problem, const Frame& frame, const ModelOption
   result->status = status_of(problem, frame, model, s, *result);
 }
 
+// V for Ceres' line-search minimiser (gradient by Jets), about R_k.
+struct EnergyFunctor {
+  const RigidProblem* problem;
+  Mat3 R_k;
+
+  template <typename T>
+  bool operator()(const T* x, T* energy) const {
+    return platform_energy<T>(*problem, Vec3T<T>(x[0], x[1], x[2]), R_k, Vec3T<T>(x[3], x[4], x[5]), energy);
+  }
+};
+
+// When LM stalls where the slack/taut switches make |residual|^2 non-convex (a minimum of it
+// that is no equilibrium): the potential energy's minimum by BFGS, which a line search on V
+// reaches from anywhere, then LM from there to the tolerance.
+Solve solve_by_energy(const RigidProblem& problem, RigidJacobian method, const Vec3& start, const Mat3& R_start,
+                      int max_iterations) {
+  ceres::GradientProblem energy(
+      new ceres::AutoDiffFirstOrderFunction<EnergyFunctor, 6>(new EnergyFunctor{&problem, R_start}));
+  ceres::GradientProblemSolver::Options options;
+  options.max_num_iterations = 20 * max_iterations;  // a line search needs more steps than LM
+  options.function_tolerance = 1e-16;
+  options.parameter_tolerance = 1e-16;
+  options.gradient_tolerance = 0.1 * problem.wrench_tolerance;
+  options.logging_type = ceres::SILENT;
+  options.line_search_direction_type = ceres::BFGS;
+  ceres::GradientProblemSolver::Summary summary;
+  Vec6 x;
+  x << start, Vec3::Zero();
+  ceres::Solve(options, energy, x.data(), &summary);
+  Solve s = solve_from(problem, method, x.head<3>(), R_start * rotation_exp(x.tail<3>()), max_iterations);
+  s.iterations += static_cast<int>(summary.iterations.size());
+  return s;
+}
+
 // When no start converges (stiff cables make the slack/taut switches abrupt): solve with
 // softer cables, ten times stiffer each time from the pose before, up to the real ones.
 Solve solve_by_continuation(const RigidProblem& problem, RigidJacobian method, const Vec3& p_des, const Mat3& R_des,
@@ -302,6 +339,11 @@ RigidResult solve_rigid_platform(const Robot& robot, const Vec3& p_des, const Ma
   if (!(best.residual() <= problem.wrench_tolerance)) {
     const Solve ramped = solve_by_continuation(problem, method, p_des, R_des, options.solver.max_iterations);
     if (ramped.residual() < best.residual()) best = ramped;
+  }
+  if (!(best.residual() <= problem.wrench_tolerance)) {
+    const Solve settled = solve_by_energy(problem, method, starts(problem, p_des, R_des).front(), R_des,
+                                          options.solver.max_iterations);
+    if (settled.residual() < best.residual()) best = settled;
   }
   if (!best.valid) best = solve_from(problem, method, p_des, R_des, options.solver.max_iterations);
   classify(problem, frame, options.model, best, &result);

@@ -70,6 +70,27 @@ bool platform_wrench(const RigidProblem& problem, const Vec3T<T>& p, const Mat3&
   return true;
 }
 
+/// V = sum_i k_i (L_TE,i - L0_i)_+^2 / 2 + M g z_G at (p, R_k exp([w]x)), J: minus its gradient
+/// is the residual for SR, none and exact DR (for the bisector DR the two differ by ~1e-7 m).
+/// False where a cable's geometry breaks.
+template <typename T>
+bool platform_energy(const RigidProblem& problem, const Vec3T<T>& p, const Mat3& R_k, const Vec3T<T>& w, T* energy) {
+  const Robot& robot = *problem.robot;
+  const Eigen::Matrix<T, 3, 3> R = R_k.cast<T>() * rotation_exp<T>(w);
+  T v = T(robot.platform_mass * robot.gravity) * (p + R * robot.center_of_mass.cast<T>()).z();
+  for (int i = 0; i < robot.cable_count(); ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    const CableGeometry<T> g = cable_geometry<T, GeometryOutputs::kLengths>(
+        robot.pulleys[k], robot.winches[k], robot.pulley_of(i), Vec3T<T>(p + R * robot.anchor(i).cast<T>()),
+        problem.exact_dr);
+    if (!g.valid()) return false;
+    const T stretch = g.L_TE - T(problem.L0[k]);
+    if (value_of(stretch) > 0.0) v += T(0.5 * problem.stiffness[k]) * stretch * stretch;
+  }
+  *energy = v;
+  return true;
+}
+
 /// The residual at (p, R) (w = 0) and its analytic Jacobian d/d(p, w) from each cable's
 /// derivatives with respect to its attachment point (core/cable_derivatives.hpp).
 /// @pre the exact-DR option is off (its lever arm is a fixed point: use Jets there).

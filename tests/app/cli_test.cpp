@@ -237,3 +237,43 @@ TEST_CASE("cdpr study: each subcommand writes to its own default folder", "[cli]
   CHECK(std::filesystem::exists("out/workspace/summary.json"));
   CHECK(std::filesystem::exists("out/path/summary.json"));  // the other study's folder is untouched
 }
+
+TEST_CASE("cdpr point on a rigid platform: pose, orientation, every tension, the balance", "[cli][rigid_platform]") {
+  const Run run = run_cdpr({"point", "--robot", "cogiro", "--at", "0,0,2", "--rpy", "5,-3,10", "--json"});
+  REQUIRE(run.code == 0);
+  const auto doc = nlohmann::json::parse(run.out);
+  CHECK(doc["status"] == "converged");
+  CHECK(doc["feasible"] == true);
+  for (const char* key : {"p", "R", "rpy", "error", "orientation_error", "tensions", "slack", "min_stiffness_eigenvalue",
+                          "force_residual", "moment_residual", "p_des", "rpy_des"}) {
+    CHECK(doc.contains(key));
+  }
+  CHECK(doc["tensions"].size() == 8);
+  CHECK(doc["force_residual"].get<double>() <= 1e-7);
+  CHECK(doc["moment_residual"].get<double>() <= 1e-7);
+  CHECK(doc["rpy_des"][2].get<double>() == Approx(10.0 * M_PI / 180.0));
+  CHECK(doc["orientation_error"].get<double>() > 0.0);
+  CHECK(doc["min_stiffness_eigenvalue"].get<double>() > 0.0);
+  const Run text = run_cdpr({"point", "--robot", "cogiro", "--at", "0,0,2", "--rpy", "5,-3,10"});
+  CHECK_THAT(text.out, Contains("orientation err") && Contains("mrad") && Contains("slack cables"));
+}
+
+TEST_CASE("cdpr on a rigid platform: bad orientations refused, paths write the orientation error", "[cli][rigid_platform]") {
+  const Run pitch = run_cdpr({"point", "--robot", "cogiro", "--at", "0,0,2", "--rpy", "0,90,0"});
+  CHECK(pitch.code != 0);
+  CHECK_THAT(pitch.err, Contains("pitch = 90 deg must be strictly between -90 and 90 deg"));
+  const Run count = run_cdpr({"point", "--robot", "cogiro", "--at", "0,0,2", "--rpy", "1,2"});
+  CHECK(count.code != 0);
+  CHECK_THAT(count.err, Contains("--rpy"));
+  const cdpr::test::TempDir dir;
+  const std::string out = (dir.path() / "path").string();
+  const Run path = run_cdpr({"study", "path", "--robot", "cogiro", "--from", "-3,0,1", "--to", "3,0,3", "--spacing", "0.5",
+                             "--rpy", "0,0,5", "--out", out, "--quiet"});
+  REQUIRE(path.code == 0);
+  std::ifstream csv(out + "/path.csv");
+  std::string header;
+  std::getline(csv, header);
+  CHECK_THAT(header, Contains(",orientation_error"));
+  const auto summary = nlohmann::json::parse(std::ifstream(out + "/summary.json"));
+  CHECK(summary["orientation_error"]["max"].get<double>() >= summary["orientation_error"]["min"].get<double>());
+}
