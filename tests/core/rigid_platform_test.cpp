@@ -19,20 +19,20 @@ using Catch::Matchers::Contains;
 
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
+constexpr double kDegreesToRad = M_PI / 180.0;
 
-double u(std::uint64_t seed, std::uint64_t i, int draw) {
-  return core::keyed_uniform(seed, i, static_cast<std::uint64_t>(draw));
+double draw(std::uint64_t seed, std::uint64_t i, int which) {
+  return core::keyed_uniform(seed, i, static_cast<std::uint64_t>(which));
 }
 
 // A CoGiRo pose: the reference point anywhere over most of the floor, tilted up to 8 degrees.
-std::pair<core::Vec3, core::Mat3> cogiro_pose(std::uint64_t i) {
-  const core::Vec3 p(-5.5 + 11.0 * u(11, i, 0), -4.0 + 8.0 * u(11, i, 1), 0.3 + 3.7 * u(11, i, 2));
-  const core::Vec3 rpy = (i % 3 == 0 ? 0.0 : 8.0 * kDeg) * core::Vec3(2 * u(11, i, 3) - 1, 2 * u(11, i, 4) - 1, 2 * u(11, i, 5) - 1);
+std::pair<core::Vec3, core::Mat3> random_cogiro_pose(std::uint64_t i) {
+  const core::Vec3 p(-5.5 + 11.0 * draw(11, i, 0), -4.0 + 8.0 * draw(11, i, 1), 0.3 + 3.7 * draw(11, i, 2));
+  const core::Vec3 rpy = (i % 3 == 0 ? 0.0 : 8.0 * kDegreesToRad) * core::Vec3(2 * draw(11, i, 3) - 1, 2 * draw(11, i, 4) - 1, 2 * draw(11, i, 5) - 1);
   return {p, core::rotation_from_rpy(rpy)};
 }
 
-rr::Robot reference_of(const core::Robot& robot) {
+rr::Robot as_reference_robot(const core::Robot& robot) {
   rr::Robot out;
   for (int i = 0; i < robot.cable_count(); ++i) {
     const core::PulleyDesign& pulley = robot.pulley_of(i);
@@ -47,7 +47,7 @@ rr::Robot reference_of(const core::Robot& robot) {
   return out;
 }
 
-core::Robot cogiro_with(core::Joint joint) {
+core::Robot cogiro_with_joint(core::Joint joint) {
   core::Robot robot = core::preset_robot("cogiro");
   if (joint == core::Joint::kNone) robot.pulley = {core::Joint::kNone, 0.0, 0.0};
   return robot;
@@ -63,7 +63,7 @@ TEST_CASE("rigid platform: every b_i = 0 and c = 0 is the all-cable equilibrium 
     point.anchors.assign(4, core::Vec3::Zero());
     int compared = 0;
     for (std::uint64_t i = 0; compared < 100 && i < 400; ++i) {
-      const core::Vec3 p(-2.2 + 4.4 * u(3, i, 0), -2.2 + 4.4 * u(3, i, 1), 0.3 + 4.0 * u(3, i, 2));
+      const core::Vec3 p(-2.2 + 4.4 * draw(3, i, 0), -2.2 + 4.4 * draw(3, i, 1), 0.3 + 4.0 * draw(3, i, 2));
       const core::AllCableResult all = core::solve_all_cables(robot, p, {});
       const core::RigidResult rigid = core::solve_rigid_platform(point, p, core::Mat3::Identity(), {});
       if (!all.feasible()) continue;
@@ -79,11 +79,11 @@ TEST_CASE("rigid platform: every b_i = 0 and c = 0 is the all-cable equilibrium 
 
 TEST_CASE("rigid platform: an independent energy minimisation finds the same CoGiRo poses", "[rigid_platform]") {
   for (core::Joint joint : {core::Joint::kSR, core::Joint::kNone}) {
-    const core::Robot robot = cogiro_with(joint);
-    const rr::Robot reference = reference_of(robot);
+    const core::Robot robot = cogiro_with_joint(joint);
+    const rr::Robot reference = as_reference_robot(robot);
     int compared = 0, tilted = 0, with_slack = 0;
     for (std::uint64_t i = 0; compared < 100 && i < 600; ++i) {
-      const auto [p_des, R_des] = cogiro_pose(i);
+      const auto [p_des, R_des] = random_cogiro_pose(i);
       const core::RigidResult r = core::solve_rigid_platform(robot, p_des, R_des, {});
       if (!r.feasible()) continue;
       const rr::Equilibrium e = rr::solve(reference, {p_des, R_des}, {r.p, r.R});  // started at our answer: the same minimum?
@@ -109,10 +109,10 @@ TEST_CASE("rigid platform: an independent energy minimisation finds the same CoG
 TEST_CASE("rigid platform: the analytic Jacobian is the Jets' and the methods agree", "[rigid_platform]") {
   const core::Robot robot = core::preset_robot("cogiro");
   for (std::uint64_t i = 0; i < 30; ++i) {
-    const auto [p_des, R_des] = cogiro_pose(i);
+    const auto [p_des, R_des] = random_cogiro_pose(i);
     const core::RigidProblem problem = core::make_rigid_problem(robot, p_des, R_des, false);
-    const core::Vec3 p = p_des - core::Vec3(0.0, 0.0, 0.01 + 0.02 * u(5, i, 0));
-    const core::Mat3 R = R_des * core::rotation_exp(0.01 * core::Vec3(u(5, i, 1), u(5, i, 2), u(5, i, 3)));
+    const core::Vec3 p = p_des - core::Vec3(0.0, 0.0, 0.01 + 0.02 * draw(5, i, 0));
+    const core::Mat3 R = R_des * core::rotation_exp(0.01 * core::Vec3(draw(5, i, 1), draw(5, i, 2), draw(5, i, 3)));
     core::Vec6 r;
     core::Mat6 J;
     if (!core::platform_wrench_with_jacobian(problem, p, R, &r, &J)) continue;
@@ -127,7 +127,7 @@ TEST_CASE("rigid platform: the analytic Jacobian is the Jets' and the methods ag
     }
   }
   for (std::uint64_t i = 0; i < 10; ++i) {
-    const auto [p_des, R_des] = cogiro_pose(i);
+    const auto [p_des, R_des] = random_cogiro_pose(i);
     const core::RigidResult a = core::solve_rigid_platform(robot, p_des, R_des, {}, core::RigidJacobian::kAnalytic);
     const core::RigidResult j = core::solve_rigid_platform(robot, p_des, R_des, {}, core::RigidJacobian::kJets);
     const core::RigidResult f = core::solve_rigid_platform(robot, p_des, R_des, {}, core::RigidJacobian::kForwardDifferences);
@@ -142,7 +142,7 @@ TEST_CASE("rigid platform: the analytic Jacobian is the Jets' and the methods ag
 TEST_CASE("rigid platform: E -> infinity leaves only the pulleys' geometry", "[rigid_platform]") {
   const core::Vec3 p_des(1.0, 0.5, 2.0);
   const core::Mat3 R_des = core::rotation_from_rpy({0.05, -0.03, 0.1});
-  core::Robot none = cogiro_with(core::Joint::kNone);
+  core::Robot none = cogiro_with_joint(core::Joint::kNone);
   none.cable.young_modulus *= 1e6;
   const core::RigidResult exact = core::solve_rigid_platform(none, p_des, R_des, {});
   REQUIRE(exact.feasible());
@@ -150,7 +150,7 @@ TEST_CASE("rigid platform: E -> infinity leaves only the pulleys' geometry", "[r
   CHECK(exact.orientation_error < 1e-6);
   std::vector<core::RigidResult> sr;
   for (double scale : {1.0, 1e4, 1e6}) {
-    core::Robot robot = cogiro_with(core::Joint::kSR);
+    core::Robot robot = cogiro_with_joint(core::Joint::kSR);
     robot.cable.young_modulus *= scale;
     sr.push_back(core::solve_rigid_platform(robot, p_des, R_des, {}));
     REQUIRE(sr.back().feasible());
@@ -170,7 +170,7 @@ TEST_CASE("rigid platform: bad platforms and orientations refused with the field
   robot.center_of_mass = core::Vec3(0.0, 0.0, 12.0);
   CHECK_THROWS_WITH(core::validate(robot), Contains("is 12 m from P: it must be within 10 m"));
   robot = core::preset_robot("cogiro");
-  CHECK_THROWS_WITH(core::solve_rigid_platform(robot, core::Vec3(0, 0, 2), core::rotation_from_rpy({0, 90 * kDeg, 0}), {}),
+  CHECK_THROWS_WITH(core::solve_rigid_platform(robot, core::Vec3(0, 0, 2), core::rotation_from_rpy({0, 90 * kDegreesToRad, 0}), {}),
                     Contains("pitch = 90 deg must be strictly between -90 and 90 deg"));
   const std::string both = R"({"name": "x", "pulleys": [[0,0,5],[1,0,5],[0,1,5]], "winches": [[0,0,0],[1,0,0],[0,1,0]],
     "platform_mass": 10, "platform": {"mass": 10, "anchors": [[0,0,0],[0,0,0],[0,0,0]]},

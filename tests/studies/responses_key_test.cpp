@@ -32,12 +32,12 @@ std::pair<Kind, std::vector<Perturbation<Kind>>> key_cases() {
   return {};
 }
 
-const core::AxisBox kBox{core::Vec3(-1.0, -1.0, 0.5), core::Vec3(1.0, 1.0, 3.0)};
+const core::AxisBox kKeyBox{core::Vec3(-1.0, -1.0, 0.5), core::Vec3(1.0, 1.0, 3.0)};
 
 template <>
 std::pair<studies::GlobalIndexResponse, std::vector<Perturbation<studies::GlobalIndexResponse>>> key_cases() {
   using R = studies::GlobalIndexResponse;
-  return {R{kBox, {studies::IndexRule::kGrid, 1000, 4, 256}},
+  return {R{kKeyBox, {studies::IndexRule::kGrid, 1000, 4, 256}},
           {{"box", [](R* r) { r->box.reset(); }},
            {"box", [](R* r) { r->box->min.y() = -0.9; }},
            {"box", [](R* r) { r->box->max.z() = std::nextafter(3.0, 4.0); }},
@@ -56,7 +56,7 @@ std::pair<studies::RwMaxVolumeResponse, std::vector<Perturbation<studies::RwMaxV
 template <>
 std::pair<studies::MaxErrorResponse, std::vector<Perturbation<studies::MaxErrorResponse>>> key_cases() {
   using R = studies::MaxErrorResponse;
-  return {R{kBox, 27},
+  return {R{kKeyBox, 27},
           {{"box", [](R* r) { r->box.min.x() = -0.5; }},
            {"box", [](R* r) { r->box.max.y() = 0.5; }},
            {"points", [](R* r) { r->points = 28; }},
@@ -72,12 +72,12 @@ std::pair<studies::RVResponse, std::vector<Perturbation<studies::RVResponse>>> k
            {"of", [](R* r) { r->of = studies::ErrorMeasure::kOrientation; }}}};
 }
 
-const std::vector<core::Vec3> kPoses = {core::Vec3(0.0, 0.0, 1.0), core::Vec3(0.5, 0.5, 2.0)};
+const std::vector<core::Vec3> kKeyPoses = {core::Vec3(0.0, 0.0, 1.0), core::Vec3(0.5, 0.5, 2.0)};
 
 template <>
 std::pair<studies::ErrorsAtResponse, std::vector<Perturbation<studies::ErrorsAtResponse>>> key_cases() {
   using R = studies::ErrorsAtResponse;
-  return {R{kPoses},
+  return {R{kKeyPoses},
           {{"poses", [](R* r) { r->poses[1].z() = 2.5; }},
            {"poses", [](R* r) { r->poses.pop_back(); }},
            {"poses", [](R* r) { std::swap(r->poses[0], r->poses[1]); }},
@@ -87,7 +87,7 @@ std::pair<studies::ErrorsAtResponse, std::vector<Perturbation<studies::ErrorsAtR
 template <>
 std::pair<studies::MeanErrorAtResponse, std::vector<Perturbation<studies::MeanErrorAtResponse>>> key_cases() {
   using R = studies::MeanErrorAtResponse;
-  return {R{kPoses},
+  return {R{kKeyPoses},
           {{"poses", [](R* r) { r->poses[0].x() = 1e-12; }},
            {"poses", [](R* r) { r->poses.push_back(core::Vec3(0.0, 0.0, 2.0)); }},
            {"of", [](R* r) { r->of = studies::ErrorMeasure::kOrientation; }}}};
@@ -146,14 +146,14 @@ TEST_CASE("Responses key: a change of any field of any response kind changes it"
 }
 
 TEST_CASE("Responses key: a response's name and kind, their order, RW_max and RW_C change it", "[studies][plan][key]") {
-  Plan plan = plan_of({"e", studies::ErrorsAtResponse{kPoses}});
+  Plan plan = plan_of({"e", studies::ErrorsAtResponse{kKeyPoses}});
   plan.responses.push_back({"v", studies::RwMaxVolumeResponse{}});
   const std::string key = key_of(plan);
   Plan renamed = plan;
   renamed.responses[1].name = "w";
   CHECK(key_of(renamed) != key);
   Plan other_kind = plan;
-  other_kind.responses[0].settings = studies::MeanErrorAtResponse{kPoses};  // the same poses
+  other_kind.responses[0].settings = studies::MeanErrorAtResponse{kKeyPoses};  // the same poses
   CHECK(key_of(other_kind) != key);
   Plan reordered = plan;
   std::swap(reordered.responses[0], reordered.responses[1]);
@@ -167,8 +167,8 @@ TEST_CASE("Responses key: a response's name and kind, their order, RW_max and RW
   Plan search = plan;
   search.rw_search = studies::RwSearch::kExhaustive;
   CHECK(key_of(search) != key);
-  CHECK(studies::responses_key(plan, kBox) != key);
-  core::AxisBox other = kBox;
+  CHECK(studies::responses_key(plan, kKeyBox) != key);
+  core::AxisBox other = kKeyBox;
   other.max.x() = 0.75;
-  CHECK(studies::responses_key(plan, other) != studies::responses_key(plan, kBox));
+  CHECK(studies::responses_key(plan, other) != studies::responses_key(plan, kKeyBox));
 }

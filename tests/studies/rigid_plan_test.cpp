@@ -45,7 +45,7 @@ region = { min = [-2.0, -2.0, 1.0], max = [2.0, 2.0, 3.0] }
 points = 27
 )";
 
-studies::StudyContext context(const std::string& out) {
+studies::StudyContext cogiro_context(const std::string& out) {
   studies::StudyContext ctx;
   ctx.robot = core::preset_robot("cogiro");
   ctx.out_dir = out;
@@ -57,7 +57,7 @@ studies::StudyContext context(const std::string& out) {
 TEST_CASE("Plan files on a rigid platform: the orientation error is the equilibrium's", "[studies][plan][rigid_platform]") {
   const test::TempDir dir;
   const studies::Plan plan = studies::parse_plan(kRigidPlan, "tilt.toml");
-  const studies::PlanResult result = studies::run_plan(context(dir.path().string()), plan);
+  const studies::PlanResult result = studies::run_plan(cogiro_context(dir.path().string()), plan);
   REQUIRE(result.runs.size() == 4);
   const std::vector<core::Vec3> poses = {core::Vec3(0.0, 0.0, 2.0), core::Vec3(2.0, -1.5, 1.5)};
   for (const studies::PlanRun& run : result.runs) {
@@ -77,7 +77,7 @@ TEST_CASE("Plan files: the orientation error of a point mass is refused", "[stud
   std::string text = kRigidPlan;
   text.replace(text.find("cogiro"), 6, "cdpr4");
   const studies::Plan plan = studies::parse_plan(text, "tilt.toml");
-  studies::StudyContext ctx = context("/nonexistent");
+  studies::StudyContext ctx = cogiro_context("/nonexistent");
   ctx.robot = core::preset_robot("cdpr4");
   CHECK_THROWS_WITH(studies::validate_plan(ctx, plan),
                     Contains("response \"tilt\": of = \"orientation\" needs a rigid platform; robot \"cdpr4\" is a point mass"));
