@@ -67,18 +67,28 @@ PointRecord make_record(const core::PointResult& point) {
   return record;
 }
 
-PointRecord make_record(const core::AllCableResult& result) {
+namespace {
+
+// What an equilibrium of every cable (point mass or rigid platform) puts in a record.
+template <typename Result>
+PointRecord every_cable_record(const Result& result, double residual, std::int32_t flags) {
   PointRecord record;
   record.p_des = result.p_des;
   record.p = result.p;
   record.error = result.error;
-  record.residual = result.force_residual;
+  record.residual = residual;
   record.iterations = result.iterations;
   record.status = point_status(result.status);
   record.candidates = static_cast<std::int32_t>(result.tensions.size());
   record.feasible_candidates = static_cast<std::int32_t>(result.tensions.size() - result.slack.size());
-  record.flags = PointRecord::kAllCablesFlag;
+  record.flags = flags;
   return record;
+}
+
+}  // namespace
+
+PointRecord make_record(const core::AllCableResult& result) {
+  return every_cable_record(result, result.force_residual, PointRecord::kAllCablesFlag);
 }
 
 std::string set_label(const PointRecord& record) {
@@ -88,17 +98,9 @@ std::string set_label(const PointRecord& record) {
 }
 
 PointRecord make_record(const core::RigidResult& result) {
-  PointRecord record;
-  record.p_des = result.p_des;
-  record.p = result.p;
-  record.error = result.error;
+  PointRecord record = every_cable_record(result, std::max(result.force_residual, result.moment_residual),
+                                          PointRecord::kAllCablesFlag | PointRecord::kRigidFlag);
   record.orientation_error = result.orientation_error;
-  record.residual = std::max(result.force_residual, result.moment_residual);
-  record.iterations = result.iterations;
-  record.status = point_status(result.status);
-  record.candidates = static_cast<std::int32_t>(result.tensions.size());
-  record.feasible_candidates = static_cast<std::int32_t>(result.tensions.size() - result.slack.size());
-  record.flags = PointRecord::kAllCablesFlag | PointRecord::kRigidFlag;
   return record;
 }
 

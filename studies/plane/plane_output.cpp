@@ -111,18 +111,18 @@ void write_grid_data(const std::string& path, const PlaneResult& result) {
   }
 }
 
-// A rigid platform's orientation error over the plane, as the position error's map.
-void plot_orientation(const std::string& dir, const PlaneSummary& s, const std::string& common) {
-  write_figure(dir, "plane_orientation_error", common + fmt::format(R"gp(set title "{} orientation error (mrad) at z = {:g} m"
+// A map of one column of plane_grid.dat with iso-contours.
+std::string contour_map(const std::string& title, int column, const char* label_format, const std::string& cblabel) {
+  return fmt::format(R"gp(set title "{0}"
 set pm3d map
 set contour base
 set cntrparam levels auto 12
-set cntrlabel onecolor format "%.1f"
+set cntrlabel onecolor format "{1}"
 set palette rgbformulae 33,13,10
-set cblabel "angle of R_des^T R (mrad)"
-splot "plane_grid.dat" using 1:2:5 with pm3d notitle, \
-      "plane_grid.dat" using 1:2:5 with lines nosurface lc rgb "black" notitle
-)gp", s.configuration, s.z));
+set cblabel "{2}"
+splot "plane_grid.dat" using 1:2:{3} with pm3d notitle, \
+      "plane_grid.dat" using 1:2:{3} with lines nosurface lc rgb "black" notitle
+)gp", title, label_format, cblabel, column);
 }
 
 void plot_plane(const std::string& dir, const PlaneSummary& s) {
@@ -137,16 +137,8 @@ set ylabel "y (m)"
 set xrange [{:g}:{:g}]
 set yrange [{:g}:{:g}]
 )gp", g.origin.x(), last_x(g), g.origin.y(), last_y(g));
-  write_figure(dir, "plane_error", common + fmt::format(R"gp(set title "{} ||dp|| (mm) at z = {:g} m (Fig. 12)"
-set pm3d map
-set contour base
-set cntrparam levels auto 12
-set cntrlabel onecolor format "%.0f"
-set palette rgbformulae 33,13,10
-set cblabel "||dp|| (mm)"
-splot "plane_grid.dat" using 1:2:3 with pm3d notitle, \
-      "plane_grid.dat" using 1:2:3 with lines nosurface lc rgb "black" notitle
-)gp", s.configuration, s.z));
+  write_figure(dir, "plane_error", common + contour_map(fmt::format("{} ||dp|| (mm) at z = {:g} m (Fig. 12)", s.configuration, s.z),
+                                                      3, "%.0f", "||dp|| (mm)"));
   write_figure(dir, "plane_sets", common + fmt::format(R"gp(set title "{} chosen three-cable set at z = {:g} m (Fig. 9)"
 set palette maxcolors {}
 set cbrange [-0.5:{}.5]
@@ -154,7 +146,11 @@ set cbtics ({})
 plot "plane_grid.dat" using 1:2:4 with image notitle
 )gp", s.configuration, s.z, std::max<std::size_t>(codes.size(), 1),
       std::max<int>(static_cast<int>(codes.size()) - 1, 0), set_tics));
-  if (s.orientation) plot_orientation(dir, s, common);
+  if (s.orientation) {  // a rigid platform's orientation error, as the position error's map
+    write_figure(dir, "plane_orientation_error",
+                 common + contour_map(fmt::format("{} orientation error (mrad) at z = {:g} m", s.configuration, s.z), 5,
+                                      "%.1f", "angle of R_des^T R (mrad)"));
+  }
 }
 
 }  // namespace
