@@ -17,13 +17,19 @@ namespace cdpr::core {
 namespace detail {
 
 // True when V is a named enumerator. GCC and clang spell a template argument that names no
-// enumerator as a cast, "(cdpr::core::Joint)3", and a named one as "cdpr::core::Joint::kDR".
+// enumerator as a cast of a number, "(cdpr::core::Joint)3", and a named one by its name,
+// "cdpr::core::Joint::kDR" (or "(anonymous namespace)::Kind::kA"): the value text ends in
+// digits right after a ')' only when it is no enumerator.
 template <auto V>
 constexpr bool is_named_enumerator() {
   constexpr std::string_view signature = __PRETTY_FUNCTION__;
   constexpr std::size_t at = signature.find("V = ");
   static_assert(at != std::string_view::npos, "enum_count: unknown compiler signature format");
-  return signature[at + 4] != '(';
+  constexpr std::string_view value = signature.substr(at + 4, signature.rfind(']') - at - 4);
+  std::size_t digits = value.size();
+  while (digits > 0 && value[digits - 1] >= '0' && value[digits - 1] <= '9') --digits;
+  const bool cast_of_number = digits < value.size() && digits > 0 && value[digits - 1] == ')';
+  return !cast_of_number;
 }
 
 }  // namespace detail

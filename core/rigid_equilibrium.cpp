@@ -18,6 +18,9 @@ namespace cdpr::core {
 
 namespace {
 
+// The largest orientation error of an equilibrium on the desired pose's branch, rad (29 deg).
+constexpr double kBranchAngle = 0.5;
+
 // A step into broken geometry gets this residual on every equation, so the solver rejects it.
 constexpr double kInvalidResidual = 1e7;
 
@@ -237,6 +240,9 @@ SetStatus status_of(const RigidProblem& problem, const Frame& frame, const Model
   bool below = true;
   for (const Vec3& a : robot.pulleys) below = below && s.p.z() < a.z();
   if (!below || !frame.contains(s.p)) return SetStatus::kInaccessible;  // above a pulley, or through the floor
+  // Another branch: a platform turned over onto a few cables (a fallback can reach one from
+  // a pose where the desired branch has no equilibrium).
+  if (orientation_error(result.R_des, s.R) > kBranchAngle) return SetStatus::kInaccessible;
   if (s.residual() > problem.wrench_tolerance) return SetStatus::kNotConverged;
   const auto [lowest, highest] = std::minmax_element(result.tensions.begin(), result.tensions.end());
   if (*highest > robot.cable.max_tension) return SetStatus::kOverTension;

@@ -46,8 +46,9 @@ inline std::string to_string(RigidJacobian method) { return kRigidJacobianNames.
 
 /// The equilibrium for the lengths commanded at (p_des, R_des), solved from the desired pose
 /// (or the first pose below it with enough taut cables) and lower, until one converges.
-/// Status: kInaccessible when a cable's geometry breaks or the platform's reference point is
-/// not below every pulley or outside the frame; kNotConverged when the wrench residual stays
+/// Status: kInaccessible when a cable's geometry breaks, the platform's reference point is
+/// not below every pulley or outside the frame, or the equilibrium found is on another branch
+/// (turned by more than 0.5 rad from the desired orientation: a platform turned over); kNotConverged when the wrench residual stays
 /// above kWrenchTolerance (or the round-off of very stiff cables, RigidProblem); kOverTension when a tension exceeds T_a; kSlack when a tension
 /// is below the minimum tension (options.model.min_tension) or, under --strict, is 0;
 /// kUnstable when the stiffness is not positive definite.
