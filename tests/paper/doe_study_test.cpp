@@ -20,7 +20,7 @@ const paper::DoeResult& small_doe() {
     studies::StudyContext ctx;
     ctx.robot = core::preset_robot("cdpr4");
     ctx.out_dir = dir.path().string();
-    return paper::run_paper_doe(ctx, {{studies::IndexRule::kGrid, 1000}, 0.25});
+    return paper::run_paper_doe(ctx, {{studies::IndexRule::kGrid, 1000}, {0.25}});
   }();
   return result;
 }

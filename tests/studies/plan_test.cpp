@@ -74,7 +74,7 @@ TEST_CASE("Plan files: the paper's plan gives study doe's RW_C, indices and effe
   plan.rw_spacing = 0.25;
   std::get<studies::GlobalIndexResponse>(plan.responses.front().settings).index.points = 1000;
   const studies::PlanResult result = studies::run_plan(context(dir.file("plan")), plan);
-  const paper::DoeResult doe = paper::run_paper_doe(context(dir.file("doe")), {{studies::IndexRule::kGrid, 1000}, 0.25});
+  const paper::DoeResult doe = paper::run_paper_doe(context(dir.file("doe")), {{studies::IndexRule::kGrid, 1000}, {0.25}});
   REQUIRE(result.rw_c);
   CHECK(result.rw_c->min == doe.runs.rw_c.min);
   CHECK(result.rw_c->max == doe.runs.rw_c.max);
