@@ -17,9 +17,11 @@ namespace cdpr::studies {
 struct GlobalIndex {
   IndexRule rule = IndexRule::kGrid;
   double index = 0.0;  ///< m, NaN when no point is feasible
-  /// A rigid platform's mean orientation error over the same points, rad (grid rule); NaN
-  /// for a point mass or when no point is feasible.
+  /// A rigid platform's mean orientation error over the same points, rad; NaN for a point
+  /// mass or when no point is feasible.
   double orientation_index = std::numeric_limits<double>::quiet_NaN();
+  /// rad, the rule's estimate of orientation_index's error, as `error` is index's.
+  double orientation_index_error = std::numeric_limits<double>::quiet_NaN();
   /// m: grid, |equal-weight mean - trapezoid-weighted mean| of the same nodes, how far the
   /// paper's mean is from the integral; surrogate, |index - the same rule with K/2 cells|.
   double error = 0.0;

@@ -9,6 +9,7 @@ std::string encode(const GlobalIndex& g) {
   return nlohmann::json{{"rule", to_string(g.rule)},
                         {"index", number_or_null(g.index)},
                         {"orientation_index", number_or_null(g.orientation_index)},
+                        {"orientation_index_error", number_or_null(g.orientation_index_error)},
                         {"error", number_or_null(g.error)},
                         {"solves", g.solves},
                         {"set_solves", g.set_solves},
@@ -24,6 +25,7 @@ void decode(const std::string& text, GlobalIndex* g) {
   g->rule = parse_index_rule(j.at("rule"));
   g->index = number_or_nan(j.at("index"));
   g->orientation_index = number_or_nan(j.at("orientation_index"));
+  g->orientation_index_error = number_or_nan(j.at("orientation_index_error"));
   g->error = number_or_nan(j.at("error"));
   g->solves = j.at("solves");
   g->set_solves = j.at("set_solves");

@@ -31,7 +31,7 @@ GlobalIndex grid_index(const StudyContext& ctx, const core::AxisBox& box, std::s
   const std::vector<PointRecord> records = ctx.evaluate(name, grid.nodes());
   GlobalIndex g;
   g.rule = IndexRule::kGrid;
-  double sum = 0.0, weighted_sum = 0.0, weights = 0.0, orientation_sum = 0.0;
+  double sum = 0.0, weighted_sum = 0.0, weights = 0.0, orientation_sum = 0.0, weighted_orientation_sum = 0.0;
   bool rigid = false;
   for (int k = 0; k < grid.n[2]; ++k) {
     for (int j = 0; j < grid.n[1]; ++j) {
@@ -49,6 +49,7 @@ GlobalIndex grid_index(const StudyContext& ctx, const core::AxisBox& box, std::s
         orientation_sum += r.orientation_error;
         rigid = rigid || r.rigid();
         weighted_sum += w * r.error;
+        weighted_orientation_sum += w * r.orientation_error;
         weights += w;
         ++g.feasible;
       }
@@ -56,7 +57,10 @@ GlobalIndex grid_index(const StudyContext& ctx, const core::AxisBox& box, std::s
   }
   constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
   g.index = g.feasible ? sum / static_cast<double>(g.feasible) : kNaN;
-  if (rigid) g.orientation_index = orientation_sum / static_cast<double>(g.feasible);
+  if (rigid) {
+    g.orientation_index = orientation_sum / static_cast<double>(g.feasible);
+    g.orientation_index_error = std::abs(g.orientation_index - weighted_orientation_sum / weights);
+  }
   g.error = g.feasible ? std::abs(g.index - weighted_sum / weights) : kNaN;
   g.feasible_fraction = static_cast<double>(g.feasible) / static_cast<double>(records.size());
   g.counts = count_statuses(records);

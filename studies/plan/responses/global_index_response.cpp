@@ -52,7 +52,7 @@ void GlobalIndexResponse::validate(const ResponseCheck& check) const {
 void GlobalIndexResponse::measure(const ResponseRun& run, ResponseValues* out) const {
   const GlobalIndex g = global_index(run.ctx, box ? *box : *run.domain.rw_c, index, run.stage);
   out->values.push_back(of == ErrorMeasure::kOrientation ? g.orientation_index : g.index);
-  out->errors.push_back(g.error);
+  out->errors.push_back(of == ErrorMeasure::kOrientation ? g.orientation_index_error : g.error);
   out->index_solves += g.solves;
 }
 
