@@ -120,6 +120,7 @@ std::function<int(std::ostream& out)> add_study_commands(CLI::App& app) {
     CLI::App& parent = c.study->top_level() ? app : *study;
     c.command = parent.add_subcommand(c.study->name(), c.study->description());
     c.model.defaults = c.study->model_defaults();
+    c.model.robot = c.study->default_robot();
     c.model.add_to(*c.command, c.study->fixed_model_flags());
     add_engine_flags(c);
     c.options.add(*c.command, c.study->options());

@@ -1,11 +1,16 @@
 # The reproduction of the paper: its values in one table, its claims in one list, its
 # studies (§3 robots, the 2^3 plan, the optimum map, the Young's modulus sweep), the report
-# and `cdpr check`, and their commands. Built on studies/; knows nothing of CLI11.
+# and `cdpr check`, and their commands; and the paper's questions asked of CoGiRo
+# (cogiro_study). Built on studies/; knows nothing of CLI11.
 add_library(cdpr_paper
   check.cpp
   claims.cpp
   claims_output.cpp
+  cogiro_output.cpp
+  cogiro_report.cpp
+  cogiro_study.cpp
   commands/check_command.cpp
+  commands/cogiro_command.cpp
   commands/conventions_command.cpp
   commands/doe_command.cpp
   commands/optimum_command.cpp

@@ -97,31 +97,31 @@ nlohmann::json optimum_summary_json(const OptimumResult& result) {
 
 namespace {
 
-void write_data(const std::string& dir, const JointOptimum& j, const OptimumSettings& settings) {
-  const std::string name = core::to_string(j.joint);
-  const double paper_slope = table().optimum(j.joint)->slope;
-  auto out = fmt::output_file(dir + "/map_" + name + ".dat");
-  out.print("# r_p_mm h_mm index_mm (NaN outside h >= r_p)\n");
-  for (std::size_t jy = 0; jy < j.map.y.size(); ++jy) {
-    for (std::size_t i = 0; i < j.map.x.size(); ++i) {
-      const double v = j.map.values(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(jy));
-      if (std::isfinite(v)) out.print("{:.6g} {:.6g} {:.6g}\n", j.map.x[i] * 1e3, j.map.y[jy] * 1e3, v * 1e3);
-      else out.print("{:.6g} {:.6g} NaN\n", j.map.x[i] * 1e3, j.map.y[jy] * 1e3);
+// map_<stem>.dat, lines_<stem>.dat, locus_<stem>.dat and locus_per_h_<stem>.dat of one map.
+void write_data(const std::string& dir, const OptimumMap& m, const OptimumSettings& settings) {
+  const double paper_slope = table().optimum(m.joint)->slope;
+  auto out = fmt::output_file(dir + "/map_" + m.stem + ".dat");
+  out.print("# r_p_mm h_mm {} (NaN outside h >= r_p)\n", m.value_column);
+  for (std::size_t jy = 0; jy < m.map->y.size(); ++jy) {
+    for (std::size_t i = 0; i < m.map->x.size(); ++i) {
+      const double v = m.map->values(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(jy));
+      if (std::isfinite(v)) out.print("{:.6g} {:.6g} {:.6g}\n", m.map->x[i] * 1e3, m.map->y[jy] * 1e3, v * 1e3);
+      else out.print("{:.6g} {:.6g} NaN\n", m.map->x[i] * 1e3, m.map->y[jy] * 1e3);
     }
     out.print("\n");
   }
-  auto lines_out = fmt::output_file(dir + "/lines_" + name + ".dat");
+  auto lines_out = fmt::output_file(dir + "/lines_" + m.stem + ".dat");
   lines_out.print("# r_p_mm h_fitted_per_r_p_mm h_paper_mm h_fitted_per_h_mm\n");
-  const auto along = [](const MinimaLine& m, double r) { return m.line ? r * m.line->slope : NAN; };
+  const auto along = [](const MinimaLine& line, double r) { return line.line ? r * line.line->slope : NAN; };
   for (int k = 0; k <= 100; ++k) {
     const double r = settings.rp_max * 1e3 * k / 100.0;
-    lines_out.print("{:.6g} {:.6g} {:.6g} {:.6g}\n", r, along(j.per_r_p, r), r * paper_slope, along(j.per_h, r));
+    lines_out.print("{:.6g} {:.6g} {:.6g} {:.6g}\n", r, along(*m.per_r_p, r), r * paper_slope, along(*m.per_h, r));
   }
-  for (const auto& [file, m] : {std::pair{"locus_", &j.per_r_p}, std::pair{"locus_per_h_", &j.per_h}}) {
-    auto locus_out = fmt::output_file(dir + "/" + file + name + ".dat");
+  for (const auto& [file, line] : {std::pair{"locus_", m.per_r_p}, std::pair{"locus_per_h_", m.per_h}}) {
+    auto locus_out = fmt::output_file(dir + "/" + file + m.stem + ".dat");
     locus_out.print("# r_p_mm h_mm (interior minima)\n");
-    for (std::size_t k = 0; k < m->rp_interior.size(); ++k) {
-      locus_out.print("{:.6g} {:.6g}\n", m->rp_interior[k] * 1e3, m->h_interior[k] * 1e3);
+    for (std::size_t k = 0; k < line->rp_interior.size(); ++k) {
+      locus_out.print("{:.6g} {:.6g}\n", line->rp_interior[k] * 1e3, line->h_interior[k] * 1e3);
     }
   }
 }
@@ -139,14 +139,14 @@ std::string test_labels(core::Joint joint) {
   return labels;
 }
 
-void plot_joint(const std::string& dir, const JointOptimum& j, const OptimumSettings& settings) {
-  const std::string name = core::to_string(j.joint);
+void plot_map(const std::string& dir, const OptimumMap& m, const OptimumSettings& settings) {
   const PaperTable& t = table();
-  studies::write_figure(dir, "fig17_" + name, fmt::format(R"gp(set title "CDPR4_{0} global index (mm) over (r_p, h) (Fig. 17): h = {1:.3f} r_p (best h per r_p), {13:.3f} r_p (best r_p per h); paper {2:.3f} r_p"
+  const auto slope = [](const MinimaLine& line) { return line.line ? line.line->slope : 0.0; };
+  studies::write_figure(dir, m.figure, fmt::format(R"gp(set title "{0}_{1} {14} over (r_p, h){15}: h = {2:.3f} r_p (best h per r_p), {13:.3f} r_p (best r_p per h); paper {3:.3f} r_p"
 set xlabel "r_p (mm)"
 set ylabel "h (mm)"
-set xrange [0:{3:g}]
-set yrange [0:{4:g}]
+set xrange [0:{4:g}]
+set yrange [0:{5:g}]
 set view map
 set pm3d map
 set contour base
@@ -154,30 +154,39 @@ set cntrparam levels auto 15
 unset clabel
 set key top left opaque
 set palette rgbformulae 33,13,10
-set cblabel "mean ||dp|| (mm)"
-set object 1 polygon from {5:g},{6:g} to {7:g},{6:g} to {7:g},{8:g} to {5:g},{8:g} to {5:g},{6:g} front fs empty border lc rgb "white" lw 2
-{9}set label "optimum" at {10:g},{11:g} point pt 6 ps 2 lc rgb "white" front
-splot "map_{12}.dat" using 1:2:3 with pm3d notitle, \
-      "map_{12}.dat" using 1:2:3 with lines nosurface lc rgb "black" notitle, \
-      "locus_{12}.dat" using 1:2:(0) nocontours with points pt 2 lc rgb "white" title "minima: best h for each r_p", \
-      "locus_per_h_{12}.dat" using 1:2:(0) nocontours with points pt 1 lc rgb "gray" title "minima: best r_p for each h", \
-      "lines_{12}.dat" using 1:2:(0) nocontours with lines lw 2 lc rgb "white" title "fitted line (per r_p)", \
-      "lines_{12}.dat" using 1:4:(0) nocontours with lines lw 2 dashtype 3 lc rgb "gray" title "fitted line (per h)", \
-      "lines_{12}.dat" using 1:3:(0) nocontours with lines dashtype 2 lw 2 lc rgb "black" title "paper's line"
+set cblabel "{16}"
+set object 1 polygon from {6:g},{7:g} to {8:g},{7:g} to {8:g},{9:g} to {6:g},{9:g} to {6:g},{7:g} front fs empty border lc rgb "white" lw 2
+{10}set label "optimum" at {11:g},{12:g} point pt 6 ps 2 lc rgb "white" front
+splot "map_{17}.dat" using 1:2:3 with pm3d notitle, \
+      "map_{17}.dat" using 1:2:3 with lines nosurface lc rgb "black" notitle, \
+      "locus_{17}.dat" using 1:2:(0) nocontours with points pt 2 lc rgb "white" title "minima: best h for each r_p", \
+      "locus_per_h_{17}.dat" using 1:2:(0) nocontours with points pt 1 lc rgb "gray" title "minima: best r_p for each h", \
+      "lines_{17}.dat" using 1:2:(0) nocontours with lines lw 2 lc rgb "white" title "fitted line (per r_p)", \
+      "lines_{17}.dat" using 1:4:(0) nocontours with lines lw 2 dashtype 3 lc rgb "gray" title "fitted line (per h)", \
+      "lines_{17}.dat" using 1:3:(0) nocontours with lines dashtype 2 lw 2 lc rgb "black" title "{18}"
 )gp",
-        core::display_name(j.joint), j.line ? j.line->slope : 0.0, table().optimum(j.joint)->slope, settings.rp_max * 1e3,
-        settings.h_max * 1e3, t.r_p_low * 1e3, t.h_low * 1e3, t.r_p_high * 1e3, t.h_high * 1e3, test_labels(j.joint),
-        j.best.r_p * 1e3, j.best.h * 1e3, name, j.per_h.line ? j.per_h.line->slope : 0.0));
+        m.robot, core::display_name(m.joint), slope(*m.per_r_p), table().optimum(m.joint)->slope, settings.rp_max * 1e3,
+        settings.h_max * 1e3, t.r_p_low * 1e3, t.h_low * 1e3, t.r_p_high * 1e3, t.h_high * 1e3, test_labels(m.joint),
+        m.best_r_p * 1e3, m.best_h * 1e3, slope(*m.per_h), m.quantity, m.caption, m.cblabel, m.stem, m.paper_line_title));
 }
 
 }  // namespace
+
+OptimumMap position_map(const JointOptimum& j, const std::string& robot) {
+  const std::string name = core::to_string(j.joint);
+  return {robot, "fig17_" + name, name, j.joint, &j.map, &j.per_r_p, &j.per_h, j.best.r_p, j.best.h};
+}
+
+void write_optimum_map(const std::string& dir, const OptimumMap& map, const OptimumSettings& settings) {
+  write_data(dir, map, settings);
+    plot_map(dir, map, settings);
+}
 
 void write_optimum(const studies::StudyContext& ctx, const OptimumResult& result, const OptimumSettings& settings,
                    const nlohmann::json& summary) {
   std::filesystem::create_directories(ctx.out_dir);
   for (const JointOptimum& j : result.joints) {
-    write_data(ctx.out_dir, j, settings);
-    plot_joint(ctx.out_dir, j, settings);
+    write_optimum_map(ctx.out_dir, position_map(j), settings);
     if (!ctx.log) continue;
     const Optimum paper = *table().optimum(j.joint);
     fmt::print(*ctx.log, "CDPR4_{}: fitted h = {} r_p (paper {:.3f}); optimum in the field h = {:.1f} mm, "

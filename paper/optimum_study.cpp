@@ -31,25 +31,27 @@ void validate(const StudyContext& ctx, const OptimumSettings& settings) {
 
 namespace {
 
-// The global index of CDPR4 with a pulley of `joint`, recording every evaluation.
+// The global index of the problem's robot with a pulley of `joint`, recording every evaluation.
 class IndexEvaluator {
  public:
-  IndexEvaluator(const StudyContext& ctx, const core::AxisBox& rw_c, const studies::IndexSettings& settings,
-                 core::Joint joint, JointOptimum* out)
-      : ctx_(ctx), rw_c_(rw_c), settings_(settings), joint_(joint), out_(out) {}
+  IndexEvaluator(const StudyContext& ctx, const OptimumProblem& problem, const core::AxisBox& rw_c,
+                 const studies::IndexSettings& settings, core::Joint joint, JointOptimum* out)
+      : ctx_(ctx), problem_(problem), rw_c_(rw_c), settings_(settings), joint_(joint), out_(out) {}
 
   double operator()(double r_p, double h) const {
-    const StudyContext run = ctx_.with_robot(paper_cdpr4(ctx_.robot, {joint_, h, r_p}));
+    const StudyContext run = ctx_.with_robot(problem_.robot({joint_, h, r_p}));
     const std::string name = fmt::format("optimum_{}_rp{:.6g}_h{:.6g}", core::to_string(joint_), r_p * 1e3, h * 1e3);
     const studies::GlobalIndex g = studies::global_index(run, rw_c_, settings_, name);
     const std::size_t excluded = g.counts.total() - g.feasible;
-    out_->evaluated.push_back({r_p, h, g.index, g.error, g.solves, excluded, g.counts});
+    out_->evaluated.push_back({r_p, h, g.index, g.error, g.orientation_index, g.orientation_index_error, g.solves,
+                               excluded, g.counts});
     out_->excluded_points += excluded;
     return g.index;
   }
 
  private:
   const StudyContext& ctx_;
+  const OptimumProblem& problem_;
   const core::AxisBox& rw_c_;
   const studies::IndexSettings& settings_;
   core::Joint joint_;
@@ -70,7 +72,8 @@ MinimaLine fit_locus(const sensitivity::Map2D& map, sensitivity::MinimizeOver ov
 // grows away from the line and with r_p, so the optimum lies on the field's edge: search the
 // line inside the field and the two edges nearest the origin (h = 100 mm, r_p = 35 mm) by
 // golden section, and keep the best of these and of the grid nodes.
-void search_optimum(const IndexEvaluator& index, const OptimumSettings& settings, JointOptimum* j) {
+void search_optimum(const IndexEvaluator& index, const OptimumSettings& settings, const std::string& problem_name,
+                    JointOptimum* j) {
   const sensitivity::GridOptimum node = sensitivity::constrained_optimum(j->map, in_study_field);
   if (node.found) j->candidates.push_back({"grid", node.x, node.y, node.value, std::nullopt});
   if (settings.refine) {
@@ -96,16 +99,40 @@ void search_optimum(const IndexEvaluator& index, const OptimumSettings& settings
     if (c.index < best) best = c.index, j->best = c;
   }
   if (!std::isfinite(best)) {
-    throw std::invalid_argument(fmt::format("optimum study: no finite global index of CDPR4_{} in the field",
-                                            core::to_string(j->joint)));
+    throw std::invalid_argument(fmt::format("optimum study: no finite global index of {}_{} in the field",
+                                            problem_name, core::to_string(j->joint)));
   }
 }
 
-JointOptimum run_joint(const StudyContext& ctx, const core::AxisBox& rw_c, core::Joint joint,
-                       const OptimumSettings& settings) {
+// The orientation index of the map's cells (the first evaluations, in the sweep's order), its
+// loci of minima and its best node in the field; none for a point mass.
+void orientation_map(JointOptimum* j) {
+  JointOptimum::Orientation o;
+  o.map = j->map;
+  o.map.values.setConstant(std::numeric_limits<double>::quiet_NaN());
+  bool any = false;
+  for (const EvaluatedCell& c : j->evaluated) {
+    for (std::size_t i = 0; i < o.map.x.size(); ++i) {
+      for (std::size_t k = 0; k < o.map.y.size(); ++k) {
+        if (o.map.x[i] != c.r_p || o.map.y[k] != c.h || !std::isfinite(c.orientation_index)) continue;
+        o.map.values(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(k)) = c.orientation_index;
+        any = true;
+      }
+    }
+  }
+  if (!any) return;
+  o.per_r_p = fit_locus(o.map, sensitivity::MinimizeOver::kY);
+  o.per_h = fit_locus(o.map, sensitivity::MinimizeOver::kX);
+  const sensitivity::GridOptimum node = sensitivity::constrained_optimum(o.map, in_study_field);
+  if (node.found) o.best = OptimumCandidate{"grid", node.x, node.y, node.value, std::nullopt};
+  j->orientation = std::move(o);
+}
+
+JointOptimum run_joint(const StudyContext& ctx, const OptimumProblem& problem, const core::AxisBox& rw_c,
+                       core::Joint joint, const OptimumSettings& settings) {
   JointOptimum j;
   j.joint = joint;
-  const IndexEvaluator index(ctx, rw_c, settings.index, joint, &j);
+  const IndexEvaluator index(ctx, problem, rw_c, settings.index, joint, &j);
   const auto rp_grid = sensitivity::Grid1D::linspace(settings.rp_min, settings.rp_max, static_cast<std::size_t>(settings.n_rp));
   const auto h_grid = sensitivity::Grid1D::linspace(settings.h_min, settings.h_max, static_cast<std::size_t>(settings.n_h));
   // Each cell runs the parallel engine itself: cells go one after the other.
@@ -115,21 +142,35 @@ JointOptimum run_joint(const StudyContext& ctx, const core::AxisBox& rw_c, core:
   j.per_h = fit_locus(j.map, sensitivity::MinimizeOver::kX);    // for each h, the best r_p
   j.locus = settings.locus;
   j.line = (settings.locus == Locus::kPerRp ? j.per_r_p : j.per_h).line;
-  search_optimum(index, settings, &j);
+  orientation_map(&j);
+  search_optimum(index, settings, problem.robot_name, &j);
   return j;
 }
 
 }  // namespace
 
-OptimumResult run_optimum(const StudyContext& ctx, const OptimumSettings& settings) {
+OptimumProblem paper_optimum_problem(const core::Robot& base) {
+  return {"CDPR4", [base](const core::PulleyDesign& pulley) { return paper_cdpr4(base, pulley); },
+          paper_experiment(base), std::nullopt, {core::Joint::kSR, core::Joint::kDR}};
+}
+
+OptimumResult run_optimum(const StudyContext& ctx, const OptimumProblem& problem, const OptimumSettings& settings) {
   validate(ctx, settings);
   OptimumResult result;
-  result.rw_c = plan_rw_c(ctx, settings.rw_max);
-  result.index = settings.index;
-  for (core::Joint joint : {core::Joint::kSR, core::Joint::kDR}) {
-    result.joints.push_back(run_joint(ctx, result.rw_c, joint, settings));
+  if (problem.rw_c) {
+    result.rw_c = *problem.rw_c;
+  } else {
+    studies::ExperimentResult plan;
+    studies::common_workspace(ctx, problem.experiment, settings.rw_max, &plan);
+    result.rw_c = plan.rw_c;
   }
+  result.index = settings.index;
+  for (core::Joint joint : problem.joints) result.joints.push_back(run_joint(ctx, problem, result.rw_c, joint, settings));
   return result;
+}
+
+OptimumResult run_optimum(const StudyContext& ctx, const OptimumSettings& settings) {
+  return run_optimum(ctx, paper_optimum_problem(ctx.robot), settings);
 }
 
 }  // namespace cdpr::paper

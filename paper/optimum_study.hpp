@@ -1,8 +1,11 @@
 #pragma once
 // §4.3, Fig. 17, Table 3: the global index over (r_p, h) in the triangle h >= r_p for SR and
 // DR pulleys on CDPR4, over the RW_C of the paper's plan; the line through the origin fitted
-// to the locus of minima (D_SR, D_DR) and the optimum pulley inside the plan's field.
+// to the locus of minima (D_SR, D_DR) and the optimum pulley inside the plan's field. The
+// same map runs on another robot (OptimumProblem: `cdpr study cogiro`).
 
+#include <functional>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -12,8 +15,9 @@
 #include "sensitivity/line_fit.hpp"
 #include "sensitivity/minima_locus.hpp"
 #include "sensitivity/sweep.hpp"
-#include "studies/workspace/workspace_study.hpp"
 #include "studies/evaluation/status_counts.hpp"
+#include "studies/experiment/robot_experiment.hpp"
+#include "studies/workspace/workspace_study.hpp"
 #include "studies/index/index_settings.hpp"
 #include "studies/study_context.hpp"
 
@@ -47,6 +51,9 @@ struct EvaluatedCell {
   double r_p = 0.0, h = 0.0;
   double index = 0.0;  ///< m, NaN when no point was feasible
   double error = 0.0;  ///< m, the rule's estimate
+  /// rad, a rigid platform's orientation index and its estimated error (NaN for a point mass).
+  double orientation_index = std::numeric_limits<double>::quiet_NaN();
+  double orientation_error = std::numeric_limits<double>::quiet_NaN();
   std::size_t solves = 0;
   std::size_t excluded = 0;  ///< nodes
   studies::StatusCounts counts;
@@ -78,7 +85,29 @@ struct JointOptimum {
   OptimumCandidate best;                     ///< the smallest index among them
   std::vector<EvaluatedCell> evaluated;      ///< every index, in evaluation order
   std::size_t excluded_points = 0;
+  /// A rigid platform's orientation index over the same cells, its loci of minima and its
+  /// best node in the field (absent for a point mass).
+  struct Orientation {
+    sensitivity::Map2D map;
+    MinimaLine per_r_p, per_h;
+    std::optional<OptimumCandidate> best;
+  };
+  std::optional<Orientation> orientation;
 };
+
+/// What the map runs on: the robot of each pulley design, and the plan whose RW_C is the box
+/// of every index (the plan's levels are the field of study of the search).
+struct OptimumProblem {
+  std::string robot_name = "CDPR4";  ///< in messages
+  /// The robot with `pulley` on every cable. @throws std::invalid_argument for a bad pulley.
+  std::function<core::Robot(const core::PulleyDesign& pulley)> robot;
+  studies::RobotExperiment experiment;  ///< the plan, on the same robots
+  std::optional<core::AxisBox> rw_c;    ///< the plan's RW_C when already known (else searched)
+  std::vector<core::Joint> joints{core::Joint::kSR, core::Joint::kDR};
+};
+
+/// The paper's problem: CDPR4 with the settings of `base` (paper_cdpr4) and the paper's plan.
+OptimumProblem paper_optimum_problem(const core::Robot& base);
 
 struct OptimumResult {
   core::AxisBox rw_c;
@@ -90,7 +119,12 @@ struct OptimumResult {
 /// @throws std::invalid_argument for a map smaller than 3 x 3 or bad index settings.
 void validate(const studies::StudyContext& ctx, const OptimumSettings& settings);
 
-/// Computes the maps, lines and optima of SR and DR.
+/// Computes the maps, lines and optima of every joint of `problem` over its plan's RW_C.
+/// @throws std::invalid_argument as validate, or when a joint has no finite index in the field.
+OptimumResult run_optimum(const studies::StudyContext& ctx, const OptimumProblem& problem,
+                          const OptimumSettings& settings);
+
+/// The paper's: run_optimum(ctx, paper_optimum_problem(ctx.robot), settings), SR and DR on CDPR4.
 OptimumResult run_optimum(const studies::StudyContext& ctx, const OptimumSettings& settings);
 
 }  // namespace cdpr::paper

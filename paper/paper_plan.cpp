@@ -25,7 +25,7 @@ core::Robot paper_cdpr4(const core::Robot& base, const core::PulleyDesign& pulle
   return robot;
 }
 
-studies::RobotExperiment paper_experiment(const core::Robot& base) {
+studies::RobotExperiment paper_experiment_on(RobotOfPulley robot) {
   const PaperTable& t = table();
   std::vector<doe::Factor> factors = {doe::Factor::categorical("J", {"sr", "dr"}),
                                       doe::Factor::numeric("h", {t.h_low, t.h_high}),
@@ -33,11 +33,15 @@ studies::RobotExperiment paper_experiment(const core::Robot& base) {
   studies::RobotExperiment experiment{doe::FractionalPlan(std::move(factors)), {}, {}};
   const doe::FactorialPlan plan = experiment.plan.plan();
   experiment.run_name = [plan](std::size_t run) { return fmt::format("test {}", paper_test_number(plan, run)); };
-  experiment.configure = [base](const doe::FactorialPlan& plan, std::size_t run) {
+  experiment.configure = [robot = std::move(robot)](const doe::FactorialPlan& plan, std::size_t run) {
     const core::Joint joint = core::parse_joint(plan.label(run, plan.factor_index("J")));
-    return paper_cdpr4(base, {joint, plan.value(run, plan.factor_index("h")), plan.value(run, plan.factor_index("r_p"))});
+    return robot({joint, plan.value(run, plan.factor_index("h")), plan.value(run, plan.factor_index("r_p"))});
   };
   return experiment;
+}
+
+studies::RobotExperiment paper_experiment(const core::Robot& base) {
+  return paper_experiment_on([base](const core::PulleyDesign& pulley) { return paper_cdpr4(base, pulley); });
 }
 
 int paper_test_number(const doe::FactorialPlan& plan, std::size_t run) {

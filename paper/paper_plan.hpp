@@ -2,6 +2,7 @@
 // The paper's full-factorial plan (§4.1-4.2, Table 2) on CDPR4: factors joint J (SR/DR),
 // lever arm h and radius r_p at the Table 2 levels; and the points of its global index.
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -17,8 +18,14 @@ core::Robot with_base_settings(core::Robot preset, const core::Robot& base);
 /// every configuration of §4-5. @throws std::invalid_argument for an invalid pulley.
 core::Robot paper_cdpr4(const core::Robot& base, const core::PulleyDesign& pulley);
 
-/// The 2^3 plan (J varying fastest in standard order) on CDPR4 with the cable, mass and
-/// gravity of `base` (Table 1 by default); runs are named "test <Table 2 number>".
+/// The robot a plan's run builds from its pulley design (every cable's).
+using RobotOfPulley = std::function<core::Robot(const core::PulleyDesign& pulley)>;
+
+/// The 2^3 plan (J varying fastest in standard order, Table 2's levels) on the robots `robot`
+/// builds; runs are named "test <Table 2 number>".
+studies::RobotExperiment paper_experiment_on(RobotOfPulley robot);
+
+/// The plan on CDPR4 with the cable, mass and gravity of `base` (Table 1 by default).
 studies::RobotExperiment paper_experiment(const core::Robot& base);
 
 /// Table 2's test number of a run (1..8: r_p varies fastest, then h, then J), from the

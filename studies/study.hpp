@@ -56,6 +56,8 @@ class Study {
   /// its command line with fixed_reason() rather than accepted and ignored.
   virtual std::vector<std::string> fixed_model_flags() const { return {}; }
   virtual std::string fixed_reason() const { return {}; }
+  /// The robot (preset name or file) the model flags start from (`--robot`'s default).
+  virtual std::string default_robot() const { return "cdpr4"; }
   /// False for the paper's studies: they reproduce its three-cable model (best3) and
   /// refuse --cables all.
   virtual bool takes_all_cables() const { return true; }

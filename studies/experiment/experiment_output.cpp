@@ -9,6 +9,19 @@
 
 namespace cdpr::studies {
 
+namespace {
+
+// A rigid platform's orientation index (rad): its grand mean and effects beside the position's.
+void add_orientation_effects(const doe::EffectTable& effects, nlohmann::json* out) {
+  (*out)["orientation_grand_mean"] = effects.grand_mean;
+  (*out)["orientation_effects"] = nlohmann::json::object();
+  for (const doe::EffectEstimate& e : effects.effects) (*out)["orientation_effects"][e.label] = e.value;
+  const doe::LenthResult lenth = doe::lenth_analysis(effects.values());
+  (*out)["orientation_lenth"] = {{"pse", lenth.pse}, {"me", lenth.me}, {"sme", lenth.sme}};
+}
+
+}  // namespace
+
 nlohmann::json experiment_json(const RobotExperiment& experiment, const ExperimentResult& result) {
   nlohmann::json out;
   out["rw_c"] = box_json(result.rw_c);
@@ -37,9 +50,11 @@ nlohmann::json experiment_json(const RobotExperiment& experiment, const Experime
     const RunResult& r = result.runs[run];
     nlohmann::json entry = {{"standard_order", run + 1}, {"levels", levels}};
     add_index_json(r.index, &entry);
+    if (result.orientation_effects) entry["orientation_index"] = number_or_null(r.index.orientation_index);
     entry["rw_max"] = box_json(r.rw_max);
     out["runs"].push_back(entry);
   }
+  if (result.orientation_effects) add_orientation_effects(*result.orientation_effects, &out);
   return out;
 }
 

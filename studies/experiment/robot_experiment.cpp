@@ -35,8 +35,10 @@ void log_rw_max(std::ostream& log, const std::string& run, const StudyContext& c
 }  // namespace
 
 void log_index(std::ostream& log, const std::string& run, const StudyContext& ctx, const GlobalIndex& g) {
-  fmt::print(log, "{} {}: global index {:.2f} mm (+- {:.3f} mm, {}), {} solves, {} nodes excluded\n", run,
-             ctx.configuration(), g.index * 1e3, g.error * 1e3, to_string(g.rule), g.solves,
+  const std::string orientation =
+      std::isfinite(g.orientation_index) ? fmt::format(", orientation {:.3f} mrad", g.orientation_index * 1e3) : "";
+  fmt::print(log, "{} {}: global index {:.2f} mm (+- {:.3f} mm, {}){}, {} solves, {} nodes excluded\n", run,
+             ctx.configuration(), g.index * 1e3, g.error * 1e3, to_string(g.rule), orientation, g.solves,
              g.counts.total() - g.feasible);
 }
 
@@ -69,12 +71,13 @@ ExperimentResult run_robot_experiment(const StudyContext& base, const RobotExper
   common_workspace(base, experiment, settings.rw_max, &result);
   result.index_settings = settings.index;
   const std::size_t runs = result.runs.size();
-  Eigen::VectorXd response(static_cast<Eigen::Index>(runs));
+  Eigen::VectorXd response(static_cast<Eigen::Index>(runs)), orientation(static_cast<Eigen::Index>(runs));
   for (std::size_t run = 0; run < runs; ++run) {
     RunResult& r = result.runs[run];
     const StudyContext ctx = base.with_robot(r.robot);
     r.index = global_index(ctx, result.rw_c, settings.index, "index_" + file_name(experiment, run));
     response[static_cast<Eigen::Index>(run)] = r.index.index;
+    orientation[static_cast<Eigen::Index>(run)] = r.index.orientation_index;
     if (base.log) log_index(*base.log, run_name(experiment, run), ctx, r.index);
   }
   if (!response.allFinite()) {
@@ -82,6 +85,10 @@ ExperimentResult run_robot_experiment(const StudyContext& base, const RobotExper
   }
   result.effects = doe::yates_effects(experiment.plan, response);
   result.least_squares = doe::least_squares_effects(experiment.plan, response);
+  if (orientation.allFinite()) {  // every run a rigid platform
+    result.orientation_effects = doe::yates_effects(experiment.plan, orientation);
+    result.orientation_least_squares = doe::least_squares_effects(experiment.plan, orientation);
+  }
   return result;
 }
 

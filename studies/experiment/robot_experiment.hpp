@@ -40,6 +40,8 @@ struct ExperimentResult {
   IndexSettings index_settings;
   doe::EffectTable effects;     ///< Yates
   doe::EffectTable least_squares;
+  /// Of the runs' orientation indices (rad), when every run is a rigid platform (else absent).
+  std::optional<doe::EffectTable> orientation_effects, orientation_least_squares;
 };
 
 /// @throws std::invalid_argument for invalid index settings, a spacing <= 0 or grids
@@ -54,7 +56,8 @@ void log_index(std::ostream& log, const std::string& run, const StudyContext& ct
 void common_workspace(const StudyContext& base, const RobotExperiment& experiment, const WorkspaceSettings& rw_max,
                       ExperimentResult* result);
 
-/// Runs the experiment: RW_max per run, RW_C, the global index per run, the effects.
+/// Runs the experiment: RW_max per run, RW_C, the global index per run, the effects (and those
+/// of the orientation index on rigid platforms).
 /// @throws std::invalid_argument when a run has no feasible box or RW_C is empty.
 ExperimentResult run_robot_experiment(const StudyContext& base, const RobotExperiment& experiment,
                                       const ExperimentSettings& settings);

@@ -53,6 +53,7 @@ nlohmann::json volume_summary_json(const VolumeSummary& s) {
     out["orientation_V_L"][limit_key(v.limit)] = v.V_L;
     out["orientation_R_V"][limit_key(v.limit)] = v.R_V;
   }
+  for (const auto& [limit, rv] : s.orientation_curve) out["orientation_R_V_curve"].push_back({limit, rv});
   return out;
 }
 
@@ -83,6 +84,11 @@ void decode(const std::string& text, VolumeSummary* s) {
   s->cells = j.at("cells").get<std::array<int, 3>>();
   s->counts = status_counts_from_json(j.at("statuses"));
   for (const auto& point : j.at("R_V_curve")) s->curve.emplace_back(point.at(0).get<double>(), point.at(1).get<double>());
+  if (j.contains("orientation_R_V_curve")) {
+    for (const auto& point : j.at("orientation_R_V_curve")) {
+      s->orientation_curve.emplace_back(point.at(0).get<double>(), point.at(1).get<double>());
+    }
+  }
   const bool checked = j.contains("convergence");
   VolumeConvergence c;
   if (checked) {
@@ -105,10 +111,10 @@ void decode(const std::string& text, VolumeSummary* s) {
 
 namespace {
 
-void write_curve_data(const std::string& path, const VolumeSummary& s) {
+void write_curve_data(const std::string& path, const std::vector<std::pair<double, double>>& curve, const char* unit) {
   auto out = fmt::output_file(path);
-  out.print("# limit_m R_V\n");
-  for (const auto& [limit, rv] : s.curve) out.print("{:.6g} {:.9g}\n", limit, rv);
+  out.print("# limit_{} R_V\n", unit);
+  for (const auto& [limit, rv] : curve) out.print("{:.6g} {:.9g}\n", limit, rv);
 }
 
 // V_L as a point cloud, every other cell on each axis.
@@ -142,6 +148,20 @@ set grid
 )gp", s.configuration, limit_arrows, s.configuration));
 }
 
+void plot_orientation_curve(const std::string& dir, const VolumeSummary& s) {
+  std::string limit_arrows;
+  for (const LimitedVolume& v : s.orientation_limits) {
+    limit_arrows += fmt::format("set arrow from {0:g}, graph 0 to {0:g}, graph 1 nohead dashtype 2\n", v.limit * 1e3);
+  }
+  write_figure(dir, "rv_orientation_curve", fmt::format(R"gp(set title "{} R_V of the orientation error"
+set xlabel "orientation error limit (mrad)"
+set ylabel "R_V"
+set yrange [0:1]
+set grid
+{}plot "rv_orientation_curve.dat" using ($1*1e3):2 with lines lw 2 title "{}"
+)gp", s.configuration, limit_arrows, s.configuration));
+}
+
 void plot_cloud(const std::string& dir, const VolumeResult& result, const LimitedVolume& v) {
   const std::string name = fmt::format("volume_{}", limit_key(v.limit));
   write_cloud_data(dir + "/" + name + ".dat", result, v.limit);
@@ -169,10 +189,14 @@ void write_volume(const StudyContext& ctx, const VolumeResult& result, const nlo
                   bool write_csv) {
   std::filesystem::create_directories(ctx.out_dir);
   const VolumeSummary& s = result.summary;
-  write_curve_data(ctx.out_dir + "/rv_curve.dat", s);
+  write_curve_data(ctx.out_dir + "/rv_curve.dat", s.curve, "m");
   write_json(ctx.out_dir + "/summary.json", summary);
   if (write_csv) write_records_csv(ctx.out_dir + "/volume.csv", result.records);
   plot_curve(ctx.out_dir, s);
+  if (!s.orientation_curve.empty()) {
+    write_curve_data(ctx.out_dir + "/rv_orientation_curve.dat", s.orientation_curve, "rad");
+    plot_orientation_curve(ctx.out_dir, s);
+  }
   for (const LimitedVolume& v : s.limits) plot_cloud(ctx.out_dir, result, v);
   if (ctx.log) {
     std::string rv;

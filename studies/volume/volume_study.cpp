@@ -51,7 +51,8 @@ void validate(const StudyContext& ctx, const VolumeSettings& settings) {
     throw std::invalid_argument(fmt::format("volume --orientation-limit: robot \"{}\" is a point mass, its "
                                             "orientation is not a result (give a rigid platform)", ctx.robot.name));
   }
-  if (!(settings.curve_step > 0.0) || !(settings.curve_max >= 0.0)) {
+  if (!(settings.curve_step > 0.0) || !(settings.curve_max >= 0.0) || !(settings.orientation_curve_step > 0.0) ||
+      !(settings.orientation_curve_max >= 0.0)) {
     throw std::invalid_argument("volume study: the R_V curve needs step > 0 and max >= 0");
   }
   if (!(settings.spacing > 0.0) || !std::isfinite(settings.spacing)) {
@@ -78,6 +79,18 @@ LimitedVolume limited(const std::vector<PointRecord>& records, double cell_volum
   }
   if (v.V_L > 0) v.z_range = std::make_pair(z_lo, z_hi);
   return v;
+}
+
+// R_V(lim) for lim = 0, step, ... up to max.
+std::vector<std::pair<double, double>> rv_curve(const std::vector<PointRecord>& records, double cell_volume, double V_T,
+                                                double max, double step, ErrorMeasure measure) {
+  std::vector<std::pair<double, double>> curve;
+  const int steps = static_cast<int>(std::floor(max / step + 1e-9));
+  for (int i = 0; i <= steps; ++i) {
+    const double limit = i * step;
+    curve.emplace_back(limit, limited_volume(records, cell_volume, limit, measure) / V_T);
+  }
+  return curve;
 }
 
 // A column through the centre, floor to ceiling, which every V_L boundary crosses (the error
@@ -130,10 +143,10 @@ VolumeResult compute_volume(const StudyContext& ctx, const VolumeSettings& setti
   for (double limit : settings.orientation_limits) {
     s.orientation_limits.push_back(limited(result.records, cell_volume, s.V_T, limit, ErrorMeasure::kOrientation));
   }
-  const int steps = static_cast<int>(std::floor(settings.curve_max / settings.curve_step + 1e-9));
-  for (int i = 0; i <= steps; ++i) {
-    const double limit = i * settings.curve_step;
-    s.curve.emplace_back(limit, limited_volume(result.records, cell_volume, limit) / s.V_T);
+  s.curve = rv_curve(result.records, cell_volume, s.V_T, settings.curve_max, settings.curve_step, ErrorMeasure::kPosition);
+  if (ctx.robot.rigid_platform()) {
+    s.orientation_curve = rv_curve(result.records, cell_volume, s.V_T, settings.orientation_curve_max,
+                                   settings.orientation_curve_step, ErrorMeasure::kOrientation);
   }
   if (settings.convergence_check) s.convergence = convergence_check(ctx, settings);
   return result;

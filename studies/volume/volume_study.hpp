@@ -21,6 +21,9 @@ struct VolumeSettings {
   bool convergence_check = true;
   double curve_max = 0.3;    ///< R_V(lim) for lim in [0, curve_max]
   double curve_step = 0.005;
+  /// Rigid platforms: R_V(lim) of the orientation error for lim in [0, max], rad.
+  double orientation_curve_max = 0.05;
+  double orientation_curve_step = 0.0005;
   bool write_csv = true;  ///< volume.csv, one row per cell (about 100 MB at 5 cm cells)
 };
 
@@ -55,6 +58,7 @@ struct VolumeSummary {
   std::vector<LimitedVolume> limits;
   std::vector<LimitedVolume> orientation_limits;  ///< limit in rad
   std::vector<std::pair<double, double>> curve;  ///< (limit, R_V)
+  std::vector<std::pair<double, double>> orientation_curve;  ///< (limit in rad, R_V): rigid platforms only
   std::optional<VolumeConvergence> convergence;
 };
 

@@ -2,6 +2,7 @@ cdpr_add_test_suite(paper_tests
   SOURCES
     check_test.cpp
     claims_test.cpp
+    cogiro_study_test.cpp
     comparison_test.cpp
     conventions_test.cpp
     doe_study_test.cpp
