@@ -275,8 +275,9 @@ struct IndexBenchFlags {
 void add_index_bench(CLI::App& bench, const std::shared_ptr<IndexBenchFlags>& flags) {
   CLI::App* cmd = bench.add_subcommand(
       "index", "RW_max (every node vs the column search) and the global index (grid vs fast vs a converged "
-               "reference) on Table 2's tests, SR* and DR*: solves, times and their ratios, in one run");
-  flags->model.defaults.strict = true;  // the paper study's convention (docs/conventions.md)
+               "reference) on Table 2's tests, SR* and DR* (a rigid platform: the same plan on it, and no pulleys): "
+               "solves, times and their ratios, in one run");
+  flags->model.defaults.strict = true;  // the paper study's convention (docs/conventions.md); not a rigid platform's
   flags->model.add_to(*cmd);
   paper::BenchmarkSettings& s = flags->settings;
   flags->options.add(*cmd, {studies::StudyOption::within("--points", "nodes of the grid index", &s.grid_points, 8),
@@ -288,8 +289,16 @@ void add_index_bench(CLI::App& bench, const std::shared_ptr<IndexBenchFlags>& fl
                                                          &s.reference_cells, 2, studies::kMaxIndexCells / 2),
                             studies::StudyOption::above("--tolerance", "the reference settles when it changes by less, m",
                                                         &s.reference_tolerance, 0.0, 1.0),
-                            studies::StudyOption::above("--rw-spacing", "grid spacing of RW_max, m", &s.rw_spacing, 0.0, 5.0),
-                            studies::StudyOption::within("--robots", "how many of tests 1-8, SR*, DR*", &s.robots, 1, 10),
+                            studies::StudyOption::above("--orientation-tolerance",
+                                                        "a rigid platform's reference settles when its orientation index "
+                                                        "changes by less, rad",
+                                                        &s.reference_orientation_tolerance, 0.0, 1.0),
+                            studies::StudyOption::within("--rw-spacing", "grid spacing of RW_max, m (0: 0.05, rigid platforms 0.2)",
+                                                         &s.rw_spacing, 0.0, 5.0),
+                            studies::StudyOption::within("--robots",
+                                                         "how many of tests 1-8, SR*, DR* (rigid platforms: tests 1-8, none); "
+                                                         "0: all",
+                                                         &s.robots, 0, 10),
                             studies::StudyOption::within("--threads", "worker threads (0: all cores)", &flags->threads, 0,
                                                          engine::kMaxThreads)});
   cmd->add_flag("--json", flags->json, "machine-readable output");
@@ -298,7 +307,11 @@ void add_index_bench(CLI::App& bench, const std::shared_ptr<IndexBenchFlags>& fl
 int run_index_bench(const IndexBenchFlags& flags, std::ostream& out) {
   studies::ContextSettings s;
   s.robot = flags.model.robot_model();
-  s.options = flags.model.evaluation_options();
+  ModelFlags model = flags.model;
+  // A rigid platform on eight cables often has a slack one: strict mode (every tension > 0)
+  // is the paper's convention for its three-cable sets, not the rigid-platform studies'.
+  if (s.robot.rigid_platform()) model.defaults.strict = false;
+  s.options = model.evaluation_options();
   s.threads = flags.threads;
   const studies::StudyContext ctx = studies::make_context(s);
   const paper::Benchmark b = paper::run_benchmark(ctx, flags.settings);

@@ -14,6 +14,7 @@
 
 #include "core/all_cable_problem.hpp"
 #include "core/frame.hpp"
+#include "core/tension_limits.hpp"
 
 namespace cdpr::core {
 
@@ -166,11 +167,7 @@ void classify(const Robot& robot, const Frame& frame, const AllCableProblem& pro
   for (const Vec3& a : robot.pulleys) below = below && s.p.z() < a.z();
   if (!below || !frame.contains(s.p)) result->status = SetStatus::kInaccessible;  // above a pulley, or through the floor
   else if (s.residual > kForceTolerance) result->status = SetStatus::kNotConverged;
-  else if (*std::max_element(result->tensions.begin(), result->tensions.end()) > robot.cable.max_tension) {
-    result->status = SetStatus::kOverTension;
-  } else {
-    result->status = SetStatus::kConverged;
-  }
+  else result->status = tension_limits_status(robot, ModelOptions{}, false, result->tensions);
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 #include <stdexcept>
 
 #include "core/frame.hpp"
+#include "core/tension_limits.hpp"
 
 namespace cdpr::core {
 
@@ -244,9 +245,9 @@ SetStatus status_of(const RigidProblem& problem, const Frame& frame, const Model
   // a pose where the desired branch has no equilibrium).
   if (orientation_error(result.R_des, s.R) > kBranchAngle) return SetStatus::kInaccessible;
   if (s.residual() > problem.wrench_tolerance) return SetStatus::kNotConverged;
-  const auto [lowest, highest] = std::minmax_element(result.tensions.begin(), result.tensions.end());
-  if (*highest > robot.cable.max_tension) return SetStatus::kOverTension;
-  if (*lowest < model.min_tension || (model.strict && *lowest <= 0.0)) return SetStatus::kSlack;
+  if (const SetStatus limits = tension_limits_status(robot, model, true, result.tensions); limits != SetStatus::kConverged) {
+    return limits;
+  }
   if (!(result.min_stiffness_eigenvalue > 0.0)) return SetStatus::kUnstable;
   return SetStatus::kConverged;
 }

@@ -9,6 +9,7 @@
 
 #include "paper/paper_plan.hpp"
 #include "paper/paper_values.hpp"
+#include "core/parameters.hpp"
 #include "studies/output/json_output.hpp"
 
 namespace cdpr::paper {
@@ -52,6 +53,34 @@ std::vector<Named> paper_robots(const core::Robot& base) {
   return out;
 }
 
+// A rigid platform's robots: the same plan on the robot itself (every pulley set through
+// the registry, as a plan file's factors are), then without pulleys.
+std::vector<Named> rigid_plan_robots(const core::Robot& base) {
+  const doe::FactorialPlan plan = paper_experiment(base).plan.plan();
+  const auto set = [&base](core::Robot* robot, const char* name, const auto& value) {
+    core::EvaluationOptions unused;
+    core::Parameter(name, base.cable_count()).apply(value, robot, &unused);
+  };
+  std::vector<Named> out(8);
+  for (std::size_t run = 0; run < plan.run_count(); ++run) {
+    core::Robot robot = base;
+    set(&robot, "pulley.joint", plan.label(run, plan.factor_index("J")));
+    set(&robot, "pulley.lever_arm", plan.value(run, plan.factor_index("h")));
+    set(&robot, "pulley.radius", plan.value(run, plan.factor_index("r_p")));
+    core::validate(robot);
+    const int test = paper_test_number(plan, run);
+    out[static_cast<std::size_t>(test - 1)] = {fmt::format("test {}", test), robot};
+  }
+  core::Robot none = base;
+  set(&none, "pulley.joint", std::string("none"));
+  out.push_back({"none", none});
+  return out;
+}
+
+std::vector<Named> bench_robots(const core::Robot& base) {
+  return base.rigid_platform() ? rigid_plan_robots(base) : paper_robots(base);
+}
+
 RwMaxCase measure_rw_max(const studies::StudyContext& ctx, const Named& robot, double spacing) {
   RwMaxCase c;
   c.label = robot.label;
@@ -73,13 +102,19 @@ ReferenceIndex reference_index(const studies::StudyContext& ctx, const core::Axi
   studies::IndexSettings rule = s.fast;
   rule.cells = s.reference_cells;
   ReferenceIndex r;
-  double previous = studies::global_index(ctx, box, rule, "bench_reference").index;
+  studies::GlobalIndex previous = studies::global_index(ctx, box, rule, "bench_reference");
   while (2 * rule.cells <= studies::kMaxIndexCells) {
     rule.cells *= 2;
     const studies::GlobalIndex g = studies::global_index(ctx, box, rule, "bench_reference");
-    r = {g.index, rule.cells, std::abs(g.index - previous), false, g.set_solves};
-    previous = g.index;
-    r.converged = r.change < s.reference_tolerance;
+    r.index = g.index;
+    r.orientation_index = g.orientation_index;
+    r.cells = rule.cells;
+    r.change = std::abs(g.index - previous.index);
+    r.orientation_change = std::abs(g.orientation_index - previous.orientation_index);
+    r.set_solves = g.set_solves;
+    previous = g;
+    r.converged = r.change < s.reference_tolerance &&
+                  (!ctx.robot.rigid_platform() || r.orientation_change < s.reference_orientation_tolerance);
     if (r.converged) break;
   }
   return r;
@@ -103,23 +138,40 @@ void validate(const BenchmarkSettings& s) {
   if (!(s.reference_tolerance > 0.0)) {
     throw std::invalid_argument(fmt::format("--tolerance = {} m must be > 0", s.reference_tolerance));
   }
-  if (s.robots < 1 || s.robots > 10) throw std::invalid_argument(fmt::format("--robots = {} must be from 1 to 10", s.robots));
+  if (!(s.reference_orientation_tolerance > 0.0)) {
+    throw std::invalid_argument(fmt::format("--orientation-tolerance = {} rad must be > 0", s.reference_orientation_tolerance));
+  }
+  if (s.robots > 10) throw std::invalid_argument(fmt::format("--robots = {} must be from 0 (all) to 10", s.robots));
+  if (!(s.rw_spacing >= 0.0)) throw std::invalid_argument(fmt::format("--rw-spacing = {} m must be >= 0", s.rw_spacing));
 }
 
-Benchmark run_benchmark(const studies::StudyContext& ctx, const BenchmarkSettings& settings) {
-  validate(settings);
+double rw_spacing_of(const core::Robot& robot, double spacing) {
+  if (spacing > 0.0) return spacing;
+  return robot.rigid_platform() ? kRigidRwSpacing : kPointMassRwSpacing;
+}
+
+Benchmark run_benchmark(const studies::StudyContext& ctx, const BenchmarkSettings& given) {
+  validate(given);
+  BenchmarkSettings settings = given;
+  settings.rw_spacing = rw_spacing_of(ctx.robot, given.rw_spacing);
   studies::validate(ctx, studies::WorkspaceSettings{settings.rw_spacing});
   Benchmark b;
   b.settings = settings;
   b.threads = ctx.engine.threads > 0 ? ctx.engine.threads : static_cast<int>(std::thread::hardware_concurrency());
-  const std::vector<Named> robots = paper_robots(ctx.robot);
+  const std::vector<Named> robots = bench_robots(ctx.robot);
+  if (settings.robots > robots.size()) {
+    throw std::invalid_argument(fmt::format("--robots = {} must be at most {} for {}", settings.robots, robots.size(), ctx.robot.name));
+  }
+  const std::size_t benched = settings.robots == 0 ? robots.size() : settings.robots;
   for (std::size_t t = 0; t < 8; ++t) {
     b.rw_max.push_back(measure_rw_max(ctx, robots[t], settings.rw_spacing));
-    const studies::Workspace& ws = b.rw_max.back().columns;
+    // RW_C from every node's boxes: the column search assumes each column's feasible nodes
+    // are one run, which a rigid platform or every cable need not keep.
+    const studies::Workspace& ws = b.rw_max.back().exhaustive;
     if (!ws.rw_max) throw std::invalid_argument(robots[t].label + " has no feasible box");
     b.rw_c = t == 0 ? *ws.rw_max : core::intersect(b.rw_c, *ws.rw_max);
   }
-  for (std::size_t r = 0; r < settings.robots; ++r) {
+  for (std::size_t r = 0; r < benched; ++r) {
     const studies::StudyContext run = measuring(ctx, robots[r].robot);
     IndexCase c;
     c.label = robots[r].label;
@@ -140,6 +192,30 @@ nlohmann::json timed_json(const TimedIndex& t) {
 
 double ratio(double a, double b) { return b > 0.0 ? a / b : 0.0; }
 
+// A rigid platform's orientation index by the three rules, rad.
+nlohmann::json orientation_json(const IndexCase& c) {
+  return {{"reference", c.reference.orientation_index},
+          {"reference_last_change", c.reference.orientation_change},
+          {"grid", c.grid.index.orientation_index},
+          {"fast", c.fast.index.orientation_index},
+          {"fast_estimated_error", c.fast.index.orientation_index_error},
+          {"grid_minus_reference", c.grid.index.orientation_index - c.reference.orientation_index},
+          {"fast_minus_reference", c.fast.index.orientation_index - c.reference.orientation_index}};
+}
+
+void print_orientation(std::ostream& out, const Benchmark& b) {
+  if (b.index.empty() || !std::isfinite(b.index.front().reference.orientation_index)) return;
+  fmt::print(out, "\nOrientation index over RW_C, mrad\n");
+  fmt::print(out, "{:<14} {:>9} {:>9} {:>8} {:>9} {:>8} {:>8}\n", "robot", "reference", "grid", "-ref", "fast", "-ref",
+             "est.err");
+  for (const IndexCase& c : b.index) {
+    fmt::print(out, "{:<14} {:>9.4f} {:>9.4f} {:>+8.4f} {:>9.4f} {:>+8.4f} {:>8.4f}\n", c.label, 1e3 * c.reference.orientation_index,
+               1e3 * c.grid.index.orientation_index, 1e3 * (c.grid.index.orientation_index - c.reference.orientation_index),
+               1e3 * c.fast.index.orientation_index, 1e3 * (c.fast.index.orientation_index - c.reference.orientation_index),
+               1e3 * c.fast.index.orientation_index_error);
+  }
+}
+
 }  // namespace
 
 nlohmann::json benchmark_json(const Benchmark& b) {
@@ -157,11 +233,13 @@ nlohmann::json benchmark_json(const Benchmark& b) {
                      {"grid_minus_reference", c.grid.index.index - c.reference.index},
                      {"fast_minus_reference", c.fast.index.index - c.reference.index},
                      {"solves_ratio", ratio(static_cast<double>(c.fast.index.solves), static_cast<double>(c.grid.index.solves))}});
+    if (std::isfinite(c.reference.orientation_index)) index.back()["orientation"] = orientation_json(c);
   }
   return {{"benchmark", "index"},
           {"threads", b.threads},
           {"settings", {{"grid_points", b.settings.grid_points}, {"fast", studies::describe(b.settings.fast)},
                         {"reference_cells", b.settings.reference_cells}, {"reference_tolerance", b.settings.reference_tolerance},
+                        {"reference_orientation_tolerance", b.settings.reference_orientation_tolerance},
                         {"rw_spacing", b.settings.rw_spacing}}},
           {"rw_c", studies::box_json(b.rw_c)},
           {"rw_max", rw},
@@ -194,6 +272,7 @@ void print_benchmark(std::ostream& out, const Benchmark& b) {
   fmt::print(out, "index time: grid {:.1f} s, fast {:.1f} s ({:.0f}x); ratio = fast solves / grid solves; "
                   "! = reference not settled below {:g} mm\n",
              grid_s, fast_s, ratio(grid_s, fast_s), 1e3 * b.settings.reference_tolerance);
+  print_orientation(out, b);
 }
 
 }  // namespace cdpr::paper

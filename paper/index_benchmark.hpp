@@ -4,6 +4,7 @@
 // RW_C by the paper's grid and the fast rule against a converged reference.
 
 #include <nlohmann/json.hpp>
+#include <limits>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -18,9 +19,16 @@ struct BenchmarkSettings {
   studies::IndexSettings fast{studies::IndexRule::kSurrogate, 0, 6, 1024};
   int reference_cells = 12;            ///< first K of the reference; doubled until it settles
   double reference_tolerance = 1e-5;   ///< m: the reference's last change is below this
-  double rw_spacing = 0.05;            ///< m
-  std::size_t robots = 10;             ///< the first of tests 1-8, SR*, DR* (Table 3's pulleys)
+  double reference_orientation_tolerance = 1e-6;  ///< rad, the same for a rigid platform's orientation
+  double rw_spacing = 0.0;  ///< m; 0: kPointMassRwSpacing, or kRigidRwSpacing for a rigid platform
+  /// The first of the robots: a point mass, the paper's tests 1-8 on CDPR4, SR* and DR* (Table
+  /// 3's pulleys); a rigid platform, the same plan on the robot itself, then without pulleys.
+  std::size_t robots = 0;  ///< 0: all
 };
+
+/// RW_max spacings by default, m: a rigid platform's solve costs more and CoGiRo's frame is
+/// 40 times CDPR4's volume.
+constexpr double kPointMassRwSpacing = 0.05, kRigidRwSpacing = 0.2;
 
 /// @throws std::invalid_argument naming the value and its limit.
 void validate(const BenchmarkSettings& settings);
@@ -34,8 +42,10 @@ struct TimedIndex {
 /// the tolerance, or K would pass kMaxIndexCells.
 struct ReferenceIndex {
   double index = 0.0;  ///< m, at the last K
+  double orientation_index = std::numeric_limits<double>::quiet_NaN();  ///< rad (a rigid platform)
   int cells = 0;       ///< the last K
   double change = 0.0; ///< m, |I_K - I_{K/2}|
+  double orientation_change = 0.0;  ///< rad, the same for the orientation index
   bool converged = false;
   std::size_t set_solves = 0;  ///< at the last K
 };
@@ -56,7 +66,7 @@ struct RwMaxCase {
 struct Benchmark {
   BenchmarkSettings settings;
   int threads = 0;
-  core::AxisBox rw_c;  ///< the intersection of the eight tests' RW_max (column search)
+  core::AxisBox rw_c;  ///< the intersection of the eight tests' RW_max (every node)
   std::vector<RwMaxCase> rw_max;
   std::vector<IndexCase> index;
 };

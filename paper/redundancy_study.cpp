@@ -58,9 +58,6 @@ void validate(const studies::StudyContext& ctx, const RedundancySettings& s) {
   if (s.plane_n < 2) throw std::invalid_argument(fmt::format("--n = {} must be at least 2", s.plane_n));
   if (!(s.cell > 0.0)) throw std::invalid_argument(fmt::format("--cell = {} m must be > 0", s.cell));
   studies::validate(s.index);
-  if (s.index.rule != studies::IndexRule::kGrid) {
-    throw std::invalid_argument("study redundancy: the all-cable model needs --index-rule grid");
-  }
   (void)ctx;
 }
 

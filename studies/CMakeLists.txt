@@ -19,6 +19,8 @@ add_library(cdpr_studies
   index/index_settings.cpp
   index/quadratic_cell.cpp
   index/surrogate_index.cpp
+  index/every_cable_index.cpp
+  index/cell_sums.cpp
   output/gnuplot.cpp
   output/json_output.cpp
   output/records_csv.cpp

@@ -11,6 +11,7 @@
 #include "engine/cluster.hpp"
 #include "engine/stage_cache.hpp"
 #include "studies/evaluation/evaluate_points.hpp"
+#include "studies/evaluation/rigid_record.hpp"
 
 namespace cdpr::studies {
 
@@ -99,6 +100,20 @@ std::vector<PointRecord> StudyContext::evaluate(const std::string& name,
   return evaluate_sharded<PointRecord>(*this, name, points, [&](const std::string& block_name, const std::vector<core::Vec3>& block) {
     return evaluate_logged<std::vector<PointRecord>>(*this, block_name, "points", [&](const engine::EngineOptions& settings) {
       return evaluate_points(robot, block, options, settings);
+    });
+  });
+}
+
+std::vector<AllCableRecord> StudyContext::evaluate_every_cable(const std::string& name,
+                                                               const std::vector<core::Vec3>& points) const {
+  return evaluate_sharded<AllCableRecord>(*this, name, points, [&](const std::string& block_name, const std::vector<core::Vec3>& block) {
+    return evaluate_logged<std::vector<AllCableRecord>>(*this, block_name, "points", [&](const engine::EngineOptions& settings) {
+      if (!robot.rigid_platform()) return evaluate_all_cables(robot, block, options, settings);
+      const std::vector<RigidRecord> rigid = evaluate_rigid(robot, block, {}, options, settings);
+      std::vector<AllCableRecord> out;
+      out.reserve(rigid.size());
+      for (const RigidRecord& r : rigid) out.push_back(r.cables);
+      return out;
     });
   });
 }

@@ -12,6 +12,7 @@
 #include "engine/engine_options.hpp"
 #include "engine/interruption.hpp"
 #include "engine/memory_budget.hpp"
+#include "studies/evaluation/all_cable_record.hpp"
 #include "studies/evaluation/point_record.hpp"
 #include "studies/evaluation/set_record.hpp"
 
@@ -52,6 +53,9 @@ struct StudyContext {
   /// rank receives every record: a collective call.
   std::vector<PointRecord> evaluate(const std::string& name,
                                     const std::vector<core::Vec3>& points) const;
+  /// Every pose under the every-cable equilibrium (a rigid platform's, or the all-cable
+  /// model's for a point mass) with every cable's tension, checkpointed like evaluate().
+  std::vector<AllCableRecord> evaluate_every_cable(const std::string& name, const std::vector<core::Vec3>& points) const;
   /// Solves (pose, set) pairs with the engine, checkpointed like evaluate().
   std::vector<SetRecord> evaluate_sets(const std::string& name, const std::vector<SetJob>& jobs) const;
   /// "cdpr4_sr"-style name of the configuration.

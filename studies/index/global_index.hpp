@@ -38,8 +38,7 @@ struct GlobalIndex {
 core::GridSpec index_grid(const core::AxisBox& box, std::size_t points);
 
 /// The global index of ctx.robot over `box` by `settings`: a stage named `name`
-/// (checkpointed, cached). @throws std::invalid_argument for invalid settings, or the
-/// surrogate rule with the all-cable model (it interpolates each set).
+/// (checkpointed, cached). @throws std::invalid_argument for invalid settings.
 GlobalIndex global_index(const StudyContext& ctx, const core::AxisBox& box, const IndexSettings& settings,
                          const std::string& name);
 
@@ -48,6 +47,10 @@ GlobalIndex grid_index(const StudyContext& ctx, const core::AxisBox& box, std::s
                        const std::string& name);
 GlobalIndex surrogate_index(const StudyContext& ctx, const core::AxisBox& box, const IndexSettings& settings,
                             const std::string& name);
+/// The surrogate rule where the equilibrium holds every cable (a rigid platform, or
+/// --cables all): one interpolant per cell (every_cable_index.cpp).
+GlobalIndex every_cable_surrogate_index(const StudyContext& ctx, const core::AxisBox& box,
+                                        const IndexSettings& settings, const std::string& name);
 
 /// Stage-cache codec (defined in global_index_codec.cpp).
 std::string encode(const GlobalIndex& index);

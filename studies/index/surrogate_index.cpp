@@ -6,18 +6,14 @@
 // and keeps feasible throughout needs no points: Simpson's rule integrates its interpolant
 // exactly. The same rule on the cells of twice the size (every other node) estimates the
 // error.
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
 #include "core/cable_sets.hpp"
 #include "core/frame.hpp"
-#include "sensitivity/sobol_points.hpp"
+#include "studies/index/cell_sums.hpp"
 #include "studies/index/global_index.hpp"
-#include "studies/index/quadratic_cell.hpp"
 
 namespace cdpr::studies {
 
@@ -85,9 +81,7 @@ PointRecord node_record(const core::Robot& robot, const SetIndex& sets, const So
 SolvedLattice solve_lattice(const StudyContext& ctx, const core::AxisBox& box, int cells, const SetIndex& sets,
                             const std::string& name) {
   SolvedLattice solved;
-  solved.lattice.origin = box.min;
-  solved.lattice.n = {2 * cells + 1, 2 * cells + 1, 2 * cells + 1};
-  solved.lattice.spacing = (box.max - box.min) / (2.0 * cells);
+  solved.lattice = surrogate_lattice(box, cells);
   const core::Frame frame(ctx.robot);
   const std::size_t nodes = solved.lattice.size(), set_count = sets.size();
   std::vector<std::uint8_t> needed(nodes * set_count, 0);
@@ -124,35 +118,16 @@ SolvedLattice solve_lattice(const StudyContext& ctx, const core::AxisBox& box, i
   return solved;
 }
 
-// Integrals over a cell of the error where feasible and of the feasible indicator, m^4 and m^3.
-struct CellSums {
-  double error = 0.0, feasible = 0.0;
-};
-
 // The rule on the cells of one stride.
 class SurrogateIntegrator {
  public:
   SurrogateIntegrator(const StudyContext& ctx, const SetIndex& sets, const SolvedLattice& solved, int samples)
       : robot_(ctx.robot), options_(ctx.options), frame_(ctx.robot), sets_(sets), solved_(solved),
-        simpson_(simpson_weights()) {
-    const Eigen::MatrixXd u = sensitivity::sobol_points(static_cast<std::size_t>(samples), 3);
-    for (Eigen::Index i = 0; i < u.rows(); ++i) {
-      const core::Vec3 ui(u(i, 0), u(i, 1), u(i, 2));
-      unit_.push_back(ui);
-      basis_.push_back(quadratic_basis(ui));
-    }
-  }
+        simpson_(simpson_weights()), samples_(samples) {}
 
   // Sums over every cell of the stride, in a fixed order: the same bits whatever the threads.
   CellSums level(int stride) const {
-    const std::vector<QuadraticCell> cells = lattice_cells(solved_.lattice, stride);
-    std::vector<CellSums> sums(cells.size());
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, cells.size()), [&](const tbb::blocked_range<std::size_t>& r) {
-      for (std::size_t c = r.begin(); c != r.end(); ++c) sums[c] = cell(cells[c]);
-    });
-    CellSums total;
-    for (const CellSums& s : sums) total.error += s.error, total.feasible += s.feasible;
-    return total;
+    return sum_over_cells(lattice_cells(solved_.lattice, stride), [&](const QuadraticCell& c) { return cell(c); });
   }
 
  private:
@@ -183,7 +158,7 @@ class SurrogateIntegrator {
       v.feasible_everywhere = feasible_everywhere(v);
       values.push_back(v);
     }
-    const bool inside = inside_frame(box);
+    const bool inside = inside_frame(frame_, box);
     if (inside) {
       if (const SetValues* everywhere = chosen_everywhere(values)) return exact(*everywhere, box);
     }
@@ -207,16 +182,6 @@ class SurrogateIntegrator {
       if (smallest) return &v;
     }
     return nullptr;
-  }
-
-  // The cell lies in the frame when its corners do (the frame is a convex prism).
-  bool inside_frame(const core::AxisBox& box) const {
-    for (int corner = 0; corner < 8; ++corner) {
-      const core::Vec3 p((corner & 1) ? box.max.x() : box.min.x(), (corner & 2) ? box.max.y() : box.min.y(),
-                         (corner & 4) ? box.max.z() : box.min.z());
-      if (!frame_.contains(p)) return false;
-    }
-    return true;
   }
 
   // The set is a candidate at the cell's four top-view corners: its triangle, convex, holds
@@ -245,7 +210,7 @@ class SurrogateIntegrator {
   CellSums exact(const SetValues& v, const core::AxisBox& box) const {
     double error = 0.0;
     for (std::size_t i = 0; i < 27; ++i) error += simpson_[i] * v.error[i];
-    return {error * box.volume(), box.volume()};
+    return {error * box.volume(), 0.0, box.volume()};
   }
 
   // Where a set the cell may use was not solved at one of its nodes (or a node lies outside
@@ -258,9 +223,7 @@ class SurrogateIntegrator {
       s.error += simpson_[i] * r.error;
       s.feasible += simpson_[i];
     }
-    s.error *= box.volume();
-    s.feasible *= box.volume();
-    return s;
+    return s.scaled(box.volume());
   }
 
   CellSums sampled(const std::vector<SetValues>& values, const core::AxisBox& box, bool inside) const {
@@ -269,18 +232,18 @@ class SurrogateIntegrator {
         std::all_of(values.begin(), values.end(), [](const SetValues& v) { return v.candidate_everywhere; });
     double error_sum = 0.0, feasible_count = 0.0;
     const core::Vec3 size = box.max - box.min;
-    for (std::size_t j = 0; j < unit_.size(); ++j) {
-      const core::Vec3 p = box.min + size.cwiseProduct(unit_[j]);
+    for (std::size_t j = 0; j < samples_.unit.size(); ++j) {
+      const core::Vec3 p = box.min + size.cwiseProduct(samples_.unit[j]);
       if (!inside && !frame_.contains(p)) continue;
-      const std::array<double, 27>& b = basis_[j];
+      const std::array<double, 27>& b = samples_.basis[j];
       double best = std::numeric_limits<double>::infinity();
       const auto offer = [&](const SetValues& v) {
         if (!v.feasible_everywhere) {
           core::Vec3 t;
-          for (int k = 0; k < 3; ++k) t[k] = dot(b, v.tension[k]);
+          for (int k = 0; k < 3; ++k) t[k] = interpolate(b, v.tension[k]);
           if (!feasible(t)) return;
         }
-        best = std::min(best, dot(b, v.error));
+        best = std::min(best, interpolate(b, v.error));
       };
       if (same_candidates) {
         for (const SetValues& v : values) offer(v);
@@ -295,8 +258,8 @@ class SurrogateIntegrator {
       error_sum += best;
       feasible_count += 1.0;
     }
-    const double weight = box.volume() / static_cast<double>(unit_.size());
-    return {error_sum * weight, feasible_count * weight};
+    const double weight = box.volume() / static_cast<double>(samples_.unit.size());
+    return {error_sum * weight, 0.0, feasible_count * weight};
   }
 
 
@@ -306,25 +269,14 @@ class SurrogateIntegrator {
     return !options_.model.strict || t.minCoeff() > 0.0;
   }
 
-  static double dot(const std::array<double, 27>& a, const std::array<double, 27>& b) {
-    double s = 0.0;
-    for (std::size_t i = 0; i < 27; ++i) s += a[i] * b[i];
-    return s;
-  }
-
   const core::Robot& robot_;
   const core::EvaluationOptions& options_;
   core::Frame frame_;
   const SetIndex& sets_;
   const SolvedLattice& solved_;
   std::array<double, 27> simpson_;
-  std::vector<core::Vec3> unit_;
-  std::vector<std::array<double, 27>> basis_;
+  CellSamples samples_;
 };
-
-double ratio(const CellSums& s) {
-  return s.feasible > 0.0 ? s.error / s.feasible : std::numeric_limits<double>::quiet_NaN();
-}
 
 }  // namespace
 
@@ -336,21 +288,9 @@ GlobalIndex surrogate_index(const StudyContext& ctx, const core::AxisBox& box, c
   const SurrogateIntegrator integrator(ctx, sets, solved, settings.samples);
   const CellSums fine = integrator.level(kFineStride);
   const CellSums coarse = integrator.level(kCoarseStride);
-  GlobalIndex g;
-  g.rule = IndexRule::kSurrogate;
-  g.index = ratio(fine);
-  g.error = std::abs(g.index - ratio(coarse));
+  GlobalIndex g = surrogate_result(fine, coarse, box, solved.nodes, false);
   g.solves = solved.solved_nodes;
   g.set_solves = solved.results.size();
-  g.feasible_fraction = fine.feasible / box.volume();
-  for (std::size_t node = 0; node < solved.nodes.size(); ++node) {
-    if (solved.nodes[node].feasible()) {
-      ++g.feasible;
-    } else {
-      g.infeasible.push_back(node);
-    }
-  }
-  g.counts = count_statuses(solved.nodes);
   return g;
 }
 

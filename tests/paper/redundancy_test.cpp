@@ -40,5 +40,5 @@ TEST_CASE("Redundancy: all cables move the centre of the plane up for SR, down f
   paper::write_redundancy_figures(dir.path().string(), r);
   CHECK(std::filesystem::exists(dir.file("taut_1.dat")));
   settings.index.rule = studies::IndexRule::kSurrogate;
-  CHECK_THROWS_WITH(paper::validate(ctx, settings), Catch::Matchers::Contains("needs --index-rule grid"));
+  CHECK_NOTHROW(paper::validate(ctx, settings));  // the fast index takes every cable too
 }

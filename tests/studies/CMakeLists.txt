@@ -1,6 +1,7 @@
 cdpr_add_test_suite(studies_tests
   SOURCES
     evaluate_points_test.cpp
+    every_cable_index_test.cpp
     global_index_test.cpp
     path_study_test.cpp
     plan_overrides_test.cpp

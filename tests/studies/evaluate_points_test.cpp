@@ -91,10 +91,9 @@ TEST_CASE("Engine: the all-cable model through the studies", "[studies][engine][
   // The best3 records of the same points differ: the model is in the key and in the result.
   ctx.options.model.cables = core::CableModel::kBest3;
   CHECK(ctx.evaluate("best3", points)[0].error != records[0].error);
-  // A grid index works with every cable; the surrogate, built on the sets, is refused.
+  // Both index rules work with every cable (tests/studies/every_cable_index_test.cpp).
   ctx.options.model.cables = core::CableModel::kAll;
   const core::AxisBox box{core::Vec3(-1, -1, 1), core::Vec3(1, 1, 3)};
   CHECK(std::isfinite(studies::global_index(ctx, box, {studies::IndexRule::kGrid, 27}, "grid").index));
-  CHECK_THROWS_WITH(studies::global_index(ctx, box, {studies::IndexRule::kSurrogate, 0, 2, 16}, "fast"),
-                    Contains("with --cables all use --index-rule grid"));
+  CHECK(std::isfinite(studies::global_index(ctx, box, {studies::IndexRule::kSurrogate, 0, 2, 16}, "fast").index));
 }
