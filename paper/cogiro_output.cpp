@@ -239,6 +239,7 @@ void write_maps(const std::string& dir, const CogiroResult& result, const Cogiro
     map.map = &o.map;
     map.per_r_p = &o.per_r_p;
     map.per_h = &o.per_h;
+    map.followed = nullptr;
     map.best_r_p = o.best ? o.best->r_p : NAN;
     map.best_h = o.best ? o.best->h : NAN;
     map.quantity = "orientation index (mrad)";

@@ -20,7 +20,7 @@ CogiroSettings::CogiroSettings() {
   plan.rw_max.spacing = 0.1;
   volume.limits = {0.05, 0.1, 0.15};
   volume.orientation_limits = {0.002, 0.005, 0.01};
-  volume.spacing = 0.25;
+  volume.spacing = 0.2;
   volume.orientation_curve_max = 0.1;
 }
 

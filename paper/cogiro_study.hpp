@@ -21,9 +21,9 @@ namespace cdpr::paper {
 
 struct CogiroSettings {
   studies::ExperimentSettings plan;  ///< every global index and RW_max search
-  studies::PlaneSettings plane{2.0, 61};
+  studies::PlaneSettings plane{2.0, 81};
   studies::VolumeSettings volume;    ///< the limits of the R_V and the cells
-  int n_rp = 12, n_h = 12;           ///< the (r_p, h) maps
+  int n_rp = 16, n_h = 16;           ///< the (r_p, h) maps
   bool search = true;                ///< the golden-section search for the optimum in the field
   bool quick = false;                ///< a reduced resolution: replaces the resolutions above
   CogiroSettings();

@@ -142,6 +142,7 @@ std::string test_labels(core::Joint joint) {
 void plot_map(const std::string& dir, const OptimumMap& m, const OptimumSettings& settings) {
   const PaperTable& t = table();
   const auto slope = [](const MinimaLine& line) { return line.line ? line.line->slope : 0.0; };
+  const std::optional<sensitivity::OriginLineFit>& first = m.followed ? *m.followed : m.per_r_p->line;
   studies::write_figure(dir, m.figure, fmt::format(R"gp(set title "{0}_{1} {14} over (r_p, h){15}: h = {2:.3f} r_p (best h per r_p), {13:.3f} r_p (best r_p per h); paper {3:.3f} r_p"
 set xlabel "r_p (mm)"
 set ylabel "h (mm)"
@@ -165,7 +166,7 @@ splot "map_{17}.dat" using 1:2:3 with pm3d notitle, \
       "lines_{17}.dat" using 1:4:(0) nocontours with lines lw 2 dashtype 3 lc rgb "gray" title "fitted line (per h)", \
       "lines_{17}.dat" using 1:3:(0) nocontours with lines dashtype 2 lw 2 lc rgb "black" title "{18}"
 )gp",
-        m.robot, core::display_name(m.joint), slope(*m.per_r_p), table().optimum(m.joint)->slope, settings.rp_max * 1e3,
+        m.robot, core::display_name(m.joint), first ? first->slope : 0.0, table().optimum(m.joint)->slope, settings.rp_max * 1e3,
         settings.h_max * 1e3, t.r_p_low * 1e3, t.h_low * 1e3, t.r_p_high * 1e3, t.h_high * 1e3, test_labels(m.joint),
         m.best_r_p * 1e3, m.best_h * 1e3, slope(*m.per_h), m.quantity, m.caption, m.cblabel, m.stem, m.paper_line_title));
 }
@@ -174,7 +175,7 @@ splot "map_{17}.dat" using 1:2:3 with pm3d notitle, \
 
 OptimumMap position_map(const JointOptimum& j, const std::string& robot) {
   const std::string name = core::to_string(j.joint);
-  return {robot, "fig17_" + name, name, j.joint, &j.map, &j.per_r_p, &j.per_h, j.best.r_p, j.best.h};
+  return {robot, "fig17_" + name, name, j.joint, &j.map, &j.per_r_p, &j.per_h, &j.line, j.best.r_p, j.best.h};
 }
 
 void write_optimum_map(const std::string& dir, const OptimumMap& map, const OptimumSettings& settings) {

@@ -22,6 +22,8 @@ struct OptimumMap {
   const sensitivity::Map2D* map = nullptr;
   const MinimaLine* per_r_p = nullptr;
   const MinimaLine* per_h = nullptr;
+  /// The slope the title gives first: the locus the optimum search followed (null: per_r_p's).
+  const std::optional<sensitivity::OriginLineFit>* followed = nullptr;
   double best_r_p = 0.0, best_h = 0.0;  ///< m, marked "optimum"
   std::string quantity = "global index (mm)";
   std::string caption = " (Fig. 17)";
