@@ -105,7 +105,8 @@ nlohmann::json answers_json(const CogiroAnswers& a) {
                         {"orientation_index_rw_c", joints_json(a.orientation)},
                         {"plan_mean_position", joints_json(a.plan_position)},
                         {"plan_mean_orientation", joints_json(a.plan_orientation)},
-                        {"best_in_field_position", joints_json(a.optimum)}};
+                        {"best_in_field_position", joints_json(a.optimum)},
+                        {"best_node_in_field_orientation", joints_json(a.optimum_orientation)}};
   out["joint_rp_dominates"] = {{"paper", std::string("the largest effect is ") + CogiroAnswers::kPaperDominant},
                                {"position_ranking", ranking_json(a.position_ranking)},
                                {"position_holds", a.joint_rp_dominates(a.position_ranking)},

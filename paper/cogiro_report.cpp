@@ -9,6 +9,7 @@
 
 #include "paper/cogiro_output.hpp"
 #include "paper/paper_plan.hpp"
+#include "paper/paper_values.hpp"
 #include "studies/volume/volume_output.hpp"
 
 namespace cdpr::paper {
@@ -59,7 +60,7 @@ void joints_row(std::ostream& out, const char* what, const CogiroAnswers::Joints
   fmt::print(out, "| {} | {} | {} | {} |\n", what, num(j.sr, scale, digits), num(j.dr, scale, digits), yes_no(j.dr_lower()));
 }
 
-void question_1(std::ostream& out, const CogiroAnswers& a) {
+void question_1(std::ostream& out, const CogiroAnswers& a, const OptimumResult& optimum) {
   fmt::print(out, "## 1. Does DR still beat SR?\n\nThe paper: DR pulleys give smaller errors than SR.\n\n"
                   "| | SR | DR | DR lower |\n|---|---|---|---|\n");
   joints_row(out, "position index, §3 pulleys (mm)", a.position, 1e3, 2);
@@ -67,9 +68,19 @@ void question_1(std::ostream& out, const CogiroAnswers& a) {
   joints_row(out, "plan: mean of the joint's four tests, position (mm)", a.plan_position, 1e3, 2);
   joints_row(out, "plan: mean of the joint's four tests, orientation (mrad)", a.plan_orientation, 1e3, 3);
   joints_row(out, "best position index in the field (mm)", a.optimum, 1e3, 2);
-  fmt::print(out, "\nAnswer: position {}, orientation {} (at the §3 pulleys over RW_C).\n\n",
-             a.position.dr_lower() ? "yes, DR is lower" : "no, SR is lower",
-             a.orientation.dr_lower() ? "yes, DR is lower" : "no, SR is lower");
+  joints_row(out, "best orientation index on the map's nodes in the field (mrad)", a.optimum_orientation, 1e3, 3);
+  fmt::print(out, "\nThe best pulleys in the field (the paper's Table 3 for CDPR4 in brackets):");
+  for (const JointOptimum& j : optimum.joints) {
+    const Optimum paper = *table().optimum(j.joint);
+    fmt::print(out, " {} h = {:.1f} mm, r_p = {:.1f} mm ({:g}, {:g} mm);", core::display_name(j.joint), j.best.h * 1e3,
+               j.best.r_p * 1e3, paper.h * 1e3, paper.r_p * 1e3);
+  }
+  fmt::print(out, "\n");
+  const auto lower = [](const CogiroAnswers::Joints& j) { return j.dr_lower() ? "yes (DR lower)" : "no (SR lower)"; };
+  fmt::print(out, "\nAnswer: at the §3 pulleys over RW_C, position {}, orientation {}; over the plan's tests, position {}, "
+                  "orientation {}; at each joint's best pulley in the field, position {}, orientation {}.\n\n",
+             lower(a.position), lower(a.orientation), lower(a.plan_position), lower(a.plan_orientation), lower(a.optimum),
+             lower(a.optimum_orientation));
 }
 
 void question_2(std::ostream& out, const CogiroAnswers& a) {
@@ -138,7 +149,7 @@ void write_cogiro_report(const std::string& path, const CogiroResult& result, co
                   "`cdpr study cogiro`{}: global index {}, RW_max at {:g} m, maps {} x {} over (r_p, h); {:.0f} s.\n\n",
              s.quick ? " --quick" : "", studies::describe(s.plan.index), s.plan.rw_max.spacing, s.n_rp, s.n_h, seconds);
   configurations_section(out, result, s);
-  question_1(out, a);
+  question_1(out, a, result.optimum);
   question_2(out, a);
   question_3(out, a);
   tests_section(out, result);

@@ -177,7 +177,9 @@ CogiroAnswers cogiro_answers(const CogiroResult& result) {
   if (result.plan.orientation_effects) a.orientation_ranking = ranked(result.plan.orientation_effects->effects);
   for (const JointOptimum& j : result.optimum.joints) {
     a.position_lines.push_back(line_of(j.joint, j.per_r_p, j.per_h));
-    if (j.orientation) a.orientation_lines.push_back(line_of(j.joint, j.orientation->per_r_p, j.orientation->per_h));
+    if (!j.orientation) continue;
+    a.orientation_lines.push_back(line_of(j.joint, j.orientation->per_r_p, j.orientation->per_h));
+    if (j.orientation->best) (j.joint == core::Joint::kDR ? a.optimum_orientation.dr : a.optimum_orientation.sr) = j.orientation->best->index;
   }
   return a;
 }

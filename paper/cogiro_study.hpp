@@ -8,6 +8,7 @@
 // optimum_study) at the paper's levels and sets its answers beside the paper's (DR beats SR,
 // the J:r_p interaction dominates, h = k r_p per joint); studies/ knows nothing of the paper.
 
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -77,6 +78,8 @@ struct CogiroAnswers {
   /// 1. Does DR still beat SR: the §3 pulleys over RW_C, the plan's mean over each joint's
   /// four tests (their difference is the effect J), the best index of each map's field.
   Joints position, orientation, plan_position, plan_orientation, optimum;
+  /// The smallest orientation index on the orientation map's nodes in the field (NaN: none).
+  Joints optimum_orientation{std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
   /// 2. Does J:r_p still dominate: the effects by decreasing magnitude (orientation: empty
   /// without orientation effects).
   std::vector<doe::EffectEstimate> position_ranking, orientation_ranking;

@@ -10,7 +10,7 @@
 #include <sstream>
 
 #include "app/run_cli.hpp"
-#include "paper/cogiro_study.hpp"
+#include "paper/cogiro_output.hpp"
 #include "paper/paper_plan.hpp"
 #include "tests/temp_dir.hpp"
 
@@ -32,9 +32,25 @@ studies::StudyContext cogiro_context(const std::string& out) {
   return ctx;
 }
 
-const paper::CogiroResult& quick_result() {
+const test::TempDir& quick_dir() {
   static const test::TempDir dir;
-  static const paper::CogiroResult result = paper::run_cogiro(cogiro_context(dir.path().string()), quick());
+  return dir;
+}
+
+std::ostringstream& quick_log() {
+  static std::ostringstream log;
+  return log;
+}
+
+// One quick run for every section below, written as the command writes it.
+const paper::CogiroResult& quick_result() {
+  static const paper::CogiroResult result = [] {
+    studies::StudyContext ctx = cogiro_context(quick_dir().file("cogiro"));
+    ctx.log = &quick_log();
+    paper::CogiroResult r = paper::run_cogiro(ctx, quick());
+    paper::write_cogiro(ctx, r, quick(), paper::cogiro_summary_json(r, quick(), 0.0));
+    return r;
+  }();
   return result;
 }
 
@@ -64,10 +80,7 @@ CliRun run_cdpr(const std::vector<std::string>& args) {
   return {code, out.str(), err.str()};
 }
 
-}  // namespace
-
-TEST_CASE("CoGiRo study: the plan's effects are the least-squares effects of its eight runs", "[paper][cogiro]") {
-  const paper::CogiroResult& r = quick_result();
+void check_effects(const paper::CogiroResult& r) {
   REQUIRE(r.plan.runs.size() == 8);
   REQUIRE(r.plan.orientation_effects.has_value());
   const doe::FactorialPlan& plan = r.experiment.plan.plan();
@@ -93,8 +106,7 @@ TEST_CASE("CoGiRo study: the plan's effects are the least-squares effects of its
   for (std::size_t k = 1; k < 7; ++k) CHECK(std::abs(a.position_ranking[k - 1].value) >= std::abs(a.position_ranking[k].value));
 }
 
-TEST_CASE("CoGiRo study: every index equals a direct global_index call on the same robot", "[paper][cogiro]") {
-  const paper::CogiroResult& r = quick_result();
+void check_indices(const paper::CogiroResult& r) {
   const test::TempDir dir;
   const studies::StudyContext ctx = cogiro_context(dir.path().string());
   const studies::IndexSettings index = paper::resolved(quick()).plan.index;
@@ -126,9 +138,7 @@ TEST_CASE("CoGiRo study: every index equals a direct global_index call on the sa
   }
 }
 
-TEST_CASE("CoGiRo study: the maps hold the position and orientation index of every cell they evaluated",
-          "[paper][cogiro]") {
-  const paper::CogiroResult& r = quick_result();
+void check_maps(const paper::CogiroResult& r) {
   REQUIRE(r.optimum.joints.size() == 2);
   for (const paper::JointOptimum& j : r.optimum.joints) {
     REQUIRE(j.orientation.has_value());
@@ -148,13 +158,7 @@ TEST_CASE("CoGiRo study: the maps hold the position and orientation index of eve
   }
 }
 
-TEST_CASE("CoGiRo study: the command writes summary.json, report.md and the figures", "[paper][cogiro]") {
-  const test::TempDir dir;
-  const std::string out = dir.file("cogiro");
-  const CliRun run = run_cdpr({"study", "cogiro", "--quick", "--mass", "120", "--quiet", "--out", out});
-  INFO(run.err);
-  REQUIRE(run.code == 0);
-  CHECK_THAT(run.out, Contains("1. DR beats SR?") && Contains("2. J:r_p dominates?"));
+void check_outputs(const std::string& out) {
   std::ifstream in(out + "/summary.json");
   const nlohmann::json s = nlohmann::json::parse(in);
   CHECK(s["study"] == "cogiro");
@@ -184,6 +188,20 @@ TEST_CASE("CoGiRo study: the command writes summary.json, report.md and the figu
                        Contains("## 3. Is there a line of minima h = k r_p per joint?"));
 }
 
+}  // namespace
+
+// Each ctest run of a test case is a process of its own: one test case, one quick run.
+TEST_CASE("CoGiRo study at --quick: effects, indices, maps and outputs", "[paper][cogiro]") {
+  SECTION("the plan's effects are the least-squares effects of its eight runs") { check_effects(quick_result()); }
+  SECTION("every index equals a direct global_index call on the same robot") { check_indices(quick_result()); }
+  SECTION("the maps hold the position and orientation index of every cell they evaluated") { check_maps(quick_result()); }
+  SECTION("it writes summary.json, report.md and the figures") {
+    quick_result();
+    check_outputs(quick_dir().file("cogiro"));
+    CHECK_THAT(quick_log().str(), Contains("1. DR beats SR?") && Contains("2. J:r_p dominates?"));
+  }
+}
+
 TEST_CASE("CoGiRo study: bad options are refused with a message before any work", "[paper][cogiro]") {
   const test::TempDir dir;
   const std::string out = dir.file("cogiro");
@@ -198,6 +216,8 @@ TEST_CASE("CoGiRo study: bad options are refused with a message before any work"
       {{"--index-cells", "1"}, "--index-cells = 1 must be at least 2"},
       {{"--index-rule", "magic"}, "magic"},
       {{"--rw-spacing", "0"}, "--rw-spacing = 0 must be > 0"},
+      // --mass and --E are taken (only the bad --n-rp is refused).
+      {{"--mass", "120", "--E", "1e11", "--n-rp", "2"}, "--n-rp = 2 must be at least 3"},
   };
   for (const auto& [args, message] : cases) {
     std::vector<std::string> argv = {"study", "cogiro", "--out", out};
