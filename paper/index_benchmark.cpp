@@ -88,6 +88,11 @@ RwMaxCase measure_rw_max(const studies::StudyContext& ctx, const Named& robot, d
   const studies::WorkspaceSettings every_node{spacing, core::BoxShape::kFree, studies::RwSearch::kExhaustive};
   const studies::WorkspaceSettings columns{spacing, core::BoxShape::kFree, studies::RwSearch::kColumns};
   c.exhaustive_seconds = seconds_of([&] { c.exhaustive = studies::compute_workspace(run, every_node, "bench_rw_max"); });
+  if (studies::every_cable_equilibrium(run)) {  // the column search solves every node too: no second run
+    c.columns = c.exhaustive;
+    c.columns_seconds = c.exhaustive_seconds;
+    return c;
+  }
   c.columns_seconds = seconds_of([&] { c.columns = studies::compute_workspace(run, columns, "bench_rw_max"); });
   return c;
 }
@@ -255,6 +260,9 @@ void print_benchmark(std::ostream& out, const Benchmark& b) {
                c.exhaustive_seconds, c.columns.solves,
                ratio(static_cast<double>(c.columns.solves), static_cast<double>(c.exhaustive.solves)), c.columns_seconds,
                ratio(c.exhaustive_seconds, c.columns_seconds), c.same_box() ? "same" : "DIFFERENT");
+  }
+  if (!b.rw_max.empty() && b.rw_max.front().columns.search == studies::RwSearch::kExhaustive) {
+    fmt::print(out, "(every cable in the equilibrium: the column search solves every node, its premise unproven)\n");
   }
   fmt::print(out, "\nGlobal index over RW_C ({:.2f} m^3), mm: the grid ({}), {}, and the reference\n", b.rw_c.volume(),
              studies::describe({studies::IndexRule::kGrid, b.settings.grid_points}), studies::describe(b.settings.fast));

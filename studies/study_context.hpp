@@ -92,6 +92,12 @@ struct StudyContext {
   [[noreturn]] void unreadable_stage(const std::string& name, const std::string& why) const;
 };
 
+/// The equilibrium of ctx's robot holds every cable (a rigid platform, or --cables all): no
+/// three-cable set is chosen.
+inline bool every_cable_equilibrium(const StudyContext& ctx) {
+  return ctx.robot.rigid_platform() || ctx.options.model.cables == core::CableModel::kAll;
+}
+
 /// What a command says about a run, from which make_context builds its StudyContext.
 struct ContextSettings {
   core::Robot robot;

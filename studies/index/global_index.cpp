@@ -2,15 +2,6 @@
 
 namespace cdpr::studies {
 
-namespace {
-
-// The equilibrium holds every cable: no set is chosen.
-bool every_cable(const StudyContext& ctx) {
-  return ctx.robot.rigid_platform() || ctx.options.model.cables == core::CableModel::kAll;
-}
-
-}  // namespace
-
 GlobalIndex global_index(const StudyContext& ctx, const core::AxisBox& box, const IndexSettings& settings,
                          const std::string& name) {
   validate(settings);
@@ -18,7 +9,7 @@ GlobalIndex global_index(const StudyContext& ctx, const core::AxisBox& box, cons
     switch (settings.rule) {
       case IndexRule::kGrid: return grid_index(ctx, box, settings.points, name);
       case IndexRule::kSurrogate:
-        return every_cable(ctx) ? every_cable_surrogate_index(ctx, box, settings, name)
+        return every_cable_equilibrium(ctx) ? every_cable_surrogate_index(ctx, box, settings, name)
                                 : surrogate_index(ctx, box, settings, name);
     }
     throw std::logic_error("unknown index rule");

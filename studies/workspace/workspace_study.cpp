@@ -84,7 +84,10 @@ Workspace compute_workspace(const StudyContext& ctx, const WorkspaceSettings& se
     Workspace ws;
     ws.grid = grid;
     std::optional<FeasibleNodes> nodes;
-    if (settings.search == RwSearch::kColumns) nodes = column_nodes(ctx, grid);
+    // The column search's premise (each column's feasible nodes are one run) holds for the
+    // three-cable sets, not for every cable: on CoGiRo it gave a box of 645 m^3 where every
+    // node gives 527 m^3 (docs/six_dof.md). There every node is solved.
+    if (settings.search == RwSearch::kColumns && !every_cable_equilibrium(ctx)) nodes = column_nodes(ctx, grid);
     ws.search = nodes ? RwSearch::kColumns : RwSearch::kExhaustive;
     if (!nodes) nodes = every_node(ctx, grid, name);
     if (const auto box = core::largest_box(grid, nodes->mask, search)) ws.rw_max = core::to_axis_box(grid, *box);
@@ -98,7 +101,8 @@ Workspace compute_workspace(const StudyContext& ctx, const WorkspaceSettings& se
 StudyOption rw_search_option(RwSearch* search) {
   return StudyOption::parsed("--rw-search",
                              "how RW_max finds its feasible nodes: columns (a few probes per column, the same box when "
-                             "each column's feasible nodes are one run) or exhaustive (every node)",
+                             "each column's feasible nodes are one run; every node for a rigid platform or --cables all) "
+                             "or exhaustive (every node)",
                              [search](const std::string& text) { *search = parse_rw_search(text); }, to_string(*search));
 }
 
