@@ -223,6 +223,33 @@ TEST_CASE("cdpr bench index --json: the same boxes, fewer solves, the fields a r
   CHECK_THAT(run_cdpr({"bench", "index", "--index-cells", "3"}).err, Contains("--index-cells = 3 must be even"));
 }
 
+TEST_CASE("cdpr bench index --robot cogiro --json: the plan on the rigid platform and its orientation index", "[cli][index]") {
+  const cdpr::test::TempDir dir;
+  const cdpr::test::WorkingDirectory in(dir.path());
+  const Run run = run_cdpr({"bench", "index", "--robot", "cogiro", "--points", "1000", "--rw-spacing", "1.0",
+                            "--index-cells", "2", "--index-samples", "64", "--reference-cells", "2", "--tolerance", "0.5",
+                            "--orientation-tolerance", "0.5", "--robots", "9", "--json"});
+  INFO(run.err);
+  REQUIRE(run.code == 0);
+  const auto doc = nlohmann::json::parse(run.out);
+  REQUIRE(doc["rw_max"].size() == 8);
+  for (const auto& c : doc["rw_max"]) {
+    CHECK(c["columns_solves"] == c["exhaustive_solves"]);  // every node: no column search on every cable
+  }
+  REQUIRE(doc["index"].size() == 9);
+  CHECK(doc["index"][8]["robot"] == "none");
+  for (const auto& c : doc["index"]) {
+    CHECK(c["fast"]["solves"].get<int>() <= 125);
+    CHECK(c["fast"]["solves"] == c["fast"]["set_solves"]);  // one equilibrium per node
+    REQUIRE(c.contains("orientation"));
+    CHECK(c["orientation"]["fast"].get<double>() > 0.0);
+    CHECK(c["orientation"]["reference"].get<double>() > 0.0);
+  }
+  CHECK(std::filesystem::is_empty(dir.path()));
+  CHECK_THAT(run_cdpr({"bench", "index", "--robot", "cogiro", "--robots", "10"}).err,
+             Contains("--robots = 10 must be at most 9 for cogiro"));
+}
+
 TEST_CASE("cdpr study: each subcommand writes to its own default folder", "[cli]") {
   const cdpr::test::TempDir dir;
   const cdpr::test::WorkingDirectory in(dir.path());
