@@ -17,7 +17,7 @@ using studies::StudyContext;
 
 CogiroSettings::CogiroSettings() {
   plan.index = {studies::IndexRule::kSurrogate, 8000, 6, 1024};
-  plan.rw_max.spacing = 0.1;
+  plan.rw_max.spacing = 0.2;
   volume.limits = {0.05, 0.1, 0.15};
   volume.orientation_limits = {0.002, 0.005, 0.01};
   volume.spacing = 0.2;
@@ -122,7 +122,11 @@ CogiroResult run_cogiro(const StudyContext& ctx, const CogiroSettings& given) {
     result.configurations.push_back(run_configuration(ctx, cogiro_with(ctx.robot, pulley), s));
   }
   if (ctx.log) fmt::print(*ctx.log, "the paper's 2^3 plan on CoGiRo: RW_max of each test, RW_C, both indices\n");
-  result.plan = studies::run_robot_experiment(ctx, result.experiment, s.plan);
+  // RW_C is the largest box feasible for all eight tests: CoGiRo's feasible workspaces have
+  // holes (lines of unstable equilibria, slack cables), and with every node solved the eight
+  // RW_max need not meet (at 0.2 m: tests 1 and 3 lie on either side of x = -1.2 m).
+  studies::common_feasible_workspace(ctx, result.experiment, s.plan.rw_max, &result.plan);
+  studies::run_indices(ctx, result.experiment, s.plan.index, &result.plan);
   for (CogiroConfiguration& c : result.configurations) {
     const StudyContext run = ctx.with_robot(c.robot);
     c.index = studies::global_index(run, result.plan.rw_c, s.plan.index, "index_" + c.name);

@@ -6,6 +6,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/frame.hpp"
+#include "core/largest_box.hpp"
+
 namespace cdpr::studies {
 
 void validate(const StudyContext& ctx, const ExperimentSettings& settings) {
@@ -64,18 +67,52 @@ void common_workspace(const StudyContext& base, const RobotExperiment& experimen
   }
 }
 
-ExperimentResult run_robot_experiment(const StudyContext& base, const RobotExperiment& experiment,
-                                      const ExperimentSettings& settings) {
-  validate(base, settings);
-  ExperimentResult result;
-  common_workspace(base, experiment, settings.rw_max, &result);
-  result.index_settings = settings.index;
-  const std::size_t runs = result.runs.size();
+namespace {
+
+// The feasible nodes of one run on `grid`, every node solved.
+std::vector<std::uint8_t> feasible_nodes(const StudyContext& ctx, const core::GridSpec& grid, const std::string& name) {
+  const std::vector<PointRecord> records = ctx.evaluate(name, grid.nodes());
+  std::vector<std::uint8_t> mask(records.size());
+  for (std::size_t i = 0; i < records.size(); ++i) mask[i] = records[i].feasible();
+  return mask;
+}
+
+}  // namespace
+
+void common_feasible_workspace(const StudyContext& base, const RobotExperiment& experiment,
+                               const WorkspaceSettings& rw_max, ExperimentResult* result) {
+  validate(base, rw_max);
+  const core::GridSpec grid = frame_grid(base.robot, rw_max.spacing);
+  const core::BoxSearch search{rw_max.shape, core::Frame(base.robot).centre().head<2>()};
+  std::vector<std::uint8_t> common(grid.size(), 1);
+  result->runs.resize(experiment.plan.run_count());
+  for (std::size_t run = 0; run < result->runs.size(); ++run) {
+    const StudyContext ctx = base.with_robot(experiment.configure(experiment.plan.plan(), run));
+    core::validate(ctx.robot);
+    const std::vector<std::uint8_t> mask = feasible_nodes(ctx, grid, "rw_nodes_" + file_name(experiment, run));
+    const std::optional<core::GridBox> box = core::largest_box(grid, mask, search);
+    if (!box) {
+      throw std::invalid_argument(fmt::format("{} ({}) has no feasible box", run_name(experiment, run), ctx.configuration()));
+    }
+    for (std::size_t i = 0; i < mask.size(); ++i) common[i] = common[i] && mask[i];
+    result->runs[run].robot = ctx.robot;
+    result->runs[run].rw_max = core::to_axis_box(grid, *box);
+    if (base.log) log_rw_max(*base.log, run_name(experiment, run), ctx, *result->runs[run].rw_max);
+  }
+  const std::optional<core::GridBox> box = core::largest_box(grid, common, search);
+  if (!box) throw std::invalid_argument("no node of the grid is feasible for every run: RW_C is empty");
+  result->rw_c = core::to_axis_box(grid, *box);
+}
+
+void run_indices(const StudyContext& base, const RobotExperiment& experiment, const IndexSettings& index,
+                 ExperimentResult* result) {
+  result->index_settings = index;
+  const std::size_t runs = result->runs.size();
   Eigen::VectorXd response(static_cast<Eigen::Index>(runs)), orientation(static_cast<Eigen::Index>(runs));
   for (std::size_t run = 0; run < runs; ++run) {
-    RunResult& r = result.runs[run];
+    RunResult& r = result->runs[run];
     const StudyContext ctx = base.with_robot(r.robot);
-    r.index = global_index(ctx, result.rw_c, settings.index, "index_" + file_name(experiment, run));
+    r.index = global_index(ctx, result->rw_c, index, "index_" + file_name(experiment, run));
     response[static_cast<Eigen::Index>(run)] = r.index.index;
     orientation[static_cast<Eigen::Index>(run)] = r.index.orientation_index;
     if (base.log) log_index(*base.log, run_name(experiment, run), ctx, r.index);
@@ -83,12 +120,20 @@ ExperimentResult run_robot_experiment(const StudyContext& base, const RobotExper
   if (!response.allFinite()) {
     throw std::invalid_argument("a run has no feasible point in RW_C: its global index is undefined");
   }
-  result.effects = doe::yates_effects(experiment.plan, response);
-  result.least_squares = doe::least_squares_effects(experiment.plan, response);
+  result->effects = doe::yates_effects(experiment.plan, response);
+  result->least_squares = doe::least_squares_effects(experiment.plan, response);
   if (orientation.allFinite()) {  // every run a rigid platform
-    result.orientation_effects = doe::yates_effects(experiment.plan, orientation);
-    result.orientation_least_squares = doe::least_squares_effects(experiment.plan, orientation);
+    result->orientation_effects = doe::yates_effects(experiment.plan, orientation);
+    result->orientation_least_squares = doe::least_squares_effects(experiment.plan, orientation);
   }
+}
+
+ExperimentResult run_robot_experiment(const StudyContext& base, const RobotExperiment& experiment,
+                                      const ExperimentSettings& settings) {
+  validate(base, settings);
+  ExperimentResult result;
+  common_workspace(base, experiment, settings.rw_max, &result);
+  run_indices(base, experiment, settings.index, &result);
   return result;
 }
 

@@ -56,6 +56,19 @@ void log_index(std::ostream& log, const std::string& run, const StudyContext& ct
 void common_workspace(const StudyContext& base, const RobotExperiment& experiment, const WorkspaceSettings& rw_max,
                       ExperimentResult* result);
 
+/// RW_max of every run from every node of the frame grid, and RW_C as the largest box whose
+/// nodes are feasible for every run at once: it contains the intersection of the RW_max and
+/// exists whenever a node is feasible for all, where robots whose feasible workspaces have
+/// holes (a rigid platform) can have RW_max that do not meet. Fills runs[i].robot and rw_max.
+/// @throws std::invalid_argument when a run has no feasible box or no node is feasible for all.
+void common_feasible_workspace(const StudyContext& base, const RobotExperiment& experiment,
+                               const WorkspaceSettings& rw_max, ExperimentResult* result);
+
+/// The global index of every run over result->rw_c and the effects (the second half of
+/// run_robot_experiment). @throws std::invalid_argument when a run has no feasible point.
+void run_indices(const StudyContext& base, const RobotExperiment& experiment, const IndexSettings& index,
+                 ExperimentResult* result);
+
 /// Runs the experiment: RW_max per run, RW_C, the global index per run, the effects (and those
 /// of the orientation index on rigid platforms).
 /// @throws std::invalid_argument when a run has no feasible box or RW_C is empty.

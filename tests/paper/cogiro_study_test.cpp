@@ -129,13 +129,19 @@ void check_indices(const paper::CogiroResult& r) {
     CHECK(t.index.orientation_index_error == g.orientation_index_error);
     CHECK(t.index.index == g.index);
   }
-  // RW_C lies inside every run's RW_max.
+  // RW_C is a box of the frame grid whose nodes are feasible for every run: its corners are,
+  // and it is no smaller than the intersection of the eight RW_max (a box of such nodes).
+  core::AxisBox meet = *r.plan.runs.front().rw_max;
   for (const studies::RunResult& t : r.plan.runs) {
-    for (int k = 0; k < 3; ++k) {
-      CHECK(r.plan.rw_c.min[k] >= t.rw_max->min[k] - 1e-12);
-      CHECK(r.plan.rw_c.max[k] <= t.rw_max->max[k] + 1e-12);
+    meet = core::intersect(meet, *t.rw_max);
+    std::vector<core::Vec3> corners;
+    for (int c = 0; c < 8; ++c) {
+      corners.emplace_back(c & 1 ? r.plan.rw_c.max.x() : r.plan.rw_c.min.x(), c & 2 ? r.plan.rw_c.max.y() : r.plan.rw_c.min.y(),
+                           c & 4 ? r.plan.rw_c.max.z() : r.plan.rw_c.min.z());
     }
+    for (const studies::PointRecord& p : ctx.with_robot(t.robot).evaluate("corners", corners)) CHECK(p.feasible());
   }
+  if (((meet.max - meet.min).array() > 0.0).all()) CHECK(r.plan.rw_c.volume() >= meet.volume());
 }
 
 void check_maps(const paper::CogiroResult& r) {
