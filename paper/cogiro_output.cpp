@@ -144,6 +144,8 @@ nlohmann::json cogiro_summary_json(const CogiroResult& result, const CogiroSetti
     summary["configurations"][core::to_string(c.robot.pulley.joint)] = configuration_json(c);
   }
   summary["rw_c"] = studies::box_json(result.plan.rw_c);
+  summary["rw_c_definition"] = "the largest box of the RW_max grid whose nodes are feasible for all eight tests "
+                               "(it holds the intersection of their RW_max, which need not meet on CoGiRo)";
   summary["plan"] = plan_json(result);
   summary["optimum"] = optimum_json(result.optimum);
   summary["answers"] = answers_json(cogiro_answers(result));

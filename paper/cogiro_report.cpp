@@ -119,7 +119,8 @@ void question_3(std::ostream& out, const CogiroAnswers& a) {
 
 void tests_section(std::ostream& out, const CogiroResult& result) {
   const core::AxisBox& b = result.plan.rw_c;
-  fmt::print(out, "## The plan's tests over RW_C\n\nRW_C = [{:.2f}, {:.2f}] x [{:.2f}, {:.2f}] x [{:.2f}, {:.2f}] m, {:.2f} m^3 "
+  fmt::print(out, "## The plan's tests over RW_C\n\nRW_C, the largest box whose nodes are feasible for all eight tests, "
+                  "= [{:.2f}, {:.2f}] x [{:.2f}, {:.2f}] x [{:.2f}, {:.2f}] m, {:.2f} m^3 "
                   "([position](plan_responses.png), [orientation](plan_orientation_responses.png)).\n\n"
                   "| test | J | h (mm) | r_p (mm) | index (mm) | +- (mm) | orientation index (mrad) | +- (mrad) |\n"
                   "|---|---|---|---|---|---|---|---|\n",
