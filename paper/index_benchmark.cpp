@@ -7,6 +7,7 @@
 #include <cmath>
 #include <thread>
 
+#include "paper/cogiro_study.hpp"
 #include "paper/paper_plan.hpp"
 #include "paper/paper_values.hpp"
 #include "core/parameters.hpp"
@@ -175,6 +176,17 @@ Benchmark run_benchmark(const studies::StudyContext& ctx, const BenchmarkSetting
     const studies::Workspace& ws = b.rw_max.back().exhaustive;
     if (!ws.rw_max) throw std::invalid_argument(robots[t].label + " has no feasible box");
     b.rw_c = t == 0 ? *ws.rw_max : core::intersect(b.rw_c, *ws.rw_max);
+  }
+  // A rigid platform's RW_max can fail to meet (holes in its workspace): RW_C is then the
+  // study's, the largest box feasible for every test (cdpr study cogiro). It solves the
+  // nodes again: a benchmark, not a hot path.
+  if (ctx.robot.rigid_platform()) {
+    studies::ExperimentResult plan;
+    const core::Robot& base = ctx.robot;
+    studies::common_feasible_workspace(
+        measuring(ctx, base), paper_experiment_on([&base](const core::PulleyDesign& p) { return cogiro_with(base, p); }),
+        {settings.rw_spacing, core::BoxShape::kFree, studies::RwSearch::kExhaustive}, &plan);
+    b.rw_c = plan.rw_c;
   }
   for (std::size_t r = 0; r < benched; ++r) {
     const studies::StudyContext run = measuring(ctx, robots[r].robot);

@@ -66,7 +66,7 @@ struct RwMaxCase {
 struct Benchmark {
   BenchmarkSettings settings;
   int threads = 0;
-  core::AxisBox rw_c;  ///< the intersection of the eight tests' RW_max (every node)
+  core::AxisBox rw_c;  ///< the intersection of the eight tests' RW_max (every node); a rigid platform: the largest box feasible for all
   std::vector<RwMaxCase> rw_max;
   std::vector<IndexCase> index;
 };
