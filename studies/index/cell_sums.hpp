@@ -14,6 +14,9 @@
 
 namespace cdpr::studies {
 
+/// The lattice strides of the two levels a surrogate rule compares: every node, every other node.
+inline constexpr int kFineStride = 1, kCoarseStride = 2;
+
 /// Integrals over a cell (or a box) of the error and the orientation error where feasible
 /// (m^4, rad m^3), and of the feasible indicator (m^3).
 struct CellSums {

@@ -21,8 +21,6 @@ namespace cdpr::studies {
 
 namespace {
 
-constexpr int kFineStride = 1, kCoarseStride = 2;
-
 // An equilibrium whose values can be interpolated: found, stable where that is checked, on
 // the desired branch; only its tensions may break the limits.
 bool interpolable(PointStatus status) {

@@ -19,8 +19,6 @@ namespace cdpr::studies {
 
 namespace {
 
-constexpr int kFineStride = 1, kCoarseStride = 2;
-
 // The robot's cable sets, and the index of each.
 class SetIndex {
  public:
