@@ -74,6 +74,7 @@ foreach(folder core doe sensitivity engine studies paper app)
   endif()
 endforeach()
 
+include(cmake/install.cmake)
 include(CTest)
 if(CDPR_WITH_PYTHON)
   add_subdirectory(python)

@@ -15,6 +15,7 @@
 #include "app/study_command.hpp"
 #include "engine/cluster.hpp"
 #include "engine/interruption.hpp"
+#include "engine/version.hpp"
 
 namespace cdpr::app {
 
@@ -102,6 +103,7 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
                "cables (extended elasto-geometric model, design of experiments, sensitivity)",
                "cdpr"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", engine::version_line(), "the version, git commit, compiler and build type");
   std::vector<std::function<int(std::ostream&)>> commands;
   commands.push_back(add_point_command(app));
   commands.push_back(add_bench_command(app));

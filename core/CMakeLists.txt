@@ -25,7 +25,7 @@ add_library(cdpr_core
   trilateration.cpp
 )
 add_library(cdpr::core ALIAS cdpr_core)
-target_include_directories(cdpr_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(cdpr_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(cdpr_core
   PUBLIC Eigen3::Eigen Ceres::ceres
-  PRIVATE fmt::fmt nlohmann_json::nlohmann_json cdpr_warnings)
+  PRIVATE fmt::fmt nlohmann_json::nlohmann_json $<BUILD_INTERFACE:cdpr_warnings>)

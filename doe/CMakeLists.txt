@@ -17,6 +17,6 @@ add_library(cdpr_doe
   run_order.cpp
 )
 add_library(cdpr::doe ALIAS cdpr_doe)
-target_include_directories(cdpr_doe PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(cdpr_doe PUBLIC Eigen3::Eigen PRIVATE Boost::headers cdpr_warnings)
+target_include_directories(cdpr_doe PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+target_link_libraries(cdpr_doe PUBLIC Eigen3::Eigen PRIVATE Boost::headers $<BUILD_INTERFACE:cdpr_warnings>)
 target_compile_features(cdpr_doe PUBLIC cxx_std_17)

@@ -257,7 +257,7 @@ void write_maps(const std::string& dir, const CogiroResult& result, const Cogiro
 void write_cogiro(const studies::StudyContext& ctx, const CogiroResult& result, const CogiroSettings& settings,
                   const nlohmann::json& summary) {
   std::filesystem::create_directories(ctx.out_dir);
-  studies::write_json(ctx.out_dir + "/summary.json", summary);
+  studies::write_summary_json(ctx.out_dir, summary);
   plot_rv_curves(ctx.out_dir, result, false);
   plot_rv_curves(ctx.out_dir, result, true);
   write_plan_data(ctx.out_dir, result);

@@ -210,7 +210,7 @@ void write_conventions(const studies::StudyContext& ctx, const ConventionsResult
                        const ConventionsSettings& settings) {
   std::filesystem::create_directories(ctx.out_dir);
   write_csv(ctx.out_dir + "/conventions.csv", result);
-  studies::write_json(ctx.out_dir + "/summary.json", conventions_summary_json(result, settings));
+  studies::write_summary_json(ctx.out_dir, conventions_summary_json(result, settings));
   std::ofstream(ctx.out_dir + "/report.md") << conventions_report_markdown(result, settings);
   plot_distances(ctx.out_dir, result);
   if (ctx.log) {

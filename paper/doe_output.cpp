@@ -87,7 +87,7 @@ plot "fig16_effects.dat" using 0:2:xtic(1) with boxes notitle
 void write_doe(const studies::StudyContext& ctx, const DoeResult& result, const nlohmann::json& summary,
                const std::vector<TestedClaim>& claims) {
   std::filesystem::create_directories(ctx.out_dir);
-  studies::write_json(ctx.out_dir + "/summary.json", summary);
+  studies::write_summary_json(ctx.out_dir, summary);
   write_data(ctx.out_dir, result);
   plot_doe(ctx.out_dir);
   if (!ctx.log) return;

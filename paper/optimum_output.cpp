@@ -196,7 +196,7 @@ void write_optimum(const studies::StudyContext& ctx, const OptimumResult& result
                paper.slope, j.best.h * 1e3, j.best.r_p * 1e3, j.best.index * 1e3, paper.h * 1e3, paper.r_p * 1e3,
                paper.index * 1e3);
   }
-  studies::write_json(ctx.out_dir + "/summary.json", summary);
+  studies::write_summary_json(ctx.out_dir, summary);
 }
 
 }  // namespace cdpr::paper

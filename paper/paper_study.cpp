@@ -113,7 +113,7 @@ nlohmann::json run_paper_study(const StudyContext& ctx, const PaperStudySettings
   summary["claims"] = claims_json(claims);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   summary["seconds"] = seconds;
-  studies::write_json(ctx.out_dir + "/summary.json", summary);
+  studies::write_summary_json(ctx.out_dir, summary);
   std::ofstream(ctx.out_dir + "/report.md") << paper_report_markdown({results, resolution, settings.quick, claims, seconds});
   if (ctx.log) fmt::print(*ctx.log, "paper study done in {:.0f} s: {}/report.md\n", seconds, ctx.out_dir);
   return summary;

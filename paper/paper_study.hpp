@@ -24,8 +24,10 @@ struct PaperStudySettings {
   core::BoxShape rw_shape = core::BoxShape::kFree;  ///< of every RW_max
   studies::RwSearch rw_search = studies::RwSearch::kColumns;  ///< of every RW_max
   Locus locus = Locus::kPerH;  ///< the locus of minima the optimum search follows (docs/conventions.md)
-  /// The rule of every global index; its N is the resolution's (250000, or 8000 when quick).
-  studies::IndexSettings index;
+  /// The rule of every global index: the fast rule (the paper's grid mean as an integral, within
+  /// 0.05 mm of it with 1/114 of its solves, docs/performance.md) unless --index-rule grid, whose
+  /// N is the resolution's (250000, or 8000 when quick).
+  studies::IndexSettings index{studies::IndexRule::kSurrogate};
 };
 
 /// The resolution of the paper study (the index, the RW_max grid spacing) and the RW_max shape.

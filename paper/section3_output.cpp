@@ -77,7 +77,7 @@ plot {}
 void write_section3(const studies::StudyContext& ctx, const Section3Result& result, const nlohmann::json& summary,
                     const std::vector<TestedClaim>& claims) {
   std::filesystem::create_directories(ctx.out_dir);
-  studies::write_json(ctx.out_dir + "/summary.json", summary);
+  studies::write_summary_json(ctx.out_dir, summary);
   write_path_extremes(ctx.out_dir + "/path_min_max.dat", result);
   plot_section3(ctx.out_dir, result);
   if (ctx.log) log_claims(*ctx.log, claims);

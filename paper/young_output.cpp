@@ -133,7 +133,7 @@ void write_young(const studies::StudyContext& ctx, const YoungResult& result, co
     if (ctx.log) log_pulley(*ctx.log, p);
   }
   plot_sweep(ctx.out_dir, result, settings);
-  studies::write_json(ctx.out_dir + "/summary.json", summary);
+  studies::write_summary_json(ctx.out_dir, summary);
 }
 
 }  // namespace cdpr::paper

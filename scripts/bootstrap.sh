@@ -1,14 +1,17 @@
 #!/usr/bin/env bash
 # Installs what cdpr needs on Debian 12 (only the packages that are missing), then
-# configures and builds it in ./build (Release). Safe to run again.
+# configures a Release build in ./build and builds the cdpr executable (the tests and the
+# Python module are built by scripts/test.sh). Safe to run again.
 #   --with-reliability   also clang and its sanitizer and libFuzzer runtimes
 #                        (scripts/reliability.sh, README "Reliability")
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-packages=(build-essential cmake libeigen3-dev libceres-dev libtbb-dev libfmt-dev catch2
+# One apt call for everything, tests included: a second configuration after more packages
+# arrive would rebuild the engine (MPI) and add the Python module anyway.
+packages=(build-essential cmake ccache libeigen3-dev libceres-dev libtbb-dev libfmt-dev catch2
           nlohmann-json3-dev libcli11-dev gnuplot-nox libboost-math-dev libboost-random-dev libtomlplusplus-dev
-          libmuparser-dev libopenmpi-dev openmpi-bin
+          libmuparser-dev libopenmpi-dev openmpi-bin dpkg-dev
           python3-dev python3-numpy pybind11-dev python3-pytest python3-matplotlib)
 [ "${1:-}" = --with-reliability ] && packages+=(clang libclang-rt-14-dev llvm)
 missing=()
@@ -24,8 +27,12 @@ if [ ${#missing[@]} -gt 0 ]; then
 fi
 
 jobs=$(nproc 2>/dev/null || echo 2)
-# CDPR_CMAKE_ARGS: more options for the configuration (CI: -DCMAKE_UNITY_BUILD=ON, which
-# compiles several sources per translation unit and builds in about half the time).
+# A unity build (several sources per translation unit: about half the time of one file per
+# unit), through ccache when it is there (a rebuild after a pull recompiles what changed).
+# CDPR_CMAKE_ARGS: more options for the configuration.
+launcher=()
+command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 # shellcheck disable=SC2086
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release ${CDPR_CMAKE_ARGS:-}
-cmake --build build -j"$jobs"
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DCMAKE_UNITY_BUILD=ON -DCMAKE_UNITY_BUILD_BATCH_SIZE=16 \
+  "${launcher[@]}" ${CDPR_CMAKE_ARGS:-}
+cmake --build build -j"$jobs" --target cdpr

@@ -19,6 +19,6 @@ add_library(cdpr_sensitivity
   unit_designs.cpp
 )
 add_library(cdpr::sensitivity ALIAS cdpr_sensitivity)
-target_include_directories(cdpr_sensitivity PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(cdpr_sensitivity PUBLIC Eigen3::Eigen TBB::tbb PRIVATE Boost::headers cdpr_warnings)
+target_include_directories(cdpr_sensitivity PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+target_link_libraries(cdpr_sensitivity PUBLIC Eigen3::Eigen TBB::tbb PRIVATE Boost::headers $<BUILD_INTERFACE:cdpr_warnings>)
 target_compile_features(cdpr_sensitivity PUBLIC cxx_std_17)

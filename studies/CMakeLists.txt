@@ -68,16 +68,18 @@ add_library(cdpr_studies
   workspace/workspace_study.cpp
 )
 add_library(cdpr::studies ALIAS cdpr_studies)
-target_include_directories(cdpr_studies PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(cdpr_studies PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(cdpr_studies
-  PUBLIC cdpr::core cdpr::engine cdpr::doe cdpr::sensitivity nlohmann_json::nlohmann_json
-  PRIVATE fmt::fmt tomlplusplus::tomlplusplus muparser::muparser cdpr_warnings)
+  # fmt and toml++ are public: the plan parsers' headers (studies/plan/plan_section.hpp) use them.
+  PUBLIC cdpr::core cdpr::engine cdpr::doe cdpr::sensitivity nlohmann_json::nlohmann_json fmt::fmt
+         tomlplusplus::tomlplusplus
+  PRIVATE muparser::muparser $<BUILD_INTERFACE:cdpr_warnings>)
 
 # A user-defined plan in a few lines of C++ (shown in the README).
 add_executable(doe_example examples/doe_example.cpp)
-target_link_libraries(doe_example PRIVATE cdpr::doe cdpr_warnings)
+target_link_libraries(doe_example PRIVATE cdpr::doe $<BUILD_INTERFACE:cdpr_warnings>)
 
 # A user-defined robot plan (2^(4-1) with the platform mass) through the study engine.
 add_executable(mass_plan_example examples/mass_plan_example.cpp)
 set_target_properties(mass_plan_example PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
-target_link_libraries(mass_plan_example PRIVATE cdpr::studies fmt::fmt cdpr_warnings)
+target_link_libraries(mass_plan_example PRIVATE cdpr::studies fmt::fmt $<BUILD_INTERFACE:cdpr_warnings>)

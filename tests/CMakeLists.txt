@@ -10,7 +10,7 @@ function(cdpr_add_test_suite name)
   catch_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
 endfunction()
 
-foreach(folder core doe sensitivity engine studies paper app fuzz)
+foreach(folder core doe sensitivity engine studies paper app fuzz package)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/CMakeLists.txt)
     add_subdirectory(${folder})
   endif()

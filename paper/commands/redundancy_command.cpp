@@ -32,7 +32,7 @@ class RedundancyStudy : public studies::Study {
   int run(const StudyContext& ctx) override {
     const RedundancyResult result = run_redundancy(ctx, settings_);
     std::filesystem::create_directories(ctx.out_dir);
-    studies::write_json(ctx.out_dir + "/summary.json", redundancy_summary_json(result));
+    studies::write_summary_json(ctx.out_dir, redundancy_summary_json(result));
     std::ofstream(ctx.out_dir + "/report.md") << redundancy_report_markdown(result);
     write_redundancy_figures(ctx.out_dir, result);
     return 0;

@@ -5,12 +5,19 @@
 #include <limits>
 #include <stdexcept>
 
+#include "engine/version.hpp"
+
 namespace cdpr::studies {
 
 void write_json(const std::string& path, const nlohmann::json& json) {
   std::ofstream out(path);
   if (!out) throw std::runtime_error("cannot write " + path);
   out << json.dump(2) << '\n';
+}
+
+void write_summary_json(const std::string& dir, nlohmann::json summary) {
+  summary["cdpr"] = engine::version_json();
+  write_json(dir + "/summary.json", summary);
 }
 
 nlohmann::json status_counts_json(const StatusCounts& counts) {

@@ -85,7 +85,7 @@ plot "path.csv" using 1:(stringcolumn(13) eq "converged" ? $16*1000 : NaN) with 
 void write_path(const StudyContext& ctx, const PathResult& result, const nlohmann::json& summary) {
   std::filesystem::create_directories(ctx.out_dir);
   write_records_csv(ctx.out_dir + "/path.csv", result.records, "s", result.s);
-  write_json(ctx.out_dir + "/summary.json", summary);
+  write_summary_json(ctx.out_dir, summary);
   plot_path(ctx.out_dir, result.summary);
   if (ctx.log) {
     const PathSummary& s = result.summary;

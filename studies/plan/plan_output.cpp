@@ -167,7 +167,7 @@ void write_runs_csv(const std::string& path, const PlanResult& r) {
 void write_plan(const StudyContext& ctx, const PlanResult& r) {
   std::filesystem::create_directories(ctx.out_dir);
   write_runs_csv(ctx.out_dir + "/runs.csv", r);
-  write_json(ctx.out_dir + "/summary.json", plan_summary_json(r));
+  write_summary_json(ctx.out_dir, plan_summary_json(r));
   if (r.design) {
     write_plan_figures(ctx.out_dir, r);
     std::ofstream(ctx.out_dir + "/report.md") << plan_report_markdown(r);

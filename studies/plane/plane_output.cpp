@@ -159,7 +159,7 @@ void write_plane(const StudyContext& ctx, const PlaneResult& result, const nlohm
   std::filesystem::create_directories(ctx.out_dir);
   write_records_csv(ctx.out_dir + "/plane.csv", result.records);
   write_grid_data(ctx.out_dir + "/plane_grid.dat", result);
-  write_json(ctx.out_dir + "/summary.json", summary);
+  write_summary_json(ctx.out_dir, summary);
   plot_plane(ctx.out_dir, result.summary);
   if (ctx.log) {
     const PlaneSummary& s = result.summary;

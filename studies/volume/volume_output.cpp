@@ -190,7 +190,7 @@ void write_volume(const StudyContext& ctx, const VolumeResult& result, const nlo
   std::filesystem::create_directories(ctx.out_dir);
   const VolumeSummary& s = result.summary;
   write_curve_data(ctx.out_dir + "/rv_curve.dat", s.curve, "m");
-  write_json(ctx.out_dir + "/summary.json", summary);
+  write_summary_json(ctx.out_dir, summary);
   if (write_csv) write_records_csv(ctx.out_dir + "/volume.csv", result.records);
   plot_curve(ctx.out_dir, s);
   if (!s.orientation_curve.empty()) {

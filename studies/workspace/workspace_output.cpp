@@ -57,7 +57,7 @@ void decode(const std::string& text, Workspace* ws) {
 
 void write_workspace(const StudyContext& ctx, const Workspace& ws, const nlohmann::json& summary) {
   std::filesystem::create_directories(ctx.out_dir);
-  write_json(ctx.out_dir + "/summary.json", summary);
+  write_summary_json(ctx.out_dir, summary);
   if (!ctx.log) return;
   if (ws.rw_max) {
     const core::AxisBox& b = *ws.rw_max;
