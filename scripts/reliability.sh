@@ -43,6 +43,8 @@ if step sanitize; then
   slow='cdpr check passes|Conventions study: every combination|Conventions study: a resumed run|study paper --quick writes'
   slow+='|the sensitivity plans run from the command line|the column search finds the exhaustive search|the paper.s plan gives study doe'
   slow+='|the mass fraction and the per-cable E plans|the all-cable model from \[model\]'
+  # The rigid platform's studies end to end (eight-cable solves on every node of RW_max).
+  slow+='|bench index --robot cogiro|CoGiRo study at --quick'
   ctest --test-dir "$san" --output-on-failure -j"$jobs" -LE mpi -E "$slow"
   echo "reliability: the suite under ASan + UBSan passed in $(seconds_since "$start") s"
 fi

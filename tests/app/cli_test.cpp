@@ -1,12 +1,14 @@
 // The `cdpr` command line driven in-process, like a user would.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "app/run_cli.hpp"
+#include "engine/version.hpp"
 #include "tests/temp_dir.hpp"
 
 using Catch::Matchers::Contains;
@@ -303,4 +305,27 @@ TEST_CASE("cdpr on a rigid platform: bad orientations refused, paths write the o
   CHECK_THAT(header, Contains(",orientation_error"));
   const auto summary = nlohmann::json::parse(std::ifstream(out + "/summary.json"));
   CHECK(summary["orientation_error"]["max"].get<double>() >= summary["orientation_error"]["min"].get<double>());
+}
+
+TEST_CASE("cdpr --version names the version the project declares and the build", "[cli]") {
+  const Run run = run_cdpr({"--version"});
+  CHECK(run.code == 0);
+  const cdpr::engine::VersionInfo& v = cdpr::engine::version_info();
+  CHECK_THAT(run.out, Contains("cdpr " + v.version + " (git " + v.commit + "), " + v.compiler + ", " + v.build_type));
+  // The version has the form of CMake's project(VERSION), and the build is named.
+  CHECK(std::count(v.version.begin(), v.version.end(), '.') == 2);
+  CHECK(v.version != "unknown");
+  CHECK_FALSE(v.compiler.empty());
+  CHECK_FALSE(v.commit.empty());
+}
+
+TEST_CASE("every summary.json names the build that wrote it", "[cli]") {
+  const cdpr::test::TempDir dir;
+  const std::string out = (dir.path() / "path").string();
+  REQUIRE(run_cdpr({"study", "path", "--from", "0,0,0.5", "--to", "0.5,0,0.5", "--spacing", "0.25", "--out", out, "--quiet"})
+              .code == 0);
+  const auto summary = nlohmann::json::parse(std::ifstream(out + "/summary.json"));
+  CHECK(summary["cdpr"]["version"] == cdpr::engine::version_info().version);
+  CHECK(summary["cdpr"]["commit"] == cdpr::engine::version_info().commit);
+  CHECK(summary["cdpr"]["build_type"] == cdpr::engine::version_info().build_type);
 }
