@@ -2,7 +2,7 @@
 (`cdpr study plane` on the same number of nodes, its rate from --timing), measured in one run,
 the best of --repeat runs of each.
 
-    PYTHONPATH=build/python python3 python/bench_evaluate.py [--cdpr build/cdpr] [--threads 2]
+    PYTHONPATH=build/python /usr/bin/python3 python/bench_evaluate.py [--cdpr build/cdpr] [--threads 2]
 
 Both solve every point from its own p_des with the same engine and threads; the target is a
 Python rate of at least 0.9 of the command line's.

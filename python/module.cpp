@@ -1,8 +1,9 @@
-// The Python module `cdpr`: robots, batches of desired poses through the study engine, plan
-// files. std::invalid_argument becomes ValueError with the same message (pybind11).
+// The extension `_cdpr` of the package `cdpr` (python/cdpr/__init__.py.in checks the interpreter,
+// then re-exports it): robots, batches of desired poses through the study engine, plan files.
+// std::invalid_argument becomes ValueError with the same message (pybind11).
 #include "python/bindings.hpp"
 
-PYBIND11_MODULE(cdpr, m) {
+PYBIND11_MODULE(_cdpr, m) {
   m.doc() =
       "cdpr: pose errors of cable-driven parallel robots with pulleys and elastic cables.\n\n"
       "Robot: a robot (preset, file or JSON) with its pulleys and cables, editable in place.\n"

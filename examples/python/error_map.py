@@ -1,6 +1,6 @@
 """A plane error map of CDPR4 with your own pulley design, drawn with matplotlib.
 
-    PYTHONPATH=build/python python3 examples/python/error_map.py [--joint dr] [--h 0.1] [--rp 0.08]
+    PYTHONPATH=build/python /usr/bin/python3 examples/python/error_map.py [--joint dr] [--h 0.1] [--rp 0.08]
         [--z 2.5] [--n 121] [--out error_map.png]
 
 Every node of an n x n grid over the frame at height z is solved by cdpr.evaluate (the
