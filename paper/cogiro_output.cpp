@@ -7,12 +7,14 @@
 #include <cmath>
 #include <filesystem>
 
+#include "doe/lenth.hpp"
 #include "paper/optimum_output.hpp"
 #include "paper/paper_plan.hpp"
 #include "studies/experiment/experiment_output.hpp"
 #include "studies/index/index_output.hpp"
 #include "studies/output/gnuplot.hpp"
 #include "studies/output/json_output.hpp"
+#include "studies/output/pareto_chart.hpp"
 #include "studies/plane/plane_output.hpp"
 #include "studies/volume/volume_output.hpp"
 
@@ -168,9 +170,8 @@ void plot_rv_curves(const std::string& dir, const CogiroResult& result, bool ori
   studies::write_figure(dir, orientation ? "rv_orientation" : "rv_position",
                         fmt::format(R"gp(set title "CoGiRo: R_V = V_L / V_T of the {0} (SR, DR, no pulleys)"
 set xlabel "{0} limit ({1})"
-set ylabel "R_V"
+set ylabel "R_V = V_L / V_T (dimensionless)"
 set yrange [0:1]
-set key bottom right
 set grid
 plot {2}
 )gp", what, unit, plots));
@@ -188,38 +189,32 @@ void write_plan_data(const std::string& dir, const CogiroResult& result) {
   auto out = fmt::output_file(dir + "/plan_responses.dat");
   out.print("# test index_mm orientation_index_mrad\n");
   for (const auto& [test, values] : rows) out.print("{} {}\n", test, values);
-  auto effects = fmt::output_file(dir + "/plan_effects.dat");
-  effects.print("# effect position_mm orientation_mrad\n");
-  const auto& position = result.plan.effects.effects;
-  for (std::size_t e = 0; e < position.size(); ++e) {
-    const double o = result.plan.orientation_effects ? result.plan.orientation_effects->effects[e].value : NAN;
-    effects.print("\"{}\" {:.6g} {:.6g}\n", position[e].label, position[e].value * 1e3, o * 1e3);
-  }
 }
 
-void plot_plan(const std::string& dir) {
-  const char* bars = R"gp(set style fill solid 0.7 border -1
-set boxwidth 0.6
-set grid ytics
-set xzeroaxis
-)gp";
+void plot_plan(const std::string& dir, const CogiroResult& result) {
   for (const auto& [name, column, what] : {std::tuple{"plan_responses", 2, "position index (mm)"},
                                            std::tuple{"plan_orientation_responses", 3, "orientation index (mrad)"}}) {
     studies::write_figure(dir, name, fmt::format(R"gp(set title "CoGiRo: {0} of the eight tests of the paper's plan over RW_C"
-{1}set xlabel "test (Table 2: 1-4 SR, 5-8 DR)"
+set style fill solid 0.7 border -1
+set boxwidth 0.6
+set grid ytics
+set xlabel "test (Table 2: 1-4 SR, 5-8 DR)"
 set ylabel "{0}"
 set xrange [0.3:8.7]
 set yrange [0:*]
 set xtics 1
-plot "plan_responses.dat" using 1:{2} with boxes notitle, "" using 1:{2}:(sprintf("%.2f", ${2})) with labels offset 0,1 notitle
-)gp", what, bars, column));
+plot "plan_responses.dat" using 1:{1} with boxes notitle, "" using 1:{1}:(sprintf("%.2f", ${1})) with labels offset 0,1 notitle
+)gp", what, column));
   }
-  for (const auto& [name, column, what] : {std::tuple{"plan_effects", 2, "effect on the position index (mm)"},
-                                           std::tuple{"plan_orientation_effects", 3, "effect on the orientation index (mrad)"}}) {
-    studies::write_figure(dir, name, fmt::format(R"gp(set title "CoGiRo: effects and interactions, mean at +1 minus mean at -1"
-{1}set ylabel "{0}"
-plot "plan_effects.dat" using 0:{2}:xtic(1) with boxes notitle
-)gp", what, bars, column));
+  // The Lenth margins of summary.json's "lenth" and "orientation_lenth" (experiment_json).
+  const auto pareto = [&](const char* name, const char* what, const char* unit, const doe::EffectTable& effects) {
+    studies::write_pareto_chart(dir, {name, fmt::format("CoGiRo: effects on the {}, mean at +1 minus mean at -1", what),
+                                      fmt::format("the {} ({})", what, unit), 1e3},
+                                effects, doe::lenth_analysis(effects.values()));
+  };
+  pareto("plan_effects", "position index", "mm", result.plan.effects);
+  if (result.plan.orientation_effects) {
+    pareto("plan_orientation_effects", "orientation index", "mrad", *result.plan.orientation_effects);
   }
 }
 
@@ -261,7 +256,7 @@ void write_cogiro(const studies::StudyContext& ctx, const CogiroResult& result, 
   plot_rv_curves(ctx.out_dir, result, false);
   plot_rv_curves(ctx.out_dir, result, true);
   write_plan_data(ctx.out_dir, result);
-  plot_plan(ctx.out_dir);
+  plot_plan(ctx.out_dir, result);
   write_maps(ctx.out_dir + "/optimum", result, settings);
   write_cogiro_report(ctx.out_dir + "/report.md", result, settings, summary.value("seconds", 0.0));
   if (ctx.log) log_answers(*ctx.log, cogiro_answers(result));

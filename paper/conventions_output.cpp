@@ -193,8 +193,8 @@ void plot_distances(const std::string& dir, const ConventionsResult& result) {
     }
   }
   studies::write_figure(dir, "conventions_distance", R"gp(set title "Distance to the paper's numbers, every combination of conventions (ranked)"
-set xlabel "rank"
-set ylabel "RMS relative difference"
+set xlabel "rank (1: closest to the paper)"
+set ylabel "RMS relative difference (dimensionless)"
 set yrange [0:*]
 set grid
 set style fill solid 0.7 border -1

@@ -6,6 +6,7 @@
 
 #include <filesystem>
 
+#include "doe/lenth.hpp"
 #include "paper/claims_output.hpp"
 #include "paper/comparison_output.hpp"
 #include "paper/paper_values.hpp"
@@ -13,6 +14,7 @@
 #include "studies/index/index_output.hpp"
 #include "studies/output/gnuplot.hpp"
 #include "studies/output/json_output.hpp"
+#include "studies/output/pareto_chart.hpp"
 
 namespace cdpr::paper {
 
@@ -53,33 +55,25 @@ void write_data(const std::string& dir, const DoeResult& result) {
                                                : "NaN";
     out.print("{} {:.6g} {}\n", t.test, t.index * 1e3, reported);
   }
-  auto effects_out = fmt::output_file(dir + "/fig16_effects.dat");
-  effects_out.print("# effect value_mm\n");
-  for (const auto& e : result.runs.effects.effects) effects_out.print("\"{}\" {:.6g}\n", e.label, e.value * 1e3);
 }
 
-void plot_doe(const std::string& dir) {
+void plot_doe(const std::string& dir, const DoeResult& result) {
   studies::write_figure(dir, "fig15_responses", R"gp(set title "Global index of the eight tests (Fig. 15, Table 2)"
 set style fill solid 0.7 border -1
 set boxwidth 0.6
-set xlabel "test"
+set xlabel "test (Table 2: 1-4 SR, 5-8 DR)"
 set ylabel "mean ||dp|| in RW_C (mm)"
 set xrange [0.3:8.7]
 set yrange [0:*]
-set key top left
 set xtics 1
 set grid ytics
 plot "fig15_responses.dat" using 1:2 with boxes title "ours", "" using 1:2:(sprintf("%.1f", $2)) with labels offset 0,1 notitle, \
      "" using 1:3 with points pt 7 ps 1.5 lc rgb "red" title "paper (about)"
 )gp");
-  studies::write_figure(dir, "fig16_effects", R"gp(set title "Effects and interactions (Fig. 16): mean at +1 minus mean at -1"
-set style fill solid 0.7 border -1
-set boxwidth 0.6
-set ylabel "effect on the global index (mm)"
-set grid ytics
-set xzeroaxis
-plot "fig16_effects.dat" using 0:2:xtic(1) with boxes notitle
-)gp");
+  // The Lenth margins of summary.json's "lenth" (experiment_json), on the same effects.
+  studies::write_pareto_chart(dir, {"fig16_effects", "Effects on the global index (Fig. 16): mean at +1 minus mean at -1",
+                                    "the global index (mm)", 1e3},
+                              result.runs.effects, doe::lenth_analysis(result.runs.effects.values()));
 }
 
 }  // namespace
@@ -89,7 +83,7 @@ void write_doe(const studies::StudyContext& ctx, const DoeResult& result, const 
   std::filesystem::create_directories(ctx.out_dir);
   studies::write_json(ctx.out_dir + "/summary.json", summary);
   write_data(ctx.out_dir, result);
-  plot_doe(ctx.out_dir);
+  plot_doe(ctx.out_dir, result);
   if (!ctx.log) return;
   fmt::print(*ctx.log, "RW_C {:.2f} m^3 (paper {:g}); effects (mm):", result.runs.rw_c.volume(), table().rw_c_volume);
   for (const auto& e : result.runs.effects.effects) fmt::print(*ctx.log, " {} {:+.1f}", e.label, e.value * 1e3);

@@ -143,6 +143,8 @@ void plot_map(const std::string& dir, const OptimumMap& m, const OptimumSettings
   const PaperTable& t = table();
   const auto slope = [](const MinimaLine& line) { return line.line ? line.line->slope : 0.0; };
   const std::optional<sensitivity::OriginLineFit>& first = m.followed ? *m.followed : m.per_r_p->line;
+  // A map (splot) places an outside key off the canvas: fixed margins, the key below them on
+  // a gray ground (its white entries would vanish on white), the title clear of T3 and T4.
   studies::write_figure(dir, m.figure, fmt::format(R"gp(set title "{0}_{1} {14} over (r_p, h){15}: h = {2:.3f} r_p (best h per r_p), {13:.3f} r_p (best r_p per h); paper {3:.3f} r_p"
 set xlabel "r_p (mm)"
 set ylabel "h (mm)"
@@ -153,7 +155,12 @@ set pm3d map
 set contour base
 set cntrparam levels auto 15
 unset clabel
-set key top left opaque
+set lmargin at screen 0.09
+set rmargin at screen 0.84
+set bmargin at screen 0.2
+set tmargin at screen 0.85
+set title offset 0,1.5
+set key at screen 0.5, 0.1 center center horizontal maxrows 2 opaque fc rgb "gray60" box
 set palette rgbformulae 33,13,10
 set cblabel "{16}"
 set object 1 polygon from {6:g},{7:g} to {8:g},{7:g} to {8:g},{9:g} to {6:g},{9:g} to {6:g},{7:g} front fs empty border lc rgb "white" lw 2

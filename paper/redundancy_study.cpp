@@ -137,6 +137,7 @@ set ylabel "y (m)"
 set palette maxcolors 4
 set cbrange [0.5:4.5]
 set cbtics 1
+set cblabel "taut cables"
 plot "{}.dat" using 1:2:3 with image notitle
 )gp", r.cases[k].label, r.plane_z, name));
   }

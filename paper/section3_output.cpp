@@ -58,16 +58,16 @@ plot {}
 set style data histogram
 set style histogram cluster gap 1
 set style fill solid 0.8 border -1
+set xlabel "configuration"
 set ylabel "||dp|| (mm)"
 set grid ytics
 plot "path_min_max.dat" using 2:xtic(1) title "min", "" using 3 title "max"
 )gp");
   studies::write_figure(dir, "fig14_rv_curves", fmt::format(R"gp(set title "R_V as a function of the error limit (Fig. 14)"
 set xlabel "||dp|| limit (m)"
-set ylabel "R_V"
+set ylabel "R_V = V_L / V_T (dimensionless)"
 set yrange [0:1]
 set grid
-set key bottom right
 plot {}
 )gp", rv_plots));
 }

@@ -22,6 +22,7 @@ add_library(cdpr_studies
   index/every_cable_index.cpp
   index/cell_sums.cpp
   output/gnuplot.cpp
+  output/pareto_chart.cpp
   output/json_output.cpp
   output/records_csv.cpp
   path/path_command.cpp

@@ -63,7 +63,6 @@ set xlabel "s along the path (m)"
 set ylabel "||dp|| (mm)"
 set grid
 set datafile separator ","
-set key top left
 set arrow from {:g}, graph 0 to {:g}, graph 1 nohead dashtype 2 lc rgb "red"
 plot "path.csv" using 1:(stringcolumn(13) eq "converged" ? $8*1000 : NaN) with lines lw 2 title "feasible", \
      "path.csv" using 1:(stringcolumn(13) ne "converged" ? $8*1000 : NaN) with points pt 7 ps 0.3 lc rgb "gray" title "infeasible (status in path.csv)"
@@ -75,7 +74,6 @@ set xlabel "s along the path (m)"
 set ylabel "angle of R_des^T R (mrad)"
 set grid
 set datafile separator ","
-set key top left
 plot "path.csv" using 1:(stringcolumn(13) eq "converged" ? $16*1000 : NaN) with lines lw 2 title "feasible"
 )gp", s.configuration));
 }

@@ -6,8 +6,10 @@
 #include <cctype>
 #include <map>
 
+#include "core/parameters.hpp"
 #include "doe/half_normal.hpp"
 #include "studies/output/gnuplot.hpp"
+#include "studies/output/pareto_chart.hpp"
 
 namespace cdpr::studies {
 
@@ -17,36 +19,28 @@ std::string file_safe(const std::string& name) {
   return out;
 }
 
+std::string value_axis(const Plan& plan, const std::string& value_name) {
+  for (const PlanResponse& response : plan.responses) {
+    for (const std::string& name : response.value_names()) {
+      if (name != value_name) continue;
+      const std::string unit = response.unit();
+      return unit.empty() ? name : fmt::format("{} ({})", name, unit);
+    }
+  }
+  return value_name;
+}
+
 namespace {
 
 constexpr std::size_t kMaxInteractionFactors = 6;  // 15 panels at most
 
-void effects_chart(const std::string& dir, const ValueAnalysis& a) {
-  const std::string name = "effects_" + file_safe(a.name);
-  {
-    auto out = fmt::output_file(dir + "/" + name + ".dat");
-    out.print("# effect value\n");
-    for (const doe::EffectEstimate& e : a.effects->effects) out.print("\"{}\" {:.10g}\n", e.label, e.value);
-  }
-  std::string margins;
-  if (a.lenth) {
-    margins = fmt::format("set arrow from graph 0, first {0:g} to graph 1, first {0:g} nohead dashtype 2 lc rgb \"red\"\n"
-                          "set arrow from graph 0, first -{0:g} to graph 1, first -{0:g} nohead dashtype 2 lc rgb \"red\"\n"
-                          "set arrow from graph 0, first {1:g} to graph 1, first {1:g} nohead dashtype 3 lc rgb \"black\"\n"
-                          "set arrow from graph 0, first -{1:g} to graph 1, first -{1:g} nohead dashtype 3 lc rgb \"black\"\n",
-                          a.lenth->me, a.lenth->sme);
-  }
-  write_figure(dir, name, fmt::format(R"gp(set title "Effects on {} (mean at +1 minus mean at -1); dashed: Lenth ME, dotted: SME"
-set style fill solid 0.7 border -1
-set boxwidth 0.6
-set grid ytics
-set xzeroaxis
-set xtics rotate by -45
-{}plot "{}.dat" using 0:2:xtic(1) with boxes notitle
-)gp", a.name, margins, name));
+void effects_chart(const std::string& dir, const PlanResult& r, const ValueAnalysis& a) {
+  write_pareto_chart(dir, {"effects_" + file_safe(a.name), fmt::format("Effects on {} (mean at +1 minus mean at -1)", a.name),
+                           value_axis(r.plan, a.name), 1.0},
+                     *a.effects, a.lenth);
 }
 
-void half_normal(const std::string& dir, const ValueAnalysis& a) {
+void half_normal(const std::string& dir, const PlanResult& r, const ValueAnalysis& a) {
   const std::string name = "halfnormal_" + file_safe(a.name);
   {
     auto out = fmt::output_file(dir + "/" + name + ".dat");
@@ -56,11 +50,11 @@ void half_normal(const std::string& dir, const ValueAnalysis& a) {
     }
   }
   write_figure(dir, name, fmt::format(R"gp(set title "Half-normal plot of the effects on {}"
-set xlabel "half-normal quantile"
-set ylabel "|effect|"
+set xlabel "half-normal quantile (dimensionless)"
+set ylabel {}
 set grid
 plot "{}.dat" using 1:2 with points pt 7 ps 1.2 notitle, "" using 1:2:3 with labels offset 1,0.5 left notitle
-)gp", a.name, name));
+)gp", a.name, gnuplot_quote("|effect| on " + value_axis(r.plan, a.name)), name));
 }
 
 // Mean of `value` over the factorial runs at each level of factor f.
@@ -76,6 +70,18 @@ std::vector<double> level_means(const PlanResult& r, std::size_t value, std::siz
   return sum;
 }
 
+// A factor's axis label: its name and the unit of its parameter ("h (m)"), the name alone for
+// labels and free variables.
+std::string factor_axis(const PlanResult& r, const PlanFactor& f) {
+  if (f.free() || f.categorical() || r.runs.empty()) return gnuplot_quote(f.name);
+  const std::string& unit = core::Parameter(f.parameter, r.runs.front().robot.cable_count()).entry().unit;
+  return gnuplot_quote(unit.empty() ? f.name : fmt::format("{} ({})", f.name, unit));
+}
+
+std::string mean_axis(const PlanResult& r, std::size_t value) {
+  return gnuplot_quote("mean " + value_axis(r.plan, r.value_names[value]));
+}
+
 std::string level_label(const PlanFactor& f, std::size_t level) {
   return f.categorical() ? f.labels[level] : fmt::format("{:g}", f.levels[level]);
 }
@@ -89,14 +95,15 @@ void main_effects(const std::string& dir, const PlanResult& r, std::size_t value
     const std::vector<double> means = level_means(r, value, f);
     for (std::size_t l = 0; l < means.size(); ++l) out.print("{} {:.10g} \"{}\"\n", l + 1, means[l], level_label(r.plan.factors[f], l));
     out.print("\n\n");
-    plots += fmt::format("set title \"{}\"\nplot \"{}.dat\" index {} using 1:2:xtic(3) with linespoints lw 2 pt 7 notitle\n",
-                         r.plan.factors[f].name, name, f);
+    plots += fmt::format("set title \"{}\"\nset xlabel {}\nplot \"{}.dat\" index {} using 1:2:xtic(3) with linespoints lw 2 pt 7 notitle\n",
+                         r.plan.factors[f].name, factor_axis(r, r.plan.factors[f]), name, f);
   }
   out.close();
   write_figure(dir, name, fmt::format(R"gp(set multiplot layout 1,{} title "Main effects on {}"
 set grid
+set ylabel {}
 {}unset multiplot
-)gp", r.plan.factors.size(), r.value_names[value], plots));
+)gp", r.plan.factors.size(), r.value_names[value], mean_axis(r, value), plots));
 }
 
 void interactions(const std::string& dir, const PlanResult& r, std::size_t value) {
@@ -125,16 +132,19 @@ void interactions(const std::string& dir, const PlanResult& r, std::size_t value
         lines += fmt::format("{}\"{}.dat\" index {} using 1:2:xtic(3) with linespoints lw 2 title \"{} = {}\"",
                              lines.empty() ? "" : ", ", name, block, r.plan.factors[j].name, level_label(r.plan.factors[j], lj));
       }
-      plots += fmt::format("set title \"{} x {}\"\nplot {}\n", r.plan.factors[i].name, r.plan.factors[j].name, lines);
+      plots += fmt::format("set title \"{} x {}\"\nset xlabel {}\nplot {}\n", r.plan.factors[i].name, r.plan.factors[j].name,
+                           factor_axis(r, r.plan.factors[i]), lines);
     }
   }
   out.close();
   const std::size_t panels = k * (k - 1) / 2, columns = std::min<std::size_t>(panels, 3);
   write_figure(dir, name, fmt::format(R"gp(set multiplot layout {},{} title "Interaction plots of {} (means; parallel lines: no interaction)"
 set grid
-set key top left font ",8"
+set key font ",8"
+set ylabel {}
 {}unset multiplot
-)gp", (panels + columns - 1) / columns, columns, r.value_names[value], plots));
+)gp", (panels + columns - 1) / columns, columns, r.value_names[value], mean_axis(r, value),
+                                      plots));
 }
 
 }  // namespace
@@ -144,8 +154,8 @@ void write_plan_figures(const std::string& dir, const PlanResult& r) {
     const ValueAnalysis& a = r.analyses[v];
     if (!a.not_analysed.empty()) continue;
     if (a.effects) {
-      effects_chart(dir, a);
-      half_normal(dir, a);
+      effects_chart(dir, r, a);
+      half_normal(dir, r, a);
     }
     main_effects(dir, r, v);
     interactions(dir, r, v);

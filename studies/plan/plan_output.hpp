@@ -1,7 +1,7 @@
 #pragma once
 // What `cdpr run` writes: runs.csv (one row per run), summary.json, report.md and, per
-// response, the effects bar chart, the half-normal plot, the main-effect and interaction
-// plots (as FrF2 draws them).
+// response, the Pareto chart of the effects, the half-normal plot, the main-effect and
+// interaction plots (as FrF2 draws them).
 
 #include <nlohmann/json.hpp>
 #include <string>

@@ -58,6 +58,9 @@ template <typename Kind>
 using ApplyHook = decltype(std::declval<Kind&>().apply(std::declval<const ResponseOverrides&>()));
 
 template <typename Kind>
+using UnitHook = decltype(Kind::kUnit);
+
+template <typename Kind>
 std::vector<std::string> allowed_keys() {
   std::vector<std::string> keys = {"name", "kind"};
   keys.insert(keys.end(), Kind::kKeys.begin(), Kind::kKeys.end());
@@ -75,6 +78,15 @@ std::vector<std::string> PlanResponse::value_names() const {
   return std::visit([&](const auto& alternative) -> std::vector<std::string> {
     if constexpr (Has<ValueNamesHook, std::decay_t<decltype(alternative)>>::value) return alternative.value_names(name);
     return {name};
+  }, settings);
+}
+
+std::string PlanResponse::unit() const {
+  return std::visit([](const auto& alternative) -> std::string {
+    using Kind = std::decay_t<decltype(alternative)>;
+    // A kind without kUnit measures an error: a compile error here if it has no `of` either.
+    if constexpr (Has<UnitHook, Kind>::value) return Kind::kUnit;
+    else return alternative.of == ErrorMeasure::kOrientation ? "rad" : "m";
   }, settings);
 }
 

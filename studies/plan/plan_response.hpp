@@ -32,6 +32,9 @@ struct PlanResponse {
   std::string kind() const;
   /// The names of its values: `name`, or its kind's (errors_at: name[1], name[2], ...).
   std::vector<std::string> value_names() const;
+  /// The SI unit of its values, as runs.csv holds them: "m", "rad", "m^3", "1"; "" for an
+  /// expression.
+  std::string unit() const;
   ResponseNeeds needs() const;
   /// @throws std::invalid_argument naming the response: a region, pose or path outside the
   ///         robot's frame, a grid beyond the memory budget, an expression that does not parse.

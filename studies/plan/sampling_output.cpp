@@ -117,6 +117,8 @@ set style fill solid 0.6 border -1
 set grid ytics
 set yrange [*:*]
 set xzeroaxis
+set xlabel "factor"
+set ylabel "Sobol' index (fraction of the variance)"
 plot "{}.dat" using 2:3:4:xtic(1) title "first order S", "" using 5:6:7 title "total ST"
 )gp", a.name, name));
 }
@@ -142,6 +144,7 @@ void convergence_chart(const std::string& dir, const PlanResult& r, const ValueA
   write_figure(dir, name, fmt::format(R"gp(set title "Convergence of the Sobol' indices of {} with N"
 set logscale x 2
 set xlabel "N (base samples)"
+set ylabel "Sobol' index (fraction of the variance)"
 set grid
 plot {}
 )gp", a.name, fmt::join(lines, ", ")));
@@ -157,15 +160,16 @@ void morris_chart(const std::string& dir, const PlanResult& r, const ValueAnalys
     }
   }
   write_figure(dir, name, fmt::format(R"gp(set title "Morris screening of {}: mu* against sigma"
-set xlabel "mu* (mean |elementary effect|)"
-set ylabel "sigma"
+set xlabel {}
+set ylabel {}
 set grid
 set offsets graph 0.05, graph 0.15, graph 0.1, graph 0.05
 plot "{}.dat" using 2:3 with points pt 7 ps 1.5 notitle, "" using 2:3:1 with labels offset 1,1 left notitle
-)gp", a.name, name));
+)gp", a.name, gnuplot_quote("mu*: mean |elementary effect| on " + value_axis(r.plan, a.name)),
+                                      gnuplot_quote("sigma of the elementary effects on " + value_axis(r.plan, a.name)), name));
 }
 
-void histogram_chart(const std::string& dir, const ValueAnalysis& a) {
+void histogram_chart(const std::string& dir, const PlanResult& r, const ValueAnalysis& a) {
   const std::string name = "histogram_" + file_safe(a.name);
   const sensitivity::SampleStatistics& s = *a.statistics;
   {
@@ -177,9 +181,10 @@ void histogram_chart(const std::string& dir, const ValueAnalysis& a) {
 set style fill solid 0.6 border -1
 set boxwidth {:.10g}
 set grid ytics
+set xlabel {}
 set ylabel "runs"
 plot "{}.dat" using 1:2 with boxes notitle
-)gp", a.name, s.n, s.mean, s.sd, s.bin_width > 0 ? 0.9 * s.bin_width : 1.0, name));
+)gp", a.name, s.n, s.mean, s.sd, s.bin_width > 0 ? 0.9 * s.bin_width : 1.0, gnuplot_quote(value_axis(r.plan, a.name)), name));
 }
 
 }  // namespace
@@ -204,7 +209,7 @@ void write_sampling_figures(const std::string& dir, const PlanResult& r) {
       convergence_chart(dir, r, a);
     }
     if (a.morris) morris_chart(dir, r, a);
-    if (a.statistics) histogram_chart(dir, a);
+    if (a.statistics) histogram_chart(dir, r, a);
   }
 }
 

@@ -143,6 +143,7 @@ set yrange [{:g}:{:g}]
 set palette maxcolors {}
 set cbrange [-0.5:{}.5]
 set cbtics ({})
+set cblabel "three-cable set (its cable numbers)"
 plot "plane_grid.dat" using 1:2:4 with image notitle
 )gp", s.configuration, s.z, std::max<std::size_t>(codes.size(), 1),
       std::max<int>(static_cast<int>(codes.size()) - 1, 0), set_tics));

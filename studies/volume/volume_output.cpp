@@ -141,7 +141,7 @@ void plot_curve(const std::string& dir, const VolumeSummary& s) {
   }
   write_figure(dir, "rv_curve", fmt::format(R"gp(set title "{} R_V = V_L / V_T (Fig. 14)"
 set xlabel "||dp|| limit (m)"
-set ylabel "R_V"
+set ylabel "R_V = V_L / V_T (dimensionless)"
 set yrange [0:1]
 set grid
 {}plot "rv_curve.dat" using 1:2 with lines lw 2 title "{}"
@@ -155,7 +155,7 @@ void plot_orientation_curve(const std::string& dir, const VolumeSummary& s) {
   }
   write_figure(dir, "rv_orientation_curve", fmt::format(R"gp(set title "{} R_V of the orientation error"
 set xlabel "orientation error limit (mrad)"
-set ylabel "R_V"
+set ylabel "R_V = V_L / V_T (dimensionless)"
 set yrange [0:1]
 set grid
 {}plot "rv_orientation_curve.dat" using ($1*1e3):2 with lines lw 2 title "{}"

@@ -2,9 +2,19 @@
 // against the responses, RW_C inside every RW_max, the claims of Fig. 15-16.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <map>
+#include <regex>
 #include <set>
+#include <sstream>
+#include <vector>
 
+#include "doe/lenth.hpp"
 #include "paper/claims.hpp"
+#include "paper/doe_output.hpp"
 #include "paper/doe_study.hpp"
 #include "paper/paper_plan.hpp"
 #include "tests/temp_dir.hpp"
@@ -55,6 +65,50 @@ TEST_CASE("Paper DOE at small N: Table 2's tests, effects from the responses, RW
     INFO(c.outcome.name << ": " << c.outcome.detail);
     if (c.asserted()) CHECK(c.outcome.holds);
   }
+}
+
+TEST_CASE("Paper DOE: Fig. 16 is a Pareto chart of the effects with Lenth's ME and SME", "[paper][doe]") {
+  const paper::DoeResult& doe = small_doe();
+  const test::TempDir dir;
+  studies::StudyContext ctx;
+  ctx.out_dir = dir.path().string();
+  const nlohmann::json summary = paper::doe_summary_json(doe, {});
+  paper::write_doe(ctx, doe, summary, {});
+  // The bars: every effect once, in mm, by |effect| descending.
+  std::ifstream data(dir.file("fig16_effects.dat"));
+  std::string header;
+  std::getline(data, header);
+  std::map<std::string, double> bars;
+  std::vector<double> magnitudes;
+  std::size_t rank = 0;
+  double magnitude = 0.0, value = 0.0;
+  std::string label;
+  while (data >> rank >> magnitude >> value >> std::quoted(label)) {
+    CHECK(rank == magnitudes.size() + 1);
+    CHECK(magnitude == std::abs(value));
+    magnitudes.push_back(magnitude);
+    bars[label] = value;
+  }
+  CHECK(std::is_sorted(magnitudes.rbegin(), magnitudes.rend()));
+  REQUIRE(bars.size() == doe.runs.effects.effects.size());
+  for (const doe::EffectEstimate& e : doe.runs.effects.effects) CHECK(bars.at(e.label) == Approx(e.value * 1e3).epsilon(1e-9));
+  // The two vertical lines at Lenth's ME and SME of these effects (summary.json's "lenth"), in mm.
+  std::ifstream script_file(dir.file("fig16_effects.gp"));
+  std::stringstream script;
+  script << script_file.rdbuf();
+  const std::string text = script.str();
+  const std::regex vertical(R"(set arrow from ([-+.0-9e]+), graph 0 to \1, graph 1)");
+  std::vector<double> lines;
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), vertical); it != std::sregex_iterator(); ++it) {
+    lines.push_back(std::stod((*it)[1]));
+  }
+  const doe::LenthResult lenth = doe::lenth_analysis(doe.runs.effects.values());
+  REQUIRE(lines.size() == 2);
+  CHECK(lenth.me > 0.0);
+  CHECK(summary["lenth"]["me"] == lenth.me);
+  CHECK(lines[0] == Approx(lenth.me * 1e3).epsilon(1e-9));
+  CHECK(lines[1] == Approx(lenth.sme * 1e3).epsilon(1e-9));
+  CHECK_THAT(text, Contains("Lenth ME = ") && Contains("SME = "));
 }
 
 TEST_CASE("Paper DOE: a flipped effect rebuilds the responses, flipping back restores them", "[paper][doe]") {

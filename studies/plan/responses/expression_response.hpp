@@ -12,6 +12,7 @@ namespace cdpr::studies {
 
 struct ExpressionResponse {
   static constexpr const char* kKind = "expression";
+  static constexpr const char* kUnit = "";  // whatever its formula gives
   static constexpr std::array<const char*, 1> kKeys = {"expression"};
 
   std::string expression;  ///< muParser syntax over factor and value names (expression.hpp)

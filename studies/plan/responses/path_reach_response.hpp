@@ -14,6 +14,7 @@ struct PathSettings;
 
 struct PathReachResponse {
   static constexpr const char* kKind = "path_reach";
+  static constexpr const char* kUnit = "m";
   static constexpr std::array<const char*, 3> kKeys = {"from", "to", "spacing"};
 
   core::Vec3 from = core::Vec3::Zero(), to = core::Vec3::Zero();

@@ -14,6 +14,7 @@ struct VolumeSettings;
 
 struct RVResponse {
   static constexpr const char* kKind = "r_v";
+  static constexpr const char* kUnit = "1";  // V_L / V_T
   static constexpr std::array<const char*, 3> kKeys = {"limit", "cell", "of"};
 
   double limit = 0.05;  ///< the error limit, m (of = orientation: rad)

@@ -9,6 +9,8 @@
 //   void measure(const ResponseRun&, ResponseValues*) const;  appends its values at a run
 //   nlohmann::json to_json() const;          every field (the stage-cache key), guarded by
 //                                            static_assert(core::field_count<T>() == N)
+//   static constexpr const char* kUnit;      its values' unit ("m^3"; "" if unknown), or a
+//                                            member `ErrorMeasure of` (m or rad) instead
 //
 // and, where the default does not fit, `value_names(const std::string& name) const` (one
 // value, `name`), `ResponseNeeds needs() const` (a robot, no RW_max) and

@@ -10,6 +10,7 @@ namespace cdpr::studies {
 
 struct RwMaxVolumeResponse {
   static constexpr const char* kKind = "rw_max_volume";
+  static constexpr const char* kUnit = "m^3";
   static constexpr std::array<const char*, 0> kKeys = {};
 
   static RwMaxVolumeResponse parse(const Section& s);
