@@ -1,9 +1,10 @@
 # The Python package `cdpr` (pybind11, NumPy): build/python/cdpr/ holds all of it, the
 # extension _cdpr and an __init__.py that names the interpreter the extension was built for
 # when another one imports it. Importable from the build tree with PYTHONPATH=build/python,
-# installed by `cmake --install` into lib/python3.X/dist-packages/cdpr.
+# installed by `cmake --install` into lib/python3/dist-packages/cdpr (Debian's folder for
+# packaged modules: on /usr/bin/python3's path when the prefix is /usr, as in the .deb).
 set(cdpr_python_package ${PROJECT_BINARY_DIR}/python/cdpr)
-set(cdpr_python_site lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages)
+set(cdpr_python_site lib/python3/dist-packages)
 pybind11_add_module(cdpr_python MODULE module.cpp parameter_bindings.cpp robot_bindings.cpp evaluate_bindings.cpp plan_bindings.cpp)
 set_target_properties(cdpr_python PROPERTIES OUTPUT_NAME _cdpr LIBRARY_OUTPUT_DIRECTORY ${cdpr_python_package})
 target_include_directories(cdpr_python PRIVATE ${PROJECT_SOURCE_DIR})

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "python/bindings.hpp"
+#include "studies/output/json_output.hpp"
 #include "studies/plan/plan_file.hpp"
 #include "studies/plan/plan_output.hpp"
 #include "studies/plan/plan_overrides.hpp"
@@ -40,7 +41,7 @@ py::dict run_plan(const std::string& path, const std::optional<std::string>& out
       studies::write_plan(ctx, result);
       std::filesystem::remove_all(*out + "/.checkpoint");
     }
-    summary = studies::plan_summary_json(result).dump();
+    summary = studies::with_build(studies::plan_summary_json(result)).dump();
   }
   return py::module_::import("json").attr("loads")(summary);
 }

@@ -4,6 +4,7 @@
 #include <fstream>
 #include <limits>
 #include <stdexcept>
+#include <utility>
 
 #include "engine/version.hpp"
 
@@ -15,9 +16,13 @@ void write_json(const std::string& path, const nlohmann::json& json) {
   out << json.dump(2) << '\n';
 }
 
-void write_summary_json(const std::string& dir, nlohmann::json summary) {
+nlohmann::json with_build(nlohmann::json summary) {
   summary["cdpr"] = engine::version_json();
-  write_json(dir + "/summary.json", summary);
+  return summary;
+}
+
+void write_summary_json(const std::string& dir, nlohmann::json summary) {
+  write_json(dir + "/summary.json", with_build(std::move(summary)));
 }
 
 nlohmann::json status_counts_json(const StatusCounts& counts) {

@@ -14,8 +14,10 @@ namespace cdpr::studies {
 /// Writes `json` (pretty) to `path`. @throws std::runtime_error when it cannot.
 void write_json(const std::string& path, const nlohmann::json& json);
 
-/// Writes `summary` to DIR/summary.json with the build that computed it under "cdpr"
-/// (engine::version_json: version, git commit, compiler, build type).
+/// `summary` with the build that computed it under "cdpr" (engine::version_json: version, git
+/// commit, compiler, build type), as every summary.json has it.
+nlohmann::json with_build(nlohmann::json summary);
+/// Writes with_build(summary) to DIR/summary.json.
 void write_summary_json(const std::string& dir, nlohmann::json summary);
 
 /// The key of the feasible points whose set pushes, inside "statuses" (part of "converged").

@@ -6,6 +6,6 @@ if(NOT CDPR_SANITIZE AND NOT CDPR_FUZZ)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/consumer_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
   set_tests_properties(package_consumer PROPERTIES TIMEOUT 900 LABELS package)
   # Needs dpkg-dev (dpkg-shlibdeps), which scripts/bootstrap.sh installs.
-  add_test(NAME package_deb COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/deb_test.sh ${PROJECT_BINARY_DIR})
+  add_test(NAME package_deb COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/deb_test.sh ${PROJECT_BINARY_DIR} ${CDPR_WITH_PYTHON})
   set_tests_properties(package_deb PROPERTIES TIMEOUT 900 LABELS package)
 endif()

@@ -1,9 +1,10 @@
 #!/bin/sh
 # Builds the Debian package with cpack into a temporary folder, extracts it with dpkg-deb,
 # runs the extracted cdpr, and checks the dependencies it declares are Debian packages.
-#   deb_test.sh BUILD_DIR
+#   deb_test.sh BUILD_DIR WITH_PYTHON(ON|OFF)
 set -eu
 build=$1
+with_python=$2
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 
@@ -17,6 +18,11 @@ grep -qE "^cdpr [0-9]+\.[0-9]+\.[0-9]+ \(git [^)]+\), .+, Release" "$tmp/version
 "$tmp/root/usr/bin/cdpr" point --at 0.5,0.5,1 --json >"$tmp/point.json"
 python3 -c "import json, sys; p = json.load(open(sys.argv[1])); assert p['feasible'], p" "$tmp/point.json"
 test -f "$tmp/root/usr/lib/cmake/cdpr/cdprConfig.cmake"
+# The Python package where Debian's python3 looks for packaged modules.
+if [ "$with_python" = ON ]; then
+  PYTHONPATH="$tmp/root/usr/lib/python3/dist-packages" /usr/bin/python3 -B -c \
+    "import cdpr; r = cdpr.Robot.preset('cdpr4'); print('python module from the .deb:', r.name)"
+fi
 
 depends=$(dpkg-deb -f "$deb" Depends)
 echo "Depends: $depends"

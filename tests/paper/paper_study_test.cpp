@@ -17,7 +17,10 @@ TEST_CASE("cdpr study paper --quick writes the report and every study", "[paper]
   const cdpr::test::TempDir dir;
   const std::string out_dir = dir.file("paper");
   std::ostringstream out, err;
-  const int code = cdpr::app::run_cli({"study", "paper", "--quick", "--quiet", "--no-volume-csv", "--out", out_dir}, out, err);
+  // The claims on the paper's definition of the index, the grid mean: by the fast rule (the
+  // study's default) the D_SR slope claim sits on its 10 % tolerance (docs/performance.md).
+  const int code = cdpr::app::run_cli(
+      {"study", "paper", "--quick", "--index-rule", "grid", "--quiet", "--no-volume-csv", "--out", out_dir}, out, err);
   INFO(err.str());
   REQUIRE(code == 0);
   std::ifstream report_file(out_dir + "/report.md");
