@@ -45,10 +45,14 @@ message(STATUS "cdpr: Python module ${CDPR_WITH_PYTHON}")
 # Position-independent code everywhere, so that the libraries link into the Python module.
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
-# Sanitized build (README "Reliability"): every target with AddressSanitizer and
-# UndefinedBehaviorSanitizer, stopping at the first report.
-option(CDPR_SANITIZE "build with -fsanitize=address,undefined" OFF)
-if(CDPR_SANITIZE)
+# Sanitized builds (README "Reliability"): ON (or address) builds every target with
+# AddressSanitizer and UndefinedBehaviorSanitizer, stopping at the first report; thread with
+# ThreadSanitizer (scripts/reliability.sh --only tsan).
+option(CDPR_SANITIZE "build with -fsanitize=address,undefined (ON) or -fsanitize=thread (thread)" OFF)
+if(CDPR_SANITIZE STREQUAL "thread")
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
+elseif(CDPR_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()

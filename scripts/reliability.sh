@@ -3,8 +3,10 @@
 #   1. the whole test suite built with clang under AddressSanitizer and
 #      UndefinedBehaviorSanitizer (./build-sanitize), failing on the first report;
 #   2. every libFuzzer target of tests/fuzz for a bounded time from its seed corpus;
-#   3. a short soak of scripts/soak.sh on the Release build (./build).
-# Usage: scripts/reliability.sh [--fuzz-seconds N] [--soak-kills K] [--only sanitize|fuzz|soak]
+#   3. a short soak of scripts/soak.sh on the Release build (./build);
+#   4. the engine's and the studies' suites (evaluation, checkpoints, plans, with TBB threads)
+#      built with clang under ThreadSanitizer (./build-tsan), failing on the first report.
+# Usage: scripts/reliability.sh [--fuzz-seconds N] [--soak-kills K] [--only sanitize|fuzz|soak|tsan]
 # Needs: scripts/bootstrap.sh --with-reliability (clang, its runtimes), ./build for the soak.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -74,4 +76,24 @@ fi
 
 if step soak; then
   scripts/soak.sh --kills "$soak_kills"
+fi
+
+if step tsan; then
+  start=$(date +%s)
+  tsan=${CDPR_TSAN_DIR:-build-tsan}
+  # Only the libraries and the two suites whose code runs on TBB's threads; no MPI (OpenMPI's
+  # own threads are not instrumented), no Python.
+  CC=clang CXX=clang++ cmake -S . -B "$tsan" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" \
+    -DCDPR_SANITIZE=thread -DCDPR_WITH_PYTHON=OFF -DCDPR_WITH_MPI=OFF -DCMAKE_UNITY_BUILD=ON \
+    -DCMAKE_UNITY_BUILD_BATCH_SIZE=16 >/dev/null
+  cmake --build "$tsan" -j"$jobs" --target engine_tests studies_tests
+  echo "reliability: ThreadSanitizer build in $(seconds_since "$start") s"
+  start=$(date +%s)
+  export TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1 suppressions=$PWD/tests/tsan.supp"
+  for suite in engine/engine_tests studies/studies_tests; do
+    "$tsan/tests/$suite" --reporter compact >"$tsan/$(basename "$suite").log" 2>&1 || {
+      tail -80 "$tsan/$(basename "$suite").log"; exit 1; }
+    echo "reliability: $(basename "$suite") under ThreadSanitizer: $(tail -1 "$tsan/$(basename "$suite").log")"
+  done
+  echo "reliability: ThreadSanitizer suites passed in $(seconds_since "$start") s"
 fi
