@@ -4,6 +4,8 @@
 # Python module are built by scripts/test.sh). Safe to run again.
 #   --with-reliability   also clang and its sanitizer and libFuzzer runtimes
 #                        (scripts/reliability.sh, README "Reliability")
+#   --with-slurm         also Slurm and munge, with Slurm's PMIx plugin (scripts/slurm_smoke.sh,
+#                        docs/cluster.md)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -13,7 +15,14 @@ packages=(build-essential cmake ccache libeigen3-dev libceres-dev libtbb-dev lib
           nlohmann-json3-dev libcli11-dev gnuplot-nox libboost-math-dev libboost-random-dev libtomlplusplus-dev
           libmuparser-dev libopenmpi-dev openmpi-bin dpkg-dev
           python3-dev python3-numpy pybind11-dev python3-pytest python3-matplotlib)
-[ "${1:-}" = --with-reliability ] && packages+=(clang libclang-rt-14-dev llvm)
+for option in "$@"; do
+  case $option in
+    --with-reliability) packages+=(clang libclang-rt-14-dev llvm) ;;
+    # slurm-wlm-basic-plugins holds mpi_pmix.so, which `srun --mpi=pmix` needs.
+    --with-slurm) packages+=(slurm-wlm slurm-wlm-basic-plugins munge) ;;
+    *) echo "bootstrap: unknown option $option (--with-reliability, --with-slurm)" >&2; exit 2 ;;
+  esac
+done
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -13,8 +13,9 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 repo=$PWD
-cdpr=$(realpath "${1:-./build/cdpr}")
+cdpr=${1:-./build/cdpr}
 [ -x "$cdpr" ] || { echo "slurm_smoke: no executable $cdpr" >&2; exit 2; }
+cdpr=$(realpath "$cdpr")
 for tool in munged slurmctld slurmd sbatch srun; do
   command -v "$tool" >/dev/null || { echo "slurm_smoke: $tool missing: scripts/bootstrap.sh --with-slurm" >&2; exit 2; }
 done
@@ -71,10 +72,12 @@ fail() {
   done
   exit 1
 }
+# free_port [TAKEN]: a loopback port no one answers on (bash's /dev/tcp: no iproute2 needed).
 free_port() {
   local port
   for port in $(shuf -i 20000-60000 -n 100); do
-    [ -n "$(ss -Hltn "sport = :$port")" ] || [ "$port" = "${1:-}" ] || { echo "$port"; return; }
+    [ "$port" != "${1:-}" ] || continue
+    (exec 3<>"/dev/tcp/127.0.0.1/$port") 2>/dev/null || { echo "$port"; return; }
   done
   fail "no free TCP port"
 }
