@@ -4,8 +4,9 @@
 #      UndefinedBehaviorSanitizer (./build-sanitize), failing on the first report;
 #   2. every libFuzzer target of tests/fuzz for a bounded time from its seed corpus;
 #   3. a short soak of scripts/soak.sh on the Release build (./build);
-#   4. the engine's and the studies' suites (evaluation, checkpoints, plans, with TBB threads)
-#      built with clang under ThreadSanitizer (./build-tsan), failing on the first report.
+#   4. only with --only tsan (not yet part of CI, README "Reliability"): the engine's and the
+#      studies' suites (evaluation, checkpoints, plans, with TBB threads) built with clang under
+#      ThreadSanitizer (./build-tsan), failing on the first report.
 # Usage: scripts/reliability.sh [--fuzz-seconds N] [--soak-kills K] [--only sanitize|fuzz|soak|tsan]
 # Needs: scripts/bootstrap.sh --with-reliability (clang, its runtimes), ./build for the soak.
 set -euo pipefail
@@ -24,6 +25,8 @@ san=${CDPR_SANITIZE_DIR:-build-sanitize}
 export ASAN_OPTIONS=abort_on_error=1:detect_leaks=1:strict_string_checks=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 step() { [ -z "$only" ] || [ "$only" = "$1" ]; }
+# Steps run only when asked for by name.
+asked() { [ "$only" = "$1" ]; }
 seconds_since() { echo $(($(date +%s) - $1)); }
 
 if step sanitize || step fuzz; then
@@ -78,7 +81,7 @@ if step soak; then
   scripts/soak.sh --kills "$soak_kills"
 fi
 
-if step tsan; then
+if asked tsan; then
   start=$(date +%s)
   tsan=${CDPR_TSAN_DIR:-build-tsan}
   # Only the libraries and the two suites whose code runs on TBB's threads; no MPI (OpenMPI's

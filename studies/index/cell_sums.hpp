@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/frame.hpp"
+#include "engine/thread_hand_over.hpp"
 #include "studies/index/global_index.hpp"
 #include "studies/index/quadratic_cell.hpp"
 
@@ -37,9 +38,14 @@ struct CellSums {
 template <typename CellIntegral>
 CellSums sum_over_cells(const std::vector<QuadraticCell>& cells, CellIntegral cell) {
   std::vector<CellSums> sums(cells.size());
+  engine::ThreadHandOver hand_over;
+  hand_over.before_loop();
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, cells.size()), [&](const tbb::blocked_range<std::size_t>& r) {
+    hand_over.body_begins();
     for (std::size_t c = r.begin(); c != r.end(); ++c) sums[c] = cell(cells[c]);
+    hand_over.body_ends();
   });
+  hand_over.after_loop();
   CellSums total;
   for (const CellSums& s : sums) total += s;
   return total;
