@@ -34,14 +34,6 @@ double orientation_error(const Mat3& R_des, const Mat3& R) {
   return 2.0 * std::atan2(q.vec().norm(), std::abs(q.w()));
 }
 
-Vec3 orientation_error_vector(const Mat3& R_des, const Mat3& R) {
-  Eigen::Quaterniond q(R_des.transpose() * R);
-  if (q.w() < 0.0) q.coeffs() = -q.coeffs();  // the same rotation, by the shorter way
-  const double s = q.vec().norm();
-  if (s < 1e-12) return 2.0 * q.vec();  // angle = 2 s to machine precision
-  return (2.0 * std::atan2(s, q.w()) / s) * q.vec();
-}
-
 void require_valid_rpy(const Vec3& rpy, const std::string& what) {
   if (!rpy.allFinite()) {
     throw std::invalid_argument(fmt::format("{} = ({}, {}, {}) rad must be finite", what, rpy.x(), rpy.y(), rpy.z()));

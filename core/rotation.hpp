@@ -57,10 +57,6 @@ Mat3 right_jacobian(const Vec3& w);
 
 /// The angle of R_des^T R, in [0, pi] (rad): the orientation error of MODEL.md §9.
 double orientation_error(const Mat3& R_des, const Mat3& R);
-/// The rotation vector of R_des^T R (axis times angle, rad, in the platform's desired frame):
-/// its norm is orientation_error. Smooth where the angle is not (through 0), so it is what an
-/// interpolant should follow.
-Vec3 orientation_error_vector(const Mat3& R_des, const Mat3& R);
 
 /// |pitch| must stay below 90 degrees, where roll and yaw turn about the same axis.
 /// @throws std::invalid_argument naming the angle and the limit, or a non-finite angle.

@@ -18,11 +18,8 @@ constexpr int kMaxRecordCables = 12;
 struct AllCableRecord {
   PointRecord point;  ///< as evaluate_points() gives it (tensions zero)
   std::array<double, kMaxRecordCables> tensions{};  ///< N, in cable order, 0 for slack (and unused)
-  /// Rigid platforms: core::orientation_error_vector of the solved pose, rad (its norm is
-  /// point.orientation_error); zero for a point mass.
-  std::array<double, 3> rotation{};
 };
-static_assert(sizeof(AllCableRecord) == sizeof(PointRecord) + (kMaxRecordCables + 3) * sizeof(double));
+static_assert(sizeof(AllCableRecord) == sizeof(PointRecord) + kMaxRecordCables * sizeof(double));
 
 /// Every point through the engine under the all-cable model (options.model.cables is
 /// ignored), with every cable's tension; the same points as evaluate_points() gives.

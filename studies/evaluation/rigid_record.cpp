@@ -33,8 +33,6 @@ RigidRecord record_of(const core::RigidResult& r) {
   RigidRecord out;
   out.cables.point = make_record(r);
   for (std::size_t k = 0; k < r.tensions.size(); ++k) out.cables.tensions[k] = r.tensions[k];
-  const core::Vec3 rotation = core::orientation_error_vector(r.R_des, r.R);
-  for (std::size_t k = 0; k < 3; ++k) out.cables.rotation[k] = rotation[static_cast<Eigen::Index>(k)];
   for (int i = 0; i < 3; ++i) {
     for (int j = 0; j < 3; ++j) out.R[static_cast<std::size_t>(3 * i + j)] = r.R(i, j);
   }

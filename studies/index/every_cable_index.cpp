@@ -1,8 +1,8 @@
 // The surrogate rule for robots whose equilibrium holds every cable (a rigid platform, or a
 // point mass under --cables all): no set is chosen, so each cell has one equilibrium to
-// interpolate. It is solved once at every lattice node; the error, the rotation vector (whose
-// norm is the orientation error) and every cable's tension, continuous across the cell (a
-// cable going slack bends them, it does not break them), are interpolated; the tension limits (MODEL.md §8-9) are applied to the
+// interpolate. It is solved once at every lattice node; the error, the orientation error and
+// every cable's tension, continuous across the cell (a cable going slack bends them, it does
+// not break them), are interpolated; the tension limits (MODEL.md §8-9) are applied to the
 // interpolated tensions at quasi-random points of the cell, so that the edge of the feasible
 // region falls where the model puts it. A cell whose interpolated tensions provably stay
 // within the limits needs no points: Simpson's rule integrates its interpolants exactly.
@@ -50,8 +50,7 @@ class EveryCableIntegrator {
  private:
   // The values of the cell's 27 nodes, in the order of QuadraticCell::nodes.
   struct CellValues {
-    std::array<double, 27> error{};
-    std::array<std::array<double, 27>, 3> rotation{};  ///< the rotation vector's components (rigid platforms)
+    std::array<double, 27> error{}, orientation{};
     std::vector<std::array<double, 27>> tension;  ///< one per cable
   };
 
@@ -72,7 +71,7 @@ class EveryCableIntegrator {
     for (std::size_t i = 0; i < 27; ++i) {
       const AllCableRecord& r = records_[nodes[i]];
       v.error[i] = r.point.error;
-      for (std::size_t k = 0; k < 3; ++k) v.rotation[k][i] = r.rotation[k];
+      v.orientation[i] = r.point.orientation_error;
       for (std::size_t k = 0; k < v.tension.size(); ++k) v.tension[k][i] = r.tensions[k];
     }
     return v;
@@ -88,21 +87,11 @@ class EveryCableIntegrator {
     return true;
   }
 
-  // The orientation error is the norm of the rotation vector: interpolated component by
-  // component, it has no kink where the platform's tilt turns through zero (an interpolant of
-  // the angle itself overestimates it there), so it is sampled even where the tensions are not.
-  double orientation_at(const std::array<double, 27>& basis, const CellValues& v) const {
-    if (!rigid_) return 0.0;
-    return std::hypot(interpolate(basis, v.rotation[0]), interpolate(basis, v.rotation[1]),
-                      interpolate(basis, v.rotation[2]));
-  }
-
   CellSums exact(const CellValues& v, const core::AxisBox& box) const {
     CellSums s{0.0, 0.0, 1.0};
-    for (std::size_t i = 0; i < 27; ++i) s.error += simpson_[i] * v.error[i];
-    if (rigid_) {
-      for (const std::array<double, 27>& b : samples_.basis) s.orientation += orientation_at(b, v);
-      s.orientation /= static_cast<double>(samples_.basis.size());
+    for (std::size_t i = 0; i < 27; ++i) {
+      s.error += simpson_[i] * v.error[i];
+      s.orientation += simpson_[i] * v.orientation[i];
     }
     return s.scaled(box.volume());
   }
@@ -115,7 +104,7 @@ class EveryCableIntegrator {
       for (std::size_t k = 0; k < t.size(); ++k) t[k] = std::max(0.0, interpolate(b, v.tension[k]));
       if (core::tension_limits_status(robot_, model_, rigid_, t) != core::SetStatus::kConverged) continue;
       s.error += interpolate(b, v.error);
-      s.orientation += orientation_at(b, v);
+      s.orientation += interpolate(b, v.orientation);
       s.feasible += 1.0;
     }
     return s.scaled(box.volume() / static_cast<double>(samples_.basis.size()));

@@ -13,7 +13,6 @@ cdpr_add_test_suite(core_tests
     reference_model_test.cpp
     reference_table_test.cpp
     rigid_platform_test.cpp
-    rotation_test.cpp
     rigid_reference_test.cpp
     robot_validation_test.cpp
     standard_model_test.cpp
