@@ -13,11 +13,10 @@ add_library(cdpr_engine
   version.cpp
 )
 add_library(cdpr::engine ALIAS cdpr_engine)
-set(cdpr_build "cdpr ${PROJECT_VERSION}, ${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}, ${CMAKE_BUILD_TYPE}")
+# The build of a checkpoint (build_id.cpp): version_info's facts, and whether it is sanitized.
 if(CDPR_SANITIZE)
-  string(APPEND cdpr_build ", sanitized")
+  set_source_files_properties(build_id.cpp PROPERTIES COMPILE_DEFINITIONS "CDPR_SANITIZED=1")
 endif()
-set_source_files_properties(build_id.cpp PROPERTIES COMPILE_DEFINITIONS "CDPR_BUILD_DESCRIPTION=\"${cdpr_build}\"")
 # `cdpr --version` and summary.json: the version, compiler and build type, and the git commit,
 # looked up at every build (not in build_description: a new commit must not refuse checkpoints).
 set_source_files_properties(version.cpp PROPERTIES COMPILE_DEFINITIONS

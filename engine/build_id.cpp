@@ -1,14 +1,20 @@
 #include "engine/build_id.hpp"
 
 #include "engine/hash.hpp"
-
-#ifndef CDPR_BUILD_DESCRIPTION
-#define CDPR_BUILD_DESCRIPTION "cdpr (unknown build)"
-#endif
+#include "engine/version.hpp"
 
 namespace cdpr::engine {
 
-std::string build_description() { return CDPR_BUILD_DESCRIPTION; }
+std::string build_description() {
+#ifdef CDPR_SANITIZED
+  const char* sanitized = ", sanitized";
+#else
+  const char* sanitized = "";
+#endif
+  // Not the git commit: a checkpoint stays valid across commits of the same build.
+  const VersionInfo& v = version_info();
+  return "cdpr " + v.version + ", " + v.compiler + ", " + v.build_type + sanitized;
+}
 
 std::uint64_t build_id() {
   const std::string d = build_description();
