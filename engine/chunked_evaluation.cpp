@@ -72,11 +72,11 @@ void run_chunks(const EngineOptions& options, std::size_t items, std::uint64_t k
   std::atomic<std::size_t> finished_chunks{0};
   std::atomic<std::size_t> evaluated{0};
   ThreadHandOver hand_over;
-  hand_over.before_loop();
+  ThreadHandOver::before_loop();
   tbb::parallel_for(
       tbb::blocked_range<std::size_t>(0, chunks, 1),
       [&](const tbb::blocked_range<std::size_t>& range) {
-        hand_over.body_begins();
+        ThreadHandOver::body_begins();
         for (std::size_t chunk = range.begin(); chunk != range.end(); ++chunk) {
           if (done[chunk] || interrupt_requested()) continue;
           const std::size_t begin = chunk * chunk_size;

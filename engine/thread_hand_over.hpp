@@ -21,12 +21,16 @@ extern "C" void __tsan_release(void* addr);
 
 namespace cdpr::engine {
 
+/// The start of every loop: a static address, so that a body acquires before it reads anything
+/// of the caller's, even the loop's captures (which TBB may hold by reference, on its stack).
+inline char loop_start = 0;
+
 class ThreadHandOver {
  public:
   /// In the caller, before the loop starts.
-  void before_loop() { release(&start_); }
-  /// At the start of each body.
-  void body_begins() { acquire(&start_); }
+  static void before_loop() { release(&loop_start); }
+  /// At the start of each body, before it reads any capture.
+  static void body_begins() { acquire(&loop_start); }
   /// At the end of each body.
   void body_ends() { release(&end_); }
   /// In the caller, once the loop has returned.
@@ -40,7 +44,7 @@ class ThreadHandOver {
   static void acquire(char*) {}
   static void release(char*) {}
 #endif
-  char start_ = 0, end_ = 0;
+  char end_ = 0;
 };
 
 }  // namespace cdpr::engine

@@ -2,8 +2,8 @@
 # Installs what cdpr needs on Debian 12 (only the packages that are missing), then
 # configures a Release build in ./build and builds the cdpr executable (the tests and the
 # Python module are built by scripts/test.sh). Safe to run again.
-#   --with-reliability   also clang and its sanitizer and libFuzzer runtimes
-#                        (scripts/reliability.sh, README "Reliability")
+#   --with-reliability   also clang and its sanitizer and libFuzzer runtimes, and clang 15
+#                        for ThreadSanitizer (scripts/reliability.sh, README "Reliability")
 #   --with-slurm         also Slurm and munge, with Slurm's PMIx plugin (scripts/slurm_smoke.sh,
 #                        docs/cluster.md)
 set -euo pipefail
@@ -17,7 +17,7 @@ packages=(build-essential cmake ccache libeigen3-dev libceres-dev libtbb-dev lib
           python3-dev python3-numpy pybind11-dev python3-pytest python3-matplotlib)
 for option in "$@"; do
   case $option in
-    --with-reliability) packages+=(clang libclang-rt-14-dev llvm) ;;
+    --with-reliability) packages+=(clang libclang-rt-14-dev llvm clang-15) ;;
     # slurm-wlm-basic-plugins holds mpi_pmix.so, which `srun --mpi=pmix` needs.
     --with-slurm) packages+=(slurm-wlm slurm-wlm-basic-plugins munge) ;;
     *) echo "bootstrap: unknown option $option (--with-reliability, --with-slurm)" >&2; exit 2 ;;

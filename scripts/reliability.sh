@@ -4,9 +4,9 @@
 #      UndefinedBehaviorSanitizer (./build-sanitize), failing on the first report;
 #   2. every libFuzzer target of tests/fuzz for a bounded time from its seed corpus;
 #   3. a short soak of scripts/soak.sh on the Release build (./build);
-#   4. only with --only tsan (not yet part of CI, README "Reliability"): the engine's and the
-#      studies' suites (evaluation, checkpoints, plans, with TBB threads) built with clang under
-#      ThreadSanitizer (./build-tsan), failing on the first report.
+#   4. the engine's, the sensitivity and the studies' suites (evaluation, checkpoints, sweeps,
+#      plans, with TBB threads) built with clang under ThreadSanitizer (./build-tsan), failing
+#      on the first report, then two planted races that it must report.
 # Usage: scripts/reliability.sh [--fuzz-seconds N] [--soak-kills K] [--only sanitize|fuzz|soak|tsan]
 # Needs: scripts/bootstrap.sh --with-reliability (clang, its runtimes), ./build for the soak.
 set -euo pipefail
@@ -25,8 +25,6 @@ san=${CDPR_SANITIZE_DIR:-build-sanitize}
 export ASAN_OPTIONS=abort_on_error=1:detect_leaks=1:strict_string_checks=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 step() { [ -z "$only" ] || [ "$only" = "$1" ]; }
-# Steps run only when asked for by name.
-asked() { [ "$only" = "$1" ]; }
 seconds_since() { echo $(($(date +%s) - $1)); }
 
 if step sanitize || step fuzz; then
@@ -81,22 +79,38 @@ if step soak; then
   scripts/soak.sh --kills "$soak_kills"
 fi
 
-if asked tsan; then
+if step tsan; then
   start=$(date +%s)
   tsan=${CDPR_TSAN_DIR:-build-tsan}
-  # Only the libraries and the two suites whose code runs on TBB's threads; no MPI (OpenMPI's
-  # own threads are not instrumented), no Python.
-  CC=clang CXX=clang++ cmake -S . -B "$tsan" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" \
+  # Only the libraries and the suites whose code runs on TBB's threads; no MPI (OpenMPI's own
+  # threads are not instrumented), no Python. Clang 15: clang 14's TSan runtime reads the
+  # symbolizer's answer into a fixed 16 kB buffer, which the long names of nlohmann::json's
+  # inlined frames overflow ("Symbolizer buffer too small"); the frames it then cannot name
+  # escape tests/tsan.supp, so a TBB-internal report passed or failed from one run to the next.
+  symbolizer=/usr/lib/llvm-15/bin/llvm-symbolizer
+  CC=clang-15 CXX=clang++-15 cmake -S . -B "$tsan" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" \
     -DCDPR_SANITIZE=thread -DCDPR_WITH_PYTHON=OFF -DCDPR_WITH_MPI=OFF -DCMAKE_UNITY_BUILD=ON \
     -DCMAKE_UNITY_BUILD_BATCH_SIZE=16 >/dev/null
-  cmake --build "$tsan" -j"$jobs" --target engine_tests studies_tests
+  cmake --build "$tsan" -j"$jobs" --target engine_tests sensitivity_tests studies_tests
   echo "reliability: ThreadSanitizer build in $(seconds_since "$start") s"
   start=$(date +%s)
-  export TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1 suppressions=$PWD/tests/tsan.supp"
-  for suite in engine/engine_tests studies/studies_tests; do
-    "$tsan/tests/$suite" --reporter compact >"$tsan/$(basename "$suite").log" 2>&1 || {
-      tail -80 "$tsan/$(basename "$suite").log"; exit 1; }
-    echo "reliability: $(basename "$suite") under ThreadSanitizer: $(tail -1 "$tsan/$(basename "$suite").log")"
+  export TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1 suppressions=$PWD/tests/tsan.supp external_symbolizer_path=$symbolizer"
+  suites=(engine/engine_tests sensitivity/sensitivity_tests studies/studies_tests)
+  for suite in "${suites[@]}"; do
+    log="$tsan/$(basename "$suite").log"
+    "$tsan/tests/$suite" --reporter compact >"$log" 2>&1 || { tail -80 "$log"; exit 1; }
+    echo "reliability: $(basename "$suite") under ThreadSanitizer: $(grep -E '^(Passed|All tests)' "$log")"
+  done
+  # The canaries race on purpose: TSan must report them, or the clean runs above prove nothing
+  # (an annotation or a suppression hiding cdpr's own races would make them pass too).
+  for suite in engine/engine_tests sensitivity/sensitivity_tests; do
+    log="$tsan/$(basename "$suite")-canary.log"
+    if "$tsan/tests/$suite" "[tsan_canary]" >"$log" 2>&1 || ! grep -q 'SUMMARY: ThreadSanitizer: data race .*_test.cpp' "$log"; then
+      tail -40 "$log"
+      echo "reliability: ThreadSanitizer did not report the race of $suite [tsan_canary]" >&2
+      exit 1
+    fi
+    echo "reliability: $(basename "$suite") [tsan_canary]: the planted race reported ($(grep -m1 'SUMMARY' "$log" | sed 's/.*race \([^ ]*\).*/\1/'))"
   done
   echo "reliability: ThreadSanitizer suites passed in $(seconds_since "$start") s"
 fi

@@ -10,8 +10,34 @@
 
 #include "sensitivity/detail/checks.hpp"
 
+#if defined(__SANITIZE_THREAD__)
+#define CDPR_SWEEP_TSAN 1
+#elif defined(__has_feature)
+#if __has_feature(thread_sanitizer)
+#define CDPR_SWEEP_TSAN 1
+#endif
+#endif
+#ifdef CDPR_SWEEP_TSAN
+#include <sanitizer/tsan_interface.h>
+#endif
+
 namespace cdpr::sensitivity {
 namespace {
+
+// TBB hands its tasks over inside libtbb.so, which Debian builds without ThreadSanitizer: the
+// loop's own ordering (the caller before every body, every body before the caller goes on) is
+// told to TSan here, as engine/thread_hand_over.hpp does for the engine (which sensitivity/
+// may not include). Bodies stay unordered among themselves, so a race between two is reported.
+// The start is a static address: a body must acquire before it reads anything of the caller's,
+// even the loop's captures (TBB's wrapper holds the loop's lambda by reference, on its stack).
+char loop_start = 0;
+#ifdef CDPR_SWEEP_TSAN
+void happens_before(char* at) { __tsan_release(at); }
+void happens_after(char* at) { __tsan_acquire(at); }
+#else
+void happens_before(char*) {}
+void happens_after(char*) {}
+#endif
 
 constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
 
@@ -28,7 +54,15 @@ void check_callables(const char* function, bool has_response, const ParallelFor&
 
 ParallelFor tbb_parallel_for() {
   return [](std::size_t count, const std::function<void(std::size_t)>& body) {
-    tbb::parallel_for(std::size_t{0}, count, [&body](std::size_t i) { body(i); });
+    char end = 0;
+    const auto each = [&](std::size_t i) {
+      happens_after(&loop_start);
+      body(i);
+      happens_before(&end);
+    };
+    happens_before(&loop_start);  // after `each` is built: TBB's wrapper reads it in the workers
+    tbb::parallel_for(std::size_t{0}, count, each);
+    happens_after(&end);
   };
 }
 

@@ -39,9 +39,9 @@ template <typename CellIntegral>
 CellSums sum_over_cells(const std::vector<QuadraticCell>& cells, CellIntegral cell) {
   std::vector<CellSums> sums(cells.size());
   engine::ThreadHandOver hand_over;
-  hand_over.before_loop();
+  engine::ThreadHandOver::before_loop();
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, cells.size()), [&](const tbb::blocked_range<std::size_t>& r) {
-    hand_over.body_begins();
+    engine::ThreadHandOver::body_begins();
     for (std::size_t c = r.begin(); c != r.end(); ++c) sums[c] = cell(cells[c]);
     hand_over.body_ends();
   });

@@ -111,3 +111,19 @@ TEST_CASE("Engine: bad settings and oversized sets are refused with the value an
                     Contains("plane grid 100000000 x 100000000 has 1e+16 points") && Contains("budget of 4 GiB"));
   CHECK_THROWS_WITH(engine::require_memory("a grid", INFINITY, 1, 1e9), Contains("a grid has inf points"));
 }
+
+// Hidden: run only by scripts/reliability.sh under ThreadSanitizer, which must report it. Every
+// chunk adds to one plain counter with no lock: a real race between two bodies, which the
+// engine's hand-over annotations (engine/thread_hand_over.hpp) and tests/tsan.supp must leave
+// visible. Were it silent, the suites' clean runs would prove nothing.
+TEST_CASE("Engine: a race between two chunks is reported by ThreadSanitizer", "[.][tsan_canary]") {
+  engine::EngineOptions two;
+  two.threads = 2;
+  two.chunk_size = 8;
+  double shared_sum = 0.0;
+  engine::evaluate_chunks<Record>(kItems, kKey, two, [&](std::size_t begin, std::size_t end, Record* out) {
+    evaluate(begin, end, out);
+    shared_sum += out->value;
+  });
+  CHECK(std::isfinite(shared_sum));
+}

@@ -38,6 +38,9 @@ TEST_CASE("linspace includes both ends and spaces values evenly", "[sensitivity]
   CHECK(Grid1D({4.0}).size() == 1);
 }
 
+// Under ThreadSanitizer (scripts/reliability.sh) this case is also the regression for the
+// report it made before tbb_parallel_for told TSan of TBB's hand-over: the caller destroying
+// the loop's std::function after the loop "raced" with the workers that had called it.
 TEST_CASE("a one-parameter sweep evaluates the response at every value", "[sensitivity][sweep]") {
   const Grid1D e = Grid1D::linspace(1.0, 3.0, 5);
   auto response = [](double v) { return v > 2.9 ? std::numeric_limits<double>::infinity() : v * v; };
@@ -130,6 +133,22 @@ TEST_CASE("bad grids and sweeps are rejected with the value and the limit",
                       "sweep_1d: the response function is empty");
   REQUIRE_THROWS_WITH(sweep_2d(g, g, [](double, double) { return 0.0; }, {}, ParallelFor{}),
                       "sweep_2d: the parallel evaluator is empty");
+}
+
+// Hidden: run only by scripts/reliability.sh under ThreadSanitizer, which must report it. The
+// responses add to one plain counter with no lock: a real race between two bodies, which
+// tbb_parallel_for's hand-over annotations must leave visible.
+TEST_CASE("a race between two sweep bodies is reported by ThreadSanitizer", "[.][tsan_canary]") {
+  double shared_sum = 0.0;
+  auto racy = [&shared_sum](double x) {
+    double v = x;
+    for (int k = 0; k < 200; ++k) v = std::sin(v) + 0.5 * std::cos(1.3 * v + k);
+    shared_sum += v;
+    return v;
+  };
+  const Sweep1D s = sweep_1d(Grid1D::linspace(0.0, 1.0, 4000), racy, tbb_parallel_for());
+  CHECK(std::isfinite(shared_sum));
+  CHECK(s.failed == 0);
 }
 
 }  // namespace
