@@ -40,14 +40,13 @@ fi
 if step sanitize; then
   start=$(date +%s)
   # OpenMPI's own allocations outlive MPI_Finalize: the MPI tests run in the Release suite.
-  # The slowest tests (10-40x slower here; 30 min together) run the paper's whole studies,
-  # the example plans and the exhaustive RW_max end to end: the code paths of the others at
-  # larger sizes. They run in the Release suite only, which keeps CI under 30 minutes.
+  # The slowest end-to-end tests take a smaller resolution here (tests/sanitized.hpp). Five
+  # remain out and run in the Release suite only: `cdpr check` and the conventions study (20 s
+  # and 8 s in Release, still running after 18 and 15 min sanitized when stopped; at a coarser
+  # (r_p, h) map check's D_DR claims fail, measured), `study paper --quick` (16 s, its claims
+  # asserted at its resolution) and the sensitivity plans (9 s; both not measured sanitized).
   slow='cdpr check passes|Conventions study: every combination|Conventions study: a resumed run|study paper --quick writes'
-  slow+='|the sensitivity plans run from the command line|the column search finds the exhaustive search|the paper.s plan gives study doe'
-  slow+='|the mass fraction and the per-cable E plans|the all-cable model from \[model\]'
-  # The rigid platform's studies end to end (eight-cable solves on every node of RW_max).
-  slow+='|bench index --robot cogiro|CoGiRo study at --quick'
+  slow+='|the sensitivity plans run from the command line'
   ctest --test-dir "$san" --output-on-failure -j"$jobs" -LE mpi -E "$slow"
   echo "reliability: the suite under ASan + UBSan passed in $(seconds_since "$start") s"
 fi

@@ -9,6 +9,7 @@
 
 #include "app/run_cli.hpp"
 #include "engine/version.hpp"
+#include "tests/sanitized.hpp"
 #include "tests/temp_dir.hpp"
 
 using Catch::Matchers::Contains;
@@ -228,8 +229,11 @@ TEST_CASE("cdpr bench index --json: the same boxes, fewer solves, the fields a r
 TEST_CASE("cdpr bench index --robot cogiro --json: the plan on the rigid platform and its orientation index", "[cli][index]") {
   const cdpr::test::TempDir dir;
   const cdpr::test::WorkingDirectory in(dir.path());
-  const Run run = run_cdpr({"bench", "index", "--robot", "cogiro", "--points", "1000", "--rw-spacing", "1.0",
-                            "--index-cells", "2", "--index-samples", "64", "--reference-cells", "2", "--tolerance", "0.5",
+  // Coarser in a sanitized build (tests/sanitized.hpp): the same assertions.
+  using cdpr::test::sized;
+  const Run run = run_cdpr({"bench", "index", "--robot", "cogiro", "--points", sized<const char*>("1000", "125"),
+                            "--rw-spacing", sized<const char*>("1.0", "2.0"), "--index-cells", "2", "--index-samples",
+                            sized<const char*>("64", "8"), "--reference-cells", "2", "--tolerance", "0.5",
                             "--orientation-tolerance", "0.5", "--robots", "9", "--json"});
   INFO(run.err);
   REQUIRE(run.code == 0);

@@ -12,6 +12,7 @@
 #include "app/run_cli.hpp"
 #include "paper/cogiro_output.hpp"
 #include "paper/paper_plan.hpp"
+#include "tests/sanitized.hpp"
 #include "tests/temp_dir.hpp"
 
 using namespace cdpr;
@@ -19,9 +20,18 @@ using Catch::Matchers::Contains;
 
 namespace {
 
+// --quick; in a sanitized build (tests/sanitized.hpp) coarser still: the same assertions on
+// RW_max and the volume at 1.5 m, the plane at 5 x 5, 216 index points.
 paper::CogiroSettings quick() {
   paper::CogiroSettings settings;
   settings.quick = true;
+  if (!test::kSanitized) return settings;
+  settings = paper::resolved(settings);
+  settings.quick = false;
+  settings.plan.index.points = 216;
+  settings.plan.rw_max.spacing = 1.5;
+  settings.plane.n = 5;
+  settings.volume.spacing = 1.5;
   return settings;
 }
 

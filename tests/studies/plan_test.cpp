@@ -12,6 +12,7 @@
 #include "paper/doe_study.hpp"
 #include "studies/plan/plan_file.hpp"
 #include "studies/plan/plan_run.hpp"
+#include "tests/sanitized.hpp"
 #include "tests/temp_dir.hpp"
 
 using namespace cdpr;
@@ -59,6 +60,16 @@ region = "rw_c"
 points = 1000
 )";
 
+// kSmallPlan, on a coarser grid with fewer index points in a sanitized build (tests/sanitized.hpp).
+std::string sized_small_plan() {
+  std::string text = kSmallPlan;
+  if (test::kSanitized) {
+    text.replace(text.find("spacing = 0.25"), 14, "spacing = 0.5");
+    text.replace(text.find("points = 1000"), 13, "points = 125");
+  }
+  return text;
+}
+
 // The error of kSmallPlan with its response's kind and keys replaced by `kind_and_keys`.
 std::string response_error(const std::string& kind_and_keys) {
   std::string text = kSmallPlan;
@@ -71,10 +82,12 @@ std::string response_error(const std::string& kind_and_keys) {
 TEST_CASE("Plan files: the paper's plan gives study doe's RW_C, indices and effects bit for bit", "[studies][plan]") {
   const test::TempDir dir;
   studies::Plan plan = studies::load_plan_file(kPlans + "paper_table2.toml");
-  plan.rw_spacing = 0.25;
-  std::get<studies::GlobalIndexResponse>(plan.responses.front().settings).index.points = 1000;
+  const double spacing = test::sized(0.25, 0.5);
+  const std::size_t points = test::sized<std::size_t>(1000, 125);
+  plan.rw_spacing = spacing;
+  std::get<studies::GlobalIndexResponse>(plan.responses.front().settings).index.points = points;
   const studies::PlanResult result = studies::run_plan(context(dir.file("plan")), plan);
-  const paper::DoeResult doe = paper::run_paper_doe(context(dir.file("doe")), {{studies::IndexRule::kGrid, 1000}, {0.25}});
+  const paper::DoeResult doe = paper::run_paper_doe(context(dir.file("doe")), {{studies::IndexRule::kGrid, points}, {spacing}});
   REQUIRE(result.rw_c);
   CHECK(result.rw_c->min == doe.runs.rw_c.min);
   CHECK(result.rw_c->max == doe.runs.rw_c.max);
@@ -231,13 +244,13 @@ TEST_CASE("Plan files: a broken response gets its kind's keys, or every kind wit
 }
 
 TEST_CASE("Plan files: the all-cable model from [model]", "[studies][plan][all_cables]") {
-  std::string text = kSmallPlan;
+  std::string text = sized_small_plan();
   text.replace(text.find("[rw_max]"), 8, "[model]\ncables = \"all\"\n[rw_max]");
   const studies::Plan plan = studies::parse_plan(text, "all.toml");
   CHECK(plan.options.model.cables == core::CableModel::kAll);
   const test::TempDir dir;
   const studies::PlanResult all = studies::run_plan(context(dir.file("all")), plan);
-  const studies::PlanResult best3 = studies::run_plan(context(dir.file("best3")), studies::parse_plan(kSmallPlan, "b.toml"));
+  const studies::PlanResult best3 = studies::run_plan(context(dir.file("best3")), studies::parse_plan(sized_small_plan(), "b.toml"));
   REQUIRE(all.runs.size() == best3.runs.size());
   for (std::size_t i = 0; i < all.runs.size(); ++i) {
     CHECK(std::isfinite(all.runs[i].values[0]));
