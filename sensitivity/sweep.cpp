@@ -39,6 +39,20 @@ void happens_before(char*) {}
 void happens_after(char*) {}
 #endif
 
+// Calls Mark(at) when it goes out of scope, an exception's way out included: a body that
+// throws ends the loop, and TBB rethrows in the caller, past the calls written after the body.
+template <void (*Mark)(char*)>
+class OnExit {
+ public:
+  explicit OnExit(char* at) : at_(at) {}
+  ~OnExit() { Mark(at_); }
+  OnExit(const OnExit&) = delete;
+  OnExit& operator=(const OnExit&) = delete;
+
+ private:
+  char* at_;
+};
+
 constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
 
 void check_callables(const char* function, bool has_response, const ParallelFor& parallel_for) {
@@ -55,14 +69,14 @@ void check_callables(const char* function, bool has_response, const ParallelFor&
 ParallelFor tbb_parallel_for() {
   return [](std::size_t count, const std::function<void(std::size_t)>& body) {
     char end = 0;
+    const OnExit<happens_after> joined(&end);  // also when TBB rethrows a body's exception here
     const auto each = [&](std::size_t i) {
       happens_after(&loop_start);
+      const OnExit<happens_before> ended(&end);  // also when body(i) throws
       body(i);
-      happens_before(&end);
     };
     happens_before(&loop_start);  // after `each` is built: TBB's wrapper reads it in the workers
     tbb::parallel_for(std::size_t{0}, count, each);
-    happens_after(&end);
   };
 }
 
