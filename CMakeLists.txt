@@ -64,8 +64,15 @@ if(CDPR_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "CDPR_FUZZ needs clang: CXX=clang++ cmake -DCDPR_FUZZ=ON ...")
   endif()
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+endif()
+# One answer to "is this build sanitized" (checkpoints refuse another build's; the slowest
+# tests take a smaller resolution, tests/sanitized.hpp).
+if(CDPR_SANITIZE OR CDPR_FUZZ)
+  set(CDPR_SANITIZED ON)
+else()
+  set(CDPR_SANITIZED OFF)
 endif()
 
 add_library(cdpr_warnings INTERFACE)
@@ -77,6 +84,23 @@ foreach(folder core doe sensitivity engine studies paper app)
     add_subdirectory(${folder})
   endif()
 endforeach()
+
+# libFuzzer's coverage goes to the code that reads the targets' inputs (tests/fuzz), not to
+# the solvers: instrumenting every edge of the numerics made the sanitized suite, which
+# shares these libraries, about three times slower (`cdpr check`: over 18 min against 6 min
+# without it). Outside the unity batches, so that the option stays on these files alone.
+if(CDPR_FUZZ)
+  file(GLOB cdpr_fuzzed_plan_sources ${PROJECT_SOURCE_DIR}/studies/plan/*.cpp ${PROJECT_SOURCE_DIR}/studies/plan/responses/*.cpp)
+  set(cdpr_fuzzed_sources
+    ${PROJECT_SOURCE_DIR}/core/robot_file.cpp ${PROJECT_SOURCE_DIR}/core/robot.cpp
+    ${PROJECT_SOURCE_DIR}/core/parameters.cpp ${PROJECT_SOURCE_DIR}/core/presets.cpp
+    ${PROJECT_SOURCE_DIR}/core/text_suggestion.cpp ${PROJECT_SOURCE_DIR}/engine/checkpoint.cpp
+    ${PROJECT_SOURCE_DIR}/engine/stage_cache.cpp ${PROJECT_SOURCE_DIR}/engine/hash.cpp
+    ${PROJECT_SOURCE_DIR}/studies/text_input.cpp ${cdpr_fuzzed_plan_sources})
+  set_source_files_properties(${cdpr_fuzzed_sources}
+    DIRECTORY ${PROJECT_SOURCE_DIR}/core ${PROJECT_SOURCE_DIR}/engine ${PROJECT_SOURCE_DIR}/studies
+    PROPERTIES COMPILE_OPTIONS -fsanitize=fuzzer-no-link SKIP_UNITY_BUILD_INCLUSION ON)
+endif()
 
 include(cmake/install.cmake)
 include(CTest)

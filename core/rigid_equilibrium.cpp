@@ -23,10 +23,10 @@ namespace {
 constexpr double kBranchAngle = 0.5;
 
 // A step into broken geometry gets this residual on every equation, so the solver rejects it.
-constexpr double kInvalidResidual = 1e7;
+constexpr double kInvalidWrenchResidual = 1e7;
 
 void invalid(double* residual, double* jacobian) {
-  for (int k = 0; k < 6; ++k) residual[k] = kInvalidResidual;
+  for (int k = 0; k < 6; ++k) residual[k] = kInvalidWrenchResidual;
   if (jacobian != nullptr) Eigen::Map<Mat6>{jacobian}.setIdentity();
 }
 
@@ -78,7 +78,7 @@ struct WrenchFunctor {
   bool operator()(const T* x, T* residual) const {
     Vec6T<T> r;
     if (!platform_wrench<T>(*problem, Vec3T<T>(x[0], x[1], x[2]), R_k, Vec3T<T>(x[3], x[4], x[5]), &r)) {
-      for (int k = 0; k < 6; ++k) residual[k] = T(kInvalidResidual);
+      for (int k = 0; k < 6; ++k) residual[k] = T(kInvalidWrenchResidual);
       return false;
     }
     for (int k = 0; k < 6; ++k) residual[k] = r[k];
@@ -114,14 +114,14 @@ struct ForwardDifferenceWrench {
       const double step = step_scale * std::max(1.0, std::abs(x[j]));
       shifted[j] += step;
       double r[6];
-      if (!wrench(shifted, r)) std::fill(r, r + 6, kInvalidResidual);
+      if (!wrench(shifted, r)) std::fill(r, r + 6, kInvalidWrenchResidual);
       for (int i = 0; i < 6; ++i) jacobian[i + 6 * j] = (r[i] - residual[i]) / step;
     }
     return true;
   }
 };
 
-struct Solve {
+struct RigidSolve {
   Vec3 p = Vec3::Zero();
   Mat3 R = Mat3::Identity();
   Vec6 wrench = Vec6::Zero();
@@ -167,10 +167,10 @@ int solve_round(const RigidProblem& problem, RigidJacobian method, int max_itera
 
 // Rounds until the residual is below tolerance or stops falling (a rotation folded into R
 // makes the next round's Jacobian exact at its start).
-Solve solve_from(const RigidProblem& problem, RigidJacobian method, const Vec3& start, const Mat3& R_start,
+RigidSolve solve_from(const RigidProblem& problem, RigidJacobian method, const Vec3& start, const Mat3& R_start,
                  int max_iterations) {
   constexpr int kRounds = 3;
-  Solve s;
+  RigidSolve s;
   s.p = start;
   s.R = R_start;
   double last = std::numeric_limits<double>::infinity();
@@ -202,7 +202,7 @@ std::vector<Vec3> starts(const RigidProblem& problem, const Vec3& p_des, const M
 
 // Minus the symmetric part of the wrench's Jacobian at the solution: the Hessian of the
 // potential energy where there is one. A point-mass platform has no rotational stiffness.
-double smallest_stiffness(const RigidProblem& problem, const Solve& s) {
+double smallest_stiffness(const RigidProblem& problem, const RigidSolve& s) {
   Mat6 J;
   Vec6 r;
   if (problem.exact_dr) {
@@ -222,7 +222,7 @@ double smallest_stiffness(const RigidProblem& problem, const Solve& s) {
   return Eigen::SelfAdjointEigenSolver<Mat6>(K, Eigen::EigenvaluesOnly).eigenvalues()(0);
 }
 
-void measure_cables(const RigidProblem& problem, const Solve& s, RigidResult* result) {
+void measure_cables(const RigidProblem& problem, const RigidSolve& s, RigidResult* result) {
   const Robot& robot = *problem.robot;
   for (int i = 0; i < robot.cable_count(); ++i) {
     const auto k = static_cast<std::size_t>(i);
@@ -234,7 +234,7 @@ void measure_cables(const RigidProblem& problem, const Solve& s, RigidResult* re
   }
 }
 
-SetStatus status_of(const RigidProblem& problem, const Frame& frame, const ModelOptions& model, const Solve& s,
+SetStatus status_of(const RigidProblem& problem, const Frame& frame, const ModelOptions& model, const RigidSolve& s,
                     const RigidResult& result) {
   const Robot& robot = *problem.robot;
   if (!s.valid) return SetStatus::kInaccessible;
@@ -252,7 +252,7 @@ SetStatus status_of(const RigidProblem& problem, const Frame& frame, const Model
   return SetStatus::kConverged;
 }
 
-void classify(const RigidProblem& problem, const Frame& frame, const ModelOptions& model, const Solve& s,
+void classify(const RigidProblem& problem, const Frame& frame, const ModelOptions& model, const RigidSolve& s,
               RigidResult* result) {
   result->p = s.p;
   result->R = s.R;
@@ -269,7 +269,7 @@ void classify(const RigidProblem& problem, const Frame& frame, const ModelOption
 }
 
 // V for Ceres' line-search minimiser (gradient by Jets), about R_k.
-struct EnergyFunctor {
+struct RigidEnergyFunctor {
   const RigidProblem* problem;
   Mat3 R_k;
 
@@ -282,10 +282,10 @@ struct EnergyFunctor {
 // When LM stalls where the slack/taut switches make |residual|^2 non-convex (a minimum of it
 // that is no equilibrium): the potential energy's minimum by BFGS, which a line search on V
 // reaches from anywhere, then LM from there to the tolerance.
-Solve solve_by_energy(const RigidProblem& problem, RigidJacobian method, const Vec3& start, const Mat3& R_start,
+RigidSolve solve_by_energy(const RigidProblem& problem, RigidJacobian method, const Vec3& start, const Mat3& R_start,
                       int max_iterations) {
   ceres::GradientProblem energy(
-      new ceres::AutoDiffFirstOrderFunction<EnergyFunctor, 6>(new EnergyFunctor{&problem, R_start}));
+      new ceres::AutoDiffFirstOrderFunction<RigidEnergyFunctor, 6>(new RigidEnergyFunctor{&problem, R_start}));
   ceres::GradientProblemSolver::Options options;
   options.max_num_iterations = 20 * max_iterations;  // a line search needs more steps than LM
   options.function_tolerance = 1e-16;
@@ -297,25 +297,25 @@ Solve solve_by_energy(const RigidProblem& problem, RigidJacobian method, const V
   Vec6 x;
   x << start, Vec3::Zero();
   ceres::Solve(options, energy, x.data(), &summary);
-  Solve s = solve_from(problem, method, x.head<3>(), R_start * rotation_exp(x.tail<3>()), max_iterations);
+  RigidSolve s = solve_from(problem, method, x.head<3>(), R_start * rotation_exp(x.tail<3>()), max_iterations);
   s.iterations += static_cast<int>(summary.iterations.size());
   return s;
 }
 
 // When no start converges (stiff cables make the slack/taut switches abrupt): solve with
 // softer cables, ten times stiffer each time from the pose before, up to the real ones.
-Solve solve_by_continuation(const RigidProblem& problem, RigidJacobian method, const Vec3& p_des, const Mat3& R_des,
+RigidSolve solve_by_continuation(const RigidProblem& problem, RigidJacobian method, const Vec3& p_des, const Mat3& R_des,
                             int max_iterations) {
   constexpr double kSoftStiffness = 1e5;  // N/m: a cable of a few mm and tens of m, at a tenth of steel's E
   const double stiffest = *std::max_element(problem.stiffness.begin(), problem.stiffness.end());
   double scale = std::min(1.0, kSoftStiffness / stiffest);
-  Solve s;
+  RigidSolve s;
   s.p = starts(problem, p_des, R_des).front();
   s.R = R_des;
   for (;; scale = std::min(1.0, 10.0 * scale)) {
     RigidProblem softer = problem;
     for (double& k : softer.stiffness) k *= scale;
-    const Solve next = solve_from(softer, method, s.p, s.R, max_iterations);
+    const RigidSolve next = solve_from(softer, method, s.p, s.R, max_iterations);
     if (!next.valid) return next;
     s = next;
     if (scale == 1.0) return s;
@@ -337,18 +337,18 @@ RigidResult solve_rigid_platform(const Robot& robot, const Vec3& p_des, const Ma
   RigidResult result;
   result.p_des = p_des;
   result.R_des = R_des;
-  Solve best;
+  RigidSolve best;
   for (const Vec3& start : starts(problem, p_des, R_des)) {
-    const Solve trial = solve_from(problem, method, start, R_des, options.solver.max_iterations);
+    const RigidSolve trial = solve_from(problem, method, start, R_des, options.solver.max_iterations);
     if (trial.residual() < best.residual()) best = trial;
     if (best.residual() <= problem.wrench_tolerance) break;
   }
   if (!(best.residual() <= problem.wrench_tolerance)) {
-    const Solve ramped = solve_by_continuation(problem, method, p_des, R_des, options.solver.max_iterations);
+    const RigidSolve ramped = solve_by_continuation(problem, method, p_des, R_des, options.solver.max_iterations);
     if (ramped.residual() < best.residual()) best = ramped;
   }
   if (!(best.residual() <= problem.wrench_tolerance)) {
-    const Solve settled = solve_by_energy(problem, method, starts(problem, p_des, R_des).front(), R_des,
+    const RigidSolve settled = solve_by_energy(problem, method, starts(problem, p_des, R_des).front(), R_des,
                                           options.solver.max_iterations);
     if (settled.residual() < best.residual()) best = settled;
   }

@@ -14,7 +14,7 @@ add_library(cdpr_engine
 )
 add_library(cdpr::engine ALIAS cdpr_engine)
 # The build of a checkpoint (build_id.cpp): version_info's facts, and whether it is sanitized.
-if(CDPR_SANITIZE)
+if(CDPR_SANITIZED)
   set_source_files_properties(build_id.cpp PROPERTIES COMPILE_DEFINITIONS "CDPR_SANITIZED=1")
 endif()
 # `cdpr --version` and summary.json: the version, compiler and build type, and the git commit,

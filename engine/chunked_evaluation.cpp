@@ -71,12 +71,9 @@ void run_chunks(const EngineOptions& options, std::size_t items, std::uint64_t k
   progress.resumed(resumed);
   std::atomic<std::size_t> finished_chunks{0};
   std::atomic<std::size_t> evaluated{0};
-  ThreadHandOver hand_over;
-  ThreadHandOver::before_loop();
-  tbb::parallel_for(
+  parallel_for_handed_over(
       tbb::blocked_range<std::size_t>(0, chunks, 1),
       [&](const tbb::blocked_range<std::size_t>& range) {
-        ThreadHandOver::body_begins();
         for (std::size_t chunk = range.begin(); chunk != range.end(); ++chunk) {
           if (done[chunk] || interrupt_requested()) continue;
           const std::size_t begin = chunk * chunk_size;
@@ -90,10 +87,8 @@ void run_chunks(const EngineOptions& options, std::size_t items, std::uint64_t k
             request_interrupt();
           }
         }
-        hand_over.body_ends();
       },
       tbb::simple_partitioner());
-  hand_over.after_loop();
 
   if (options.report) *options.report = {resumed, evaluated.load()};
   if (interrupt_requested()) {

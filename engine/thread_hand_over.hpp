@@ -6,6 +6,10 @@
 // ordered among themselves: a race between two of them is still reported. No-ops unless
 // built with -fsanitize=thread (CDPR_SANITIZE=thread, scripts/reliability.sh --only tsan).
 
+#include <tbb/parallel_for.h>
+
+#include <utility>
+
 #if defined(__SANITIZE_THREAD__)
 #define CDPR_TSAN 1
 #elif defined(__has_feature)
@@ -21,30 +25,48 @@ extern "C" void __tsan_release(void* addr);
 
 namespace cdpr::engine {
 
+namespace hand_over {
+
 /// The start of every loop: a static address, so that a body acquires before it reads anything
 /// of the caller's, even the loop's captures (which TBB may hold by reference, on its stack).
 inline char loop_start = 0;
 
-class ThreadHandOver {
+#ifdef CDPR_TSAN
+inline void acquire(char* at) { __tsan_acquire(at); }
+inline void release(char* at) { __tsan_release(at); }
+#else
+inline void acquire(char*) {}
+inline void release(char*) {}
+#endif
+
+/// Calls Mark(at) when it goes out of scope, an exception's way out included: a body that
+/// throws ends the loop, and TBB rethrows in the caller, past the code written after the loop.
+template <void (*Mark)(char*)>
+class OnExit {
  public:
-  /// In the caller, before the loop starts.
-  static void before_loop() { release(&loop_start); }
-  /// At the start of each body, before it reads any capture.
-  static void body_begins() { acquire(&loop_start); }
-  /// At the end of each body.
-  void body_ends() { release(&end_); }
-  /// In the caller, once the loop has returned.
-  void after_loop() { acquire(&end_); }
+  explicit OnExit(char* at) : at_(at) {}
+  ~OnExit() { Mark(at_); }
+  OnExit(const OnExit&) = delete;
+  OnExit& operator=(const OnExit&) = delete;
 
  private:
-#ifdef CDPR_TSAN
-  static void acquire(char* at) { __tsan_acquire(at); }
-  static void release(char* at) { __tsan_release(at); }
-#else
-  static void acquire(char*) {}
-  static void release(char*) {}
-#endif
-  char end_ = 0;
+  char* at_;
 };
+
+}  // namespace hand_over
+
+/// tbb::parallel_for(range, body, partitioner...) with its hand-over told to TSan.
+template <typename Range, typename Body, typename... Partitioner>
+void parallel_for_handed_over(const Range& range, const Body& body, Partitioner&&... partitioner) {
+  char end = 0;
+  const hand_over::OnExit<hand_over::acquire> joined(&end);  // also when TBB rethrows here
+  const auto each = [&](const Range& part) {
+    hand_over::acquire(&hand_over::loop_start);
+    const hand_over::OnExit<hand_over::release> ended(&end);  // also when body(part) throws
+    body(part);
+  };
+  hand_over::release(&hand_over::loop_start);  // after `each` is built: TBB reads it in the workers
+  tbb::parallel_for(range, each, std::forward<Partitioner>(partitioner)...);
+}
 
 }  // namespace cdpr::engine

@@ -57,6 +57,22 @@ const ConventionRow* ConventionsResult::best(bool (Convention::*keep)() const) c
   return nullptr;
 }
 
+namespace {
+
+// The section-3 studies of one combination, at the study's resolution.
+Section3Settings section3_at(const ConventionsSettings& s) {
+  Section3Settings out;
+  out.path_spacing = s.path_spacing;
+  out.plane.n = s.plane_n;
+  out.volume.spacing = s.volume_spacing;
+  out.volume.convergence_check = false;
+  out.volume.write_csv = false;
+  out.write = false;
+  return out;
+}
+
+}  // namespace
+
 void validate(const StudyContext& ctx, const ConventionsSettings& settings) {
   if (settings.winch_heights.empty()) throw std::invalid_argument("conventions: give at least one winch height");
   double lowest_pulley = ctx.robot.pulleys.front().z();
@@ -78,6 +94,7 @@ void validate(const StudyContext& ctx, const ConventionsSettings& settings) {
   young.rw_max = optimum.rw_max;
   validate(ctx, young);
   if (settings.plane_n < 2) throw std::invalid_argument(fmt::format("--plane-n = {} must be at least 2", settings.plane_n));
+  validate(ctx, section3_at(settings));  // the paths, the plane and the volume grid, before any work
 }
 
 namespace {
@@ -95,17 +112,6 @@ StudyContext combination_context(const StudyContext& ctx, const Convention& c, c
   out.options.model.tension_check = c.tension_check;
   out.stages = std::make_shared<engine::StageCache>("", false);
   out.log = nullptr;
-  return out;
-}
-
-Section3Settings section3_at(const ConventionsSettings& s) {
-  Section3Settings out;
-  out.path_spacing = s.path_spacing;
-  out.plane.n = s.plane_n;
-  out.volume.spacing = s.volume_spacing;
-  out.volume.convergence_check = false;
-  out.volume.write_csv = false;
-  out.write = false;
   return out;
 }
 

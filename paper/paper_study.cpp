@@ -49,7 +49,7 @@ YoungResult run_and_write_young(const StudyContext& ctx, const YoungSettings& se
 
 PaperResolution paper_resolution(const PaperStudySettings& settings) {
   studies::IndexSettings index = settings.index;
-  index.points = settings.quick ? 8000 : 250000;
+  index.points = settings.points > 0 ? settings.points : settings.quick ? 8000 : 250000;
   return {index, {settings.quick ? 0.1 : 0.05, settings.rw_shape, settings.rw_search}};
 }
 

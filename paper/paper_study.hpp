@@ -28,6 +28,8 @@ struct PaperStudySettings {
   /// 0.05 mm of it with 1/114 of its solves, docs/performance.md) unless --index-rule grid, whose
   /// N is the resolution's (250000, or 8000 when quick).
   studies::IndexSettings index{studies::IndexRule::kSurrogate};
+  /// The grid rule's N when given (--points); 0: the resolution's.
+  std::size_t points = 0;
 };
 
 /// The resolution of the paper study (the index, the RW_max grid spacing) and the RW_max shape.

@@ -40,14 +40,8 @@ fi
 if step sanitize; then
   start=$(date +%s)
   # OpenMPI's own allocations outlive MPI_Finalize: the MPI tests run in the Release suite.
-  # The slowest end-to-end tests take a smaller resolution here (tests/sanitized.hpp). Five
-  # remain out and run in the Release suite only: `cdpr check` and the conventions study (20 s
-  # and 8 s in Release, still running after 18 and 15 min sanitized when stopped; at a coarser
-  # (r_p, h) map check's D_DR claims fail, measured), `study paper --quick` (16 s, its claims
-  # asserted at its resolution) and the sensitivity plans (9 s; both not measured sanitized).
-  slow='cdpr check passes|Conventions study: every combination|Conventions study: a resumed run|study paper --quick writes'
-  slow+='|the sensitivity plans run from the command line'
-  ctest --test-dir "$san" --output-on-failure -j"$jobs" -LE mpi -E "$slow"
+  # Every other test runs here; the slowest take a smaller resolution (tests/sanitized.hpp).
+  ctest --test-dir "$san" --output-on-failure -j"$jobs" -LE mpi
   echo "reliability: the suite under ASan + UBSan passed in $(seconds_since "$start") s"
 fi
 

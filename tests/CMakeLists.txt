@@ -8,7 +8,7 @@ function(cdpr_add_test_suite name)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE Catch2::Catch2 cdpr_warnings ${ARG_LIBS})
   # The slowest tests take a smaller resolution under the sanitizers (tests/sanitized.hpp).
-  if(CDPR_SANITIZE OR CDPR_FUZZ)
+  if(CDPR_SANITIZED)
     target_compile_definitions(${name} PRIVATE CDPR_SANITIZED=1)
   endif()
   catch_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_BINARY_DIR})

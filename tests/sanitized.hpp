@@ -1,8 +1,9 @@
 #pragma once
 // The slowest end-to-end tests run under the sanitizers too (scripts/reliability.sh), where
-// the solvers' small Eigen expressions run 30-100x slower. Sanitized builds define
-// CDPR_SANITIZED on every test target, and those tests take a smaller resolution there: the
-// same assertions on a coarser grid, with fewer index points or samples.
+// the solvers run 10-30x slower (ASan checks every copy of Eigen's small temporaries, which
+// -O1 leaves un-inlined). Sanitized builds define CDPR_SANITIZED on every test target, and
+// those tests take a smaller resolution there: the same assertions on a coarser grid, with
+// fewer index points or samples.
 
 namespace cdpr::test {
 

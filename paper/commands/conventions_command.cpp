@@ -22,6 +22,9 @@ class ConventionsStudy : public studies::Study {
     for (StudyOption& option : std::vector<StudyOption>{StudyOption::above("--rw-spacing", "grid spacing of the RW_max searches, m", &settings_.rw_spacing, 0.0),
             StudyOption::within("--n-map", "(r_p, h) map values per axis", &settings_.n_map, 3),
             StudyOption::within("--n-e", "values of E", &settings_.n_e, 2),
+            StudyOption::within("--plane-n", "Fig. 12 plane grid nodes per side", &settings_.plane_n, 2),
+            StudyOption::above("--path-spacing", "Fig. 10-11 path point spacing, m", &settings_.path_spacing, 0.0),
+            StudyOption::above("--volume-spacing", "Fig. 13 volume cell size, m", &settings_.volume_spacing, 0.0),
             StudyOption::within("--winch-heights", "heights of the winches' exit points to try, m", &settings_.winch_heights, 0.0),
             studies::rw_search_option(&settings_.rw_search)}) {
       out.push_back(std::move(option));

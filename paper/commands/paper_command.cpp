@@ -22,8 +22,12 @@ class PaperStudy : public studies::Study {
         studies::no_volume_csv_option(&no_csv_), shape_option("--rw-shape", &settings_.rw_shape), studies::rw_search_option(&settings_.rw_search),
         locus_option(&settings_.locus)};
     for (StudyOption& option : index_rule_options(&settings_.index)) {
-      if (option.flag != "--points") out.push_back(std::move(option));  // --quick sets N
+      if (option.flag != "--points") out.push_back(std::move(option));
     }
+    // The resolution sets N unless it is given (the tests' sanitized builds take a smaller one).
+    out.push_back(StudyOption::within("--points",
+                                      "grid rule: N, points of each global index (default 250000, 8000 with --quick)",
+                                      &settings_.points, static_cast<double>(studies::kMinIndexPoints)));
     return out;
   }
   bool takes_all_cables() const override { return false; }

@@ -38,14 +38,10 @@ struct CellSums {
 template <typename CellIntegral>
 CellSums sum_over_cells(const std::vector<QuadraticCell>& cells, CellIntegral cell) {
   std::vector<CellSums> sums(cells.size());
-  engine::ThreadHandOver hand_over;
-  engine::ThreadHandOver::before_loop();
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, cells.size()), [&](const tbb::blocked_range<std::size_t>& r) {
-    engine::ThreadHandOver::body_begins();
-    for (std::size_t c = r.begin(); c != r.end(); ++c) sums[c] = cell(cells[c]);
-    hand_over.body_ends();
-  });
-  hand_over.after_loop();
+  engine::parallel_for_handed_over(tbb::blocked_range<std::size_t>(0, cells.size()),
+                                   [&](const tbb::blocked_range<std::size_t>& r) {
+                                     for (std::size_t c = r.begin(); c != r.end(); ++c) sums[c] = cell(cells[c]);
+                                   });
   CellSums total;
   for (const CellSums& s : sums) total += s;
   return total;

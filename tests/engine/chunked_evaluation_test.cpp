@@ -2,9 +2,13 @@
 // interruption (also from a torn block), refused checkpoints, bad settings, memory budget.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "engine/chunked_evaluation.hpp"
 #include "engine/interruption.hpp"
@@ -94,6 +98,26 @@ TEST_CASE("Engine: an interrupted run resumes without losing work and ends ident
   };
   CHECK_THROWS_WITH(engine::evaluate_chunks<double>(kItems, kKey, resumed, as_doubles),
                     Contains("holds records of 16 bytes, this study writes 8"));
+}
+
+// Under ThreadSanitizer this is also the regression of the hand-over's exception path: a body
+// that throws ends the loop and TBB rethrows in the caller, past the code after the loop, so the
+// bodies' end must still be told to TSan (engine/thread_hand_over.hpp), or the caller's next
+// use of what the bodies wrote is reported as a race.
+TEST_CASE("Engine: an evaluation that throws reaches the caller and the next run is whole", "[engine]") {
+  engine::EngineOptions two;
+  two.threads = 2;
+  two.chunk_size = 16;
+  std::vector<int> touched(kItems, 0);
+  const auto failing = [&](std::size_t begin, std::size_t end, Record* out) {
+    for (std::size_t i = begin; i < end; ++i) touched[i] = 1;
+    if (begin >= kItems / 2) throw std::runtime_error("solver exploded at item " + std::to_string(begin));
+    evaluate(begin, end, out);
+  };
+  CHECK_THROWS_WITH(engine::evaluate_chunks<Record>(kItems, kKey, two, failing), Contains("solver exploded at item"));
+  CHECK(std::count(touched.begin(), touched.end(), 1) >= 16);  // the caller reads what the bodies wrote
+  const auto again = engine::evaluate_chunks<Record>(kItems, kKey, two, evaluate);
+  CHECK(again.back().index == static_cast<std::int64_t>(kItems - 1));
 }
 
 TEST_CASE("Engine: bad settings and oversized sets are refused with the value and the limit", "[engine]") {

@@ -14,6 +14,8 @@ if(CDPR_FUZZ)
     target_include_directories(fuzz_${target} PRIVATE ${PROJECT_SOURCE_DIR})
     target_compile_definitions(fuzz_${target} PRIVATE CDPR_FUZZ_TARGET=${target})
     target_link_libraries(fuzz_${target} PRIVATE ${cdpr_fuzz_libs})
+    # The harness is covered too; the libraries only in the files that read inputs (CMakeLists.txt).
+    target_compile_options(fuzz_${target} PRIVATE -fsanitize=fuzzer-no-link)
     target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
   endforeach()
 endif()

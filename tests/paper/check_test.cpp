@@ -3,8 +3,11 @@
 
 #include <regex>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "app/run_cli.hpp"
+#include "tests/sanitized.hpp"
 #include "tests/temp_dir.hpp"
 
 using Catch::Matchers::Contains;
@@ -18,6 +21,14 @@ std::pair<int, int> tally(const std::string& out) {
   return {std::stoi(m[1]), std::stoi(m[2])};
 }
 
+// The check at its default index resolution, or at 216 grid points under the sanitizers
+// (tests/sanitized.hpp), where all 20 claims hold too and the flip fails the same five.
+std::vector<std::string> check_args(const std::string& out_dir) {
+  std::vector<std::string> args = {"check", "--out", out_dir, "--quiet"};
+  if (cdpr::test::kSanitized) args.insert(args.end(), {"--points", "216"});
+  return args;
+}
+
 }  // namespace
 
 TEST_CASE("cdpr check passes, and fails with a flipped effect", "[paper][check]") {
@@ -25,7 +36,7 @@ TEST_CASE("cdpr check passes, and fails with a flipped effect", "[paper][check]"
   const std::string out_dir = dir.file("check");
   {
     std::ostringstream out, err;
-    const int code = cdpr::app::run_cli({"check", "--out", out_dir, "--quiet"}, out, err);
+    const int code = cdpr::app::run_cli(check_args(out_dir), out, err);
     INFO(out.str() << err.str());
     CHECK(code == 0);
     const auto [passed, failed] = tally(out.str());
@@ -36,7 +47,9 @@ TEST_CASE("cdpr check passes, and fails with a flipped effect", "[paper][check]"
   }
   {
     std::ostringstream out, err;
-    const int code = cdpr::app::run_cli({"check", "--out", out_dir, "--quiet", "--flip-effect", "J:r_p"}, out, err);
+    std::vector<std::string> args = check_args(out_dir);
+    args.insert(args.end(), {"--flip-effect", "J:r_p"});
+    const int code = cdpr::app::run_cli(args, out, err);
     INFO(out.str() << err.str());
     CHECK(code == 3);
     // The magnitude is unchanged, so only what depends on the sign fails: the sign check and

@@ -1,5 +1,6 @@
-// `cdpr study conventions` at a tiny resolution: every combination ranked, written and
-// resumable; the optimum follows the locus it is asked to.
+// `cdpr study conventions` at a tiny resolution (also of the section-3 studies, which took
+// most of its time): every combination ranked, written and resumable; the optimum follows
+// the locus it is asked to.
 #include <catch2/catch.hpp>
 
 #include <fstream>
@@ -17,7 +18,8 @@ TEST_CASE("Conventions study: every combination ranked, the claims never reprodu
   const cdpr::test::TempDir dir;
   const std::string out = dir.file("conventions");
   const std::vector<std::string> args = {"study", "conventions", "--quiet", "--out", out, "--points", "8",
-                                         "--rw-spacing", "0.5", "--n-map", "3", "--n-e", "2", "--winch-heights", "0"};
+                                         "--rw-spacing", "0.5", "--n-map", "3", "--n-e", "2", "--winch-heights", "0",
+                                         "--plane-n", "5", "--path-spacing", "0.1", "--volume-spacing", "0.5"};
   std::ostringstream log, err;
   REQUIRE(cdpr::app::run_cli(args, log, err) == 0);
   const auto summary = nlohmann::json::parse(std::ifstream(out + "/summary.json"));
@@ -53,6 +55,9 @@ TEST_CASE("Conventions study: a resumed run reads every combination back without
   settings.n_map = 3;
   settings.n_e = 2;
   settings.winch_heights = {0.0};
+  settings.plane_n = 5;
+  settings.path_spacing = 0.1;
+  settings.volume_spacing = 0.5;
   const cdpr::paper::ConventionsResult first = cdpr::paper::run_conventions(ctx, settings);
   ctx.stages = std::make_shared<cdpr::engine::StageCache>(dir.file("stages.json"), true);
   cdpr::engine::EngineReport report;

@@ -7,8 +7,11 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "app/run_cli.hpp"
+#include "tests/sanitized.hpp"
 #include "tests/temp_dir.hpp"
 
 using Catch::Matchers::Contains;
@@ -19,8 +22,10 @@ TEST_CASE("cdpr study paper --quick writes the report and every study", "[paper]
   std::ostringstream out, err;
   // The claims on the paper's definition of the index, the grid mean: by the fast rule (the
   // study's default) the D_SR slope claim sits on its 10 % tolerance (docs/performance.md).
-  const int code = cdpr::app::run_cli(
-      {"study", "paper", "--quick", "--index-rule", "grid", "--quiet", "--no-volume-csv", "--out", out_dir}, out, err);
+  // Under the sanitizers (tests/sanitized.hpp) the index takes N = 216 instead of --quick's 8000.
+  std::vector<std::string> args = {"study", "paper", "--quick", "--index-rule", "grid", "--quiet", "--no-volume-csv", "--out", out_dir};
+  if (cdpr::test::kSanitized) args.insert(args.end(), {"--points", "216"});
+  const int code = cdpr::app::run_cli(args, out, err);
   INFO(err.str());
   REQUIRE(code == 0);
   std::ifstream report_file(out_dir + "/report.md");
@@ -31,6 +36,7 @@ TEST_CASE("cdpr study paper --quick writes the report and every study", "[paper]
     CHECK_THAT(report.str(), Contains(section));
   }
   const auto summary = nlohmann::json::parse(std::ifstream(out_dir + "/summary.json"));
+  CHECK(summary["settings"]["index"]["points"] == (cdpr::test::kSanitized ? 216 : 8000));
   // The report's rows carry the numbers of the run, not constants: RW_C and the slopes.
   CHECK_THAT(report.str(), Contains(fmt::format("| RW_C volume | {:.2f} m³ |", summary["doe"]["rw_c"]["volume"].get<double>())));
   CHECK_THAT(report.str(), Contains(fmt::format("| D_DR slope (best r_p for each h) | {:.3f}  |",
