@@ -151,10 +151,10 @@ int solve_round(const RigidProblem& problem, RigidJacobian method, int max_itera
   int iterations = 0;
   const WrenchFunctor functor{&problem, *R};
   if (method == RigidJacobian::kForwardDifferences) {
-    ForwardDifferenceWrench function{functor};
+    ForwardDifferenceWrench function{functor, {}};
     iterations = levenberg_marquardt(function, max_iterations, problem.wrench_tolerance, &x);
   } else if (method == RigidJacobian::kAnalytic && !problem.exact_dr) {
-    AnalyticWrench function{&problem, *R};
+    AnalyticWrench function{&problem, *R, {}};
     iterations = levenberg_marquardt(function, max_iterations, problem.wrench_tolerance, &x);
   } else {
     ceres::TinySolverAutoDiffFunction<WrenchFunctor, 6, 6> function(functor);  // keeps a reference to functor

@@ -17,7 +17,7 @@ packages=(build-essential cmake ccache libeigen3-dev libceres-dev libtbb-dev lib
           python3-dev python3-numpy pybind11-dev python3-pytest python3-matplotlib)
 for option in "$@"; do
   case $option in
-    --with-reliability) packages+=(clang libclang-rt-14-dev llvm clang-15) ;;
+    --with-reliability) packages+=(clang libclang-rt-14-dev llvm clang-15 llvm-15) ;;
     # slurm-wlm-basic-plugins holds mpi_pmix.so, which `srun --mpi=pmix` needs.
     --with-slurm) packages+=(slurm-wlm slurm-wlm-basic-plugins munge) ;;
     *) echo "bootstrap: unknown option $option (--with-reliability, --with-slurm)" >&2; exit 2 ;;

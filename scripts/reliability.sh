@@ -80,7 +80,13 @@ if step tsan; then
   # symbolizer's answer into a fixed 16 kB buffer, which the long names of nlohmann::json's
   # inlined frames overflow ("Symbolizer buffer too small"); the frames it then cannot name
   # escape tests/tsan.supp, so a TBB-internal report passed or failed from one run to the next.
+  # Without the symbolizer no frame has a name, no suppression matches, and the first TBB
+  # report stops the step: say so before building.
   symbolizer=/usr/lib/llvm-15/bin/llvm-symbolizer
+  if [ ! -x "$symbolizer" ]; then
+    echo "reliability: $symbolizer is missing (package llvm-15: scripts/bootstrap.sh --with-reliability)" >&2
+    exit 1
+  fi
   CC=clang-15 CXX=clang++-15 cmake -S . -B "$tsan" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" \
     -DCDPR_SANITIZE=thread -DCDPR_WITH_PYTHON=OFF -DCDPR_WITH_MPI=OFF -DCMAKE_UNITY_BUILD=ON \
     -DCMAKE_UNITY_BUILD_BATCH_SIZE=16 >/dev/null
