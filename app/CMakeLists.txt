@@ -3,6 +3,7 @@
 add_library(cdpr_app
   bench_command.cpp
   model_flags.cpp
+  compensate_command.cpp
   point_command.cpp
   point_json.cpp
   rigid_bench.cpp

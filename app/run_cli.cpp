@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "app/bench_command.hpp"
+#include "app/compensate_command.hpp"
 #include "app/point_command.hpp"
 #include "app/run_command.hpp"
 #include "app/study_command.hpp"
@@ -106,6 +107,7 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   app.set_version_flag("--version", engine::version_line(), "the version, git commit, compiler and build type");
   std::vector<std::function<int(std::ostream&)>> commands;
   commands.push_back(add_point_command(app));
+  commands.push_back(add_compensate_command(app));
   commands.push_back(add_bench_command(app));
   commands.push_back(add_study_commands(app));
   commands.push_back(add_run_command(app));

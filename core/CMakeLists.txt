@@ -2,6 +2,7 @@ add_library(cdpr_core
   all_cable_equilibrium.cpp
   all_cable_problem.cpp
   cable_derivatives.cpp
+  compensation.cpp
   model_serialisation.cpp
   parameters.cpp
   cable_sets.cpp

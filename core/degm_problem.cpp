@@ -7,8 +7,8 @@
 
 namespace cdpr::core {
 
-DegmProblem make_degm_problem(const Robot& robot, const CableSet& set, const Vec3& p_des,
-                              const ModelOptions& options) {
+DegmProblem make_degm_problem_with_lengths(const Robot& robot, const CableSet& set, const Vec3& unstretched,
+                                           const ModelOptions& options) {
   DegmProblem problem;
   problem.set = set;
   problem.w_ext = robot.external_force();
@@ -17,10 +17,19 @@ DegmProblem make_degm_problem(const Robot& robot, const CableSet& set, const Vec
     problem.exact_dr = problem.exact_dr || (options.exact_dr && has_exact_equilibrium(problem.pulleys[k].joint));
     problem.A[k] = robot.pulleys[set[k]];
     problem.C[k] = robot.winches[set[k]];
-    problem.unstretched_length[k] = standard_length<double>(problem.A[k], problem.C[k], p_des);
+    problem.unstretched_length[k] = unstretched[k];
     problem.compliance[k] = options.elastic ? 1.0 / robot.axial_stiffness(set[k]) : 0.0;
   }
   return problem;
+}
+
+DegmProblem make_degm_problem(const Robot& robot, const CableSet& set, const Vec3& p_des,
+                              const ModelOptions& options) {
+  Vec3 standard;
+  for (int k = 0; k < 3; ++k) {
+    standard[k] = standard_length<double>(robot.pulleys[set[k]], robot.winches[set[k]], p_des);
+  }
+  return make_degm_problem_with_lengths(robot, set, standard, options);
 }
 
 Eigen::Matrix3d degm_jacobian(const DegmProblem& problem, const Vec3& p,

@@ -65,6 +65,11 @@ struct DegmProblem {
 DegmProblem make_degm_problem(const Robot& robot, const CableSet& set, const Vec3& p_des,
                               const ModelOptions& options);
 
+/// Builds the problem of `set` for given unstretched lengths of its cables (m, in set order):
+/// a controller that commands other lengths than the standard ones (core/compensation.hpp).
+DegmProblem make_degm_problem_with_lengths(const Robot& robot, const CableSet& set, const Vec3& unstretched,
+                                           const ModelOptions& options);
+
 /// Per-cable geometry, tensions and residual of DEGM_E at a pose.
 template <typename T>
 struct DegmState {

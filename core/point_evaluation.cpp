@@ -16,10 +16,14 @@ bool SetResult::pushing() const {
 
 SetResult evaluate_set(const Robot& robot, const CableSet& set, const Vec3& p_des,
                        const Vec3& start, const EvaluationOptions& options) {
+  return evaluate_problem(robot, make_degm_problem(robot, set, p_des, options.model), p_des, start, options);
+}
+
+SetResult evaluate_problem(const Robot& robot, const DegmProblem& problem, const Vec3& p_des,
+                           const Vec3& start, const EvaluationOptions& options) {
   SetResult result;
-  result.set = set;
+  result.set = problem.set;
   result.p = p_des;
-  const DegmProblem problem = make_degm_problem(robot, set, p_des, options.model);
   for (int k = 0; k < 3; ++k) {
     if (geometry_status(problem.A[k], problem.C[k], problem.pulleys[k], p_des, problem.exact_dr) !=
         GeometryStatus::kValid) {

@@ -64,6 +64,11 @@ struct EvaluationOptions {
 SetResult evaluate_set(const Robot& robot, const CableSet& set, const Vec3& p_des,
                        const Vec3& start, const EvaluationOptions& options);
 
+/// The same for a set's problem with any commanded lengths (make_degm_problem_with_lengths):
+/// solved from `start`, the error measured from p_des, classified as evaluate_set does.
+SetResult evaluate_problem(const Robot& robot, const DegmProblem& problem, const Vec3& p_des,
+                           const Vec3& start, const EvaluationOptions& options);
+
 /// Evaluates every candidate set at p_des and picks the feasible one of smallest error.
 /// Every set is solved from p_des itself, never warm-started from a neighbour: near the top
 /// corners DEGM_E has several roots, and a neighbour's offset can lead to another one.

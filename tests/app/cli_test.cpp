@@ -73,6 +73,31 @@ TEST_CASE("cdpr point: human-readable output names the set and error", "[cli]") 
   CHECK_THAT(run.out, Contains("set            A123") && Contains("59.750 mm"));
 }
 
+TEST_CASE("cdpr compensate: the compensated command reaches p_des, the standard one does not", "[cli][compensation]") {
+  const Run run = run_cdpr({"compensate", "--robot", "cdpr4", "--joint", "dr", "--at", "0.5,-0.3,1.5", "--json"});
+  REQUIRE(run.code == 0);
+  const auto doc = nlohmann::json::parse(run.out);
+  CHECK(doc["feasible"] == true);
+  CHECK(doc["compensated"]["error"].get<double>() <= 1e-9);
+  CHECK(doc["standard"]["error"].get<double>() > 1e-4);  // DR's pulleys move the platform by millimetres
+  REQUIRE(doc["cables"].size() == 3);
+  for (const auto& cable : doc["cables"]) {
+    CHECK(cable["correction"].get<double>() ==
+          Approx(cable["compensated"].get<double>() - cable["standard"].get<double>()).margin(1e-15));
+    CHECK(cable["tension"].get<double>() > 0.0);
+  }
+  CHECK((doc["set"] == doc["candidates"][0]["set"] || doc["set"] == doc["candidates"][1]["set"]));
+  const Run text = run_cdpr({"compensate", "--robot", "cdpr4", "--at", "0.5,-0.3,1.5"});
+  REQUIRE(text.code == 0);
+  CHECK_THAT(text.out, Contains("L0 comp. (m)") && Contains("compensated") && Contains("error 0.000000 mm"));
+  const Run all = run_cdpr({"compensate", "--cables", "all", "--at", "0,0,2"});
+  CHECK(all.code != 0);
+  CHECK_THAT(all.err, Contains("--cables all, rigid platforms) are not implemented"));
+  const Run outside = run_cdpr({"compensate", "--at", "0,0,9"});
+  CHECK(outside.code != 0);
+  CHECK_THAT(outside.err, Contains("point z = 9 m is outside the frame"));
+}
+
 TEST_CASE("cdpr: bad input is rejected with a clear message and a non-zero exit", "[cli]") {
   struct Case {
     std::vector<std::string> args;

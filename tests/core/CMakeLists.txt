@@ -1,6 +1,7 @@
 cdpr_add_test_suite(core_tests
   SOURCES
     all_cable_test.cpp
+    compensation_test.cpp
     property_test.cpp
     cable_geometry_test.cpp
     pulley_test.cpp

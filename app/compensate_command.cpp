@@ -1,0 +1,126 @@
+#include "app/compensate_command.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ostream.h>
+
+#include <memory>
+#include <stdexcept>
+
+#include "app/model_flags.hpp"
+#include "app/point_json.hpp"
+#include "core/compensation.hpp"
+#include "studies/text_input.hpp"
+
+namespace cdpr::app {
+
+namespace {
+
+struct CompensateFlags {
+  ModelFlags model;
+  std::string at;
+  bool json = false;
+};
+
+// The standard and the compensated command of the commanded set, and where each puts the platform.
+struct CommandComparison {
+  core::CompensatedSet command;
+  core::SetResult standard;     ///< DEGM_E with the standard lengths
+  core::SetResult compensated;  ///< DEGM_E with the compensated lengths
+};
+
+void require_point_mass_three_cables(const core::Robot& robot, const core::EvaluationOptions& options) {
+  if (robot.rigid_platform() || options.model.cables == core::CableModel::kAll) {
+    throw std::invalid_argument(
+        "cdpr compensate: only point-mass robots with the three-cable model (--cables best3) are compensated so far; "
+        "redundant tension distributions (--cables all, rigid platforms) are not implemented (docs/compensation.md)");
+  }
+}
+
+nlohmann::json compensated_cables_json(const core::CompensatedSet& c) {
+  nlohmann::json cables = nlohmann::json::array();
+  for (int k = 0; k < 3; ++k) {
+    cables.push_back({{"cable", c.set[k] + 1},
+                      {"standard", c.standard[k]},
+                      {"compensated", c.compensated[k]},
+                      {"correction", c.compensated[k] - c.standard[k]},
+                      {"tension", c.tensions[k]}});
+  }
+  return cables;
+}
+
+void print_compensation_json(const core::Robot& robot, const core::EvaluationOptions& options, const core::CompensationResult& r,
+                const CommandComparison* chosen, std::ostream& out) {
+  nlohmann::json doc = {{"p_des", to_json(r.p_des)}, {"feasible", r.feasible()}};
+  doc["set"] = chosen ? set_to_json(chosen->command.set) : nlohmann::json(nullptr);
+  if (chosen) {
+    doc["cables"] = compensated_cables_json(chosen->command);
+    doc["standard"] = to_json(chosen->standard);
+    doc["compensated"] = to_json(chosen->compensated);
+  }
+  doc["candidates"] = nlohmann::json::array();
+  for (std::size_t i = 0; i < r.commands.size(); ++i) {
+    nlohmann::json c = to_json(r.reached[i]);
+    c["holds"] = r.commands[i].holds(robot.cable.max_tension);
+    c["cables"] = compensated_cables_json(r.commands[i]);
+    doc["candidates"].push_back(c);
+  }
+  add_model_fields(robot, options, &doc);
+  out << doc.dump(2) << '\n';
+}
+
+std::string format_pose(const core::Vec3& p) { return fmt::format("({:.6f}, {:.6f}, {:.6f})", p.x(), p.y(), p.z()); }
+
+void print_compensation_text(const core::Robot& robot, const core::EvaluationOptions& options, const core::CompensationResult& r,
+                const CommandComparison* chosen, std::ostream& out) {
+  fmt::print(out, "{}\n", describe(robot, options));
+  fmt::print(out, "p_des          {} m\n", format_pose(r.p_des));
+  if (!chosen) {
+    fmt::print(out, "no candidate set holds the platform at p_des (every tension in (0, T_a]): nothing to command\n");
+    return;
+  }
+  const core::CompensatedSet& c = chosen->command;
+  fmt::print(out, "set            {} (of the sets that hold, the largest smallest tension)\n", core::set_label(c.set));
+  fmt::print(out, "  {:<6}{:>14}{:>16}{:>15}{:>13}\n", "cable", "L_TS (m)", "L0 comp. (m)", "ΔL (mm)", "tension (N)");
+  for (int k = 0; k < 3; ++k) {
+    fmt::print(out, "  {:<6}{:>14.6f}{:>16.6f}{:>15.3f}{:>13.1f}\n", c.set[k] + 1, c.standard[k], c.compensated[k],
+               (c.compensated[k] - c.standard[k]) * 1e3, c.tensions[k]);
+  }
+  for (const auto& [label, reached] : {std::pair{"standard", &chosen->standard}, std::pair{"compensated", &chosen->compensated}}) {
+    fmt::print(out, "{:<15}{} m, error {:.6f} mm, {}\n", label, format_pose(reached->p), reached->error * 1e3,
+               core::to_string(reached->status));
+  }
+}
+
+int run_compensate(const CompensateFlags& flags, std::ostream& out) {
+  const core::Robot robot = flags.model.robot_model();
+  const core::EvaluationOptions options = flags.model.evaluation_options();
+  require_point_mass_three_cables(robot, options);
+  const core::Vec3 p_des = studies::parse_point(flags.at, "--at");
+  const core::CompensationResult r = core::compensate_point(robot, p_des, options);
+  std::unique_ptr<CommandComparison> chosen;
+  if (r.chosen >= 0) {
+    const auto i = static_cast<std::size_t>(r.chosen);
+    chosen = std::make_unique<CommandComparison>(CommandComparison{
+        r.commands[i], core::evaluate_set(robot, r.commands[i].set, p_des, p_des, options), r.reached[i]});
+  }
+  if (flags.json) {
+    print_compensation_json(robot, options, r, chosen.get(), out);
+  } else {
+    print_compensation_text(robot, options, r, chosen.get(), out);
+  }
+  return 0;
+}
+
+}  // namespace
+
+std::function<int(std::ostream& out)> add_compensate_command(CLI::App& app) {
+  auto flags = std::make_shared<CompensateFlags>();
+  CLI::App* cmd = app.add_subcommand("compensate", "compensated cable lengths at one desired pose: the standard and "
+                                                   "the compensated command, the correction, the tensions, the pose each reaches");
+  flags->model.add_to(*cmd);
+  cmd->add_option("--at", flags->at, "desired pose X,Y,Z in m (negative values allowed)")->required();
+  cmd->add_flag("--json", flags->json, "machine-readable output (one JSON object)");
+  return [flags, cmd](std::ostream& out) { return *cmd ? run_compensate(*flags, out) : -1; };
+}
+
+}  // namespace cdpr::app

@@ -1,0 +1,69 @@
+#include "core/compensation.hpp"
+
+#include <limits>
+
+#include "core/cable_sets.hpp"
+
+namespace cdpr::core {
+
+bool CompensatedSet::holds(double max_tension) const {
+  return valid && tensions.minCoeff() > -kZeroTension && tensions.maxCoeff() <= max_tension;
+}
+
+CompensatedSet compensate_set(const Robot& robot, const CableSet& set, const Vec3& p_des, const ModelOptions& options) {
+  CompensatedSet out;
+  out.set = set;
+  const DegmProblem problem = make_degm_problem(robot, set, p_des, options);
+  out.standard = problem.unstretched_length;
+  out.compensated.setConstant(std::numeric_limits<double>::quiet_NaN());
+  // The extended model at p_des: its path lengths and the statics with its directions.
+  const DegmState<double> at_desired = evaluate_degm<double>(problem, p_des);
+  if (!at_desired.valid) return out;
+  out.valid = true;
+  out.tensions = at_desired.tensions;
+  for (int k = 0; k < 3; ++k) {
+    out.compensated[k] = at_desired.cables[k].L_TE / (1.0 + at_desired.tensions[k] * problem.compliance[k]);
+  }
+  return out;
+}
+
+namespace {
+
+// The commanded set: the largest smallest tension among the sets that hold.
+int commanded_set(const std::vector<CompensatedSet>& commands, double max_tension) {
+  int chosen = -1;
+  for (std::size_t i = 0; i < commands.size(); ++i) {
+    if (!commands[i].holds(max_tension)) continue;
+    if (chosen < 0 || commands[i].tensions.minCoeff() > commands[static_cast<std::size_t>(chosen)].tensions.minCoeff()) {
+      chosen = static_cast<int>(i);
+    }
+  }
+  return chosen;
+}
+
+}  // namespace
+
+CompensationResult compensate_point(const Robot& robot, const Vec3& p_des, const EvaluationOptions& options,
+                                    const Vec3& start_offset) {
+  require_inside_frame(robot, p_des);
+  CompensationResult result;
+  result.p_des = p_des;
+  for_each_candidate_set(robot, p_des, [&](const CableSet& set) {
+    const CompensatedSet command = compensate_set(robot, set, p_des, options.model);
+    result.commands.push_back(command);
+    if (command.valid) {
+      const DegmProblem problem = make_degm_problem_with_lengths(robot, set, command.compensated, options.model);
+      result.reached.push_back(evaluate_problem(robot, problem, p_des, p_des + start_offset, options));
+    } else {
+      SetResult inaccessible;
+      inaccessible.set = set;
+      inaccessible.p = p_des;
+      inaccessible.status = SetStatus::kInaccessible;
+      result.reached.push_back(inaccessible);
+    }
+  });
+  result.chosen = commanded_set(result.commands, robot.cable.max_tension);
+  return result;
+}
+
+}  // namespace cdpr::core

@@ -1,0 +1,54 @@
+#pragma once
+// Compensated commands (docs/compensation.md): the unstretched lengths that put the platform
+// at p_des under the extended model, instead of the standard lengths of MODEL.md §4. For a
+// set of three active cables the tensions are those of the statics at p_des (§4, with the
+// extended model's directions u_E), and each length is the one that stretches to the path:
+//   L0_i = L_TE,i(p_des) / (1 + t_i / (E_i S)),
+// so p_des is a root of that set's DEGM_E (§5). Point-mass robots with the paper's
+// three-cable model; redundant robots (--cables all, rigid platforms) are not handled here.
+
+#include <vector>
+
+#include "core/point_evaluation.hpp"
+
+namespace cdpr::core {
+
+/// The compensated command of one three-cable set at p_des.
+struct CompensatedSet {
+  CableSet set{};
+  bool valid = false;          ///< every tangent construction valid at p_des and the statics solvable
+  Vec3 standard = Vec3::Zero();     ///< L_TS,i(p_des), m, in set order
+  Vec3 compensated = Vec3::Zero();  ///< L0_i, m (NaN when not valid)
+  Vec3 tensions = Vec3::Zero();     ///< of the statics at p_des, N
+  /// Valid, every tension in [0, T_a] (to kZeroTension): the set can hold the platform at
+  /// p_des. A zero tension is allowed: on a diagonal of CDPR4 every candidate set has a cable
+  /// the statics leave at exactly 0 N (to rounding), and that cable is then commanded taut.
+  bool holds(double max_tension) const;
+  /// Rounding of the statics, N: a tension above -kZeroTension is taken as 0, not as a push.
+  static constexpr double kZeroTension = 1e-6;
+};
+
+/// L0 of `set` at p_des (see the header). Rigid cables (options.elastic false) give L_TE.
+/// @pre the robot is valid and p_des is inside its frame.
+CompensatedSet compensate_set(const Robot& robot, const CableSet& set, const Vec3& p_des, const ModelOptions& options);
+
+/// Every candidate set at p_des (MODEL.md §5), its compensated command and the pose the
+/// extended model reaches with it, and the set a controller commands.
+struct CompensationResult {
+  Vec3 p_des = Vec3::Zero();
+  std::vector<CompensatedSet> commands;  ///< one per candidate set, in candidate order
+  std::vector<SetResult> reached;        ///< DEGM_E with each compensated command
+  /// The commanded set: of those that hold (CompensatedSet::holds), the one whose smallest
+  /// tension is largest (farthest from a slack cable); -1 when none holds.
+  int chosen = -1;
+  bool feasible() const { return chosen >= 0 && reached[static_cast<std::size_t>(chosen)].feasible(); }
+};
+
+/// Compensates every candidate set and solves DEGM_E with each command. The solver starts
+/// from `start_offset` away from p_des, so that reaching p_des is the solver's finding and not
+/// its starting point (the tests use the standard command's error; 0 starts at p_des).
+/// @throws std::invalid_argument when p_des is not finite or outside the frame.
+CompensationResult compensate_point(const Robot& robot, const Vec3& p_des, const EvaluationOptions& options,
+                                    const Vec3& start_offset = Vec3::Zero());
+
+}  // namespace cdpr::core
