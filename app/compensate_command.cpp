@@ -52,11 +52,9 @@ void print_compensation_json(const core::Robot& robot, const core::EvaluationOpt
                 const CommandComparison* chosen, std::ostream& out) {
   nlohmann::json doc = {{"p_des", to_json(r.p_des)}, {"feasible", r.feasible()}};
   doc["set"] = chosen ? set_to_json(chosen->command.set) : nlohmann::json(nullptr);
-  if (chosen) {
-    doc["cables"] = compensated_cables_json(chosen->command);
-    doc["standard"] = to_json(chosen->standard);
-    doc["compensated"] = to_json(chosen->compensated);
-  }
+  doc["cables"] = chosen ? compensated_cables_json(chosen->command) : nlohmann::json(nullptr);
+  doc["standard"] = chosen ? to_json(chosen->standard) : nlohmann::json(nullptr);
+  doc["compensated"] = chosen ? to_json(chosen->compensated) : nlohmann::json(nullptr);
   doc["candidates"] = nlohmann::json::array();
   for (std::size_t i = 0; i < r.commands.size(); ++i) {
     nlohmann::json c = to_json(r.reached[i]);
@@ -75,19 +73,31 @@ void print_compensation_text(const core::Robot& robot, const core::EvaluationOpt
   fmt::print(out, "{}\n", describe(robot, options));
   fmt::print(out, "p_des          {} m\n", format_pose(r.p_des));
   if (!chosen) {
-    fmt::print(out, "no candidate set holds the platform at p_des (every tension in (0, T_a]): nothing to command\n");
+    fmt::print(out, "no candidate set holds the platform at p_des (every tension in [0, T_a], the equilibrium "
+                    "feasible): nothing to command\n");
     return;
   }
   const core::CompensatedSet& c = chosen->command;
   fmt::print(out, "set            {} (of the sets that hold, the largest smallest tension)\n", core::set_label(c.set));
   fmt::print(out, "  {:<6}{:>14}{:>16}{:>15}{:>13}\n", "cable", "L_TS (m)", "L0 comp. (m)", "ΔL (mm)", "tension (N)");
   for (int k = 0; k < 3; ++k) {
-    fmt::print(out, "  {:<6}{:>14.6f}{:>16.6f}{:>15.3f}{:>13.1f}\n", c.set[k] + 1, c.standard[k], c.compensated[k],
-               (c.compensated[k] - c.standard[k]) * 1e3, c.tensions[k]);
+    const bool zero = !(c.tensions[k] > core::CompensatedSet::kZeroTension);
+    fmt::print(out, "  {:<6}{:>14.6f}{:>16.6f}{:>15.3f}{:>13.1f}{}\n", c.set[k] + 1, c.standard[k], c.compensated[k],
+               (c.compensated[k] - c.standard[k]) * 1e3, c.tensions[k],
+               zero ? "  at 0 N: commanded to its path, unstretched (--strict refuses it)" : "");
   }
+  // Both commands on the same set: the standard one's error here can differ from `cdpr point`'s,
+  // which picks the set of smallest error (MODEL.md §5).
   for (const auto& [label, reached] : {std::pair{"standard", &chosen->standard}, std::pair{"compensated", &chosen->compensated}}) {
-    fmt::print(out, "{:<15}{} m, error {:.6f} mm, {}\n", label, format_pose(reached->p), reached->error * 1e3,
-               core::to_string(reached->status));
+    fmt::print(out, "{:<15}{} m, error {:.6f} mm, {} (set {})\n", label, format_pose(reached->p), reached->error * 1e3,
+               core::to_string(reached->status), core::set_label(c.set));
+  }
+  fmt::print(out, "candidates:\n");
+  for (std::size_t i = 0; i < r.commands.size(); ++i) {
+    const core::CompensatedSet& candidate = r.commands[i];
+    fmt::print(out, "  {:<6}{:<7}tensions {:.1f}, {:.1f}, {:.1f} N, compensated solve {}\n", core::set_label(candidate.set),
+               candidate.holds(robot.cable.max_tension) ? "holds" : "-", candidate.tensions[0], candidate.tensions[1],
+               candidate.tensions[2], core::to_string(r.reached[i].status));
   }
 }
 

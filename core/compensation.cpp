@@ -29,11 +29,12 @@ CompensatedSet compensate_set(const Robot& robot, const CableSet& set, const Vec
 
 namespace {
 
-// The commanded set: the largest smallest tension among the sets that hold.
-int commanded_set(const std::vector<CompensatedSet>& commands, double max_tension) {
+// The commanded set: the largest smallest tension among the sets that hold and are feasible.
+int commanded_set(const CompensationResult& r, double max_tension) {
+  const std::vector<CompensatedSet>& commands = r.commands;
   int chosen = -1;
   for (std::size_t i = 0; i < commands.size(); ++i) {
-    if (!commands[i].holds(max_tension)) continue;
+    if (!commands[i].holds(max_tension) || !r.reached[i].feasible()) continue;
     if (chosen < 0 || commands[i].tensions.minCoeff() > commands[static_cast<std::size_t>(chosen)].tensions.minCoeff()) {
       chosen = static_cast<int>(i);
     }
@@ -62,7 +63,7 @@ CompensationResult compensate_point(const Robot& robot, const Vec3& p_des, const
       result.reached.push_back(inaccessible);
     }
   });
-  result.chosen = commanded_set(result.commands, robot.cable.max_tension);
+  result.chosen = commanded_set(result, robot.cable.max_tension);
   return result;
 }
 

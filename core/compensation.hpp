@@ -38,8 +38,9 @@ struct CompensationResult {
   Vec3 p_des = Vec3::Zero();
   std::vector<CompensatedSet> commands;  ///< one per candidate set, in candidate order
   std::vector<SetResult> reached;        ///< DEGM_E with each compensated command
-  /// The commanded set: of those that hold (CompensatedSet::holds), the one whose smallest
-  /// tension is largest (farthest from a slack cable); -1 when none holds.
+  /// The commanded set: of those that hold (CompensatedSet::holds) and with which the model's
+  /// equilibrium is feasible (reached: the low branch, --strict), the one whose smallest
+  /// tension is largest (farthest from a slack cable); -1 when there is none.
   int chosen = -1;
   bool feasible() const { return chosen >= 0 && reached[static_cast<std::size_t>(chosen)].feasible(); }
 };

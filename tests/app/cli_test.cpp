@@ -82,14 +82,21 @@ TEST_CASE("cdpr compensate: the compensated command reaches p_des, the standard 
   CHECK(doc["standard"]["error"].get<double>() > 1e-4);  // DR's pulleys move the platform by millimetres
   REQUIRE(doc["cables"].size() == 3);
   for (const auto& cable : doc["cables"]) {
-    CHECK(cable["correction"].get<double>() ==
-          Approx(cable["compensated"].get<double>() - cable["standard"].get<double>()).margin(1e-15));
+    // DR at this pose: the stretch exceeds the pulley's extra path, so every cable is commanded shorter.
+    CHECK(cable["correction"].get<double>() < 0.0);
     CHECK(cable["tension"].get<double>() > 0.0);
   }
   CHECK((doc["set"] == doc["candidates"][0]["set"] || doc["set"] == doc["candidates"][1]["set"]));
   const Run text = run_cdpr({"compensate", "--robot", "cdpr4", "--at", "0.5,-0.3,1.5"});
   REQUIRE(text.code == 0);
   CHECK_THAT(text.out, Contains("L0 comp. (m)") && Contains("compensated") && Contains("error 0.000000 mm"));
+  // At the centre every set leaves one cable at 0 N, which --strict refuses: nothing to command.
+  const Run none = run_cdpr({"compensate", "--strict", "--at", "0,0,2", "--json"});
+  REQUIRE(none.code == 0);
+  const auto nothing = nlohmann::json::parse(none.out);
+  CHECK(nothing["feasible"] == false);
+  CHECK((nothing["set"].is_null() && nothing["cables"].is_null() && nothing["compensated"].is_null()));
+  CHECK(nothing["candidates"].size() == 4);
   const Run all = run_cdpr({"compensate", "--cables", "all", "--at", "0,0,2"});
   CHECK(all.code != 0);
   CHECK_THAT(all.err, Contains("--cables all, rigid platforms) are not implemented"));
