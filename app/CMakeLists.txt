@@ -6,6 +6,7 @@ add_library(cdpr_app
   compensate_command.cpp
   point_command.cpp
   point_json.cpp
+  point_text.cpp
   rigid_bench.cpp
   rigid_point.cpp
   run_cli.cpp

@@ -8,6 +8,7 @@
 
 #include "app/model_flags.hpp"
 #include "app/point_json.hpp"
+#include "app/point_text.hpp"
 #include "core/compensation.hpp"
 #include "studies/text_input.hpp"
 
@@ -66,12 +67,10 @@ void print_compensation_json(const core::Robot& robot, const core::EvaluationOpt
   out << doc.dump(2) << '\n';
 }
 
-std::string format_pose(const core::Vec3& p) { return fmt::format("({:.6f}, {:.6f}, {:.6f})", p.x(), p.y(), p.z()); }
-
 void print_compensation_text(const core::Robot& robot, const core::EvaluationOptions& options, const core::CompensationResult& r,
                 const CommandComparison* chosen, std::ostream& out) {
   fmt::print(out, "{}\n", describe(robot, options));
-  fmt::print(out, "p_des          {} m\n", format_pose(r.p_des));
+  fmt::print(out, "p_des          {} m\n", format_point(r.p_des));
   if (!chosen) {
     fmt::print(out, "no candidate set holds the platform at p_des (every tension in [0, T_a], the equilibrium "
                     "feasible): nothing to command\n");
@@ -89,7 +88,7 @@ void print_compensation_text(const core::Robot& robot, const core::EvaluationOpt
   // Both commands on the same set: the standard one's error here can differ from `cdpr point`'s,
   // which picks the set of smallest error (MODEL.md §5).
   for (const auto& [label, reached] : {std::pair{"standard", &chosen->standard}, std::pair{"compensated", &chosen->compensated}}) {
-    fmt::print(out, "{:<15}{} m, error {:.6f} mm, {} (set {})\n", label, format_pose(reached->p), reached->error * 1e3,
+    fmt::print(out, "{:<15}{} m, error {:.6f} mm, {} (set {})\n", label, format_point(reached->p), reached->error * 1e3,
                core::to_string(reached->status), core::set_label(c.set));
   }
   fmt::print(out, "candidates:\n");

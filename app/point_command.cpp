@@ -12,6 +12,7 @@
 #include "core/cable_geometry.hpp"
 #include "app/model_flags.hpp"
 #include "app/point_json.hpp"
+#include "app/point_text.hpp"
 #include "app/rigid_point.hpp"
 #include "studies/output/json_output.hpp"
 #include "studies/text_input.hpp"
@@ -25,10 +26,6 @@ struct PointFlags {
   std::string at;
   bool json = false;
 };
-
-std::string format_point(const core::Vec3& p) {
-  return fmt::format("({:.6f}, {:.6f}, {:.6f})", p.x(), p.y(), p.z());
-}
 
 std::string format_lengths(const std::vector<double>& lengths) {
   std::string text;

@@ -8,6 +8,7 @@
 
 #include "app/model_flags.hpp"
 #include "app/point_json.hpp"
+#include "app/point_text.hpp"
 #include "core/rigid_equilibrium.hpp"
 #include "studies/output/json_output.hpp"
 
@@ -54,10 +55,9 @@ std::string angles(const core::Vec3& rpy) {
 }
 
 void print_rigid(const core::RigidResult& r, std::ostream& out) {
-  const auto point = [](const core::Vec3& p) { return fmt::format("({:.6f}, {:.6f}, {:.6f})", p.x(), p.y(), p.z()); };
-  fmt::print(out, "p_des            {} m, {}\n", point(r.p_des), angles(core::rpy_from_rotation(r.R_des)));
+  fmt::print(out, "p_des            {} m, {}\n", format_point(r.p_des), angles(core::rpy_from_rotation(r.R_des)));
   fmt::print(out, "status           {}\n", core::to_string(r.status));
-  fmt::print(out, "solved p         {} m\n", point(r.p));
+  fmt::print(out, "solved p         {} m\n", format_point(r.p));
   fmt::print(out, "solved R         {}\n", angles(core::rpy_from_rotation(r.R)));
   for (int i = 0; i < 3; ++i) fmt::print(out, "                 [{:+.9f} {:+.9f} {:+.9f}]\n", r.R(i, 0), r.R(i, 1), r.R(i, 2));
   fmt::print(out, "position error   {:.3f} mm\n", r.error * 1e3);

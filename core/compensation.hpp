@@ -42,7 +42,8 @@ struct CompensationResult {
   /// equilibrium is feasible (reached: the low branch, --strict), the one whose smallest
   /// tension is largest (farthest from a slack cable); -1 when there is none.
   int chosen = -1;
-  bool feasible() const { return chosen >= 0 && reached[static_cast<std::size_t>(chosen)].feasible(); }
+  /// A set is commanded (it is one whose equilibrium is feasible).
+  bool feasible() const { return chosen >= 0; }
 };
 
 /// Compensates every candidate set and solves DEGM_E with each command. The solver starts
