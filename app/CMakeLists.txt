@@ -4,6 +4,7 @@ add_library(cdpr_app
   bench_command.cpp
   model_flags.cpp
   compensate_command.cpp
+  compensate_redundant.cpp
   point_command.cpp
   point_json.cpp
   point_text.cpp

@@ -6,6 +6,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include "app/compensate_redundant.hpp"
 #include "app/model_flags.hpp"
 #include "app/point_json.hpp"
 #include "app/point_text.hpp"
@@ -28,14 +29,6 @@ struct CommandComparison {
   core::SetResult standard;     ///< DEGM_E with the standard lengths
   core::SetResult compensated;  ///< DEGM_E with the compensated lengths
 };
-
-void require_point_mass_three_cables(const core::Robot& robot, const core::EvaluationOptions& options) {
-  if (robot.rigid_platform() || options.model.cables == core::CableModel::kAll) {
-    throw std::invalid_argument(
-        "cdpr compensate: only point-mass robots with the three-cable model (--cables best3) are compensated so far; "
-        "redundant tension distributions (--cables all, rigid platforms) are not implemented (docs/compensation.md)");
-  }
-}
 
 nlohmann::json compensated_cables_json(const core::CompensatedSet& c) {
   nlohmann::json cables = nlohmann::json::array();
@@ -103,8 +96,10 @@ void print_compensation_text(const core::Robot& robot, const core::EvaluationOpt
 int run_compensate(const CompensateFlags& flags, std::ostream& out) {
   const core::Robot robot = flags.model.robot_model();
   const core::EvaluationOptions options = flags.model.evaluation_options();
-  require_point_mass_three_cables(robot, options);
   const core::Vec3 p_des = studies::parse_point(flags.at, "--at");
+  if (robot.rigid_platform() || options.model.cables == core::CableModel::kAll) {
+    return run_redundant_compensation(robot, options, p_des, flags.json, out);
+  }
   const core::CompensationResult r = core::compensate_point(robot, p_des, options);
   std::unique_ptr<CommandComparison> chosen;
   if (r.chosen >= 0) {

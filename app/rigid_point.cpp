@@ -30,6 +30,8 @@ std::vector<int> one_based(const std::vector<int>& cables) {
   return out;
 }
 
+}  // namespace
+
 nlohmann::json rigid_json(const core::RigidResult& r) {
   return {{"p_des", to_json(r.p_des)},
           {"R_des", rows_json(r.R_des)},
@@ -49,16 +51,18 @@ nlohmann::json rigid_json(const core::RigidResult& r) {
           {"iterations", r.iterations}};
 }
 
-std::string angles(const core::Vec3& rpy) {
+std::string format_angles(const core::Vec3& rpy) {
   return fmt::format("roll {:.4f}, pitch {:.4f}, yaw {:.4f} deg", rpy.x() * kDegrees, rpy.y() * kDegrees,
                      rpy.z() * kDegrees);
 }
 
+namespace {
+
 void print_rigid(const core::RigidResult& r, std::ostream& out) {
-  fmt::print(out, "p_des            {} m, {}\n", format_point(r.p_des), angles(core::rpy_from_rotation(r.R_des)));
+  fmt::print(out, "p_des            {} m, {}\n", format_point(r.p_des), format_angles(core::rpy_from_rotation(r.R_des)));
   fmt::print(out, "status           {}\n", core::to_string(r.status));
   fmt::print(out, "solved p         {} m\n", format_point(r.p));
-  fmt::print(out, "solved R         {}\n", angles(core::rpy_from_rotation(r.R)));
+  fmt::print(out, "solved R         {}\n", format_angles(core::rpy_from_rotation(r.R)));
   for (int i = 0; i < 3; ++i) fmt::print(out, "                 [{:+.9f} {:+.9f} {:+.9f}]\n", r.R(i, 0), r.R(i, 1), r.R(i, 2));
   fmt::print(out, "position error   {:.3f} mm\n", r.error * 1e3);
   fmt::print(out, "orientation err  {:.3f} mrad ({:.4f} deg)\n", r.orientation_error * 1e3, r.orientation_error * kDegrees);

@@ -2,11 +2,21 @@
 // `cdpr point` on a rigid platform (MODEL.md §9): the six-equation equilibrium at one desired
 // pose, as text or JSON.
 
+#include <nlohmann/json.hpp>
 #include <ostream>
+#include <string>
 
 #include "core/point_evaluation.hpp"
+#include "core/rigid_equilibrium.hpp"
 
 namespace cdpr::app {
+
+/// The `cdpr point --json` object of a rigid platform's equilibrium (p, R, rpy, errors,
+/// tensions, slack cables, stiffness, residuals, status).
+nlohmann::json rigid_json(const core::RigidResult& r);
+
+/// "roll R, pitch P, yaw Y deg" of rpy in rad.
+std::string format_angles(const core::Vec3& rpy);
 
 /// Solves the pose p_des with the desired orientation of options.model.orientation and
 /// prints it. Returns the exit code (0).

@@ -2,7 +2,9 @@ add_library(cdpr_core
   all_cable_equilibrium.cpp
   all_cable_problem.cpp
   cable_derivatives.cpp
+  commanded_lengths.cpp
   compensation.cpp
+  force_distribution.cpp
   model_serialisation.cpp
   parameters.cpp
   cable_sets.cpp
@@ -15,6 +17,7 @@ add_library(cdpr_core
   largest_box.cpp
   point_evaluation.cpp
   presets.cpp
+  redundant_compensation.cpp
   random_points.cpp
   workspace.cpp
   rigid_equilibrium.cpp

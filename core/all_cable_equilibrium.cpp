@@ -177,7 +177,7 @@ bool energy_is_equilibrium(const Robot& robot, const ModelOptions& model) {
 }
 
 AllCableResult solve_all_cables(const Robot& robot, const Vec3& p_des, const EvaluationOptions& options,
-                                AllCableMethod method) {
+                                AllCableMethod method, const CommandedLengths* commanded) {
   if (!options.model.elastic) {
     throw std::invalid_argument("the all-cable model needs elastic cables: with rigid cables the commanded lengths "
                                 "over-determine the pose (use --cables best3 with --rigid)");
@@ -188,7 +188,9 @@ AllCableResult solve_all_cables(const Robot& robot, const Vec3& p_des, const Eva
     throw std::invalid_argument("the potential energy is stationary at the equilibrium only for SR pulleys or exact DR "
                                 "(--exact-dr); with the bisector DR solve the force balance");
   }
-  const AllCableProblem problem = make_all_cable_problem(robot, p_des, options.model.exact_dr);
+  AllCableProblem problem = make_all_cable_problem(robot, p_des, options.model.exact_dr);
+  if (commanded != nullptr) use_commanded_lengths(robot, *commanded, &problem);
+  const Vec3 first = commanded != nullptr ? Vec3(p_des + commanded->start_offset) : p_des;
   AllCableResult result;
   result.p_des = p_des;
   // Starts, in order, until one converges: each three-cable set's DEGM_E equilibrium (the
@@ -202,7 +204,7 @@ AllCableResult solve_all_cables(const Robot& robot, const Vec3& p_des, const Eva
   for (const SetResult& c : evaluate_point(robot, p_des, sets).candidates) {
     if (c.status == SetStatus::kConverged || c.status == SetStatus::kOverTension) starts.push_back(c.p);
   }
-  const Vec3 below = starting_pose(problem, p_des);
+  const Vec3 below = starting_pose(problem, first);
   double largest = 0.0;
   for (double k : problem.stiffness) largest = std::max(largest, -problem.w_ext.z() / k);
   starts.push_back(below);
@@ -214,7 +216,7 @@ AllCableResult solve_all_cables(const Robot& robot, const Vec3& p_des, const Eva
     if (trial.valid && trial.residual < s.residual) s = trial;
     if (s.residual <= kForceTolerance) break;
   }
-  if (!std::isfinite(s.residual)) s = solve_from(problem, method, p_des, options.solver.max_iterations);
+  if (!std::isfinite(s.residual)) s = solve_from(problem, method, first, options.solver.max_iterations);
   classify(robot, frame, problem, s, &result);
   return result;
 }

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "core/commanded_lengths.hpp"
 #include "core/point_evaluation.hpp"
 
 namespace cdpr::core {
@@ -55,9 +56,13 @@ bool energy_is_equilibrium(const Robot& robot, const ModelOptions& model);
 /// kOverTension when a tension exceeds T_a, kNotConverged when the residual stays above
 /// kForceTolerance. Strict mode and the tension check at p_des do not apply (a slack cable
 /// is part of the equilibrium).
+/// With `commanded`, the winches pay out those lengths instead (compensation), and the solves
+/// from p_des start from p_des + commanded->start_offset.
 /// @throws std::invalid_argument for rigid cables (the lengths over-determine the pose),
-///         p_des outside the frame, or kEnergy with the bisector DR.
+///         p_des outside the frame, kEnergy with the bisector DR, or commanded lengths that
+///         are not one finite positive length per cable.
 AllCableResult solve_all_cables(const Robot& robot, const Vec3& p_des, const EvaluationOptions& options,
-                                AllCableMethod method = AllCableMethod::kForceBalance);
+                                AllCableMethod method = AllCableMethod::kForceBalance,
+                                const CommandedLengths* commanded = nullptr);
 
 }  // namespace cdpr::core

@@ -190,7 +190,8 @@ void add_model_entries(Entries* out) {
                     o->model.elastic = !parse_switch(l, "model.rigid");
                   }});
   out->push_back({"model.min_tension", "N", {}, "--min-tension", FlagStyle::kValue,
-                  "rigid platforms: feasibility also requires every tension >= this, N (default 0)",
+                  "rigid platforms: feasibility also requires every tension >= this; compensate --cables all and rigid "
+                  "platforms: the lower bound of the planned tensions, N (default 0)",
                   [](double v, int, Robot*, EvaluationOptions* o) {
                     if (!(v >= 0.0) || !std::isfinite(v)) {
                       throw std::invalid_argument(fmt::format("model.min_tension = {} N must be finite and >= 0", v));

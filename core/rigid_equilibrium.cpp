@@ -325,7 +325,8 @@ RigidSolve solve_by_continuation(const RigidProblem& problem, RigidJacobian meth
 }  // namespace
 
 RigidResult solve_rigid_platform(const Robot& robot, const Vec3& p_des, const Mat3& R_des,
-                                 const EvaluationOptions& options, RigidJacobian method) {
+                                 const EvaluationOptions& options, RigidJacobian method,
+                                 const CommandedLengths* commanded) {
   if (!options.model.elastic) {
     throw std::invalid_argument("the rigid-platform model needs elastic cables: with rigid cables the commanded "
                                 "lengths over-determine the pose");
@@ -333,26 +334,28 @@ RigidResult solve_rigid_platform(const Robot& robot, const Vec3& p_des, const Ma
   require_valid_rpy(rpy_from_rotation(R_des), "desired orientation");
   const Frame frame(robot);
   frame.require(p_des);
-  const RigidProblem problem = make_rigid_problem(robot, p_des, R_des, options.model.exact_dr);
+  RigidProblem problem = make_rigid_problem(robot, p_des, R_des, options.model.exact_dr);
+  if (commanded != nullptr) use_commanded_lengths(robot, *commanded, &problem);
+  const Vec3 first = commanded != nullptr ? Vec3(p_des + commanded->start_offset) : p_des;
   RigidResult result;
   result.p_des = p_des;
   result.R_des = R_des;
   RigidSolve best;
-  for (const Vec3& start : starts(problem, p_des, R_des)) {
+  for (const Vec3& start : starts(problem, first, R_des)) {
     const RigidSolve trial = solve_from(problem, method, start, R_des, options.solver.max_iterations);
     if (trial.residual() < best.residual()) best = trial;
     if (best.residual() <= problem.wrench_tolerance) break;
   }
   if (!(best.residual() <= problem.wrench_tolerance)) {
-    const RigidSolve ramped = solve_by_continuation(problem, method, p_des, R_des, options.solver.max_iterations);
+    const RigidSolve ramped = solve_by_continuation(problem, method, first, R_des, options.solver.max_iterations);
     if (ramped.residual() < best.residual()) best = ramped;
   }
   if (!(best.residual() <= problem.wrench_tolerance)) {
-    const RigidSolve settled = solve_by_energy(problem, method, starts(problem, p_des, R_des).front(), R_des,
+    const RigidSolve settled = solve_by_energy(problem, method, starts(problem, first, R_des).front(), R_des,
                                           options.solver.max_iterations);
     if (settled.residual() < best.residual()) best = settled;
   }
-  if (!best.valid) best = solve_from(problem, method, p_des, R_des, options.solver.max_iterations);
+  if (!best.valid) best = solve_from(problem, method, first, R_des, options.solver.max_iterations);
   classify(problem, frame, options.model, best, &result);
   return result;
 }

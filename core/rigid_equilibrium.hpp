@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/commanded_lengths.hpp"
 #include "core/point_evaluation.hpp"
 #include "core/rigid_problem.hpp"
 
@@ -52,9 +53,13 @@ inline std::string to_string(RigidJacobian method) { return kRigidJacobianNames.
 /// above kWrenchTolerance (or the round-off of very stiff cables, RigidProblem); kOverTension when a tension exceeds T_a; kSlack when a tension
 /// is below the minimum tension (options.model.min_tension) or, under --strict, is 0;
 /// kUnstable when the stiffness is not positive definite.
+/// With `commanded`, the winches pay out those lengths instead (compensation), and the solves
+/// start from p_des + commanded->start_offset.
 /// @throws std::invalid_argument for rigid cables (the lengths over-determine the pose), an
-///         orientation with |pitch| >= 90 degrees, or p_des outside the frame.
+///         orientation with |pitch| >= 90 degrees, p_des outside the frame, or commanded
+///         lengths that are not one finite positive length per cable.
 RigidResult solve_rigid_platform(const Robot& robot, const Vec3& p_des, const Mat3& R_des,
-                                 const EvaluationOptions& options, RigidJacobian method = RigidJacobian::kAnalytic);
+                                 const EvaluationOptions& options, RigidJacobian method = RigidJacobian::kAnalytic,
+                                 const CommandedLengths* commanded = nullptr);
 
 }  // namespace cdpr::core

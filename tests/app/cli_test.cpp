@@ -97,12 +97,42 @@ TEST_CASE("cdpr compensate: the compensated command reaches p_des, the standard 
   CHECK(nothing["feasible"] == false);
   CHECK((nothing["set"].is_null() && nothing["cables"].is_null() && nothing["compensated"].is_null()));
   CHECK(nothing["candidates"].size() == 4);
-  const Run all = run_cdpr({"compensate", "--cables", "all", "--at", "0,0,2"});
-  CHECK(all.code != 0);
-  CHECK_THAT(all.err, Contains("--cables all, rigid platforms) are not implemented"));
   const Run outside = run_cdpr({"compensate", "--at", "0,0,9"});
   CHECK(outside.code != 0);
   CHECK_THAT(outside.err, Contains("point z = 9 m is outside the frame"));
+}
+
+TEST_CASE("cdpr compensate: every cable of CDPR4 and of a tilted CoGiRo is commanded and reaches p_des",
+          "[cli][compensation]") {
+  const Run all = run_cdpr({"compensate", "--cables", "all", "--at", "0.5,-0.3,1.5", "--json"});
+  REQUIRE(all.code == 0);
+  const auto four = nlohmann::json::parse(all.out);
+  CHECK(four["feasible"] == true);
+  CHECK(four["cables"].size() == 4);
+  CHECK(four["distribution"]["residual"].get<double>() <= 1e-7);
+  CHECK(four["compensated"]["error"].get<double>() <= 1e-9);
+  CHECK(four["standard"]["error"].get<double>() > 0.05);  // SR pulleys and stretch: about 0.1 m
+  const Run tilted = run_cdpr({"compensate", "--robot", "cogiro", "--at", "1,-0.5,2", "--rpy", "3,-2,5",
+                               "--min-tension", "300", "--json"});
+  REQUIRE(tilted.code == 0);
+  const auto eight = nlohmann::json::parse(tilted.out);
+  CHECK(eight["feasible"] == true);
+  REQUIRE(eight["cables"].size() == 8);
+  for (const auto& cable : eight["cables"]) CHECK(cable["tension"].get<double>() >= 300.0 - 1e-9);
+  CHECK(eight["compensated"]["error"].get<double>() <= 1e-9);
+  CHECK(eight["compensated"]["orientation_error"].get<double>() <= 1e-9);
+  CHECK(eight["standard"]["orientation_error"].get<double>() > 1e-4);
+  CHECK(eight["distribution"]["lower"] == 300.0);
+  const Run text = run_cdpr({"compensate", "--robot", "cogiro", "--at", "1,-0.5,2", "--rpy", "3,-2,5"});
+  REQUIRE(text.code == 0);
+  CHECK_THAT(text.out, Contains("Pott's improved closed form in [0, 4000] N") && Contains("orientation error 0.000000 mrad"));
+  // Eight cables of at most 4000 N cannot hold 5000 kg (49 kN).
+  const Run weak = run_cdpr({"compensate", "--robot", "cogiro", "--at", "1,-0.5,2", "--mass", "5000"});
+  REQUIRE(weak.code == 0);
+  CHECK_THAT(weak.out, Contains("no tension distribution in [0, 4000] N holds the platform"));
+  const Run rigid = run_cdpr({"compensate", "--robot", "cogiro", "--rigid", "--at", "1,-0.5,2"});
+  CHECK(rigid.code != 0);
+  CHECK_THAT(rigid.err, Contains("needs elastic cables"));
 }
 
 TEST_CASE("cdpr: bad input is rejected with a clear message and a non-zero exit", "[cli]") {

@@ -2,6 +2,8 @@ cdpr_add_test_suite(core_tests
   SOURCES
     all_cable_test.cpp
     compensation_test.cpp
+    force_distribution_test.cpp
+    redundant_compensation_test.cpp
     property_test.cpp
     cable_geometry_test.cpp
     pulley_test.cpp

@@ -13,21 +13,6 @@
 using namespace cdpr;
 using Catch::Matchers::Contains;
 
-namespace {
-
-// A box inside CDPR4's and CDPR3's frames, 0.5 m apart: 7 x 7 x 7 desired poses.
-std::vector<core::Vec3> box_points() {
-  std::vector<core::Vec3> points;
-  for (double x = -1.5; x <= 1.5 + 1e-9; x += 0.5) {
-    for (double y = -1.5; y <= 1.5 + 1e-9; y += 0.5) {
-      for (double z = 0.5; z <= 3.5 + 1e-9; z += 0.5) points.emplace_back(x, y, z);
-    }
-  }
-  return points;
-}
-
-}  // namespace
-
 TEST_CASE("Compensation: the extended model reaches p_des to 1e-9 m from the standard command's pose",
           "[core][compensation]") {
   for (const core::Joint joint : {core::Joint::kSR, core::Joint::kDR}) {
@@ -38,7 +23,7 @@ TEST_CASE("Compensation: the extended model reaches p_des to 1e-9 m from the sta
       core::EvaluationOptions options;
       options.solver.residual_tolerance = 1e-11;
       int held = 0;
-      for (const core::Vec3& p_des : box_points()) {
+      for (const core::Vec3& p_des : test::half_metre_box()) {
         if (!core::inside_frame(robot, p_des)) continue;
         const core::PointResult standard = core::evaluate_point(robot, p_des, options);
         if (!standard.feasible()) continue;
@@ -89,7 +74,7 @@ TEST_CASE("Compensation: no pulleys and rigid cables command the standard length
   const core::Robot robot = test::make_robot("cdpr4", core::Joint::kNone);
   core::ModelOptions rigid;
   rigid.elastic = false;
-  for (const core::Vec3& p_des : box_points()) {
+  for (const core::Vec3& p_des : test::half_metre_box()) {
     for (const core::CableSet& set : core::candidate_sets(robot, p_des)) {
       const core::CompensatedSet c = core::compensate_set(robot, set, p_des, rigid);
       REQUIRE(c.valid);

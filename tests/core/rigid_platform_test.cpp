@@ -11,10 +11,12 @@
 #include "core/random_points.hpp"
 #include "core/rigid_equilibrium.hpp"
 #include "core/robot_file.hpp"
+#include "tests/core/reference_robot.hpp"
 #include "tests/core/rigid_reference.hpp"
 
 namespace core = cdpr::core;
 namespace rr = cdpr::test::rigid_reference;
+using cdpr::test::as_reference_robot;
 using Catch::Matchers::Contains;
 
 namespace {
@@ -30,21 +32,6 @@ std::pair<core::Vec3, core::Mat3> random_cogiro_pose(std::uint64_t i) {
   const core::Vec3 p(-5.5 + 11.0 * draw(11, i, 0), -4.0 + 8.0 * draw(11, i, 1), 0.3 + 3.7 * draw(11, i, 2));
   const core::Vec3 rpy = (i % 3 == 0 ? 0.0 : 8.0 * kDegreesToRad) * core::Vec3(2 * draw(11, i, 3) - 1, 2 * draw(11, i, 4) - 1, 2 * draw(11, i, 5) - 1);
   return {p, core::rotation_from_rpy(rpy)};
-}
-
-rr::Robot as_reference_robot(const core::Robot& robot) {
-  rr::Robot out;
-  for (int i = 0; i < robot.cable_count(); ++i) {
-    const core::PulleyDesign& pulley = robot.pulley_of(i);
-    out.cables.push_back({robot.pulleys[i], robot.winches[i], robot.anchor(i),
-                          pulley.joint == core::Joint::kNone ? rr::Joint::none : rr::Joint::sr, core::effective_lever_arm(pulley),
-                          core::effective_radius(pulley), robot.young_modulus(i)});
-  }
-  out.d_c = robot.cable.diameter;
-  out.M = robot.platform_mass;
-  out.g = robot.gravity;
-  out.c = robot.center_of_mass;
-  return out;
 }
 
 core::Robot cogiro_with_joint(core::Joint joint) {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "core/random_points.hpp"
 #include "core/robot.hpp"
@@ -17,6 +18,18 @@ inline core::Robot make_robot(const std::string& preset, core::Joint joint, doub
   robot.pulley = {joint, joint == core::Joint::kNone ? 0.0 : h,
                   joint == core::Joint::kNone ? 0.0 : r_p};
   return robot;
+}
+
+/// Desired poses 0.5 m apart in x, y in [-1.5, 1.5] and z in [0.5, 3.5] (7 x 7 x 7), a box
+/// inside CDPR4's and CDPR3's frames.
+inline std::vector<core::Vec3> half_metre_box() {
+  std::vector<core::Vec3> points;
+  for (double x = -1.5; x <= 1.5 + 1e-9; x += 0.5) {
+    for (double y = -1.5; y <= 1.5 + 1e-9; y += 0.5) {
+      for (double z = 0.5; z <= 3.5 + 1e-9; z += 0.5) points.emplace_back(x, y, z);
+    }
+  }
+  return points;
 }
 
 // A random robot of the paper's family: pulleys on a ring at a random height, 3 to 5 cables.

@@ -1,0 +1,34 @@
+#pragma once
+// Lengths a controller commands instead of the standard ones (compensation,
+// docs/compensation.md), for the every-cable solvers.
+
+#include <vector>
+
+#include "core/robot.hpp"
+
+namespace cdpr::core {
+
+struct CommandedLengths {
+  std::vector<double> lengths;       ///< unstretched, m, one per cable in cable order
+  /// The solves start from p_des + start_offset (and below it), so that a command whose
+  /// equilibrium is p_des is found by the solver, not given to it.
+  Vec3 start_offset = Vec3::Zero();
+};
+
+/// Every length finite and positive, one per cable.
+/// @throws std::invalid_argument naming the first length that is not.
+void require_commanded_lengths(const CommandedLengths& commanded, int cables);
+
+/// Replaces a problem's standard lengths (AllCableProblem, RigidProblem) by the commanded
+/// ones, and the stiffnesses E_i S / L0_i with them.
+template <typename Problem>
+void use_commanded_lengths(const Robot& robot, const CommandedLengths& commanded, Problem* problem) {
+  require_commanded_lengths(commanded, robot.cable_count());
+  problem->L0 = commanded.lengths;
+  for (int i = 0; i < robot.cable_count(); ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    problem->stiffness[k] = robot.axial_stiffness(i) / problem->L0[k];
+  }
+}
+
+}  // namespace cdpr::core

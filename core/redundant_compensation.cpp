@@ -1,0 +1,108 @@
+#include "core/redundant_compensation.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "core/all_cable_equilibrium.hpp"
+#include "core/cable_geometry.hpp"
+#include "core/compensation.hpp"
+
+namespace cdpr::core {
+
+Statics redundant_statics(const Robot& robot, const Vec3& p, const Mat3& R, bool exact_dr) {
+  const int m = robot.cable_count();
+  const bool rigid = robot.rigid_platform();
+  const Vec3 weight = robot.external_force();
+  Statics s;
+  s.structure = Eigen::MatrixXd::Zero(rigid ? 6 : 3, m);
+  s.wrench = Eigen::VectorXd::Zero(rigid ? 6 : 3);
+  s.wrench.head<3>() = weight;
+  if (rigid) s.wrench.tail<3>() = (R * robot.center_of_mass).cross(weight);
+  for (int i = 0; i < m; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    const Vec3 arm = R * robot.anchor(i);
+    const CableGeometry<double> g = cable_geometry<double, GeometryOutputs::kLengths>(
+        robot.pulleys[k], robot.winches[k], robot.pulley_of(i), Vec3(p + arm), exact_dr);
+    if (!g.valid()) return s;
+    s.structure.col(i).head<3>() = g.u_E;
+    if (rigid) s.structure.col(i).tail<3>() = arm.cross(g.u_E);
+    s.path.push_back(g.L_TE);
+  }
+  s.valid = true;
+  return s;
+}
+
+RedundantCommand compensate_redundant(const Robot& robot, const Vec3& p_des, const Mat3& R_des, const ModelOptions& model) {
+  const Mat3 R = robot.rigid_platform() ? R_des : Mat3::Identity();
+  RedundantCommand c;
+  c.lower = std::max(0.0, model.min_tension);
+  c.upper = robot.cable.max_tension;
+  for (int i = 0; i < robot.cable_count(); ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    c.standard.push_back(standard_length<double>(robot.pulleys[k], robot.winches[k], Vec3(p_des + R * robot.anchor(i))));
+  }
+  const Statics statics = redundant_statics(robot, p_des, R, model.exact_dr && has_exact_equilibrium(robot));
+  if (!statics.valid) return c;
+  c.valid = true;
+  c.distribution = distribute_forces(statics.structure, statics.wrench, c.lower, c.upper);
+  if (!c.distribution.feasible()) return c;
+  for (int i = 0; i < robot.cable_count(); ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    const double compliance = model.elastic ? 1.0 / robot.axial_stiffness(i) : 0.0;
+    c.compensated.push_back(statics.path[k] / (1.0 + c.distribution.tensions[i] * compliance));
+  }
+  return c;
+}
+
+namespace {
+
+// A point mass on every cable, in the rigid platform's result (R = I, no moment).
+RigidResult as_rigid_result(const AllCableResult& a) {
+  RigidResult r;
+  r.status = a.status;
+  r.p_des = a.p_des;
+  r.p = a.p;
+  r.error = a.error;
+  r.tensions = a.tensions;
+  r.slack = a.slack;
+  r.force_residual = a.force_residual;
+  r.iterations = a.iterations;
+  return r;
+}
+
+RigidResult solve_every_cable(const Robot& robot, const Vec3& p_des, const Mat3& R_des, const EvaluationOptions& options,
+                              const CommandedLengths* commanded) {
+  if (robot.rigid_platform()) {
+    return solve_rigid_platform(robot, p_des, R_des, options, RigidJacobian::kAnalytic, commanded);
+  }
+  return as_rigid_result(solve_all_cables(robot, p_des, options, AllCableMethod::kForceBalance, commanded));
+}
+
+}  // namespace
+
+RedundantCompensation compensate_redundant_point(const Robot& robot, const Vec3& p_des, const Mat3& R_des,
+                                                 const EvaluationOptions& options, const Vec3& start_offset) {
+  if (!options.model.elastic) {
+    throw std::invalid_argument("compensating every cable needs elastic cables: with rigid cables the lengths "
+                                "over-determine the pose (use --cables best3 with --rigid)");
+  }
+  require_inside_frame(robot, p_des);
+  const Mat3 R = robot.rigid_platform() ? R_des : Mat3::Identity();
+  RedundantCompensation out;
+  out.command = compensate_redundant(robot, p_des, R, options.model);
+  out.standard = solve_every_cable(robot, p_des, R, options, nullptr);
+  if (!out.command.holds()) {
+    out.compensated.status = SetStatus::kInaccessible;
+    out.compensated.p_des = p_des;
+    out.compensated.R_des = R;
+    return out;
+  }
+  // The planned tensions meet the minimum exactly or by rounding: do not call that slack.
+  EvaluationOptions tolerant = options;
+  tolerant.model.min_tension = std::max(0.0, options.model.min_tension - CompensatedSet::kZeroTension);
+  const CommandedLengths commanded{out.command.compensated, start_offset};
+  out.compensated = solve_every_cable(robot, p_des, R, tolerant, &commanded);
+  return out;
+}
+
+}  // namespace cdpr::core

@@ -1,0 +1,63 @@
+#pragma once
+// Compensated commands of redundant robots (docs/compensation.md): a point mass on every cable
+// (--cables all, MODEL.md §8) or a rigid platform (§9). With more cables than the platform
+// has degrees of freedom the tensions at the desired pose are not unique; they are chosen by
+// Pott's improved closed-form distribution between the minimum tension (--min-tension) and
+// T_a, with the minimum-norm fallback (core/force_distribution.hpp), and each length is the
+// one that stretches to the cable's path under its tension:
+//   L0_i = L_TE,i(B_i) / (1 + t_i / (E_i S)),  B_i = p_des + R_des b_i,
+// so the desired pose is an equilibrium of the every-cable model with these lengths.
+
+#include <vector>
+
+#include "core/force_distribution.hpp"
+#include "core/rigid_equilibrium.hpp"
+
+namespace cdpr::core {
+
+/// The structure matrix A and the wrench w of the equilibrium A t = w at a pose: for a point
+/// mass A's columns are the directions u_Ei and w = (0, 0, -M g); for a rigid platform they
+/// are (u_Ei, (R b_i) x u_Ei) and w = (W, (R c) x W), W = (0, 0, -M g).
+struct Statics {
+  bool valid = false;              ///< every cable's geometry valid at the pose
+  Eigen::MatrixXd structure;       ///< 3 x m (point mass) or 6 x m (rigid platform)
+  Eigen::VectorXd wrench;
+  std::vector<double> path;        ///< L_TE,i, m
+};
+
+Statics redundant_statics(const Robot& robot, const Vec3& p, const Mat3& R, bool exact_dr);
+
+/// The compensated command of every cable at (p_des, R_des).
+struct RedundantCommand {
+  bool valid = false;               ///< every cable's geometry valid at the desired pose
+  double lower = 0.0, upper = 0.0;  ///< the tension bounds of the distribution, N
+  ForceDistribution distribution;   ///< the planned tensions, N, in cable order
+  std::vector<double> standard;     ///< L_TS,i at the desired pose, m
+  std::vector<double> compensated;  ///< L0_i, m; empty unless the distribution is feasible
+  bool holds() const { return valid && distribution.feasible(); }
+};
+
+/// The command at (p_des, R_des) (R_des is ignored for a point mass). Rigid cables
+/// (model.elastic false) are commanded their paths.
+/// @pre the robot is valid and p_des inside its frame.
+RedundantCommand compensate_redundant(const Robot& robot, const Vec3& p_des, const Mat3& R_des, const ModelOptions& model);
+
+/// A command and the equilibria of the every-cable model (MODEL.md §8 for a point mass, §9
+/// for a rigid platform) with the standard and with the compensated lengths.
+struct RedundantCompensation {
+  RedundantCommand command;
+  RigidResult standard;     ///< with the standard lengths
+  RigidResult compensated;  ///< with the compensated lengths (kInaccessible when there are none)
+  bool feasible() const { return command.holds() && compensated.feasible(); }
+};
+
+/// Compensates and solves both commands; the compensated solve starts from
+/// p_des + start_offset. A point mass is solved by solve_all_cables (R = I in the result).
+/// A planned tension at the minimum counts as meeting it to CompensatedSet::kZeroTension.
+/// @throws std::invalid_argument for rigid cables (the every-cable models need elastic ones),
+///         p_des not finite or outside the frame, or an invalid desired orientation.
+RedundantCompensation compensate_redundant_point(const Robot& robot, const Vec3& p_des, const Mat3& R_des,
+                                                 const EvaluationOptions& options,
+                                                 const Vec3& start_offset = Vec3::Zero());
+
+}  // namespace cdpr::core
