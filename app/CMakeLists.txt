@@ -5,6 +5,7 @@ add_library(cdpr_app
   model_flags.cpp
   compensate_command.cpp
   compensate_redundant.cpp
+  correction_table_command.cpp
   point_command.cpp
   point_json.cpp
   point_text.cpp

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "app/compensate_redundant.hpp"
+#include "app/correction_table_command.hpp"
 #include "app/model_flags.hpp"
 #include "app/point_json.hpp"
 #include "app/point_text.hpp"
@@ -21,6 +22,7 @@ struct CompensateFlags {
   ModelFlags model;
   std::string at;
   bool json = false;
+  CorrectionTableFlags table;
 };
 
 // The standard and the compensated command of the commanded set, and where each puts the platform.
@@ -96,6 +98,11 @@ void print_compensation_text(const core::Robot& robot, const core::EvaluationOpt
 int run_compensate(const CompensateFlags& flags, std::ostream& out) {
   const core::Robot robot = flags.model.robot_model();
   const core::EvaluationOptions options = flags.model.evaluation_options();
+  if (flags.table.spacing) {
+    if (!flags.at.empty()) throw std::invalid_argument("cdpr compensate: give --at (one pose) or --grid (a table), not both");
+    return run_correction_table(robot, options, flags.table, out);
+  }
+  if (flags.at.empty()) throw std::invalid_argument("cdpr compensate: --at X,Y,Z (one pose) or --grid SPACING --box MIN:MAX (a table) is required");
   const core::Vec3 p_des = studies::parse_point(flags.at, "--at");
   if (robot.rigid_platform() || options.model.cables == core::CableModel::kAll) {
     return run_redundant_compensation(robot, options, p_des, flags.json, out);
@@ -122,8 +129,9 @@ std::function<int(std::ostream& out)> add_compensate_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("compensate", "compensated cable lengths at one desired pose: the standard and "
                                                    "the compensated command, the correction, the tensions, the pose each reaches");
   flags->model.add_to(*cmd);
-  cmd->add_option("--at", flags->at, "desired pose X,Y,Z in m (negative values allowed)")->required();
+  cmd->add_option("--at", flags->at, "desired pose X,Y,Z in m (negative values allowed)");
   cmd->add_flag("--json", flags->json, "machine-readable output (one JSON object)");
+  add_correction_table_flags(*cmd, &flags->table);
   return [flags, cmd](std::ostream& out) { return *cmd ? run_compensate(*flags, out) : -1; };
 }
 

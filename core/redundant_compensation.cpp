@@ -70,6 +70,8 @@ RigidResult as_rigid_result(const AllCableResult& a) {
   return r;
 }
 
+}  // namespace
+
 RigidResult solve_every_cable(const Robot& robot, const Vec3& p_des, const Mat3& R_des, const EvaluationOptions& options,
                               const CommandedLengths* commanded) {
   if (robot.rigid_platform()) {
@@ -77,8 +79,6 @@ RigidResult solve_every_cable(const Robot& robot, const Vec3& p_des, const Mat3&
   }
   return as_rigid_result(solve_all_cables(robot, p_des, options, AllCableMethod::kForceBalance, commanded));
 }
-
-}  // namespace
 
 RedundantCompensation compensate_redundant_point(const Robot& robot, const Vec3& p_des, const Mat3& R_des,
                                                  const EvaluationOptions& options, const Vec3& start_offset) {

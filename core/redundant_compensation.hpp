@@ -51,6 +51,11 @@ struct RedundantCompensation {
   bool feasible() const { return command.holds() && compensated.feasible(); }
 };
 
+/// The every-cable equilibrium with commanded lengths: solve_rigid_platform for a rigid
+/// platform, solve_all_cables for a point mass (R = I, no moment in the result).
+RigidResult solve_every_cable(const Robot& robot, const Vec3& p_des, const Mat3& R_des, const EvaluationOptions& options,
+                              const CommandedLengths* commanded);
+
 /// Compensates and solves both commands; the compensated solve starts from
 /// p_des + start_offset. A point mass is solved by solve_all_cables (R = I in the result).
 /// A planned tension at the minimum counts as meeting it to CompensatedSet::kZeroTension.

@@ -3,6 +3,9 @@
 # writers (CSV, summary.json, gnuplot) at the edges. Knows nothing of the paper or of CLI11.
 add_library(cdpr_studies
   sharded_stages.cpp
+  compensation/correction_table.cpp
+  compensation/interpolation_error.cpp
+  compensation/table_output.cpp
   evaluation/all_cable_record.cpp
   evaluation/evaluate_points.cpp
   evaluation/orientation_errors.cpp

@@ -15,3 +15,11 @@ if(CDPR_WITH_MPI AND MPIEXEC_EXECUTABLE)
     set_tests_properties(mpi_${case} PROPERTIES TIMEOUT 600 LABELS mpi)
   endforeach()
 endif()
+
+# The correction table's C header compiles and holds the CSV's values (docs/compensation.md),
+# with the system's C compiler (the project itself is C++ only).
+find_program(CDPR_C_COMPILER NAMES cc gcc clang)
+if(CDPR_C_COMPILER)
+  add_test(NAME compensate_c_header
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/c_header_test.sh $<TARGET_FILE:cdpr> ${CDPR_C_COMPILER})
+endif()

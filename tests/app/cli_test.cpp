@@ -135,6 +135,36 @@ TEST_CASE("cdpr compensate: every cable of CDPR4 and of a tilted CoGiRo is comma
   CHECK_THAT(rigid.err, Contains("needs elastic cables"));
 }
 
+TEST_CASE("cdpr compensate --grid: a correction table and its interpolation error, bad input refused first",
+          "[cli][compensation]") {
+  const cdpr::test::TempDir dir;
+  const Run run = run_cdpr({"compensate", "--grid", "0.25", "--box=-1,-1,1:1,1,2", "--out", dir.file("t"), "--quiet"});
+  REQUIRE(run.code == 0);
+  CHECK_THAT(run.out, Contains("9 x 9 x 5 nodes") && Contains("measured order") && Contains("spacing for 0.1 mm"));
+  for (const char* file : {"corrections.csv", "table.json", "corrections.h"}) CHECK(std::filesystem::exists(dir.file("t") + "/" + file));
+  struct Case {
+    std::vector<std::string> args;
+    std::string message;
+  };
+  const std::vector<Case> cases = {
+      {{"--grid", "0.25", "--box=-1,-1,1:1,1,2", "--at", "0,0,2"}, "not both"},
+      {{"--grid", "0.25"}, "--grid needs --box MIN:MAX"},
+      {{"--grid", "0.25", "--box=-1,-1,1:9,1,2"}, "corner (9, -1, 1) m is outside the frame"},
+      {{"--grid", "0.25", "--box=-1,-1,1"}, "expected MIN:MAX"},
+      {{"--grid", "0.001", "--box=-1,-1,1:1,1,2", "--max-memory", "0.001"}, "more than the budget of 0.001 GiB"},
+      {{}, "--at X,Y,Z (one pose) or --grid SPACING --box MIN:MAX (a table) is required"},
+  };
+  for (const Case& c : cases) {
+    std::vector<std::string> args = {"compensate", "--out", dir.file("refused")};
+    args.insert(args.end(), c.args.begin(), c.args.end());
+    const Run refused = run_cdpr(args);
+    INFO(c.message);
+    CHECK(refused.code != 0);
+    CHECK_THAT(refused.err, Contains(c.message));
+    CHECK_FALSE(std::filesystem::exists(dir.file("refused")));
+  }
+}
+
 TEST_CASE("cdpr: bad input is rejected with a clear message and a non-zero exit", "[cli]") {
   struct Case {
     std::vector<std::string> args;

@@ -1,0 +1,71 @@
+#pragma once
+// A correction table a controller interpolates (docs/compensation.md): the compensated
+// command's correction dL_i = L0_i - L_TS,i at the nodes of a regular grid over a box, and
+// the error trilinear interpolation of it leaves at points between the nodes.
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "core/point_evaluation.hpp"
+#include "engine/engine_options.hpp"
+
+namespace cdpr::studies {
+
+/// Most cables a table holds (its records have a fixed size).
+constexpr int kMaxTableCables = 16;
+
+/// A regular grid: nodes[a] along each axis from min to max, the spacing per axis
+/// (max - min) / (nodes - 1), at most the requested one. x varies fastest.
+struct TableGrid {
+  core::Vec3 min = core::Vec3::Zero();
+  core::Vec3 max = core::Vec3::Zero();
+  std::array<int, 3> nodes{};
+  core::Vec3 spacing = core::Vec3::Zero();
+  std::size_t size() const;
+  core::Vec3 node(std::size_t index) const;
+};
+
+/// The grid of `spacing` (m) over the box [min, max], with a number of cells along each axis
+/// that is a multiple of `cells_multiple` (so that the grids of 2 and 4 times its spacing
+/// are nested in it with cells_multiple = 4).
+/// @throws std::invalid_argument when the box is not finite or empty on an axis, a corner is
+///         outside the robot's frame, or the spacing is not in (0, the box's smallest side].
+TableGrid make_table_grid(const core::Robot& robot, const core::Vec3& min, const core::Vec3& max, double spacing,
+                          int cells_multiple = 1);
+
+/// The grid with `factor` times g's spacing over the same box (g's cells a multiple of factor).
+TableGrid coarser_grid(const TableGrid& g, int factor);
+
+/// The command at one pose: the correction of each cable (m; NaN for a cable outside the
+/// commanded set of the three-cable model) and its planned tension (N).
+struct TableRecord {
+  double correction[kMaxTableCables];
+  double tension[kMaxTableCables];
+  std::int32_t set_code;   ///< the commanded set as 100 a + 10 b + c (1-based), 0 for every cable
+  std::int32_t commanded;  ///< 1 where a command holds the platform
+};
+
+/// The compensated command at p_des by the robot's model: the three-cable model's commanded
+/// set (core/compensation.hpp) or every cable (--cables all, rigid platforms,
+/// core/redundant_compensation.hpp; no solve: the planned distribution).
+TableRecord table_record(const core::Robot& robot, const core::Vec3& p_des, const core::EvaluationOptions& options);
+
+struct CorrectionTable {
+  TableGrid grid;
+  int cables = 0;
+  std::vector<TableRecord> records;  ///< one per node, x fastest
+};
+
+/// Every node's command, in parallel with the engine.
+/// @throws std::invalid_argument for a robot of more than kMaxTableCables cables, or when the
+///         table would exceed `memory_budget` bytes (the value and the limit named).
+CorrectionTable build_correction_table(const core::Robot& robot, const TableGrid& grid,
+                                       const core::EvaluationOptions& options, const engine::EngineOptions& engine,
+                                       double memory_budget);
+
+/// The trilinear interpolation of the corrections at p; false when p is outside the grid or
+/// a corner of its cell has no command or another set than the others.
+bool interpolate_corrections(const CorrectionTable& table, const core::Vec3& p, TableRecord* out);
+
+}  // namespace cdpr::studies
