@@ -3,6 +3,8 @@
 # writers (CSV, summary.json, gnuplot) at the edges. Knows nothing of the paper or of CLI11.
 add_library(cdpr_studies
   sharded_stages.cpp
+  compensation/command_execution.cpp
+  compensation/compensated_errors.cpp
   compensation/correction_table.cpp
   compensation/interpolation_error.cpp
   compensation/table_output.cpp
@@ -35,6 +37,7 @@ add_library(cdpr_studies
   plan/plan.cpp
   plan/plan_analysis.cpp
   plan/plan_figures.cpp
+  plan/plan_distribution.cpp
   plan/plan_file.cpp
   plan/plan_output.cpp
   plan/plan_overrides.cpp
@@ -44,6 +47,9 @@ add_library(cdpr_studies
   plan/plan_run.cpp
   plan/plan_section.cpp
   plan/responses/box_region.cpp
+  plan/responses/compensated_error_at_response.cpp
+  plan/responses/compensated_global_index_response.cpp
+  plan/responses/truth_model.cpp
   plan/responses/error_of.cpp
   plan/responses/errors_at_response.cpp
   plan/responses/expression_response.cpp

@@ -11,6 +11,7 @@
 #include "core/redundant_compensation.hpp"
 #include "engine/chunked_evaluation.hpp"
 #include "engine/memory_budget.hpp"
+#include "studies/compensation/command_execution.hpp"
 
 namespace cdpr::studies {
 
@@ -74,15 +75,11 @@ TableRecord empty_record() {
   return r;
 }
 
-bool every_cable(const core::Robot& robot, const core::EvaluationOptions& options) {
-  return robot.rigid_platform() || options.model.cables == core::CableModel::kAll;
-}
-
 }  // namespace
 
 TableRecord table_record(const core::Robot& robot, const core::Vec3& p_des, const core::EvaluationOptions& options) {
   TableRecord r = empty_record();
-  if (every_cable(robot, options)) {
+  if (commands_every_cable(robot, options)) {
     const core::RedundantCommand c =
         core::compensate_redundant(robot, p_des, core::rotation_from_rpy(options.model.orientation), options.model);
     if (!c.holds()) return r;

@@ -3,24 +3,13 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/cable_geometry.hpp"
-#include "core/degm_problem.hpp"
-#include "core/redundant_compensation.hpp"
+#include "studies/compensation/command_execution.hpp"
 
 namespace cdpr::studies {
 
 namespace {
 
 core::CableSet set_of(std::int32_t code) { return {code / 100 - 1, (code / 10) % 10 - 1, code % 10 - 1}; }
-
-std::vector<double> standard_lengths(const core::Robot& robot, const core::Vec3& p, const core::Mat3& R) {
-  std::vector<double> lengths;
-  for (int i = 0; i < robot.cable_count(); ++i) {
-    const auto k = static_cast<std::size_t>(i);
-    lengths.push_back(core::standard_length<double>(robot.pulleys[k], robot.winches[k], core::Vec3(p + R * robot.anchor(i))));
-  }
-  return lengths;
-}
 
 // The centre of cell `c` (x fastest) of the grid.
 core::Vec3 cell_centre(const TableGrid& g, std::size_t c) {
@@ -34,21 +23,11 @@ core::Vec3 cell_centre(const TableGrid& g, std::size_t c) {
 
 double reached_error(const core::Robot& robot, const core::Vec3& p_des, const TableRecord& corrections,
                      const core::EvaluationOptions& options, bool* feasible) {
-  const core::Mat3 R = robot.rigid_platform() ? core::rotation_from_rpy(options.model.orientation) : core::Mat3::Identity();
-  std::vector<double> lengths = standard_lengths(robot, p_des, R);
-  if (corrections.set_code == 0) {
-    for (std::size_t i = 0; i < lengths.size(); ++i) lengths[i] += corrections.correction[i];
-    const core::CommandedLengths commanded{lengths, core::Vec3::Zero()};
-    const core::RigidResult r = core::solve_every_cable(robot, p_des, R, options, &commanded);
-    *feasible = r.feasible();
-    return r.error;
-  }
-  const core::CableSet set = set_of(corrections.set_code);
-  core::Vec3 L0;
-  for (int k = 0; k < 3; ++k) L0[k] = lengths[static_cast<std::size_t>(set[k])] + corrections.correction[set[k]];
-  const core::DegmProblem problem = core::make_degm_problem_with_lengths(robot, set, L0, options.model);
-  const core::SetResult r = core::evaluate_problem(robot, problem, p_des, p_des, options);
-  *feasible = r.feasible();
+  LengthCommand command{standard_lengths(robot, p_des, options), corrections.set_code != 0,
+                        corrections.set_code != 0 ? set_of(corrections.set_code) : core::CableSet{}};
+  for (std::size_t i = 0; i < command.lengths.size(); ++i) command.lengths[i] += corrections.correction[i];
+  const ExecutedCommand r = execute_command(robot, p_des, command, options);
+  *feasible = r.feasible;
   return r.error;
 }
 

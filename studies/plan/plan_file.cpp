@@ -10,6 +10,7 @@
 
 #include "core/parameters.hpp"
 #include "core/text_suggestion.hpp"
+#include "studies/plan/plan_distribution.hpp"
 #include "studies/plan/plan_section.hpp"
 
 namespace cdpr::studies {
@@ -114,44 +115,6 @@ void read_design(const Section& s, PlanDesign* d) {
   }
 }
 
-sensitivity::Distribution read_distribution(const Section& s) {
-  const toml::node& node = s.require("distribution");
-  const toml::table* t = node.as_table();
-  if (!t) fail(s.source(), node, s.key("distribution"), "must be a table such as { type = \"uniform\", low = 0, high = 1 }");
-  const Section d(s.source(), *t, s.key("distribution"));
-  sensitivity::DistributionType type{};
-  try {
-    type = sensitivity::parse_distribution_type(d.text("type"));
-  } catch (const std::invalid_argument& e) {
-    fail(s.source(), d.require("type"), d.key("type"), e.what());
-  }
-  sensitivity::Distribution out;
-  switch (type) {
-    case sensitivity::DistributionType::kUniform:
-      reject_unknown(s.source(), *t, d.name(), {"type", "low", "high"});
-      out = sensitivity::Distribution::uniform(d.number("low"), d.number("high"));
-      break;
-    case sensitivity::DistributionType::kNormal:
-      reject_unknown(s.source(), *t, d.name(), {"type", "mean", "sd"});
-      out = sensitivity::Distribution::normal(d.number("mean"), d.number("sd"));
-      break;
-    case sensitivity::DistributionType::kTruncatedNormal:
-      reject_unknown(s.source(), *t, d.name(), {"type", "mean", "sd", "low", "high"});
-      out = sensitivity::Distribution::truncated_normal(d.number("mean"), d.number("sd"), d.number("low"), d.number("high"));
-      break;
-    case sensitivity::DistributionType::kLogNormal:
-      reject_unknown(s.source(), *t, d.name(), {"type", "mu", "sigma"});
-      out = sensitivity::Distribution::lognormal(d.number("mu"), d.number("sigma"));
-      break;
-  }
-  try {
-    sensitivity::validate(out);
-  } catch (const std::invalid_argument& e) {
-    fail(s.source(), node, s.key("distribution"), e.what());
-  }
-  return out;
-}
-
 PlanFactor read_factor(const Section& s) {
   reject_unknown(s.source(), s.table(), s.name(), {"name", "parameter", "levels", "distribution"});
   PlanFactor f;
@@ -159,7 +122,7 @@ PlanFactor read_factor(const Section& s) {
   if (s.find("parameter")) f.parameter = s.text("parameter");
   if (s.find("distribution")) {
     if (s.find("levels")) fail(s.source(), s.require("levels"), s.key("levels"), "give levels or a distribution, not both");
-    f.distribution = read_distribution(s);
+    f.distribution = read_distribution(s, "distribution");
     return f;
   }
   const toml::node& levels = s.require("levels");

@@ -7,6 +7,8 @@
 #include <variant>
 #include <vector>
 
+#include "studies/plan/responses/compensated_error_at_response.hpp"
+#include "studies/plan/responses/compensated_global_index_response.hpp"
 #include "studies/plan/responses/errors_at_response.hpp"
 #include "studies/plan/responses/expression_response.hpp"
 #include "studies/plan/responses/global_index_response.hpp"
@@ -22,7 +24,8 @@ namespace cdpr::studies {
 /// plan file's reader finds a kind by its kKind here, and every function of a response is
 /// its kind's, through std::visit.
 using ResponseSettings = std::variant<GlobalIndexResponse, RwMaxVolumeResponse, MaxErrorResponse, RVResponse,
-                                      ErrorsAtResponse, MeanErrorAtResponse, PathReachResponse, ExpressionResponse>;
+                                      ErrorsAtResponse, MeanErrorAtResponse, PathReachResponse, ExpressionResponse,
+                                      CompensatedGlobalIndexResponse, CompensatedErrorAtResponse>;
 
 struct PlanResponse {
   std::string name;

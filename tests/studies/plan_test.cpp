@@ -101,9 +101,10 @@ TEST_CASE("Plan files: the paper's plan gives study doe's RW_C, indices and effe
   }
 }
 
-TEST_CASE("Plan files: the mass fraction and the per-cable E plans run from the command line", "[studies][plan]") {
+TEST_CASE("Plan files: the mass fraction, the per-cable E and the compensation plans run from the command line",
+          "[studies][plan]") {
   const test::TempDir dir;
-  for (const char* name : {"mass_fraction", "cable_e_factorial"}) {
+  for (const char* name : {"mass_fraction", "cable_e_factorial", "compensation_e_band"}) {
     INFO(name);
     const std::string out = dir.file(name);
     std::ostringstream log, err;
@@ -112,7 +113,7 @@ TEST_CASE("Plan files: the mass fraction and the per-cable E plans run from the 
     INFO(err.str());
     REQUIRE(code == 0);
     const auto summary = nlohmann::json::parse(std::ifstream(out + "/summary.json"));
-    CHECK(summary["runs"].size() == (std::string(name) == "mass_fraction" ? 8u : 16u));
+    CHECK(summary["runs"].size() == (std::string(name) == "cable_e_factorial" ? 16u : 8u));
     for (const auto& [response, effects] : summary["effects"].items()) {
       for (const auto& [label, value] : effects.items()) CHECK(std::isfinite(value.get<double>()));
     }

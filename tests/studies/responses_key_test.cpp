@@ -108,6 +108,39 @@ std::pair<studies::ExpressionResponse, std::vector<Perturbation<studies::Express
   return {R{"1000 * index"}, {{"expression", [](R* r) { r->expression = "1000 * index "; }}}};
 }
 
+studies::TruthModel key_truth() {
+  studies::TruthModel t;
+  t.parameters = {"cable.young_modulus"};
+  t.distributions = {sensitivity::Distribution::uniform(67.2e9, 137.2e9)};
+  t.samples = 8;
+  t.seed = 3;
+  return t;
+}
+
+template <>
+std::pair<studies::CompensatedErrorAtResponse, std::vector<Perturbation<studies::CompensatedErrorAtResponse>>> key_cases() {
+  using R = studies::CompensatedErrorAtResponse;
+  return {R{kKeyPoses, studies::ErrorMeasure::kPosition, key_truth()},
+          {{"poses", [](R* r) { r->poses[0].y() = 0.25; }},
+           {"of", [](R* r) { r->of = studies::ErrorMeasure::kOrientation; }},
+           {"truth", [](R* r) { r->truth.samples = 9; }},
+           {"truth", [](R* r) { r->truth.seed = 4; }},
+           {"truth", [](R* r) { r->truth.distributions[0].high = 130e9; }},
+           {"truth", [](R* r) { r->truth.parameters[0] = "cable.young_modulus[1]"; }}}};
+}
+
+template <>
+std::pair<studies::CompensatedGlobalIndexResponse, std::vector<Perturbation<studies::CompensatedGlobalIndexResponse>>>
+key_cases() {
+  using R = studies::CompensatedGlobalIndexResponse;
+  return {R{kKeyBox, 1000, studies::ErrorMeasure::kPosition, key_truth()},
+          {{"box", [](R* r) { r->box.reset(); }},
+           {"box", [](R* r) { r->box->min.x() = -0.8; }},
+           {"points", [](R* r) { r->points = 1001; }},
+           {"of", [](R* r) { r->of = studies::ErrorMeasure::kOrientation; }},
+           {"truth", [](R* r) { r->truth.distributions[0].type = sensitivity::DistributionType::kNormal; }}}};
+}
+
 Plan plan_of(const PlanResponse& response) {
   Plan plan;
   plan.responses = {response};

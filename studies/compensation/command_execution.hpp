@@ -1,0 +1,47 @@
+#pragma once
+// A controller's command executed by a robot: the unstretched lengths it pays out, and the
+// equilibrium the robot's model reaches with them. The robot that executes may differ from
+// the one the command was computed for (the truth of a compensated response), which is the
+// point of the compensated responses of plans.
+
+#include <vector>
+
+#include "core/point_evaluation.hpp"
+
+namespace cdpr::studies {
+
+/// Unstretched lengths of every cable, m; with `set` (the three-cable model) only the set's
+/// cables are paid out (the others NaN).
+struct LengthCommand {
+  std::vector<double> lengths;
+  bool three_cables = false;
+  core::CableSet set{};
+};
+
+struct ExecutedCommand {
+  bool feasible = false;        ///< the equilibrium's status is converged
+  double error = 0.0;           ///< ||p - p_des||, m
+  double orientation_error = 0.0;  ///< rad (rigid platforms)
+};
+
+/// The equilibrium `robot` reaches at p_des with `command`: DEGM_E of the set (MODEL.md §5)
+/// or the every-cable model (§8, §9 at options.model.orientation).
+ExecutedCommand execute_command(const core::Robot& robot, const core::Vec3& p_des, const LengthCommand& command,
+                                const core::EvaluationOptions& options);
+
+/// Whether the robot's model commands every cable (--cables all, a rigid platform) rather
+/// than the three-cable model's set.
+bool commands_every_cable(const core::Robot& robot, const core::EvaluationOptions& options);
+
+/// The compensated command at p_des computed with `model` (core/compensation.hpp for the
+/// three-cable model, core/redundant_compensation.hpp for every cable); false when nothing
+/// can be commanded there.
+bool compensated_command(const core::Robot& model, const core::Vec3& p_des, const core::EvaluationOptions& options,
+                         LengthCommand* out);
+
+/// The standard lengths of every cable at p_des (at options.model.orientation for a rigid
+/// platform), m.
+std::vector<double> standard_lengths(const core::Robot& robot, const core::Vec3& p_des,
+                                     const core::EvaluationOptions& options);
+
+}  // namespace cdpr::studies
