@@ -16,6 +16,7 @@ add_library(cdpr_paper
   commands/optimum_command.cpp
   commands/paper_command.cpp
   commands/plan_flags.cpp
+  commands/compensation_command.cpp
   commands/redundancy_command.cpp
   commands/section3_command.cpp
   commands/young_command.cpp
@@ -32,6 +33,8 @@ add_library(cdpr_paper
   paper_plan.cpp
   paper_study.cpp
   paper_values.cpp
+  compensation_output.cpp
+  compensation_study.cpp
   redundancy_study.cpp
   report.cpp
   section3.cpp

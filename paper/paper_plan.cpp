@@ -18,6 +18,8 @@ core::Robot with_base_settings(core::Robot preset, const core::Robot& base) {
   return preset;
 }
 
+core::AxisBox full_run_rw_c() { return {core::Vec3(-2.15, -2.4, 0.0), core::Vec3(2.15, 2.4, 3.9)}; }
+
 core::Robot paper_cdpr4(const core::Robot& base, const core::PulleyDesign& pulley) {
   core::Robot robot = with_base_settings(core::preset_robot("cdpr4"), base);
   robot.pulley = pulley;

@@ -18,6 +18,10 @@ core::Robot with_base_settings(core::Robot preset, const core::Robot& base);
 /// every configuration of §4-5. @throws std::invalid_argument for an invalid pulley.
 core::Robot paper_cdpr4(const core::Robot& base, const core::PulleyDesign& pulley);
 
+/// RW_C of the paper study's full run (docs/paper_report.md): one box for every robot and
+/// model of the studies beyond the paper (redundancy, compensation), so that indices compare.
+core::AxisBox full_run_rw_c();
+
 /// The robot a plan's run builds from its pulley design (every cable's).
 using RobotOfPulley = std::function<core::Robot(const core::PulleyDesign& pulley)>;
 

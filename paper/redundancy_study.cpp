@@ -18,10 +18,6 @@ namespace cdpr::paper {
 
 namespace {
 
-// RW_C of the paper study's full run (docs/paper_report.md): the same box for every robot
-// and model, so that the indices compare.
-const core::AxisBox kRwC{core::Vec3(-2.15, -2.4, 0.0), core::Vec3(2.15, 2.4, 3.9)};
-
 ModelOutcome measure(const studies::StudyContext& ctx, const RedundancySettings& s, const std::string& tag) {
   ModelOutcome out;
   const studies::PlaneResult plane = studies::compute_plane(ctx.in(ctx.out_dir + "/" + tag), {table().plane_z, s.plane_n});
@@ -48,7 +44,7 @@ ModelOutcome measure(const studies::StudyContext& ctx, const RedundancySettings&
   const studies::VolumeSummary v = studies::compute_volume(ctx.in(ctx.out_dir + "/" + tag), volume).summary;
   out.rv_005 = v.limits[0].R_V;
   out.rv_015 = v.limits[1].R_V;
-  out.index = studies::global_index(ctx, kRwC, s.index, "index_" + tag).index;
+  out.index = studies::global_index(ctx, full_run_rw_c(), s.index, "index_" + tag).index;
   return out;
 }
 
@@ -64,7 +60,7 @@ void validate(const studies::StudyContext& ctx, const RedundancySettings& s) {
 RedundancyResult run_redundancy(const studies::StudyContext& ctx, const RedundancySettings& s) {
   validate(ctx, s);
   RedundancyResult result;
-  result.rw_c = kRwC;
+  result.rw_c = full_run_rw_c();
   result.plane_z = table().plane_z;
   const std::vector<std::pair<std::string, core::PulleyDesign>> pulleys = {
       {"SR (Table 1)", {core::Joint::kSR, 0.1, 0.0665}},

@@ -13,6 +13,7 @@ namespace cdpr::paper {
 
 std::unique_ptr<studies::Study> make_section3_study();
 std::unique_ptr<studies::Study> make_redundancy_study();
+std::unique_ptr<studies::Study> make_compensation_study();
 std::unique_ptr<studies::Study> make_doe_study();
 std::unique_ptr<studies::Study> make_optimum_study();
 std::unique_ptr<studies::Study> make_young_study();

@@ -74,4 +74,26 @@ InterpolationError measure_interpolation_error(const core::Robot& robot, const C
   return e;
 }
 
+CompensatedErrors table_errors(const core::Robot& robot, const CorrectionTable& table,
+                                const std::vector<core::Vec3>& poses, const core::EvaluationOptions& options) {
+  CompensatedErrors out;
+  out.pairs = poses.size();
+  double sum = 0.0;
+  for (const core::Vec3& p : poses) {
+    TableRecord interpolated;
+    bool feasible = false;
+    const double error = interpolate_corrections(table, p, &interpolated) ? reached_error(robot, p, interpolated, options, &feasible) : 0.0;
+    if (!feasible) {
+      ++out.failures;
+      continue;
+    }
+    sum += error;
+    out.max_error = std::max(out.max_error, error);
+  }
+  const std::size_t solved = out.pairs - out.failures;
+  out.mean_error = solved ? sum / static_cast<double>(solved) : std::nan("");
+  out.mean_orientation_error = std::nan("");
+  return out;
+}
+
 }  // namespace cdpr::studies

@@ -3,6 +3,7 @@
 // computing the compensated command: measured between the nodes, in the lengths and in the
 // pose the model reaches with the interpolated command.
 
+#include "studies/compensation/compensated_errors.hpp"
 #include "studies/compensation/correction_table.hpp"
 
 namespace cdpr::studies {
@@ -23,6 +24,12 @@ struct InterpolationError {
 /// quadratic field, so that errors at several spacings compare.
 InterpolationError measure_interpolation_error(const core::Robot& robot, const CorrectionTable& table,
                                                const core::EvaluationOptions& options, int samples);
+
+/// The error of a controller interpolating `table` at each pose, executed by `robot` (the
+/// table's own robot: the interpolation's error alone). Poses the table cannot interpolate
+/// (outside it, or a cell whose corners switch sets) are failures, never averaged.
+CompensatedErrors table_errors(const core::Robot& robot, const CorrectionTable& table,
+                                      const std::vector<core::Vec3>& poses, const core::EvaluationOptions& options);
 
 /// The pose the model reaches at p_des with the standard lengths plus `corrections`
 /// (the every-cable model or the three-cable set of record.set_code), its distance from p_des

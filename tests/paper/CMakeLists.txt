@@ -4,6 +4,7 @@ cdpr_add_test_suite(paper_tests
     claims_test.cpp
     cogiro_study_test.cpp
     comparison_test.cpp
+    compensation_study_test.cpp
     conventions_test.cpp
     doe_study_test.cpp
     paper_study_test.cpp

@@ -1,0 +1,51 @@
+#pragma once
+// `cdpr study compensation` (docs/compensation.md): on CDPR4 with the optimal pulleys SR* and
+// DR* (Table 3) and the corners of Table 2's field, the global index over RW_C of the paper's
+// standard controller, of a controller compensating with the exact model, with a correction
+// table, and with E unknown in the paper's band (§5.1, 102.2 +- 35 GPa): which pulley is best
+// once the controller compensates.
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "core/workspace.hpp"
+#include "studies/compensation/compensated_errors.hpp"
+#include "studies/study_context.hpp"
+
+namespace cdpr::paper {
+
+struct CompensationSettings {
+  std::size_t points = 4096;   ///< grid nodes of every index over RW_C
+  double table_spacing = 0.1;  ///< m, the correction table's
+  std::size_t truth_samples = 16;  ///< E draws of the band (Latin hypercube)
+};
+
+struct CompensationCase {
+  std::string label;
+  core::PulleyDesign pulley;
+  double standard = 0.0;         ///< the paper's index, m
+  std::size_t standard_infeasible = 0;
+  studies::CompensatedErrors exact, table, band, e_min, e_max;
+  double table_spacing = 0.0;    ///< the table's actual spacing (largest axis), m
+};
+
+struct CompensationStudyResult {
+  core::AxisBox rw_c;
+  double e_model = 0.0, e_min = 0.0, e_max = 0.0;  ///< Pa
+  std::vector<CompensationCase> cases;  ///< SR*, DR*, then Table 2's tests 1-8
+  /// The case of smallest index under the E band.
+  std::size_t best_under_band = 0;
+};
+
+/// @throws std::invalid_argument for a bad setting, before any work.
+void validate(const studies::StudyContext& ctx, const CompensationSettings& settings);
+
+CompensationStudyResult run_compensation_study(const studies::StudyContext& ctx, const CompensationSettings& settings);
+
+nlohmann::json compensation_summary_json(const CompensationStudyResult& result);
+std::string compensation_report_markdown(const CompensationStudyResult& result);
+/// indices.dat/.gp/.png: every case's indices on a log scale, the band as an error bar.
+void write_compensation_figures(const std::string& dir, const CompensationStudyResult& result);
+
+}  // namespace cdpr::paper
