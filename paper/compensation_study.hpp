@@ -1,9 +1,11 @@
 #pragma once
 // `cdpr study compensation` (docs/compensation.md): on CDPR4 with the optimal pulleys SR* and
-// DR* (Table 3) and the corners of Table 2's field, the global index over RW_C of the paper's
-// standard controller, of a controller compensating with the exact model, with a correction
-// table, and with E unknown in the paper's band (§5.1, 102.2 +- 35 GPa): which pulley is best
-// once the controller compensates.
+// DR* (Table 3) and the corners of Table 2's field, and on CoGiRo (rigid platform, eight
+// cables) with SR, DR, no pulleys and each joint's best pulley, the global index of the
+// paper's standard controller, of a controller compensating with the exact model, with a
+// correction table, and with E unknown in the paper's band (§5.1, 102.2 +- 35 GPa; CoGiRo:
+// the same relative band about its 110 GPa): which pulley is best once the controller
+// compensates.
 
 #include <nlohmann/json.hpp>
 #include <string>
@@ -26,16 +28,24 @@ struct CompensationCase {
   core::PulleyDesign pulley;
   double standard = 0.0;         ///< the paper's index, m
   std::size_t standard_infeasible = 0;
+  double standard_orientation = 0.0;  ///< rad (rigid platforms)
   studies::CompensatedErrors exact, table, band, e_min, e_max;
   double table_spacing = 0.0;    ///< the table's actual spacing (largest axis), m
 };
 
-struct CompensationStudyResult {
-  core::AxisBox rw_c;
+/// One robot's cases over one region.
+struct CompensationRobot {
+  std::string robot;             ///< "CDPR4", "CoGiRo"
+  core::AxisBox region;          ///< RW_C (CDPR4) or the common feasible box (CoGiRo)
   double e_model = 0.0, e_min = 0.0, e_max = 0.0;  ///< Pa
-  std::vector<CompensationCase> cases;  ///< SR*, DR*, then Table 2's tests 1-8
-  /// The case of smallest index under the E band.
-  std::size_t best_under_band = 0;
+  bool strict = true;            ///< the model's --strict (CoGiRo: off, as `cdpr study cogiro`)
+  std::vector<CompensationCase> cases;
+  std::size_t best_under_band = 0;  ///< the case of smallest index under the E band
+};
+
+struct CompensationStudyResult {
+  CompensationRobot cdpr4;   ///< SR*, DR*, then Table 2's tests 1-8
+  CompensationRobot cogiro;  ///< SR, DR (h = 100, r_p = 66.5 mm), none, best SR, best DR
 };
 
 /// @throws std::invalid_argument for a bad setting, before any work.
@@ -45,7 +55,7 @@ CompensationStudyResult run_compensation_study(const studies::StudyContext& ctx,
 
 nlohmann::json compensation_summary_json(const CompensationStudyResult& result);
 std::string compensation_report_markdown(const CompensationStudyResult& result);
-/// indices.dat/.gp/.png: every case's indices on a log scale, the band as an error bar.
+/// indices_<robot>.dat/.gp/.png: every case's indices on a log scale.
 void write_compensation_figures(const std::string& dir, const CompensationStudyResult& result);
 
 }  // namespace cdpr::paper

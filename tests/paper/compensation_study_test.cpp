@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <vector>
 
 #include "paper/compensation_study.hpp"
 #include "tests/temp_dir.hpp"
@@ -22,10 +23,14 @@ TEST_CASE("Compensation study: exact, table and E band against the standard inde
   settings.points = 216;
   settings.table_spacing = 0.3;
   settings.truth_samples = 4;
-  const paper::CompensationStudyResult r = paper::run_compensation_study(ctx, settings);
+  const paper::CompensationStudyResult result = paper::run_compensation_study(ctx, settings);
+  const paper::CompensationRobot& r = result.cdpr4;
   REQUIRE(r.cases.size() == 10);
   CHECK(r.cases[0].label == "SR* (Table 3)");
-  for (const paper::CompensationCase& c : r.cases) {
+  REQUIRE(result.cogiro.cases.size() == 5);
+  std::vector<paper::CompensationCase> cases = r.cases;
+  cases.insert(cases.end(), result.cogiro.cases.begin(), result.cogiro.cases.end());
+  for (const paper::CompensationCase& c : cases) {
     INFO(c.label);
     CHECK(c.standard > 0.01);
     CHECK(c.exact.mean_error <= 1e-9);
@@ -38,13 +43,18 @@ TEST_CASE("Compensation study: exact, table and E band against the standard inde
     CHECK(c.band.mean_error < std::max(c.e_min.mean_error, c.e_max.mean_error));
     CHECK(c.band.pairs == 4 * c.exact.pairs);
   }
-  const nlohmann::json summary = paper::compensation_summary_json(r);
-  CHECK(summary["cases"].size() == 10);
-  CHECK(summary["best_under_E_band"] == r.cases[r.best_under_band].label);
-  CHECK(summary["cases"][0].contains("compensated_E_min"));
-  CHECK_THAT(paper::compensation_report_markdown(r), Contains("| SR* (Table 3) |") && Contains("Smallest index under the E band"));
-  paper::write_compensation_figures(dir.path().string(), r);
-  CHECK(std::filesystem::exists(dir.file("indices.dat")));
+  // CoGiRo's platform tilts under the standard command; the orientation index is there.
+  CHECK(result.cogiro.cases[0].standard_orientation > 1e-4);
+  const nlohmann::json summary = paper::compensation_summary_json(result);
+  CHECK(summary["cdpr4"]["cases"].size() == 10);
+  CHECK(summary["cogiro"]["cases"].size() == 5);
+  CHECK(summary["cdpr4"]["best_under_E_band"] == r.cases[r.best_under_band].label);
+  CHECK(summary["cdpr4"]["cases"][0].contains("compensated_E_min"));
+  CHECK_THAT(paper::compensation_report_markdown(result),
+             Contains("| SR* (Table 3) |") && Contains("## CoGiRo") && Contains("Smallest index under the E band"));
+  paper::write_compensation_figures(dir.path().string(), result);
+  CHECK(std::filesystem::exists(dir.file("indices_cdpr4.dat")));
+  CHECK(std::filesystem::exists(dir.file("indices_cogiro.dat")));
 }
 
 TEST_CASE("Compensation study: bad settings are refused before any work", "[paper][compensation]") {
