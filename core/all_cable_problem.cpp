@@ -13,7 +13,7 @@ AllCableProblem make_all_cable_problem(const Robot& robot, const Vec3& p_des, bo
   problem.w_ext = robot.external_force();
   for (int i = 0; i < robot.cable_count(); ++i) {
     const auto k = static_cast<std::size_t>(i);
-    const double L0 = standard_length<double>(robot.pulleys[k], robot.winches[k], p_des);
+    const double L0 = standard_length<double>(robot.pulleys[k], robot.winches[k], p_des) + robot.length_offset(i);
     problem.L0.push_back(L0);
     problem.stiffness.push_back(robot.axial_stiffness(i) / L0);
   }

@@ -14,7 +14,7 @@ CompensatedSet compensate_set(const Robot& robot, const CableSet& set, const Vec
   CompensatedSet out;
   out.set = set;
   const DegmProblem problem = make_degm_problem(robot, set, p_des, options);
-  out.standard = problem.unstretched_length;
+  for (int k = 0; k < 3; ++k) out.standard[k] = standard_length<double>(robot.pulleys[set[k]], robot.winches[set[k]], p_des);
   out.compensated.setConstant(std::numeric_limits<double>::quiet_NaN());
   // The extended model at p_des: its path lengths and the statics with its directions.
   const DegmState<double> at_desired = evaluate_degm<double>(problem, p_des);
@@ -22,7 +22,9 @@ CompensatedSet compensate_set(const Robot& robot, const CableSet& set, const Vec
   out.valid = true;
   out.tensions = at_desired.tensions;
   for (int k = 0; k < 3; ++k) {
-    out.compensated[k] = at_desired.cables[k].L_TE / (1.0 + at_desired.tensions[k] * problem.compliance[k]);
+    // The unstretched length wanted, less what the cable's encoder adds to the command.
+    out.compensated[k] = at_desired.cables[k].L_TE / (1.0 + at_desired.tensions[k] * problem.compliance[k]) -
+                         robot.length_offset(set[k]);
   }
   return out;
 }

@@ -18,7 +18,8 @@ struct CompensatedSet {
   CableSet set{};
   bool valid = false;          ///< every tangent construction valid at p_des and the statics solvable
   Vec3 standard = Vec3::Zero();     ///< L_TS,i(p_des), m, in set order
-  Vec3 compensated = Vec3::Zero();  ///< L0_i, m (NaN when not valid)
+  /// The command, m: L0_i less the cable's length offset (NaN when not valid).
+  Vec3 compensated = Vec3::Zero();
   Vec3 tensions = Vec3::Zero();     ///< of the statics at p_des, N
   /// Valid, every tension in [0, T_a] (to kZeroTension): the set can hold the platform at
   /// p_des. A zero tension is allowed: on a diagonal of CDPR4 every candidate set has a cable

@@ -7,7 +7,7 @@
 
 namespace cdpr::core {
 
-DegmProblem make_degm_problem_with_lengths(const Robot& robot, const CableSet& set, const Vec3& unstretched,
+DegmProblem make_degm_problem_with_lengths(const Robot& robot, const CableSet& set, const Vec3& commanded,
                                            const ModelOptions& options) {
   DegmProblem problem;
   problem.set = set;
@@ -17,7 +17,7 @@ DegmProblem make_degm_problem_with_lengths(const Robot& robot, const CableSet& s
     problem.exact_dr = problem.exact_dr || (options.exact_dr && has_exact_equilibrium(problem.pulleys[k].joint));
     problem.A[k] = robot.pulleys[set[k]];
     problem.C[k] = robot.winches[set[k]];
-    problem.unstretched_length[k] = unstretched[k];
+    problem.unstretched_length[k] = commanded[k] + robot.length_offset(set[k]);
     problem.compliance[k] = options.elastic ? 1.0 / robot.axial_stiffness(set[k]) : 0.0;
   }
   return problem;

@@ -65,9 +65,10 @@ struct DegmProblem {
 DegmProblem make_degm_problem(const Robot& robot, const CableSet& set, const Vec3& p_des,
                               const ModelOptions& options);
 
-/// Builds the problem of `set` for given unstretched lengths of its cables (m, in set order):
-/// a controller that commands other lengths than the standard ones (core/compensation.hpp).
-DegmProblem make_degm_problem_with_lengths(const Robot& robot, const CableSet& set, const Vec3& unstretched,
+/// Builds the problem of `set` for given commanded lengths of its cables (m, in set order; the
+/// unstretched length is the command plus the cable's length offset): a controller that
+/// commands other lengths than the standard ones (core/compensation.hpp).
+DegmProblem make_degm_problem_with_lengths(const Robot& robot, const CableSet& set, const Vec3& commanded,
                                            const ModelOptions& options);
 
 /// Per-cable geometry, tensions and residual of DEGM_E at a pose.

@@ -138,6 +138,12 @@ void add_cable_entries(Entries* out) {
                     if (r->cable_young_modulus.empty()) r->cable_young_modulus.assign(r->pulleys.size(), r->cable.young_modulus);
                     r->cable_young_modulus[at(cable)] = v;
                   }});
+  out->push_back({"cables[i].length_offset", "m", {}, "", FlagStyle::kNone,
+                  "length offset of cable i (its encoder's zero), m: the unstretched length is the commanded one plus it",
+                  [](double v, int cable, Robot* r, EvaluationOptions*) {
+                    if (r->cable_length_offset.empty()) r->cable_length_offset.assign(r->pulleys.size(), 0.0);
+                    r->cable_length_offset[at(cable)] = v;
+                  }});
   out->push_back({"cable.diameter", "m", {}, "", FlagStyle::kNone, "cable diameter d_c, m",
                   [](double v, int, Robot* r, EvaluationOptions*) { r->cable.diameter = v; }});
   out->push_back({"cable.max_tension", "N", {}, "", FlagStyle::kNone, "largest allowed tension T_a, N",

@@ -49,7 +49,7 @@ RedundantCommand compensate_redundant(const Robot& robot, const Vec3& p_des, con
   for (int i = 0; i < robot.cable_count(); ++i) {
     const auto k = static_cast<std::size_t>(i);
     const double compliance = model.elastic ? 1.0 / robot.axial_stiffness(i) : 0.0;
-    c.compensated.push_back(statics.path[k] / (1.0 + c.distribution.tensions[i] * compliance));
+    c.compensated.push_back(statics.path[k] / (1.0 + c.distribution.tensions[i] * compliance) - robot.length_offset(i));
   }
   return c;
 }

@@ -33,7 +33,8 @@ struct RedundantCommand {
   double lower = 0.0, upper = 0.0;  ///< the tension bounds of the distribution, N
   ForceDistribution distribution;   ///< the planned tensions, N, in cable order
   std::vector<double> standard;     ///< L_TS,i at the desired pose, m
-  std::vector<double> compensated;  ///< L0_i, m; empty unless the distribution is feasible
+  /// The command, m: L0_i less the cable's length offset; empty unless the distribution is feasible.
+  std::vector<double> compensated;
   bool holds() const { return valid && distribution.feasible(); }
 };
 

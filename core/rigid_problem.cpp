@@ -17,7 +17,8 @@ RigidProblem make_rigid_problem(const Robot& robot, const Vec3& p_des, const Mat
     axial += robot.axial_stiffness(i);
     const auto k = static_cast<std::size_t>(i);
     // The controller's standard model at the desired pose (MODEL.md §9).
-    const double L0 = standard_length<double>(robot.pulleys[k], robot.winches[k], attachment(robot, i, p_des, R_des));
+    const double L0 =
+        standard_length<double>(robot.pulleys[k], robot.winches[k], attachment(robot, i, p_des, R_des)) + robot.length_offset(i);
     problem.L0.push_back(L0);
     problem.stiffness.push_back(robot.axial_stiffness(i) / L0);
   }

@@ -33,6 +33,7 @@ void require_finite_point(const std::string& field, const Vec3& v) {
 namespace {
 
 constexpr double kVerticalTolerance = 1e-9;  // m
+constexpr double kMaxLengthOffset = 1.0;      // m: an encoder's zero, not a different cable
 
 // Every winch on the vertical below its pulley, and no two pulleys on one vertical.
 void validate_geometry(const Robot& robot) {
@@ -76,6 +77,19 @@ void validate_loads_and_cables(const Robot& robot) {
     }
     for (std::size_t i = 0; i < robot.cable_young_modulus.size(); ++i) {
       require_positive(fmt::format("cable.young_modulus[{}]", i + 1).c_str(), robot.cable_young_modulus[i]);
+    }
+  }
+  if (!robot.cable_length_offset.empty()) {
+    if (robot.cable_length_offset.size() != robot.pulleys.size()) {
+      throw std::invalid_argument(fmt::format("cable.length_offset_per_cable has {} values for {} cables",
+                                              robot.cable_length_offset.size(), robot.pulleys.size()));
+    }
+    for (std::size_t i = 0; i < robot.cable_length_offset.size(); ++i) {
+      const double d = robot.cable_length_offset[i];
+      if (!std::isfinite(d) || std::abs(d) > kMaxLengthOffset) {
+        throw std::invalid_argument(fmt::format("cables[{}].length_offset = {} m must be finite and within +-{} m", i + 1, d,
+                                                kMaxLengthOffset));
+      }
     }
   }
   require_positive("cable.diameter", robot.cable.diameter);

@@ -45,6 +45,9 @@ struct Robot {
   /// (origin at the reference point P); empty: a point mass (every b_i = 0, §1).
   std::vector<Vec3> anchors;
   Vec3 center_of_mass = Vec3::Zero();  ///< c, G in the platform frame (rigid platforms), m
+  /// Each cable's length offset, m: its encoder's zero, the unstretched length paid out being
+  /// the commanded one plus the offset (calibration); empty: 0 for every cable.
+  std::vector<double> cable_length_offset;
 
   int cable_count() const { return static_cast<int>(pulleys.size()); }
   /// True for a rigid platform with six degrees of freedom.
@@ -58,6 +61,10 @@ struct Robot {
   /// E of cable i (0-based), Pa.
   double young_modulus(int i) const {
     return cable_young_modulus.empty() ? cable.young_modulus : cable_young_modulus[static_cast<std::size_t>(i)];
+  }
+  /// Length offset of cable i (0-based), m: unstretched = commanded + offset.
+  double length_offset(int i) const {
+    return cable_length_offset.empty() ? 0.0 : cable_length_offset[static_cast<std::size_t>(i)];
   }
   /// Axial stiffness E S of cable i, N.
   double axial_stiffness(int i) const { return young_modulus(i) * cable.area(); }

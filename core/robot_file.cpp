@@ -63,7 +63,7 @@ std::vector<Vec3> read_points(const json& value, const std::string& where) {
 
 CableSpec read_cable(const json& cable, const std::string& where) {
   if (!cable.is_object()) throw std::invalid_argument(fmt::format("{} must be an object", where));
-  reject_unknown_keys(cable, where, {"young_modulus", "diameter", "max_tension", "young_modulus_per_cable"});
+  reject_unknown_keys(cable, where, {"young_modulus", "diameter", "max_tension", "young_modulus_per_cable", "length_offset_per_cable"});
   CableSpec spec;
   spec.young_modulus = read_number(require_key(cable, "young_modulus", where), where + ".young_modulus");
   spec.diameter = read_number(require_key(cable, "diameter", where), where + ".diameter");
@@ -140,16 +140,19 @@ void read_pulleys(const json& doc, const std::string& source, Robot* robot) {
   robot->pulley = robot->cable_pulleys.front();
 }
 
+// cable.KEY: an array of numbers, one per cable, into *out (left empty when absent).
+void read_per_cable(const json& cable, const std::string& key, const std::string& source, std::vector<double>* out) {
+  if (!cable.contains(key)) return;
+  const json& values = cable[key];
+  const std::string where = source + ": cable." + key;
+  if (!values.is_array()) throw std::invalid_argument(fmt::format("{} must be an array of numbers, one per cable", where));
+  for (std::size_t i = 0; i < values.size(); ++i) out->push_back(read_number(values[i], fmt::format("{}[{}]", where, i + 1)));
+}
+
 void read_cables(const json& doc, const std::string& source, Robot* robot) {
   robot->cable = read_cable(require_key(doc, "cable", source), source + ": cable");
-  const json& cable = doc["cable"];
-  if (!cable.contains("young_modulus_per_cable")) return;
-  const json& values = cable["young_modulus_per_cable"];
-  const std::string where = source + ": cable.young_modulus_per_cable";
-  if (!values.is_array()) throw std::invalid_argument(fmt::format("{} must be an array of numbers, one per cable", where));
-  for (std::size_t i = 0; i < values.size(); ++i) {
-    robot->cable_young_modulus.push_back(read_number(values[i], fmt::format("{}[{}]", where, i + 1)));
-  }
+  read_per_cable(doc["cable"], "young_modulus_per_cable", source, &robot->cable_young_modulus);
+  read_per_cable(doc["cable"], "length_offset_per_cable", source, &robot->cable_length_offset);
 }
 
 }  // namespace
@@ -186,7 +189,7 @@ Robot load_robot_file(const std::string& path) {
 }
 
 // A field added to one of these structs must be written below (and read above), and counted.
-static_assert(field_count<Robot>() == 12, "write every Robot field in robot_to_json");
+static_assert(field_count<Robot>() == 13, "write every Robot field in robot_to_json");
 static_assert(field_count<CableSpec>() == 3, "write every CableSpec field in robot_to_json");
 static_assert(field_count<PulleyDesign>() == 3, "write every PulleyDesign field in robot_to_json");
 
@@ -226,6 +229,7 @@ std::string robot_to_json(const Robot& robot) {
   }
   if (robot.floor) doc["floor"] = *robot.floor;
   if (!robot.cable_young_modulus.empty()) doc["cable"]["young_modulus_per_cable"] = robot.cable_young_modulus;
+  if (!robot.cable_length_offset.empty()) doc["cable"]["length_offset_per_cable"] = robot.cable_length_offset;
   return doc.dump(2);
 }
 

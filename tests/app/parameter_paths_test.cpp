@@ -31,7 +31,7 @@ const std::map<std::string, std::string>& sample_values() {
       {"platform.mass", "120"},        {"platform.anchors[i].x", "0.2"}, {"platform.anchors[i].y", "-0.2"},
       {"platform.anchors[i].z", "0.1"}, {"platform.center_of_mass.x", "0.05"}, {"platform.center_of_mass.y", "-0.05"},
       {"platform.center_of_mass.z", "0.3"}, {"orientation.roll", "0.05"}, {"orientation.pitch", "-0.04"},
-      {"orientation.yaw", "0.1"},      {"model.min_tension", "20"}};
+      {"orientation.yaw", "0.1"},      {"model.min_tension", "20"},     {"cables[i].length_offset", "0.004"}};
   return values;
 }
 

@@ -12,6 +12,7 @@ cdpr_add_test_suite(core_tests
     derivatives_test.cpp
     column_search_test.cpp
     largest_box_test.cpp
+    length_offset_test.cpp
     model_serialisation_test.cpp
     reference_model_test.cpp
     reference_table_test.cpp

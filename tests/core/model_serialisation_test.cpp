@@ -32,7 +32,8 @@ const std::vector<RobotEdit>& robot_edits() {
       [](core::Robot* r) { r->floor = 0.0; },
       [](core::Robot* r) { r->cable_pulleys.assign(4, r->pulley); },
       [](core::Robot* r) { r->anchors.assign(4, core::Vec3::Zero()); },
-      [](core::Robot* r) { r->center_of_mass.z() = 0.1; r->anchors.assign(4, core::Vec3::Zero()); }};
+      [](core::Robot* r) { r->center_of_mass.z() = 0.1; r->anchors.assign(4, core::Vec3::Zero()); },
+      [](core::Robot* r) { r->cable_length_offset = {0.0, 1e-3, 0.0, 0.0}; }};
   return edits;
 }
 const std::vector<RobotEdit>& part_edits() {
@@ -86,6 +87,7 @@ TEST_CASE("canonical model: every field of the robot and the options moves it", 
 TEST_CASE("canonical model: its robot reads back as the same robot", "[model_serialisation]") {
   core::Robot robot = core::preset_robot("cdpr3");
   robot.cable_young_modulus = {90e9, 100e9, 110e9};
+  robot.cable_length_offset = {0.004, -0.002, 1e-17};
   robot.floor = 0.0;
   robot.winches[0].z() = 0.5;
   const nlohmann::json doc = nlohmann::json::parse(core::canonical_model(robot, {}));
