@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "app/bench_command.hpp"
+#include "app/calibrate_command.hpp"
 #include "app/compensate_command.hpp"
 #include "app/point_command.hpp"
 #include "app/run_command.hpp"
@@ -108,6 +109,7 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   std::vector<std::function<int(std::ostream&)>> commands;
   commands.push_back(add_point_command(app));
   commands.push_back(add_compensate_command(app));
+  commands.push_back(add_calibrate_command(app));
   commands.push_back(add_bench_command(app));
   commands.push_back(add_study_commands(app));
   commands.push_back(add_run_command(app));

@@ -2,7 +2,9 @@
 # workspaces and RW_max, robot experiments and the global index; typed results, and their
 # writers (CSV, summary.json, gnuplot) at the edges. Knows nothing of the paper or of CLI11.
 add_library(cdpr_studies
+  numeric_csv.cpp
   sharded_stages.cpp
+  calibration/measurement_simulation.cpp
   compensation/command_execution.cpp
   compensation/compensated_errors.cpp
   compensation/correction_table.cpp

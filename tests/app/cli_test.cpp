@@ -165,6 +165,30 @@ TEST_CASE("cdpr compensate --grid: a correction table and its interpolation erro
   }
 }
 
+TEST_CASE("cdpr calibrate simulate: a measurement file from a true robot with offsets", "[cli][calibration]") {
+  const cdpr::test::TempDir dir;
+  std::ofstream(dir.file("poses.csv")) << "x_des,y_des,z_des\n0.5,-0.3,1.5\n-1,0.5,2.5\n0,-2.4,4.95\n";
+  std::ofstream(dir.file("true.json")) << R"({ "name": "lab", "pulleys": [[-2.5,-2.5,5], [2.5,-2.5,5], [2.5,2.5,5], [-2.5,2.5,5]],
+  "winches": [[-2.5,-2.5,0], [2.5,-2.5,0], [2.5,2.5,0], [-2.5,2.5,0]], "platform_mass": 300,
+  "cable": { "young_modulus": 102.2e9, "diameter": 0.004, "max_tension": 5140, "length_offset_per_cable": [0.01, 0.01, 0.01, 0.01] },
+  "pulley": { "joint": "sr", "lever_arm": 0.1, "radius": 0.0665 } })";
+  const Run run = run_cdpr({"calibrate", "simulate", "--robot", dir.file("true.json"), "--nominal", "cdpr4", "--poses",
+                            dir.file("poses.csv"), "--out", dir.file("m.csv"), "--noise", "0", "--cables", "all"});
+  REQUIRE(run.code == 0);
+  CHECK_THAT(run.out, Contains("2 of 3 poses measured") && Contains("pose 3: not measured"));
+  std::ifstream measured(dir.file("m.csv"));
+  std::string header, first;
+  std::getline(measured, header);
+  std::getline(measured, first);
+  CHECK(header == "x_des,y_des,z_des,L0_1,L0_2,L0_3,L0_4,x,y,z,sigma");
+  const Run point = run_cdpr({"point", "--cables", "all", "--at", "0.5,-0.3,1.5", "--json"});
+  const double z_nominal = nlohmann::json::parse(point.out)["p"][2].get<double>();
+  CHECK(std::stod(first.substr(first.rfind(',', first.rfind(',') - 1) + 1)) < z_nominal - 0.005);  // longer cables: lower
+  const Run missing = run_cdpr({"calibrate", "simulate", "--poses", dir.file("nope.csv"), "--out", dir.file("x.csv")});
+  CHECK(missing.code != 0);
+  CHECK_THAT(missing.err, Contains("cannot read"));
+}
+
 TEST_CASE("cdpr: bad input is rejected with a clear message and a non-zero exit", "[cli]") {
   struct Case {
     std::vector<std::string> args;

@@ -1,0 +1,83 @@
+#include "studies/numeric_csv.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "studies/text_input.hpp"
+
+namespace cdpr::studies {
+
+namespace {
+
+std::string trimmed(const std::string& s) {
+  const std::size_t begin = s.find_first_not_of(" \t\r");
+  if (begin == std::string::npos) return "";
+  return s.substr(begin, s.find_last_not_of(" \t\r") - begin + 1);
+}
+
+std::vector<std::string> fields(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream in(line);
+  std::string field;
+  while (std::getline(in, field, ',')) out.push_back(trimmed(field));
+  if (!line.empty() && line.back() == ',') out.push_back("");
+  return out;
+}
+
+}  // namespace
+
+int NumericTable::find(const std::string& name) const {
+  for (std::size_t i = 0; i < columns.size(); ++i) {
+    if (columns[i] == name) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+std::size_t NumericTable::require(const std::string& name) const {
+  const int i = find(name);
+  if (i < 0) throw std::invalid_argument(fmt::format("{}: no column {} (columns: {})", source, name, fmt::join(columns, ", ")));
+  return static_cast<std::size_t>(i);
+}
+
+NumericTable parse_numeric_csv(const std::string& text, const std::string& source) {
+  NumericTable t;
+  t.source = source;
+  std::stringstream in(text);
+  std::string line;
+  for (std::size_t number = 1; std::getline(in, line); ++number) {
+    const std::string content = trimmed(line);
+    if (content.empty() || content.front() == '#') continue;
+    if (t.columns.empty()) {
+      t.columns = fields(content);
+      continue;
+    }
+    const std::vector<std::string> items = fields(content);
+    if (items.size() != t.columns.size()) {
+      throw std::invalid_argument(fmt::format("{}:{}: {} fields for the header's {} columns", source, number, items.size(),
+                                              t.columns.size()));
+    }
+    std::vector<double> row;
+    for (std::size_t c = 0; c < items.size(); ++c) {
+      row.push_back(parse_number(items[c], fmt::format("{}:{}: column {}", source, number, t.columns[c])));
+    }
+    t.rows.push_back(std::move(row));
+    t.lines.push_back(number);
+  }
+  if (t.columns.empty()) throw std::invalid_argument(source + ": no header (a first line naming the columns)");
+  if (t.rows.empty()) throw std::invalid_argument(source + ": no rows after the header");
+  return t;
+}
+
+NumericTable read_numeric_csv(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::invalid_argument("cannot read " + path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return parse_numeric_csv(text.str(), path);
+}
+
+}  // namespace cdpr::studies
