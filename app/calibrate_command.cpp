@@ -29,7 +29,7 @@ int run_simulate(const SimulateFlags& flags, std::ostream& out) {
   core::validate(nominal);
   const std::vector<core::Vec3> poses = studies::read_desired_poses(flags.poses);
   const studies::SimulatedCampaign c = studies::simulate_measurements(truth, nominal, poses, options, flags.noise, flags.seed);
-  studies::write_measurements_csv(flags.out, c, truth.rigid_platform());
+  studies::write_measurements_csv(flags.out, c, truth.cable_count(), truth.rigid_platform());
   fmt::print(out, "{} of {} poses measured (noise {:g} m, seed {}), written to {}\n", c.measurements.size(), poses.size(),
              flags.noise, flags.seed, flags.out);
   for (const auto& [row, status] : c.skipped) {

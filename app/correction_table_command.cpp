@@ -58,7 +58,9 @@ int run_correction_table(const core::Robot& robot, const core::EvaluationOptions
   const auto [min, max] = parse_box(flags.box);
   const studies::TableGrid grid = studies::make_table_grid(robot, min, max, *flags.spacing, kFactors.back());
   const double budget = flags.max_memory_gib * kGiB;
-  engine::require_memory("the correction table", static_cast<double>(grid.size()), sizeof(studies::TableRecord), budget);
+  // The tables at 1, 2 and 4 times the spacing are held together: 1 + 1/8 + 1/64 of the finest.
+  engine::require_memory("the correction tables", static_cast<double>(grid.size()) * (1.0 + 1.0 / 8 + 1.0 / 64),
+                         sizeof(studies::TableRecord), budget);
   std::vector<studies::CorrectionTable> tables;
   for (int factor : kFactors) {
     const studies::TableGrid g = factor == 1 ? grid : studies::coarser_grid(grid, factor);

@@ -40,7 +40,7 @@ struct ForceDistribution {
 };
 
 /// Tensions within [lower, upper] holding `wrench` (see the header). The bounds are met to
-/// 1e-9 (upper + 1) and the wrench to 1e-9 ||w|| (+ 1e-9): beyond that the result is kInfeasible.
+/// 1e-9 (|upper| + 1) and the wrench to 1e-11 (||w|| + 1): beyond that the result is kInfeasible.
 /// @throws std::invalid_argument when the bounds are not finite or lower > upper, when A has
 ///         fewer columns than rows, or when the exact fallback would enumerate more than a
 ///         million active sets (a redundancy above about 8).

@@ -44,7 +44,10 @@ RedundantCommand compensate_redundant(const Robot& robot, const Vec3& p_des, con
   const Statics statics = redundant_statics(robot, p_des, R, model.exact_dr && has_exact_equilibrium(robot));
   if (!statics.valid) return c;
   c.valid = true;
-  c.distribution = distribute_forces(statics.structure, statics.wrench, c.lower, c.upper);
+  // Planned within kZeroTension of the bounds, so that the solved tensions (the planned ones
+  // to rounding) meet the solver's limits: T_a, --min-tension, and > 0 under --strict.
+  c.distribution = distribute_forces(statics.structure, statics.wrench, c.lower + CompensatedSet::kZeroTension,
+                                     c.upper - CompensatedSet::kZeroTension);
   if (!c.distribution.feasible()) return c;
   for (int i = 0; i < robot.cable_count(); ++i) {
     const auto k = static_cast<std::size_t>(i);
@@ -97,11 +100,8 @@ RedundantCompensation compensate_redundant_point(const Robot& robot, const Vec3&
     out.compensated.R_des = R;
     return out;
   }
-  // The planned tensions meet the minimum exactly or by rounding: do not call that slack.
-  EvaluationOptions tolerant = options;
-  tolerant.model.min_tension = std::max(0.0, options.model.min_tension - CompensatedSet::kZeroTension);
   const CommandedLengths commanded{out.command.compensated, start_offset};
-  out.compensated = solve_every_cable(robot, p_des, R, tolerant, &commanded);
+  out.compensated = solve_every_cable(robot, p_des, R, options, &commanded);
   return out;
 }
 

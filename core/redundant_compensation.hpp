@@ -3,7 +3,8 @@
 // (--cables all, MODEL.md §8) or a rigid platform (§9). With more cables than the platform
 // has degrees of freedom the tensions at the desired pose are not unique; they are chosen by
 // Pott's improved closed-form distribution between the minimum tension (--min-tension) and
-// T_a, with the minimum-norm fallback (core/force_distribution.hpp), and each length is the
+// T_a (kept 1e-6 N inside both, so that the solved tensions meet the limits whatever the
+// rounding, and no cable is planned at exactly 0 N), with the minimum-norm fallback (core/force_distribution.hpp), and each length is the
 // one that stretches to the cable's path under its tension:
 //   L0_i = L_TE,i(B_i) / (1 + t_i / (E_i S)),  B_i = p_des + R_des b_i,
 // so the desired pose is an equilibrium of the every-cable model with these lengths.
@@ -30,7 +31,7 @@ Statics redundant_statics(const Robot& robot, const Vec3& p, const Mat3& R, bool
 /// The compensated command of every cable at (p_des, R_des).
 struct RedundantCommand {
   bool valid = false;               ///< every cable's geometry valid at the desired pose
-  double lower = 0.0, upper = 0.0;  ///< the tension bounds of the distribution, N
+  double lower = 0.0, upper = 0.0;  ///< the tension bounds, N (planned 1e-6 N inside them)
   ForceDistribution distribution;   ///< the planned tensions, N, in cable order
   std::vector<double> standard;     ///< L_TS,i at the desired pose, m
   /// The command, m: L0_i less the cable's length offset; empty unless the distribution is feasible.
@@ -59,7 +60,6 @@ RigidResult solve_every_cable(const Robot& robot, const Vec3& p_des, const Mat3&
 
 /// Compensates and solves both commands; the compensated solve starts from
 /// p_des + start_offset. A point mass is solved by solve_all_cables (R = I in the result).
-/// A planned tension at the minimum counts as meeting it to CompensatedSet::kZeroTension.
 /// @throws std::invalid_argument for rigid cables (the every-cable models need elastic ones),
 ///         p_des not finite or outside the frame, or an invalid desired orientation.
 RedundantCompensation compensate_redundant_point(const Robot& robot, const Vec3& p_des, const Mat3& R_des,

@@ -104,7 +104,8 @@ CompensationRobot measure_robot(const studies::StudyContext& ctx, const Compensa
     CompensationCase c = measure_case(run, s, r, fmt::format("index_{}_{}", r.robot, k + 1), designs[k]);
     log_case(ctx, r, c);
     r.cases.push_back(c);
-    if (c.band.mean_error < r.cases[r.best_under_band].band.mean_error) r.best_under_band = k;
+    const double best = r.cases[r.best_under_band].band.mean_error;
+    if (std::isfinite(c.band.mean_error) && (!std::isfinite(best) || c.band.mean_error < best)) r.best_under_band = k;
   }
   return r;
 }

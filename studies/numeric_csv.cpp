@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -62,7 +63,10 @@ NumericTable parse_numeric_csv(const std::string& text, const std::string& sourc
     }
     std::vector<double> row;
     for (std::size_t c = 0; c < items.size(); ++c) {
-      row.push_back(parse_number(items[c], fmt::format("{}:{}: column {}", source, number, t.columns[c])));
+      const std::string where = fmt::format("{}:{}: column {}", source, number, t.columns[c]);
+      const double v = parse_number(items[c], where);
+      if (!std::isfinite(v)) throw std::invalid_argument(fmt::format("{}: \"{}\" is not a finite number", where, items[c]));
+      row.push_back(v);
     }
     t.rows.push_back(std::move(row));
     t.lines.push_back(number);

@@ -91,11 +91,10 @@ std::vector<core::Vec3> read_desired_poses(const std::string& path) {
   return poses;
 }
 
-void write_measurements_csv(const std::string& path, const SimulatedCampaign& campaign, bool rigid) {
+void write_measurements_csv(const std::string& path, const SimulatedCampaign& campaign, int cables, bool rigid) {
   auto out = fmt::output_file(path);
-  const std::size_t m = campaign.measurements.empty() ? 0 : campaign.measurements.front().commanded.size();
   out.print("x_des,y_des,z_des");
-  for (std::size_t i = 1; i <= m; ++i) out.print(",L0_{}", i);
+  for (int i = 1; i <= cables; ++i) out.print(",L0_{}", i);
   out.print(",x,y,z{},sigma\n", rigid ? ",roll,pitch,yaw" : "");
   for (const Measurement& r : campaign.measurements) {
     out.print("{:.17g},{:.17g},{:.17g}", r.p_des.x(), r.p_des.y(), r.p_des.z());

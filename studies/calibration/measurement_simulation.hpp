@@ -15,7 +15,9 @@ namespace cdpr::studies {
 struct Measurement {
   std::size_t row = 0;                  ///< 1-based row of the poses file
   core::Vec3 p_des = core::Vec3::Zero();
-  std::vector<double> commanded;        ///< L0_1..L0_m, m: the nominal standard model's
+  /// L0_1..L0_m, m: the commanded lengths, the nominal standard model's (the unstretched
+  /// length is the command plus the true cable's length offset)
+  std::vector<double> commanded;
   core::Vec3 measured = core::Vec3::Zero();  ///< the truth's equilibrium plus noise, m
   core::Vec3 rpy = core::Vec3::Zero();  ///< rigid platforms: measured roll, pitch, yaw (rad, noiseless)
   double sigma = 0.0;                   ///< the noise's standard deviation, m
@@ -41,7 +43,8 @@ SimulatedCampaign simulate_measurements(const core::Robot& truth, const core::Ro
 /// @throws std::invalid_argument naming the file, the row or the missing column.
 std::vector<core::Vec3> read_desired_poses(const std::string& path);
 
-/// x_des,y_des,z_des,L0_1..L0_m,x,y,z[,roll,pitch,yaw],sigma, full precision.
-void write_measurements_csv(const std::string& path, const SimulatedCampaign& campaign, bool rigid);
+/// x_des,y_des,z_des,L0_1..L0_m (the commanded lengths),x,y,z[,roll,pitch,yaw],sigma, full
+/// precision, for a robot of `cables` cables.
+void write_measurements_csv(const std::string& path, const SimulatedCampaign& campaign, int cables, bool rigid);
 
 }  // namespace cdpr::studies

@@ -10,8 +10,9 @@
 
 namespace cdpr::studies {
 
-/// Unstretched lengths of every cable, m; with `set` (the three-cable model) only the set's
-/// cables are paid out (the others NaN).
+/// Commanded lengths of every cable, m (the unstretched length is the command plus the cable's
+/// length offset); with `set` (the three-cable model) only the set's cables are paid out (the
+/// others NaN).
 struct LengthCommand {
   std::vector<double> lengths;
   bool three_cables = false;

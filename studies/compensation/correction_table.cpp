@@ -45,6 +45,11 @@ TableGrid make_table_grid(const core::Robot& robot, const core::Vec3& min, const
     throw std::invalid_argument(fmt::format("--grid {} m: the spacing must be > 0 and at most the box's smallest side, {} m",
                                             spacing, side));
   }
+  constexpr double kMaxCellsPerAxis = 1e6;
+  if ((max - min).maxCoeff() / spacing > kMaxCellsPerAxis) {
+    throw std::invalid_argument(fmt::format("--grid {} m: more than {:g} cells along the box's longest side, {} m", spacing,
+                                            kMaxCellsPerAxis, (max - min).maxCoeff()));
+  }
   TableGrid grid;
   grid.min = min;
   grid.max = max;

@@ -70,7 +70,7 @@ nlohmann::json header_json(const core::Robot& robot, const core::EvaluationOptio
                     {"nodes", g.nodes}, {"order", "x fastest, then y, then z"}}},
           {"cables", table.cables},
           {"nodes_commanded", commanded},
-          {"columns", "x,y,z (m), commanded (0/1), set (100a+10b+c, 0: every cable), dl_i = L0_i - L_TS,i (m), t_i (N); "
+          {"columns", "x,y,z (m), commanded (0/1), set (100a+10b+c, 0: every cable), dl_i = command_i - L_TS,i (m; the command is the unstretched L0_i less the cable's length offset), t_i (N); "
                       "NaN: no command"},
           {"interpolation", {{"method", "trilinear"}, {"errors", errors}, {"orders", study.orders},
                              {"target", study.target}, {"spacing_for_target", number_or_null(study.spacing_for_target)}}},
@@ -82,7 +82,7 @@ std::string c_number(double v) { return std::isnan(v) ? std::string("NAN") : fmt
 void write_c_header(const std::string& path, const CorrectionTable& table) {
   std::ofstream out = open_for_writing(path);
   const TableGrid& g = table.grid;
-  out << "/* Correction table written by cdpr compensate --grid: dL[z][y][x][cable] = L0 - L_TS (m), NAN where\n"
+  out << "/* Correction table written by cdpr compensate --grid: dL[z][y][x][cable] = command - L_TS (m), NAN where\n"
          " * there is no command; add the trilinear interpolation of it to the standard length. */\n"
          "#ifndef CDPR_CORRECTIONS_H\n#define CDPR_CORRECTIONS_H\n#include <math.h>\n\n";
   fmt::print(out, "#define CDPR_TABLE_NX {}\n#define CDPR_TABLE_NY {}\n#define CDPR_TABLE_NZ {}\n#define CDPR_TABLE_CABLES {}\n",

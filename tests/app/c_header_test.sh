@@ -11,15 +11,18 @@ cat > "$dir/read.c" <<'C'
 #include <stdio.h>
 #include "corrections.h"
 int main(void) {
-  /* The node of x index 1, y index 2, z index 0, cable 2 (0-based 1). */
-  printf("%d %d %d %d %.17g\n", CDPR_TABLE_NX, CDPR_TABLE_NY, CDPR_TABLE_NZ, CDPR_TABLE_CABLES, cdpr_corrections[0][2][1][1]);
+  /* The node (-0.5, -1, 1.5) m, x index 1, y index 0, z index 2, off CDPR4's symmetry lines (so
+     that its commanded set is no tie), cable 1 (0-based 0, in every set there). */
+  printf("%d %d %d %d %.17g\n", CDPR_TABLE_NX, CDPR_TABLE_NY, CDPR_TABLE_NZ, CDPR_TABLE_CABLES, cdpr_corrections[2][0][1][0]);
   return 0;
 }
 C
 "$cc" -std=c99 -Wall -Wextra -Werror -I"$dir/table" "$dir/read.c" -o "$dir/read" -lm
 "$dir/read" > "$dir/out"
-# corrections.csv: x fastest, so that node is row 1 + (1 + 5 * 2) = 12 of data; dl_2 is column 7.
-expected=$(awk -F, 'NR == 13 { printf "%.17g", $7 }' "$dir/table/corrections.csv")
+# corrections.csv: x fastest, so that node is data row 1 + (1 + 5 * (0 + 5 * 2)) = 52 (line 53);
+# dl_1 is column 6.
+expected=$(awk -F, 'NR == 53 { printf "%.17g", $6 }' "$dir/table/corrections.csv")
+case "$expected" in nan|-nan|"") echo "no correction at the node: $expected"; exit 1;; esac
 got=$(awk '{ print $5 }' "$dir/out")
 grep -q "^5 5 5 4 " "$dir/out" || { echo "unexpected grid: $(cat "$dir/out")"; exit 1; }
 if [ "$(printf '%.12g' "$got")" != "$(printf '%.12g' "$expected")" ]; then

@@ -137,8 +137,9 @@ TEST_CASE("Force distribution: no feasible point of a dense scan of two null dir
   CHECK(scanned > 8);
 }
 
-TEST_CASE("Force distribution: a boundary case the closed form misses is found by the fallback", "[core][distribution]") {
-  // Found by a random search: the only distributions within [0, 10] N have cable 4 at 0 N.
+TEST_CASE("Force distribution: a boundary case with cable 4 at its bound is found", "[core][distribution]") {
+  // Found by a random search in which the closed form alone missed it: the distributions within
+  // [0, 10] N have cable 4 at 0 N.
   Eigen::MatrixXd A(3, 4);
   A << -0.2, -0.7, 0.5, -0.7, 0.7, -0.5, -0.7, 0.5, -0.3, 0.4, 0.2, 0.5;
   const Eigen::Vector3d w(3.0, -2.0, 0.0);

@@ -49,7 +49,10 @@ TEST_CASE("Measurement simulation: noiseless, the truth measures its own standar
   longer.cable_length_offset.assign(4, 0.01);
   const studies::SimulatedCampaign low = studies::simulate_measurements(longer, robot, poses, options, 0.0, 1);
   REQUIRE(low.measurements.size() == all.measurements.size());
-  for (std::size_t i = 0; i < low.measurements.size(); ++i) CHECK(low.measurements[i].measured.z() < all.measurements[i].measured.z() - 0.005);
+  for (std::size_t i = 0; i < low.measurements.size(); ++i) {
+    REQUIRE(low.measurements[i].row == all.measurements[i].row);
+    CHECK(low.measurements[i].measured.z() < all.measurements[i].measured.z() - 0.005);
+  }
 }
 
 TEST_CASE("Measurement simulation: the noise has the asked spread and depends on its seed only", "[studies][calibration]") {
@@ -95,7 +98,7 @@ TEST_CASE("Measurement simulation: the measurement file holds every command and 
   const studies::SimulatedCampaign c =
       studies::simulate_measurements(robot, robot, {core::Vec3(0.5, -0.3, 1.5), core::Vec3(-1, 0.5, 2.5)}, {}, 1e-4, 3);
   const test::TempDir dir;
-  studies::write_measurements_csv(dir.file("m.csv"), c, false);
+  studies::write_measurements_csv(dir.file("m.csv"), c, 4, false);
   const studies::NumericTable t = studies::read_numeric_csv(dir.file("m.csv"));
   CHECK(t.columns == std::vector<std::string>{"x_des", "y_des", "z_des", "L0_1", "L0_2", "L0_3", "L0_4", "x", "y", "z", "sigma"});
   REQUIRE(t.rows.size() == 2);
