@@ -27,7 +27,7 @@ core::Vec3 TableGrid::node(std::size_t index) const {
 }
 
 TableGrid make_table_grid(const core::Robot& robot, const core::Vec3& min, const core::Vec3& max, double spacing,
-                          int cells_multiple) {
+                          int cells_multiple, const std::string& spacing_flag) {
   if (!min.allFinite() || !max.allFinite() || !((max - min).minCoeff() > 0.0)) {
     throw std::invalid_argument(fmt::format("--box ({}, {}, {}):({}, {}, {}) m: every coordinate finite and MIN < MAX "
                                             "on each axis", min.x(), min.y(), min.z(), max.x(), max.y(), max.z()));
@@ -42,13 +42,13 @@ TableGrid make_table_grid(const core::Robot& robot, const core::Vec3& min, const
   }
   const double side = (max - min).minCoeff();
   if (!(spacing > 0.0) || !(spacing <= side)) {
-    throw std::invalid_argument(fmt::format("--grid {} m: the spacing must be > 0 and at most the box's smallest side, {} m",
-                                            spacing, side));
+    throw std::invalid_argument(fmt::format("{} {} m: the spacing must be > 0 and at most the box's smallest side, {} m",
+                                            spacing_flag, spacing, side));
   }
   constexpr double kMaxCellsPerAxis = 1e6;
   if ((max - min).maxCoeff() / spacing > kMaxCellsPerAxis) {
-    throw std::invalid_argument(fmt::format("--grid {} m: more than {:g} cells along the box's longest side, {} m", spacing,
-                                            kMaxCellsPerAxis, (max - min).maxCoeff()));
+    throw std::invalid_argument(fmt::format("{} {} m: more than {:g} cells along the box's longest side, {} m", spacing_flag,
+                                            spacing, kMaxCellsPerAxis, (max - min).maxCoeff()));
   }
   TableGrid grid;
   grid.min = min;

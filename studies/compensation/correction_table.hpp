@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "core/point_evaluation.hpp"
@@ -31,8 +32,9 @@ struct TableGrid {
 /// are nested in it with cells_multiple = 4).
 /// @throws std::invalid_argument when the box is not finite or empty on an axis, a corner is
 ///         outside the robot's frame, or the spacing is not in (0, the box's smallest side].
+/// `spacing_flag` names the spacing in messages (the command line's flag).
 TableGrid make_table_grid(const core::Robot& robot, const core::Vec3& min, const core::Vec3& max, double spacing,
-                          int cells_multiple = 1);
+                          int cells_multiple = 1, const std::string& spacing_flag = "--grid");
 
 /// The grid with `factor` times g's spacing over the same box (g's cells a multiple of factor).
 TableGrid coarser_grid(const TableGrid& g, int factor);

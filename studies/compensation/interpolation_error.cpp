@@ -1,6 +1,7 @@
 #include "studies/compensation/interpolation_error.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "studies/compensation/command_execution.hpp"
@@ -11,12 +12,21 @@ namespace {
 
 core::CableSet set_of(std::int32_t code) { return {code / 100 - 1, (code / 10) % 10 - 1, code % 10 - 1}; }
 
-// The centre of cell `c` (x fastest) of the grid.
-core::Vec3 cell_centre(const TableGrid& g, std::size_t c) {
-  const auto cx = static_cast<std::size_t>(g.nodes[0] - 1), cy = static_cast<std::size_t>(g.nodes[1] - 1);
-  const core::Vec3 steps(static_cast<double>(c % cx) + 0.5, static_cast<double>((c / cx) % cy) + 0.5,
-                         static_cast<double>(c / (cx * cy)) + 0.5);
-  return g.min + steps.cwiseProduct(g.spacing);
+// The centres of about `samples` cells spread evenly over the grid: every s-th cell along
+// each axis from the middle of the first s, s^3 ~ cells / samples.
+std::vector<core::Vec3> sample_centres(const TableGrid& g, int samples) {
+  const std::array<int, 3> cells{g.nodes[0] - 1, g.nodes[1] - 1, g.nodes[2] - 1};
+  const double total = static_cast<double>(cells[0]) * cells[1] * cells[2];
+  const int s = std::max(1, static_cast<int>(std::lround(std::cbrt(total / std::max(1, samples)))));
+  std::vector<core::Vec3> centres;
+  for (int k = s / 2; k < cells[2]; k += s) {
+    for (int j = s / 2; j < cells[1]; j += s) {
+      for (int i = s / 2; i < cells[0]; i += s) {
+        centres.push_back(g.min + core::Vec3(i + 0.5, j + 0.5, k + 0.5).cwiseProduct(g.spacing));
+      }
+    }
+  }
+  return centres;
 }
 
 }  // namespace
@@ -54,15 +64,10 @@ void add_point(const core::Robot& robot, const core::Vec3& p, const TableRecord&
 
 InterpolationError measure_interpolation_error(const core::Robot& robot, const CorrectionTable& table,
                                                const core::EvaluationOptions& options, int samples) {
-  const TableGrid& g = table.grid;
-  const std::size_t cells = static_cast<std::size_t>(g.nodes[0] - 1) * static_cast<std::size_t>(g.nodes[1] - 1) *
-                            static_cast<std::size_t>(g.nodes[2] - 1);
-  const std::size_t stride = std::max<std::size_t>(1, cells / static_cast<std::size_t>(std::max(1, samples)));
   InterpolationError e;
-  e.spacing = g.spacing;
+  e.spacing = table.grid.spacing;
   double squares = 0.0;
-  for (std::size_t c = stride / 2; c < cells; c += stride) {
-    const core::Vec3 p = cell_centre(g, c);
+  for (const core::Vec3& p : sample_centres(table.grid, samples)) {
     TableRecord interpolated;
     if (!interpolate_corrections(table, p, &interpolated)) continue;
     const TableRecord exact = table_record(robot, p, options);

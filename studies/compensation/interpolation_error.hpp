@@ -17,7 +17,8 @@ struct InterpolationError {
   int failed = 0;                  ///< centres where the interpolated command's equilibrium is not feasible
 };
 
-/// At the centres of up to `samples` cells, evenly spread, where the eight corners and the
+/// At the centres of about `samples` cells, evenly spread (every s-th cell along each axis),
+/// where the eight corners and the
 /// exact command share one set (a set change between corners is not interpolated by a
 /// controller that switches sets): the exact command there against the interpolated one.
 /// Every table measured at its own cell centres, the point of largest error in a cell for a
