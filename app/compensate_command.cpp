@@ -104,7 +104,7 @@ int run_compensate(const CompensateFlags& flags, std::ostream& out) {
   }
   if (flags.at.empty()) throw std::invalid_argument("cdpr compensate: --at X,Y,Z (one pose) or --grid SPACING --box MIN:MAX (a table) is required");
   const core::Vec3 p_des = studies::parse_point(flags.at, "--at");
-  if (robot.rigid_platform() || options.model.cables == core::CableModel::kAll) {
+  if (core::every_cable_equilibrium(robot, options.model)) {
     return run_redundant_compensation(robot, options, p_des, flags.json, out);
   }
   const core::CompensationResult r = core::compensate_point(robot, p_des, options);

@@ -20,7 +20,7 @@ constexpr double kTarget = 1e-4;  // m: the pose error the reported spacing woul
 // The table's spacing and two coarser ones, nested in it, for the measured order.
 constexpr std::array<int, 3> kFactors = {1, 2, 4};
 
-std::pair<core::Vec3, core::Vec3> parse_box(const std::string& text) {
+core::AxisBox parse_box(const std::string& text) {
   const std::size_t colon = text.find(':');
   if (colon == std::string::npos) {
     throw std::invalid_argument(fmt::format("--box \"{}\": expected MIN:MAX, e.g. -1,-1,0.5:1,1,2.5", text));
@@ -55,17 +55,17 @@ void add_correction_table_flags(CLI::App& cmd, CorrectionTableFlags* flags) {
 int run_correction_table(const core::Robot& robot, const core::EvaluationOptions& options,
                          const CorrectionTableFlags& flags, std::ostream& out) {
   if (flags.box.empty()) throw std::invalid_argument("--grid needs --box MIN:MAX (the table's box, m)");
-  const auto [min, max] = parse_box(flags.box);
-  const studies::TableGrid grid = studies::make_table_grid(robot, min, max, *flags.spacing, kFactors.back());
+  const core::AxisBox box = parse_box(flags.box);
+  const core::GridSpec grid = studies::make_table_grid(robot, box, *flags.spacing, kFactors.back());
   const double budget = flags.max_memory_gib * kGiB;
   // The tables at 1, 2 and 4 times the spacing are held together: 1 + 1/8 + 1/64 of the finest.
   engine::require_memory("the correction tables", static_cast<double>(grid.size()) * (1.0 + 1.0 / 8 + 1.0 / 64),
                          sizeof(studies::TableRecord), budget);
   std::vector<studies::CorrectionTable> tables;
   for (int factor : kFactors) {
-    const studies::TableGrid g = factor == 1 ? grid : studies::coarser_grid(grid, factor);
+    const core::GridSpec g = studies::coarser_grid(box, grid, factor);
     tables.push_back(studies::build_correction_table(
-        robot, g, options, engine_options(flags, fmt::format("table at {:g} m", g.spacing.maxCoeff())), budget));
+        robot, box, g, options, engine_options(flags, fmt::format("table at {:g} m", g.spacing.maxCoeff())), budget));
   }
   std::vector<studies::InterpolationError> errors;
   for (const studies::CorrectionTable& table : tables) {
@@ -74,8 +74,8 @@ int run_correction_table(const core::Robot& robot, const core::EvaluationOptions
   const studies::CorrectionTable& finest = tables.front();
   const studies::InterpolationStudy study = studies::interpolation_study(errors, kTarget);
   studies::write_correction_table(flags.out, robot, options, finest, study);
-  fmt::print(out, "correction table: {} x {} x {} nodes, spacing {:.4g} m, written to {}\n", grid.nodes[0], grid.nodes[1],
-             grid.nodes[2], grid.spacing.maxCoeff(), flags.out);
+  fmt::print(out, "correction table: {} x {} x {} nodes, spacing {:.4g} m, written to {}\n", grid.n[0], grid.n[1],
+             grid.n[2], grid.spacing.maxCoeff(), flags.out);
   for (const studies::InterpolationError& e : study.errors) {
     fmt::print(out, "  spacing {:.4g} m: {} centres, largest length error {:.4f} mm, pose error max {:.4f} mm, rms {:.4f} mm{}\n",
                e.spacing.maxCoeff(), e.points, e.max_length_error * 1e3, e.max_pose_error * 1e3, e.rms_pose_error * 1e3,

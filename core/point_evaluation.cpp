@@ -78,19 +78,41 @@ PointResult evaluate_point(const Robot& robot, const Vec3& p_des,
   return point;
 }
 
-void evaluate_point(const Robot& robot, const Vec3& p_des, const EvaluationOptions& options,
-                    PointResult* point) {
+namespace {
+
+// Every candidate set at p_des solved by `solve(set)`, and the feasible one of smallest error.
+template <typename SolveSet>
+void choose_candidate(const Robot& robot, const Vec3& p_des, PointResult* point, SolveSet&& solve) {
   point->p_des = p_des;
   point->candidates.clear();  // keeps its capacity
   point->best = -1;
   for_each_candidate_set(robot, p_des, [&](const CableSet& set) {
-    point->candidates.push_back(evaluate_set(robot, set, p_des, p_des, options));
+    point->candidates.push_back(solve(set));
     const SetResult& added = point->candidates.back();
     if (added.feasible() &&
         (point->best < 0 || added.error < point->candidates[point->best].error)) {
       point->best = static_cast<int>(point->candidates.size()) - 1;
     }
   });
+}
+
+}  // namespace
+
+void evaluate_point(const Robot& robot, const Vec3& p_des, const EvaluationOptions& options,
+                    PointResult* point) {
+  choose_candidate(robot, p_des, point,
+                   [&](const CableSet& set) { return evaluate_set(robot, set, p_des, p_des, options); });
+}
+
+PointResult evaluate_point_with_lengths(const Robot& robot, const Vec3& p_des, const std::vector<double>& commanded,
+                                        const EvaluationOptions& options) {
+  PointResult point;
+  choose_candidate(robot, p_des, &point, [&](const CableSet& set) {
+    const Vec3 lengths(commanded[static_cast<std::size_t>(set[0])], commanded[static_cast<std::size_t>(set[1])],
+                       commanded[static_cast<std::size_t>(set[2])]);
+    return evaluate_problem(robot, make_degm_problem_with_lengths(robot, set, lengths, options.model), p_des, p_des, options);
+  });
+  return point;
 }
 
 }  // namespace cdpr::core

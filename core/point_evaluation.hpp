@@ -7,6 +7,7 @@
 
 #include "core/cable_sets.hpp"
 #include "core/degm_solver.hpp"
+#include "core/rotation.hpp"
 
 namespace cdpr::core {
 
@@ -59,6 +60,18 @@ struct EvaluationOptions {
   SolverOptions solver;
 };
 
+/// The equilibrium holds every cable (a rigid platform, or --cables all): no three-cable set
+/// is chosen.
+inline bool every_cable_equilibrium(const Robot& robot, const ModelOptions& model) {
+  return robot.rigid_platform() || model.cables == CableModel::kAll;
+}
+
+/// The desired orientation of every pose: model.orientation for a rigid platform, I for a
+/// point mass.
+inline Mat3 desired_rotation(const Robot& robot, const ModelOptions& model) {
+  return robot.rigid_platform() ? rotation_from_rpy(model.orientation) : Mat3::Identity();
+}
+
 /// Solves and classifies one set; the solver starts from `start` (evaluate_point uses p_des).
 /// @pre the robot is valid (validate()) and p_des is inside its frame.
 SetResult evaluate_set(const Robot& robot, const CableSet& set, const Vec3& p_des,
@@ -80,5 +93,12 @@ PointResult evaluate_point(const Robot& robot, const Vec3& p_des,
 /// study engine. @pre p_des is inside the frame (checked by the caller, e.g. with a Frame).
 void evaluate_point(const Robot& robot, const Vec3& p_des, const EvaluationOptions& options,
                     PointResult* point);
+
+/// evaluate_point for a controller that commands other lengths than the standard ones: every
+/// candidate set with its cables' commanded lengths (m, cable order; the unstretched length
+/// is each plus its cable's offset), and the feasible set of smallest error.
+/// @pre p_des is inside the frame (checked by the caller, e.g. with a Frame).
+PointResult evaluate_point_with_lengths(const Robot& robot, const Vec3& p_des, const std::vector<double>& commanded,
+                                        const EvaluationOptions& options);
 
 }  // namespace cdpr::core

@@ -76,9 +76,9 @@ CompensationCase measure_case(const studies::StudyContext& run, const Compensati
   c.standard_infeasible = standard.infeasible.size();
   const std::vector<core::Vec3> nodes = studies::index_grid(r.region, s.points).nodes();
   c.exact = studies::compensated_errors(run.robot, {run.robot}, nodes, run.options, run.engine);
-  const studies::TableGrid grid =
-      studies::make_table_grid(run.robot, r.region.min, r.region.max, s.table_spacing, 1, "--table-spacing");
-  const studies::CorrectionTable tab = studies::build_correction_table(run.robot, grid, run.options, run.engine, run.memory_budget);
+  const core::GridSpec grid = studies::make_table_grid(run.robot, r.region, s.table_spacing, 1, "--table-spacing");
+  const studies::CorrectionTable tab =
+      studies::build_correction_table(run.robot, r.region, grid, run.options, run.engine, run.memory_budget);
   c.table_spacing = grid.spacing.maxCoeff();
   c.table = studies::table_errors(run.robot, tab, nodes, run.options);
   c.band = studies::compensated_errors(run.robot, truths_of_E(run, r.e_min, r.e_max, s.truth_samples), nodes, run.options, run.engine);
@@ -119,7 +119,7 @@ void validate(const studies::StudyContext& ctx, const CompensationSettings& s) {
   if (s.truth_samples < 2) throw std::invalid_argument(fmt::format("--truth-samples = {} must be at least 2", s.truth_samples));
   const core::Robot cdpr4 = paper_cdpr4(ctx.robot, table().optimal_pulley(core::Joint::kSR));
   for (const auto& [robot, box] : {std::pair{cdpr4, full_run_rw_c()}, std::pair{compensation_cogiro({core::Joint::kSR, 0.1, 0.0665}), cogiro_box()}}) {
-    const studies::TableGrid grid = studies::make_table_grid(robot, box.min, box.max, s.table_spacing, 1, "--table-spacing");
+    const core::GridSpec grid = studies::make_table_grid(robot, box, s.table_spacing, 1, "--table-spacing");
     engine::require_memory("the correction table", static_cast<double>(grid.size()), sizeof(studies::TableRecord), ctx.memory_budget);
   }
 }

@@ -95,7 +95,7 @@ struct StudyContext {
 /// The equilibrium of ctx's robot holds every cable (a rigid platform, or --cables all): no
 /// three-cable set is chosen.
 inline bool every_cable_equilibrium(const StudyContext& ctx) {
-  return ctx.robot.rigid_platform() || ctx.options.model.cables == core::CableModel::kAll;
+  return core::every_cable_equilibrium(ctx.robot, ctx.options.model);
 }
 
 /// What a command says about a run, from which make_context builds its StudyContext.

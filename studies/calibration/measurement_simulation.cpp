@@ -4,13 +4,10 @@
 #include <fmt/os.h>
 
 #include <cmath>
-#include <limits>
 #include <stdexcept>
 
-#include "core/cable_sets.hpp"
 #include "core/frame.hpp"
 #include "core/random_points.hpp"
-#include "core/redundant_compensation.hpp"
 #include "sensitivity/distribution.hpp"
 #include "studies/compensation/command_execution.hpp"
 #include "studies/numeric_csv.hpp"
@@ -19,35 +16,16 @@ namespace cdpr::studies {
 
 namespace {
 
-struct Reached {
-  core::SetStatus status = core::SetStatus::kInaccessible;
-  core::Vec3 p = core::Vec3::Zero();
-  core::Mat3 R = core::Mat3::Identity();
-};
-
-// The best-three model with commanded lengths: the feasible candidate set of smallest error.
-Reached three_cable_pose(const core::Robot& truth, const core::Vec3& p_des, const std::vector<double>& commanded,
-                         const core::EvaluationOptions& options) {
-  Reached best;
-  double best_error = std::numeric_limits<double>::infinity();
-  core::for_each_candidate_set(truth, p_des, [&](const core::CableSet& set) {
-    const core::Vec3 L0(commanded[static_cast<std::size_t>(set[0])], commanded[static_cast<std::size_t>(set[1])],
-                        commanded[static_cast<std::size_t>(set[2])]);
-    const core::SetResult r =
-        core::evaluate_problem(truth, core::make_degm_problem_with_lengths(truth, set, L0, options.model), p_des, p_des, options);
-    if (r.feasible() && r.error < best_error) best = {r.status, r.p, core::Mat3::Identity()}, best_error = r.error;
-    if (!std::isfinite(best_error)) best.status = r.status;
-  });
-  return best;
-}
-
-Reached truth_pose(const core::Robot& truth, const core::Vec3& p_des, const std::vector<double>& commanded,
-                   const core::EvaluationOptions& options) {
-  if (!commands_every_cable(truth, options)) return three_cable_pose(truth, p_des, commanded, options);
-  const core::Mat3 R = truth.rigid_platform() ? core::rotation_from_rpy(options.model.orientation) : core::Mat3::Identity();
-  const core::CommandedLengths lengths{commanded, core::Vec3::Zero()};
-  const core::RigidResult r = core::solve_every_cable(truth, p_des, R, options, &lengths);
-  return {r.status, r.p, r.R};
+// The truth's equilibrium with the commanded lengths: the best-three model's feasible set of
+// smallest error (its last candidate's status when none is feasible), or every cable.
+ExecutedCommand truth_pose(const core::Robot& truth, const core::Vec3& p_des, const std::vector<double>& commanded,
+                           const core::EvaluationOptions& options) {
+  if (core::every_cable_equilibrium(truth, options.model)) {
+    return execute_command(truth, p_des, LengthCommand{commanded, false, {}, {}}, options);
+  }
+  const core::PointResult r = core::evaluate_point_with_lengths(truth, p_des, commanded, options);
+  if (r.feasible()) return {r.chosen().status, r.chosen().p};
+  return {r.candidates.empty() ? core::SetStatus::kInaccessible : r.candidates.back().status};
 }
 
 }  // namespace
@@ -71,7 +49,7 @@ SimulatedCampaign simulate_measurements(const core::Robot& truth, const core::Ro
   const sensitivity::Distribution normal = sensitivity::Distribution::normal(0.0, 1.0);
   for (std::size_t i = 0; i < poses.size(); ++i) {
     Measurement m{i + 1, poses[i], standard_lengths(nominal, poses[i], options), core::Vec3::Zero(), core::Vec3::Zero(), noise};
-    const Reached r = truth_pose(truth, poses[i], m.commanded, options);
+    const ExecutedCommand r = truth_pose(truth, poses[i], m.commanded, options);
     if (r.status != core::SetStatus::kConverged) {
       out.skipped.emplace_back(i + 1, r.status);
       continue;

@@ -9,21 +9,9 @@
 
 namespace cdpr::studies {
 
-namespace {
-
-core::Mat3 desired_rotation(const core::Robot& robot, const core::EvaluationOptions& options) {
-  return robot.rigid_platform() ? core::rotation_from_rpy(options.model.orientation) : core::Mat3::Identity();
-}
-
-}  // namespace
-
-bool commands_every_cable(const core::Robot& robot, const core::EvaluationOptions& options) {
-  return robot.rigid_platform() || options.model.cables == core::CableModel::kAll;
-}
-
 std::vector<double> standard_lengths(const core::Robot& robot, const core::Vec3& p_des,
                                      const core::EvaluationOptions& options) {
-  const core::Mat3 R = desired_rotation(robot, options);
+  const core::Mat3 R = core::desired_rotation(robot, options.model);
   std::vector<double> lengths;
   for (int i = 0; i < robot.cable_count(); ++i) {
     const auto k = static_cast<std::size_t>(i);
@@ -34,37 +22,35 @@ std::vector<double> standard_lengths(const core::Robot& robot, const core::Vec3&
 
 ExecutedCommand execute_command(const core::Robot& robot, const core::Vec3& p_des, const LengthCommand& command,
                                 const core::EvaluationOptions& options) {
-  ExecutedCommand out;
   if (!command.three_cables) {
     const core::CommandedLengths commanded{command.lengths, core::Vec3::Zero()};
-    const core::RigidResult r = core::solve_every_cable(robot, p_des, desired_rotation(robot, options), options, &commanded);
-    out.feasible = r.feasible();
-    out.error = r.error;
-    out.orientation_error = r.orientation_error;
-    return out;
+    const core::RigidResult r = core::solve_every_cable(robot, p_des, core::desired_rotation(robot, options.model), options, &commanded);
+    return {r.status, r.p, r.R, r.error, r.orientation_error};
   }
   core::Vec3 L0;
   for (int k = 0; k < 3; ++k) L0[k] = command.lengths[static_cast<std::size_t>(command.set[k])];
   const core::DegmProblem problem = core::make_degm_problem_with_lengths(robot, command.set, L0, options.model);
   const core::SetResult r = core::evaluate_problem(robot, problem, p_des, p_des, options);
-  out.feasible = r.feasible();
-  out.error = r.error;
-  return out;
+  return {r.status, r.p, core::Mat3::Identity(), r.error, 0.0};
 }
 
 bool compensated_command(const core::Robot& model, const core::Vec3& p_des, const core::EvaluationOptions& options,
                          LengthCommand* out) {
-  if (commands_every_cable(model, options)) {
-    const core::RedundantCommand c = core::compensate_redundant(model, p_des, desired_rotation(model, options), options.model);
-    *out = LengthCommand{c.compensated, false, {}};
+  if (core::every_cable_equilibrium(model, options.model)) {
+    const core::RedundantCommand c = core::compensate_redundant(model, p_des, core::desired_rotation(model, options.model), options.model);
+    *out = LengthCommand{c.compensated, false, {}, {}};
+    out->tensions.assign(c.distribution.tensions.data(), c.distribution.tensions.data() + c.distribution.tensions.size());
     return c.holds();
   }
   const core::CompensationResult c = core::compensate_point(model, p_des, options);
   if (!c.feasible()) return false;
   const core::CompensatedSet& s = c.commands[static_cast<std::size_t>(c.chosen)];
-  *out = LengthCommand{std::vector<double>(static_cast<std::size_t>(model.cable_count()), std::numeric_limits<double>::quiet_NaN()),
-                       true, s.set};
-  for (int k = 0; k < 3; ++k) out->lengths[static_cast<std::size_t>(s.set[k])] = s.compensated[k];
+  const std::vector<double> none(static_cast<std::size_t>(model.cable_count()), std::numeric_limits<double>::quiet_NaN());
+  *out = LengthCommand{none, true, s.set, none};
+  for (int k = 0; k < 3; ++k) {
+    out->lengths[static_cast<std::size_t>(s.set[k])] = s.compensated[k];
+    out->tensions[static_cast<std::size_t>(s.set[k])] = s.tensions[k];
+  }
   return true;
 }
 

@@ -17,22 +17,22 @@ struct LengthCommand {
   std::vector<double> lengths;
   bool three_cables = false;
   core::CableSet set{};
+  std::vector<double> tensions;  ///< a compensated command's planned tensions, N (NaN outside the set)
 };
 
 struct ExecutedCommand {
-  bool feasible = false;        ///< the equilibrium's status is converged
-  double error = 0.0;           ///< ||p - p_des||, m
+  core::SetStatus status = core::SetStatus::kInaccessible;
+  core::Vec3 p = core::Vec3::Zero();     ///< the equilibrium, m
+  core::Mat3 R = core::Mat3::Identity();  ///< its orientation (rigid platforms)
+  double error = 0.0;              ///< ||p - p_des||, m
   double orientation_error = 0.0;  ///< rad (rigid platforms)
+  bool feasible() const { return status == core::SetStatus::kConverged; }
 };
 
 /// The equilibrium `robot` reaches at p_des with `command`: DEGM_E of the set (MODEL.md §5)
 /// or the every-cable model (§8, §9 at options.model.orientation).
 ExecutedCommand execute_command(const core::Robot& robot, const core::Vec3& p_des, const LengthCommand& command,
                                 const core::EvaluationOptions& options);
-
-/// Whether the robot's model commands every cable (--cables all, a rigid platform) rather
-/// than the three-cable model's set.
-bool commands_every_cable(const core::Robot& robot, const core::EvaluationOptions& options);
 
 /// The compensated command at p_des computed with `model` (core/compensation.hpp for the
 /// three-cable model, core/redundant_compensation.hpp for every cable); false when nothing

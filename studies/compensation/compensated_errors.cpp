@@ -44,7 +44,7 @@ CommandRecord command_record(const core::Robot& model, const core::Vec3& p, cons
 }
 
 LengthCommand as_command(const CommandRecord& r, int cables) {
-  LengthCommand c{std::vector<double>(r.lengths, r.lengths + cables), r.three_cables != 0, {r.set[0], r.set[1], r.set[2]}};
+  LengthCommand c{std::vector<double>(r.lengths, r.lengths + cables), r.three_cables != 0, {r.set[0], r.set[1], r.set[2]}, {}};
   return c;
 }
 
@@ -74,7 +74,7 @@ CompensatedErrors compensated_errors(const core::Robot& model, const std::vector
           if (!commands[pose].commanded) continue;
           const ExecutedCommand x = execute_command(truths[n / poses.size()], poses[pose],
                                                     as_command(commands[pose], model.cable_count()), options);
-          o = OutcomeRecord{x.error, x.orientation_error, x.feasible ? 1 : 0, 0};
+          o = OutcomeRecord{x.error, x.orientation_error, x.feasible() ? 1 : 0, 0};
         }
       });
   CompensatedErrors out;

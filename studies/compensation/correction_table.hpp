@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/point_evaluation.hpp"
+#include "core/workspace.hpp"
 #include "engine/engine_options.hpp"
 
 namespace cdpr::studies {
@@ -16,28 +17,17 @@ namespace cdpr::studies {
 /// Most cables a table holds (its records have a fixed size).
 constexpr int kMaxTableCables = 16;
 
-/// A regular grid: nodes[a] along each axis from min to max, the spacing per axis
-/// (max - min) / (nodes - 1), at most the requested one. x varies fastest.
-struct TableGrid {
-  core::Vec3 min = core::Vec3::Zero();
-  core::Vec3 max = core::Vec3::Zero();
-  std::array<int, 3> nodes{};
-  core::Vec3 spacing = core::Vec3::Zero();
-  std::size_t size() const;
-  core::Vec3 node(std::size_t index) const;
-};
-
-/// The grid of `spacing` (m) over the box [min, max], with a number of cells along each axis
-/// that is a multiple of `cells_multiple` (so that the grids of 2 and 4 times its spacing
-/// are nested in it with cells_multiple = 4).
+/// The grid of nodes at most `spacing` (m) apart spanning `box` (core::grid_over_box), with a
+/// number of cells along each axis that is a multiple of `cells_multiple` (so that the grids
+/// of 2 and 4 times its spacing are nested in it with cells_multiple = 4). x varies fastest.
 /// @throws std::invalid_argument when the box is not finite or empty on an axis, a corner is
 ///         outside the robot's frame, or the spacing is not in (0, the box's smallest side].
 /// `spacing_flag` names the spacing in messages (the command line's flag).
-TableGrid make_table_grid(const core::Robot& robot, const core::Vec3& min, const core::Vec3& max, double spacing,
-                          int cells_multiple = 1, const std::string& spacing_flag = "--grid");
+core::GridSpec make_table_grid(const core::Robot& robot, const core::AxisBox& box, double spacing, int cells_multiple = 1,
+                               const std::string& spacing_flag = "--grid");
 
 /// The grid with `factor` times g's spacing over the same box (g's cells a multiple of factor).
-TableGrid coarser_grid(const TableGrid& g, int factor);
+core::GridSpec coarser_grid(const core::AxisBox& box, const core::GridSpec& g, int factor);
 
 /// The command at one pose: the correction of each cable (m; NaN for a cable outside the
 /// commanded set of the three-cable model) and its planned tension (N).
@@ -54,7 +44,8 @@ struct TableRecord {
 TableRecord table_record(const core::Robot& robot, const core::Vec3& p_des, const core::EvaluationOptions& options);
 
 struct CorrectionTable {
-  TableGrid grid;
+  core::AxisBox box;    ///< the box the nodes span
+  core::GridSpec grid;  ///< its nodes
   int cables = 0;
   std::vector<TableRecord> records;  ///< one per node, x fastest
 };
@@ -62,7 +53,7 @@ struct CorrectionTable {
 /// Every node's command, in parallel with the engine.
 /// @throws std::invalid_argument for a robot of more than kMaxTableCables cables, or when the
 ///         table would exceed `memory_budget` bytes (the value and the limit named).
-CorrectionTable build_correction_table(const core::Robot& robot, const TableGrid& grid,
+CorrectionTable build_correction_table(const core::Robot& robot, const core::AxisBox& box, const core::GridSpec& grid,
                                        const core::EvaluationOptions& options, const engine::EngineOptions& engine,
                                        double memory_budget);
 

@@ -14,15 +14,15 @@ core::CableSet set_of(std::int32_t code) { return {code / 100 - 1, (code / 10) %
 
 // The centres of about `samples` cells spread evenly over the grid: every s-th cell along
 // each axis from the middle of the first s, s^3 ~ cells / samples.
-std::vector<core::Vec3> sample_centres(const TableGrid& g, int samples) {
-  const std::array<int, 3> cells{g.nodes[0] - 1, g.nodes[1] - 1, g.nodes[2] - 1};
+std::vector<core::Vec3> sample_centres(const core::GridSpec& g, int samples) {
+  const std::array<int, 3> cells{g.n[0] - 1, g.n[1] - 1, g.n[2] - 1};
   const double total = static_cast<double>(cells[0]) * cells[1] * cells[2];
   const int s = std::max(1, static_cast<int>(std::lround(std::cbrt(total / std::max(1, samples)))));
   std::vector<core::Vec3> centres;
   for (int k = s / 2; k < cells[2]; k += s) {
     for (int j = s / 2; j < cells[1]; j += s) {
       for (int i = s / 2; i < cells[0]; i += s) {
-        centres.push_back(g.min + core::Vec3(i + 0.5, j + 0.5, k + 0.5).cwiseProduct(g.spacing));
+        centres.push_back(g.origin + core::Vec3(i + 0.5, j + 0.5, k + 0.5).cwiseProduct(g.spacing));
       }
     }
   }
@@ -34,10 +34,10 @@ std::vector<core::Vec3> sample_centres(const TableGrid& g, int samples) {
 double reached_error(const core::Robot& robot, const core::Vec3& p_des, const TableRecord& corrections,
                      const core::EvaluationOptions& options, bool* feasible) {
   LengthCommand command{standard_lengths(robot, p_des, options), corrections.set_code != 0,
-                        corrections.set_code != 0 ? set_of(corrections.set_code) : core::CableSet{}};
+                        corrections.set_code != 0 ? set_of(corrections.set_code) : core::CableSet{}, {}};
   for (std::size_t i = 0; i < command.lengths.size(); ++i) command.lengths[i] += corrections.correction[i];
   const ExecutedCommand r = execute_command(robot, p_des, command, options);
-  *feasible = r.feasible;
+  *feasible = r.feasible();
   return r.error;
 }
 

@@ -61,13 +61,13 @@ nlohmann::json error_json(const InterpolationError& e) {
 
 nlohmann::json header_json(const core::Robot& robot, const core::EvaluationOptions& options, const CorrectionTable& table,
                            const InterpolationStudy& study) {
-  const TableGrid& g = table.grid;
+  const core::GridSpec& g = table.grid;
   nlohmann::json errors = nlohmann::json::array();
   for (const InterpolationError& e : study.errors) errors.push_back(error_json(e));
   std::size_t commanded = 0;
   for (const TableRecord& r : table.records) commanded += r.commanded != 0;
-  return {{"grid", {{"min", vec3_json(g.min)}, {"max", vec3_json(g.max)}, {"spacing", vec3_json(g.spacing)},
-                    {"nodes", g.nodes}, {"order", "x fastest, then y, then z"}}},
+  return {{"grid", {{"min", vec3_json(table.box.min)}, {"max", vec3_json(table.box.max)}, {"spacing", vec3_json(g.spacing)},
+                    {"nodes", g.n}, {"order", "x fastest, then y, then z"}}},
           {"cables", table.cables},
           {"nodes_commanded", commanded},
           {"columns", "x,y,z (m), commanded (0/1), set (100a+10b+c, 0: every cable), dl_i = command_i - L_TS,i (m; the command is the unstretched L0_i less the cable's length offset), t_i (N); "
@@ -81,22 +81,22 @@ std::string c_number(double v) { return std::isnan(v) ? std::string("NAN") : fmt
 
 void write_c_header(const std::string& path, const CorrectionTable& table) {
   std::ofstream out = open_for_writing(path);
-  const TableGrid& g = table.grid;
+  const core::GridSpec& g = table.grid;
   out << "/* Correction table written by cdpr compensate --grid: dL[z][y][x][cable] = command - L_TS (m), NAN where\n"
          " * there is no command; add the trilinear interpolation of it to the standard length. */\n"
          "#ifndef CDPR_CORRECTIONS_H\n#define CDPR_CORRECTIONS_H\n#include <math.h>\n\n";
   fmt::print(out, "#define CDPR_TABLE_NX {}\n#define CDPR_TABLE_NY {}\n#define CDPR_TABLE_NZ {}\n#define CDPR_TABLE_CABLES {}\n",
-             g.nodes[0], g.nodes[1], g.nodes[2], table.cables);
-  fmt::print(out, "static const double cdpr_table_min[3] = {{{:.17g}, {:.17g}, {:.17g}}};\n", g.min.x(), g.min.y(), g.min.z());
+             g.n[0], g.n[1], g.n[2], table.cables);
+  fmt::print(out, "static const double cdpr_table_min[3] = {{{:.17g}, {:.17g}, {:.17g}}};\n", g.origin.x(), g.origin.y(), g.origin.z());
   fmt::print(out, "static const double cdpr_table_spacing[3] = {{{:.17g}, {:.17g}, {:.17g}}};\n\n", g.spacing.x(),
              g.spacing.y(), g.spacing.z());
   out << "static const double cdpr_corrections[CDPR_TABLE_NZ][CDPR_TABLE_NY][CDPR_TABLE_NX][CDPR_TABLE_CABLES] = {\n";
   std::size_t n = 0;
-  for (int z = 0; z < g.nodes[2]; ++z) {
+  for (int z = 0; z < g.n[2]; ++z) {
     out << "  {\n";
-    for (int y = 0; y < g.nodes[1]; ++y) {
+    for (int y = 0; y < g.n[1]; ++y) {
       out << "    {";
-      for (int x = 0; x < g.nodes[0]; ++x, ++n) {
+      for (int x = 0; x < g.n[0]; ++x, ++n) {
         out << '{';
         for (int i = 0; i < table.cables; ++i) out << (i ? "," : "") << c_number(table.records[n].correction[i]);
         out << "},";

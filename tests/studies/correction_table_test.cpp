@@ -19,6 +19,7 @@ using Catch::Matchers::Contains;
 namespace {
 
 const core::Vec3 kMin(-1.0, -1.0, 1.0), kMax(1.0, 1.0, 2.6);
+const core::AxisBox kTableBox{kMin, kMax};
 
 engine::EngineOptions quiet_engine() {
   engine::EngineOptions e;
@@ -28,30 +29,30 @@ engine::EngineOptions quiet_engine() {
 
 studies::CorrectionTable table_at(const core::Robot& robot, double spacing, int factor,
                                   const core::EvaluationOptions& options) {
-  const studies::TableGrid fine = studies::make_table_grid(robot, kMin, kMax, spacing, 4);
-  const studies::TableGrid grid = factor == 1 ? fine : studies::coarser_grid(fine, factor);
-  return studies::build_correction_table(robot, grid, options, quiet_engine(), 1e9);
+  const core::GridSpec fine = studies::make_table_grid(robot, kTableBox, spacing, 4);
+  return studies::build_correction_table(robot, kTableBox, studies::coarser_grid(kTableBox, fine, factor), options, quiet_engine(), 1e9);
 }
 
 }  // namespace
 
 TEST_CASE("Correction table: the grid's nodes and spacing", "[studies][compensation]") {
   const core::Robot robot = core::preset_robot("cdpr4");
-  const studies::TableGrid g = studies::make_table_grid(robot, kMin, kMax, 0.1, 4);
-  CHECK(g.nodes == std::array<int, 3>{21, 21, 17});
+  const core::GridSpec g = studies::make_table_grid(robot, kTableBox, 0.1, 4);
+  CHECK(g.n == std::array<int, 3>{21, 21, 17});
   CHECK(g.spacing.isApprox(core::Vec3(0.1, 0.1, 0.1), 1e-12));
   CHECK(g.node(g.size() - 1).isApprox(kMax, 1e-12));
   // 2 m in steps of at most 0.3 m: 7 cells of 0.2857 m; nested grids halve the cells.
-  const studies::TableGrid odd = studies::make_table_grid(robot, kMin, kMax, 0.3);
-  CHECK(odd.nodes[0] == 8);
+  const core::GridSpec odd = studies::make_table_grid(robot, kTableBox, 0.3);
+  CHECK(odd.n[0] == 8);
   CHECK(odd.spacing.x() == Approx(2.0 / 7.0));
-  CHECK(studies::coarser_grid(g, 4).nodes == std::array<int, 3>{6, 6, 5});
+  CHECK(studies::coarser_grid(kTableBox, g, 4).n == std::array<int, 3>{6, 6, 5});
 }
 
 TEST_CASE("Correction table: trilinear interpolation reproduces a linear field exactly", "[studies][compensation]") {
   const core::Robot robot = core::preset_robot("cdpr4");
   studies::CorrectionTable table;
-  table.grid = studies::make_table_grid(robot, kMin, kMax, 0.25);
+  table.box = kTableBox;
+  table.grid = studies::make_table_grid(robot, kTableBox, 0.25);
   table.cables = 4;
   auto field = [](const core::Vec3& p, int i) { return 0.01 * i + 0.2 * p.x() - 0.3 * p.y() + 0.05 * i * p.z(); };
   for (std::size_t n = 0; n < table.grid.size(); ++n) {
@@ -132,7 +133,7 @@ TEST_CASE("Correction table: corrections.csv, table.json and corrections.h", "[s
   CHECK(rows == table.grid.size());
   std::ifstream json_file(dir.file("table/table.json"));
   const auto header = nlohmann::json::parse(json_file);
-  CHECK(header["grid"]["nodes"] == nlohmann::json(table.grid.nodes));
+  CHECK(header["grid"]["nodes"] == nlohmann::json(table.grid.n));
   CHECK(header["cables"] == 4);
   CHECK(header["model"]["robot"]["name"] == "cdpr4");
   CHECK(header["interpolation"]["errors"].size() == 1);
@@ -144,12 +145,12 @@ TEST_CASE("Correction table: corrections.csv, table.json and corrections.h", "[s
 TEST_CASE("Correction table: a box outside the frame, a bad spacing or too much memory refused first",
           "[studies][compensation]") {
   const core::Robot robot = core::preset_robot("cdpr4");
-  CHECK_THROWS_WITH(studies::make_table_grid(robot, kMin, core::Vec3(9.0, 1.0, 2.0), 0.1),
+  CHECK_THROWS_WITH(studies::make_table_grid(robot, {kMin, core::Vec3(9.0, 1.0, 2.0)}, 0.1),
                     Contains("corner (9, -1, 1) m is outside the frame") && Contains("outside the top view"));
-  CHECK_THROWS_WITH(studies::make_table_grid(robot, kMax, kMin, 0.1), Contains("MIN < MAX"));
-  CHECK_THROWS_WITH(studies::make_table_grid(robot, kMin, kMax, 0.0), Contains("--grid 0 m"));
-  CHECK_THROWS_WITH(studies::make_table_grid(robot, kMin, kMax, 2.0), Contains("at most the box's smallest side, 1.6 m"));
-  const studies::TableGrid g = studies::make_table_grid(robot, kMin, kMax, 0.1);
-  CHECK_THROWS_WITH(studies::build_correction_table(robot, g, {}, quiet_engine(), 1000.0),
+  CHECK_THROWS_WITH(studies::make_table_grid(robot, {kMax, kMin}, 0.1), Contains("MIN < MAX"));
+  CHECK_THROWS_WITH(studies::make_table_grid(robot, kTableBox, 0.0), Contains("--grid 0 m"));
+  CHECK_THROWS_WITH(studies::make_table_grid(robot, kTableBox, 2.0), Contains("at most the box's smallest side, 1.6 m"));
+  const core::GridSpec g = studies::make_table_grid(robot, kTableBox, 0.1);
+  CHECK_THROWS_WITH(studies::build_correction_table(robot, kTableBox, g, {}, quiet_engine(), 1000.0),
                     Contains("the correction table has 7497 points") && Contains("--max-memory"));
 }
