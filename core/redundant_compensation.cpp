@@ -37,10 +37,7 @@ RedundantCommand compensate_redundant(const Robot& robot, const Vec3& p_des, con
   RedundantCommand c;
   c.lower = std::max(0.0, model.min_tension);
   c.upper = robot.cable.max_tension;
-  for (int i = 0; i < robot.cable_count(); ++i) {
-    const auto k = static_cast<std::size_t>(i);
-    c.standard.push_back(standard_length<double>(robot.pulleys[k], robot.winches[k], Vec3(p_des + R * robot.anchor(i))));
-  }
+  c.standard = standard_lengths(robot, p_des, R);
   const Statics statics = redundant_statics(robot, p_des, R, model.exact_dr && has_exact_equilibrium(robot));
   if (!statics.valid) return c;
   c.valid = true;

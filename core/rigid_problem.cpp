@@ -8,17 +8,26 @@
 
 namespace cdpr::core {
 
+std::vector<double> standard_lengths(const Robot& robot, const Vec3& p, const Mat3& R) {
+  std::vector<double> lengths;
+  for (int i = 0; i < robot.cable_count(); ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    lengths.push_back(standard_length<double>(robot.pulleys[k], robot.winches[k], attachment(robot, i, p, R)));
+  }
+  return lengths;
+}
+
 RigidProblem make_rigid_problem(const Robot& robot, const Vec3& p_des, const Mat3& R_des, bool exact_dr) {
   RigidProblem problem;
   problem.robot = &robot;
   problem.exact_dr = exact_dr && has_exact_equilibrium(robot);
+  // The controller's standard model at the desired pose (MODEL.md §9).
+  const std::vector<double> standard = standard_lengths(robot, p_des, R_des);
   double axial = 0.0;
   for (int i = 0; i < robot.cable_count(); ++i) {
     axial += robot.axial_stiffness(i);
     const auto k = static_cast<std::size_t>(i);
-    // The controller's standard model at the desired pose (MODEL.md §9).
-    const double L0 =
-        standard_length<double>(robot.pulleys[k], robot.winches[k], attachment(robot, i, p_des, R_des)) + robot.length_offset(i);
+    const double L0 = standard[k] + robot.length_offset(i);
     problem.L0.push_back(L0);
     problem.stiffness.push_back(robot.axial_stiffness(i) / L0);
   }

@@ -42,6 +42,10 @@ RigidProblem make_rigid_problem(const Robot& robot, const Vec3& p_des, const Mat
 /// B_i = p + R b_i, m.
 inline Vec3 attachment(const Robot& robot, int i, const Vec3& p, const Mat3& R) { return p + R * robot.anchor(i); }
 
+/// The standard length L_TS,i = |B_i - A_i| + |A_i - C_i| of every cable at (p, R), m
+/// (MODEL.md §9; a point mass has B_i = p).
+std::vector<double> standard_lengths(const Robot& robot, const Vec3& p, const Mat3& R);
+
 /// The residual [F; R^T M] at (p, R_k exp([w]x)), double or Jet; false where a cable's
 /// geometry breaks (the residual is then left unset).
 template <typename T>

@@ -2,7 +2,6 @@
 
 #include <limits>
 
-#include "core/cable_geometry.hpp"
 #include "core/compensation.hpp"
 #include "core/degm_problem.hpp"
 #include "core/redundant_compensation.hpp"
@@ -11,13 +10,7 @@ namespace cdpr::studies {
 
 std::vector<double> standard_lengths(const core::Robot& robot, const core::Vec3& p_des,
                                      const core::EvaluationOptions& options) {
-  const core::Mat3 R = core::desired_rotation(robot, options.model);
-  std::vector<double> lengths;
-  for (int i = 0; i < robot.cable_count(); ++i) {
-    const auto k = static_cast<std::size_t>(i);
-    lengths.push_back(core::standard_length<double>(robot.pulleys[k], robot.winches[k], core::Vec3(p_des + R * robot.anchor(i))));
-  }
-  return lengths;
+  return core::standard_lengths(robot, p_des, core::desired_rotation(robot, options.model));
 }
 
 ExecutedCommand execute_command(const core::Robot& robot, const core::Vec3& p_des, const LengthCommand& command,
