@@ -7,6 +7,8 @@ add_library(cdpr_core
   force_distribution.cpp
   model_serialisation.cpp
   parameters.cpp
+  parameter_values.cpp
+  equilibrium_sensitivity.cpp
   cable_sets.cpp
   convex_hull.cpp
   degm_problem.cpp

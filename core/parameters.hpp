@@ -68,6 +68,12 @@ class Parameter {
   void apply(double value, Robot* robot, EvaluationOptions* options) const;
   void apply(const std::string& label, Robot* robot, EvaluationOptions* options) const;
 
+  /// The number the parameter has on `robot` and `options` (core/parameter_values.cpp), so
+  /// that apply(value(r, o)) leaves them as they were.
+  /// @throws std::invalid_argument for a categorical parameter, frame.scale (a factor, not a
+  ///         value), or an every-cable parameter whose cables differ (naming the per-cable one).
+  double value(const Robot& robot, const EvaluationOptions& options) const;
+
   /// Every name pattern, for messages and docs ("cable.young_modulus[i]").
   static std::vector<std::string> patterns();
 

@@ -4,6 +4,14 @@
 add_library(cdpr_studies
   numeric_csv.cpp
   sharded_stages.cpp
+  calibration/calibration_fit.cpp
+  calibration/calibration_output.cpp
+  calibration/calibration_parameters.cpp
+  calibration/identifiability.cpp
+  calibration/measurement_cost.cpp
+  calibration/measurement_file.cpp
+  calibration/pose_prediction.cpp
+  calibration/robot_perturbation.cpp
   calibration/measurement_simulation.cpp
   compensation/command_execution.cpp
   compensation/compensated_errors.cpp
@@ -85,7 +93,7 @@ target_link_libraries(cdpr_studies
   # fmt and toml++ are public: the plan parsers' headers (studies/plan/plan_section.hpp) use them.
   PUBLIC cdpr::core cdpr::engine cdpr::doe cdpr::sensitivity nlohmann_json::nlohmann_json fmt::fmt
          tomlplusplus::tomlplusplus
-  PRIVATE muparser::muparser $<BUILD_INTERFACE:cdpr_warnings>)
+  PRIVATE muparser::muparser Boost::headers $<BUILD_INTERFACE:cdpr_warnings>)
 
 # A user-defined plan in a few lines of C++ (shown in the README).
 add_executable(doe_example examples/doe_example.cpp)

@@ -1,7 +1,6 @@
 #include "studies/calibration/measurement_simulation.hpp"
 
 #include <fmt/format.h>
-#include <fmt/os.h>
 
 #include <cmath>
 #include <stdexcept>
@@ -10,7 +9,6 @@
 #include "core/random_points.hpp"
 #include "sensitivity/distribution.hpp"
 #include "studies/compensation/command_execution.hpp"
-#include "studies/numeric_csv.hpp"
 
 namespace cdpr::studies {
 
@@ -26,6 +24,15 @@ ExecutedCommand truth_pose(const core::Robot& truth, const core::Vec3& p_des, co
   const core::PointResult r = core::evaluate_point_with_lengths(truth, p_des, commanded, options);
   if (r.feasible()) return {r.chosen().status, r.chosen().p};
   return {r.candidates.empty() ? core::SetStatus::kInaccessible : r.candidates.back().status};
+}
+
+// Every cable's model: a tension below the minimum (a slack cable, or one near its slack
+// transition, whose parameters the pose barely shows) is not measured.
+bool below_min_tension(const ExecutedCommand& r, double min_tension) {
+  for (double t : r.tensions) {
+    if (!std::isnan(t) && t < min_tension) return true;
+  }
+  return false;
 }
 
 }  // namespace
@@ -48,8 +55,9 @@ SimulatedCampaign simulate_measurements(const core::Robot& truth, const core::Ro
   SimulatedCampaign out;
   const sensitivity::Distribution normal = sensitivity::Distribution::normal(0.0, 1.0);
   for (std::size_t i = 0; i < poses.size(); ++i) {
-    Measurement m{i + 1, poses[i], standard_lengths(nominal, poses[i], options), core::Vec3::Zero(), core::Vec3::Zero(), noise};
-    const ExecutedCommand r = truth_pose(truth, poses[i], m.commanded, options);
+    Measurement m{i + 1, poses[i], true, standard_lengths(nominal, poses[i], options), core::Vec3::Zero(), core::Vec3::Zero(), noise};
+    ExecutedCommand r = truth_pose(truth, poses[i], m.commanded, options);
+    if (r.status == core::SetStatus::kConverged && below_min_tension(r, options.model.min_tension)) r.status = core::SetStatus::kSlack;
     if (r.status != core::SetStatus::kConverged) {
       out.skipped.emplace_back(i + 1, r.status);
       continue;
@@ -59,28 +67,6 @@ SimulatedCampaign simulate_measurements(const core::Robot& truth, const core::Ro
     out.measurements.push_back(std::move(m));
   }
   return out;
-}
-
-std::vector<core::Vec3> read_desired_poses(const std::string& path) {
-  const NumericTable t = read_numeric_csv(path);
-  const std::size_t x = t.require("x_des"), y = t.require("y_des"), z = t.require("z_des");
-  std::vector<core::Vec3> poses;
-  for (const std::vector<double>& row : t.rows) poses.emplace_back(row[x], row[y], row[z]);
-  return poses;
-}
-
-void write_measurements_csv(const std::string& path, const SimulatedCampaign& campaign, int cables, bool rigid) {
-  auto out = fmt::output_file(path);
-  out.print("x_des,y_des,z_des");
-  for (int i = 1; i <= cables; ++i) out.print(",L0_{}", i);
-  out.print(",x,y,z{},sigma\n", rigid ? ",roll,pitch,yaw" : "");
-  for (const Measurement& r : campaign.measurements) {
-    out.print("{:.17g},{:.17g},{:.17g}", r.p_des.x(), r.p_des.y(), r.p_des.z());
-    for (double L : r.commanded) out.print(",{:.17g}", L);
-    out.print(",{:.17g},{:.17g},{:.17g}", r.measured.x(), r.measured.y(), r.measured.z());
-    if (rigid) out.print(",{:.17g},{:.17g},{:.17g}", r.rpy.x(), r.rpy.y(), r.rpy.z());
-    out.print(",{:.17g}\n", r.sigma);
-  }
 }
 
 }  // namespace cdpr::studies

@@ -9,19 +9,10 @@
 #include <vector>
 
 #include "core/point_evaluation.hpp"
+#include "studies/calibration/measurement_file.hpp"
 
 namespace cdpr::studies {
 
-struct Measurement {
-  std::size_t row = 0;                  ///< 1-based row of the poses file
-  core::Vec3 p_des = core::Vec3::Zero();
-  /// L0_1..L0_m, m: the commanded lengths, the nominal standard model's (the unstretched
-  /// length is the command plus the true cable's length offset)
-  std::vector<double> commanded;
-  core::Vec3 measured = core::Vec3::Zero();  ///< the truth's equilibrium plus noise, m
-  core::Vec3 rpy = core::Vec3::Zero();  ///< rigid platforms: measured roll, pitch, yaw (rad, noiseless)
-  double sigma = 0.0;                   ///< the noise's standard deviation, m
-};
 
 struct SimulatedCampaign {
   std::vector<Measurement> measurements;
@@ -38,13 +29,5 @@ struct SimulatedCampaign {
 SimulatedCampaign simulate_measurements(const core::Robot& truth, const core::Robot& nominal,
                                         const std::vector<core::Vec3>& poses, const core::EvaluationOptions& options,
                                         double noise, std::uint64_t seed);
-
-/// x_des,y_des,z_des of a poses file (header required, other columns ignored).
-/// @throws std::invalid_argument naming the file, the row or the missing column.
-std::vector<core::Vec3> read_desired_poses(const std::string& path);
-
-/// x_des,y_des,z_des,L0_1..L0_m (the commanded lengths),x,y,z[,roll,pitch,yaw],sigma, full
-/// precision, for a robot of `cables` cables.
-void write_measurements_csv(const std::string& path, const SimulatedCampaign& campaign, int cables, bool rigid);
 
 }  // namespace cdpr::studies

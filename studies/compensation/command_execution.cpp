@@ -18,13 +18,15 @@ ExecutedCommand execute_command(const core::Robot& robot, const core::Vec3& p_de
   if (!command.three_cables) {
     const core::CommandedLengths commanded{command.lengths, core::Vec3::Zero()};
     const core::RigidResult r = core::solve_every_cable(robot, p_des, core::desired_rotation(robot, options.model), options, &commanded);
-    return {r.status, r.p, r.R, r.error, r.orientation_error};
+    return {r.status, r.p, r.R, r.error, r.orientation_error, r.tensions};
   }
   core::Vec3 L0;
   for (int k = 0; k < 3; ++k) L0[k] = command.lengths[static_cast<std::size_t>(command.set[k])];
   const core::DegmProblem problem = core::make_degm_problem_with_lengths(robot, command.set, L0, options.model);
   const core::SetResult r = core::evaluate_problem(robot, problem, p_des, p_des, options);
-  return {r.status, r.p, core::Mat3::Identity(), r.error, 0.0};
+  std::vector<double> tensions(command.lengths.size(), std::numeric_limits<double>::quiet_NaN());
+  for (int k = 0; k < 3; ++k) tensions[static_cast<std::size_t>(command.set[k])] = r.tensions[k];
+  return {r.status, r.p, core::Mat3::Identity(), r.error, 0.0, tensions};
 }
 
 bool compensated_command(const core::Robot& model, const core::Vec3& p_des, const core::EvaluationOptions& options,

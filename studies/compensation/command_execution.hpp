@@ -26,6 +26,7 @@ struct ExecutedCommand {
   core::Mat3 R = core::Mat3::Identity();  ///< its orientation (rigid platforms)
   double error = 0.0;              ///< ||p - p_des||, m
   double orientation_error = 0.0;  ///< rad (rigid platforms)
+  std::vector<double> tensions;    ///< N, cable order (every cable; the set's for three cables, others NaN)
   bool feasible() const { return status == core::SetStatus::kConverged; }
 };
 

@@ -189,6 +189,59 @@ TEST_CASE("cdpr calibrate simulate: a measurement file from a true robot with of
   CHECK_THAT(missing.err, Contains("cannot read"));
 }
 
+TEST_CASE("cdpr calibrate fit: simulate, fit, and use the calibrated robot", "[cli][calibration]") {
+  const cdpr::test::TempDir dir;
+  {
+    std::ofstream poses(dir.file("poses.csv"));
+    poses << "x_des,y_des,z_des\n";
+    for (double x : {-1.0, 0.0, 1.0}) {
+      for (double y : {-1.0, 0.0, 1.0}) {
+        for (double z : {1.0, 2.5}) poses << x << "," << y << "," << z << "\n";
+      }
+    }
+  }
+  std::ofstream(dir.file("true.json")) << R"({ "name": "lab", "pulleys": [[-2.503,-2.5,5], [2.5,-2.498,5.002], [2.5,2.5,5], [-2.5,2.5,4.997]],
+  "winches": [[-2.503,-2.5,0], [2.5,-2.498,0], [2.5,2.5,0], [-2.5,2.5,0]], "platform_mass": 300,
+  "cable": { "young_modulus": 102.2e9, "diameter": 0.004, "max_tension": 5140, "length_offset_per_cable": [0.004, -0.003, 0.002, 0.001] },
+  "pulley": { "joint": "sr", "lever_arm": 0.1, "radius": 0.0665 } })";
+  REQUIRE(run_cdpr({"calibrate", "simulate", "--robot", dir.file("true.json"), "--nominal", "cdpr4", "--poses", dir.file("poses.csv"),
+                    "--out", dir.file("m.csv"), "--seed", "4"}).code == 0);
+  const Run fit = run_cdpr({"calibrate", "fit", "--robot", "cdpr4", "--measurements", dir.file("m.csv"), "--identify",
+                            "pulleys[1].x,pulleys[2].y,pulleys[*].z,cables[*].length_offset", "--out", dir.file("fit")});
+  INFO(fit.out << fit.err);
+  REQUIRE(fit.code == 0);
+  CHECK_THAT(fit.out, Contains("10 parameters from 18 measurements") && Contains("rank 10 of 10"));
+  for (const char* file : {"calibrated_robot.json", "summary.json", "residuals.csv", "report.md", "residuals.gp"}) {
+    CHECK(std::filesystem::exists(dir.file("fit/") + file));
+  }
+  const auto summary = nlohmann::json::parse(std::ifstream(dir.file("fit/summary.json")));
+  REQUIRE(summary["parameters"].size() == 10);
+  CHECK(summary["parameters"][0]["name"] == "pulleys[1].x");
+  CHECK(std::abs(summary["parameters"][0]["estimate"].get<double>() + 2.503) < 3 * summary["parameters"][0]["sigma"].get<double>());
+  CHECK(summary["residual_rms_after"].get<double>() < 0.2e-3);
+  CHECK(summary["residual_rms_before"].get<double>() > 1e-3);
+  CHECK(summary["correlation"].size() == 10);
+  CHECK(summary["identifiability"]["rank"] == 10);
+  // The calibrated robot file is a robot file like any other.
+  const Run point = run_cdpr({"point", "--robot", dir.file("fit/calibrated_robot.json"), "--at", "0.5,-0.3,1.5", "--json"});
+  CHECK(point.code == 0);
+
+  // A combination the poses cannot see: reported, exit 0, no NaN (the JSON holds numbers).
+  const Run rank = run_cdpr({"calibrate", "fit", "--robot", "cdpr4", "--measurements", dir.file("m.csv"), "--identify",
+                             "platform_mass,cable.young_modulus", "--out", dir.file("rank")});
+  REQUIRE(rank.code == 0);
+  CHECK_THAT(rank.out, Contains("rank 1 of 2") && Contains("not identifiable: moving"));
+  const auto deficient = nlohmann::json::parse(std::ifstream(dir.file("rank/summary.json")));
+  CHECK(deficient["identifiability"]["not_identifiable"].size() == 1);
+  for (const auto& p : deficient["parameters"]) CHECK(p["sigma"].is_number());
+
+  const Run unknown = run_cdpr({"calibrate", "fit", "--measurements", dir.file("m.csv"), "--identify", "pulleys[*].q", "--out",
+                               dir.file("bad")});
+  CHECK(unknown.code != 0);
+  CHECK_THAT(unknown.err, Contains("unknown parameter \"pulleys[1].q\""));
+  CHECK_FALSE(std::filesystem::exists(dir.file("bad")));
+}
+
 TEST_CASE("cdpr: bad input is rejected with a clear message and a non-zero exit", "[cli]") {
   struct Case {
     std::vector<std::string> args;

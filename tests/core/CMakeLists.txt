@@ -10,10 +10,12 @@ cdpr_add_test_suite(core_tests
     degm_solver_test.cpp
     conventions_test.cpp
     derivatives_test.cpp
+    equilibrium_sensitivity_test.cpp
     column_search_test.cpp
     largest_box_test.cpp
     length_offset_test.cpp
     model_serialisation_test.cpp
+    parameter_values_test.cpp
     reference_model_test.cpp
     reference_table_test.cpp
     rigid_platform_test.cpp

@@ -98,7 +98,7 @@ TEST_CASE("Measurement simulation: the measurement file holds every command and 
   const studies::SimulatedCampaign c =
       studies::simulate_measurements(robot, robot, {core::Vec3(0.5, -0.3, 1.5), core::Vec3(-1, 0.5, 2.5)}, {}, 1e-4, 3);
   const test::TempDir dir;
-  studies::write_measurements_csv(dir.file("m.csv"), c, 4, false);
+  studies::write_measurements_csv(dir.file("m.csv"), c.measurements, 4, false);
   const studies::NumericTable t = studies::read_numeric_csv(dir.file("m.csv"));
   CHECK(t.columns == std::vector<std::string>{"x_des", "y_des", "z_des", "L0_1", "L0_2", "L0_3", "L0_4", "x", "y", "z", "sigma"});
   REQUIRE(t.rows.size() == 2);

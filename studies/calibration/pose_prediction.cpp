@@ -1,0 +1,94 @@
+#include "studies/calibration/pose_prediction.hpp"
+
+#include "studies/compensation/command_execution.hpp"
+
+namespace cdpr::studies {
+
+namespace {
+
+core::EquilibriumKind equilibrium_kind(const core::Robot& robot, const core::ModelOptions& model) {
+  if (robot.rigid_platform()) return core::EquilibriumKind::kRigidPlatform;
+  return model.cables == core::CableModel::kAll ? core::EquilibriumKind::kEveryCable : core::EquilibriumKind::kThreeCables;
+}
+
+// The solvers' equilibrium of the equations (every candidate set's start and fallbacks).
+std::optional<core::PlatformPose> full_solve(const core::Robot& robot, const core::EquilibriumEquations& e,
+                                             const core::EvaluationOptions& options, core::SetStatus* status) {
+  const bool three = e.kind == core::EquilibriumKind::kThreeCables;
+  const ExecutedCommand r = execute_command(robot, e.p_des, LengthCommand{e.commanded, three, e.set, {}}, options);
+  *status = r.status;
+  // The limits of feasibility do not apply: the tracker measured where the robot is.
+  const bool solved = r.status == core::SetStatus::kConverged || r.status == core::SetStatus::kOverTension ||
+                      r.status == core::SetStatus::kSlack;
+  if (!solved) return std::nullopt;
+  return core::PlatformPose{r.p, r.R};
+}
+
+// The candidate's equilibrium on `robot`: Newton from its last pose, else the full solver.
+bool solve_candidate(const core::Robot& robot, const core::EvaluationOptions& options, const core::EquilibriumEquations& e,
+                     core::PlatformPose* pose) {
+  core::PlatformPose next = *pose;
+  if (!core::newton_equilibrium(robot, options, e, &next)) {
+    core::SetStatus status = core::SetStatus::kNotConverged;
+    const std::optional<core::PlatformPose> solved = full_solve(robot, e, options, &status);
+    if (!solved) return false;
+    next = *solved;
+    if (!core::newton_equilibrium(robot, options, e, &next)) return false;
+  }
+  *pose = next;
+  return true;
+}
+
+// Every set the three-cable model solves at p_des with the commanded lengths.
+std::vector<core::CableSet> solved_sets(const core::Robot& robot, const Measurement& m, const core::EvaluationOptions& options,
+                                        core::SetStatus* status) {
+  const core::PointResult r = core::evaluate_point_with_lengths(robot, m.p_des, m.commanded, options);
+  std::vector<core::CableSet> sets;
+  *status = core::SetStatus::kInaccessible;
+  for (const core::SetResult& c : r.candidates) {
+    *status = c.status;
+    if (c.status == core::SetStatus::kConverged || c.status == core::SetStatus::kOverTension) sets.push_back(c.set);
+  }
+  return sets;
+}
+
+}  // namespace
+
+std::optional<PosePrediction> predict_pose(const core::Robot& robot, const Measurement& m,
+                                           const core::EvaluationOptions& options, core::SetStatus* status) {
+  const core::EquilibriumEquations base{equilibrium_kind(robot, options.model), {}, m.commanded, m.p_des,
+                                        core::desired_rotation(robot, options.model)};
+  PosePrediction out;
+  if (base.kind == core::EquilibriumKind::kThreeCables) {
+    for (const core::CableSet& set : solved_sets(robot, m, options, status)) {
+      out.candidates.push_back(base);
+      out.candidates.back().set = set;
+    }
+  } else {
+    out.candidates.push_back(base);
+  }
+  for (const core::EquilibriumEquations& e : out.candidates) {
+    const std::optional<core::PlatformPose> pose = full_solve(robot, e, options, status);
+    out.poses.push_back(pose.value_or(core::PlatformPose{m.p_des, base.R_des}));
+  }
+  out.solved.assign(out.candidates.size(), false);
+  if (!update_pose(robot, options, m.measured, &out)) return std::nullopt;
+  *status = core::SetStatus::kConverged;
+  return out;
+}
+
+bool update_pose(const core::Robot& robot, const core::EvaluationOptions& options, const core::Vec3& measured,
+                 PosePrediction* prediction) {
+  bool any = false;
+  for (std::size_t k = 0; k < prediction->candidates.size(); ++k) {
+    prediction->solved[k] = solve_candidate(robot, options, prediction->candidates[k], &prediction->poses[k]);
+    const bool nearer = !any || (prediction->poses[k].p - measured).norm() < (prediction->pose().p - measured).norm();
+    if (prediction->solved[k] && nearer) {
+      prediction->chosen = k;
+      any = true;
+    }
+  }
+  return any;
+}
+
+}  // namespace cdpr::studies
