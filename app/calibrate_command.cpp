@@ -8,7 +8,10 @@
 #include "app/model_flags.hpp"
 #include "core/model_serialisation.hpp"
 #include "core/robot_file.hpp"
+#include "core/frame.hpp"
 #include "studies/calibration/calibration_output.hpp"
+#include "studies/calibration/design_study.hpp"
+#include "studies/text_input.hpp"
 #include "studies/calibration/measurement_simulation.hpp"
 
 namespace cdpr::app {
@@ -89,11 +92,83 @@ CLI::App* add_fit(CLI::App* calibrate, const std::shared_ptr<FitFlags>& flags) {
   return fit;
 }
 
+struct DesignFlags {
+  ModelFlags model;  ///< --robot: the nominal robot
+  std::vector<std::string> identify;
+  int poses = 30;
+  std::string candidates = "2000";
+  std::string criterion = "D";
+  double noise = 1e-4;
+  std::string box;
+  std::string out;
+  std::uint64_t seed = 1;
+};
+
+// The frame's bounding box less 10 % of each extent on every side.
+core::AxisBox default_box(const core::Robot& robot) {
+  core::AxisBox box{robot.pulleys.front(), robot.pulleys.front()};
+  for (const core::Vec3& a : robot.pulleys) {
+    box.min = box.min.cwiseMin(a);
+    box.max = box.max.cwiseMax(a);
+  }
+  box.min.z() = core::Frame(robot).floor();
+  const core::Vec3 margin = 0.1 * (box.max - box.min);
+  return {box.min + margin, box.max - margin};
+}
+
+std::vector<core::Vec3> design_candidates(const DesignFlags& flags, const core::AxisBox& box) {
+  const bool count = !flags.candidates.empty() && flags.candidates.find_first_not_of("0123456789") == std::string::npos;
+  if (!count) return studies::read_desired_poses(flags.candidates);
+  const unsigned long n = std::stoul(flags.candidates);
+  if (n < 1 || n > 1000000) throw std::invalid_argument(fmt::format("--candidates {}: expected 1..1000000 or a poses file", n));
+  return studies::sobol_poses(box, n);
+}
+
+int run_design(const DesignFlags& flags, std::ostream& out) {
+  const core::Robot nominal = flags.model.robot_model();
+  const core::EvaluationOptions options = flags.model.evaluation_options();
+  const studies::CalibrationParameters parameters(studies::split_identify_list(flags.identify), nominal, options);
+  studies::DesignRequest request{flags.poses, studies::parse_design_criterion(flags.criterion), flags.noise, flags.seed, {},
+                                 flags.box.empty() ? default_box(nominal) : studies::parse_box(flags.box)};
+  request.candidates = design_candidates(flags, request.box);
+  const studies::CampaignDesign d = studies::design_campaign(parameters, options, request);
+  studies::write_design(flags.out, d, parameters, request);
+  const char* sense = studies::larger_is_better(request.criterion) ? "larger" : "smaller";
+  fmt::print(out, "{} poses from {} feasible candidates (of {}), {}-criterion ({} is better): designed {:.6g}; 20 random designs "
+                  "mean {:.6g}, best {:.6g}; regular grid of {} poses {:.6g}\n",
+             flags.poses, d.feasible, d.offered, flags.criterion, sense, d.exchange.criterion, d.random_mean, d.random_best,
+             d.grid_poses, d.grid);
+  for (std::size_t j = 0; j < d.predicted_sigma.size(); ++j) {
+    const studies::CalibrationParameter& p = parameters.parameters()[j];
+    fmt::print(out, "  {:<28} predicted sigma {:.3g} {}\n", p.name, d.predicted_sigma[j], p.unit);
+  }
+  fmt::print(out, "written to {}/ (poses.csv, design.json)\n", flags.out);
+  return 0;
+}
+
+CLI::App* add_design(CLI::App* calibrate, const std::shared_ptr<DesignFlags>& flags) {
+  CLI::App* design = calibrate->add_subcommand(
+      "design", "choose the poses to measure: a Fedorov exchange on the Fisher information of the identified parameters");
+  flags->model.add_to(*design);
+  design->add_option("--identify", flags->identify, "parameters to identify, as for calibrate fit")->required();
+  design->add_option("--poses", flags->poses, "K, the number of poses to measure")->check(CLI::PositiveNumber)->capture_default_str();
+  design->add_option("--candidates", flags->candidates,
+                     "N Sobol' points in --box, or a CSV of x_des,y_des,z_des; the feasible ones are candidates")->capture_default_str();
+  design->add_option("--criterion", flags->criterion, "D (log det), A (trace of the inverse) or E (smallest eigenvalue)")
+      ->capture_default_str();
+  design->add_option("--noise", flags->noise, "the tracker's standard deviation per coordinate, m")
+      ->check(CLI::PositiveNumber)->capture_default_str();
+  design->add_option("--box", flags->box, "candidates' and grid's box MIN:MAX, m (default: the frame less 10 % on each side)");
+  design->add_option("--seed", flags->seed, "seed of the starting and the random designs")->capture_default_str();
+  design->add_option("--out", flags->out, "output directory")->required();
+  return design;
+}
+
 }  // namespace
 
 std::function<int(std::ostream& out)> add_calibrate_command(CLI::App& app) {
   CLI::App* calibrate = app.add_subcommand("calibrate", "measurement campaigns: fit robot parameters to measured poses, "
-                                                        "simulate measurements of a true robot");
+                                                        "design the poses to measure, simulate measurements of a true robot");
   calibrate->require_subcommand(1);
   auto flags = std::make_shared<SimulateFlags>();
   CLI::App* simulate = calibrate->add_subcommand(
@@ -109,8 +184,11 @@ std::function<int(std::ostream& out)> add_calibrate_command(CLI::App& app) {
   simulate->add_option("--seed", flags->seed, "seed of the noise")->capture_default_str();
   auto fit_flags = std::make_shared<FitFlags>();
   CLI::App* fit = add_fit(calibrate, fit_flags);
-  return [flags, simulate, fit_flags, fit](std::ostream& out) {
+  auto design_flags = std::make_shared<DesignFlags>();
+  CLI::App* design = add_design(calibrate, design_flags);
+  return [flags, simulate, fit_flags, fit, design_flags, design](std::ostream& out) {
     if (*fit) return run_fit(*fit_flags, out);
+    if (*design) return run_design(*design_flags, out);
     return *simulate ? run_simulate(*flags, out) : -1;
   };
 }

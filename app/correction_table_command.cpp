@@ -20,14 +20,6 @@ constexpr double kTarget = 1e-4;  // m: the pose error the reported spacing woul
 // The table's spacing and two coarser ones, nested in it, for the measured order.
 constexpr std::array<int, 3> kFactors = {1, 2, 4};
 
-core::AxisBox parse_box(const std::string& text) {
-  const std::size_t colon = text.find(':');
-  if (colon == std::string::npos) {
-    throw std::invalid_argument(fmt::format("--box \"{}\": expected MIN:MAX, e.g. -1,-1,0.5:1,1,2.5", text));
-  }
-  return {studies::parse_point(text.substr(0, colon), "--box MIN"), studies::parse_point(text.substr(colon + 1), "--box MAX")};
-}
-
 engine::EngineOptions engine_options(const CorrectionTableFlags& flags, const std::string& label) {
   engine::EngineOptions e;
   e.threads = flags.threads;
@@ -55,7 +47,7 @@ void add_correction_table_flags(CLI::App& cmd, CorrectionTableFlags* flags) {
 int run_correction_table(const core::Robot& robot, const core::EvaluationOptions& options,
                          const CorrectionTableFlags& flags, std::ostream& out) {
   if (flags.box.empty()) throw std::invalid_argument("--grid needs --box MIN:MAX (the table's box, m)");
-  const core::AxisBox box = parse_box(flags.box);
+  const core::AxisBox box = studies::parse_box(flags.box);
   const core::GridSpec grid = studies::make_table_grid(robot, box, *flags.spacing, kFactors.back());
   const double budget = flags.max_memory_gib * kGiB;
   // The tables at 1, 2 and 4 times the spacing are held together: 1 + 1/8 + 1/64 of the finest.

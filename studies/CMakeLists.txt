@@ -5,6 +5,8 @@ add_library(cdpr_studies
   numeric_csv.cpp
   sharded_stages.cpp
   calibration/calibration_fit.cpp
+  calibration/campaign_design.cpp
+  calibration/design_study.cpp
   calibration/calibration_output.cpp
   calibration/calibration_parameters.cpp
   calibration/identifiability.cpp

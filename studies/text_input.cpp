@@ -54,4 +54,12 @@ core::Vec3 parse_point(const std::string& text, const std::string& flag) {
   return core::Vec3(v[0], v[1], v[2]);
 }
 
+core::AxisBox parse_box(const std::string& text) {
+  const std::size_t colon = text.find(':');
+  if (colon == std::string::npos) {
+    throw std::invalid_argument(fmt::format("--box \"{}\": expected MIN:MAX, e.g. -1,-1,0.5:1,1,2.5", text));
+  }
+  return {parse_point(text.substr(0, colon), "--box MIN"), parse_point(text.substr(colon + 1), "--box MAX")};
+}
+
 }  // namespace cdpr::studies

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/robot.hpp"
+#include "core/workspace.hpp"
 
 namespace cdpr::studies {
 
@@ -19,5 +20,8 @@ std::vector<double> parse_numbers(const std::string& text, std::size_t count, co
 
 /// Parses "x,y,z". @throws std::invalid_argument naming the flag.
 core::Vec3 parse_point(const std::string& text, const std::string& flag);
+
+/// "X,Y,Z:X,Y,Z" (m) as a box, for --box. @throws std::invalid_argument naming the text.
+core::AxisBox parse_box(const std::string& text);
 
 }  // namespace cdpr::studies

@@ -233,7 +233,7 @@ CalibrationResult calibrate(const core::Robot& nominal, const core::EvaluationOp
   require_enough(at_nominal.used.size(), parameters.size(), "the nominal model holds an equilibrium for");
   std::vector<double> scale;
   for (const CalibrationParameter& p : parameters.parameters()) scale.push_back(p.scale);
-  FitContext context{&parameters, options, parameters.nominal_values(), scale, parameters.derivative_steps()};
+  FitContext context{&parameters, options, parameters.nominal_values(), scale};
   scale_to_unit_columns(at_nominal, &context, fit);
 
   CalibrationResult out;

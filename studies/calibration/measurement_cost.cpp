@@ -23,16 +23,8 @@ bool MeasurementCost::Evaluate(double const* const* parameters, double* residual
     if (!update_pose(robot, context_->options, measured_, &prediction_)) return false;
     for (int k = 0; k < 3; ++k) residuals[k] = (prediction_.pose().p[k] - measured_[k]) / sigma_;
     if (jacobians == nullptr || jacobians[0] == nullptr) return true;
-    const core::RobotVariation vary = [&](int j, double delta) {
-      std::vector<double> moved = theta;
-      moved[static_cast<std::size_t>(j)] += delta;
-      return context_->parameters->robot_at(moved);
-    };
     Eigen::MatrixXd dx;
-    if (!core::pose_derivatives(robot, context_->options.model, prediction_.equations(), prediction_.pose(), vary,
-                                context_->steps, &dx)) {
-      return false;
-    }
+    if (!position_derivatives(*context_->parameters, theta, context_->options, prediction_, &dx)) return false;
     const int n = context_->parameters->size();
     for (int k = 0; k < 3; ++k) {
       for (int j = 0; j < n; ++j) jacobians[0][k * n + j] = dx(k, j) * context_->scale[static_cast<std::size_t>(j)] / sigma_;

@@ -18,7 +18,6 @@ struct FitContext {
   core::EvaluationOptions options;
   std::vector<double> nominal;  ///< theta at z = 0
   std::vector<double> scale;    ///< theta per unit of z
-  std::vector<double> steps;    ///< central-difference steps, theta's units
 
   std::vector<double> values(const double* z) const;
 };

@@ -22,8 +22,13 @@ ExecutedCommand truth_pose(const core::Robot& truth, const core::Vec3& p_des, co
     return execute_command(truth, p_des, LengthCommand{commanded, false, {}, {}}, options);
   }
   const core::PointResult r = core::evaluate_point_with_lengths(truth, p_des, commanded, options);
-  if (r.feasible()) return {r.chosen().status, r.chosen().p};
-  return {r.candidates.empty() ? core::SetStatus::kInaccessible : r.candidates.back().status};
+  ExecutedCommand out;
+  out.status = r.candidates.empty() ? core::SetStatus::kInaccessible : r.candidates.back().status;
+  if (r.feasible()) {
+    out.status = r.chosen().status;
+    out.p = r.chosen().p;
+  }
+  return out;
 }
 
 // Every cable's model: a tension below the minimum (a slack cable, or one near its slack

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/equilibrium_sensitivity.hpp"
+#include "studies/calibration/calibration_parameters.hpp"
 #include "studies/calibration/measurement_file.hpp"
 
 namespace cdpr::studies {
@@ -37,5 +38,11 @@ std::optional<PosePrediction> predict_pose(const core::Robot& robot, const Measu
 /// False when none converges.
 bool update_pose(const core::Robot& robot, const core::EvaluationOptions& options, const core::Vec3& measured,
                  PosePrediction* prediction);
+
+/// d p / d theta of the chosen candidate's solved pose on parameters.robot_at(theta) (3 rows,
+/// one column per parameter, m per unit). False where the derivatives fail.
+/// @throws std::invalid_argument when a varied robot is not valid.
+bool position_derivatives(const CalibrationParameters& parameters, const std::vector<double>& theta,
+                          const core::EvaluationOptions& options, const PosePrediction& prediction, Eigen::MatrixXd* dp);
 
 }  // namespace cdpr::studies

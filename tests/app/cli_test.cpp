@@ -242,6 +242,24 @@ TEST_CASE("cdpr calibrate fit: simulate, fit, and use the calibrated robot", "[c
   CHECK_FALSE(std::filesystem::exists(dir.file("bad")));
 }
 
+TEST_CASE("cdpr calibrate design: poses a simulation and a fit read", "[cli][calibration]") {
+  const cdpr::test::TempDir dir;
+  const Run design = run_cdpr({"calibrate", "design", "--identify", "cables[*].length_offset,cable.young_modulus", "--poses", "8",
+                               "--candidates", "300", "--out", dir.file("design")});
+  INFO(design.out << design.err);
+  REQUIRE(design.code == 0);
+  CHECK_THAT(design.out, Contains("8 poses from") && Contains("predicted sigma"));
+  const auto doc = nlohmann::json::parse(std::ifstream(dir.file("design/design.json")));
+  CHECK(doc["designed"]["criterion"].get<double>() >= doc["random"]["best"].get<double>());
+  CHECK(doc["parameters"].size() == 5);
+  REQUIRE(run_cdpr({"calibrate", "simulate", "--poses", dir.file("design/poses.csv"), "--out", dir.file("m.csv")}).code == 0);
+  CHECK(run_cdpr({"calibrate", "fit", "--measurements", dir.file("m.csv"), "--identify", "cables[*].length_offset", "--out",
+                  dir.file("fit")}).code == 0);
+  const Run few = run_cdpr({"calibrate", "design", "--identify", "pulleys[*].x,pulleys[*].y", "--poses", "2", "--out", dir.file("few")});
+  CHECK(few.code != 0);
+  CHECK_THAT(few.err, Contains("6 coordinates for 8 parameters"));
+}
+
 TEST_CASE("cdpr: bad input is rejected with a clear message and a non-zero exit", "[cli]") {
   struct Case {
     std::vector<std::string> args;

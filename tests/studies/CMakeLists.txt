@@ -5,6 +5,7 @@ cdpr_add_test_suite(studies_tests
     evaluate_points_test.cpp
     every_cable_index_test.cpp
     calibration_fit_test.cpp
+    campaign_design_test.cpp
     measurement_simulation_test.cpp
     global_index_test.cpp
     path_study_test.cpp
