@@ -2,6 +2,7 @@
 # (the tests drive it in-process); the cdpr executable is a thin shell over it.
 add_library(cdpr_app
   bench_command.cpp
+  calibration_bench.cpp
   calibrate_command.cpp
   model_flags.cpp
   compensate_command.cpp

@@ -10,6 +10,7 @@
 #include "core/all_cable_equilibrium.hpp"
 #include "core/random_points.hpp"
 #include "app/model_flags.hpp"
+#include "app/calibration_bench.hpp"
 #include "app/rigid_bench.hpp"
 #include "app/study_options.hpp"
 #include "paper/index_benchmark.hpp"
@@ -340,7 +341,9 @@ std::function<int(std::ostream& out)> add_bench_command(CLI::App& app) {
   auto index = std::make_shared<IndexBenchFlags>();
   add_index_bench(*bench, index);
   CLI::App* index_cmd = bench->get_subcommand("index");
-  return [flags, solver, index, index_cmd](std::ostream& out) {
+  const std::function<int(std::ostream&)> calibration = add_calibration_bench(*bench);
+  return [flags, solver, index, index_cmd, calibration](std::ostream& out) {
+    if (const int code = calibration(out); code >= 0) return code;
     if (*index_cmd) {
       index->options.apply(*index_cmd);
       return run_index_bench(*index, out);

@@ -260,6 +260,13 @@ TEST_CASE("cdpr calibrate design: poses a simulation and a fit read", "[cli][cal
   CHECK_THAT(few.err, Contains("6 coordinates for 8 parameters"));
 }
 
+TEST_CASE("cdpr bench calibration runs on small sizes (its times are not checked)", "[cli][calibration]") {
+  const Run run = run_cdpr({"bench", "calibration", "--measurements", "20", "--candidates", "60", "--poses", "8"});
+  INFO(run.err);
+  REQUIRE(run.code == 0);
+  CHECK_THAT(run.out, Contains("fit of 20 measurements") && Contains("design of 8 poses from 60 candidates"));
+}
+
 TEST_CASE("cdpr: bad input is rejected with a clear message and a non-zero exit", "[cli]") {
   struct Case {
     std::vector<std::string> args;
