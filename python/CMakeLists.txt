@@ -5,7 +5,7 @@
 # packaged modules: on /usr/bin/python3's path when the prefix is /usr, as in the .deb).
 set(cdpr_python_package ${PROJECT_BINARY_DIR}/python/cdpr)
 set(cdpr_python_site lib/python3/dist-packages)
-pybind11_add_module(cdpr_python MODULE module.cpp parameter_bindings.cpp robot_bindings.cpp evaluate_bindings.cpp plan_bindings.cpp)
+pybind11_add_module(cdpr_python MODULE module.cpp parameter_bindings.cpp robot_bindings.cpp evaluate_bindings.cpp plan_bindings.cpp calibration_bindings.cpp)
 set_target_properties(cdpr_python PROPERTIES OUTPUT_NAME _cdpr LIBRARY_OUTPUT_DIRECTORY ${cdpr_python_package})
 target_include_directories(cdpr_python PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(cdpr_python PRIVATE cdpr::studies cdpr::engine cdpr::core fmt::fmt cdpr_warnings)

@@ -20,6 +20,7 @@ void set_parameter(const std::string& name, const ParameterValue& value, core::R
 void bind_robot(pybind11::module_& m);     ///< cdpr.Robot, cdpr.Pulley, cdpr.Cable
 void bind_evaluate(pybind11::module_& m);  ///< cdpr.evaluate
 void bind_plan(pybind11::module_& m);      ///< cdpr.run_plan
+void bind_calibration(pybind11::module_& m);  ///< cdpr.calibrate
 void bind_parameters(pybind11::module_& m);  ///< cdpr.Options, cdpr.parameters, cdpr.model_json
 /// Robot.set(name, value).
 void bind_robot_setter(pybind11::class_<core::Robot>& robot);

@@ -10,9 +10,11 @@ PYBIND11_MODULE(_cdpr, m) {
       "evaluate(robot, points, ...): the solved pose, error, status and tensions of every row of an\n"
       "(N, 3) array, through the same engine as the command line (TBB threads, the GIL released).\n"
       "run_plan(path, ...): a plan file, as `cdpr run`, its summary as a dict.\n"
+      "calibrate(robot, measurements, identify, ...): `cdpr calibrate fit`, its summary as a dict.\n"
       "The model is pinned down in MODEL.md; every number is the one `cdpr point --json` prints.";
   cdpr::python::bind_parameters(m);
   cdpr::python::bind_robot(m);
   cdpr::python::bind_evaluate(m);
   cdpr::python::bind_plan(m);
+  cdpr::python::bind_calibration(m);
 }

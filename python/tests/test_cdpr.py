@@ -190,3 +190,38 @@ def test_evaluate_takes_options_and_keywords_alike():
     by_options = cdpr.evaluate(robot, points, options=options, threads=1)
     by_keyword = cdpr.evaluate(robot, points, cables="all", threads=1)
     assert np.array_equal(by_options["p"], by_keyword["p"]) and by_options["tensions"].shape == (5, 4)
+
+
+def test_calibrate_gives_the_summary_of_cdpr_calibrate_fit(tmp_path):
+    poses = tmp_path / "poses.csv"
+    with open(poses, "w") as f:
+        f.write("x_des,y_des,z_des\n")
+        for x in (-1.0, 0.0, 1.0):
+            for y in (-1.0, 1.0):
+                for z in (1.0, 2.5):
+                    f.write(f"{x},{y},{z}\n")
+    truth = cdpr.Robot.preset("cdpr4")
+    truth.set("cables[2].length_offset", 0.004)
+    truth.set("pulleys[3].z", 5.003)
+    true_file = tmp_path / "true.json"
+    true_file.write_text(truth.to_json())
+    measured = tmp_path / "m.csv"
+    subprocess.run([CDPR, "calibrate", "simulate", "--robot", str(true_file), "--nominal", "cdpr4", "--poses", str(poses),
+                    "--out", str(measured)], check=True, capture_output=True)
+    identify = ["cables[*].length_offset", "pulleys[3].z"]
+    result = cdpr.calibrate(cdpr.Robot.preset("cdpr4"), str(measured), identify, out=str(tmp_path / "py"))
+    subprocess.run([CDPR, "calibrate", "fit", "--measurements", str(measured), "--identify", ",".join(identify),
+                    "--out", str(tmp_path / "cli")], check=True, capture_output=True)
+    with open(tmp_path / "cli" / "summary.json") as f:
+        cli = json.load(f)
+    for key in ("parameters", "correlation", "residual_rms_before", "residual_rms_after", "identifiability", "outliers"):
+        assert result[key] == cli[key]
+    named = {p["name"]: p for p in result["parameters"]}
+    assert abs(named["cables[2].length_offset"]["estimate"] - 0.004) < 3 * named["cables[2].length_offset"]["sigma"]
+    assert abs(named["pulleys[3].z"]["estimate"] - 5.003) < 3 * named["pulleys[3].z"]["sigma"]
+    assert (tmp_path / "py" / "calibrated_robot.json").exists()
+    with pytest.raises(ValueError, match='unknown parameter "pulleys\\[1\\].w"'):
+        cdpr.calibrate(cdpr.Robot.preset("cdpr4"), str(measured), ["pulleys[*].w"])
+    with pytest.raises(ValueError, match="huber:DELTA"):
+        cdpr.calibrate(cdpr.Robot.preset("cdpr4"), str(measured), identify, loss="huber")
+    assert "identify" in cdpr.calibrate.__doc__
