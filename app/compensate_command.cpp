@@ -4,6 +4,7 @@
 #include <fmt/ostream.h>
 
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 
 #include "app/compensate_redundant.hpp"
@@ -12,6 +13,9 @@
 #include "app/point_json.hpp"
 #include "app/point_text.hpp"
 #include "core/compensation.hpp"
+#include "studies/calibration/calibration_posterior.hpp"
+#include "studies/compensation/compensated_errors.hpp"
+#include "studies/output/json_output.hpp"
 #include "studies/text_input.hpp"
 
 namespace cdpr::app {
@@ -23,7 +27,33 @@ struct CompensateFlags {
   std::string at;
   bool json = false;
   CorrectionTableFlags table;
+  std::string from_calibration;
+  int truths = 64;
+  std::uint64_t seed = 1;
 };
+
+// The controller trusts the calibrated robot; the robot is one of `truths` draws of the
+// calibration's uncertainty: the error compensation keeps.
+int run_from_calibration(const CompensateFlags& flags, const core::EvaluationOptions& options, const core::Vec3& p_des,
+                         std::ostream& out) {
+  const studies::CalibrationPosterior posterior = studies::read_calibration(flags.from_calibration);
+  core::require_inside_frame(posterior.calibrated, p_des);
+  const std::vector<core::Robot> truths = studies::posterior_robots(posterior, options, flags.truths, flags.seed);
+  const studies::CompensatedErrors e = studies::compensated_errors(posterior.calibrated, truths, {p_des}, options, {});
+  if (flags.json) {
+    const nlohmann::json doc = {{"p_des", studies::vec3_json(p_des)}, {"calibration", flags.from_calibration},
+                                {"truths", truths.size()}, {"seed", flags.seed},
+                                {"mean_error", studies::number_or_null(e.mean_error)}, {"max_error", e.max_error},
+                                {"failures", e.failures}};
+    out << doc.dump(2) << '\n';
+    return 0;
+  }
+  fmt::print(out, "compensated with the calibrated model of {} at ({:g}, {:g}, {:g}), the robot drawn {} times from the "
+                  "calibration's uncertainty (seed {}):\n  pose error mean {:.4f} mm, largest {:.4f} mm{}\n",
+             flags.from_calibration, p_des.x(), p_des.y(), p_des.z(), truths.size(), flags.seed, 1e3 * e.mean_error,
+             1e3 * e.max_error, e.failures ? fmt::format(" ({} draws without a feasible equilibrium)", e.failures) : "");
+  return 0;
+}
 
 // The standard and the compensated command of the commanded set, and where each puts the platform.
 struct CommandComparison {
@@ -104,6 +134,7 @@ int run_compensate(const CompensateFlags& flags, std::ostream& out) {
   }
   if (flags.at.empty()) throw std::invalid_argument("cdpr compensate: --at X,Y,Z (one pose) or --grid SPACING --box MIN:MAX (a table) is required");
   const core::Vec3 p_des = studies::parse_point(flags.at, "--at");
+  if (!flags.from_calibration.empty()) return run_from_calibration(flags, options, p_des, out);
   if (core::every_cable_equilibrium(robot, options.model)) {
     return run_redundant_compensation(robot, options, p_des, flags.json, out);
   }
@@ -131,6 +162,11 @@ std::function<int(std::ostream& out)> add_compensate_command(CLI::App& app) {
   flags->model.add_to(*cmd);
   cmd->add_option("--at", flags->at, "desired pose X,Y,Z in m (negative values allowed)");
   cmd->add_flag("--json", flags->json, "machine-readable output (one JSON object)");
+  cmd->add_option("--from-calibration", flags->from_calibration,
+                  "a `cdpr calibrate fit` folder: the controller compensates with its calibrated robot, the robot is drawn "
+                  "from its estimate and covariance (with --at)");
+  cmd->add_option("--truths", flags->truths, "--from-calibration: robots drawn")->check(CLI::Range(1, 100000))->capture_default_str();
+  cmd->add_option("--seed", flags->seed, "--from-calibration: seed of the draws")->capture_default_str();
   add_correction_table_flags(*cmd, &flags->table);
   return [flags, cmd](std::ostream& out) { return *cmd ? run_compensate(*flags, out) : -1; };
 }

@@ -8,6 +8,7 @@ add_library(cdpr_studies
   calibration/campaign_design.cpp
   calibration/design_study.cpp
   calibration/calibration_output.cpp
+  calibration/calibration_posterior.cpp
   calibration/calibration_parameters.cpp
   calibration/identifiability.cpp
   calibration/measurement_cost.cpp

@@ -225,6 +225,16 @@ TEST_CASE("cdpr calibrate fit: simulate, fit, and use the calibrated robot", "[c
   // The calibrated robot file is a robot file like any other.
   const Run point = run_cdpr({"point", "--robot", dir.file("fit/calibrated_robot.json"), "--at", "0.5,-0.3,1.5", "--json"});
   CHECK(point.code == 0);
+  // Compensation with the calibrated model, the robot drawn from the fit's uncertainty: below
+  // a millimetre where the standard controller is off by centimetres.
+  const Run compensated = run_cdpr({"compensate", "--from-calibration", dir.file("fit"), "--at", "0.5,-0.3,1.5", "--json"});
+  INFO(compensated.err);
+  REQUIRE(compensated.code == 0);
+  const auto residual = nlohmann::json::parse(compensated.out);
+  CHECK(residual["truths"] == 64);
+  CHECK(residual["failures"] == 0);
+  CHECK(residual["mean_error"].get<double>() < 1e-3);
+  CHECK(residual["mean_error"].get<double>() > 0.0);
 
   // A combination the poses cannot see: reported, exit 0, no NaN (the JSON holds numbers).
   const Run rank = run_cdpr({"calibrate", "fit", "--robot", "cdpr4", "--measurements", dir.file("m.csv"), "--identify",

@@ -6,6 +6,7 @@ cdpr_add_test_suite(studies_tests
     every_cable_index_test.cpp
     calibration_fit_test.cpp
     campaign_design_test.cpp
+    calibration_posterior_test.cpp
     measurement_simulation_test.cpp
     global_index_test.cpp
     path_study_test.cpp
