@@ -30,14 +30,15 @@ std::string robot_markdown(const CompensationRobot& r, const std::string& region
                                "truth's band [{:.1f}, {:.1f}] GPa. Errors in mm.\n\n",
                                r.robot, region, r.region.volume(), r.strict ? "on" : "off", r.e_model * 1e-9, r.e_min * 1e-9,
                                r.e_max * 1e-9);
-  md += "| design | joint, h, r_p (mm) | standard | compensated, exact | table | E band: mean | E_min | E_max |\n";
-  md += "|---|---|---|---|---|---|---|---|\n";
+  md += "| design | joint, h, r_p (mm) | standard | compensated, exact | table | E band: mean | E_min | E_max | designed "
+        "calibration |\n";
+  md += "|---|---|---|---|---|---|---|---|---|\n";
   for (const CompensationCase& c : r.cases) {
-    md += fmt::format("| {} | {}, {:.1f}, {:.1f} | {}{} | {}{} | {}{} | {}{} | {} | {} |\n", c.label,
+    md += fmt::format("| {} | {}, {:.1f}, {:.1f} | {}{} | {}{} | {}{} | {}{} | {} | {} | {}{} |\n", c.label,
                       core::to_string(c.pulley.joint), 1e3 * c.pulley.lever_arm, 1e3 * c.pulley.radius, mm(c.standard),
                       c.standard_infeasible ? fmt::format(" ({} infeasible)", c.standard_infeasible) : "", mm(c.exact.mean_error),
                       left_out(c.exact), mm(c.table.mean_error), left_out(c.table), mm(c.band.mean_error), left_out(c.band),
-                      mm(c.e_min.mean_error), mm(c.e_max.mean_error));
+                      mm(c.e_min.mean_error), mm(c.e_max.mean_error), mm(c.calibrated.mean_error), left_out(c.calibrated));
   }
   if (!r.cases.empty()) {
     const CompensationCase& best = r.cases[r.best_under_band];

@@ -8,6 +8,8 @@
 
 #include "paper/paper_plan.hpp"
 #include "paper/paper_values.hpp"
+#include "studies/calibration/calibration_posterior.hpp"
+#include "studies/calibration/design_study.hpp"
 #include "studies/compensation/interpolation_error.hpp"
 #include "studies/index/global_index.hpp"
 #include "studies/output/json_output.hpp"
@@ -67,9 +69,25 @@ std::vector<core::Robot> truths_of_E(const studies::StudyContext& run, double lo
   return model.draws(run.robot, run.options);
 }
 
+// The uncertainty a designed calibration leaves (docs/calibration.md): 30 D-optimal poses
+// among Sobol' candidates of the region, 0.1 mm noise, item 5's parameters.
+std::vector<core::Robot> truths_of_calibration(const studies::StudyContext& run, const core::AxisBox& region,
+                                               const CompensationSettings& s) {
+  const studies::CalibrationParameters parameters({"pulleys[*].x", "pulleys[*].y", "pulleys[*].z", "cables[*].length_offset",
+                                                   "cable.young_modulus[*]"},
+                                                  run.robot, run.options);
+  const studies::DesignRequest request{30, studies::DesignCriterion::kD, 1e-4, 1,
+                                       studies::sobol_poses(region, s.calibration_candidates), region};
+  const studies::CampaignDesign design = studies::design_campaign(parameters, run.options, request);
+  std::vector<std::string> names;
+  for (const studies::CalibrationParameter& p : parameters.parameters()) names.push_back(p.name);
+  const studies::CalibrationPosterior posterior{run.robot, names, parameters.nominal_values(), design.predicted_covariance};
+  return studies::posterior_robots(posterior, run.options, static_cast<int>(s.truth_samples), 1);
+}
+
 CompensationCase measure_case(const studies::StudyContext& run, const CompensationSettings& s, const CompensationRobot& r,
                               const std::string& tag, const Design& design) {
-  CompensationCase c{design.first, design.second, 0.0, 0, 0.0, {}, {}, {}, {}, {}, 0.0};
+  CompensationCase c{design.first, design.second, 0.0, 0, 0.0, {}, {}, {}, {}, {}, {}, 0.0};
   const studies::GlobalIndex standard = studies::global_index(run, r.region, {studies::IndexRule::kGrid, s.points}, tag);
   c.standard = standard.index;
   c.standard_orientation = standard.orientation_index;
@@ -84,15 +102,16 @@ CompensationCase measure_case(const studies::StudyContext& run, const Compensati
   c.band = studies::compensated_errors(run.robot, truths_of_E(run, r.e_min, r.e_max, s.truth_samples), nodes, run.options, run.engine);
   c.e_min = studies::compensated_errors(run.robot, truths_of_E(run, r.e_min, r.e_min, 1), nodes, run.options, run.engine);
   c.e_max = studies::compensated_errors(run.robot, truths_of_E(run, r.e_max, r.e_max, 1), nodes, run.options, run.engine);
+  c.calibrated = studies::compensated_errors(run.robot, truths_of_calibration(run, r.region, s), nodes, run.options, run.engine);
   return c;
 }
 
 void log_case(const studies::StudyContext& ctx, const CompensationRobot& r, const CompensationCase& c) {
   if (!ctx.log) return;
   fmt::print(*ctx.log, "{} {}: standard {:.2f} mm, compensated exact {:.2g} mm, table {:.3f} mm, E band {:.2f} mm "
-                       "(E_min {:.2f}, E_max {:.2f})\n",
+                       "(E_min {:.2f}, E_max {:.2f}), designed calibration {:.3f} mm\n",
              r.robot, c.label, 1e3 * c.standard, 1e3 * c.exact.mean_error, 1e3 * c.table.mean_error, 1e3 * c.band.mean_error,
-             1e3 * c.e_min.mean_error, 1e3 * c.e_max.mean_error);
+             1e3 * c.e_min.mean_error, 1e3 * c.e_max.mean_error, 1e3 * c.calibrated.mean_error);
 }
 
 // Every design of one robot; `robot_of` builds it from the design's pulley.
@@ -158,6 +177,7 @@ nlohmann::json robot_json(const CompensationRobot& r) {
                      {"standard_infeasible_nodes", c.standard_infeasible}, {"compensated_exact", errors_json(c.exact)},
                      {"compensated_table", errors_json(c.table)}, {"table_spacing", c.table_spacing},
                      {"compensated_E_band", errors_json(c.band)}, {"compensated_E_min", errors_json(c.e_min)},
+                     {"compensated_designed_calibration", errors_json(c.calibrated)},
                      {"compensated_E_max", errors_json(c.e_max)}});
   }
   return {{"region", studies::box_json(r.region)},
@@ -174,12 +194,13 @@ nlohmann::json compensation_summary_json(const CompensationStudyResult& r) {
   return {{"study", "compensation"},
           {"cdpr4", robot_json(r.cdpr4)},
           {"cogiro", robot_json(r.cogiro)},
-          {"not_computed", "the calibration case (a 30-pose designed calibration's uncertainty) waits for the calibration "
-                           "issue"},
           {"note", "indices in m over the region's grid (CDPR4: RW_C of the paper study's full run; CoGiRo: the common "
                    "feasible box of its plan, docs/six_dof.md); the compensated ones are means over the (truth, node) "
                    "pairs whose equilibrium is feasible, failures counted; E_band: the controller's model has E_model, "
-                   "the truth E uniform in E_band (Latin hypercube); orientation errors in rad (CoGiRo)"}};
+                   "the truth E uniform in E_band (Latin hypercube); designed_calibration: the controller's model is the "
+                   "nominal, the truth drawn (truth_samples) from the predicted covariance of a 30-pose D-optimal "
+                   "calibration at 0.1 mm of the pulley points, length offsets and E per cable; orientation errors in rad "
+                   "(CoGiRo)"}};
 }
 
 }  // namespace cdpr::paper

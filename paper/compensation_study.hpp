@@ -20,7 +20,8 @@ namespace cdpr::paper {
 struct CompensationSettings {
   std::size_t points = 4096;   ///< grid nodes of every index over RW_C
   double table_spacing = 0.1;  ///< m, the correction table's
-  std::size_t truth_samples = 16;  ///< E draws of the band (Latin hypercube)
+  std::size_t truth_samples = 16;  ///< E draws of the band (Latin hypercube), and of a calibration's uncertainty
+  std::size_t calibration_candidates = 1000;  ///< Sobol' candidates of the designed calibration
 };
 
 struct CompensationCase {
@@ -30,6 +31,9 @@ struct CompensationCase {
   std::size_t standard_infeasible = 0;
   double standard_orientation = 0.0;  ///< rad (rigid platforms)
   studies::CompensatedErrors exact, table, band, e_min, e_max;
+  /// The controller's model calibrated by 30 D-optimal poses at 0.1 mm (pulley points, length
+  /// offsets, E per cable), the robot drawn from the design's predicted covariance.
+  studies::CompensatedErrors calibrated;
   double table_spacing = 0.0;    ///< the table's actual spacing (largest axis), m
 };
 

@@ -201,12 +201,10 @@ std::vector<double> random_design_criteria(const std::vector<CandidatePose>& can
   return out;
 }
 
-std::vector<double> predicted_sigmas(const std::vector<const CandidatePose*>& design, const std::vector<double>& scale) {
+Eigen::MatrixXd predicted_covariance(const std::vector<const CandidatePose*>& design, const std::vector<double>& scale) {
   const Eigen::MatrixXd M = information(design, design.front()->J.cols());
-  const Eigen::MatrixXd C = M.completeOrthogonalDecomposition().pseudoInverse();
-  std::vector<double> out;
-  for (std::size_t j = 0; j < scale.size(); ++j) out.push_back(scale[j] * std::sqrt(std::max(0.0, C(static_cast<Eigen::Index>(j), static_cast<Eigen::Index>(j)))));
-  return out;
+  const Eigen::VectorXd S = Eigen::Map<const Eigen::VectorXd>(scale.data(), static_cast<Eigen::Index>(scale.size()));
+  return S.asDiagonal() * M.completeOrthogonalDecomposition().pseudoInverse() * S.asDiagonal();
 }
 
 }  // namespace cdpr::studies

@@ -62,7 +62,8 @@ ExchangeResult exchange_design(const std::vector<CandidatePose>& candidates, int
 std::vector<double> random_design_criteria(const std::vector<CandidatePose>& candidates, int poses, DesignCriterion criterion,
                                            int count, std::uint64_t seed);
 
-/// Each parameter's predicted standard deviation with the design, in its unit.
-std::vector<double> predicted_sigmas(const std::vector<const CandidatePose*>& design, const std::vector<double>& scale);
+/// The parameters' predicted covariance with the design (the pseudo-inverse of M, back in
+/// their units).
+Eigen::MatrixXd predicted_covariance(const std::vector<const CandidatePose*>& design, const std::vector<double>& scale);
 
 }  // namespace cdpr::studies

@@ -72,7 +72,8 @@ CampaignDesign design_campaign(const CalibrationParameters& parameters, const co
     chosen.push_back(&candidates[c]);
     d.poses.push_back(candidates[c].p_des);
   }
-  d.predicted_sigma = predicted_sigmas(chosen, d.scale);
+  d.predicted_covariance = predicted_covariance(chosen, d.scale);
+  for (Eigen::Index j = 0; j < d.predicted_covariance.rows(); ++j) d.predicted_sigma.push_back(std::sqrt(std::max(0.0, d.predicted_covariance(j, j))));
   d.random = random_design_criteria(candidates, request.poses, request.criterion, request.random_designs, request.seed);
   d.random_mean = std::accumulate(d.random.begin(), d.random.end(), 0.0) / static_cast<double>(d.random.size());
   d.random_best = larger_is_better(request.criterion) ? *std::max_element(d.random.begin(), d.random.end())

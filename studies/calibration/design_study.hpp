@@ -30,6 +30,7 @@ struct CampaignDesign {
   std::size_t grid_poses = 0;  ///< feasible nodes of the regular grid
   double grid = 0.0;           ///< its criterion
   std::vector<double> predicted_sigma;  ///< per parameter, its unit
+  Eigen::MatrixXd predicted_covariance;  ///< the parameters', their units
   std::size_t offered = 0, feasible = 0;  ///< candidates
   std::vector<double> scale;  ///< the parameters' scale in the criteria
 };

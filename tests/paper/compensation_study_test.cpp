@@ -23,6 +23,7 @@ TEST_CASE("Compensation study: exact, table and E band against the standard inde
   settings.points = 216;
   settings.table_spacing = 0.3;
   settings.truth_samples = 4;
+  settings.calibration_candidates = 200;
   const paper::CompensationStudyResult result = paper::run_compensation_study(ctx, settings);
   const paper::CompensationRobot& r = result.cdpr4;
   REQUIRE(r.cases.size() == 10);
@@ -42,6 +43,11 @@ TEST_CASE("Compensation study: exact, table and E band against the standard inde
     // The band's mean lies between 0 (E right) and its ends' errors.
     CHECK(c.band.mean_error < std::max(c.e_min.mean_error, c.e_max.mean_error));
     CHECK(c.band.pairs == 4 * c.exact.pairs);
+    // A 30-pose designed calibration at 0.1 mm leaves a fraction of a millimetre: less than E's band.
+    CHECK(c.calibrated.mean_error > 0.0);
+    CHECK(c.calibrated.mean_error < 1e-3);
+    CHECK(c.calibrated.mean_error < c.band.mean_error);
+    CHECK(c.calibrated.pairs == 4 * c.exact.pairs);
   }
   // CoGiRo's platform tilts under the standard command; the orientation index is there.
   CHECK(result.cogiro.cases[0].standard_orientation > 1e-4);
@@ -50,6 +56,7 @@ TEST_CASE("Compensation study: exact, table and E band against the standard inde
   CHECK(summary["cogiro"]["cases"].size() == 5);
   CHECK(summary["cdpr4"]["best_under_E_band"] == r.cases[r.best_under_band].label);
   CHECK(summary["cdpr4"]["cases"][0].contains("compensated_E_min"));
+  CHECK(summary["cogiro"]["cases"][0].contains("compensated_designed_calibration"));
   CHECK_THAT(paper::compensation_report_markdown(result),
              Contains("| SR* (Table 3) |") && Contains("## CoGiRo") && Contains("Smallest index under the E band"));
   paper::write_compensation_figures(dir.path().string(), result);
