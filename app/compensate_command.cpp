@@ -13,6 +13,7 @@
 #include "app/point_json.hpp"
 #include "app/point_text.hpp"
 #include "core/compensation.hpp"
+#include "core/model_serialisation.hpp"
 #include "studies/calibration/calibration_posterior.hpp"
 #include "studies/compensation/compensated_errors.hpp"
 #include "studies/output/json_output.hpp"
@@ -37,6 +38,11 @@ struct CompensateFlags {
 int run_from_calibration(const CompensateFlags& flags, const core::EvaluationOptions& options, const core::Vec3& p_des,
                          std::ostream& out) {
   const studies::CalibrationPosterior posterior = studies::read_calibration(flags.from_calibration);
+  const std::string model = nlohmann::json::parse(core::options_to_json(options)).dump();
+  if (!posterior.model.empty() && posterior.model != model) {
+    throw std::invalid_argument(fmt::format("--from-calibration {}: the fit was made with the model {}, this command asks for {}; "
+                                            "pass the fit's model flags", flags.from_calibration, posterior.model, model));
+  }
   core::require_inside_frame(posterior.calibrated, p_des);
   const std::vector<core::Robot> truths = studies::posterior_robots(posterior, options, flags.truths, flags.seed);
   const studies::CompensatedErrors e = studies::compensated_errors(posterior.calibrated, truths, {p_des}, options, {});
@@ -130,6 +136,7 @@ int run_compensate(const CompensateFlags& flags, std::ostream& out) {
   const core::EvaluationOptions options = flags.model.evaluation_options();
   if (flags.table.spacing) {
     if (!flags.at.empty()) throw std::invalid_argument("cdpr compensate: give --at (one pose) or --grid (a table), not both");
+    if (!flags.from_calibration.empty()) throw std::invalid_argument("cdpr compensate: --from-calibration takes --at, not --grid");
     return run_correction_table(robot, options, flags.table, out);
   }
   if (flags.at.empty()) throw std::invalid_argument("cdpr compensate: --at X,Y,Z (one pose) or --grid SPACING --box MIN:MAX (a table) is required");

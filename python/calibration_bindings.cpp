@@ -19,7 +19,6 @@ py::dict calibrate(const core::Robot& robot, const std::string& measurements, co
   const core::EvaluationOptions o = options.value_or(core::EvaluationOptions{});
   const studies::CalibrationParameters parameters(studies::split_identify_list(identify), robot, o);
   const studies::FitOptions fit{studies::parse_loss(loss)};
-  if (!(sigma > 0.0)) throw std::invalid_argument(fmt::format("sigma = {} m must be > 0", sigma));
   const std::vector<studies::Measurement> m = studies::read_measurements(measurements, robot, o, sigma);
   const studies::CalibrationSource source{robot.name, measurements, nlohmann::json::parse(core::options_to_json(o))};
   std::string summary;

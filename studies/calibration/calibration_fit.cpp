@@ -251,8 +251,10 @@ CalibrationResult calibrate(const core::Robot& nominal, const core::EvaluationOp
     const ceres::Solver::Summary summary = problem->solve(fit.max_iterations);
     out.iterations += static_cast<int>(summary.iterations.size());
     out.termination = summary.BriefReport();
-    campaign.predictions = problem->predictions();
+    // finish_fit evaluates every block at z: the predictions are then the estimate's, not those of
+    // a step Ceres tried last and rejected.
     if (!start) finish_fit(parameters, context, fit, z, problem.get(), &out);
+    campaign.predictions = problem->predictions();
   }
   const boost::math::chi_squared chi2(3.0);
   fill_residuals(at_nominal, campaign, std::sqrt(boost::math::quantile(chi2, 0.999)), &out);

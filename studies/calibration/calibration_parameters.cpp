@@ -56,6 +56,11 @@ CalibrationParameters::CalibrationParameters(const std::vector<std::string>& ide
         throw std::invalid_argument(fmt::format("--identify {}: a model option, not a parameter of the robot", name));
       }
       if (!seen.insert(name).second) throw std::invalid_argument(fmt::format("--identify: {} is named twice", name));
+      const bool platform_geometry = name.rfind("platform.anchors", 0) == 0 || name.rfind("platform.center_of_mass", 0) == 0;
+      if (platform_geometry && !nominal.rigid_platform()) {
+        throw std::invalid_argument(fmt::format("--identify {}: robot \"{}\" has a point-mass platform (no anchors); a rigid "
+                                                "platform's geometry cannot be fitted on it", name, nominal.name));
+      }
       const double value = p.value(nominal, options);
       parameters_.push_back({name, p.entry().unit, value, typical_size(p.entry().unit, value)});
       resolved_.push_back(std::move(p));

@@ -22,7 +22,8 @@ class CalibrationParameters {
  public:
   /// Expands `identify` (names and patterns, "cable.young_modulus[*]" is every cable's) for
   /// `nominal`. @throws std::invalid_argument for an unknown name (the nearest named), a
-  ///         categorical one, a model option, a name given twice, or an empty list.
+  ///         categorical one, a model option, a name given twice, a rigid platform's anchor or
+  ///         centre of mass on a point mass, or an empty list.
   CalibrationParameters(const std::vector<std::string>& identify, const core::Robot& nominal,
                         const core::EvaluationOptions& options);
 

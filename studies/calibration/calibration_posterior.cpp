@@ -40,6 +40,7 @@ CalibrationPosterior read_calibration(const std::string& dir) {
     }
     const auto n = static_cast<Eigen::Index>(out.names.size());
     out.covariance.resize(n, n);
+    if (summary.contains("model")) out.model = summary.at("model").dump();
     const nlohmann::json& c = summary.at("covariance");
     if (c.size() != out.names.size()) throw std::invalid_argument("covariance: not one row per parameter");
     for (Eigen::Index i = 0; i < n; ++i) {

@@ -59,6 +59,9 @@ std::vector<core::Vec3> feasible_poses(const core::Robot& robot, const core::Eva
 
 CampaignDesign design_campaign(const CalibrationParameters& parameters, const core::EvaluationOptions& options,
                                const DesignRequest& request) {
+  if (!(request.noise > 0.0) || !std::isfinite(request.noise)) {
+    throw std::invalid_argument(fmt::format("--noise = {} m must be finite and > 0", request.noise));
+  }
   const core::Robot nominal = parameters.robot_at(parameters.nominal_values());
   CampaignDesign d;
   d.offered = request.candidates.size();

@@ -47,6 +47,9 @@ void require_inside(const core::Frame& frame, const core::Vec3& p, const std::st
 
 std::vector<Measurement> read_measurements(const std::string& path, const core::Robot& nominal,
                                            const core::EvaluationOptions& options, double default_sigma) {
+  if (!(default_sigma > 0.0) || !std::isfinite(default_sigma)) {
+    throw std::invalid_argument(fmt::format("--sigma = {} m must be finite and > 0", default_sigma));
+  }
   const NumericTable t = read_numeric_csv(path);
   const std::vector<std::size_t> lengths = length_columns(t, nominal.cable_count());
   const bool desired = t.find("x_des") >= 0 || lengths.empty();

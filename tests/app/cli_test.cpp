@@ -189,8 +189,10 @@ TEST_CASE("cdpr calibrate simulate: a measurement file from a true robot with of
   CHECK_THAT(missing.err, Contains("cannot read"));
 }
 
-TEST_CASE("cdpr calibrate fit: simulate, fit, and use the calibrated robot", "[cli][calibration]") {
-  const cdpr::test::TempDir dir;
+namespace {
+
+// 18 measurements of a lab robot (pulleys and offsets a few mm off cdpr4) into DIR/m.csv.
+void simulate_lab_campaign(const cdpr::test::TempDir& dir) {
   {
     std::ofstream poses(dir.file("poses.csv"));
     poses << "x_des,y_des,z_des\n";
@@ -206,6 +208,13 @@ TEST_CASE("cdpr calibrate fit: simulate, fit, and use the calibrated robot", "[c
   "pulley": { "joint": "sr", "lever_arm": 0.1, "radius": 0.0665 } })";
   REQUIRE(run_cdpr({"calibrate", "simulate", "--robot", dir.file("true.json"), "--nominal", "cdpr4", "--poses", dir.file("poses.csv"),
                     "--out", dir.file("m.csv"), "--seed", "4"}).code == 0);
+}
+
+}  // namespace
+
+TEST_CASE("cdpr calibrate fit: simulate, fit, and use the calibrated robot", "[cli][calibration]") {
+  const cdpr::test::TempDir dir;
+  simulate_lab_campaign(dir);
   const Run fit = run_cdpr({"calibrate", "fit", "--robot", "cdpr4", "--measurements", dir.file("m.csv"), "--identify",
                             "pulleys[1].x,pulleys[2].y,pulleys[*].z,cables[*].length_offset", "--out", dir.file("fit")});
   INFO(fit.out << fit.err);
@@ -235,6 +244,11 @@ TEST_CASE("cdpr calibrate fit: simulate, fit, and use the calibrated robot", "[c
   CHECK(residual["failures"] == 0);
   CHECK(residual["mean_error"].get<double>() < 1e-3);
   CHECK(residual["mean_error"].get<double>() > 0.0);
+}
+
+TEST_CASE("cdpr calibrate fit: a rank-deficient fit and an unknown parameter", "[cli][calibration]") {
+  const cdpr::test::TempDir dir;
+  simulate_lab_campaign(dir);
 
   // A combination the poses cannot see: reported, exit 0, no NaN (the JSON holds numbers).
   const Run rank = run_cdpr({"calibrate", "fit", "--robot", "cdpr4", "--measurements", dir.file("m.csv"), "--identify",
@@ -250,6 +264,18 @@ TEST_CASE("cdpr calibrate fit: simulate, fit, and use the calibrated robot", "[c
   CHECK(unknown.code != 0);
   CHECK_THAT(unknown.err, Contains("unknown parameter \"pulleys[1].q\""));
   CHECK_FALSE(std::filesystem::exists(dir.file("bad")));
+  const Run anchors = run_cdpr({"calibrate", "fit", "--measurements", dir.file("m.csv"), "--identify", "platform.anchors[1].x",
+                               "--out", dir.file("bad")});
+  CHECK(anchors.code != 0);
+  CHECK_THAT(anchors.err, Contains("point-mass platform"));
+  // The fit's model, and only it, is the one its uncertainty belongs to.
+  const Run other_model = run_cdpr({"compensate", "--from-calibration", dir.file("rank"), "--at", "0.5,-0.3,1.5", "--cables", "all"});
+  CHECK(other_model.code != 0);
+  CHECK_THAT(other_model.err, Contains("the fit was made with the model"));
+  const Run table = run_cdpr({"compensate", "--from-calibration", dir.file("rank"), "--grid", "0.5", "--box", "-1,-1,1:1,1,2",
+                             "--out", dir.file("table")});
+  CHECK(table.code != 0);
+  CHECK_THAT(table.err, Contains("--from-calibration takes --at"));
 }
 
 TEST_CASE("cdpr calibrate design: poses a simulation and a fit read", "[cli][calibration]") {
