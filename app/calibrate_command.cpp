@@ -23,7 +23,8 @@ struct SimulateFlags {
   std::string nominal;
   std::string poses;
   std::string out;
-  double noise = 1e-4;
+  studies::MeasurementNoise noise;
+  bool positions_only = false;
   std::uint64_t seed = 1;
 };
 
@@ -33,14 +34,25 @@ int run_simulate(const SimulateFlags& flags, std::ostream& out) {
   const core::Robot nominal = flags.nominal.empty() ? truth : core::robot_from_spec(flags.nominal);
   core::validate(nominal);
   const std::vector<core::Vec3> poses = studies::read_desired_poses(flags.poses);
-  const studies::SimulatedCampaign c = studies::simulate_measurements(truth, nominal, poses, options, flags.noise, flags.seed);
-  studies::write_measurements_csv(flags.out, c.measurements, truth.cable_count(), truth.rigid_platform());
-  fmt::print(out, "{} of {} poses measured (noise {:g} m, seed {}), written to {}\n", c.measurements.size(), poses.size(),
-             flags.noise, flags.seed, flags.out);
+  studies::MeasurementNoise noise = flags.noise;
+  noise.orientation = !flags.positions_only;
+  const studies::SimulatedCampaign c = studies::simulate_measurements(truth, nominal, poses, options, noise, flags.seed);
+  studies::write_measurements_csv(flags.out, c.measurements, truth.cable_count());
+  const bool oriented = truth.rigid_platform() && noise.orientation;
+  fmt::print(out, "{} of {} poses measured (noise {:g} m{}, seed {}), written to {}\n", c.measurements.size(), poses.size(),
+             noise.position, oriented ? fmt::format(" and {:g} rad on the orientation", noise.rotation) : "", flags.seed, flags.out);
   for (const auto& [row, status] : c.skipped) {
     fmt::print(out, "  pose {}: not measured, the true robot's equilibrium is {}\n", row, core::to_string(status));
   }
   return 0;
+}
+
+// A rigid platform's tracker: the orientation's noise, or none measured.
+void add_orientation_flags(CLI::App* command, studies::MeasurementNoise* noise, bool* positions_only) {
+  command->add_option("--noise-rotation", noise->rotation,
+                      "rigid platforms: the tracker's standard deviation on each component of the orientation's rotation "
+                      "vector, rad")->check(CLI::NonNegativeNumber)->capture_default_str();
+  command->add_flag("--positions-only", *positions_only, "rigid platforms: the tracker measures the position only");
 }
 
 struct FitFlags {
@@ -49,7 +61,7 @@ struct FitFlags {
   std::vector<std::string> identify;
   std::string out;
   std::string loss = "none";
-  double sigma = 1e-4;
+  studies::DefaultSigma sigma;
 };
 
 int run_fit(const FitFlags& flags, std::ostream& out) {
@@ -61,8 +73,10 @@ int run_fit(const FitFlags& flags, std::ostream& out) {
   const studies::CalibrationResult r = studies::calibrate(nominal, options, m, parameters, fit);
   const studies::CalibrationSource source{flags.model.robot, flags.measurements, nlohmann::json::parse(core::options_to_json(options))};
   studies::write_calibration(flags.out, r, source);
-  fmt::print(out, "{} parameters from {} measurements ({} excluded): residual RMS {:.4f} mm -> {:.4f} mm; rank {} of {}\n",
+  fmt::print(out, "{} parameters from {} measurements ({} excluded): residual RMS {:.4f} mm -> {:.4f} mm{}; rank {} of {}\n",
              r.parameters.size(), r.residuals.size(), r.excluded.size(), 1e3 * r.rms_before, 1e3 * r.rms_after,
+             r.oriented == 0 ? "" : fmt::format(", orientation {:.4f} mrad -> {:.4f} mrad ({} rows)", 1e3 * r.rms_rotation_before,
+                                                1e3 * r.rms_rotation_after, r.oriented),
              r.identifiability.rank, r.parameters.size());
   for (const studies::FittedParameter& p : r.parameters) {
     fmt::print(out, "  {:<28} {:>14.8g} -> {:>14.8g} +- {:.3g} {}{}\n", p.parameter.name, p.parameter.nominal, p.estimate,
@@ -81,14 +95,18 @@ CLI::App* add_fit(CLI::App* calibrate, const std::shared_ptr<FitFlags>& flags) {
       "fit", "identify robot parameters from measured poses (ceres::Problem, derivatives by the implicit function theorem)");
   flags->model.add_to(*fit);
   fit->add_option("--measurements", flags->measurements,
-                  "CSV: x_des,y_des,z_des or L0_1..L0_m, and the measured x,y,z; optionally sigma (m)")->required();
+                  "CSV: x_des,y_des,z_des or L0_1..L0_m, and the measured x,y,z; optionally sigma (m); rigid platforms: "
+                  "optionally roll,pitch,yaw (rad) and sigma_rot (rad)")->required();
   fit->add_option("--identify", flags->identify,
                   "parameters to identify, comma-separated registry names; [*] for every cable (pulleys[*].x, "
                   "cables[*].length_offset, cable.young_modulus[*], platform.mass, ...)")->required();
   fit->add_option("--out", flags->out, "output directory")->required();
   fit->add_option("--loss", flags->loss, "none, huber:DELTA or cauchy:DELTA (DELTA in standard deviations)")->capture_default_str();
-  fit->add_option("--sigma", flags->sigma, "standard deviation of rows without a sigma column, m")
+  fit->add_option("--sigma", flags->sigma.position, "standard deviation of rows without a sigma column, m")
       ->check(CLI::PositiveNumber)->capture_default_str();
+  fit->add_option("--sigma-rotation", flags->sigma.rotation,
+                  "rigid platforms: standard deviation of each component of a measured orientation's error (rotation "
+                  "vector) in rows without a sigma_rot column, rad")->check(CLI::PositiveNumber)->capture_default_str();
   return fit;
 }
 
@@ -98,22 +116,21 @@ struct DesignFlags {
   int poses = 30;
   std::string candidates = "2000";
   std::string criterion = "D";
-  double noise = 1e-4;
+  studies::MeasurementNoise noise;
+  bool positions_only = false;
   std::string box;
   std::string out;
   std::uint64_t seed = 1;
 };
 
-// The frame's bounding box less 10 % of each extent on every side.
-core::AxisBox default_box(const core::Robot& robot) {
-  core::AxisBox box{robot.pulleys.front(), robot.pulleys.front()};
-  for (const core::Vec3& a : robot.pulleys) {
-    box.min = box.min.cwiseMin(a);
-    box.max = box.max.cwiseMax(a);
-  }
-  box.min.z() = core::Frame(robot).floor();
-  const core::Vec3 margin = 0.1 * (box.max - box.min);
-  return {box.min + margin, box.max - margin};
+// --box, or RW_max of the nominal model.
+core::AxisBox design_box(const DesignFlags& flags, const core::Robot& nominal, const core::EvaluationOptions& options,
+                         std::string* source) {
+  if (!flags.box.empty()) return studies::parse_box(flags.box);
+  double spacing = 0.0;
+  const core::AxisBox box = studies::rw_max_candidate_box(nominal, options, &spacing);
+  *source = fmt::format("RW_max of the nominal model at {:.4g} m spacing, less one spacing on every side", spacing);
+  return box;
 }
 
 std::vector<core::Vec3> design_candidates(const DesignFlags& flags, const core::AxisBox& box) {
@@ -128,11 +145,15 @@ int run_design(const DesignFlags& flags, std::ostream& out) {
   const core::Robot nominal = flags.model.robot_model();
   const core::EvaluationOptions options = flags.model.evaluation_options();
   const studies::CalibrationParameters parameters(studies::split_identify_list(flags.identify), nominal, options);
-  studies::DesignRequest request{flags.poses, studies::parse_design_criterion(flags.criterion), flags.noise, flags.seed, {},
-                                 flags.box.empty() ? default_box(nominal) : studies::parse_box(flags.box)};
+  studies::MeasurementNoise noise = flags.noise;
+  noise.orientation = !flags.positions_only;
+  studies::DesignRequest request{flags.poses, studies::parse_design_criterion(flags.criterion), noise, flags.seed};
+  request.box = design_box(flags, nominal, options, &request.box_source);
   request.candidates = design_candidates(flags, request.box);
   const studies::CampaignDesign d = studies::design_campaign(parameters, options, request);
   studies::write_design(flags.out, d, parameters, request);
+  fmt::print(out, "candidates in ({:.4g}, {:.4g}, {:.4g}):({:.4g}, {:.4g}, {:.4g}) m, {}\n", request.box.min.x(), request.box.min.y(),
+             request.box.min.z(), request.box.max.x(), request.box.max.y(), request.box.max.z(), request.box_source);
   const char* sense = studies::larger_is_better(request.criterion) ? "larger" : "smaller";
   fmt::print(out, "{} poses from {} feasible candidates (of {}), {}-criterion ({} is better): designed {:.6g}; 20 random designs "
                   "mean {:.6g}, best {:.6g}; regular grid of {} poses {:.6g}\n",
@@ -156,9 +177,12 @@ CLI::App* add_design(CLI::App* calibrate, const std::shared_ptr<DesignFlags>& fl
                      "N Sobol' points in --box, or a CSV of x_des,y_des,z_des; the feasible ones are candidates")->capture_default_str();
   design->add_option("--criterion", flags->criterion, "D (log det), A (trace of the inverse) or E (smallest eigenvalue)")
       ->capture_default_str();
-  design->add_option("--noise", flags->noise, "the tracker's standard deviation per coordinate, m")
+  design->add_option("--noise", flags->noise.position, "the tracker's standard deviation per coordinate, m")
       ->check(CLI::PositiveNumber)->capture_default_str();
-  design->add_option("--box", flags->box, "candidates' and grid's box MIN:MAX, m (default: the frame less 10 % on each side)");
+  add_orientation_flags(design, &flags->noise, &flags->positions_only);
+  design->add_option("--box", flags->box,
+                     "candidates' and grid's box MIN:MAX, m (default: RW_max of the nominal model, on a grid of 1/50 of the "
+                     "frame's largest extent, less one spacing on every side)");
   design->add_option("--seed", flags->seed, "seed of the starting and the random designs")->capture_default_str();
   design->add_option("--out", flags->out, "output directory")->required();
   return design;
@@ -179,8 +203,9 @@ std::function<int(std::ostream& out)> add_calibrate_command(CLI::App& app) {
                        "the robot of the controller's standard model: preset or robot file (default: --robot itself)");
   simulate->add_option("--poses", flags->poses, "CSV with x_des,y_des,z_des (m), header required")->required();
   simulate->add_option("--out", flags->out, "measurement CSV to write")->required();
-  simulate->add_option("--noise", flags->noise, "standard deviation of the measurement noise on each coordinate, m")
+  simulate->add_option("--noise", flags->noise.position, "standard deviation of the measurement noise on each coordinate, m")
       ->check(CLI::NonNegativeNumber)->capture_default_str();
+  add_orientation_flags(simulate, &flags->noise, &flags->positions_only);
   simulate->add_option("--seed", flags->seed, "seed of the noise")->capture_default_str();
   auto fit_flags = std::make_shared<FitFlags>();
   CLI::App* fit = add_fit(calibrate, fit_flags);

@@ -42,10 +42,10 @@ int run_calibration_bench(const CalibrationBenchFlags& flags, std::ostream& out)
   const core::Robot truth = studies::perturbed_robot(nominal, {0.005, 0.010, 0.20}, flags.seed);
   const std::vector<core::Vec3> poses = studies::sobol_poses(box, static_cast<std::size_t>(flags.measurements) + 1);
   const std::vector<core::Vec3> used(poses.begin() + 1, poses.end());  // the first Sobol' point is the box's corner
-  const studies::SimulatedCampaign m = studies::simulate_measurements(truth, nominal, used, options, 1e-4, flags.seed);
+  const studies::SimulatedCampaign m = studies::simulate_measurements(truth, nominal, used, options, studies::MeasurementNoise{}, flags.seed);
   studies::CalibrationResult fit;
   const double fit_seconds = seconds_of([&] { fit = studies::calibrate(nominal, options, m.measurements, parameters, {}); });
-  const studies::DesignRequest request{flags.poses, studies::DesignCriterion::kD, 1e-4, flags.seed,
+  const studies::DesignRequest request{flags.poses, studies::DesignCriterion::kD, studies::MeasurementNoise{}, flags.seed,
                                        studies::sobol_poses(box, static_cast<std::size_t>(flags.candidates)), box};
   studies::CampaignDesign design;
   const double design_seconds = seconds_of([&] { design = studies::design_campaign(parameters, options, request); });

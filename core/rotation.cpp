@@ -28,6 +28,15 @@ Mat3 right_jacobian(const Vec3& w) {
   return Mat3::Identity() - (1.0 - std::cos(theta)) / theta2 * K + (theta - std::sin(theta)) / (theta2 * theta) * K * K;
 }
 
+Vec3 rotation_log(const Mat3& R) {
+  Eigen::Quaterniond q(R);
+  if (q.w() < 0.0) q.coeffs() = -q.coeffs();  // the same rotation, the angle in [0, pi]
+  const double s = q.vec().norm();
+  const double angle = 2.0 * std::atan2(s, q.w());
+  // angle / s -> 2 as s -> 0 (sin(angle / 2) = s).
+  return s > 1e-12 ? Vec3(angle / s * q.vec()) : Vec3(2.0 * q.vec());
+}
+
 double orientation_error(const Mat3& R_des, const Mat3& R) {
   // The angle from the quaternion, accurate near 0 where acos((trace - 1) / 2) is not.
   const Eigen::Quaterniond q(R_des.transpose() * R);

@@ -55,6 +55,10 @@ inline Mat3 rotation_exp(const Vec3& w) { return rotation_exp<double>(w); }
 /// The right Jacobian of exp: exp([w + dw]x) = exp([w]x) exp([Jr(w) dw]x) to first order.
 Mat3 right_jacobian(const Vec3& w);
 
+/// log(R): the rotation vector w (|w| in [0, pi], rad) with exp([w]x) = R; accurate near the
+/// identity (from the quaternion).
+Vec3 rotation_log(const Mat3& R);
+
 /// The angle of R_des^T R, in [0, pi] (rad): the orientation error of MODEL.md §9.
 double orientation_error(const Mat3& R_des, const Mat3& R);
 

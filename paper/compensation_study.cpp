@@ -70,13 +70,16 @@ std::vector<core::Robot> truths_of_E(const studies::StudyContext& run, double lo
 }
 
 // The uncertainty a designed calibration leaves (docs/calibration.md): 30 D-optimal poses
-// among Sobol' candidates of the region, 0.1 mm noise, item 5's parameters.
+// among Sobol' candidates of the region, 0.1 mm noise, item 5's parameters; a tracker of
+// positions only (CoGiRo's orientation unmeasured).
+constexpr studies::MeasurementNoise kPositionTracker{1e-4, 1e-4, false};
+
 std::vector<core::Robot> truths_of_calibration(const studies::StudyContext& run, const core::AxisBox& region,
                                                const CompensationSettings& s) {
   const studies::CalibrationParameters parameters({"pulleys[*].x", "pulleys[*].y", "pulleys[*].z", "cables[*].length_offset",
                                                    "cable.young_modulus[*]"},
                                                   run.robot, run.options);
-  const studies::DesignRequest request{30, studies::DesignCriterion::kD, 1e-4, 1,
+  const studies::DesignRequest request{30, studies::DesignCriterion::kD, kPositionTracker, 1,
                                        studies::sobol_poses(region, s.calibration_candidates), region};
   const studies::CampaignDesign design = studies::design_campaign(parameters, run.options, request);
   std::vector<std::string> names;

@@ -225,3 +225,23 @@ def test_calibrate_gives_the_summary_of_cdpr_calibrate_fit(tmp_path):
     with pytest.raises(ValueError, match="huber:DELTA"):
         cdpr.calibrate(cdpr.Robot.preset("cdpr4"), str(measured), identify, loss="huber")
     assert "identify" in cdpr.calibrate.__doc__
+
+
+def test_calibrate_fits_a_rigid_platforms_orientation_as_the_command_line(tmp_path):
+    poses = tmp_path / "poses.csv"
+    poses.write_text("x_des,y_des,z_des\n-3,-3,2\n-1,-2,3\n-4,-1,2.5\n-2,-4,3.5\n0,-1,2\n-5,-2,3\n")
+    measured = tmp_path / "m.csv"
+    subprocess.run([CDPR, "calibrate", "simulate", "--robot", "cogiro", "--poses", str(poses), "--out", str(measured),
+                    "--noise-rotation", "3e-4"], check=True, capture_output=True)
+    identify = ["cables[1].length_offset", "cables[5].length_offset"]
+    # The file's sigma_rot (3e-4 rad) wins over sigma_rotation, which only fills rows without it.
+    result = cdpr.calibrate(cdpr.Robot.preset("cogiro"), str(measured), identify, sigma_rotation=1.0)
+    subprocess.run([CDPR, "calibrate", "fit", "--robot", "cogiro", "--measurements", str(measured), "--identify",
+                    ",".join(identify), "--out", str(tmp_path / "cli")], check=True, capture_output=True)
+    with open(tmp_path / "cli" / "summary.json") as f:
+        cli = json.load(f)
+    for key in ("parameters", "rotation_rms_before", "rotation_rms_after", "oriented_measurements"):
+        assert result[key] == cli[key]
+    assert result["oriented_measurements"] == 6
+    with pytest.raises(ValueError, match="sigma-rotation"):
+        cdpr.calibrate(cdpr.Robot.preset("cogiro"), str(measured), identify, sigma_rotation=-1.0)

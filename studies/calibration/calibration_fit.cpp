@@ -8,6 +8,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include "core/rotation.hpp"
 #include "studies/calibration/measurement_cost.hpp"
 
 namespace cdpr::studies {
@@ -56,10 +57,17 @@ ceres::LossFunction* make_loss(const RobustLoss& loss) {
   return nullptr;
 }
 
-void require_enough(std::size_t rows, int parameters, const char* which) {
-  if (3 * rows < static_cast<std::size_t>(parameters)) {
-    throw std::invalid_argument(fmt::format("{} {} measurements give {} coordinates for {} parameters: at least {} measurements "
-                                            "are needed", which, rows, 3 * rows, parameters, (parameters + 2) / 3));
+std::size_t coordinates_of(const std::vector<Measurement>& rows) {
+  std::size_t n = 0;
+  for (const Measurement& m : rows) n += static_cast<std::size_t>(m.coordinates());
+  return n;
+}
+
+void require_enough(const std::vector<Measurement>& rows, int parameters, const char* which) {
+  const std::size_t coordinates = coordinates_of(rows);
+  if (coordinates < static_cast<std::size_t>(parameters)) {
+    throw std::invalid_argument(fmt::format("{} {} measurements give {} coordinates for {} parameters: at least {} coordinates "
+                                            "are needed", which, rows.size(), coordinates, parameters, parameters));
   }
 }
 
@@ -90,14 +98,19 @@ Campaign predict_campaign(const core::Robot& robot, const core::EvaluationOption
 bool evaluate_blocks(const std::vector<const MeasurementCost*>& costs, const std::vector<double>& z, Eigen::VectorXd* r,
                      Eigen::MatrixXd* J) {
   const auto n = static_cast<Eigen::Index>(z.size());
-  r->resize(3 * static_cast<Eigen::Index>(costs.size()));
-  J->resize(r->size(), n);
-  Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::RowMajor> block(3, n);
-  for (std::size_t b = 0; b < costs.size(); ++b) {
+  Eigen::Index rows = 0;
+  for (const MeasurementCost* c : costs) rows += c->num_residuals();
+  r->resize(rows);
+  J->resize(rows, n);
+  Eigen::Index at = 0;
+  for (const MeasurementCost* cost : costs) {
+    const Eigen::Index m = cost->num_residuals();
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> block(m, n);
     const double* parameters[] = {z.data()};
     double* jacobians[] = {block.data()};
-    if (!costs[b]->Evaluate(parameters, r->data() + 3 * b, jacobians)) return false;
-    J->middleRows(3 * static_cast<Eigen::Index>(b), 3) = block;
+    if (!cost->Evaluate(parameters, r->data() + at, jacobians)) return false;
+    J->middleRows(at, m) = block;
+    at += m;
   }
   return true;
 }
@@ -190,23 +203,44 @@ void fill_parameters(const CalibrationParameters& parameters, const FitContext& 
   }
 }
 
-double rms(const std::vector<MeasurementResidual>& residuals, bool after) {
+// Root mean square per component of the residuals' positions (or rotations).
+double rms(const std::vector<MeasurementResidual>& residuals, bool after, bool rotation) {
   double sum = 0.0;
-  for (const MeasurementResidual& r : residuals) sum += (after ? r.after : r.before).squaredNorm();
-  return residuals.empty() ? 0.0 : std::sqrt(sum / (3.0 * static_cast<double>(residuals.size())));
+  std::size_t rows = 0;
+  for (const MeasurementResidual& r : residuals) {
+    if (rotation && !r.measurement.has_orientation) continue;
+    sum += rotation ? (after ? r.rotation_after : r.rotation_before).squaredNorm() : (after ? r.after : r.before).squaredNorm();
+    ++rows;
+  }
+  return rows == 0 ? 0.0 : std::sqrt(sum / (3.0 * static_cast<double>(rows)));
 }
 
-void fill_residuals(const Campaign& nominal, const Campaign& fitted, double threshold, CalibrationResult* out) {
-  out->outlier_threshold = threshold;
+double chi_quantile(double degrees_of_freedom) {
+  return std::sqrt(boost::math::quantile(boost::math::chi_squared(degrees_of_freedom), 0.999));
+}
+
+core::Vec3 rotation_error(const Measurement& m, const PosePrediction& prediction) {
+  if (!m.has_orientation) return core::Vec3::Zero();
+  return core::rotation_log(core::rotation_from_rpy(m.rpy).transpose() * prediction.pose().R);
+}
+
+void fill_residuals(const Campaign& nominal, const Campaign& fitted, CalibrationResult* out) {
+  out->outlier_threshold = chi_quantile(3.0);
+  out->outlier_threshold_oriented = chi_quantile(6.0);
   for (std::size_t i = 0; i < fitted.used.size(); ++i) {
     const Measurement& m = fitted.used[i];
-    MeasurementResidual r{m.row, m, nominal.predictions[i].pose().p - m.measured, fitted.predictions[i].pose().p - m.measured};
-    r.normalised = r.after.norm() / m.sigma;
-    r.outlier = r.normalised > threshold;
+    MeasurementResidual r{m.row, m, nominal.predictions[i].pose().p - m.measured, fitted.predictions[i].pose().p - m.measured,
+                          rotation_error(m, nominal.predictions[i]), rotation_error(m, fitted.predictions[i])};
+    const double rotation = m.has_orientation ? (r.rotation_after / m.sigma_rotation).squaredNorm() : 0.0;
+    r.normalised = std::sqrt((r.after / m.sigma).squaredNorm() + rotation);
+    r.outlier = r.normalised > (m.has_orientation ? out->outlier_threshold_oriented : out->outlier_threshold);
+    out->oriented += m.has_orientation ? 1 : 0;
     out->residuals.push_back(r);
   }
-  out->rms_before = rms(out->residuals, false);
-  out->rms_after = rms(out->residuals, true);
+  out->rms_before = rms(out->residuals, false, false);
+  out->rms_after = rms(out->residuals, true, false);
+  out->rms_rotation_before = rms(out->residuals, false, true);
+  out->rms_rotation_after = rms(out->residuals, true, true);
 }
 
 // Identifiability, covariance and estimates at the solution of the last round.
@@ -228,9 +262,9 @@ void finish_fit(const CalibrationParameters& parameters, const FitContext& conte
 CalibrationResult calibrate(const core::Robot& nominal, const core::EvaluationOptions& options,
                             const std::vector<Measurement>& measurements, const CalibrationParameters& parameters,
                             const FitOptions& fit) {
-  require_enough(measurements.size(), parameters.size(), "the file's");
+  require_enough(measurements, parameters.size(), "the file's");
   const Campaign at_nominal = predict_campaign(nominal, options, measurements);
-  require_enough(at_nominal.used.size(), parameters.size(), "the nominal model holds an equilibrium for");
+  require_enough(at_nominal.used, parameters.size(), "the nominal model holds an equilibrium for");
   std::vector<double> scale;
   for (const CalibrationParameter& p : parameters.parameters()) scale.push_back(p.scale);
   FitContext context{&parameters, options, parameters.nominal_values(), scale};
@@ -256,8 +290,7 @@ CalibrationResult calibrate(const core::Robot& nominal, const core::EvaluationOp
     if (!start) finish_fit(parameters, context, fit, z, problem.get(), &out);
     campaign.predictions = problem->predictions();
   }
-  const boost::math::chi_squared chi2(3.0);
-  fill_residuals(at_nominal, campaign, std::sqrt(boost::math::quantile(chi2, 0.999)), &out);
+  fill_residuals(at_nominal, campaign, &out);
   out.calibrated = parameters.robot_at(context.values(z.data()));
   return out;
 }

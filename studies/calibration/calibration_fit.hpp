@@ -44,8 +44,14 @@ struct MeasurementResidual {
   Measurement measurement;
   core::Vec3 before = core::Vec3::Zero();  ///< predicted minus measured with the nominal, m
   core::Vec3 after = core::Vec3::Zero();   ///< with the estimate, m
-  double normalised = 0.0;  ///< |after| / sigma
-  bool outlier = false;     ///< normalised beyond the 99.9 % quantile of chi with 3 degrees of freedom
+  /// Measured orientations: log(R_measured^T R_predicted) with the nominal and the estimate, rad.
+  core::Vec3 rotation_before = core::Vec3::Zero();
+  core::Vec3 rotation_after = core::Vec3::Zero();
+  /// |(after / sigma, rotation_after / sigma_rot)|: the whitened residual's norm.
+  double normalised = 0.0;
+  /// normalised beyond the 99.9 % quantile of chi with 3 degrees of freedom (6 with the
+  /// orientation)
+  bool outlier = false;
 };
 
 struct CalibrationResult {
@@ -57,7 +63,13 @@ struct CalibrationResult {
   std::vector<std::pair<std::size_t, core::SetStatus>> excluded;  ///< rows the nominal model holds no equilibrium for
   double rms_before = 0.0;  ///< per coordinate, m
   double rms_after = 0.0;
-  double outlier_threshold = 0.0;  ///< of `normalised`
+  /// Over the rows with a measured orientation, per component of the rotation vector, rad
+  /// (0 without such rows).
+  std::size_t oriented = 0;  ///< rows with a measured orientation
+  double rms_rotation_before = 0.0;
+  double rms_rotation_after = 0.0;
+  double outlier_threshold = 0.0;  ///< of `normalised`, rows without a measured orientation
+  double outlier_threshold_oriented = 0.0;  ///< rows with one
   int iterations = 0;
   std::string termination;  ///< Ceres' brief report
   RobustLoss loss;
@@ -65,6 +77,7 @@ struct CalibrationResult {
 };
 
 /// Fits `parameters` to `measurements` on `nominal`'s model (options: the model flags).
+/// Measured orientations (rigid platforms) are fitted beside the positions.
 /// @throws std::invalid_argument when fewer coordinates are measured than parameters are
 ///         identified (before any solve, and again without the excluded rows).
 CalibrationResult calibrate(const core::Robot& nominal, const core::EvaluationOptions& options,

@@ -44,14 +44,24 @@ nlohmann::json parameters_json(const CalibrationResult& r) {
   return out;
 }
 
+// The rotation's columns when a row measured the orientation (empty cells in the others).
 void write_residuals_csv(const std::string& path, const CalibrationResult& r) {
   auto out = fmt::output_file(path);
-  out.print("row,x,y,z,sigma,before_dx,before_dy,before_dz,after_dx,after_dy,after_dz,normalised,outlier\n");
+  const bool oriented = r.oriented > 0;
+  out.print("row,x,y,z,sigma,before_dx,before_dy,before_dz,after_dx,after_dy,after_dz{},normalised,outlier\n",
+            oriented ? ",sigma_rot,before_rx,before_ry,before_rz,after_rx,after_ry,after_rz" : "");
   for (const MeasurementResidual& m : r.residuals) {
     const core::Vec3& p = m.measurement.measured;
-    out.print("{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{}\n", m.row, p.x(), p.y(),
-              p.z(), m.measurement.sigma, m.before.x(), m.before.y(), m.before.z(), m.after.x(), m.after.y(), m.after.z(),
-              m.normalised, m.outlier ? 1 : 0);
+    out.print("{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}", m.row, p.x(), p.y(), p.z(),
+              m.measurement.sigma, m.before.x(), m.before.y(), m.before.z(), m.after.x(), m.after.y(), m.after.z());
+    if (oriented && m.measurement.has_orientation) {
+      const core::Vec3 &b = m.rotation_before, &a = m.rotation_after;
+      out.print(",{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}", m.measurement.sigma_rotation, b.x(), b.y(), b.z(), a.x(),
+                a.y(), a.z());
+    } else if (oriented) {
+      out.print(",,,,,,,");
+    }
+    out.print(",{:.17g},{}\n", m.normalised, m.outlier ? 1 : 0);
   }
 }
 
@@ -77,8 +87,13 @@ std::string value_text(double v, const std::string& unit) {
 
 std::string report_markdown(const CalibrationResult& r, const CalibrationSource& s) {
   std::string md = fmt::format("# Calibration of {} from {}\n\n{} measurements fitted ({} excluded), loss {}, {} iterations. Residual RMS per coordinate: **{:.4f} mm** with the nominal robot, "
-                               "**{:.4f} mm** calibrated.\n\n| parameter | nominal | estimate | sigma | identifiable |\n|---|---|---|---|---|\n",
+                               "**{:.4f} mm** calibrated.",
                                s.robot, s.measurements, r.residuals.size(), r.excluded.size(), to_string(r.loss), r.iterations, 1e3 * r.rms_before, 1e3 * r.rms_after);
+  if (r.oriented > 0) {
+    md += fmt::format(" The orientation, measured in {} rows: **{:.4f} mrad** per component of its error's rotation vector with the nominal "
+                      "robot, **{:.4f} mrad** calibrated.", r.oriented, 1e3 * r.rms_rotation_before, 1e3 * r.rms_rotation_after);
+  }
+  md += "\n\n| parameter | nominal | estimate | sigma | identifiable |\n|---|---|---|---|---|\n";
   for (const FittedParameter& p : r.parameters) {
     md += fmt::format("| {} | {} | {} | {} | {} |\n", p.parameter.name, value_text(p.parameter.nominal, p.parameter.unit),
                       value_text(p.estimate, p.parameter.unit), value_text(p.sigma, p.parameter.unit), p.identifiable ? "yes" : "**no**");
@@ -90,7 +105,8 @@ std::string report_markdown(const CalibrationResult& r, const CalibrationSource&
   md += "\n## Measurements\n\n";
   for (const auto& [row, status] : r.excluded) md += fmt::format("- row {}: excluded, the nominal model's equilibrium is {}\n", row, core::to_string(status));
   for (const MeasurementResidual& m : r.residuals) {
-    if (m.outlier) md += fmt::format("- row {}: outlier, residual {:.2f} sigma (threshold {:.2f})\n", m.row, m.normalised, r.outlier_threshold);
+    const double threshold = m.measurement.has_orientation ? r.outlier_threshold_oriented : r.outlier_threshold;
+    if (m.outlier) md += fmt::format("- row {}: outlier, residual {:.2f} sigma (threshold {:.2f})\n", m.row, m.normalised, threshold);
   }
   return md + "\n![residuals](residuals.png)\n";
 }
@@ -106,8 +122,10 @@ nlohmann::json calibration_json(const CalibrationResult& r, const CalibrationSou
   return {{"robot", s.robot}, {"measurements", s.measurements}, {"model", s.model}, {"loss", to_string(r.loss)},
           {"parameters", parameters_json(r)}, {"correlation", matrix_json(r.correlation)},
           {"covariance", matrix_json(r.covariance)}, {"residual_rms_before", r.rms_before},
-          {"residual_rms_after", r.rms_after}, {"measurements_used", r.residuals.size()}, {"excluded", excluded},
-          {"outliers", outliers}, {"outlier_threshold", r.outlier_threshold},
+          {"residual_rms_after", r.rms_after}, {"oriented_measurements", r.oriented},
+          {"rotation_rms_before", r.rms_rotation_before}, {"rotation_rms_after", r.rms_rotation_after},
+          {"measurements_used", r.residuals.size()}, {"excluded", excluded}, {"outliers", outliers},
+          {"outlier_threshold", r.outlier_threshold}, {"outlier_threshold_oriented", r.outlier_threshold_oriented},
           {"identifiability", identifiability_json(r.identifiability)},
           {"solver", {{"iterations", r.iterations}, {"termination", r.termination}}}};
 }

@@ -130,26 +130,32 @@ std::vector<const CandidatePose*> pointers(const std::vector<CandidatePose>& can
 }  // namespace
 
 std::vector<CandidatePose> candidate_poses(const CalibrationParameters& parameters, const core::EvaluationOptions& options,
-                                           const std::vector<core::Vec3>& poses, double noise, const std::vector<double>& scale) {
+                                           const std::vector<core::Vec3>& poses, const MeasurementNoise& noise,
+                                           const std::vector<double>& scale) {
+  const bool orientation = parameters.robot_at(parameters.nominal_values()).rigid_platform() && noise.orientation;
   const core::Robot nominal = parameters.robot_at(parameters.nominal_values());
   std::vector<CandidatePose> out;
   for (const core::Vec3& p : poses) {
     Measurement m;
     m.p_des = m.measured = p;
     m.commanded = standard_lengths(nominal, p, options);
-    m.sigma = noise;
+    m.sigma = noise.position;
     core::SetStatus status = core::SetStatus::kNotConverged;
     const std::optional<PosePrediction> prediction = predict_pose(nominal, m, options, &status);
-    Eigen::MatrixXd dp;
-    if (!prediction || !position_derivatives(parameters, parameters.nominal_values(), options, *prediction, &dp)) continue;
-    for (Eigen::Index j = 0; j < dp.cols(); ++j) dp.col(j) *= scale[static_cast<std::size_t>(j)] / noise;
-    out.push_back({p, dp});
+    Eigen::MatrixXd dx;
+    if (!prediction || !prediction_derivatives(parameters, parameters.nominal_values(), options, *prediction, &dx)) continue;
+    // At the nominal the measured orientation is the predicted one: the rotation's rows are dw.
+    Eigen::MatrixXd J(orientation ? 6 : 3, dx.cols());
+    J.topRows(3) = dx.topRows(3) / noise.position;
+    if (orientation) J.bottomRows(3) = dx.bottomRows(3) / noise.rotation;
+    for (Eigen::Index j = 0; j < J.cols(); ++j) J.col(j) *= scale[static_cast<std::size_t>(j)];
+    out.push_back({p, J});
   }
   return out;
 }
 
 std::vector<double> unit_information_scale(const CalibrationParameters& parameters, const core::EvaluationOptions& options,
-                                           const std::vector<core::Vec3>& poses, double noise) {
+                                           const std::vector<core::Vec3>& poses, const MeasurementNoise& noise) {
   const std::vector<double> ones(static_cast<std::size_t>(parameters.size()), 1.0);
   const std::vector<CandidatePose> raw = candidate_poses(parameters, options, poses, noise, ones);
   std::vector<double> scale(ones.size(), 1.0);
@@ -171,7 +177,8 @@ ExchangeResult exchange_design(const std::vector<CandidatePose>& candidates, int
     throw std::invalid_argument(fmt::format("--poses {}: needs at least as many feasible candidates ({} here)", poses, candidates.size()));
   }
   const Eigen::Index n = candidates.front().J.cols();
-  if (3 * poses < n) throw std::invalid_argument(fmt::format("--poses {} gives {} coordinates for {} parameters", poses, 3 * poses, n));
+  const Eigen::Index coordinates = poses * candidates.front().J.rows();
+  if (coordinates < n) throw std::invalid_argument(fmt::format("--poses {} gives {} coordinates for {} parameters", poses, coordinates, n));
   ExchangeResult r{random_subset(candidates.size(), poses, seed, 0), 0.0, 0, 0};
   Eigen::MatrixXd M = information(pointers(candidates, r.chosen), n);
   constexpr int kMaxSweeps = 100;

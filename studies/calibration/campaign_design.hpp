@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "studies/calibration/calibration_parameters.hpp"
+#include "studies/calibration/measurement_file.hpp"
 
 namespace cdpr::studies {
 
@@ -23,8 +24,8 @@ enum class DesignCriterion {
 DesignCriterion parse_design_criterion(const std::string& text);
 std::string to_string(DesignCriterion criterion);
 
-/// A candidate pose and the whitened derivatives of its predicted position (3 x P, per unit
-/// of the design's parameter scale).
+/// A candidate pose and the whitened derivatives of its predicted pose (3 x P, or 6 x P with
+/// the orientation, per unit of the design's parameter scale).
 struct CandidatePose {
   core::Vec3 p_des = core::Vec3::Zero();
   Eigen::MatrixXd J;
@@ -32,14 +33,16 @@ struct CandidatePose {
 
 /// The candidates at `poses` on the nominal robot (the standard command at each): the poses
 /// where the model is feasible and its derivatives exist; `scale` (one per parameter) is
-/// applied to the columns. Others are left out.
+/// applied to the columns. Others are left out. A rigid platform's orientation rows are
+/// there when the tracker measures it.
 std::vector<CandidatePose> candidate_poses(const CalibrationParameters& parameters, const core::EvaluationOptions& options,
-                                           const std::vector<core::Vec3>& poses, double noise, const std::vector<double>& scale);
+                                           const std::vector<core::Vec3>& poses, const MeasurementNoise& noise,
+                                           const std::vector<double>& scale);
 
 /// Per-parameter scale that makes the candidates' root-mean-square column norm 1: the A and E
 /// criteria then weigh every parameter alike whatever its unit.
 std::vector<double> unit_information_scale(const CalibrationParameters& parameters, const core::EvaluationOptions& options,
-                                           const std::vector<core::Vec3>& poses, double noise);
+                                           const std::vector<core::Vec3>& poses, const MeasurementNoise& noise);
 
 /// The criterion of a design (the value reported: log det M, trace M^-1 or lambda_min M, in
 /// the scaled parameters), and whether a larger value is better.
@@ -54,7 +57,8 @@ struct ExchangeResult {
 };
 
 /// The Fedorov exchange from a random design of `poses` candidates (seeded).
-/// @throws std::invalid_argument when there are fewer candidates than poses, or 3 K < P.
+/// @throws std::invalid_argument when there are fewer candidates than poses, or K poses give
+///         fewer coordinates than parameters.
 ExchangeResult exchange_design(const std::vector<CandidatePose>& candidates, int poses, DesignCriterion criterion,
                                std::uint64_t seed);
 

@@ -10,7 +10,9 @@
 
 #include "core/redundant_compensation.hpp"
 #include "sensitivity/sobol_points.hpp"
+#include "core/frame.hpp"
 #include "studies/output/json_output.hpp"
+#include "studies/workspace/workspace_study.hpp"
 
 namespace cdpr::studies {
 
@@ -41,6 +43,23 @@ std::vector<core::Vec3> grid_nodes(const core::AxisBox& box, int poses) {
 
 }  // namespace
 
+core::AxisBox rw_max_candidate_box(const core::Robot& robot, const core::EvaluationOptions& options, double* spacing) {
+  const core::Frame frame(robot);
+  *spacing = (frame.box_max() - frame.box_min()).maxCoeff() / 50.0;
+  StudyContext ctx{robot, options};
+  ctx.engine.progress = false;
+  const Workspace ws = compute_workspace(ctx, {*spacing});
+  if (!ws.rw_max) {
+    throw std::invalid_argument(fmt::format("{}: no feasible box at {:.3g} m spacing for the design's candidates; pass --box",
+                                            robot.name, *spacing));
+  }
+  // One spacing in from every face: measured poses off the nominal's by the model's error
+  // stay inside the frame (RW_max reaches the hull of the pulleys and the floor).
+  const core::Vec3 margin = core::Vec3::Constant(*spacing);
+  const core::AxisBox inner{ws.rw_max->min + margin, ws.rw_max->max - margin};
+  return (inner.max - inner.min).minCoeff() > 0.0 ? inner : *ws.rw_max;
+}
+
 std::vector<core::Vec3> sobol_poses(const core::AxisBox& box, std::size_t n) {
   const Eigen::MatrixXd u = sensitivity::sobol_points(n, 3);
   std::vector<core::Vec3> out;
@@ -59,8 +78,11 @@ std::vector<core::Vec3> feasible_poses(const core::Robot& robot, const core::Eva
 
 CampaignDesign design_campaign(const CalibrationParameters& parameters, const core::EvaluationOptions& options,
                                const DesignRequest& request) {
-  if (!(request.noise > 0.0) || !std::isfinite(request.noise)) {
-    throw std::invalid_argument(fmt::format("--noise = {} m must be finite and > 0", request.noise));
+  if (!(request.noise.position > 0.0) || !std::isfinite(request.noise.position)) {
+    throw std::invalid_argument(fmt::format("--noise = {} m must be finite and > 0", request.noise.position));
+  }
+  if (!(request.noise.rotation > 0.0) || !std::isfinite(request.noise.rotation)) {
+    throw std::invalid_argument(fmt::format("--noise-rotation = {} rad must be finite and > 0", request.noise.rotation));
   }
   const core::Robot nominal = parameters.robot_at(parameters.nominal_values());
   CampaignDesign d;
@@ -100,11 +122,14 @@ nlohmann::json design_json(const CampaignDesign& d, const CalibrationParameters&
   nlohmann::json poses = nlohmann::json::array();
   for (const core::Vec3& p : d.poses) poses.push_back(vec3_json(p));
   return {{"criterion", to_string(request.criterion)}, {"larger_is_better", larger_is_better(request.criterion)},
-          {"poses", request.poses}, {"noise", request.noise}, {"seed", request.seed},
+          {"poses", request.poses}, {"noise", request.noise.position},
+          {"orientation_measured", parameters.robot_at(parameters.nominal_values()).rigid_platform() && request.noise.orientation},
+          {"noise_rotation", request.noise.rotation}, {"seed", request.seed},
           {"candidates", {{"offered", d.offered}, {"feasible", d.feasible}}},
           {"designed", {{"criterion", d.exchange.criterion}, {"sweeps", d.exchange.sweeps}, {"exchanges", d.exchange.exchanges}}},
           {"random", {{"designs", d.random.size()}, {"mean", d.random_mean}, {"best", d.random_best}, {"criteria", d.random}}},
           {"grid", {{"poses", d.grid_poses}, {"criterion", number_or_null(d.grid)}, {"box", box_json(request.box)}}},
+          {"box_source", request.box_source},
           {"parameters", sigmas}, {"designed_poses", poses}};
 }
 

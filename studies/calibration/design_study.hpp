@@ -15,10 +15,11 @@ namespace cdpr::studies {
 struct DesignRequest {
   int poses = 30;
   DesignCriterion criterion = DesignCriterion::kD;
-  double noise = 1e-4;  ///< m, per coordinate
+  MeasurementNoise noise;  ///< the tracker's
   std::uint64_t seed = 1;
   std::vector<core::Vec3> candidates;  ///< desired poses offered
   core::AxisBox box;                   ///< where the regular grid is laid
+  std::string box_source = "--box";    ///< how the box was chosen, for design.json
   int random_designs = 20;
 };
 
@@ -34,6 +35,13 @@ struct CampaignDesign {
   std::size_t offered = 0, feasible = 0;  ///< candidates
   std::vector<double> scale;  ///< the parameters' scale in the criteria
 };
+
+/// Where candidates go by default: RW_max of the nominal model (the largest feasible box, the
+/// column search or every node as `cdpr study workspace` finds it) on a grid of 1/50 of the
+/// frame's largest extent, less one spacing on every side (RW_max reaches the frame's hull and
+/// floor, where a measured pose would fall outside); `spacing` returns that spacing.
+/// @throws std::invalid_argument when the model has no feasible box.
+core::AxisBox rw_max_candidate_box(const core::Robot& robot, const core::EvaluationOptions& options, double* spacing);
 
 /// The first n Sobol' points in the box.
 std::vector<core::Vec3> sobol_poses(const core::AxisBox& box, std::size_t n);

@@ -1,13 +1,16 @@
 #pragma once
-// One measurement's residual block for Ceres: (predicted - measured) / sigma, the prediction
-// the model's equilibrium, its Jacobian by the implicit function theorem. The optimiser's
-// variables z are scaled: theta_j = nominal_j + scale_j z_j.
+// One measurement's residual block for Ceres: (p_predicted - p_measured) / sigma and, when the
+// orientation was measured, log(R_measured^T R_predicted) / sigma_rot (the rotation vector of
+// the orientation's error, in the platform frame); the prediction the model's equilibrium, its
+// Jacobian by the implicit function theorem. The optimiser's variables z are scaled:
+// theta_j = nominal_j + scale_j z_j.
 
 #include <ceres/cost_function.h>
 
 #include <vector>
 
 #include "studies/calibration/calibration_parameters.hpp"
+#include "core/rotation.hpp"
 #include "studies/calibration/pose_prediction.hpp"
 
 namespace cdpr::studies {
@@ -28,10 +31,13 @@ class MeasurementCost final : public ceres::CostFunction {
   bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override;
   const PosePrediction& prediction() const { return prediction_; }
 
+  /// The orientation's error of a predicted R: log(R_measured^T R), rad.
+  core::Vec3 rotation_error(const core::Mat3& R) const;
+
  private:
   const FitContext* context_;
-  core::Vec3 measured_;
-  double sigma_;
+  Measurement measured_;
+  core::Mat3 R_measured_;
   // The last equilibrium: the next solve's start (Ceres evaluates each block in turn).
   mutable PosePrediction prediction_;
 };

@@ -4,10 +4,13 @@
 #include <fmt/os.h>
 #include <fmt/ranges.h>
 
+#include <array>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
 #include "core/frame.hpp"
+#include "core/rotation.hpp"
 #include "studies/compensation/command_execution.hpp"
 #include "studies/numeric_csv.hpp"
 
@@ -45,25 +48,61 @@ void require_inside(const core::Frame& frame, const core::Vec3& p, const std::st
 
 }  // namespace
 
-std::vector<Measurement> read_measurements(const std::string& path, const core::Robot& nominal,
-                                           const core::EvaluationOptions& options, double default_sigma) {
-  if (!(default_sigma > 0.0) || !std::isfinite(default_sigma)) {
-    throw std::invalid_argument(fmt::format("--sigma = {} m must be finite and > 0", default_sigma));
+namespace {
+
+// The roll,pitch,yaw columns: all three or none; on a rigid platform only.
+std::optional<std::array<std::size_t, 3>> orientation_columns(const NumericTable& t, const core::Robot& nominal) {
+  const int roll = t.find("roll"), pitch = t.find("pitch"), yaw = t.find("yaw");
+  if (roll < 0 && pitch < 0 && yaw < 0) return std::nullopt;
+  if (!nominal.rigid_platform()) {
+    throw std::invalid_argument(fmt::format("{}: roll,pitch,yaw columns, but the robot's platform is a point mass (it has no "
+                                            "orientation)", t.source));
   }
-  const NumericTable t = read_numeric_csv(path);
-  const std::vector<std::size_t> lengths = length_columns(t, nominal.cable_count());
-  const bool desired = t.find("x_des") >= 0 || lengths.empty();
-  std::size_t xd = 0, yd = 0, zd = 0;
-  if (desired) {
-    if (lengths.empty() && t.find("x_des") < 0) {
+  return std::array<std::size_t, 3>{t.require("roll"), t.require("pitch"), t.require("yaw")};
+}
+
+double positive_sigma(double sigma, const std::string& what, const char* unit) {
+  if (!(sigma > 0.0) || !std::isfinite(sigma)) throw std::invalid_argument(fmt::format("{} = {} {} must be finite and > 0", what, sigma, unit));
+  return sigma;
+}
+
+// Where the file's columns are.
+struct MeasurementColumns {
+  std::vector<std::size_t> lengths;
+  bool desired = false;
+  std::array<std::size_t, 3> p_des{}, measured{};
+  int sigma = -1, sigma_rotation = -1;
+  std::optional<std::array<std::size_t, 3>> rpy;
+};
+
+MeasurementColumns measurement_columns(const NumericTable& t, const core::Robot& nominal) {
+  MeasurementColumns c;
+  c.lengths = length_columns(t, nominal.cable_count());
+  c.desired = t.find("x_des") >= 0 || c.lengths.empty();
+  if (c.desired) {
+    if (c.lengths.empty() && t.find("x_des") < 0) {
       throw std::invalid_argument(fmt::format("{}: needs x_des,y_des,z_des (the desired poses) or L0_1..L0_{} (the commanded "
                                               "lengths); columns: {}", t.source, nominal.cable_count(), fmt::join(t.columns, ",")));
     }
-    xd = t.require("x_des"), yd = t.require("y_des"), zd = t.require("z_des");
+    c.p_des = {t.require("x_des"), t.require("y_des"), t.require("z_des")};
   }
-  const std::size_t x = t.require("x"), y = t.require("y"), z = t.require("z");
-  const int sigma = t.find("sigma");
-  const int roll = t.find("roll"), pitch = t.find("pitch"), yaw = t.find("yaw");
+  c.measured = {t.require("x"), t.require("y"), t.require("z")};
+  c.sigma = t.find("sigma");
+  c.rpy = orientation_columns(t, nominal);
+  c.sigma_rotation = t.find("sigma_rot");
+  return c;
+}
+
+core::Vec3 vec_at(const std::vector<double>& row, const std::array<std::size_t, 3>& c) { return vec_at(row, c[0], c[1], c[2]); }
+
+}  // namespace
+
+std::vector<Measurement> read_measurements(const std::string& path, const core::Robot& nominal,
+                                           const core::EvaluationOptions& options, const DefaultSigma& sigma) {
+  positive_sigma(sigma.position, "--sigma", "m");
+  positive_sigma(sigma.rotation, "--sigma-rotation", "rad");
+  const NumericTable t = read_numeric_csv(path);
+  const MeasurementColumns c = measurement_columns(t, nominal);
   const core::Frame frame(nominal);
   std::vector<Measurement> out;
   for (std::size_t r = 0; r < t.rows.size(); ++r) {
@@ -71,22 +110,27 @@ std::vector<Measurement> read_measurements(const std::string& path, const core::
     const std::string where = fmt::format("{}:{}", t.source, t.lines[r]);
     Measurement m;
     m.row = r + 1;
-    m.measured = vec_at(row, x, y, z);
-    m.has_desired = desired;
-    m.p_des = desired ? vec_at(row, xd, yd, zd) : m.measured;
-    if (desired) require_inside(frame, m.p_des, where + " (x_des,y_des,z_des)");
+    m.measured = vec_at(row, c.measured);
+    m.has_desired = c.desired;
+    m.p_des = c.desired ? vec_at(row, c.p_des) : m.measured;
+    if (c.desired) require_inside(frame, m.p_des, where + " (x_des,y_des,z_des)");
     require_inside(frame, m.measured, where + " (measured x,y,z)");
-    if (lengths.empty()) {
+    if (c.lengths.empty()) {
       m.commanded = standard_lengths(nominal, m.p_des, options);
     } else {
-      for (std::size_t c : lengths) m.commanded.push_back(row[c]);
+      for (std::size_t k : c.lengths) m.commanded.push_back(row[k]);
     }
     for (std::size_t i = 0; i < m.commanded.size(); ++i) {
       if (!(m.commanded[i] > 0.0)) throw std::invalid_argument(fmt::format("{}: L0_{} = {} m must be > 0", where, i + 1, m.commanded[i]));
     }
-    if (roll >= 0 && pitch >= 0 && yaw >= 0) m.rpy = vec_at(row, static_cast<std::size_t>(roll), static_cast<std::size_t>(pitch), static_cast<std::size_t>(yaw));
-    m.sigma = sigma >= 0 ? row[static_cast<std::size_t>(sigma)] : default_sigma;
-    if (!(m.sigma > 0.0)) throw std::invalid_argument(fmt::format("{}: sigma = {} m must be > 0", where, m.sigma));
+    m.sigma = positive_sigma(c.sigma >= 0 ? row[static_cast<std::size_t>(c.sigma)] : sigma.position, where + ": sigma", "m");
+    if (c.rpy) {
+      m.has_orientation = true;
+      m.rpy = vec_at(row, *c.rpy);
+      core::require_valid_rpy(m.rpy, where + ": roll,pitch,yaw");
+      const double s = c.sigma_rotation >= 0 ? row[static_cast<std::size_t>(c.sigma_rotation)] : sigma.rotation;
+      m.sigma_rotation = positive_sigma(s, where + ": sigma_rot", "rad");
+    }
     out.push_back(std::move(m));
   }
   return out;
@@ -100,17 +144,18 @@ std::vector<core::Vec3> read_desired_poses(const std::string& path) {
   return poses;
 }
 
-void write_measurements_csv(const std::string& path, const std::vector<Measurement>& measurements, int cables, bool rigid) {
+void write_measurements_csv(const std::string& path, const std::vector<Measurement>& measurements, int cables) {
+  const bool orientation = !measurements.empty() && measurements.front().has_orientation;
   auto out = fmt::output_file(path);
   out.print("x_des,y_des,z_des");
   for (int i = 1; i <= cables; ++i) out.print(",L0_{}", i);
-  out.print(",x,y,z{},sigma\n", rigid ? ",roll,pitch,yaw" : "");
+  out.print(",x,y,z,sigma{}\n", orientation ? ",roll,pitch,yaw,sigma_rot" : "");
   for (const Measurement& r : measurements) {
     out.print("{:.17g},{:.17g},{:.17g}", r.p_des.x(), r.p_des.y(), r.p_des.z());
     for (double L : r.commanded) out.print(",{:.17g}", L);
-    out.print(",{:.17g},{:.17g},{:.17g}", r.measured.x(), r.measured.y(), r.measured.z());
-    if (rigid) out.print(",{:.17g},{:.17g},{:.17g}", r.rpy.x(), r.rpy.y(), r.rpy.z());
-    out.print(",{:.17g}\n", r.sigma);
+    out.print(",{:.17g},{:.17g},{:.17g},{:.17g}", r.measured.x(), r.measured.y(), r.measured.z(), r.sigma);
+    if (orientation) out.print(",{:.17g},{:.17g},{:.17g},{:.17g}", r.rpy.x(), r.rpy.y(), r.rpy.z(), r.sigma_rotation);
+    out.print("\n");
   }
 }
 

@@ -7,6 +7,7 @@
 
 #include "core/frame.hpp"
 #include "core/random_points.hpp"
+#include "core/rotation.hpp"
 #include "sensitivity/distribution.hpp"
 #include "studies/compensation/command_execution.hpp"
 
@@ -40,12 +41,30 @@ bool below_min_tension(const ExecutedCommand& r, double min_tension) {
   return false;
 }
 
+void require_noise(double noise, const char* flag, const char* unit) {
+  if (!(noise >= 0.0) || !std::isfinite(noise)) throw std::invalid_argument(fmt::format("{} = {} {} must be >= 0", flag, noise, unit));
+}
+
+// The tracker's reading of the truth's pose.
+void measure(const ExecutedCommand& r, const MeasurementNoise& noise, std::uint64_t seed, std::size_t row, bool rigid,
+             Measurement* m) {
+  const sensitivity::Distribution normal = sensitivity::Distribution::normal(0.0, 1.0);
+  const auto draw = [&](int k) { return normal.quantile(core::keyed_uniform(seed, row, static_cast<std::uint64_t>(k))); };
+  for (int k = 0; k < 3; ++k) m->measured[k] = r.p[k] + noise.position * draw(k);
+  m->sigma = noise.position;
+  if (!rigid || !noise.orientation) return;
+  m->has_orientation = true;
+  m->rpy = core::rpy_from_rotation(r.R * core::rotation_exp(core::Vec3(noise.rotation * core::Vec3(draw(3), draw(4), draw(5)))));
+  m->sigma_rotation = noise.rotation;
+}
+
 }  // namespace
 
 SimulatedCampaign simulate_measurements(const core::Robot& truth, const core::Robot& nominal,
                                         const std::vector<core::Vec3>& poses, const core::EvaluationOptions& options,
-                                        double noise, std::uint64_t seed) {
-  if (!(noise >= 0.0) || !std::isfinite(noise)) throw std::invalid_argument(fmt::format("--noise = {} m must be >= 0", noise));
+                                        const MeasurementNoise& noise, std::uint64_t seed) {
+  require_noise(noise.position, "--noise", "m");
+  require_noise(noise.rotation, "--noise-rotation", "rad");
   if (truth.cable_count() != nominal.cable_count()) {
     throw std::invalid_argument(fmt::format("the true robot has {} cables, the nominal {}", truth.cable_count(), nominal.cable_count()));
   }
@@ -58,17 +77,15 @@ SimulatedCampaign simulate_measurements(const core::Robot& truth, const core::Ro
     }
   }
   SimulatedCampaign out;
-  const sensitivity::Distribution normal = sensitivity::Distribution::normal(0.0, 1.0);
   for (std::size_t i = 0; i < poses.size(); ++i) {
-    Measurement m{i + 1, poses[i], true, standard_lengths(nominal, poses[i], options), core::Vec3::Zero(), core::Vec3::Zero(), noise};
+    Measurement m{i + 1, poses[i], true, standard_lengths(nominal, poses[i], options)};
     ExecutedCommand r = truth_pose(truth, poses[i], m.commanded, options);
     if (r.status == core::SetStatus::kConverged && below_min_tension(r, options.model.min_tension)) r.status = core::SetStatus::kSlack;
     if (r.status != core::SetStatus::kConverged) {
       out.skipped.emplace_back(i + 1, r.status);
       continue;
     }
-    for (int k = 0; k < 3; ++k) m.measured[k] = r.p[k] + noise * normal.quantile(core::keyed_uniform(seed, i, static_cast<std::uint64_t>(k)));
-    m.rpy = core::rpy_from_rotation(r.R);
+    measure(r, noise, seed, i, truth.rigid_platform(), &m);
     out.measurements.push_back(std::move(m));
   }
   return out;

@@ -22,12 +22,12 @@ struct SimulatedCampaign {
 
 /// The truth's equilibrium for the nominal's standard command at each pose: the best-three
 /// model's feasible set of smallest error, or every cable (--cables all, rigid platforms at
-/// options.model.orientation); noise N(0, noise^2) on each coordinate, from `seed`, the same
-/// draws whatever else changes (keyed by row and coordinate).
+/// options.model.orientation); Gaussian noise from `seed`, the same draws whatever else
+/// changes (keyed by row and coordinate, the rotation's after the position's).
 /// @throws std::invalid_argument for a pose outside the truth's frame (its row named), a
 ///         noise < 0 or not finite, or robots of different cable counts.
 SimulatedCampaign simulate_measurements(const core::Robot& truth, const core::Robot& nominal,
                                         const std::vector<core::Vec3>& poses, const core::EvaluationOptions& options,
-                                        double noise, std::uint64_t seed);
+                                        const MeasurementNoise& noise, std::uint64_t seed);
 
 }  // namespace cdpr::studies

@@ -91,20 +91,15 @@ bool update_pose(const core::Robot& robot, const core::EvaluationOptions& option
   return any;
 }
 
-bool position_derivatives(const CalibrationParameters& parameters, const std::vector<double>& theta,
-                          const core::EvaluationOptions& options, const PosePrediction& prediction, Eigen::MatrixXd* dp) {
+bool prediction_derivatives(const CalibrationParameters& parameters, const std::vector<double>& theta,
+                            const core::EvaluationOptions& options, const PosePrediction& prediction, Eigen::MatrixXd* dx) {
   const core::RobotVariation vary = [&](int j, double delta) {
     std::vector<double> moved = theta;
     moved[static_cast<std::size_t>(j)] += delta;
     return parameters.robot_at(moved);
   };
-  Eigen::MatrixXd dx;
-  if (!core::pose_derivatives(parameters.robot_at(theta), options.model, prediction.equations(), prediction.pose(), vary,
-                              parameters.derivative_steps(), &dx)) {
-    return false;
-  }
-  *dp = dx.topRows(3);
-  return true;
+  return core::pose_derivatives(parameters.robot_at(theta), options.model, prediction.equations(), prediction.pose(), vary,
+                               parameters.derivative_steps(), dx);
 }
 
 }  // namespace cdpr::studies

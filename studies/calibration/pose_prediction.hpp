@@ -39,10 +39,11 @@ std::optional<PosePrediction> predict_pose(const core::Robot& robot, const Measu
 bool update_pose(const core::Robot& robot, const core::EvaluationOptions& options, const core::Vec3& measured,
                  PosePrediction* prediction);
 
-/// d p / d theta of the chosen candidate's solved pose on parameters.robot_at(theta) (3 rows,
-/// one column per parameter, m per unit). False where the derivatives fail.
+/// d x / d theta of the chosen candidate's solved pose on parameters.robot_at(theta), one column
+/// per parameter: rows p (m per unit) and, for a rigid platform, the local rotation w of
+/// R exp([w]x) (rad per unit). False where the derivatives fail.
 /// @throws std::invalid_argument when a varied robot is not valid.
-bool position_derivatives(const CalibrationParameters& parameters, const std::vector<double>& theta,
-                          const core::EvaluationOptions& options, const PosePrediction& prediction, Eigen::MatrixXd* dp);
+bool prediction_derivatives(const CalibrationParameters& parameters, const std::vector<double>& theta,
+                            const core::EvaluationOptions& options, const PosePrediction& prediction, Eigen::MatrixXd* dx);
 
 }  // namespace cdpr::studies

@@ -296,6 +296,52 @@ TEST_CASE("cdpr calibrate design: poses a simulation and a fit read", "[cli][cal
   CHECK_THAT(few.err, Contains("6 coordinates for 8 parameters"));
 }
 
+TEST_CASE("cdpr calibrate on a rigid platform: orientations designed, simulated, fitted", "[cli][calibration]") {
+  const cdpr::test::TempDir dir;
+  const Run design = run_cdpr({"calibrate", "design", "--robot", "cogiro", "--identify", "cables[*].length_offset", "--poses", "6",
+                               "--candidates", "120", "--box", "-5.5,-5,1.8:0.6,-0.2,3.9", "--out", dir.file("design")});
+  INFO(design.out << design.err);
+  REQUIRE(design.code == 0);
+  CHECK(nlohmann::json::parse(std::ifstream(dir.file("design/design.json")))["orientation_measured"] == true);
+  REQUIRE(run_cdpr({"calibrate", "simulate", "--robot", "cogiro", "--poses", dir.file("design/poses.csv"), "--out", dir.file("m.csv"),
+                    "--noise-rotation", "2e-4"}).code == 0);
+  std::ifstream measured(dir.file("m.csv"));
+  std::string header;
+  std::getline(measured, header);
+  CHECK_THAT(header, Contains(",x,y,z,sigma,roll,pitch,yaw,sigma_rot"));
+  const Run fit = run_cdpr({"calibrate", "fit", "--robot", "cogiro", "--measurements", dir.file("m.csv"), "--identify",
+                            "cables[*].length_offset", "--out", dir.file("fit")});
+  INFO(fit.out << fit.err);
+  REQUIRE(fit.code == 0);
+  CHECK_THAT(fit.out, Contains("orientation") && Contains("mrad") && Contains("(6 rows)"));
+  const auto summary = nlohmann::json::parse(std::ifstream(dir.file("fit/summary.json")));
+  CHECK(summary["oriented_measurements"] == 6);
+  CHECK(summary["rotation_rms_after"].get<double>() > 0.0);
+  CHECK(summary["rotation_rms_after"].get<double>() < 6e-4);
+  for (const auto& p : summary["parameters"]) CHECK(std::abs(p["estimate"].get<double>()) < 4 * p["sigma"].get<double>());
+  std::ifstream residuals(dir.file("fit/residuals.csv"));
+  std::getline(residuals, header);
+  CHECK_THAT(header, Contains("sigma_rot,before_rx") && Contains("after_rz,normalised"));
+
+  // A tracker of positions only; an orientation where there is none; half an orientation.
+  REQUIRE(run_cdpr({"calibrate", "simulate", "--robot", "cogiro", "--poses", dir.file("design/poses.csv"), "--out",
+                    dir.file("p.csv"), "--positions-only"}).code == 0);
+  std::ifstream positions(dir.file("p.csv"));
+  std::getline(positions, header);
+  CHECK_THAT(header, !Contains("roll"));
+  std::ofstream(dir.file("oriented.csv")) << "x_des,y_des,z_des,x,y,z,roll,pitch,yaw\n0,0,2,0,0,2,0,0,0\n";
+  const Run point_mass = run_cdpr({"calibrate", "fit", "--robot", "cdpr4", "--measurements", dir.file("oriented.csv"), "--identify",
+                                   "cables[1].length_offset", "--out", dir.file("bad")});
+  CHECK(point_mass.code != 0);
+  CHECK_THAT(point_mass.err, Contains("point mass"));
+  std::ofstream(dir.file("half.csv")) << "x_des,y_des,z_des,x,y,z,roll,pitch\n-2,-2,2,-2,-2,2,0,0\n";
+  const Run half = run_cdpr({"calibrate", "fit", "--robot", "cogiro", "--measurements", dir.file("half.csv"), "--identify",
+                             "cables[1].length_offset", "--out", dir.file("bad")});
+  CHECK(half.code != 0);
+  CHECK_THAT(half.err, Contains("no column yaw"));
+  CHECK_FALSE(std::filesystem::exists(dir.file("bad")));
+}
+
 TEST_CASE("cdpr bench calibration runs on small sizes (its times are not checked)", "[cli][calibration]") {
   const Run run = run_cdpr({"bench", "calibration", "--measurements", "20", "--candidates", "60", "--poses", "8"});
   INFO(run.err);

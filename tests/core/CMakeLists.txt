@@ -21,5 +21,6 @@ cdpr_add_test_suite(core_tests
     rigid_platform_test.cpp
     rigid_reference_test.cpp
     robot_validation_test.cpp
+    rotation_test.cpp
     standard_model_test.cpp
   LIBS cdpr::core fmt::fmt nlohmann_json::nlohmann_json)

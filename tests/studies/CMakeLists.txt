@@ -7,6 +7,7 @@ cdpr_add_test_suite(studies_tests
     calibration_fit_test.cpp
     campaign_design_test.cpp
     calibration_posterior_test.cpp
+    rigid_calibration_test.cpp
     measurement_simulation_test.cpp
     global_index_test.cpp
     path_study_test.cpp

@@ -42,7 +42,7 @@ std::vector<studies::Measurement> measure(const core::Robot& truth, const core::
                                           int count, std::uint64_t seed, double min_tension = 0.0) {
   options.model.min_tension = min_tension;
   const double a = nominal.cable_count() == 3 ? 0.9 : 1.5;
-  studies::SimulatedCampaign m = studies::simulate_measurements(truth, nominal, campaign_poses(2 * count, seed, a), options, kNoise, seed + 1);
+  studies::SimulatedCampaign m = studies::simulate_measurements(truth, nominal, campaign_poses(2 * count, seed, a), options, studies::MeasurementNoise{kNoise}, seed + 1);
   REQUIRE(m.measurements.size() >= static_cast<std::size_t>(count));
   m.measurements.resize(static_cast<std::size_t>(count));
   return m.measurements;
@@ -191,17 +191,17 @@ TEST_CASE("Calibration: bad input is refused with the row or the name", "[studie
     return dir.file(name);
   };
   const std::string outside = write("outside.csv", "x_des,y_des,z_des,x,y,z\n0,0,1,0,0,1.01\n3,0,1,3,0,1\n");
-  CHECK_THROWS_WITH(studies::read_measurements(outside, nominal, options, kNoise), Contains("outside.csv:3") && Contains("x_des"));
+  CHECK_THROWS_WITH(studies::read_measurements(outside, nominal, options, {kNoise}), Contains("outside.csv:3") && Contains("x_des"));
   const std::string no_xyz = write("no_xyz.csv", "x_des,y_des,z_des,x,y\n0,0,1,0,0\n");
-  CHECK_THROWS_WITH(studies::read_measurements(no_xyz, nominal, options, kNoise), Contains("no column z"));
+  CHECK_THROWS_WITH(studies::read_measurements(no_xyz, nominal, options, {kNoise}), Contains("no column z"));
   const std::string neither = write("neither.csv", "x,y,z\n0,0,1\n");
-  CHECK_THROWS_WITH(studies::read_measurements(neither, nominal, options, kNoise), Contains("x_des,y_des,z_des") && Contains("L0_1..L0_4"));
+  CHECK_THROWS_WITH(studies::read_measurements(neither, nominal, options, {kNoise}), Contains("x_des,y_des,z_des") && Contains("L0_1..L0_4"));
   const std::string partial = write("partial.csv", "L0_1,L0_2,x,y,z\n5,5,0,0,1\n");
-  CHECK_THROWS_WITH(studies::read_measurements(partial, nominal, options, kNoise), Contains("no column L0_3"));
+  CHECK_THROWS_WITH(studies::read_measurements(partial, nominal, options, {kNoise}), Contains("no column L0_3"));
   const std::string sigma = write("sigma.csv", "x_des,y_des,z_des,x,y,z,sigma\n0,0,1,0,0,1,0\n");
-  CHECK_THROWS_WITH(studies::read_measurements(sigma, nominal, options, kNoise), Contains("sigma.csv:2: sigma = 0"));
+  CHECK_THROWS_WITH(studies::read_measurements(sigma, nominal, options, {kNoise}), Contains("sigma.csv:2: sigma = 0"));
   const std::string few = write("few.csv", "x_des,y_des,z_des,x,y,z\n0,0,1,0,0,0.99\n0.5,0,1,0.5,0,0.99\n");
-  const std::vector<studies::Measurement> two = studies::read_measurements(few, nominal, options, kNoise);
+  const std::vector<studies::Measurement> two = studies::read_measurements(few, nominal, options, {kNoise});
   const studies::CalibrationParameters seven({"pulleys[1].x", "pulleys[2].x", "pulleys[3].x", "pulleys[4].x", "pulleys[1].y",
                                               "pulleys[2].y", "pulleys[3].y"}, nominal, options);
   CHECK_THROWS_WITH(studies::calibrate(nominal, options, two, seven, {}), Contains("2 measurements give 6 coordinates for 7 parameters"));

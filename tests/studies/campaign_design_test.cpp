@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/frame.hpp"
+#include "core/robot_file.hpp"
 #include "studies/calibration/calibration_fit.hpp"
 #include "studies/calibration/design_study.hpp"
 #include "studies/calibration/measurement_simulation.hpp"
@@ -55,7 +57,7 @@ TEST_CASE("Campaign design: 30 designed poses on CDPR4 beat the best of 20 rando
   const core::Robot nominal = core::preset_robot("cdpr4");
   const studies::CalibrationParameters parameters(kDesignIdentify, nominal, options);
   for (const studies::DesignCriterion c : {studies::DesignCriterion::kD, studies::DesignCriterion::kA, studies::DesignCriterion::kE}) {
-    studies::DesignRequest request{30, c, 1e-4, 3, studies::sobol_poses(kDesignBox, test::sized<std::size_t>(600, 120)), kDesignBox};
+    studies::DesignRequest request{30, c, {}, 3, studies::sobol_poses(kDesignBox, test::sized<std::size_t>(600, 120)), kDesignBox};
     const studies::CampaignDesign d = studies::design_campaign(parameters, options, request);
     INFO(studies::to_string(c) << ": designed " << d.exchange.criterion << ", random best " << d.random_best << ", grid " << d.grid);
     REQUIRE(d.poses.size() == 30);
@@ -78,10 +80,10 @@ TEST_CASE("Campaign design: the predicted sigmas are what fits of simulated data
   const core::Robot nominal = core::preset_robot("cdpr3");
   const studies::CalibrationParameters parameters(kDesignIdentify, nominal, options);
   const core::AxisBox box{core::Vec3(-0.9, -0.9, 0.5), core::Vec3(0.9, 0.9, 3.0)};
-  studies::DesignRequest request{30, studies::DesignCriterion::kD, 1e-4, 5, studies::sobol_poses(box, test::sized<std::size_t>(400, 100)), box};
+  studies::DesignRequest request{30, studies::DesignCriterion::kD, {}, 5, studies::sobol_poses(box, test::sized<std::size_t>(400, 100)), box};
   const studies::CampaignDesign d = studies::design_campaign(parameters, options, request);
   const core::Robot truth = studies::perturbed_robot(nominal, {0.001, 0.001, 0.02}, 77);
-  const studies::SimulatedCampaign m = studies::simulate_measurements(truth, nominal, d.poses, options, 1e-4, 78);
+  const studies::SimulatedCampaign m = studies::simulate_measurements(truth, nominal, d.poses, options, studies::MeasurementNoise{}, 78);
   REQUIRE(m.measurements.size() == 30);
   const studies::CalibrationResult fit = studies::calibrate(nominal, options, m.measurements, parameters, {});
   for (std::size_t j = 0; j < fit.parameters.size(); ++j) {
@@ -97,6 +99,26 @@ TEST_CASE("Campaign design: bad requests are refused", "[studies][calibration]")
   core::EvaluationOptions options;
   const core::Robot nominal = core::preset_robot("cdpr4");
   const studies::CalibrationParameters parameters(kDesignIdentify, nominal, options);
-  studies::DesignRequest request{6, studies::DesignCriterion::kD, 1e-4, 1, studies::sobol_poses(kDesignBox, 50), kDesignBox};
+  studies::DesignRequest request{6, studies::DesignCriterion::kD, {}, 1, studies::sobol_poses(kDesignBox, 50), kDesignBox};
   CHECK_THROWS_WITH(studies::design_campaign(parameters, options, request), Contains("18 coordinates for 20 parameters"));
+}
+
+TEST_CASE("Campaign design: the default candidates' box is feasible and inside the frame", "[studies][calibration]") {
+  for (const char* name : {"cdpr4", "cogiro"}) {
+    const core::Robot robot = core::preset_robot(name);
+    const core::EvaluationOptions options;
+    double spacing = 0.0;
+    const core::AxisBox box = studies::rw_max_candidate_box(robot, options, &spacing);
+    INFO(name << ": spacing " << spacing);
+    const core::Frame frame(robot);
+    CHECK(spacing > 0.0);
+    CHECK(((box.min - frame.box_min()).array() >= spacing - 1e-12).all());
+    CHECK(((frame.box_max() - box.max).array() >= spacing - 1e-12).all());
+    std::vector<core::Vec3> corners;
+    for (int k = 0; k < 8; ++k) {
+      corners.emplace_back((k & 1) ? box.max.x() : box.min.x(), (k & 2) ? box.max.y() : box.min.y(), (k & 4) ? box.max.z() : box.min.z());
+    }
+    CHECK(studies::feasible_poses(robot, options, corners).size() == 8);
+    CHECK((box.max - box.min).prod() > 0.1 * (frame.box_max() - frame.box_min()).prod());
+  }
 }

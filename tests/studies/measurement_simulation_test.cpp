@@ -33,7 +33,7 @@ TEST_CASE("Measurement simulation: noiseless, the truth measures its own standar
   const core::Robot robot = core::preset_robot("cdpr4");
   core::EvaluationOptions options;
   const std::vector<core::Vec3> poses = grid_poses();
-  const studies::SimulatedCampaign best3 = studies::simulate_measurements(robot, robot, poses, options, 0.0, 1);
+  const studies::SimulatedCampaign best3 = studies::simulate_measurements(robot, robot, poses, options, studies::MeasurementNoise{0.0}, 1);
   REQUIRE(best3.measurements.size() + best3.skipped.size() == poses.size());
   CHECK(best3.measurements.size() > 200);
   for (const studies::Measurement& m : best3.measurements) {
@@ -42,12 +42,12 @@ TEST_CASE("Measurement simulation: noiseless, the truth measures its own standar
     CHECK(m.measured == r.chosen().p);
   }
   options.model.cables = core::CableModel::kAll;
-  const studies::SimulatedCampaign all = studies::simulate_measurements(robot, robot, poses, options, 0.0, 1);
+  const studies::SimulatedCampaign all = studies::simulate_measurements(robot, robot, poses, options, studies::MeasurementNoise{0.0}, 1);
   for (const studies::Measurement& m : all.measurements) CHECK((m.measured - core::solve_all_cables(robot, m.p_des, options).p).norm() <= 1e-12);
   // A truth with longer cables than its nominal hangs lower.
   core::Robot longer = robot;
   longer.cable_length_offset.assign(4, 0.01);
-  const studies::SimulatedCampaign low = studies::simulate_measurements(longer, robot, poses, options, 0.0, 1);
+  const studies::SimulatedCampaign low = studies::simulate_measurements(longer, robot, poses, options, studies::MeasurementNoise{0.0}, 1);
   REQUIRE(low.measurements.size() == all.measurements.size());
   for (std::size_t i = 0; i < low.measurements.size(); ++i) {
     REQUIRE(low.measurements[i].row == all.measurements[i].row);
@@ -58,10 +58,10 @@ TEST_CASE("Measurement simulation: noiseless, the truth measures its own standar
 TEST_CASE("Measurement simulation: the noise has the asked spread and depends on its seed only", "[studies][calibration]") {
   const core::Robot robot = core::preset_robot("cdpr4");
   const std::vector<core::Vec3> poses = grid_poses();
-  const studies::SimulatedCampaign clean = studies::simulate_measurements(robot, robot, poses, {}, 0.0, 7);
-  const studies::SimulatedCampaign noisy = studies::simulate_measurements(robot, robot, poses, {}, 1e-3, 7);
-  const studies::SimulatedCampaign again = studies::simulate_measurements(robot, robot, poses, {}, 1e-3, 7);
-  const studies::SimulatedCampaign other = studies::simulate_measurements(robot, robot, poses, {}, 1e-3, 8);
+  const studies::SimulatedCampaign clean = studies::simulate_measurements(robot, robot, poses, {}, studies::MeasurementNoise{0.0}, 7);
+  const studies::SimulatedCampaign noisy = studies::simulate_measurements(robot, robot, poses, {}, studies::MeasurementNoise{1e-3}, 7);
+  const studies::SimulatedCampaign again = studies::simulate_measurements(robot, robot, poses, {}, studies::MeasurementNoise{1e-3}, 7);
+  const studies::SimulatedCampaign other = studies::simulate_measurements(robot, robot, poses, {}, studies::MeasurementNoise{1e-3}, 8);
   REQUIRE(noisy.measurements.size() == clean.measurements.size());
   double sum = 0.0, squares = 0.0;
   std::size_t n = 0;
@@ -81,9 +81,9 @@ TEST_CASE("Measurement simulation: the noise has the asked spread and depends on
 
 TEST_CASE("Measurement simulation: bad poses, files and noise are refused with where", "[studies][calibration]") {
   const core::Robot robot = core::preset_robot("cdpr4");
-  CHECK_THROWS_WITH(studies::simulate_measurements(robot, robot, {core::Vec3(0, 0, 2), core::Vec3(0, 0, 9)}, {}, 0.0, 1),
+  CHECK_THROWS_WITH(studies::simulate_measurements(robot, robot, {core::Vec3(0, 0, 2), core::Vec3(0, 0, 9)}, {}, studies::MeasurementNoise{0.0}, 1),
                     Contains("pose 2: point z = 9 m is outside the frame"));
-  CHECK_THROWS_WITH(studies::simulate_measurements(robot, robot, {core::Vec3(0, 0, 2)}, {}, -1.0, 1), Contains("--noise = -1"));
+  CHECK_THROWS_WITH(studies::simulate_measurements(robot, robot, {core::Vec3(0, 0, 2)}, {}, studies::MeasurementNoise{-1.0}, 1), Contains("--noise = -1"));
   CHECK_THROWS_WITH(studies::parse_numeric_csv("x_des,y_des\n1,2\n3\n", "p.csv"), Contains("p.csv:3: 1 fields for the header's 2"));
   CHECK_THROWS_WITH(studies::parse_numeric_csv("x_des,y_des\n1,abc\n", "p.csv"), Contains("p.csv:2: column y_des") && Contains("abc"));
   CHECK_THROWS_WITH(studies::parse_numeric_csv("x_des\n", "p.csv"), Contains("no rows"));
@@ -96,9 +96,9 @@ TEST_CASE("Measurement simulation: the measurement file holds every command and 
           "[studies][calibration]") {
   const core::Robot robot = core::preset_robot("cdpr4");
   const studies::SimulatedCampaign c =
-      studies::simulate_measurements(robot, robot, {core::Vec3(0.5, -0.3, 1.5), core::Vec3(-1, 0.5, 2.5)}, {}, 1e-4, 3);
+      studies::simulate_measurements(robot, robot, {core::Vec3(0.5, -0.3, 1.5), core::Vec3(-1, 0.5, 2.5)}, {}, studies::MeasurementNoise{1e-4}, 3);
   const test::TempDir dir;
-  studies::write_measurements_csv(dir.file("m.csv"), c.measurements, 4, false);
+  studies::write_measurements_csv(dir.file("m.csv"), c.measurements, 4);
   const studies::NumericTable t = studies::read_numeric_csv(dir.file("m.csv"));
   CHECK(t.columns == std::vector<std::string>{"x_des", "y_des", "z_des", "L0_1", "L0_2", "L0_3", "L0_4", "x", "y", "z", "sigma"});
   REQUIRE(t.rows.size() == 2);
