@@ -97,6 +97,23 @@ TEST_CASE("Calibration round trip: item 5's true robot, 30 poses at 0.1 mm", "[s
   }
 }
 
+TEST_CASE("Calibration round trip: item 5's true robot, 60 poses at 0.1 mm, the residual RMS within 20 % of the noise", "[studies][calibration]") {
+  // The issue's criterion taken literally: 180 coordinates for 20 parameters leave an RMS of
+  // sqrt(160 / 180) = 0.94 of the noise; 30 poses (above) leave 0.88 of it, too near 0.8.
+  for (const core::CableModel cables : {core::CableModel::kBest3, core::CableModel::kAll}) {
+    core::EvaluationOptions options;
+    options.model.cables = cables;
+    const Campaign c = run_campaign(options, 3, {"cdpr4", 60});
+    INFO("model " << core::to_string(cables) << ", " << c.fit.termination << ", RMS / noise " << c.fit.rms_after / kNoise);
+    CHECK(c.fit.identifiability.rank == 20);
+    CHECK(std::abs(c.fit.rms_after / kNoise - 1.0) < 0.2);
+    for (const studies::FittedParameter& p : c.fit.parameters) {
+      INFO(p.parameter.name << ": estimate " << p.estimate << ", truth " << truth_of(c, p) << ", sigma " << p.sigma);
+      CHECK(std::abs(p.estimate - truth_of(c, p)) < 3.0 * p.sigma);
+    }
+  }
+}
+
 TEST_CASE("Calibration coverage: the 95 % intervals over seeded campaigns", "[studies][calibration]") {
   // CDPR3, whose model is smooth in the parameters (one set, no slack cable), with item 5's
   // truth: each campaign a new truth, new poses and new noise; 200 campaigns x 15 parameters
@@ -206,4 +223,3 @@ TEST_CASE("Calibration: bad input is refused with the row or the name", "[studie
                                               "pulleys[2].y", "pulleys[3].y"}, nominal, options);
   CHECK_THROWS_WITH(studies::calibrate(nominal, options, two, seven, {}), Contains("2 measurements give 6 coordinates for 7 parameters"));
 }
-
