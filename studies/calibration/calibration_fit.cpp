@@ -171,13 +171,34 @@ class FitProblem {
   std::vector<double>* z_;
 };
 
+// Why the derivatives fail at the nominal: the first parameter whose derivative step makes the
+// robot invalid (a radius stepped below 0, a lever arm below the radius), named with the reason.
+std::string derivative_failure(const CalibrationParameters& parameters) {
+  const std::vector<double> steps = parameters.derivative_steps();
+  for (std::size_t j = 0; j < steps.size(); ++j) {
+    for (const double sign : {-1.0, 1.0}) {
+      std::vector<double> theta = parameters.nominal_values();
+      theta[j] += sign * steps[j];
+      try {
+        parameters.robot_at(theta);
+      } catch (const std::invalid_argument& e) {
+        return fmt::format(": {} stepped by {:+g} {} for its derivative gives an invalid robot ({})",
+                           parameters.parameters()[j].name, sign * steps[j], parameters.parameters()[j].unit, e.what());
+      }
+    }
+  }
+  return " (no equilibrium derivative at some measured pose)";
+}
+
 // Unit columns of the whitened Jacobian at the nominal: z_j = 1 moves the residuals by 1.
 void scale_to_unit_columns(const Campaign& campaign, FitContext* context, const FitOptions& fit) {
   std::vector<double> z(context->nominal.size(), 0.0);
   FitProblem problem(campaign, context, fit, &z);
   Eigen::VectorXd r;
   Eigen::MatrixXd J;
-  if (!problem.evaluate(&r, &J)) throw std::runtime_error("the model's derivatives fail at the nominal parameters");
+  if (!problem.evaluate(&r, &J)) {
+    throw std::runtime_error("the model's derivatives fail at the nominal parameters" + derivative_failure(*context->parameters));
+  }
   for (std::size_t j = 0; j < z.size(); ++j) {
     const double norm = J.col(static_cast<Eigen::Index>(j)).norm();
     if (norm > 0.0) context->scale[j] /= norm;

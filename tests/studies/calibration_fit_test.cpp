@@ -222,4 +222,11 @@ TEST_CASE("Calibration: bad input is refused with the row or the name", "[studie
   const studies::CalibrationParameters seven({"pulleys[1].x", "pulleys[2].x", "pulleys[3].x", "pulleys[4].x", "pulleys[1].y",
                                               "pulleys[2].y", "pulleys[3].y"}, nominal, options);
   CHECK_THROWS_WITH(studies::calibrate(nominal, options, two, seven, {}), Contains("2 measurements give 6 coordinates for 7 parameters"));
+  // A nominal pulley whose radius sits at its lever arm: the derivative's step is named.
+  core::Robot tight = nominal;
+  tight.pulley.radius = tight.pulley.lever_arm - 1e-7;
+  const studies::CalibrationParameters radius({"pulleys[2].radius"}, tight, options);
+  const std::vector<studies::Measurement> at_tight = measure(tight, tight, options, 3, 9);
+  CHECK_THROWS_WITH(studies::calibrate(tight, options, at_tight, radius, {}),
+                    Contains("pulleys[2].radius stepped by +0.0001 m") && Contains("lever arm"));
 }
