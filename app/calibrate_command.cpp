@@ -104,6 +104,8 @@ CLI::App* add_fit(CLI::App* calibrate, const std::shared_ptr<FitFlags>& flags) {
   fit->add_option("--loss", flags->loss, "none, huber:DELTA or cauchy:DELTA (DELTA in standard deviations)")->capture_default_str();
   fit->add_option("--sigma", flags->sigma.position, "standard deviation of rows without a sigma column, m")
       ->check(CLI::PositiveNumber)->capture_default_str();
+  fit->add_flag("--positions-only", flags->sigma.positions_only,
+                "rigid platforms: fit the measured positions only, ignoring roll,pitch,yaw columns");
   fit->add_option("--sigma-rotation", flags->sigma.rotation,
                   "rigid platforms: standard deviation of each component of a measured orientation's error (rotation "
                   "vector) in rows without a sigma_rot column, rad")->check(CLI::PositiveNumber)->capture_default_str();
@@ -129,7 +131,8 @@ core::AxisBox design_box(const DesignFlags& flags, const core::Robot& nominal, c
   if (!flags.box.empty()) return studies::parse_box(flags.box);
   double spacing = 0.0;
   const core::AxisBox box = studies::rw_max_candidate_box(nominal, options, &spacing);
-  *source = fmt::format("RW_max of the nominal model at {:.4g} m spacing, less one spacing on every side", spacing);
+  *source = spacing > 0.0 ? fmt::format("RW_max of the nominal model at {:.4g} m spacing, less one spacing on every side", spacing)
+                          : "RW_max of the nominal model (too thin to shrink by one spacing)";
   return box;
 }
 

@@ -245,3 +245,14 @@ def test_calibrate_fits_a_rigid_platforms_orientation_as_the_command_line(tmp_pa
     assert result["oriented_measurements"] == 6
     with pytest.raises(ValueError, match="sigma-rotation"):
         cdpr.calibrate(cdpr.Robot.preset("cogiro"), str(measured), identify, sigma_rotation=-1.0)
+    # Without a sigma_rot column, sigma_rotation weighs the orientation; positions_only drops it.
+    lines = measured.read_text().splitlines()
+    unweighted = tmp_path / "unweighted.csv"
+    unweighted.write_text("\n".join(",".join(line.split(",")[:-1]) for line in lines) + "\n")
+    assert lines[0].endswith(",sigma_rot")
+    loose = cdpr.calibrate(cdpr.Robot.preset("cogiro"), str(unweighted), identify, sigma_rotation=3e-4)
+    assert loose["parameters"] == result["parameters"]
+    tight = cdpr.calibrate(cdpr.Robot.preset("cogiro"), str(unweighted), identify, sigma_rotation=1e-5)
+    assert tight["parameters"][0]["sigma"] < loose["parameters"][0]["sigma"]
+    positions = cdpr.calibrate(cdpr.Robot.preset("cogiro"), str(measured), identify, positions_only=True)
+    assert positions["oriented_measurements"] == 0

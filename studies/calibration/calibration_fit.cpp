@@ -284,6 +284,11 @@ CalibrationResult calibrate(const core::Robot& nominal, const core::EvaluationOp
                             const std::vector<Measurement>& measurements, const CalibrationParameters& parameters,
                             const FitOptions& fit) {
   require_enough(measurements, parameters.size(), "the file's");
+  for (const Measurement& m : measurements) {
+    if (m.has_orientation && !nominal.rigid_platform()) {
+      throw std::invalid_argument(fmt::format("measurement {} has an orientation, but {}'s platform is a point mass", m.row, nominal.name));
+    }
+  }
   const Campaign at_nominal = predict_campaign(nominal, options, measurements);
   require_enough(at_nominal.used, parameters.size(), "the nominal model holds an equilibrium for");
   std::vector<double> scale;

@@ -57,7 +57,9 @@ core::AxisBox rw_max_candidate_box(const core::Robot& robot, const core::Evaluat
   // stay inside the frame (RW_max reaches the hull of the pulleys and the floor).
   const core::Vec3 margin = core::Vec3::Constant(*spacing);
   const core::AxisBox inner{ws.rw_max->min + margin, ws.rw_max->max - margin};
-  return (inner.max - inner.min).minCoeff() > 0.0 ? inner : *ws.rw_max;
+  if ((inner.max - inner.min).minCoeff() > 0.0) return inner;
+  *spacing = 0.0;  // RW_max is too thin to shrink: itself
+  return *ws.rw_max;
 }
 
 std::vector<core::Vec3> sobol_poses(const core::AxisBox& box, std::size_t n) {
@@ -81,7 +83,8 @@ CampaignDesign design_campaign(const CalibrationParameters& parameters, const co
   if (!(request.noise.position > 0.0) || !std::isfinite(request.noise.position)) {
     throw std::invalid_argument(fmt::format("--noise = {} m must be finite and > 0", request.noise.position));
   }
-  if (!(request.noise.rotation > 0.0) || !std::isfinite(request.noise.rotation)) {
+  const bool oriented = parameters.robot_at(parameters.nominal_values()).rigid_platform() && request.noise.orientation;
+  if (oriented && (!(request.noise.rotation > 0.0) || !std::isfinite(request.noise.rotation))) {
     throw std::invalid_argument(fmt::format("--noise-rotation = {} rad must be finite and > 0", request.noise.rotation));
   }
   const core::Robot nominal = parameters.robot_at(parameters.nominal_values());

@@ -39,7 +39,8 @@ struct CampaignDesign {
 /// Where candidates go by default: RW_max of the nominal model (the largest feasible box, the
 /// column search or every node as `cdpr study workspace` finds it) on a grid of 1/50 of the
 /// frame's largest extent, less one spacing on every side (RW_max reaches the frame's hull and
-/// floor, where a measured pose would fall outside); `spacing` returns that spacing.
+/// floor, where a measured pose would fall outside); `spacing` returns that spacing, or 0 when
+/// RW_max is too thin to shrink and is returned itself.
 /// @throws std::invalid_argument when the model has no feasible box.
 core::AxisBox rw_max_candidate_box(const core::Robot& robot, const core::EvaluationOptions& options, double* spacing);
 

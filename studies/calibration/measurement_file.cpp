@@ -4,6 +4,7 @@
 #include <fmt/os.h>
 #include <fmt/ranges.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <optional>
@@ -53,7 +54,13 @@ namespace {
 // The roll,pitch,yaw columns: all three or none; on a rigid platform only.
 std::optional<std::array<std::size_t, 3>> orientation_columns(const NumericTable& t, const core::Robot& nominal) {
   const int roll = t.find("roll"), pitch = t.find("pitch"), yaw = t.find("yaw");
-  if (roll < 0 && pitch < 0 && yaw < 0) return std::nullopt;
+  if (roll < 0 && pitch < 0 && yaw < 0) {
+    if (t.find("sigma_rot") >= 0) throw std::invalid_argument(fmt::format("{}: a sigma_rot column without roll,pitch,yaw", t.source));
+    return std::nullopt;
+  }
+  if (roll < 0 || pitch < 0 || yaw < 0) {
+    throw std::invalid_argument(fmt::format("{}: roll, pitch and yaw go together (columns: {})", t.source, fmt::join(t.columns, ",")));
+  }
   if (!nominal.rigid_platform()) {
     throw std::invalid_argument(fmt::format("{}: roll,pitch,yaw columns, but the robot's platform is a point mass (it has no "
                                             "orientation)", t.source));
@@ -75,7 +82,7 @@ struct MeasurementColumns {
   std::optional<std::array<std::size_t, 3>> rpy;
 };
 
-MeasurementColumns measurement_columns(const NumericTable& t, const core::Robot& nominal) {
+MeasurementColumns measurement_columns(const NumericTable& t, const core::Robot& nominal, bool positions_only) {
   MeasurementColumns c;
   c.lengths = length_columns(t, nominal.cable_count());
   c.desired = t.find("x_des") >= 0 || c.lengths.empty();
@@ -88,7 +95,7 @@ MeasurementColumns measurement_columns(const NumericTable& t, const core::Robot&
   }
   c.measured = {t.require("x"), t.require("y"), t.require("z")};
   c.sigma = t.find("sigma");
-  c.rpy = orientation_columns(t, nominal);
+  if (!positions_only) c.rpy = orientation_columns(t, nominal);
   c.sigma_rotation = t.find("sigma_rot");
   return c;
 }
@@ -102,7 +109,7 @@ std::vector<Measurement> read_measurements(const std::string& path, const core::
   positive_sigma(sigma.position, "--sigma", "m");
   positive_sigma(sigma.rotation, "--sigma-rotation", "rad");
   const NumericTable t = read_numeric_csv(path);
-  const MeasurementColumns c = measurement_columns(t, nominal);
+  const MeasurementColumns c = measurement_columns(t, nominal, sigma.positions_only);
   const core::Frame frame(nominal);
   std::vector<Measurement> out;
   for (std::size_t r = 0; r < t.rows.size(); ++r) {
@@ -145,7 +152,11 @@ std::vector<core::Vec3> read_desired_poses(const std::string& path) {
 }
 
 void write_measurements_csv(const std::string& path, const std::vector<Measurement>& measurements, int cables) {
-  const bool orientation = !measurements.empty() && measurements.front().has_orientation;
+  const auto oriented = [](const Measurement& m) { return m.has_orientation; };
+  const bool orientation = std::any_of(measurements.begin(), measurements.end(), oriented);
+  if (orientation && !std::all_of(measurements.begin(), measurements.end(), oriented)) {
+    throw std::invalid_argument(fmt::format("{}: some measurements have an orientation and others not", path));
+  }
   auto out = fmt::output_file(path);
   out.print("x_des,y_des,z_des");
   for (int i = 1; i <= cables; ++i) out.print(",L0_{}", i);

@@ -44,6 +44,7 @@ struct MeasurementNoise {
 struct DefaultSigma {
   double position = 1e-4;  ///< m
   double rotation = 1e-4;  ///< rad
+  bool positions_only = false;  ///< ignore the orientation columns (a fit of the positions alone)
 };
 
 /// Reads a measurement file for `nominal`: x_des,y_des,z_des or L0_1..L0_m (both: the L0
@@ -53,7 +54,8 @@ struct DefaultSigma {
 /// options.model.orientation for a rigid platform), as the controller computed them.
 /// @throws std::invalid_argument naming the file and the row or column: a missing column,
 ///         L0 columns that are not L0_1..L0_m, a pose outside the nominal's frame, a sigma that
-///         is not > 0, only some of roll,pitch,yaw, or an orientation on a point mass.
+///         is not > 0, only some of roll,pitch,yaw, sigma_rot without them, or an orientation
+///         on a point mass.
 std::vector<Measurement> read_measurements(const std::string& path, const core::Robot& nominal,
                                            const core::EvaluationOptions& options, const DefaultSigma& sigma);
 
@@ -62,7 +64,8 @@ std::vector<Measurement> read_measurements(const std::string& path, const core::
 std::vector<core::Vec3> read_desired_poses(const std::string& path);
 
 /// x_des,y_des,z_des,L0_1..L0_m,x,y,z,sigma[,roll,pitch,yaw,sigma_rot], full precision, for a
-/// robot of `cables` cables; the orientation columns when the first measurement has them.
+/// robot of `cables` cables; the orientation columns when the measurements have them.
+/// @throws std::invalid_argument when some have an orientation and others not.
 void write_measurements_csv(const std::string& path, const std::vector<Measurement>& measurements, int cables);
 
 }  // namespace cdpr::studies

@@ -338,7 +338,7 @@ TEST_CASE("cdpr calibrate on a rigid platform: orientations designed, simulated,
   const Run half = run_cdpr({"calibrate", "fit", "--robot", "cogiro", "--measurements", dir.file("half.csv"), "--identify",
                              "cables[1].length_offset", "--out", dir.file("bad")});
   CHECK(half.code != 0);
-  CHECK_THAT(half.err, Contains("no column yaw"));
+  CHECK_THAT(half.err, Contains("roll, pitch and yaw go together"));
   CHECK_FALSE(std::filesystem::exists(dir.file("bad")));
 }
 

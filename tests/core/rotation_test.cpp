@@ -25,10 +25,9 @@ TEST_CASE("rotation log: the inverse of exp from the identity to near pi", "[rot
       CHECK((back - w).norm() <= 1e-12 * std::max(1.0, w.norm()) + 1e-22);
     }
   }
-  // Near pi the axis keeps its sign ambiguity, the rotation does not.
+  // Just below pi the log is still unique (the quaternion's scalar part ~5e-8).
   const core::Vec3 w = (M_PI - 1e-7) * core::Vec3(1.0, 2.0, -2.0).normalized();
-  CHECK((core::rotation_exp(core::rotation_log(core::rotation_exp(w))) - core::rotation_exp(w)).norm() < 1e-12);
-  CHECK(std::abs(core::rotation_log(core::rotation_exp(w)).norm() - w.norm()) < 1e-12);
+  CHECK((core::rotation_log(core::rotation_exp(w)) - w).norm() < 1e-8);
 }
 
 TEST_CASE("rotation log: its norm is the orientation error", "[rotation]") {

@@ -222,6 +222,11 @@ TEST_CASE("Calibration: bad input is refused with the row or the name", "[studie
   const studies::CalibrationParameters seven({"pulleys[1].x", "pulleys[2].x", "pulleys[3].x", "pulleys[4].x", "pulleys[1].y",
                                               "pulleys[2].y", "pulleys[3].y"}, nominal, options);
   CHECK_THROWS_WITH(studies::calibrate(nominal, options, two, seven, {}), Contains("2 measurements give 6 coordinates for 7 parameters"));
+  std::vector<studies::Measurement> oriented = two;
+  oriented[1].has_orientation = true;
+  oriented[1].sigma_rotation = 1e-4;
+  const studies::CalibrationParameters one({"pulleys[1].x"}, nominal, options);
+  CHECK_THROWS_WITH(studies::calibrate(nominal, options, oriented, one, {}), Contains("measurement 2 has an orientation") && Contains("point mass"));
   // A nominal pulley whose radius sits at its lever arm: the derivative's step is named.
   core::Robot tight = nominal;
   tight.pulley.radius = tight.pulley.lever_arm - 1e-7;

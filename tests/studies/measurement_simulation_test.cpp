@@ -8,6 +8,8 @@
 #include <fstream>
 
 #include "core/all_cable_equilibrium.hpp"
+#include "core/robot_file.hpp"
+#include "core/rotation.hpp"
 #include "studies/calibration/measurement_simulation.hpp"
 #include "studies/numeric_csv.hpp"
 #include "tests/temp_dir.hpp"
@@ -104,4 +106,53 @@ TEST_CASE("Measurement simulation: the measurement file holds every command and 
   REQUIRE(t.rows.size() == 2);
   CHECK(t.rows[1][t.require("z")] == c.measurements[1].measured.z());
   CHECK(t.rows[0][t.require("L0_3")] == c.measurements[0].commanded[2]);
+}
+
+TEST_CASE("Measurement simulation: a rigid platform's orientation noise, its file and its refusals", "[studies][calibration]") {
+  const core::Robot robot = core::preset_robot("cogiro");
+  std::vector<core::Vec3> poses;
+  for (int i = 0; i < 60; ++i) poses.emplace_back(-4.0 + 0.06 * i, -3.0 + 0.04 * i, 2.0 + 0.02 * i);
+  const studies::SimulatedCampaign clean = studies::simulate_measurements(robot, robot, poses, {}, {1e-3, 0.0, true}, 5);
+  const studies::SimulatedCampaign noisy = studies::simulate_measurements(robot, robot, poses, {}, {1e-3, 1e-3, true}, 5);
+  const studies::SimulatedCampaign positions = studies::simulate_measurements(robot, robot, poses, {}, {1e-3, 1e-3, false}, 5);
+  REQUIRE(noisy.measurements.size() == clean.measurements.size());
+  REQUIRE(positions.measurements.size() == clean.measurements.size());
+  double sum = 0.0;
+  for (std::size_t i = 0; i < noisy.measurements.size(); ++i) {
+    const studies::Measurement &a = clean.measurements[i], &b = noisy.measurements[i];
+    CHECK(b.has_orientation);
+    CHECK_FALSE(positions.measurements[i].has_orientation);
+    CHECK(b.measured == a.measured);  // the rotation's draws come after the position's
+    CHECK(positions.measurements[i].measured == a.measured);
+    sum += core::rotation_log(core::rotation_from_rpy(a.rpy).transpose() * core::rotation_from_rpy(b.rpy)).squaredNorm();
+  }
+  const double spread = std::sqrt(sum / (3.0 * static_cast<double>(noisy.measurements.size())));
+  CHECK(spread > 0.8e-3);  // 180 draws of N(0, 1e-3^2)
+  CHECK(spread < 1.2e-3);
+
+  // The file holds the orientation at full precision and reads back; refusals name the row.
+  const test::TempDir dir;
+  studies::write_measurements_csv(dir.file("m.csv"), noisy.measurements, 8);
+  const std::vector<studies::Measurement> back = studies::read_measurements(dir.file("m.csv"), robot, {}, {});
+  REQUIRE(back.size() == noisy.measurements.size());
+  CHECK(back[3].rpy == noisy.measurements[3].rpy);
+  CHECK(back[3].sigma_rotation == 1e-3);
+  std::vector<studies::Measurement> mixed = noisy.measurements;
+  mixed[1].has_orientation = false;
+  CHECK_THROWS_WITH(studies::write_measurements_csv(dir.file("mixed.csv"), mixed, 8), Contains("some measurements have an orientation"));
+  const auto write = [&](const std::string& name, const std::string& text) {
+    std::ofstream(dir.file(name)) << text;
+    return dir.file(name);
+  };
+  const std::string head = "x_des,y_des,z_des,x,y,z,roll,pitch,yaw,sigma_rot\n";
+  CHECK_THROWS_WITH(studies::read_measurements(write("s.csv", head + "-3,-3,2,-3,-3,2,0,0,0,0\n"), robot, {}, {}),
+                    Contains("s.csv:2: sigma_rot = 0 rad"));
+  CHECK_THROWS_WITH(studies::read_measurements(write("p.csv", head + "-3,-3,2,-3,-3,2,0,1.5707963267948966,0,1e-4\n"), robot, {}, {}),
+                    Contains("p.csv:2: roll,pitch,yaw") && Contains("pitch"));
+  CHECK_THROWS_WITH(studies::read_measurements(write("n.csv", head + "-3,-3,2,-3,-3,2,nan,0,0,1e-4\n"), robot, {}, {}),
+                    Contains("n.csv"));
+  CHECK_THROWS_WITH(studies::read_measurements(write("o.csv", "x_des,y_des,z_des,x,y,z,sigma_rot\n-3,-3,2,-3,-3,2,1e-4\n"), robot, {}, {}),
+                    Contains("sigma_rot column without roll,pitch,yaw"));
+  // Ignored on request: a fit of the positions alone.
+  CHECK_FALSE(studies::read_measurements(dir.file("m.csv"), robot, {}, {1e-4, 1e-4, true}).front().has_orientation);
 }
