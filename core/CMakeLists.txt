@@ -11,6 +11,7 @@ add_library(cdpr_core
   equilibrium_sensitivity.cpp
   cable_sets.cpp
   convex_hull.cpp
+  elastic_catenary.cpp
   degm_problem.cpp
   degm_solver.cpp
   pulley.cpp

@@ -10,6 +10,7 @@ cdpr_add_test_suite(core_tests
     degm_solver_test.cpp
     conventions_test.cpp
     derivatives_test.cpp
+    elastic_catenary_test.cpp
     equilibrium_sensitivity_test.cpp
     column_search_test.cpp
     largest_box_test.cpp
