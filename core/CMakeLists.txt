@@ -12,6 +12,7 @@ add_library(cdpr_core
   cable_sets.cpp
   convex_hull.cpp
   elastic_catenary.cpp
+  sagging_cable.cpp
   degm_problem.cpp
   degm_solver.cpp
   pulley.cpp

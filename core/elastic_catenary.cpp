@@ -15,44 +15,9 @@ namespace {
 
 using Jet2 = ceres::Jet<double, 2>;
 
-double asinh_of(double t) { return std::asinh(t); }
-Jet2 asinh_of(const Jet2& t) {
-  Jet2 r;
-  r.a = std::asinh(t.a);
-  r.v = t.v / std::sqrt(1.0 + t.a * t.a);
-  return r;
-}
-
-// (H / w) (asinh(a) - asinh(b)) with a - b = w s / H: on a short interval the integral of
-// 1 / sqrt(1 + t^2) by five-point Gauss-Legendre (exact to ~1e-16 below 0.1), so that w -> 0
-// divides nothing by w.
-template <typename T>
-T horizontal_catenary_part(const T& H, const T& V0, double w, double s) {
-  using std::sqrt;
-  const T Vs = V0 + w * s;
-  if (w * s >= 0.1 * value_of(H)) return H / w * (asinh_of(Vs / H) - asinh_of(V0 / H));
-  static constexpr std::array<double, 5> nodes = {-0.9061798459386640, -0.5384693101056831, 0.0, 0.5384693101056831,
-                                                  0.9061798459386640};
-  static constexpr std::array<double, 5> weights = {0.2369268850561891, 0.4786286704993665, 0.5688888888888889,
-                                                    0.4786286704993665, 0.2369268850561891};
-  const T mid = (Vs + V0) / (2.0 * H), half = T(w * s) / (2.0 * H);
-  T mean(0.0);
-  for (std::size_t k = 0; k < nodes.size(); ++k) {
-    const T t = mid + half * nodes[k];
-    mean += 0.5 * weights[k] / sqrt(1.0 + t * t);
-  }
-  return s * mean;
-}
-
 template <typename T>
 Vec2T<T> point_at(const CatenaryCable& c, const T& H, const T& Ve, double s) {
-  using std::sqrt;
-  const double w = c.weight_per_length, EA = c.axial_stiffness;
-  const T V0 = Ve - w * c.unstretched_length;
-  const T Vs = V0 + w * s;
-  // (T(s) - T(0)) / w = s (V(s) + V(0)) / (T(s) + T(0)): the same without the division by w.
-  const T vertical = s * (Vs + V0) / (sqrt(H * H + Vs * Vs) + sqrt(H * H + V0 * V0));
-  return {H * s / EA + horizontal_catenary_part(H, V0, w, s), (V0 * s + 0.5 * w * s * s) / EA + vertical};
+  return catenary_point_t<T>(T(c.unstretched_length), c.axial_stiffness, c.weight_per_length, H, Ve, T(s));
 }
 
 void require(bool ok, const std::string& what, double value, const char* limit) {

@@ -11,7 +11,11 @@
 // elastic cable.
 
 #include <Eigen/Core>
+#include <array>
+#include <cmath>
 #include <vector>
+
+#include "core/scalar.hpp"
 
 namespace cdpr::core {
 
@@ -39,6 +43,52 @@ struct CatenarySolution {
   int iterations = 0;
   double residual = 0.0;  ///< |end point - target|, m
 };
+
+namespace detail {
+
+inline double asinh_of(double t) { return std::asinh(t); }
+template <int N>
+ceres::Jet<double, N> asinh_of(const ceres::Jet<double, N>& t) {
+  ceres::Jet<double, N> r;
+  r.a = std::asinh(t.a);
+  r.v = t.v / std::sqrt(1.0 + t.a * t.a);
+  return r;
+}
+
+/// (H / w) (asinh(V(s) / H) - asinh(V(0) / H)), the horizontal catenary part: on a short
+/// interval (w s < 0.1 H) the integral of 1 / sqrt(1 + t^2) by five-point Gauss-Legendre
+/// (exact to ~1e-16 there), so that w -> 0 divides nothing by w.
+template <typename T>
+T horizontal_catenary_part(const T& H, const T& V0, double w, const T& s) {
+  using std::sqrt;
+  const T Vs = V0 + w * s;
+  if (w * value_of(s) >= 0.1 * value_of(H)) return H / w * (asinh_of(Vs / H) - asinh_of(V0 / H));
+  static constexpr std::array<double, 5> nodes = {-0.9061798459386640, -0.5384693101056831, 0.0, 0.5384693101056831,
+                                                  0.9061798459386640};
+  static constexpr std::array<double, 5> weights = {0.2369268850561891, 0.4786286704993665, 0.5688888888888889,
+                                                    0.4786286704993665, 0.2369268850561891};
+  const T mid = (Vs + V0) / (2.0 * H), half = (w * s) / (2.0 * H);
+  T mean(0.0);
+  for (std::size_t k = 0; k < nodes.size(); ++k) {
+    const T t = mid + half * nodes[k];
+    mean += 0.5 * weights[k] / sqrt(1.0 + t * t);
+  }
+  return s * mean;
+}
+
+}  // namespace detail
+
+/// The point at unstretched arc length s of a catenary of unstretched length L0 (E S, w) under
+/// end forces (H, V_e), for double or Jet (the unknowns of a coupled problem), m.
+template <typename T>
+Vec2T<T> catenary_point_t(const T& L0, double EA, double w, const T& H, const T& Ve, const T& s) {
+  using std::sqrt;
+  const T V0 = Ve - w * L0;
+  const T Vs = V0 + w * s;
+  // (T(s) - T(0)) / w = s (V(s) + V(0)) / (T(s) + T(0)): the same without the division by w.
+  const T vertical = s * (Vs + V0) / (sqrt(H * H + Vs * Vs) + sqrt(H * H + V0 * V0));
+  return {H * s / EA + detail::horizontal_catenary_part<T>(H, V0, w, s), (V0 * s + 0.5 * w * s * s) / EA + vertical};
+}
 
 /// The point at unstretched arc length s of the cable under `forces`, m (start at the origin).
 Eigen::Vector2d catenary_point(const CatenaryCable& cable, const CatenaryForces& forces, double s);

@@ -11,6 +11,7 @@ cdpr_add_test_suite(core_tests
     conventions_test.cpp
     derivatives_test.cpp
     elastic_catenary_test.cpp
+    sagging_cable_test.cpp
     equilibrium_sensitivity_test.cpp
     column_search_test.cpp
     largest_box_test.cpp

@@ -1,0 +1,135 @@
+#include "core/sagging_cable.hpp"
+
+#include <fmt/format.h>
+
+#include <Eigen/LU>
+#include <cmath>
+#include <stdexcept>
+
+#include "core/cable_geometry.hpp"
+
+namespace cdpr::core {
+
+namespace {
+
+using Jet4 = ceres::Jet<double, 4>;
+
+// The fixed parts of the cable in its pulley plane (coordinates (s, z) from A).
+struct SheavePlane {
+  Vec2T<double> P, H, K;
+  double radius = 0.0, dead = 0.0, dead_cos = 1.0;  // l_d = |K - C| and its angle's cosine to the vertical
+  double L0 = 0.0, EA = 0.0, w = 0.0;
+  Vec3 u = Vec3::Zero();  // the plane's horizontal unit vector
+};
+
+// F(theta_D, H, V_e, L_u): the catenary's end at P (2, m), the tangency at D (rad), the
+// unstretched length (m).
+template <typename T>
+Eigen::Matrix<T, 4, 1> equations(const SheavePlane& c, const Eigen::Matrix<T, 4, 1>& x) {
+  using std::atan2;
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
+  const T &theta = x[0], &H = x[1], &Ve = x[2], &Lu = x[3];
+  const Vec2T<T> e_D(cos(theta), sin(theta));
+  const Vec2T<T> D = c.H.cast<T>() + c.radius * e_D;
+  const Vec2T<T> end = D + catenary_point_t<T>(Lu, c.EA, c.w, H, Ve, Lu) - c.P.cast<T>();
+  const T V0 = Ve - c.w * Lu;
+  const T TD = sqrt(H * H + V0 * V0);
+  const Vec2T<T> e_K = (c.K - c.H).cast<T>() / c.radius;
+  T gamma = atan2(e_D.x() * e_K.y() - e_D.y() * e_K.x(), e_D.dot(e_K));
+  if (value_of(gamma) <= 0.0) gamma += T(2.0 * M_PI);
+  const T stretch = 1.0 + TD / c.EA;
+  // The dead part: l_d = l0 (1 + T_D / E S) - w cos(kappa) l0^2 / (2 E S), solved for l0 stably.
+  const T dead0 = 2.0 * c.dead / (stretch + sqrt(stretch * stretch - 2.0 * c.w * c.dead_cos * c.dead / c.EA));
+  Eigen::Matrix<T, 4, 1> F;
+  F << end.x(), end.y(), (-H * cos(theta) - V0 * sin(theta)) / TD, Lu + gamma * c.radius / stretch + dead0 - c.L0;
+  return F;
+}
+
+double size_of(const SheavePlane& c, const Eigen::Vector4d& F) {
+  return std::max({std::abs(F[0]), std::abs(F[1]), c.L0 * std::abs(F[2]), std::abs(F[3])});
+}
+
+// The straight cable's leaving angle and tension, then the catenary through that D.
+Eigen::Vector4d starting_point(const SheavePlane& c) {
+  Vec2T<double> e_D;
+  detail::tangent_radial<double>(c.P - c.H, c.radius, +1.0, &e_D);
+  const Vec2T<double> D = c.H + c.radius * e_D;
+  const double l_E = (c.P - D).norm();
+  const Vec2T<double> e_K = (c.K - c.H) / c.radius;
+  double gamma = std::atan2(e_D.x() * e_K.y() - e_D.y() * e_K.x(), e_D.dot(e_K));
+  if (gamma <= 0.0) gamma += 2.0 * M_PI;
+  const double straight = l_E + c.dead + gamma * c.radius;  // L_TE, eq. (5)
+  const double T0 = std::max(c.EA * (straight / c.L0 - 1.0), c.w * l_E + 1.0);
+  const double Lu = l_E / (1.0 + T0 / c.EA);
+  const CatenarySolution s = solve_catenary({Lu, c.EA, c.w}, c.P.x() - D.x(), c.P.y() - D.y());
+  return {std::atan2(e_D.y(), e_D.x()), s.forces.horizontal, s.forces.vertical_end, Lu};
+}
+
+SheavePlane sheave_plane(const Robot& robot, int i, const Vec3& P, double unstretched, double w) {
+  const PulleyDesign& pulley = robot.pulley_of(i);
+  if (pulley.joint != Joint::kSR) throw std::invalid_argument("sagging cables: SR pulleys only so far (docs/sag.md)");
+  if (!(w >= 0.0) || !std::isfinite(w)) throw std::invalid_argument(fmt::format("cable weight per length w = {} N/m must be >= 0", w));
+  const Vec3& A = robot.pulleys[static_cast<std::size_t>(i)];
+  const Vec3& C = robot.winches[static_cast<std::size_t>(i)];
+  SheavePlane c;
+  const Eigen::Vector2d d = (P - A).head<2>();
+  c.u = Vec3(d.x(), d.y(), 0.0) / d.norm();
+  c.P = Vec2T<double>(d.norm(), P.z() - A.z());
+  c.H = Vec2T<double>(pulley.lever_arm, 0.0);
+  const Vec2T<double> Cp(0.0, C.z() - A.z());
+  Vec2T<double> e_K;
+  detail::tangent_radial<double>(Cp - c.H, pulley.radius, -1.0, &e_K);
+  c.K = c.H + pulley.radius * e_K;
+  c.radius = pulley.radius;
+  c.dead = (c.K - Cp).norm();
+  c.dead_cos = (c.K - Cp).y() / c.dead;
+  c.L0 = unstretched;
+  c.EA = robot.axial_stiffness(i);
+  c.w = w;
+  return c;
+}
+
+}  // namespace
+
+SaggingCable sagging_cable(const Robot& robot, int i, const Vec3& P, double unstretched, double weight_per_length) {
+  const SheavePlane c = sheave_plane(robot, i, P, unstretched, weight_per_length);
+  SaggingCable out;
+  if (!(c.P.x() > c.H.x() + c.radius)) return out;  // P under the sheave: not this construction
+  Eigen::Vector4d x = starting_point(c);
+  Eigen::Vector4d F = equations<double>(c, x);
+  const double tolerance = 1e-12 * std::max(1.0, c.L0);
+  for (out.iterations = 0; out.iterations < 50 && size_of(c, F) > tolerance; ++out.iterations) {
+    Eigen::Matrix<Jet4, 4, 1> xj;
+    for (int k = 0; k < 4; ++k) xj[k] = Jet4(x[k], k);
+    const Eigen::Matrix<Jet4, 4, 1> Fj = equations<Jet4>(c, xj);
+    Eigen::Matrix4d J;
+    for (int k = 0; k < 4; ++k) J.row(k) = Fj[k].v.transpose();
+    const Eigen::Vector4d step = -J.partialPivLu().solve(F);
+    double t = 1.0;
+    Eigen::Vector4d next = x + step, F_next = F;
+    for (int halvings = 0; halvings < 40; ++halvings, t *= 0.5) {
+      next = x + t * step;
+      if (next[1] <= 0.0 || next[3] <= 0.0) continue;
+      F_next = equations<double>(c, next);
+      if (size_of(c, F_next) < size_of(c, F)) break;
+    }
+    if (!(size_of(c, F_next) < size_of(c, F))) break;
+    x = next;
+    F = F_next;
+  }
+  out.residual = size_of(c, F);
+  out.status = out.residual <= tolerance ? CatenaryStatus::kConverged : CatenaryStatus::kNotConverged;
+  out.theta_D = x[0];
+  out.forces = {x[1], x[2]};
+  out.useful_unstretched = x[3];
+  out.tension_at_sheave = std::hypot(x[1], x[2] - c.w * x[3]);
+  const Vec3& A = robot.pulleys[static_cast<std::size_t>(i)];
+  const Vec2T<double> D = c.H + c.radius * Vec2T<double>(std::cos(x[0]), std::sin(x[0]));
+  out.D = A + D.x() * c.u + Vec3(0.0, 0.0, D.y());
+  out.force_on_platform = -(x[1] * c.u + Vec3(0.0, 0.0, x[2]));
+  return out;
+}
+
+}  // namespace cdpr::core

@@ -1,0 +1,32 @@
+#pragma once
+// One cable of a robot with sag (docs/sag.md): over an SR pulley's sheave, the useful part from
+// the tangent point D to the platform's point P an elastic catenary in the pulley plane,
+// leaving the sheave tangentially; the tension continuous over the frictionless sheave; the
+// dead part from the winch C to the sheave's tangent point K straight, its tension falling by
+// its own weight towards C. Given P and the cable's unstretched length, the cable's leaving
+// angle, forces and useful unstretched length solve four equations (Newton, Jet derivatives).
+
+#include "core/elastic_catenary.hpp"
+#include "core/robot.hpp"
+
+namespace cdpr::core {
+
+struct SaggingCable {
+  CatenaryStatus status = CatenaryStatus::kNotConverged;
+  double theta_D = 0.0;          ///< angle of H D in the pulley plane (MODEL.md §3), rad
+  CatenaryForces forces;         ///< the catenary's H and V_e at P, N
+  double useful_unstretched = 0.0;  ///< L_u, m
+  double tension_at_sheave = 0.0;   ///< T_D, N: along the wound part
+  Vec3 D = Vec3::Zero();            ///< the tangent point, m
+  Vec3 force_on_platform = Vec3::Zero();  ///< -(H u + V_e e_z), N
+  int iterations = 0;
+  double residual = 0.0;  ///< largest |equation| (m; the tangency in rad)
+};
+
+/// Cable i of `robot` (an SR pulley) reaching P with unstretched length `unstretched` (m: the
+/// command plus the offset) and weight `weight_per_length` (N per metre of unstretched cable).
+/// Not converged where P is not beyond the sheave in the pulley plane, or Newton fails.
+/// @throws std::invalid_argument for another joint than SR, or a negative or non-finite weight.
+SaggingCable sagging_cable(const Robot& robot, int i, const Vec3& P, double unstretched, double weight_per_length);
+
+}  // namespace cdpr::core

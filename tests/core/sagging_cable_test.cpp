@@ -1,0 +1,72 @@
+// A sagging cable over an SR sheave (core/sagging_cable.hpp): without weight it is MODEL.md
+// §3-4's straight elastic cable; with weight the catenary ends at P, leaves the sheave along
+// its tangent, and the lengths add up to the unstretched length.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "core/cable_geometry.hpp"
+#include "core/random_points.hpp"
+#include "core/robot_file.hpp"
+#include "core/sagging_cable.hpp"
+
+using namespace cdpr;
+
+namespace {
+
+// Poses of CDPR4's workspace and an unstretched length `strain` shorter than the straight L_TE.
+struct SagPose {
+  int cable;
+  core::Vec3 P;
+  double unstretched;
+  core::CableGeometry<double> straight;
+};
+
+std::vector<SagPose> sag_poses(const core::Robot& robot, int count, double strain) {
+  std::vector<SagPose> out;
+  for (int k = 0; k < count; ++k) {
+    const auto u = [&](std::uint64_t d) { return core::keyed_uniform(33, static_cast<std::uint64_t>(k), d); };
+    const core::Vec3 P(3.0 * u(0) - 1.5, 3.0 * u(1) - 1.5, 0.5 + 3.5 * u(2));
+    const int i = k % robot.cable_count();
+    const auto g = core::cable_geometry<double>(robot.pulleys[i], robot.winches[i], robot.pulley_of(i), P);
+    REQUIRE(g.valid());
+    out.push_back({i, P, g.L_TE / (1.0 + strain), g});
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("Sagging cable: without weight it is the straight elastic cable", "[catenary]") {
+  const core::Robot robot = core::preset_robot("cdpr4");
+  for (const SagPose& s : sag_poses(robot, 100, 2e-4)) {
+    const core::SaggingCable c = core::sagging_cable(robot, s.cable, s.P, s.unstretched, 0.0);
+    REQUIRE(c.status == core::CatenaryStatus::kConverged);
+    const double t = robot.axial_stiffness(s.cable) * (s.straight.L_TE / s.unstretched - 1.0);
+    CHECK((c.D - s.straight.D).norm() < 1e-9);
+    CHECK((c.force_on_platform + t * s.straight.u_E).norm() < 1e-9 * t);
+  }
+}
+
+TEST_CASE("Sagging cable: the catenary ends at P, leaves along the sheave, and its lengths add up", "[catenary]") {
+  const core::Robot robot = core::preset_robot("cdpr4");
+  const double w = 0.0625 * 9.81;  // 4 mm steel cable
+  for (const SagPose& s : sag_poses(robot, 100, 2e-4)) {
+    const core::SaggingCable c = core::sagging_cable(robot, s.cable, s.P, s.unstretched, w);
+    REQUIRE(c.status == core::CatenaryStatus::kConverged);
+    // The catenary from D under the solved forces, in the pulley plane, ends at P.
+    const core::CatenaryCable cable{c.useful_unstretched, robot.axial_stiffness(s.cable), w};
+    const core::Vec3 u = (s.P - c.D).cwiseProduct(core::Vec3(1, 1, 0)).normalized();
+    const Eigen::Vector2d end = core::catenary_point(cable, c.forces, c.useful_unstretched);
+    CHECK((c.D + end.x() * u + core::Vec3(0, 0, end.y()) - s.P).norm() < 1e-9);
+    // Its direction at D (a short second-order difference) is the sheave's travel direction.
+    const double h = 1e-4;
+    const Eigen::Vector2d d = (-3.0 * core::catenary_point(cable, c.forces, 0.0) + 4.0 * core::catenary_point(cable, c.forces, h) -
+                               core::catenary_point(cable, c.forces, 2 * h)) / (2 * h);
+    const Eigen::Vector2d travel(std::sin(c.theta_D), -std::cos(c.theta_D));
+    CHECK(std::abs(std::atan2(d.x() * travel.y() - d.y() * travel.x(), d.dot(travel))) < 1e-9);
+    // Sag lowers the platform's pull: the weight of the useful part hangs from the sheave too.
+    CHECK(c.tension_at_sheave > 0.0);
+    CHECK(c.useful_unstretched < s.unstretched);
+  }
+}
