@@ -4,6 +4,7 @@
 
 #include <Eigen/LU>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "core/cable_geometry.hpp"
@@ -36,40 +37,50 @@ Eigen::Matrix<T, 4, 1> equations(const SheavePlane& c, const Eigen::Matrix<T, 4,
   const Vec2T<T> end = D + catenary_point_t<T>(Lu, c.EA, c.w, H, Ve, Lu) - c.P.cast<T>();
   const T V0 = Ve - c.w * Lu;
   const T TD = sqrt(H * H + V0 * V0);
-  const Vec2T<T> e_K = (c.K - c.H).cast<T>() / c.radius;
-  T gamma = atan2(e_D.x() * e_K.y() - e_D.y() * e_K.x(), e_D.dot(e_K));
-  if (value_of(gamma) <= 0.0) gamma += T(2.0 * M_PI);
+  T gamma(0.0);  // the wrap: none without a sheave
+  if (c.radius > 0.0) {
+    const Vec2T<T> e_K = (c.K - c.H).cast<T>() / c.radius;
+    gamma = atan2(e_D.x() * e_K.y() - e_D.y() * e_K.x(), e_D.dot(e_K));
+    if (value_of(gamma) <= 0.0) gamma += T(2.0 * M_PI);
+  }
   const T stretch = 1.0 + TD / c.EA;
+  // A fixed exit point (no sheave): D = A, and theta is pinned to keep the system square.
+  const T tangency = c.radius > 0.0 ? (-H * cos(theta) - V0 * sin(theta)) / TD : theta;
   // The dead part: l_d = l0 (1 + T_D / E S) - w cos(kappa) l0^2 / (2 E S), solved for l0 stably.
   const T dead0 = 2.0 * c.dead / (stretch + sqrt(stretch * stretch - 2.0 * c.w * c.dead_cos * c.dead / c.EA));
   Eigen::Matrix<T, 4, 1> F;
-  F << end.x(), end.y(), (-H * cos(theta) - V0 * sin(theta)) / TD, Lu + gamma * c.radius / stretch + dead0 - c.L0;
+  F << end.x(), end.y(), tangency, Lu + gamma * c.radius / stretch + dead0 - c.L0;
   return F;
 }
 
+// The largest equation, in m (the tangency times L0); infinite where one is not a number.
 double size_of(const SheavePlane& c, const Eigen::Vector4d& F) {
+  if (!F.allFinite()) return std::numeric_limits<double>::infinity();
   return std::max({std::abs(F[0]), std::abs(F[1]), c.L0 * std::abs(F[2]), std::abs(F[3])});
 }
 
 // The straight cable's leaving angle and tension, then the catenary through that D.
 Eigen::Vector4d starting_point(const SheavePlane& c) {
-  Vec2T<double> e_D;
-  detail::tangent_radial<double>(c.P - c.H, c.radius, +1.0, &e_D);
+  Vec2T<double> e_D(1.0, 0.0);
+  if (c.radius > 0.0) detail::tangent_radial<double>(c.P - c.H, c.radius, +1.0, &e_D);
   const Vec2T<double> D = c.H + c.radius * e_D;
   const double l_E = (c.P - D).norm();
-  const Vec2T<double> e_K = (c.K - c.H) / c.radius;
-  double gamma = std::atan2(e_D.x() * e_K.y() - e_D.y() * e_K.x(), e_D.dot(e_K));
-  if (gamma <= 0.0) gamma += 2.0 * M_PI;
+  double gamma = 0.0;
+  if (c.radius > 0.0) {
+    const Vec2T<double> e_K = (c.K - c.H) / c.radius;
+    gamma = std::atan2(e_D.x() * e_K.y() - e_D.y() * e_K.x(), e_D.dot(e_K));
+    if (gamma <= 0.0) gamma += 2.0 * M_PI;
+  }
   const double straight = l_E + c.dead + gamma * c.radius;  // L_TE, eq. (5)
   const double T0 = std::max(c.EA * (straight / c.L0 - 1.0), c.w * l_E + 1.0);
   const double Lu = l_E / (1.0 + T0 / c.EA);
   const CatenarySolution s = solve_catenary({Lu, c.EA, c.w}, c.P.x() - D.x(), c.P.y() - D.y());
-  return {std::atan2(e_D.y(), e_D.x()), s.forces.horizontal, s.forces.vertical_end, Lu};
+  return {c.radius > 0.0 ? std::atan2(e_D.y(), e_D.x()) : 0.0, s.forces.horizontal, s.forces.vertical_end, Lu};
 }
 
 SheavePlane sheave_plane(const Robot& robot, int i, const Vec3& P, double unstretched, double w) {
   const PulleyDesign& pulley = robot.pulley_of(i);
-  if (pulley.joint != Joint::kSR) throw std::invalid_argument("sagging cables: SR pulleys only so far (docs/sag.md)");
+  if (pulley.joint == Joint::kDR) throw std::invalid_argument("sagging cables: SR pulleys and fixed exit points only so far (docs/sag.md)");
   if (!(w >= 0.0) || !std::isfinite(w)) throw std::invalid_argument(fmt::format("cable weight per length w = {} N/m must be >= 0", w));
   const Vec3& A = robot.pulleys[static_cast<std::size_t>(i)];
   const Vec3& C = robot.winches[static_cast<std::size_t>(i)];
@@ -77,14 +88,14 @@ SheavePlane sheave_plane(const Robot& robot, int i, const Vec3& P, double unstre
   const Eigen::Vector2d d = (P - A).head<2>();
   c.u = Vec3(d.x(), d.y(), 0.0) / d.norm();
   c.P = Vec2T<double>(d.norm(), P.z() - A.z());
-  c.H = Vec2T<double>(pulley.lever_arm, 0.0);
+  c.H = Vec2T<double>(effective_lever_arm(pulley), 0.0);
+  c.radius = effective_radius(pulley);
   const Vec2T<double> Cp(0.0, C.z() - A.z());
-  Vec2T<double> e_K;
-  detail::tangent_radial<double>(Cp - c.H, pulley.radius, -1.0, &e_K);
-  c.K = c.H + pulley.radius * e_K;
-  c.radius = pulley.radius;
+  Vec2T<double> e_K(0.0, 0.0);
+  if (c.radius > 0.0) detail::tangent_radial<double>(Cp - c.H, c.radius, -1.0, &e_K);
+  c.K = c.H + c.radius * e_K;
   c.dead = (c.K - Cp).norm();
-  c.dead_cos = (c.K - Cp).y() / c.dead;
+  c.dead_cos = c.dead > 0.0 ? (c.K - Cp).y() / c.dead : 1.0;
   c.L0 = unstretched;
   c.EA = robot.axial_stiffness(i);
   c.w = w;

@@ -1,5 +1,6 @@
 #pragma once
-// One cable of a robot with sag (docs/sag.md): over an SR pulley's sheave, the useful part from
+// One cable of a robot with sag (docs/sag.md): over an SR pulley's sheave (or from a fixed exit
+// point), the useful part from
 // the tangent point D to the platform's point P an elastic catenary in the pulley plane,
 // leaving the sheave tangentially; the tension continuous over the frictionless sheave; the
 // dead part from the winch C to the sheave's tangent point K straight, its tension falling by
@@ -23,10 +24,10 @@ struct SaggingCable {
   double residual = 0.0;  ///< largest |equation| (m; the tangency in rad)
 };
 
-/// Cable i of `robot` (an SR pulley) reaching P with unstretched length `unstretched` (m: the
+/// Cable i of `robot` (an SR pulley, or a fixed exit point: joint none, D = A) reaching P with unstretched length `unstretched` (m: the
 /// command plus the offset) and weight `weight_per_length` (N per metre of unstretched cable).
 /// Not converged where P is not beyond the sheave in the pulley plane, or Newton fails.
-/// @throws std::invalid_argument for another joint than SR, or a negative or non-finite weight.
+/// @throws std::invalid_argument for a DR pulley (not built), or a negative or non-finite weight.
 SaggingCable sagging_cable(const Robot& robot, int i, const Vec3& P, double unstretched, double weight_per_length);
 
 }  // namespace cdpr::core

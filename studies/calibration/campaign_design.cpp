@@ -70,7 +70,8 @@ double criterion_of(const Eigen::MatrixXd& M, DesignCriterion criterion) {
 // log det(I + J B J^T) for D, the trace removed by Woodbury, tr(S^-1 W^T W), for A and E.
 double gain(const Eigen::MatrixXd& B, const CandidatePose& c, DesignCriterion criterion) {
   const Eigen::MatrixXd W = B * c.J.transpose();
-  const Eigen::Matrix3d S = Eigen::Matrix3d::Identity() + c.J * W;
+  // 3 x 3, or 6 x 6 with a rigid platform's orientation rows.
+  const Eigen::MatrixXd S = Eigen::MatrixXd::Identity(c.J.rows(), c.J.rows()) + c.J * W;
   if (criterion == DesignCriterion::kD) return std::log(S.determinant());
   return (S.inverse() * (W.transpose() * W)).trace();
 }

@@ -38,7 +38,9 @@ std::vector<SagPose> sag_poses(const core::Robot& robot, int count, double strai
 }  // namespace
 
 TEST_CASE("Sagging cable: without weight it is the straight elastic cable", "[catenary]") {
-  const core::Robot robot = core::preset_robot("cdpr4");
+  core::Robot fixed = core::preset_robot("cdpr4");
+  fixed.pulley.joint = core::Joint::kNone;  // fixed exit points: the standard model's geometry
+  for (const core::Robot& robot : {core::preset_robot("cdpr4"), fixed})
   for (const SagPose& s : sag_poses(robot, 100, 2e-4)) {
     const core::SaggingCable c = core::sagging_cable(robot, s.cable, s.P, s.unstretched, 0.0);
     REQUIRE(c.status == core::CatenaryStatus::kConverged);
@@ -48,7 +50,7 @@ TEST_CASE("Sagging cable: without weight it is the straight elastic cable", "[ca
   }
 }
 
-TEST_CASE("Sagging cable: the catenary ends at P, leaves along the sheave, and its lengths add up", "[catenary]") {
+TEST_CASE("Sagging cable: the catenary ends at P and leaves along the sheave", "[catenary]") {
   const core::Robot robot = core::preset_robot("cdpr4");
   const double w = 0.0625 * 9.81;  // 4 mm steel cable
   for (const SagPose& s : sag_poses(robot, 100, 2e-4)) {
@@ -65,8 +67,27 @@ TEST_CASE("Sagging cable: the catenary ends at P, leaves along the sheave, and i
                                core::catenary_point(cable, c.forces, 2 * h)) / (2 * h);
     const Eigen::Vector2d travel(std::sin(c.theta_D), -std::cos(c.theta_D));
     CHECK(std::abs(std::atan2(d.x() * travel.y() - d.y() * travel.x(), d.dot(travel))) < 1e-9);
-    // Sag lowers the platform's pull: the weight of the useful part hangs from the sheave too.
     CHECK(c.tension_at_sheave > 0.0);
     CHECK(c.useful_unstretched < s.unstretched);
   }
+}
+
+TEST_CASE("Sagging cable: from a fixed exit point, the vertical balance and a DR pulley refused", "[catenary]") {
+  core::Robot robot = core::preset_robot("cdpr4");
+  robot.pulley.joint = core::Joint::kNone;
+  const double w = 0.0625 * 9.81;
+  for (const SagPose& s : sag_poses(robot, 40, 2e-4)) {
+    const core::SaggingCable c = core::sagging_cable(robot, s.cable, s.P, s.unstretched, w);
+    REQUIRE(c.status == core::CatenaryStatus::kConverged);
+    CHECK((c.D - robot.pulleys[static_cast<std::size_t>(s.cable)]).norm() < 1e-12);
+    // The rest of the unstretched length hangs vertically from A to the winch, pulled by the
+    // catenary's tension at A at the top and stretched by it less its own weight below.
+    const double EA = robot.axial_stiffness(s.cable), dead0 = s.unstretched - c.useful_unstretched;
+    const double l_d = (robot.pulleys[static_cast<std::size_t>(s.cable)] - robot.winches[static_cast<std::size_t>(s.cable)]).norm();
+    CHECK(std::abs(dead0 * (1.0 + c.tension_at_sheave / EA) - w * dead0 * dead0 / (2.0 * EA) - l_d) < 1e-9);
+  }
+  core::Robot dr = core::preset_robot("cdpr4");
+  dr.pulley.joint = core::Joint::kDR;
+  CHECK_THROWS_WITH(core::sagging_cable(dr, 0, core::Vec3(0, 0, 2), 9.0, w), Catch::Matchers::Contains("SR pulleys and fixed exit points only"));
+  CHECK_THROWS_WITH(core::sagging_cable(robot, 0, core::Vec3(0, 0, 2), 9.0, -1.0), Catch::Matchers::Contains("w = -1 N/m"));
 }

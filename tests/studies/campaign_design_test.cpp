@@ -122,3 +122,24 @@ TEST_CASE("Campaign design: the default candidates' box is feasible and inside t
     CHECK((box.max - box.min).prod() > 0.1 * (frame.box_max() - frame.box_min()).prod());
   }
 }
+
+TEST_CASE("Campaign design: a rigid platform's orientation rows in the exchange", "[studies][calibration]") {
+  // CoGiRo with the orientation measured: 6 x P candidates; the exchange's 6 x 6 updates must
+  // still beat random designs, and the orientation must add information to every parameter.
+  const core::Robot robot = core::preset_robot("cogiro");
+  const core::EvaluationOptions options;
+  const studies::CalibrationParameters parameters({"cables[*].length_offset", "pulleys[*].z"}, robot, options);
+  const core::AxisBox box{core::Vec3(-5.0, -4.5, 1.8), core::Vec3(0.5, -0.5, 3.8)};
+  for (const studies::DesignCriterion c : {studies::DesignCriterion::kD, studies::DesignCriterion::kA, studies::DesignCriterion::kE}) {
+    studies::DesignRequest oriented{8, c, {}, 2, studies::sobol_poses(box, test::sized<std::size_t>(150, 60)), box};
+    const studies::CampaignDesign d = studies::design_campaign(parameters, options, oriented);
+    INFO(studies::to_string(c) << ": designed " << d.exchange.criterion << ", best random " << d.random_best);
+    const bool beaten = studies::larger_is_better(c) ? d.exchange.criterion < d.random_best : d.exchange.criterion > d.random_best;
+    CHECK_FALSE(beaten);
+    if (c != studies::DesignCriterion::kD) continue;
+    studies::DesignRequest positions = oriented;
+    positions.noise.orientation = false;
+    const studies::CampaignDesign p = studies::design_campaign(parameters, options, positions);
+    for (std::size_t j = 0; j < d.predicted_sigma.size(); ++j) CHECK(d.predicted_sigma[j] < p.predicted_sigma[j]);
+  }
+}
