@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <Eigen/LU>
+
 #include <array>
 #include <cmath>
 #include <stdexcept>
@@ -68,7 +70,10 @@ CatenarySolution solve_catenary(const CatenaryCable& c, double x_end, double z_e
   const double tolerance = 1e-12 * std::max(1.0, target.norm());
   CatenarySolution out;
   out.forces = starting_forces(c, x_end, z_end);
-  const auto residual = [&](const CatenaryForces& f) { return point_at<double>(c, f.horizontal, f.vertical_end, c.unstretched_length) - target; };
+  // An Eigen::Vector2d, not the expression: that would refer to point_at's temporary.
+  const auto residual = [&](const CatenaryForces& f) -> Eigen::Vector2d {
+    return point_at<double>(c, f.horizontal, f.vertical_end, c.unstretched_length) - target;
+  };
   Eigen::Vector2d r = residual(out.forces);
   for (out.iterations = 0; out.iterations < 100 && r.norm() > tolerance; ++out.iterations) {
     const Vec2T<Jet2> p = point_at<Jet2>(c, Jet2(out.forces.horizontal, 0), Jet2(out.forces.vertical_end, 1), c.unstretched_length);
