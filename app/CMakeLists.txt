@@ -9,6 +9,7 @@ add_library(cdpr_app
   compensate_redundant.cpp
   correction_table_command.cpp
   point_command.cpp
+  catenary_report.cpp
   point_json.cpp
   point_text.cpp
   rigid_bench.cpp

@@ -119,6 +119,9 @@ std::string describe(const core::Robot& robot, const core::EvaluationOptions& op
     conventions += ", tensions checked at the " + core::to_string(options.model.tension_check) + " pose";
   }
   if (robot.floor) conventions += fmt::format(", winches at z = {:g} m", robot.winches.front().z());
+  if (options.model.cable_shape == core::CableShape::kCatenary) {
+    conventions += fmt::format(", catenary cables of {:g} kg/m", robot.cable.linear_mass);
+  }
   std::string E = fmt::format("{:g}", robot.cable.young_modulus / 1e9);
   if (!robot.cable_young_modulus.empty()) {
     E.clear();

@@ -9,7 +9,9 @@
 #include <memory>
 
 #include "core/all_cable_equilibrium.hpp"
+#include "core/all_cable_problem.hpp"
 #include "core/cable_geometry.hpp"
+#include "app/catenary_report.hpp"
 #include "app/model_flags.hpp"
 #include "app/point_json.hpp"
 #include "app/point_text.hpp"
@@ -33,14 +35,37 @@ std::string format_lengths(const std::vector<double>& lengths) {
   return text;
 }
 
+bool catenary(const core::EvaluationOptions& options) { return options.model.cable_shape == core::CableShape::kCatenary; }
+
+// Every cable's catenary where a point mass rests at p.
+std::vector<core::CatenaryPull> catenaries_at_point(const core::Robot& robot, const std::vector<int>& cables,
+                                                    const std::vector<double>& L0, const core::Vec3& p) {
+  return catenaries_at(robot, cables, L0, std::vector<core::Vec3>(cables.size(), p));
+}
+
+// The chosen set's catenaries (none for straight cables or where no set is feasible).
+std::vector<core::CatenaryPull> chosen_catenaries(const core::Robot& robot, const core::EvaluationOptions& options,
+                                                  const core::PointResult& point) {
+  if (!catenary(options) || !point.feasible()) return {};
+  const core::SetResult& c = point.chosen();
+  const core::DegmProblem problem = core::make_degm_problem(robot, c.set, point.p_des, options.model);
+  return catenaries_at_point(robot, {c.set.begin(), c.set.end()},
+                             {problem.unstretched_length.begin(), problem.unstretched_length.end()}, c.p);
+}
+
 // --cables all: the equilibrium of every cable (MODEL.md §8), no set chosen.
 int run_all_cables(const PointFlags& flags, std::ostream& out) {
   const core::Robot robot = flags.model.robot_model();
   const core::EvaluationOptions options = flags.model.evaluation_options();
   const core::Vec3 p_des = studies::parse_point(flags.at, "--at");
   const core::AllCableResult r = core::solve_all_cables(robot, p_des, options);
-  std::vector<int> slack;
+  std::vector<int> slack, cables;
   for (int i : r.slack) slack.push_back(i + 1);
+  for (int i = 0; i < robot.cable_count(); ++i) cables.push_back(i);
+  std::vector<core::CatenaryPull> pulls;
+  if (catenary(options) && r.status != core::SetStatus::kInaccessible) {
+    pulls = catenaries_at_point(robot, cables, core::make_all_cable_problem(robot, p_des, options.model.exact_dr).L0, r.p);
+  }
   if (flags.json) {
     nlohmann::json doc = {{"cables", "all"},
                           {"p_des", {p_des.x(), p_des.y(), p_des.z()}},
@@ -52,6 +77,7 @@ int run_all_cables(const PointFlags& flags, std::ostream& out) {
                           {"slack", slack},
                           {"force_residual", studies::number_or_null(r.force_residual)},
                           {"iterations", r.iterations}};
+    if (catenary(options)) doc["catenaries"] = catenaries_json(cables, pulls);
     add_model_fields(robot, options, &doc);
     out << doc.dump(2) << '\n';
     return 0;
@@ -64,7 +90,19 @@ int run_all_cables(const PointFlags& flags, std::ostream& out) {
   fmt::print(out, "tensions       {} N\n", format_lengths(r.tensions));
   fmt::print(out, "slack cables   {}\n", slack.empty() ? "none" : fmt::format("{}", fmt::join(slack, ", ")));
   fmt::print(out, "force residual {:.1e} N after {} iterations\n", r.force_residual, r.iterations);
+  if (catenary(options)) print_catenaries(cables, pulls, out);
   return 0;
+}
+
+void print_candidates(const core::PointResult& point, bool catenary, std::ostream& out) {
+  fmt::print(out, "candidates:\n  {:<6}{:<15}{:>11}  {:<34}{:<26}{:>5}  {}\n", "set", "status",
+             "error mm", "p (m)", "tensions (N)", "iter", catenary ? "residual N" : "residual m");
+  for (const core::SetResult& c : point.candidates) {
+    fmt::print(out, "  {:<6}{:<15}{:>11.3f}  {:<34}{:<26}{:>5}  {:.1e}{}\n", core::set_label(c.set),
+               core::to_string(c.status), c.error * 1e3, format_point(c.p),
+               fmt::format("{:.1f}, {:.1f}, {:.1f}", c.tensions[0], c.tensions[1], c.tensions[2]),
+               c.iterations, c.residual, c.pushing() ? "  pushing" : "");
+  }
 }
 
 int run_point(const PointFlags& flags, std::ostream& out) {
@@ -86,8 +124,12 @@ int run_point(const PointFlags& flags, std::ostream& out) {
     extended.push_back(g.valid() ? g.L_TE : std::numeric_limits<double>::quiet_NaN());
   }
 
+  const std::vector<int> set = point.feasible() ? std::vector<int>(point.chosen().set.begin(), point.chosen().set.end())
+                                                : std::vector<int>{};
+  const std::vector<core::CatenaryPull> pulls = chosen_catenaries(robot, options, point);
   if (flags.json) {
     nlohmann::json doc = to_json(point);
+    if (catenary(options)) doc["catenaries"] = catenaries_json(set, pulls);
     add_model_fields(robot, options, &doc);
     doc["solver"] = core::to_string(options.solver.kind);
     doc["strict"] = options.model.strict;
@@ -114,14 +156,8 @@ int run_point(const PointFlags& flags, std::ostream& out) {
   } else {
     fmt::print(out, "no feasible set at p_des\n");
   }
-  fmt::print(out, "candidates:\n  {:<6}{:<15}{:>11}  {:<34}{:<26}{:>5}  {}\n", "set", "status",
-             "error mm", "p (m)", "tensions (N)", "iter", "residual m");
-  for (const core::SetResult& c : point.candidates) {
-    fmt::print(out, "  {:<6}{:<15}{:>11.3f}  {:<34}{:<26}{:>5}  {:.1e}{}\n", core::set_label(c.set),
-               core::to_string(c.status), c.error * 1e3, format_point(c.p),
-               fmt::format("{:.1f}, {:.1f}, {:.1f}", c.tensions[0], c.tensions[1], c.tensions[2]),
-               c.iterations, c.residual, c.pushing() ? "  pushing" : "");
-  }
+  print_candidates(point, catenary(options), out);
+  if (!pulls.empty()) print_catenaries(set, pulls, out);
   return 0;
 }
 

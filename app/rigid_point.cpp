@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "app/model_flags.hpp"
+#include "app/catenary_report.hpp"
 #include "app/point_json.hpp"
 #include "app/point_text.hpp"
 #include "core/rigid_equilibrium.hpp"
@@ -81,14 +82,27 @@ int run_rigid_point(const core::Robot& robot, const core::EvaluationOptions& opt
                     bool json, std::ostream& out) {
   const core::RigidResult r =
       core::solve_rigid_platform(robot, p_des, core::rotation_from_rpy(options.model.orientation), options);
+  std::vector<int> cables;
+  std::vector<core::Vec3> attachments;
+  for (int i = 0; i < robot.cable_count(); ++i) {
+    cables.push_back(i);
+    attachments.push_back(core::attachment(robot, i, r.p, r.R));
+  }
+  const bool catenary = options.model.cable_shape == core::CableShape::kCatenary;
+  std::vector<core::CatenaryPull> pulls;
+  if (catenary && r.status != core::SetStatus::kInaccessible) {
+    pulls = catenaries_at(robot, cables, core::make_rigid_problem(robot, p_des, r.R_des, options.model.exact_dr).L0, attachments);
+  }
   if (json) {
     nlohmann::json doc = rigid_json(r);
+    if (catenary) doc["catenaries"] = catenaries_json(cables, pulls);
     add_model_fields(robot, options, &doc);
     out << doc.dump(2) << '\n';
     return 0;
   }
   fmt::print(out, "{}\n", describe(robot, options));
   print_rigid(r, out);
+  if (catenary) print_catenaries(cables, pulls, out);
   return 0;
 }
 

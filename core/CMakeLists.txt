@@ -11,6 +11,8 @@ add_library(cdpr_core
   equilibrium_sensitivity.cpp
   cable_sets.cpp
   convex_hull.cpp
+  catenary_balance.cpp
+  catenary_equilibrium.cpp
   elastic_catenary.cpp
   sagging_cable.cpp
   degm_problem.cpp
@@ -24,6 +26,7 @@ add_library(cdpr_core
   redundant_compensation.cpp
   random_points.cpp
   workspace.cpp
+  rigid_catenary.cpp
   rigid_equilibrium.cpp
   rigid_problem.cpp
   robot.cpp

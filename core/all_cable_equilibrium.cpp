@@ -13,6 +13,7 @@
 #include <stdexcept>
 
 #include "core/all_cable_problem.hpp"
+#include "core/catenary_equilibrium.hpp"
 #include "core/frame.hpp"
 #include "core/tension_limits.hpp"
 
@@ -190,6 +191,13 @@ AllCableResult solve_all_cables(const Robot& robot, const Vec3& p_des, const Eva
   }
   AllCableProblem problem = make_all_cable_problem(robot, p_des, options.model.exact_dr);
   if (commanded != nullptr) use_commanded_lengths(robot, *commanded, &problem);
+  if (options.model.cable_shape == CableShape::kCatenary) {
+    if (method != AllCableMethod::kForceBalance) {
+      throw std::invalid_argument("--cable-model catenary: the all-cable balance is solved with its implicit "
+                                  "Jacobian (method force-balance) only");
+    }
+    return solve_all_cables_catenary(robot, frame, problem, p_des, options, commanded);
+  }
   const Vec3 first = commanded != nullptr ? Vec3(p_des + commanded->start_offset) : p_des;
   AllCableResult result;
   result.p_des = p_des;

@@ -71,6 +71,16 @@ bool tangent_radial(const Vec2T<T>& v_HQ, double radius, double sign, Vec2T<T>* 
   return true;
 }
 
+/// The wrap angle from e_D to e_K, (theta_K - theta_D) mod 2 pi, in (0, 2 pi]: the sheave's
+/// clockwise travel from the cable's leaving point D back to its arriving point K.
+template <typename T>
+T wrap_angle(const Vec2T<T>& e_D, const Vec2T<T>& e_K) {
+  using std::atan2;
+  T gamma = atan2(e_D.x() * e_K.y() - e_D.y() * e_K.x(), e_D.dot(e_K));
+  if (value_of(gamma) <= 0.0) gamma += T(2.0 * M_PI);
+  return gamma;
+}
+
 }  // namespace detail
 
 /// Which outputs to build: the solver needs lengths and directions only.
@@ -117,9 +127,7 @@ void finish_geometry(const Vec3& A, const Vec2T<T>& P, const Vec2T<T>& Cp, doubl
   const Vec2T<T>& H = sheave.H;
   const Vec2T<T>& e_D = sheave.e_D;
   const Vec2T<T>& e_K = sheave.e_K;
-  // Wrap angle gamma = (theta_K - theta_D) mod 2 pi, in (0, 2 pi): the angle from e_D to e_K.
-  g->gamma = atan2(e_D.x() * e_K.y() - e_D.y() * e_K.x(), e_D.dot(e_K));
-  if (value_of(g->gamma) <= 0.0) g->gamma += T(2.0 * M_PI);
+  g->gamma = wrap_angle<T>(e_D, e_K);
 
   const Vec2T<T> D = H + r * e_D;
   const Vec2T<T> K = H + r * e_K;

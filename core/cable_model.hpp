@@ -21,4 +21,20 @@ inline std::string to_string(CableModel model) { return kCableModelNames.name(mo
 /// @throws std::invalid_argument for another name, naming the choices.
 inline CableModel parse_cable_model(const std::string& text) { return parse_enum(kCableModelNames, text, "--cables"); }
 
+/// How a cable hangs between its sheave and the platform: straight (the paper's, MODEL.md §2)
+/// or an elastic catenary under its own weight (docs/sag.md; cable.linear_mass).
+enum class CableShape {
+  kStraight,
+  kCatenary,
+};
+
+inline constexpr auto kCableShapeNames =
+    enum_names(std::pair{CableShape::kStraight, "straight"}, std::pair{CableShape::kCatenary, "catenary"});
+static_assert(kCableShapeNames.complete(), "name every CableShape in kCableShapeNames");
+
+/// "straight", "catenary".
+inline std::string to_string(CableShape shape) { return kCableShapeNames.name(shape); }
+/// @throws std::invalid_argument for another name, naming the choices.
+inline CableShape parse_cable_shape(const std::string& text) { return parse_enum(kCableShapeNames, text, "--cable-model"); }
+
 }  // namespace cdpr::core

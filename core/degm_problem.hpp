@@ -45,6 +45,8 @@ struct ModelOptions {
   double min_tension = 0.0;
   /// Rigid platforms: the desired orientation of every pose, (roll, pitch, yaw), rad.
   Vec3 orientation = Vec3::Zero();
+  /// Straight cables (the paper's) or catenaries under the cable's weight (docs/sag.md).
+  CableShape cable_shape = CableShape::kStraight;
 };
 
 /// Indices (0-based) of the three active cables.

@@ -12,18 +12,22 @@ namespace {
 using nlohmann::json;
 
 // A field added to one of these structs must be added below, and to the count.
-static_assert(field_count<ModelOptions>() == 7, "serialise every ModelOptions field in model_json");
+static_assert(field_count<ModelOptions>() == 8, "serialise every ModelOptions field in model_json");
 static_assert(field_count<SolverOptions>() == 5, "serialise every SolverOptions field in solver_json");
 static_assert(field_count<EvaluationOptions>() == 2, "serialise every EvaluationOptions field in options_to_json");
 
 json model_json(const ModelOptions& m) {
-  return {{"exact_dr", m.exact_dr},
+  json out = {{"exact_dr", m.exact_dr},
           {"strict", m.strict},
           {"elastic", m.elastic},
           {"tension_check", to_string(m.tension_check)},
           {"cables", to_string(m.cables)},
           {"min_tension", m.min_tension},
           {"orientation", {m.orientation.x(), m.orientation.y(), m.orientation.z()}}};
+  // Written only when it is not the default, so that straight-cable fingerprints (checkpoints)
+  // stay those of before the catenary existed.
+  if (m.cable_shape != CableShape::kStraight) out["cable"] = to_string(m.cable_shape);
+  return out;
 }
 
 json solver_json(const SolverOptions& s) {

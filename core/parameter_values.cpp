@@ -56,6 +56,7 @@ const std::map<std::string, Getter>& getters() {
       {"cables[i].length_offset", [](const Robot& r, const EvaluationOptions&, int i) { return r.length_offset(i); }},
       {"cable.diameter", [](const Robot& r, const EvaluationOptions&, int) { return r.cable.diameter; }},
       {"cable.max_tension", [](const Robot& r, const EvaluationOptions&, int) { return r.cable.max_tension; }},
+      {"cable.linear_mass", [](const Robot& r, const EvaluationOptions&, int) { return r.cable.linear_mass; }},
       {"gravity", [](const Robot& r, const EvaluationOptions&, int) { return r.gravity; }},
       {"winches.z", [](const Robot& r, const EvaluationOptions&, int) {
          return shared_value(r, "winches.z", "winches[i].z", [&r](int i) { return r.winches[index(i)].z(); });

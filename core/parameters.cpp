@@ -148,6 +148,10 @@ void add_cable_entries(Entries* out) {
                   [](double v, int, Robot* r, EvaluationOptions*) { r->cable.diameter = v; }});
   out->push_back({"cable.max_tension", "N", {}, "", FlagStyle::kNone, "largest allowed tension T_a, N",
                   [](double v, int, Robot* r, EvaluationOptions*) { r->cable.max_tension = v; }});
+  out->push_back({"cable.linear_mass", "kg/m", {}, "--linear-mass", FlagStyle::kValue,
+                  "mass per metre of unstretched cable, kg/m, read by --cable-model catenary (default: the robot's; "
+                  "0 for the presets)",
+                  [](double v, int, Robot* r, EvaluationOptions*) { r->cable.linear_mass = v; }});
 }
 
 void add_robot_entries(Entries* out) {
@@ -208,6 +212,10 @@ void add_model_entries(Entries* out) {
                   "best3: the paper's model, the three cables of smallest error; all: every cable in the elastic "
                   "equilibrium, slack ones at zero (MODEL.md §8)",
                   nullptr, [](const std::string& l, int, Robot*, EvaluationOptions* o) { o->model.cables = parse_cable_model(l); }});
+  out->push_back({"model.cable", "", kCableShapeNames.names(), "--cable-model", FlagStyle::kValue,
+                  "straight: the paper's cables; catenary: each cable's useful part an elastic catenary under its "
+                  "weight (cable.linear_mass; docs/sag.md)",
+                  nullptr, [](const std::string& l, int, Robot*, EvaluationOptions* o) { o->model.cable_shape = parse_cable_shape(l); }});
 }
 
 Entries make_registry() {

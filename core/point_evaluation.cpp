@@ -1,5 +1,7 @@
 #include "core/point_evaluation.hpp"
 
+#include "core/catenary_equilibrium.hpp"
+
 namespace cdpr::core {
 
 bool SetResult::pushing() const {
@@ -16,7 +18,9 @@ bool SetResult::pushing() const {
 
 SetResult evaluate_set(const Robot& robot, const CableSet& set, const Vec3& p_des,
                        const Vec3& start, const EvaluationOptions& options) {
-  return evaluate_problem(robot, make_degm_problem(robot, set, p_des, options.model), p_des, start, options);
+  const DegmProblem problem = make_degm_problem(robot, set, p_des, options.model);
+  if (options.model.cable_shape == CableShape::kCatenary) return evaluate_catenary_set(robot, problem, p_des, start, options);
+  return evaluate_problem(robot, problem, p_des, start, options);
 }
 
 SetResult evaluate_problem(const Robot& robot, const DegmProblem& problem, const Vec3& p_des,
@@ -110,7 +114,9 @@ PointResult evaluate_point_with_lengths(const Robot& robot, const Vec3& p_des, c
   choose_candidate(robot, p_des, &point, [&](const CableSet& set) {
     const Vec3 lengths(commanded[static_cast<std::size_t>(set[0])], commanded[static_cast<std::size_t>(set[1])],
                        commanded[static_cast<std::size_t>(set[2])]);
-    return evaluate_problem(robot, make_degm_problem_with_lengths(robot, set, lengths, options.model), p_des, p_des, options);
+    const DegmProblem problem = make_degm_problem_with_lengths(robot, set, lengths, options.model);
+    if (options.model.cable_shape == CableShape::kCatenary) return evaluate_catenary_set(robot, problem, p_des, p_des, options);
+    return evaluate_problem(robot, problem, p_des, p_des, options);
   });
   return point;
 }

@@ -13,6 +13,7 @@
 #include <stdexcept>
 
 #include "core/frame.hpp"
+#include "core/rigid_catenary.hpp"
 #include "core/tension_limits.hpp"
 
 namespace cdpr::core {
@@ -234,38 +235,14 @@ void measure_cables(const RigidProblem& problem, const RigidSolve& s, RigidResul
   }
 }
 
-SetStatus status_of(const RigidProblem& problem, const Frame& frame, const ModelOptions& model, const RigidSolve& s,
-                    const RigidResult& result) {
-  const Robot& robot = *problem.robot;
-  if (!s.valid) return SetStatus::kInaccessible;
-  bool below = true;
-  for (const Vec3& a : robot.pulleys) below = below && s.p.z() < a.z();
-  if (!below || !frame.contains(s.p)) return SetStatus::kInaccessible;  // above a pulley, or through the floor
-  // Another branch: a platform turned over onto a few cables (a fallback can reach one from
-  // a pose where the desired branch has no equilibrium).
-  if (orientation_error(result.R_des, s.R) > kBranchAngle) return SetStatus::kInaccessible;
-  if (s.residual() > problem.wrench_tolerance) return SetStatus::kNotConverged;
-  if (const SetStatus limits = tension_limits_status(robot, model, true, result.tensions); limits != SetStatus::kConverged) {
-    return limits;
-  }
-  if (!(result.min_stiffness_eigenvalue > 0.0)) return SetStatus::kUnstable;
-  return SetStatus::kConverged;
-}
-
 void classify(const RigidProblem& problem, const Frame& frame, const ModelOptions& model, const RigidSolve& s,
               RigidResult* result) {
-  result->p = s.p;
-  result->R = s.R;
-  result->error = (s.p - result->p_des).norm();
-  result->orientation_error = orientation_error(result->R_des, s.R);
-  result->force_residual = s.valid ? s.wrench.head<3>().norm() : std::numeric_limits<double>::infinity();
-  result->moment_residual = s.valid ? s.wrench.tail<3>().norm() : std::numeric_limits<double>::infinity();
-  result->iterations = s.iterations;
+  set_rigid_pose(s.p, s.R, s.wrench, s.valid, s.iterations, result);
   if (s.valid) {
     measure_cables(problem, s, result);
     result->min_stiffness_eigenvalue = smallest_stiffness(problem, s);
   }
-  result->status = status_of(problem, frame, model, s, *result);
+  result->status = rigid_status(*problem.robot, frame, model, s.valid, s.residual(), problem.wrench_tolerance, *result);
 }
 
 // V for Ceres' line-search minimiser (gradient by Jets), about R_k.
@@ -324,6 +301,33 @@ RigidSolve solve_by_continuation(const RigidProblem& problem, RigidJacobian meth
 
 }  // namespace
 
+void set_rigid_pose(const Vec3& p, const Mat3& R, const Vec6& wrench, bool valid, int iterations, RigidResult* result) {
+  result->p = p;
+  result->R = R;
+  result->error = (p - result->p_des).norm();
+  result->orientation_error = orientation_error(result->R_des, R);
+  result->force_residual = valid ? wrench.head<3>().norm() : std::numeric_limits<double>::infinity();
+  result->moment_residual = valid ? wrench.tail<3>().norm() : std::numeric_limits<double>::infinity();
+  result->iterations = iterations;
+}
+
+SetStatus rigid_status(const Robot& robot, const Frame& frame, const ModelOptions& model, bool valid, double residual,
+                       double tolerance, const RigidResult& result) {
+  if (!valid) return SetStatus::kInaccessible;
+  bool below = true;
+  for (const Vec3& a : robot.pulleys) below = below && result.p.z() < a.z();
+  if (!below || !frame.contains(result.p)) return SetStatus::kInaccessible;  // above a pulley, or through the floor
+  // Another branch: a platform turned over onto a few cables (a fallback can reach one from
+  // a pose where the desired branch has no equilibrium).
+  if (orientation_error(result.R_des, result.R) > kBranchAngle) return SetStatus::kInaccessible;
+  if (residual > tolerance) return SetStatus::kNotConverged;
+  if (const SetStatus limits = tension_limits_status(robot, model, true, result.tensions); limits != SetStatus::kConverged) {
+    return limits;
+  }
+  if (!(result.min_stiffness_eigenvalue > 0.0)) return SetStatus::kUnstable;
+  return SetStatus::kConverged;
+}
+
 RigidResult solve_rigid_platform(const Robot& robot, const Vec3& p_des, const Mat3& R_des,
                                  const EvaluationOptions& options, RigidJacobian method,
                                  const CommandedLengths* commanded) {
@@ -336,6 +340,13 @@ RigidResult solve_rigid_platform(const Robot& robot, const Vec3& p_des, const Ma
   frame.require(p_des);
   RigidProblem problem = make_rigid_problem(robot, p_des, R_des, options.model.exact_dr);
   if (commanded != nullptr) use_commanded_lengths(robot, *commanded, &problem);
+  if (options.model.cable_shape == CableShape::kCatenary) {
+    if (method != RigidJacobian::kAnalytic) {
+      throw std::invalid_argument("--cable-model catenary: the rigid platform's wrench is differentiated by the "
+                                  "catenaries' implicit Jacobians (method analytic) only");
+    }
+    return solve_rigid_catenary(robot, frame, problem, p_des, R_des, options, commanded);
+  }
   const Vec3 first = commanded != nullptr ? Vec3(p_des + commanded->start_offset) : p_des;
   RigidResult result;
   result.p_des = p_des;

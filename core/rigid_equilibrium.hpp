@@ -62,4 +62,17 @@ RigidResult solve_rigid_platform(const Robot& robot, const Vec3& p_des, const Ma
                                  const EvaluationOptions& options, RigidJacobian method = RigidJacobian::kAnalytic,
                                  const CommandedLengths* commanded = nullptr);
 
+class Frame;
+
+/// Sets the result's pose, its errors from (p_des, R_des), the residuals of `wrench` ([F; R^T M];
+/// infinite where not `valid`) and the iterations: what every rigid solver reports alike.
+void set_rigid_pose(const Vec3& p, const Mat3& R, const Vec6& wrench, bool valid, int iterations, RigidResult* result);
+
+/// The status of an equilibrium reached (result's p, R, R_des, tensions and stiffness set):
+/// kInaccessible where the solve is not valid, the reference point is not below every pulley
+/// or outside the frame, or the platform is turned by more than 0.5 rad from R_des;
+/// kNotConverged above `tolerance`; then the tension limits and the stiffness.
+SetStatus rigid_status(const Robot& robot, const Frame& frame, const ModelOptions& model, bool valid, double residual,
+                       double tolerance, const RigidResult& result);
+
 }  // namespace cdpr::core

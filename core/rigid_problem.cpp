@@ -35,11 +35,6 @@ RigidProblem make_rigid_problem(const Robot& robot, const Vec3& p_des, const Mat
   return problem;
 }
 
-namespace {
-
-// What one taut cable adds to the wrench's Jacobian at w = 0 (derivation in
-// docs/six_dof.md): with K = k (u grad L + s du/dB) the stiffness of the cable at its end,
-// dB/dp = I and dB/dw = -R [b]x.
 void add_cable_jacobian(const Mat3& K, const Mat3& R, const Vec3& b, const Vec3& f_body, Mat6* J) {
   const Mat3 b_x = skew(b);
   const Mat3 K_R_b = K * R * b_x;
@@ -48,8 +43,6 @@ void add_cable_jacobian(const Mat3& K, const Mat3& R, const Vec3& b, const Vec3&
   J->block<3, 3>(3, 0) -= b_x * R.transpose() * K;
   J->block<3, 3>(3, 3) += b_x * (skew(f_body) + R.transpose() * K_R_b);
 }
-
-}  // namespace
 
 bool platform_wrench_with_jacobian(const RigidProblem& problem, const Vec3& p, const Mat3& R, Vec6* residual,
                                    Mat6* jacobian) {

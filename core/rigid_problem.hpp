@@ -101,6 +101,11 @@ bool platform_energy(const RigidProblem& problem, const Vec3T<T>& p, const Mat3&
 bool platform_wrench_with_jacobian(const RigidProblem& problem, const Vec3& p, const Mat3& R, Vec6* residual,
                                    Mat6* jacobian);
 
+/// What one cable pulling with f (f_body = R^T f, in the platform frame) at B = p + R b adds to
+/// the wrench's Jacobian d[F; R^T M]/d(p, w) at w = 0 (derivation in docs/six_dof.md), with
+/// K = -df/dB the cable's stiffness at its end: dB/dp = I and dB/dw = -R [b]x.
+void add_cable_jacobian(const Mat3& K, const Mat3& R, const Vec3& b, const Vec3& f_body, Mat6* J);
+
 /// Cables whose path at (p, R) is longer than their unstretched length (0 where geometry breaks).
 int taut_cables(const RigidProblem& problem, const Vec3& p, const Mat3& R);
 

@@ -94,6 +94,9 @@ void validate_loads_and_cables(const Robot& robot) {
   }
   require_positive("cable.diameter", robot.cable.diameter);
   require_positive("cable.max_tension", robot.cable.max_tension);
+  if (!std::isfinite(robot.cable.linear_mass) || robot.cable.linear_mass < 0.0) {
+    throw std::invalid_argument(fmt::format("cable.linear_mass = {} kg/m must be finite and >= 0", robot.cable.linear_mass));
+  }
 }
 
 void validate_floor(const Robot& robot) {

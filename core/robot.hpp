@@ -19,6 +19,9 @@ struct CableSpec {
   double young_modulus = 102.2e9;  ///< E, Pa
   double diameter = 0.004;         ///< d_c, m
   double max_tension = 5140.0;     ///< T_a, N
+  /// Mass per metre of unstretched cable, kg/m (Irvine's; 0: weightless, the paper's). Read
+  /// by the catenary model only (--cable-model catenary).
+  double linear_mass = 0.0;
   /// Cross-section S = pi d_c^2 / 4, m^2.
   double area() const;
   /// Axial stiffness E S, N.
@@ -68,6 +71,8 @@ struct Robot {
   }
   /// Axial stiffness E S of cable i, N.
   double axial_stiffness(int i) const { return young_modulus(i) * cable.area(); }
+  /// The cable's weight per metre of unstretched length, w = linear mass x g, N/m.
+  double cable_weight_per_length() const { return cable.linear_mass * gravity; }
   /// External wrench on the point mass, w_ext = (0, 0, -M g), N.
   Vec3 external_force() const { return Vec3(0.0, 0.0, -platform_mass * gravity); }
 };

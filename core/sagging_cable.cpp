@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -38,11 +39,7 @@ Eigen::Matrix<T, 4, 1> equations(const SheavePlane& c, const Eigen::Matrix<T, 4,
   const T V0 = Ve - c.w * Lu;
   const T TD = sqrt(H * H + V0 * V0);
   T gamma(0.0);  // the wrap: none without a sheave
-  if (c.radius > 0.0) {
-    const Vec2T<T> e_K = (c.K - c.H).cast<T>() / c.radius;
-    gamma = atan2(e_D.x() * e_K.y() - e_D.y() * e_K.x(), e_D.dot(e_K));
-    if (value_of(gamma) <= 0.0) gamma += T(2.0 * M_PI);
-  }
+  if (c.radius > 0.0) gamma = detail::wrap_angle<T>(e_D, ((c.K - c.H) / c.radius).cast<T>());
   const T stretch = 1.0 + TD / c.EA;
   // A fixed exit point (no sheave): D = A, and theta is pinned to keep the system square.
   const T tangency = c.radius > 0.0 ? (-H * cos(theta) - V0 * sin(theta)) / TD : theta;
@@ -59,6 +56,16 @@ double size_of(const SheavePlane& c, const Eigen::Vector4d& F) {
   return std::max({std::abs(F[0]), std::abs(F[1]), c.L0 * std::abs(F[2]), std::abs(F[3])});
 }
 
+// dF/dx by Jets.
+Eigen::Matrix4d jacobian(const SheavePlane& c, const Eigen::Vector4d& x) {
+  Eigen::Matrix<Jet4, 4, 1> xj;
+  for (int k = 0; k < 4; ++k) xj[k] = Jet4(x[k], k);
+  const Eigen::Matrix<Jet4, 4, 1> Fj = equations<Jet4>(c, xj);
+  Eigen::Matrix4d J;
+  for (int k = 0; k < 4; ++k) J.row(k) = Fj[k].v.transpose();
+  return J;
+}
+
 // The straight cable's leaving angle and tension, then the catenary through that D.
 Eigen::Vector4d starting_point(const SheavePlane& c) {
   Vec2T<double> e_D(1.0, 0.0);
@@ -66,11 +73,7 @@ Eigen::Vector4d starting_point(const SheavePlane& c) {
   const Vec2T<double> D = c.H + c.radius * e_D;
   const double l_E = (c.P - D).norm();
   double gamma = 0.0;
-  if (c.radius > 0.0) {
-    const Vec2T<double> e_K = (c.K - c.H) / c.radius;
-    gamma = std::atan2(e_D.x() * e_K.y() - e_D.y() * e_K.x(), e_D.dot(e_K));
-    if (gamma <= 0.0) gamma += 2.0 * M_PI;
-  }
+  if (c.radius > 0.0) gamma = detail::wrap_angle<double>(e_D, (c.K - c.H) / c.radius);
   const double straight = l_E + c.dead + gamma * c.radius;  // L_TE, eq. (5)
   const double T0 = std::max(c.EA * (straight / c.L0 - 1.0), c.w * l_E + 1.0);
   const double Lu = l_E / (1.0 + T0 / c.EA);
@@ -82,6 +85,9 @@ SheavePlane sheave_plane(const Robot& robot, int i, const Vec3& P, double unstre
   const PulleyDesign& pulley = robot.pulley_of(i);
   if (pulley.joint == Joint::kDR) throw std::invalid_argument("sagging cables: SR pulleys and fixed exit points only so far (docs/sag.md)");
   if (!(w >= 0.0) || !std::isfinite(w)) throw std::invalid_argument(fmt::format("cable weight per length w = {} N/m must be >= 0", w));
+  if (!(unstretched > 0.0) || !std::isfinite(unstretched)) {
+    throw std::invalid_argument(fmt::format("cable {}: unstretched length {} m must be finite and > 0", i + 1, unstretched));
+  }
   const Vec3& A = robot.pulleys[static_cast<std::size_t>(i)];
   const Vec3& C = robot.winches[static_cast<std::size_t>(i)];
   SheavePlane c;
@@ -102,36 +108,69 @@ SheavePlane sheave_plane(const Robot& robot, int i, const Vec3& P, double unstre
   return c;
 }
 
-}  // namespace
-
-SaggingCable sagging_cable(const Robot& robot, int i, const Vec3& P, double unstretched, double weight_per_length) {
-  const SheavePlane c = sheave_plane(robot, i, P, unstretched, weight_per_length);
-  SaggingCable out;
-  if (!(c.P.x() > c.H.x() + c.radius)) return out;  // P under the sheave: not this construction
-  Eigen::Vector4d x = starting_point(c);
-  Eigen::Vector4d F = equations<double>(c, x);
-  const double tolerance = 1e-12 * std::max(1.0, c.L0);
-  for (out.iterations = 0; out.iterations < 50 && size_of(c, F) > tolerance; ++out.iterations) {
-    Eigen::Matrix<Jet4, 4, 1> xj;
-    for (int k = 0; k < 4; ++k) xj[k] = Jet4(x[k], k);
-    const Eigen::Matrix<Jet4, 4, 1> Fj = equations<Jet4>(c, xj);
-    Eigen::Matrix4d J;
-    for (int k = 0; k < 4; ++k) J.row(k) = Fj[k].v.transpose();
-    const Eigen::Vector4d step = -J.partialPivLu().solve(F);
+// Newton's method from x on the four equations, halving steps that would make H or L_u <= 0
+// or not reduce the largest equation; once within the tolerance, one more full step (the
+// forces to round-off: 1e-12 m of the end is still 1e-6 N on a stiff cable). Returns the
+// iterations; x and F hold the last iterate, J the last Jacobian (at most one step before x).
+int newton(const SheavePlane& c, double tolerance, Eigen::Vector4d* x, Eigen::Vector4d* F, Eigen::Matrix4d* J) {
+  *F = equations<double>(c, *x);
+  int iterations = 0;
+  for (; iterations < 50 && size_of(c, *F) > tolerance; ++iterations) {
+    *J = jacobian(c, *x);
+    const Eigen::Vector4d step = -J->partialPivLu().solve(*F);
     double t = 1.0;
-    Eigen::Vector4d next = x + step, F_next = F;
+    Eigen::Vector4d next = *x + step, F_next = *F;
     for (int halvings = 0; halvings < 40; ++halvings, t *= 0.5) {
-      next = x + t * step;
+      next = *x + t * step;
       if (next[1] <= 0.0 || next[3] <= 0.0) continue;
       F_next = equations<double>(c, next);
-      if (size_of(c, F_next) < size_of(c, F)) break;
+      if (size_of(c, F_next) < size_of(c, *F)) break;
     }
-    if (!(size_of(c, F_next) < size_of(c, F))) break;
-    x = next;
-    F = F_next;
+    if (!(size_of(c, F_next) < size_of(c, *F))) break;
+    *x = next;
+    *F = F_next;
   }
-  out.residual = size_of(c, F);
-  out.status = out.residual <= tolerance ? CatenaryStatus::kConverged : CatenaryStatus::kNotConverged;
+  if (!(size_of(c, *F) <= tolerance)) return iterations;
+  *J = jacobian(c, *x);
+  const Eigen::Vector4d polished = *x - J->partialPivLu().solve(*F);
+  const Eigen::Vector4d F_polished = equations<double>(c, polished);
+  if (polished[1] > 0.0 && polished[3] > 0.0 && size_of(c, F_polished) <= size_of(c, *F)) {
+    *x = polished;
+    *F = F_polished;
+  }
+  return iterations + 1;
+}
+
+// d(force on the platform)/dP by the implicit function theorem: the equations depend on P
+// only through its plane coordinates (s_P, z_P) in "end - P", so dx/d(s_P, z_P) is the first
+// two columns of J^-1; s_P = |(P - A)_xy| turns u with P.
+Mat3 force_jacobian(const SheavePlane& c, const Eigen::Vector4d& x, const Eigen::Matrix4d& J) {
+  const Eigen::Matrix<double, 4, 2> dx = J.partialPivLu().solve(Eigen::Matrix<double, 4, 2>::Identity());
+  const Eigen::RowVector3d ds(c.u.x(), c.u.y(), 0.0), dz(0.0, 0.0, 1.0);
+  const Eigen::RowVector3d dH = dx(1, 0) * ds + dx(1, 1) * dz;
+  const Eigen::RowVector3d dVe = dx(2, 0) * ds + dx(2, 1) * dz;
+  Mat3 du = Mat3::Zero();
+  du.topLeftCorner<2, 2>() = (Eigen::Matrix2d::Identity() - c.u.head<2>() * c.u.head<2>().transpose()) / c.P.x();
+  return -(c.u * dH + x[1] * du + Vec3::UnitZ() * dVe);
+}
+
+// The largest distance of the catenary from its chord D P: where its tangent, along
+// (H, V(s)), is parallel to the chord, V(s) = slope H, clamped to the cable.
+double sag_of(const SheavePlane& c, const Eigen::Vector4d& x, const Vec2T<double>& D) {
+  if (!(c.w > 0.0)) return 0.0;
+  const Vec2T<double> chord = c.P - D;
+  const double V0 = x[2] - c.w * x[3];
+  const double s = std::clamp((chord.y() / chord.x() * x[1] - V0) / c.w, 0.0, x[3]);
+  const Vec2T<double> q = catenary_point_t<double>(x[3], c.EA, c.w, x[1], x[2], s);
+  return std::abs(chord.x() * q.y() - chord.y() * q.x()) / chord.norm();
+}
+
+SaggingCable solved_cable(const Robot& robot, int i, const SheavePlane& c, const Eigen::Vector4d& x,
+                          const Eigen::Matrix4d& J, double residual, double tolerance) {
+  SaggingCable out;
+  out.residual = residual;
+  out.status = residual <= tolerance ? CatenaryStatus::kConverged : CatenaryStatus::kNotConverged;
+  out.unknowns = x;
   out.theta_D = x[0];
   out.forces = {x[1], x[2]};
   out.useful_unstretched = x[3];
@@ -140,6 +179,35 @@ SaggingCable sagging_cable(const Robot& robot, int i, const Vec3& P, double unst
   const Vec2T<double> D = c.H + c.radius * Vec2T<double>(std::cos(x[0]), std::sin(x[0]));
   out.D = A + D.x() * c.u + Vec3(0.0, 0.0, D.y());
   out.force_on_platform = -(x[1] * c.u + Vec3(0.0, 0.0, x[2]));
+  out.force_on_sheave = x[1] * c.u + Vec3(0.0, 0.0, x[2] - c.w * x[3]);
+  if (out.status == CatenaryStatus::kConverged) {
+    out.force_jacobian = force_jacobian(c, x, J);
+    out.sag = sag_of(c, x, D);
+  }
+  return out;
+}
+
+}  // namespace
+
+SaggingCable sagging_cable(const Robot& robot, int i, const Vec3& P, double unstretched, double weight_per_length,
+                           const Eigen::Vector4d* start) {
+  const SheavePlane c = sheave_plane(robot, i, P, unstretched, weight_per_length);
+  if (!(c.P.x() > c.H.x() + c.radius)) return {};  // P under the sheave: not this construction
+  const double tolerance = 1e-12 * std::max(1.0, c.L0);
+  Eigen::Vector4d x, F;
+  Eigen::Matrix4d J;
+  int iterations = 0;
+  const bool warm = start != nullptr && (*start)[1] > 0.0 && (*start)[3] > 0.0 && start->allFinite();
+  if (warm) {
+    x = *start;
+    iterations = newton(c, tolerance, &x, &F, &J);
+  }
+  if (!warm || !(size_of(c, F) <= tolerance)) {  // a cold start where the warm one fails
+    x = starting_point(c);
+    iterations += newton(c, tolerance, &x, &F, &J);
+  }
+  SaggingCable out = solved_cable(robot, i, c, x, J, size_of(c, F), tolerance);
+  out.iterations = iterations;
   return out;
 }
 

@@ -9,6 +9,7 @@
 
 #include "core/elastic_catenary.hpp"
 #include "core/robot.hpp"
+#include "core/rotation.hpp"
 
 namespace cdpr::core {
 
@@ -20,6 +21,11 @@ struct SaggingCable {
   double tension_at_sheave = 0.0;   ///< T_D, N: along the wound part
   Vec3 D = Vec3::Zero();            ///< the tangent point, m
   Vec3 force_on_platform = Vec3::Zero();  ///< -(H u + V_e e_z), N
+  Vec3 force_on_sheave = Vec3::Zero();    ///< the catenary's pull on D, H u + (V_e - w L_u) e_z, N
+  /// d force_on_platform / dP, N/m (implicit function theorem; converged cables only).
+  Mat3 force_jacobian = Mat3::Zero();
+  double sag = 0.0;  ///< the catenary's largest distance from its chord D P, m
+  Eigen::Vector4d unknowns = Eigen::Vector4d::Zero();  ///< (theta_D, H, V_e, L_u): a warm start near P
   int iterations = 0;
   double residual = 0.0;  ///< largest |equation| (m; the tangency in rad)
 };
@@ -27,7 +33,11 @@ struct SaggingCable {
 /// Cable i of `robot` (an SR pulley, or a fixed exit point: joint none, D = A) reaching P with unstretched length `unstretched` (m: the
 /// command plus the offset) and weight `weight_per_length` (N per metre of unstretched cable).
 /// Not converged where P is not beyond the sheave in the pulley plane, or Newton fails.
-/// @throws std::invalid_argument for a DR pulley (not built), or a negative or non-finite weight.
-SaggingCable sagging_cable(const Robot& robot, int i, const Vec3& P, double unstretched, double weight_per_length);
+/// `start`: the unknowns of a nearby solve (Newton starts there, and from the straight cable
+/// if that fails).
+/// @throws std::invalid_argument for a DR pulley (not built), a negative or non-finite weight, or
+///         an unstretched length that is not finite and > 0.
+SaggingCable sagging_cable(const Robot& robot, int i, const Vec3& P, double unstretched, double weight_per_length,
+                           const Eigen::Vector4d* start = nullptr);
 
 }  // namespace cdpr::core

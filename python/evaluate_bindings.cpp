@@ -194,20 +194,22 @@ void bind_evaluate(py::module_& m) {
       [](const core::Robot& robot, const Points& points, const std::optional<Points>& orientations,
          const std::optional<core::EvaluationOptions>& options, const Keyword& cables, int threads,
          const Keyword& exact_dr, const Keyword& rigid, const Keyword& strict, const Keyword& tension_at,
-         const Keyword& solver) {
+         const Keyword& solver, const Keyword& cable_model) {
         return evaluate(robot, points, orientations,
                         keyword_options(options, {{"model.cables", cables},
                                                   {"model.exact_dr", exact_dr},
                                                   {"model.rigid", rigid},
                                                   {"model.strict", strict},
                                                   {"model.tension_check", tension_at},
-                                                  {"model.solver", solver}}),
+                                                  {"model.solver", solver},
+                                                  {"model.cable", cable_model}}),
                         threads);
       },
       py::arg("robot"), py::arg("points"), py::arg("orientations") = py::none(), py::kw_only(),
       py::arg("options") = py::none(), py::arg("cables") = py::none(),
       py::arg("threads") = 0, py::arg("exact_dr") = py::none(), py::arg("rigid") = py::none(),
       py::arg("strict") = py::none(), py::arg("tension_at") = py::none(), py::arg("solver") = py::none(),
+      py::arg("cable_model") = py::none(),
       R"(Solves every desired pose (row of an (N, 3) array, m) as `cdpr point` does, with the same bits.
 
 Returns a dict of arrays with N rows:
@@ -223,7 +225,9 @@ array in rad (default: the options' orientation, level).
 A pose outside the frame is a row with status outside_frame, not an error.
 options: a cdpr.Options (default: the command line's defaults); the keywords, when given, override it
 as the command line's flags do: cables best3|all, exact_dr, rigid, strict (True/False),
-tension_at solved|desired, solver newton|paper. threads: 0 for all cores.
+tension_at solved|desired, solver newton|paper, cable_model straight|catenary (the catenary reads
+robot.cable.linear_mass; its tensions are each cable's largest, at its sheave, and its residual the
+force balance's, N). threads: 0 for all cores.
 Raises ValueError for an invalid robot, a malformed or non-finite array, an unknown option.)");
 }
 

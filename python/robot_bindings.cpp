@@ -78,11 +78,16 @@ void bind_cable(py::module_& m) {
       .def_property(
           "max_tension", [](const CableView& c) { return c.robot->cable.max_tension; },
           [](CableView& c, double t) { set_on(c.robot, "cable.max_tension", t); }, "T_a, N")
+      .def_property(
+          "linear_mass", [](const CableView& c) { return c.robot->cable.linear_mass; },
+          [](CableView& c, double m) { set_on(c.robot, "cable.linear_mass", m); },
+          "mass per metre of unstretched cable, kg/m (read by cable_model=\"catenary\")")
       .def_property_readonly("area", [](const CableView& c) { return c.robot->cable.area(); },
                              "cross-section S = pi d_c^2 / 4, m^2")
       .def("__repr__", [](const CableView& v) {
         const core::CableSpec& c = v.robot->cable;
-        return fmt::format("Cable(young_modulus={}, diameter={}, max_tension={})", c.young_modulus, c.diameter, c.max_tension);
+        return fmt::format("Cable(young_modulus={}, diameter={}, max_tension={}, linear_mass={})", c.young_modulus, c.diameter,
+                           c.max_tension, c.linear_mass);
       });
 }
 

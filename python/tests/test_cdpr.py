@@ -147,7 +147,7 @@ def test_reprs_name_the_robot_and_its_pulley():
 FLAG_SAMPLES = {"pulley.joint": "dr", "pulley.lever_arm": 0.125, "pulley.radius": 0.05, "cable.young_modulus": 9e10,
                 "platform_mass": 250.0, "winches.z": 0.5, "model.tension_check": "desired", "model.solver": "paper",
                 "model.strict": True, "model.exact_dr": True, "model.rigid": True, "model.cables": "all",
-                "model.min_tension": 20.0}
+                "model.min_tension": 20.0, "cable.linear_mass": 0.0625, "model.cable": "catenary"}
 
 
 def flag_arguments(entry, value):
@@ -256,3 +256,23 @@ def test_calibrate_fits_a_rigid_platforms_orientation_as_the_command_line(tmp_pa
     assert tight["parameters"][0]["sigma"] < loose["parameters"][0]["sigma"]
     positions = cdpr.calibrate(cdpr.Robot.preset("cogiro"), str(measured), identify, positions_only=True)
     assert positions["oriented_measurements"] == 0
+
+
+def test_catenary_cables_from_python_are_the_command_lines():
+    robot = cdpr.Robot.preset("cdpr4")
+    robot.cable.linear_mass = 0.0625
+    points = np.array([[0.0, 0.0, 2.5], [1.0, -0.5, 1.5]])
+    sag = cdpr.evaluate(robot, points, cable_model="catenary")
+    straight = cdpr.evaluate(robot, points)
+    for k, p in enumerate(points):
+        ref = cdpr_point("--robot", "cdpr4", "--at", ",".join(repr(float(x)) for x in p), "--linear-mass", "0.0625",
+                         "--cable-model", "catenary")
+        assert sag["p"][k].tolist() == ref["p"]
+        assert sag["error"][k] == ref["error"]
+        assert abs(sag["error"][k] - straight["error"][k]) > 1e-7  # the weight moves the platform
+    robot.cable.linear_mass = 0.0
+    weightless = cdpr.evaluate(robot, points, cable_model="catenary")
+    assert np.abs(weightless["p"] - straight["p"]).max() < 1e-9
+    robot.cable.linear_mass = -1.0
+    with pytest.raises(ValueError, match="linear_mass"):
+        cdpr.evaluate(robot, points, cable_model="catenary")

@@ -31,7 +31,8 @@ const std::map<std::string, std::string>& sample_values() {
       {"platform.mass", "120"},        {"platform.anchors[i].x", "0.2"}, {"platform.anchors[i].y", "-0.2"},
       {"platform.anchors[i].z", "0.1"}, {"platform.center_of_mass.x", "0.05"}, {"platform.center_of_mass.y", "-0.05"},
       {"platform.center_of_mass.z", "0.3"}, {"orientation.roll", "0.05"}, {"orientation.pitch", "-0.04"},
-      {"orientation.yaw", "0.1"},      {"model.min_tension", "20"},     {"cables[i].length_offset", "0.004"}};
+      {"orientation.yaw", "0.1"},      {"model.min_tension", "20"},     {"cables[i].length_offset", "0.004"},
+      {"cable.linear_mass", "0.0625"}, {"model.cable", "catenary"}};
   return values;
 }
 
@@ -105,7 +106,9 @@ TEST_CASE("the flag, the plan factor and the registry give the same model, bit f
     CHECK(through_flag(e, value) == expected);
     ++flags;
   }
-  CHECK(flags == 13);  // --joint --h --rp --E --mass --winch-z --tension-at --solver --strict --exact-dr --rigid --min-tension --cables
+  // --joint --h --rp --E --mass --winch-z --tension-at --solver --strict --exact-dr --rigid --min-tension --cables
+  // --linear-mass --cable-model
+  CHECK(flags == 15);
 }
 
 TEST_CASE("cable.young_modulus (the flag --E) on a robot with each cable's own E sets every cable", "[parameters]") {

@@ -39,6 +39,7 @@ const std::vector<RobotEdit>& robot_edits() {
 const std::vector<RobotEdit>& part_edits() {
   static const std::vector<RobotEdit> edits = {
       [](core::Robot* r) { r->cable.diameter = 0.005; },      [](core::Robot* r) { r->cable.max_tension = 5000; },
+      [](core::Robot* r) { r->cable.linear_mass = 0.0625; },
       [](core::Robot* r) { r->pulley.joint = core::Joint::kDR; }, [](core::Robot* r) { r->pulley.radius = 0.05; }};
   return edits;
 }
@@ -51,6 +52,7 @@ const std::vector<OptionsEdit>& option_edits() {
       [](core::EvaluationOptions* o) { o->model.cables = core::CableModel::kAll; },
       [](core::EvaluationOptions* o) { o->model.min_tension = 10.0; },
       [](core::EvaluationOptions* o) { o->model.orientation.y() = 1e-3; },
+      [](core::EvaluationOptions* o) { o->model.cable_shape = core::CableShape::kCatenary; },
       [](core::EvaluationOptions* o) { o->solver.kind = core::SolverKind::kPaper; },
       [](core::EvaluationOptions* o) { o->solver.residual_tolerance = 1e-10; },
       [](core::EvaluationOptions* o) { o->solver.max_iterations = 51; },

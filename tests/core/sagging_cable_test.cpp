@@ -91,3 +91,54 @@ TEST_CASE("Sagging cable: from a fixed exit point, the vertical balance and a DR
   CHECK_THROWS_WITH(core::sagging_cable(dr, 0, core::Vec3(0, 0, 2), 9.0, w), Catch::Matchers::Contains("SR pulleys and fixed exit points only"));
   CHECK_THROWS_WITH(core::sagging_cable(robot, 0, core::Vec3(0, 0, 2), 9.0, -1.0), Catch::Matchers::Contains("w = -1 N/m"));
 }
+
+TEST_CASE("Sagging cable: the force's Jacobian is its central differences", "[catenary]") {
+  const core::Robot robot = core::preset_robot("cdpr4");
+  const double w = 0.0625 * 9.81;
+  for (const SagPose& s : sag_poses(robot, 20, 2e-4)) {
+    const core::SaggingCable c = core::sagging_cable(robot, s.cable, s.P, s.unstretched, w);
+    REQUIRE(c.status == core::CatenaryStatus::kConverged);
+    const double step = 1e-6;
+    for (int k = 0; k < 3; ++k) {
+      const core::Vec3 e = step * core::Vec3::Unit(k);
+      const core::SaggingCable plus = core::sagging_cable(robot, s.cable, s.P + e, s.unstretched, w);
+      const core::SaggingCable minus = core::sagging_cable(robot, s.cable, s.P - e, s.unstretched, w);
+      const core::Vec3 numeric = (plus.force_on_platform - minus.force_on_platform) / (2.0 * step);
+      CHECK((c.force_jacobian.col(k) - numeric).norm() <= 1e-6 * c.force_jacobian.norm());
+    }
+  }
+}
+
+TEST_CASE("Sagging cable: a warm start converges to the cold start's cable", "[catenary]") {
+  const core::Robot robot = core::preset_robot("cdpr4");
+  const double w = 0.0625 * 9.81;
+  for (const SagPose& s : sag_poses(robot, 20, 2e-4)) {
+    const core::SaggingCable near = core::sagging_cable(robot, s.cable, s.P + core::Vec3(0.01, -0.01, 0.02), s.unstretched, w);
+    const core::SaggingCable cold = core::sagging_cable(robot, s.cable, s.P, s.unstretched, w);
+    const core::SaggingCable warm = core::sagging_cable(robot, s.cable, s.P, s.unstretched, w, &near.unknowns);
+    REQUIRE(warm.status == core::CatenaryStatus::kConverged);
+    CHECK((warm.force_on_platform - cold.force_on_platform).norm() < 1e-9 * cold.force_on_platform.norm());
+    CHECK((warm.D - cold.D).norm() < 1e-12);
+  }
+}
+
+TEST_CASE("Sagging cable: the sag is the largest distance from the chord", "[catenary]") {
+  const core::Robot robot = core::preset_robot("cdpr4");
+  const double w = 0.0625 * 9.81;
+  for (const SagPose& s : sag_poses(robot, 10, 2e-4)) {
+    const core::SaggingCable c = core::sagging_cable(robot, s.cable, s.P, s.unstretched, w);
+    REQUIRE(c.status == core::CatenaryStatus::kConverged);
+    // Sampled in 3-D: the curve in the pulley plane lifted, its distance to the line D P.
+    const core::Vec3 chord = (s.P - c.D).normalized();
+    const core::Vec3 u = core::Vec3(s.P.x() - robot.pulleys[s.cable].x(), s.P.y() - robot.pulleys[s.cable].y(), 0.0).normalized();
+    const core::CatenaryCable cable{c.useful_unstretched, robot.axial_stiffness(s.cable), w};
+    double sampled = 0.0;
+    for (const Eigen::Vector2d& q : core::catenary_curve(cable, c.forces, 2001)) {
+      const core::Vec3 X = c.D + q.x() * u + core::Vec3(0.0, 0.0, q.y());
+      sampled = std::max(sampled, (X - c.D).cross(chord).norm());
+    }
+    CHECK(c.sag > 0.0);
+    CHECK(c.sag >= sampled - 1e-12);
+    CHECK(c.sag <= sampled + 1e-6 * c.sag);  // the samples are 1/2000 of the cable apart
+  }
+}

@@ -1,0 +1,59 @@
+#include "app/catenary_report.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ostream.h>
+
+#include "app/point_json.hpp"
+
+namespace cdpr::app {
+
+std::vector<core::CatenaryPull> catenaries_at(const core::Robot& robot, const std::vector<int>& cables,
+                                              const std::vector<double>& L0, const std::vector<core::Vec3>& attachments) {
+  const core::CatenaryBalance balance = core::make_catenary_balance(robot, cables, L0);
+  std::vector<core::CatenaryPull> pulls;
+  for (std::size_t k = 0; k < cables.size(); ++k) pulls.push_back(core::catenary_pull(balance, static_cast<int>(k), attachments[k]));
+  return pulls;
+}
+
+namespace {
+
+nlohmann::json end_json(double horizontal, double vertical) { return {{"horizontal", horizontal}, {"vertical", vertical}}; }
+
+nlohmann::json pull_json(int cable, const core::CatenaryPull& pull) {
+  nlohmann::json out = {{"cable", cable + 1}, {"slack", pull.slack}, {"valid", pull.valid}};
+  if (!pull.valid || pull.slack) return out;
+  const core::SaggingCable& c = pull.cable;
+  out["tension_at_sheave"] = c.tension_at_sheave;
+  out["platform_end"] = end_json(c.forces.horizontal, c.force_on_platform.z());
+  out["sheave_end"] = end_json(c.forces.horizontal, c.force_on_sheave.z());
+  out["force_on_platform"] = to_json(c.force_on_platform);
+  out["tangent_point"] = to_json(c.D);
+  out["sag"] = c.sag;
+  out["useful_unstretched_length"] = c.useful_unstretched;
+  return out;
+}
+
+}  // namespace
+
+nlohmann::json catenaries_json(const std::vector<int>& cables, const std::vector<core::CatenaryPull>& pulls) {
+  nlohmann::json out = nlohmann::json::array();
+  for (std::size_t k = 0; k < pulls.size(); ++k) out.push_back(pull_json(cables[k], pulls[k]));
+  return out;
+}
+
+void print_catenaries(const std::vector<int>& cables, const std::vector<core::CatenaryPull>& pulls, std::ostream& out) {
+  fmt::print(out, "catenaries:\n  {:<6}{:>12}{:>14}{:>14}{:>12}{:>10}\n", "cable", "H (N)", "V platform N", "V sheave N",
+             "T_D (N)", "sag mm");
+  for (std::size_t k = 0; k < pulls.size(); ++k) {
+    const core::CatenaryPull& p = pulls[k];
+    if (!p.valid || p.slack) {
+      fmt::print(out, "  {:<6}{}\n", cables[k] + 1, p.valid ? "slack" : "no catenary");
+      continue;
+    }
+    const core::SaggingCable& c = p.cable;
+    fmt::print(out, "  {:<6}{:>12.2f}{:>14.2f}{:>14.2f}{:>12.2f}{:>10.3f}\n", cables[k] + 1, c.forces.horizontal,
+               c.force_on_platform.z(), c.force_on_sheave.z(), c.tension_at_sheave, c.sag * 1e3);
+  }
+}
+
+}  // namespace cdpr::app

@@ -1,0 +1,53 @@
+#pragma once
+// The platform's force balance with sagging cables (docs/sag.md): each cable an elastic
+// catenary from its sheave (core/sagging_cable.hpp) pulling the platform along its end tangent,
+//   r(p) = -sum_i f_i(p) - w_ext,  f_i the catenary's force on the platform,
+// the straight model's sum_i t_i u_Ei - w_ext when the cables are weightless. Its Jacobian is
+// each catenary's by the implicit function theorem.
+
+#include <vector>
+
+#include "core/robot.hpp"
+#include "core/rotation.hpp"
+#include "core/sagging_cable.hpp"
+
+namespace cdpr::core {
+
+/// Everything constant while solving one pose, and each cable's last solve (a warm start).
+struct CatenaryBalance {
+  const Robot* robot = nullptr;
+  std::vector<int> cables;         ///< the cables holding the platform (0-based): every one, or a set
+  std::vector<double> L0;          ///< the unstretched length of each of `cables`, m
+  double weight_per_length = 0.0;  ///< w = linear mass x g, N/m
+  Vec3 w_ext = Vec3::Zero();       ///< the platform's weight, (0, 0, -M g), N
+  /// The unknowns of each cable's last converged catenary (H = 0: none yet). A warm start
+  /// changes where Newton starts, not what it converges to (1e-12 of the length).
+  mutable std::vector<Eigen::Vector4d> warm;
+};
+
+/// `cables` with their unstretched lengths (m, same order).
+/// @throws std::invalid_argument for a negative or non-finite linear mass, or a DR pulley
+///         (not built yet).
+CatenaryBalance make_catenary_balance(const Robot& robot, std::vector<int> cables, std::vector<double> L0);
+
+/// One cable's pull on the platform at its attachment point.
+struct CatenaryPull {
+  bool valid = false;  ///< false where no catenary reaches and the cable is not slack
+  bool slack = false;  ///< no longer than its straight path: it pulls with nothing (weightless)
+  SaggingCable cable;  ///< the catenary (when valid and not slack)
+};
+
+/// Cable k of the balance (an index into balance.cables) attached at P. A weightless cable
+/// whose straight path is no longer than its unstretched length is slack, as in the straight
+/// model; a heavy one hangs as a catenary, and is slack only where its catenary fails there.
+CatenaryPull catenary_pull(const CatenaryBalance& balance, int k, const Vec3& P);
+
+/// The residual r(p) above at a point mass (every cable attached at p) and its Jacobian
+/// dr/dp; `pulls` receives each cable's. False where a cable is invalid.
+bool catenary_force_balance(const CatenaryBalance& balance, const Vec3& p, Vec3* residual, Mat3* jacobian,
+                            std::vector<CatenaryPull>* pulls = nullptr);
+
+/// The cable's largest tension, N: at the sheave, T_D (0 when slack).
+inline double largest_tension(const CatenaryPull& pull) { return pull.slack ? 0.0 : pull.cable.tension_at_sheave; }
+
+}  // namespace cdpr::core

@@ -1,0 +1,164 @@
+#include "core/catenary_equilibrium.hpp"
+
+#include <ceres/tiny_solver.h>
+
+#include <stdexcept>
+
+#include "core/tension_limits.hpp"
+
+namespace cdpr::core {
+
+namespace {
+
+// A step where a catenary fails gets this residual (N) on every axis, so the solver rejects it.
+constexpr double kFailedResidual = 1e7;
+
+// The balance with its Jacobian (TinySolver function; column-major J).
+struct CatenaryFunction {
+  using Scalar = double;
+  enum { NUM_RESIDUALS = 3, NUM_PARAMETERS = 3 };
+  const CatenaryBalance* balance;
+
+  bool operator()(const double* x, double* residual, double* jacobian) const {
+    Vec3 r;
+    Mat3 J;
+    if (!catenary_force_balance(*balance, Vec3(x[0], x[1], x[2]), &r, &J)) {
+      for (int k = 0; k < 3; ++k) residual[k] = kFailedResidual;
+      if (jacobian != nullptr) Eigen::Map<Mat3>{jacobian}.setIdentity();
+      return false;
+    }
+    Eigen::Map<Vec3>{residual} = r;
+    if (jacobian != nullptr) Eigen::Map<Mat3>{jacobian} = J;
+    return true;
+  }
+};
+
+SetStatus limits_status(const Robot& robot, const ModelOptions& model, const Vec3& tensions) {
+  if (tensions.maxCoeff() > robot.cable.max_tension) return SetStatus::kOverTension;
+  if (model.strict && !(tensions.minCoeff() > 0.0)) return SetStatus::kSlack;
+  return SetStatus::kConverged;
+}
+
+}  // namespace
+
+CatenarySolve solve_catenary_balance(const CatenaryBalance& balance, const Vec3& start, int max_iterations) {
+  ceres::TinySolver<CatenaryFunction> solver;
+  solver.options.max_num_iterations = max_iterations;
+  solver.options.gradient_tolerance = 0.0;
+  solver.options.parameter_tolerance = 1e-15;
+  solver.options.function_tolerance = 0.0;
+  CatenaryFunction function{&balance};
+  Eigen::Vector3d x = start;
+  const auto summary = solver.Solve(function, &x);
+  CatenarySolve out;
+  out.p = x;
+  out.iterations = summary.iterations;
+  Vec3 r;
+  out.valid = catenary_force_balance(balance, x, &r, nullptr, &out.pulls);
+  if (out.valid) out.residual = r.norm();
+  return out;
+}
+
+SetResult evaluate_catenary_set(const Robot& robot, const DegmProblem& problem, const Vec3& p_des, const Vec3& start,
+                                const EvaluationOptions& options) {
+  require_catenary_options(options.model);
+  EvaluationOptions straight = options;
+  straight.model.cable_shape = CableShape::kStraight;
+  SetResult result = evaluate_problem(robot, problem, p_des, start, straight);
+  if (result.status == SetStatus::kInaccessible && result.iterations == 0) return result;  // no geometry at p_des
+  const CatenaryBalance balance = make_catenary_balance(robot, {problem.set.begin(), problem.set.end()},
+                                                        {problem.unstretched_length.begin(), problem.unstretched_length.end()});
+  const bool straight_solved = result.status != SetStatus::kNotConverged && result.status != SetStatus::kInaccessible;
+  const CatenarySolve s = solve_catenary_balance(balance, straight_solved ? result.p : start, options.solver.max_iterations);
+  result.iterations = s.iterations;
+  result.residual = s.residual;
+  result.p = s.p;
+  result.error = (s.p - p_des).norm();
+  result.tensions.setZero();
+  if (!s.valid) {
+    result.status = SetStatus::kInaccessible;
+    return result;
+  }
+  for (int k = 0; k < 3; ++k) result.tensions[k] = largest_tension(s.pulls[static_cast<std::size_t>(k)]);
+  result.checked_tensions = result.tensions;
+  bool below = true;
+  for (int k = 0; k < 3; ++k) below = below && s.p.z() < problem.A[static_cast<std::size_t>(k)].z();
+  if (!below) result.status = SetStatus::kInaccessible;
+  else if (s.residual > kForceTolerance) result.status = SetStatus::kNotConverged;
+  else result.status = limits_status(robot, options.model, result.tensions);
+  return result;
+}
+
+void require_catenary_options(const ModelOptions& model) {
+  if (model.tension_check == TensionCheck::kDesiredPose) {
+    throw std::invalid_argument("--tension-at desired: the catenary model checks the tensions where the platform "
+                                "rests (--tension-at solved)");
+  }
+  if (!model.elastic) throw std::invalid_argument("--cable-model catenary needs elastic cables (not --rigid)");
+}
+
+namespace {
+
+std::vector<int> every_cable(const Robot& robot) {
+  std::vector<int> cables;
+  for (int i = 0; i < robot.cable_count(); ++i) cables.push_back(i);
+  return cables;
+}
+
+// The straight model's equilibria for the same lengths: every cable's, then each set's.
+std::vector<Vec3> straight_starts(const Robot& robot, const Vec3& p_des, const EvaluationOptions& options,
+                                  const CommandedLengths* commanded) {
+  EvaluationOptions straight = options;
+  straight.model.cable_shape = CableShape::kStraight;
+  straight.model.strict = false;
+  const AllCableResult all = solve_all_cables(robot, p_des, straight, AllCableMethod::kForceBalance, commanded);
+  std::vector<Vec3> starts = {all.p};
+  if (commanded != nullptr) return starts;
+  for (const SetResult& c : evaluate_point(robot, p_des, straight).candidates) {
+    if (c.status == SetStatus::kConverged || c.status == SetStatus::kOverTension) starts.push_back(c.p);
+  }
+  return starts;
+}
+
+void classify_catenary(const Robot& robot, const Frame& frame, const ModelOptions& model, const CatenarySolve& s,
+                       AllCableResult* result) {
+  result->p = s.p;
+  result->error = (s.p - result->p_des).norm();
+  result->force_residual = s.residual;
+  result->iterations = s.iterations;
+  if (!s.valid) {
+    result->status = SetStatus::kInaccessible;
+    return;
+  }
+  for (std::size_t i = 0; i < s.pulls.size(); ++i) {
+    result->tensions.push_back(largest_tension(s.pulls[i]));
+    if (s.pulls[i].slack) result->slack.push_back(static_cast<int>(i));
+  }
+  bool below = true;
+  for (const Vec3& a : robot.pulleys) below = below && s.p.z() < a.z();
+  if (!below || !frame.contains(s.p)) result->status = SetStatus::kInaccessible;
+  else if (s.residual > kForceTolerance) result->status = SetStatus::kNotConverged;
+  else result->status = tension_limits_status(robot, model, false, result->tensions);
+}
+
+}  // namespace
+
+AllCableResult solve_all_cables_catenary(const Robot& robot, const Frame& frame, const AllCableProblem& problem,
+                                         const Vec3& p_des, const EvaluationOptions& options,
+                                         const CommandedLengths* commanded) {
+  require_catenary_options(options.model);
+  const CatenaryBalance balance = make_catenary_balance(robot, every_cable(robot), problem.L0);
+  CatenarySolve best;
+  for (const Vec3& start : straight_starts(robot, p_des, options, commanded)) {
+    CatenarySolve trial = solve_catenary_balance(balance, start, options.solver.max_iterations);
+    if (trial.valid && trial.residual < best.residual) best = std::move(trial);
+    if (best.residual <= kForceTolerance) break;
+  }
+  if (!best.valid) best = solve_catenary_balance(balance, p_des, options.solver.max_iterations);
+  AllCableResult result;
+  result.p_des = p_des;
+  classify_catenary(robot, frame, options.model, best, &result);
+  return result;
+}
+
+}  // namespace cdpr::core
