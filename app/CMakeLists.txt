@@ -3,6 +3,7 @@
 add_library(cdpr_app
   bench_command.cpp
   calibration_bench.cpp
+  catenary_bench.cpp
   calibrate_command.cpp
   model_flags.cpp
   compensate_command.cpp

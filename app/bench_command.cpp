@@ -11,6 +11,7 @@
 #include "core/random_points.hpp"
 #include "app/model_flags.hpp"
 #include "app/calibration_bench.hpp"
+#include "app/catenary_bench.hpp"
 #include "app/rigid_bench.hpp"
 #include "app/study_options.hpp"
 #include "paper/index_benchmark.hpp"
@@ -242,6 +243,9 @@ void print_text(std::ostream& out, const BenchFlags& flags, std::size_t cases, c
 int run_bench(const BenchFlags& flags, std::ostream& out) {
   const core::Robot robot = flags.model.robot_model();
   const core::EvaluationOptions options = flags.model.evaluation_options();
+  if (options.model.cable_shape == core::CableShape::kCatenary) {
+    return run_catenary_bench(robot, options, {flags.points, flags.seed, flags.min_seconds, flags.json}, out);
+  }
   if (robot.rigid_platform()) {
     return run_rigid_bench(robot, options, {flags.points, flags.seed, flags.min_seconds, flags.json}, out);
   }
