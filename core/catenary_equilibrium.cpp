@@ -13,22 +13,34 @@ namespace {
 // A step where a catenary fails gets this residual (N) on every axis, so the solver rejects it.
 constexpr double kFailedResidual = 1e7;
 
-// The balance with its Jacobian (TinySolver function; column-major J).
+// The balance with its Jacobian (TinySolver function; column-major J). TinySolver evaluates a
+// trial step's residual, then, once it accepts the step, the residual and Jacobian at that
+// same point: the last evaluation is kept (each is a catenary per cable).
 struct CatenaryFunction {
   using Scalar = double;
   enum { NUM_RESIDUALS = 3, NUM_PARAMETERS = 3 };
   const CatenaryBalance* balance;
+  mutable bool stored = false, valid = false;  // a cache: TinySolver calls the function as const
+  mutable Vec3 x_last, r_last;
+  mutable Mat3 J_last;
+  mutable std::vector<CatenaryPull> pulls;
 
+  bool evaluate(const Vec3& x) const {
+    if (!stored || x != x_last) {
+      x_last = x;
+      stored = true;
+      valid = catenary_force_balance(*balance, x, &r_last, &J_last, &pulls);
+    }
+    return valid;
+  }
   bool operator()(const double* x, double* residual, double* jacobian) const {
-    Vec3 r;
-    Mat3 J;
-    if (!catenary_force_balance(*balance, Vec3(x[0], x[1], x[2]), &r, &J)) {
+    if (!evaluate(Vec3(x[0], x[1], x[2]))) {
       for (int k = 0; k < 3; ++k) residual[k] = kFailedResidual;
       if (jacobian != nullptr) Eigen::Map<Mat3>{jacobian}.setIdentity();
       return false;
     }
-    Eigen::Map<Vec3>{residual} = r;
-    if (jacobian != nullptr) Eigen::Map<Mat3>{jacobian} = J;
+    Eigen::Map<Vec3>{residual} = r_last;
+    if (jacobian != nullptr) Eigen::Map<Mat3>{jacobian} = J_last;
     return true;
   }
 };
@@ -53,9 +65,9 @@ CatenarySolve solve_catenary_balance(const CatenaryBalance& balance, const Vec3&
   CatenarySolve out;
   out.p = x;
   out.iterations = summary.iterations;
-  Vec3 r;
-  out.valid = catenary_force_balance(balance, x, &r, nullptr, &out.pulls);
-  if (out.valid) out.residual = r.norm();
+  out.valid = function.evaluate(x);  // usually the last point evaluated
+  if (out.valid) out.residual = function.r_last.norm();
+  out.pulls = std::move(function.pulls);
   return out;
 }
 

@@ -110,14 +110,17 @@ SheavePlane sheave_plane(const Robot& robot, int i, const Vec3& P, double unstre
 
 // Newton's method from x on the four equations, halving steps that would make H or L_u <= 0
 // or not reduce the largest equation; once within the tolerance, one more full step (the
-// forces to round-off: 1e-12 m of the end is still 1e-6 N on a stiff cable). Returns the
-// iterations; x and F hold the last iterate, J the last Jacobian (at most one step before x).
-int newton(const SheavePlane& c, double tolerance, Eigen::Vector4d* x, Eigen::Vector4d* F, Eigen::Matrix4d* J) {
+// forces to round-off: 1e-12 m of the end is still 1e-6 N on a stiff cable; from within the
+// tolerance of a simple root it only gets closer, so F keeps the equations before it, an upper
+// bound). Returns the iterations; x and F hold the last iterate, lu the last Jacobian's
+// factors (one step before x).
+using Lu4 = Eigen::PartialPivLU<Eigen::Matrix4d>;
+int newton(const SheavePlane& c, double tolerance, Eigen::Vector4d* x, Eigen::Vector4d* F, Lu4* lu) {
   *F = equations<double>(c, *x);
   int iterations = 0;
   for (; iterations < 50 && size_of(c, *F) > tolerance; ++iterations) {
-    *J = jacobian(c, *x);
-    const Eigen::Vector4d step = -J->partialPivLu().solve(*F);
+    lu->compute(jacobian(c, *x));
+    const Eigen::Vector4d step = -lu->solve(*F);
     double t = 1.0;
     Eigen::Vector4d next = *x + step, F_next = *F;
     for (int halvings = 0; halvings < 40; ++halvings, t *= 0.5) {
@@ -131,21 +134,17 @@ int newton(const SheavePlane& c, double tolerance, Eigen::Vector4d* x, Eigen::Ve
     *F = F_next;
   }
   if (!(size_of(c, *F) <= tolerance)) return iterations;
-  *J = jacobian(c, *x);
-  const Eigen::Vector4d polished = *x - J->partialPivLu().solve(*F);
-  const Eigen::Vector4d F_polished = equations<double>(c, polished);
-  if (polished[1] > 0.0 && polished[3] > 0.0 && size_of(c, F_polished) <= size_of(c, *F)) {
-    *x = polished;
-    *F = F_polished;
-  }
+  lu->compute(jacobian(c, *x));
+  const Eigen::Vector4d polished = *x - lu->solve(*F);
+  if (polished[1] > 0.0 && polished[3] > 0.0) *x = polished;
   return iterations + 1;
 }
 
 // d(force on the platform)/dP by the implicit function theorem: the equations depend on P
 // only through its plane coordinates (s_P, z_P) in "end - P", so dx/d(s_P, z_P) is the first
 // two columns of J^-1; s_P = |(P - A)_xy| turns u with P.
-Mat3 force_jacobian(const SheavePlane& c, const Eigen::Vector4d& x, const Eigen::Matrix4d& J) {
-  const Eigen::Matrix<double, 4, 2> dx = J.partialPivLu().solve(Eigen::Matrix<double, 4, 2>::Identity());
+Mat3 force_jacobian(const SheavePlane& c, const Eigen::Vector4d& x, const Lu4& lu) {
+  const Eigen::Matrix<double, 4, 2> dx = lu.solve(Eigen::Matrix<double, 4, 2>::Identity());
   const Eigen::RowVector3d ds(c.u.x(), c.u.y(), 0.0), dz(0.0, 0.0, 1.0);
   const Eigen::RowVector3d dH = dx(1, 0) * ds + dx(1, 1) * dz;
   const Eigen::RowVector3d dVe = dx(2, 0) * ds + dx(2, 1) * dz;
@@ -166,7 +165,7 @@ double sag_of(const SheavePlane& c, const Eigen::Vector4d& x, const Vec2T<double
 }
 
 SaggingCable solved_cable(const Robot& robot, int i, const SheavePlane& c, const Eigen::Vector4d& x,
-                          const Eigen::Matrix4d& J, double residual, double tolerance) {
+                          const Lu4& lu, double residual, double tolerance) {
   SaggingCable out;
   out.residual = residual;
   out.status = residual <= tolerance ? CatenaryStatus::kConverged : CatenaryStatus::kNotConverged;
@@ -181,7 +180,7 @@ SaggingCable solved_cable(const Robot& robot, int i, const SheavePlane& c, const
   out.force_on_platform = -(x[1] * c.u + Vec3(0.0, 0.0, x[2]));
   out.force_on_sheave = x[1] * c.u + Vec3(0.0, 0.0, x[2] - c.w * x[3]);
   if (out.status == CatenaryStatus::kConverged) {
-    out.force_jacobian = force_jacobian(c, x, J);
+    out.force_jacobian = force_jacobian(c, x, lu);
     out.sag = sag_of(c, x, D);
   }
   return out;
@@ -195,18 +194,18 @@ SaggingCable sagging_cable(const Robot& robot, int i, const Vec3& P, double unst
   if (!(c.P.x() > c.H.x() + c.radius)) return {};  // P under the sheave: not this construction
   const double tolerance = 1e-12 * std::max(1.0, c.L0);
   Eigen::Vector4d x, F;
-  Eigen::Matrix4d J;
+  Lu4 lu;
   int iterations = 0;
   const bool warm = start != nullptr && (*start)[1] > 0.0 && (*start)[3] > 0.0 && start->allFinite();
   if (warm) {
     x = *start;
-    iterations = newton(c, tolerance, &x, &F, &J);
+    iterations = newton(c, tolerance, &x, &F, &lu);
   }
   if (!warm || !(size_of(c, F) <= tolerance)) {  // a cold start where the warm one fails
     x = starting_point(c);
-    iterations += newton(c, tolerance, &x, &F, &J);
+    iterations += newton(c, tolerance, &x, &F, &lu);
   }
-  SaggingCable out = solved_cable(robot, i, c, x, J, size_of(c, F), tolerance);
+  SaggingCable out = solved_cable(robot, i, c, x, lu, size_of(c, F), tolerance);
   out.iterations = iterations;
   return out;
 }
