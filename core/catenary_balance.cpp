@@ -14,13 +14,6 @@ CatenaryBalance make_catenary_balance(const Robot& robot, std::vector<int> cable
   if (!std::isfinite(mass) || mass < 0.0) {
     throw std::invalid_argument(fmt::format("cable.linear_mass = {} kg/m must be finite and >= 0", mass));
   }
-  for (int i : cables) {
-    if (robot.pulley_of(i).joint == Joint::kDR) {
-      throw std::invalid_argument(fmt::format("--cable-model catenary: cable {} has a DR pulley; the catenary is built "
-                                              "for SR pulleys and fixed exit points (joint none) so far (docs/sag.md)",
-                                              i + 1));
-    }
-  }
   CatenaryBalance balance;
   balance.robot = &robot;
   balance.weight_per_length = robot.cable_weight_per_length();

@@ -26,8 +26,7 @@ struct CatenaryBalance {
 };
 
 /// `cables` with their unstretched lengths (m, same order).
-/// @throws std::invalid_argument for a negative or non-finite linear mass, or a DR pulley
-///         (not built yet).
+/// @throws std::invalid_argument for a negative or non-finite linear mass.
 CatenaryBalance make_catenary_balance(const Robot& robot, std::vector<int> cables, std::vector<double> L0);
 
 /// One cable's pull on the platform at its attachment point.

@@ -73,7 +73,7 @@ CatenarySolve solve_catenary_balance(const CatenaryBalance& balance, const Vec3&
 
 SetResult evaluate_catenary_set(const Robot& robot, const DegmProblem& problem, const Vec3& p_des, const Vec3& start,
                                 const EvaluationOptions& options) {
-  require_catenary_options(options.model);
+  require_catenary_options(robot, options.model);
   EvaluationOptions straight = options;
   straight.model.cable_shape = CableShape::kStraight;
   SetResult result = evaluate_problem(robot, problem, p_des, start, straight);
@@ -101,7 +101,11 @@ SetResult evaluate_catenary_set(const Robot& robot, const DegmProblem& problem, 
   return result;
 }
 
-void require_catenary_options(const ModelOptions& model) {
+void require_catenary_options(const Robot& robot, const ModelOptions& model) {
+  if (model.exact_dr && has_exact_equilibrium(robot)) {
+    throw std::invalid_argument("--cable-model catenary with --exact-dr: the DR lever arm bisecting the catenary's "
+                                "own tangent is not built; the paper's bisector (without --exact-dr) is (docs/sag.md)");
+  }
   if (model.tension_check == TensionCheck::kDesiredPose) {
     throw std::invalid_argument("--tension-at desired: the catenary model checks the tensions where the platform "
                                 "rests (--tension-at solved)");
@@ -158,7 +162,7 @@ void classify_catenary(const Robot& robot, const Frame& frame, const ModelOption
 AllCableResult solve_all_cables_catenary(const Robot& robot, const Frame& frame, const AllCableProblem& problem,
                                          const Vec3& p_des, const EvaluationOptions& options,
                                          const CommandedLengths* commanded) {
-  require_catenary_options(options.model);
+  require_catenary_options(robot, options.model);
   const CatenaryBalance balance = make_catenary_balance(robot, every_cable(robot), problem.L0);
   CatenarySolve best;
   for (const Vec3& start : straight_starts(robot, p_des, options, commanded)) {

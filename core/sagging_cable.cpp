@@ -15,31 +15,54 @@ namespace cdpr::core {
 namespace {
 
 using Jet4 = ceres::Jet<double, 4>;
+using Jet6 = ceres::Jet<double, 6>;  // the four unknowns and P's plane coordinates
 
-// The fixed parts of the cable in its pulley plane (coordinates (s, z) from A).
-struct SheavePlane {
-  Vec2T<double> P, H, K;
-  double radius = 0.0, dead = 0.0, dead_cos = 1.0;  // l_d = |K - C| and its angle's cosine to the vertical
-  double L0 = 0.0, EA = 0.0, w = 0.0;
+// The cable in its pulley plane (coordinates (s, z) from A): P and what the sheave's place
+// depends on it (S: double, or Jet6 for the derivatives of a DR pulley's), and the constants.
+template <typename S>
+struct SheavePlaneT {
+  Vec2T<S> P, H, K;
+  S dead = S(0.0), dead_cos = S(1.0);  // l_d = |K - C| and its angle's cosine to the vertical
+  PulleyDesign pulley;
+  Vec2T<double> Cp = Vec2T<double>::Zero();  // the winch C
+  double radius = 0.0, L0 = 0.0, EA = 0.0, w = 0.0;
   Vec3 u = Vec3::Zero();  // the plane's horizontal unit vector
 };
+using SheavePlane = SheavePlaneT<double>;
+
+// Places the sheave for P: its centre H (fixed for SR and none; for DR the paper's bisector of
+// the rays A -> C and A -> P, MODEL.md §3), K and the dead part. False where C is inside it.
+template <typename S>
+bool place_sheave(const Vec2T<S>& P, SheavePlaneT<S>* c) {
+  using std::sqrt;
+  c->P = P;
+  c->H = pulley_centre<S>(c->pulley, P);
+  const Vec2T<S> Cp = c->Cp.template cast<S>();
+  Vec2T<S> e_K(S(0.0), S(0.0));
+  if (c->radius > 0.0 && !detail::tangent_radial<S>(Cp - c->H, c->radius, -1.0, &e_K)) return false;
+  c->K = c->H + c->radius * e_K;
+  const Vec2T<S> KC = c->K - Cp;
+  c->dead = sqrt(KC.squaredNorm());
+  c->dead_cos = value_of(c->dead) > 0.0 ? S(KC.y() / c->dead) : S(1.0);
+  return true;
+}
 
 // F(theta_D, H, V_e, L_u): the catenary's end at P (2, m), the tangency at D (rad), the
 // unstretched length (m).
-template <typename T>
-Eigen::Matrix<T, 4, 1> equations(const SheavePlane& c, const Eigen::Matrix<T, 4, 1>& x) {
+template <typename T, typename S = double>
+Eigen::Matrix<T, 4, 1> equations(const SheavePlaneT<S>& c, const Eigen::Matrix<T, 4, 1>& x) {
   using std::atan2;
   using std::cos;
   using std::sin;
   using std::sqrt;
   const T &theta = x[0], &H = x[1], &Ve = x[2], &Lu = x[3];
   const Vec2T<T> e_D(cos(theta), sin(theta));
-  const Vec2T<T> D = c.H.cast<T>() + c.radius * e_D;
-  const Vec2T<T> end = D + catenary_point_t<T>(Lu, c.EA, c.w, H, Ve, Lu) - c.P.cast<T>();
+  const Vec2T<T> D = c.H.template cast<T>() + c.radius * e_D;
+  const Vec2T<T> end = D + catenary_point_t<T>(Lu, c.EA, c.w, H, Ve, Lu) - c.P.template cast<T>();
   const T V0 = Ve - c.w * Lu;
   const T TD = sqrt(H * H + V0 * V0);
   T gamma(0.0);  // the wrap: none without a sheave
-  if (c.radius > 0.0) gamma = detail::wrap_angle<T>(e_D, ((c.K - c.H) / c.radius).cast<T>());
+  if (c.radius > 0.0) gamma = detail::wrap_angle<T>(e_D, Vec2T<T>(((c.K - c.H) / c.radius).template cast<T>()));
   const T stretch = 1.0 + TD / c.EA;
   // A fixed exit point (no sheave): D = A, and theta is pinned to keep the system square.
   const T tangency = c.radius > 0.0 ? (-H * cos(theta) - V0 * sin(theta)) / TD : theta;
@@ -81,31 +104,23 @@ Eigen::Vector4d starting_point(const SheavePlane& c) {
   return {c.radius > 0.0 ? std::atan2(e_D.y(), e_D.x()) : 0.0, s.forces.horizontal, s.forces.vertical_end, Lu};
 }
 
-SheavePlane sheave_plane(const Robot& robot, int i, const Vec3& P, double unstretched, double w) {
-  const PulleyDesign& pulley = robot.pulley_of(i);
-  if (pulley.joint == Joint::kDR) throw std::invalid_argument("sagging cables: SR pulleys and fixed exit points only so far (docs/sag.md)");
+// The cable's plane at P; false where the sheave cannot be placed (C inside it).
+bool sheave_plane(const Robot& robot, int i, const Vec3& P, double unstretched, double w, SheavePlane* c) {
   if (!(w >= 0.0) || !std::isfinite(w)) throw std::invalid_argument(fmt::format("cable weight per length w = {} N/m must be >= 0", w));
   if (!(unstretched > 0.0) || !std::isfinite(unstretched)) {
     throw std::invalid_argument(fmt::format("cable {}: unstretched length {} m must be finite and > 0", i + 1, unstretched));
   }
   const Vec3& A = robot.pulleys[static_cast<std::size_t>(i)];
   const Vec3& C = robot.winches[static_cast<std::size_t>(i)];
-  SheavePlane c;
   const Eigen::Vector2d d = (P - A).head<2>();
-  c.u = Vec3(d.x(), d.y(), 0.0) / d.norm();
-  c.P = Vec2T<double>(d.norm(), P.z() - A.z());
-  c.H = Vec2T<double>(effective_lever_arm(pulley), 0.0);
-  c.radius = effective_radius(pulley);
-  const Vec2T<double> Cp(0.0, C.z() - A.z());
-  Vec2T<double> e_K(0.0, 0.0);
-  if (c.radius > 0.0) detail::tangent_radial<double>(Cp - c.H, c.radius, -1.0, &e_K);
-  c.K = c.H + c.radius * e_K;
-  c.dead = (c.K - Cp).norm();
-  c.dead_cos = c.dead > 0.0 ? (c.K - Cp).y() / c.dead : 1.0;
-  c.L0 = unstretched;
-  c.EA = robot.axial_stiffness(i);
-  c.w = w;
-  return c;
+  c->u = Vec3(d.x(), d.y(), 0.0) / d.norm();
+  c->pulley = robot.pulley_of(i);
+  c->radius = effective_radius(c->pulley);
+  c->Cp = Vec2T<double>(0.0, C.z() - A.z());
+  c->L0 = unstretched;
+  c->EA = robot.axial_stiffness(i);
+  c->w = w;
+  return place_sheave<double>(Vec2T<double>(d.norm(), P.z() - A.z()), c);
 }
 
 // Newton's method from x on the four equations, halving steps that would make H or L_u <= 0
@@ -140,11 +155,39 @@ int newton(const SheavePlane& c, double tolerance, Eigen::Vector4d* x, Eigen::Ve
   return iterations + 1;
 }
 
-// d(force on the platform)/dP by the implicit function theorem: the equations depend on P
-// only through its plane coordinates (s_P, z_P) in "end - P", so dx/d(s_P, z_P) is the first
-// two columns of J^-1; s_P = |(P - A)_xy| turns u with P.
-Mat3 force_jacobian(const SheavePlane& c, const Eigen::Vector4d& x, const Lu4& lu) {
-  const Eigen::Matrix<double, 4, 2> dx = lu.solve(Eigen::Matrix<double, 4, 2>::Identity());
+// dF/d(s_P, z_P): P enters "end - P" only, unless the sheave's centre moves with it (DR), whose
+// equations are differentiated by Jets in the unknowns and P together; `lu` is then J's.
+Eigen::Matrix<double, 4, 2> equations_by_P(const SheavePlane& c, const Eigen::Vector4d& x, Lu4* lu) {
+  Eigen::Matrix<double, 4, 2> dF = Eigen::Matrix<double, 4, 2>::Zero();
+  if (!centre_moves_in_plane(c.pulley.joint)) {
+    dF.topRows<2>() = -Eigen::Matrix2d::Identity();
+    return dF;
+  }
+  SheavePlaneT<Jet6> cj;
+  cj.pulley = c.pulley;
+  cj.Cp = c.Cp;
+  cj.radius = c.radius;
+  cj.L0 = c.L0;
+  cj.EA = c.EA;
+  cj.w = c.w;
+  place_sheave<Jet6>(Vec2T<Jet6>(Jet6(c.P.x(), 4), Jet6(c.P.y(), 5)), &cj);
+  Eigen::Matrix<Jet6, 4, 1> xj;
+  for (int k = 0; k < 4; ++k) xj[k] = Jet6(x[k], k);
+  const Eigen::Matrix<Jet6, 4, 1> Fj = equations<Jet6, Jet6>(cj, xj);
+  Eigen::Matrix4d J;
+  for (int k = 0; k < 4; ++k) {
+    J.row(k) = Fj[k].v.head<4>().transpose();
+    dF.row(k) = Fj[k].v.tail<2>().transpose();
+  }
+  lu->compute(J);
+  return dF;
+}
+
+// d(force on the platform)/dP by the implicit function theorem: dx/d(s_P, z_P) = -J^-1 dF/dP;
+// s_P = |(P - A)_xy| turns u with P.
+Mat3 force_jacobian(const SheavePlane& c, const Eigen::Vector4d& x, Lu4 lu) {
+  const Eigen::Matrix<double, 4, 2> dF = equations_by_P(c, x, &lu);
+  const Eigen::Matrix<double, 4, 2> dx = -lu.solve(dF);
   const Eigen::RowVector3d ds(c.u.x(), c.u.y(), 0.0), dz(0.0, 0.0, 1.0);
   const Eigen::RowVector3d dH = dx(1, 0) * ds + dx(1, 1) * dz;
   const Eigen::RowVector3d dVe = dx(2, 0) * ds + dx(2, 1) * dz;
@@ -190,7 +233,8 @@ SaggingCable solved_cable(const Robot& robot, int i, const SheavePlane& c, const
 
 SaggingCable sagging_cable(const Robot& robot, int i, const Vec3& P, double unstretched, double weight_per_length,
                            const Eigen::Vector4d* start) {
-  const SheavePlane c = sheave_plane(robot, i, P, unstretched, weight_per_length);
+  SheavePlane c;
+  if (!sheave_plane(robot, i, P, unstretched, weight_per_length, &c)) return {};
   if (!(c.P.x() > c.H.x() + c.radius)) return {};  // P under the sheave: not this construction
   const double tolerance = 1e-12 * std::max(1.0, c.L0);
   Eigen::Vector4d x, F;

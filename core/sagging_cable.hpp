@@ -1,6 +1,7 @@
 #pragma once
-// One cable of a robot with sag (docs/sag.md): over an SR pulley's sheave (or from a fixed exit
-// point), the useful part from
+// One cable of a robot with sag (docs/sag.md): over an SR pulley's sheave, a DR pulley's (its
+// lever arm on the paper's bisector of the rays A -> C and A -> P) or from a fixed exit point,
+// the useful part from
 // the tangent point D to the platform's point P an elastic catenary in the pulley plane,
 // leaving the sheave tangentially; the tension continuous over the frictionless sheave; the
 // dead part from the winch C to the sheave's tangent point K straight, its tension falling by
@@ -30,12 +31,12 @@ struct SaggingCable {
   double residual = 0.0;  ///< largest |equation| (m; the tangency in rad)
 };
 
-/// Cable i of `robot` (an SR pulley, or a fixed exit point: joint none, D = A) reaching P with unstretched length `unstretched` (m: the
+/// Cable i of `robot` (SR, DR, or a fixed exit point: joint none, D = A) reaching P with unstretched length `unstretched` (m: the
 /// command plus the offset) and weight `weight_per_length` (N per metre of unstretched cable).
 /// Not converged where P is not beyond the sheave in the pulley plane, or Newton fails.
 /// `start`: the unknowns of a nearby solve (Newton starts there, and from the straight cable
 /// if that fails).
-/// @throws std::invalid_argument for a DR pulley (not built), a negative or non-finite weight, or
+/// @throws std::invalid_argument for a negative or non-finite weight, or
 ///         an unstretched length that is not finite and > 0.
 SaggingCable sagging_cable(const Robot& robot, int i, const Vec3& P, double unstretched, double weight_per_length,
                            const Eigen::Vector4d* start = nullptr);

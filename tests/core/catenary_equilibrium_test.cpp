@@ -45,7 +45,7 @@ core::Vec3 net_force(const core::Robot& robot, const std::vector<int>& cables, c
 }  // namespace
 
 TEST_CASE("Catenary sets: weightless they are the straight model's three-cable equilibria", "[catenary]") {
-  for (const core::Joint joint : {core::Joint::kSR, core::Joint::kNone}) {
+  for (const core::Joint joint : {core::Joint::kSR, core::Joint::kDR, core::Joint::kNone}) {
     for (const double mass : {0.0, 1e-9}) {
       core::Robot robot = with_joint(joint);
       robot.cable.linear_mass = mass;
@@ -70,7 +70,7 @@ TEST_CASE("Catenary sets: weightless they are the straight model's three-cable e
 }
 
 TEST_CASE("Catenary, every cable: weightless it is the straight all-cable equilibrium", "[catenary]") {
-  for (const core::Joint joint : {core::Joint::kSR, core::Joint::kNone}) {
+  for (const core::Joint joint : {core::Joint::kSR, core::Joint::kDR, core::Joint::kNone}) {
     core::EvaluationOptions all = catenary_options(), straight;
     all.model.cables = straight.model.cables = core::CableModel::kAll;
     const core::Robot robot = with_joint(joint);
@@ -91,7 +91,8 @@ TEST_CASE("Catenary, every cable: weightless it is the straight all-cable equili
 }
 
 TEST_CASE("Catenary equilibria with 4 mm steel: the catenaries' forces balance the weight", "[catenary]") {
-  core::Robot robot = core::preset_robot("cdpr4");
+  for (const core::Joint joint : {core::Joint::kSR, core::Joint::kDR}) {
+  core::Robot robot = with_joint(joint);
   robot.cable.linear_mass = 0.0625;
   core::EvaluationOptions all = catenary_options();
   all.model.cables = core::CableModel::kAll;
@@ -116,6 +117,7 @@ TEST_CASE("Catenary equilibria with 4 mm steel: the catenaries' forces balance t
   }
   CHECK(converged >= 30);
   CHECK(largest_move > 1e-6);  // the weight moves the platform
+  }
 }
 
 TEST_CASE("Catenary, rigid platform: weightless it is the straight equilibrium of CoGiRo", "[catenary]") {
@@ -165,7 +167,9 @@ TEST_CASE("Catenary: bad input is refused or gets a status", "[catenary]") {
   rigid.model.elastic = false;
   CHECK_THROWS_WITH(core::evaluate_point(robot, core::Vec3(0, 0, 2), rigid), Catch::Contains("elastic"));
   robot.pulley.joint = core::Joint::kDR;
-  CHECK_THROWS_WITH(core::evaluate_point(robot, core::Vec3(0, 0, 2), catenary_options()), Catch::Contains("DR pulley"));
+  core::EvaluationOptions exact = catenary_options();
+  exact.model.exact_dr = true;
+  CHECK_THROWS_WITH(core::evaluate_point(robot, core::Vec3(0, 0, 2), exact), Catch::Contains("--exact-dr"));
   // A cable far too short to reach: a status (stretched beyond T_a, or no catenary), never a
   // crash or a hang.
   robot.pulley.joint = core::Joint::kSR;

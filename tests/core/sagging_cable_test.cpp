@@ -37,10 +37,14 @@ std::vector<SagPose> sag_poses(const core::Robot& robot, int count, double strai
 
 }  // namespace
 
+core::Robot cdpr4_with(core::Joint joint) {
+  core::Robot robot = core::preset_robot("cdpr4");
+  robot.pulley.joint = joint;  // none: fixed exit points, the standard model's geometry
+  return robot;
+}
+
 TEST_CASE("Sagging cable: without weight it is the straight elastic cable", "[catenary]") {
-  core::Robot fixed = core::preset_robot("cdpr4");
-  fixed.pulley.joint = core::Joint::kNone;  // fixed exit points: the standard model's geometry
-  for (const core::Robot& robot : {core::preset_robot("cdpr4"), fixed})
+  for (const core::Robot& robot : {cdpr4_with(core::Joint::kSR), cdpr4_with(core::Joint::kDR), cdpr4_with(core::Joint::kNone)})
   for (const SagPose& s : sag_poses(robot, 100, 2e-4)) {
     const core::SaggingCable c = core::sagging_cable(robot, s.cable, s.P, s.unstretched, 0.0);
     REQUIRE(c.status == core::CatenaryStatus::kConverged);
@@ -51,8 +55,8 @@ TEST_CASE("Sagging cable: without weight it is the straight elastic cable", "[ca
 }
 
 TEST_CASE("Sagging cable: the catenary ends at P and leaves along the sheave", "[catenary]") {
-  const core::Robot robot = core::preset_robot("cdpr4");
   const double w = 0.0625 * 9.81;  // 4 mm steel cable
+  for (const core::Robot& robot : {cdpr4_with(core::Joint::kSR), cdpr4_with(core::Joint::kDR)})
   for (const SagPose& s : sag_poses(robot, 100, 2e-4)) {
     const core::SaggingCable c = core::sagging_cable(robot, s.cable, s.P, s.unstretched, w);
     REQUIRE(c.status == core::CatenaryStatus::kConverged);
@@ -69,10 +73,12 @@ TEST_CASE("Sagging cable: the catenary ends at P and leaves along the sheave", "
     CHECK(std::abs(std::atan2(d.x() * travel.y() - d.y() * travel.x(), d.dot(travel))) < 1e-9);
     CHECK(c.tension_at_sheave > 0.0);
     CHECK(c.useful_unstretched < s.unstretched);
+    // D is on the sheave, whose centre is the straight model's (DR: the paper's bisector at P).
+    CHECK(std::abs((c.D - s.straight.H).norm() - robot.pulley.radius) < 1e-12);
   }
 }
 
-TEST_CASE("Sagging cable: from a fixed exit point, the vertical balance and a DR pulley refused", "[catenary]") {
+TEST_CASE("Sagging cable: from a fixed exit point, the vertical balance; bad weights refused", "[catenary]") {
   core::Robot robot = core::preset_robot("cdpr4");
   robot.pulley.joint = core::Joint::kNone;
   const double w = 0.0625 * 9.81;
@@ -86,15 +92,12 @@ TEST_CASE("Sagging cable: from a fixed exit point, the vertical balance and a DR
     const double l_d = (robot.pulleys[static_cast<std::size_t>(s.cable)] - robot.winches[static_cast<std::size_t>(s.cable)]).norm();
     CHECK(std::abs(dead0 * (1.0 + c.tension_at_sheave / EA) - w * dead0 * dead0 / (2.0 * EA) - l_d) < 1e-9);
   }
-  core::Robot dr = core::preset_robot("cdpr4");
-  dr.pulley.joint = core::Joint::kDR;
-  CHECK_THROWS_WITH(core::sagging_cable(dr, 0, core::Vec3(0, 0, 2), 9.0, w), Catch::Matchers::Contains("SR pulleys and fixed exit points only"));
   CHECK_THROWS_WITH(core::sagging_cable(robot, 0, core::Vec3(0, 0, 2), 9.0, -1.0), Catch::Matchers::Contains("w = -1 N/m"));
 }
 
 TEST_CASE("Sagging cable: the force's Jacobian is its central differences", "[catenary]") {
-  const core::Robot robot = core::preset_robot("cdpr4");
   const double w = 0.0625 * 9.81;
+  for (const core::Robot& robot : {cdpr4_with(core::Joint::kSR), cdpr4_with(core::Joint::kDR), cdpr4_with(core::Joint::kNone)})
   for (const SagPose& s : sag_poses(robot, 20, 2e-4)) {
     const core::SaggingCable c = core::sagging_cable(robot, s.cable, s.P, s.unstretched, w);
     REQUIRE(c.status == core::CatenaryStatus::kConverged);
