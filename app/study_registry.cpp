@@ -6,6 +6,7 @@
 #include "paper/section3_studies.hpp"
 #include "studies/path/path_command.hpp"
 #include "studies/plane/plane_command.hpp"
+#include "studies/sag/sag_command.hpp"
 #include "studies/volume/volume_command.hpp"
 #include "studies/workspace/workspace_command.hpp"
 
@@ -35,6 +36,7 @@ std::vector<std::unique_ptr<studies::Study>> registered_studies() {
   all.push_back(paper::make_compensation_study());
   all.push_back(paper::make_cogiro_study());
   all.push_back(studies::make_workspace_study());
+  all.push_back(studies::make_sag_study());
   all.push_back(paper::make_doe_study());
   all.push_back(paper::make_optimum_study());
   all.push_back(paper::make_young_study());

@@ -134,7 +134,9 @@ set palette maxcolors 4
 set cbrange [0.5:4.5]
 set cbtics 1
 set cblabel "taut cables"
-plot "{}.dat" using 1:2:3 with image notitle
+set view map
+set pm3d map corners2color c1
+splot "{}.dat" using 1:2:3 with pm3d notitle
 )gp", r.cases[k].label, r.plane_z, name));
   }
 }

@@ -44,6 +44,9 @@ add_library(cdpr_studies
   output/json_output.cpp
   output/records_csv.cpp
   path/path_command.cpp
+  sag/sag_command.cpp
+  sag/sag_output.cpp
+  sag/sag_study.cpp
   path/path_output.cpp
   path/path_study.cpp
   plan/expression.cpp

@@ -261,7 +261,7 @@ def test_calibrate_fits_a_rigid_platforms_orientation_as_the_command_line(tmp_pa
 def test_catenary_cables_from_python_are_the_command_lines():
     robot = cdpr.Robot.preset("cdpr4")
     robot.cable.linear_mass = 0.0625
-    points = np.array([[0.0, 0.0, 2.5], [1.0, -0.5, 1.5]])
+    points = np.array([[0.3, 0.2, 2.5], [1.0, -0.5, 1.5]])  # off the centre, where four sets tie
     sag = cdpr.evaluate(robot, points, cable_model="catenary")
     straight = cdpr.evaluate(robot, points)
     for k, p in enumerate(points):

@@ -144,7 +144,9 @@ set palette maxcolors {}
 set cbrange [-0.5:{}.5]
 set cbtics ({})
 set cblabel "three-cable set (its cable numbers)"
-plot "plane_grid.dat" using 1:2:4 with image notitle
+set view map
+set pm3d map corners2color c1
+splot "plane_grid.dat" using 1:2:4 with pm3d notitle
 )gp", s.configuration, s.z, std::max<std::size_t>(codes.size(), 1),
       std::max<int>(static_cast<int>(codes.size()) - 1, 0), set_tics));
   if (s.orientation) {  // a rigid platform's orientation error, as the position error's map

@@ -17,6 +17,7 @@ cdpr_add_test_suite(studies_tests
     plane_study_test.cpp
     responses_key_test.cpp
     rigid_plan_test.cpp
+    sag_study_test.cpp
     sampling_plan_test.cpp
     stage_codec_test.cpp
     volume_study_test.cpp
