@@ -38,13 +38,13 @@ std::string format_lengths(const std::vector<double>& lengths) {
 bool catenary(const core::EvaluationOptions& options) { return options.model.cable_shape == core::CableShape::kCatenary; }
 
 // Every cable's catenary where a point mass rests at p.
-std::vector<core::CatenaryPull> catenaries_at_point(const core::Robot& robot, const std::vector<int>& cables,
+std::vector<CatenaryReport> catenaries_at_point(const core::Robot& robot, const std::vector<int>& cables,
                                                     const std::vector<double>& L0, const core::Vec3& p) {
   return catenaries_at(robot, cables, L0, std::vector<core::Vec3>(cables.size(), p));
 }
 
 // The chosen set's catenaries (none for straight cables or where no set is feasible).
-std::vector<core::CatenaryPull> chosen_catenaries(const core::Robot& robot, const core::EvaluationOptions& options,
+std::vector<CatenaryReport> chosen_catenaries(const core::Robot& robot, const core::EvaluationOptions& options,
                                                   const core::PointResult& point) {
   if (!catenary(options) || !point.feasible()) return {};
   const core::SetResult& c = point.chosen();
@@ -62,7 +62,7 @@ int run_all_cables(const PointFlags& flags, std::ostream& out) {
   std::vector<int> slack, cables;
   for (int i : r.slack) slack.push_back(i + 1);
   for (int i = 0; i < robot.cable_count(); ++i) cables.push_back(i);
-  std::vector<core::CatenaryPull> pulls;
+  std::vector<CatenaryReport> pulls;
   if (catenary(options) && r.status != core::SetStatus::kInaccessible) {
     pulls = catenaries_at_point(robot, cables, core::make_all_cable_problem(robot, p_des, options.model.exact_dr).L0, r.p);
   }
@@ -77,7 +77,7 @@ int run_all_cables(const PointFlags& flags, std::ostream& out) {
                           {"slack", slack},
                           {"force_residual", studies::number_or_null(r.force_residual)},
                           {"iterations", r.iterations}};
-    if (catenary(options)) doc["catenaries"] = catenaries_json(cables, pulls);
+    if (catenary(options)) doc["catenaries"] = catenaries_json(pulls);
     add_model_fields(robot, options, &doc);
     out << doc.dump(2) << '\n';
     return 0;
@@ -90,7 +90,7 @@ int run_all_cables(const PointFlags& flags, std::ostream& out) {
   fmt::print(out, "tensions       {} N\n", format_lengths(r.tensions));
   fmt::print(out, "slack cables   {}\n", slack.empty() ? "none" : fmt::format("{}", fmt::join(slack, ", ")));
   fmt::print(out, "force residual {:.1e} N after {} iterations\n", r.force_residual, r.iterations);
-  if (catenary(options)) print_catenaries(cables, pulls, out);
+  if (catenary(options)) print_catenaries(pulls, out);
   return 0;
 }
 
@@ -124,12 +124,10 @@ int run_point(const PointFlags& flags, std::ostream& out) {
     extended.push_back(g.valid() ? g.L_TE : std::numeric_limits<double>::quiet_NaN());
   }
 
-  const std::vector<int> set = point.feasible() ? std::vector<int>(point.chosen().set.begin(), point.chosen().set.end())
-                                                : std::vector<int>{};
-  const std::vector<core::CatenaryPull> pulls = chosen_catenaries(robot, options, point);
+  const std::vector<CatenaryReport> pulls = chosen_catenaries(robot, options, point);
   if (flags.json) {
     nlohmann::json doc = to_json(point);
-    if (catenary(options)) doc["catenaries"] = catenaries_json(set, pulls);
+    if (catenary(options)) doc["catenaries"] = catenaries_json(pulls);
     add_model_fields(robot, options, &doc);
     doc["solver"] = core::to_string(options.solver.kind);
     doc["strict"] = options.model.strict;
@@ -157,7 +155,7 @@ int run_point(const PointFlags& flags, std::ostream& out) {
     fmt::print(out, "no feasible set at p_des\n");
   }
   print_candidates(point, catenary(options), out);
-  if (!pulls.empty()) print_catenaries(set, pulls, out);
+  if (!pulls.empty()) print_catenaries(pulls, out);
   return 0;
 }
 

@@ -89,20 +89,20 @@ int run_rigid_point(const core::Robot& robot, const core::EvaluationOptions& opt
     attachments.push_back(core::attachment(robot, i, r.p, r.R));
   }
   const bool catenary = options.model.cable_shape == core::CableShape::kCatenary;
-  std::vector<core::CatenaryPull> pulls;
+  std::vector<CatenaryReport> pulls;
   if (catenary && r.status != core::SetStatus::kInaccessible) {
     pulls = catenaries_at(robot, cables, core::make_rigid_problem(robot, p_des, r.R_des, options.model.exact_dr).L0, attachments);
   }
   if (json) {
     nlohmann::json doc = rigid_json(r);
-    if (catenary) doc["catenaries"] = catenaries_json(cables, pulls);
+    if (catenary) doc["catenaries"] = catenaries_json(pulls);
     add_model_fields(robot, options, &doc);
     out << doc.dump(2) << '\n';
     return 0;
   }
   fmt::print(out, "{}\n", describe(robot, options));
   print_rigid(r, out);
-  if (catenary) print_catenaries(cables, pulls, out);
+  if (catenary) print_catenaries(pulls, out);
   return 0;
 }
 

@@ -149,6 +149,7 @@ int newton(const SheavePlane& c, double tolerance, Eigen::Vector4d* x, Eigen::Ve
     *F = F_next;
   }
   if (!(size_of(c, *F) <= tolerance)) return iterations;
+  if (iterations > 0 && size_of(c, *F) <= 1e-3 * tolerance) return iterations;  // at round-off already
   lu->compute(jacobian(c, *x));
   const Eigen::Vector4d polished = *x - lu->solve(*F);
   if (polished[1] > 0.0 && polished[3] > 0.0) *x = polished;
@@ -196,17 +197,6 @@ Mat3 force_jacobian(const SheavePlane& c, const Eigen::Vector4d& x, Lu4 lu) {
   return -(c.u * dH + x[1] * du + Vec3::UnitZ() * dVe);
 }
 
-// The largest distance of the catenary from its chord D P: where its tangent, along
-// (H, V(s)), is parallel to the chord, V(s) = slope H, clamped to the cable.
-double sag_of(const SheavePlane& c, const Eigen::Vector4d& x, const Vec2T<double>& D) {
-  if (!(c.w > 0.0)) return 0.0;
-  const Vec2T<double> chord = c.P - D;
-  const double V0 = x[2] - c.w * x[3];
-  const double s = std::clamp((chord.y() / chord.x() * x[1] - V0) / c.w, 0.0, x[3]);
-  const Vec2T<double> q = catenary_point_t<double>(x[3], c.EA, c.w, x[1], x[2], s);
-  return std::abs(chord.x() * q.y() - chord.y() * q.x()) / chord.norm();
-}
-
 SaggingCable solved_cable(const Robot& robot, int i, const SheavePlane& c, const Eigen::Vector4d& x,
                           const Lu4& lu, double residual, double tolerance) {
   SaggingCable out;
@@ -224,7 +214,6 @@ SaggingCable solved_cable(const Robot& robot, int i, const SheavePlane& c, const
   out.force_on_sheave = x[1] * c.u + Vec3(0.0, 0.0, x[2] - c.w * x[3]);
   if (out.status == CatenaryStatus::kConverged) {
     out.force_jacobian = force_jacobian(c, x, lu);
-    out.sag = sag_of(c, x, D);
   }
   return out;
 }
@@ -252,6 +241,18 @@ SaggingCable sagging_cable(const Robot& robot, int i, const Vec3& P, double unst
   SaggingCable out = solved_cable(robot, i, c, x, lu, size_of(c, F), tolerance);
   out.iterations = iterations;
   return out;
+}
+
+double catenary_sag(const SaggingCable& c, const Vec3& P, double axial_stiffness, double weight_per_length) {
+  if (!(weight_per_length > 0.0) || c.status != CatenaryStatus::kConverged) return 0.0;
+  // The chord D P in the pulley plane; the catenary's tangent, along (H, V(s)), is parallel to
+  // it where V(s) = slope H (clamped to the cable).
+  const Vec2T<double> chord((P - c.D).head<2>().norm(), P.z() - c.D.z());
+  const double H = c.forces.horizontal, Ve = c.forces.vertical_end, Lu = c.useful_unstretched;
+  const double V0 = Ve - weight_per_length * Lu;
+  const double s = std::clamp((chord.y() / chord.x() * H - V0) / weight_per_length, 0.0, Lu);
+  const Vec2T<double> q = catenary_point_t<double>(Lu, axial_stiffness, weight_per_length, H, Ve, s);
+  return std::abs(chord.x() * q.y() - chord.y() * q.x()) / chord.norm();
 }
 
 }  // namespace cdpr::core

@@ -25,7 +25,6 @@ struct SaggingCable {
   Vec3 force_on_sheave = Vec3::Zero();    ///< the catenary's pull on D, H u + (V_e - w L_u) e_z, N
   /// d force_on_platform / dP, N/m (implicit function theorem; converged cables only).
   Mat3 force_jacobian = Mat3::Zero();
-  double sag = 0.0;  ///< the catenary's largest distance from its chord D P, m
   Eigen::Vector4d unknowns = Eigen::Vector4d::Zero();  ///< (theta_D, H, V_e, L_u): a warm start near P
   int iterations = 0;
   double residual = 0.0;  ///< largest |equation| (m; the tangency in rad)
@@ -40,5 +39,9 @@ struct SaggingCable {
 ///         an unstretched length that is not finite and > 0.
 SaggingCable sagging_cable(const Robot& robot, int i, const Vec3& P, double unstretched, double weight_per_length,
                            const Eigen::Vector4d* start = nullptr);
+
+/// The catenary's largest distance from its chord D P, m (0 for a weightless or unconverged
+/// cable): `c` solved for P with this cable's E S and weight per length.
+double catenary_sag(const SaggingCable& c, const Vec3& P, double axial_stiffness, double weight_per_length);
 
 }  // namespace cdpr::core

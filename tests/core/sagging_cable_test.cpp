@@ -140,8 +140,9 @@ TEST_CASE("Sagging cable: the sag is the largest distance from the chord", "[cat
       const core::Vec3 X = c.D + q.x() * u + core::Vec3(0.0, 0.0, q.y());
       sampled = std::max(sampled, (X - c.D).cross(chord).norm());
     }
-    CHECK(c.sag > 0.0);
-    CHECK(c.sag >= sampled - 1e-12);
-    CHECK(c.sag <= sampled + 1e-6 * c.sag);  // the samples are 1/2000 of the cable apart
+    const double sag = core::catenary_sag(c, s.P, robot.axial_stiffness(s.cable), w);
+    CHECK(sag > 0.0);
+    CHECK(sag >= sampled - 1e-12);
+    CHECK(sag <= sampled + 1e-6 * sag);  // the samples are 1/2000 of the cable apart
   }
 }
