@@ -27,6 +27,10 @@ struct SheavePlaneT {
   Vec2T<double> Cp = Vec2T<double>::Zero();  // the winch C
   double radius = 0.0, L0 = 0.0, EA = 0.0, w = 0.0;
   Vec3 u = Vec3::Zero();  // the plane's horizontal unit vector
+  // +1 where P is beyond the tangent point D (s grows from D to P), -1 where the cable leaves the
+  // sheave's inner side towards the swivel axis: the catenary, written for a span >= 0, is
+  // mirrored, its horizontal force H > 0 then pointing towards -s.
+  double side = 1.0;
 };
 using SheavePlane = SheavePlaneT<double>;
 
@@ -58,14 +62,15 @@ Eigen::Matrix<T, 4, 1> equations(const SheavePlaneT<S>& c, const Eigen::Matrix<T
   const T &theta = x[0], &H = x[1], &Ve = x[2], &Lu = x[3];
   const Vec2T<T> e_D(cos(theta), sin(theta));
   const Vec2T<T> D = c.H.template cast<T>() + c.radius * e_D;
-  const Vec2T<T> end = D + catenary_point_t<T>(Lu, c.EA, c.w, H, Ve, Lu) - c.P.template cast<T>();
+  const Vec2T<T> along = catenary_point_t<T>(Lu, c.EA, c.w, H, Ve, Lu);
+  const Vec2T<T> end = D + Vec2T<T>(c.side * along.x(), along.y()) - c.P.template cast<T>();
   const T V0 = Ve - c.w * Lu;
   const T TD = sqrt(H * H + V0 * V0);
   T gamma(0.0);  // the wrap: none without a sheave
   if (c.radius > 0.0) gamma = detail::wrap_angle<T>(e_D, Vec2T<T>(((c.K - c.H) / c.radius).template cast<T>()));
   const T stretch = 1.0 + TD / c.EA;
   // A fixed exit point (no sheave): D = A, and theta is pinned to keep the system square.
-  const T tangency = c.radius > 0.0 ? (-H * cos(theta) - V0 * sin(theta)) / TD : theta;
+  const T tangency = c.radius > 0.0 ? (-c.side * H * cos(theta) - V0 * sin(theta)) / TD : theta;
   // The dead part: l_d = l0 (1 + T_D / E S) - w cos(kappa) l0^2 / (2 E S), solved for l0 stably.
   const T dead0 = 2.0 * c.dead / (stretch + sqrt(stretch * stretch - 2.0 * c.w * c.dead_cos * c.dead / c.EA));
   Eigen::Matrix<T, 4, 1> F;
@@ -100,7 +105,7 @@ Eigen::Vector4d starting_point(const SheavePlane& c) {
   const double straight = l_E + c.dead + gamma * c.radius;  // L_TE, eq. (5)
   const double T0 = std::max(c.EA * (straight / c.L0 - 1.0), c.w * l_E + 1.0);
   const double Lu = l_E / (1.0 + T0 / c.EA);
-  const CatenarySolution s = solve_catenary({Lu, c.EA, c.w}, c.P.x() - D.x(), c.P.y() - D.y());
+  const CatenarySolution s = solve_catenary({Lu, c.EA, c.w}, c.side * (c.P.x() - D.x()), c.P.y() - D.y());
   return {c.radius > 0.0 ? std::atan2(e_D.y(), e_D.x()) : 0.0, s.forces.horizontal, s.forces.vertical_end, Lu};
 }
 
@@ -120,7 +125,12 @@ bool sheave_plane(const Robot& robot, int i, const Vec3& P, double unstretched, 
   c->L0 = unstretched;
   c->EA = robot.axial_stiffness(i);
   c->w = w;
-  return place_sheave<double>(Vec2T<double>(d.norm(), P.z() - A.z()), c);
+  if (!place_sheave<double>(Vec2T<double>(d.norm(), P.z() - A.z()), c)) return false;
+  if (c->radius == 0.0) return true;
+  Vec2T<double> e_D;  // the straight cable's tangent point tells the side
+  if (!detail::tangent_radial<double>(c->P - c->H, c->radius, +1.0, &e_D)) return false;  // P inside the sheave
+  c->side = c->P.x() >= (c->H + c->radius * e_D).x() ? 1.0 : -1.0;
+  return true;
 }
 
 // Newton's method from x on the four equations, halving steps that would make H or L_u <= 0
@@ -171,6 +181,7 @@ Eigen::Matrix<double, 4, 2> equations_by_P(const SheavePlane& c, const Eigen::Ve
   cj.L0 = c.L0;
   cj.EA = c.EA;
   cj.w = c.w;
+  cj.side = c.side;
   place_sheave<Jet6>(Vec2T<Jet6>(Jet6(c.P.x(), 4), Jet6(c.P.y(), 5)), &cj);
   Eigen::Matrix<Jet6, 4, 1> xj;
   for (int k = 0; k < 4; ++k) xj[k] = Jet6(x[k], k);
@@ -194,7 +205,7 @@ Mat3 force_jacobian(const SheavePlane& c, const Eigen::Vector4d& x, Lu4 lu) {
   const Eigen::RowVector3d dVe = dx(2, 0) * ds + dx(2, 1) * dz;
   Mat3 du = Mat3::Zero();
   du.topLeftCorner<2, 2>() = (Eigen::Matrix2d::Identity() - c.u.head<2>() * c.u.head<2>().transpose()) / c.P.x();
-  return -(c.u * dH + x[1] * du + Vec3::UnitZ() * dVe);
+  return -(c.side * (c.u * dH + x[1] * du) + Vec3::UnitZ() * dVe);
 }
 
 SaggingCable solved_cable(const Robot& robot, int i, const SheavePlane& c, const Eigen::Vector4d& x,
@@ -210,8 +221,8 @@ SaggingCable solved_cable(const Robot& robot, int i, const SheavePlane& c, const
   const Vec3& A = robot.pulleys[static_cast<std::size_t>(i)];
   const Vec2T<double> D = c.H + c.radius * Vec2T<double>(std::cos(x[0]), std::sin(x[0]));
   out.D = A + D.x() * c.u + Vec3(0.0, 0.0, D.y());
-  out.force_on_platform = -(x[1] * c.u + Vec3(0.0, 0.0, x[2]));
-  out.force_on_sheave = x[1] * c.u + Vec3(0.0, 0.0, x[2] - c.w * x[3]);
+  out.force_on_platform = -(c.side * x[1] * c.u + Vec3(0.0, 0.0, x[2]));
+  out.force_on_sheave = c.side * x[1] * c.u + Vec3(0.0, 0.0, x[2] - c.w * x[3]);
   if (out.status == CatenaryStatus::kConverged) {
     out.force_jacobian = force_jacobian(c, x, lu);
   }
@@ -224,7 +235,6 @@ SaggingCable sagging_cable(const Robot& robot, int i, const Vec3& P, double unst
                            const Eigen::Vector4d* start) {
   SheavePlane c;
   if (!sheave_plane(robot, i, P, unstretched, weight_per_length, &c)) return {};
-  if (!(c.P.x() > c.H.x() + c.radius)) return {};  // P under the sheave: not this construction
   const double tolerance = 1e-12 * std::max(1.0, c.L0);
   Eigen::Vector4d x, F;
   Lu4 lu;

@@ -32,7 +32,8 @@ struct SaggingCable {
 
 /// Cable i of `robot` (SR, DR, or a fixed exit point: joint none, D = A) reaching P with unstretched length `unstretched` (m: the
 /// command plus the offset) and weight `weight_per_length` (N per metre of unstretched cable).
-/// Not converged where P is not beyond the sheave in the pulley plane, or Newton fails.
+/// Not converged where P or C is inside the sheave, or Newton fails. Where P is nearer the swivel axis
+/// than D (the cable leaving the sheave's inner side), the catenary is mirrored in the plane.
 /// `start`: the unknowns of a nearby solve (Newton starts there, and from the straight cable
 /// if that fails).
 /// @throws std::invalid_argument for a negative or non-finite weight, or

@@ -88,6 +88,17 @@ TEST_CASE("Catenary, every cable: weightless it is the straight all-cable equili
     CHECK(compared >= 100);
     CHECK(slack > 0);  // slack cables are among the cases
   }
+  // At a corner, within h + r_p of pulley 4's axis, three cables slack (cdpr bench solver's
+  // seeded points found it): the cable leaves the sheave's inner side.
+  const core::Robot robot = core::preset_robot("cdpr4");
+  core::EvaluationOptions all = catenary_options(), straight;
+  all.model.cables = straight.model.cables = core::CableModel::kAll;
+  const core::Vec3 corner(-2.3711, 2.42432, 3.30402);
+  const core::AllCableResult s = core::solve_all_cables(robot, corner, straight);
+  const core::AllCableResult c = core::solve_all_cables(robot, corner, all);
+  REQUIRE(s.feasible());
+  REQUIRE(c.feasible());
+  CHECK((c.p - s.p).norm() < 1e-9);
 }
 
 TEST_CASE("Catenary equilibria with 4 mm steel: the catenaries' forces balance the weight", "[catenary]") {

@@ -35,6 +35,22 @@ std::vector<SagPose> sag_poses(const core::Robot& robot, int count, double strai
   return out;
 }
 
+// Poses within h + r_p of cable 1's swivel axis in top view, where the cable leaves the
+// sheave's inner side (its tangent point farther from the axis than the platform).
+std::vector<SagPose> inner_side_poses(const core::Robot& robot, int count, double strain) {
+  std::vector<SagPose> out;
+  const core::Vec3& A = robot.pulleys[0];
+  for (int k = 0; out.size() < static_cast<std::size_t>(count) && k < 10 * count; ++k) {
+    const auto u = [&](std::uint64_t d) { return core::keyed_uniform(34, static_cast<std::uint64_t>(k), d); };
+    const double rho = 0.02 + 0.14 * u(0), phi = 0.5 * M_PI * u(1);
+    const core::Vec3 P = A + core::Vec3(rho * std::cos(phi), rho * std::sin(phi), -0.5 - 3.5 * u(2));
+    const auto g = core::cable_geometry<double>(robot.pulleys[0], robot.winches[0], robot.pulley_of(0), P);
+    if (!g.valid() || !((g.D - A).head<2>().norm() > rho)) continue;
+    out.push_back({0, P, g.L_TE / (1.0 + strain), g});
+  }
+  return out;
+}
+
 }  // namespace
 
 core::Robot cdpr4_with(core::Joint joint) {
@@ -51,6 +67,29 @@ TEST_CASE("Sagging cable: without weight it is the straight elastic cable", "[ca
     const double t = robot.axial_stiffness(s.cable) * (s.straight.L_TE / s.unstretched - 1.0);
     CHECK((c.D - s.straight.D).norm() < 1e-9);
     CHECK((c.force_on_platform + t * s.straight.u_E).norm() < 1e-9 * t);
+  }
+}
+
+TEST_CASE("Sagging cable: leaving the sheave's inner side, it is mirrored", "[catenary]") {
+  for (const core::Robot& robot : {cdpr4_with(core::Joint::kSR), cdpr4_with(core::Joint::kDR)}) {
+    const std::vector<SagPose> poses = inner_side_poses(robot, 30, 2e-4);
+    REQUIRE(poses.size() == 30);
+    for (const SagPose& s : poses) {
+      const core::SaggingCable straight = core::sagging_cable(robot, s.cable, s.P, s.unstretched, 0.0);
+      REQUIRE(straight.status == core::CatenaryStatus::kConverged);
+      const double t = robot.axial_stiffness(s.cable) * (s.straight.L_TE / s.unstretched - 1.0);
+      CHECK((straight.D - s.straight.D).norm() < 1e-9);
+      CHECK((straight.force_on_platform + t * s.straight.u_E).norm() < 1e-9 * t);
+      // With weight the catenary, mirrored towards the axis, ends at P.
+      const double w = 0.0625 * 9.81;
+      const core::SaggingCable c = core::sagging_cable(robot, s.cable, s.P, s.unstretched, w);
+      REQUIRE(c.status == core::CatenaryStatus::kConverged);
+      const core::CatenaryCable cable{c.useful_unstretched, robot.axial_stiffness(s.cable), w};
+      const core::Vec3 towards_P = (s.P - c.D).cwiseProduct(core::Vec3(1, 1, 0)).normalized();
+      const Eigen::Vector2d end = core::catenary_point(cable, c.forces, c.useful_unstretched);
+      CHECK((c.D + end.x() * towards_P + core::Vec3(0, 0, end.y()) - s.P).norm() < 1e-9);
+      CHECK(c.force_on_platform.head<2>().dot(towards_P.head<2>()) < 0.0);  // it pulls P towards D
+    }
   }
 }
 
