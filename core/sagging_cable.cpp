@@ -160,7 +160,9 @@ int newton(const SheavePlane& c, double tolerance, Eigen::Vector4d* x, Eigen::Ve
   }
   if (!(size_of(c, *F) <= tolerance)) return iterations;
   if (iterations > 0 && size_of(c, *F) <= 1e-3 * tolerance) return iterations;  // at round-off already
-  lu->compute(jacobian(c, *x));
+  // After a step, the Jacobian one step back polishes as well as a new one: the error left is
+  // that step times the error, both tiny in Newton's quadratic basin.
+  if (iterations == 0) lu->compute(jacobian(c, *x));
   const Eigen::Vector4d polished = *x - lu->solve(*F);
   if (polished[1] > 0.0 && polished[3] > 0.0) *x = polished;
   return iterations + 1;
