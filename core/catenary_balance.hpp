@@ -5,6 +5,8 @@
 // the straight model's sum_i t_i u_Ei - w_ext when the cables are weightless. Its Jacobian is
 // each catenary's by the implicit function theorem.
 
+#include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include "core/robot.hpp"
@@ -46,7 +48,11 @@ CatenaryPull catenary_pull(const CatenaryBalance& balance, int k, const Vec3& P)
 bool catenary_force_balance(const CatenaryBalance& balance, const Vec3& p, Vec3* residual, Mat3* jacobian,
                             std::vector<CatenaryPull>* pulls = nullptr);
 
-/// The cable's largest tension, N: at the sheave, T_D (0 when slack).
-inline double largest_tension(const CatenaryPull& pull) { return pull.slack ? 0.0 : pull.cable.tension_at_sheave; }
+/// The cable's largest tension, N (0 when slack): the tension grows with height along the
+/// catenary, so it is T_D at the sheave, or the platform's end where that is higher than D.
+inline double largest_tension(const CatenaryPull& pull) {
+  if (pull.slack) return 0.0;
+  return std::max(pull.cable.tension_at_sheave, std::hypot(pull.cable.forces.horizontal, pull.cable.forces.vertical_end));
+}
 
 }  // namespace cdpr::core

@@ -93,10 +93,14 @@ SetResult evaluate_catenary_set(const Robot& robot, const DegmProblem& problem, 
   }
   for (int k = 0; k < 3; ++k) result.tensions[k] = largest_tension(s.pulls[static_cast<std::size_t>(k)]);
   result.checked_tensions = result.tensions;
-  bool below = true;
-  for (int k = 0; k < 3; ++k) below = below && s.p.z() < problem.A[static_cast<std::size_t>(k)].z();
+  bool below = true;  // the low branch: below every active sheave centre, as evaluate_problem
+  for (std::size_t k = 0; k < 3; ++k) {
+    const Vec3 p_A = s.p - problem.A[k];
+    const Vec2T<double> H = pulley_centre<double>(problem.pulleys[k], Vec2T<double>(p_A.head<2>().norm(), p_A.z()));
+    below = below && p_A.z() < H.y();
+  }
   if (!below) result.status = SetStatus::kInaccessible;
-  else if (s.residual > kForceTolerance) result.status = SetStatus::kNotConverged;
+  else if (!(s.residual <= kForceTolerance)) result.status = SetStatus::kNotConverged;
   else result.status = limits_status(robot, options.model, result.tensions);
   return result;
 }
@@ -153,7 +157,7 @@ void classify_catenary(const Robot& robot, const Frame& frame, const ModelOption
   bool below = true;
   for (const Vec3& a : robot.pulleys) below = below && s.p.z() < a.z();
   if (!below || !frame.contains(s.p)) result->status = SetStatus::kInaccessible;
-  else if (s.residual > kForceTolerance) result->status = SetStatus::kNotConverged;
+  else if (!(s.residual <= kForceTolerance)) result->status = SetStatus::kNotConverged;
   else result->status = tension_limits_status(robot, model, false, result->tensions);
 }
 

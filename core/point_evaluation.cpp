@@ -18,13 +18,12 @@ bool SetResult::pushing() const {
 
 SetResult evaluate_set(const Robot& robot, const CableSet& set, const Vec3& p_des,
                        const Vec3& start, const EvaluationOptions& options) {
-  const DegmProblem problem = make_degm_problem(robot, set, p_des, options.model);
-  if (options.model.cable_shape == CableShape::kCatenary) return evaluate_catenary_set(robot, problem, p_des, start, options);
-  return evaluate_problem(robot, problem, p_des, start, options);
+  return evaluate_problem(robot, make_degm_problem(robot, set, p_des, options.model), p_des, start, options);
 }
 
 SetResult evaluate_problem(const Robot& robot, const DegmProblem& problem, const Vec3& p_des,
                            const Vec3& start, const EvaluationOptions& options) {
+  if (options.model.cable_shape == CableShape::kCatenary) return evaluate_catenary_set(robot, problem, p_des, start, options);
   SetResult result;
   result.set = problem.set;
   result.p = p_des;
@@ -114,9 +113,7 @@ PointResult evaluate_point_with_lengths(const Robot& robot, const Vec3& p_des, c
   choose_candidate(robot, p_des, &point, [&](const CableSet& set) {
     const Vec3 lengths(commanded[static_cast<std::size_t>(set[0])], commanded[static_cast<std::size_t>(set[1])],
                        commanded[static_cast<std::size_t>(set[2])]);
-    const DegmProblem problem = make_degm_problem_with_lengths(robot, set, lengths, options.model);
-    if (options.model.cable_shape == CableShape::kCatenary) return evaluate_catenary_set(robot, problem, p_des, p_des, options);
-    return evaluate_problem(robot, problem, p_des, p_des, options);
+    return evaluate_problem(robot, make_degm_problem_with_lengths(robot, set, lengths, options.model), p_des, p_des, options);
   });
   return point;
 }

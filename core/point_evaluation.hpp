@@ -78,7 +78,8 @@ SetResult evaluate_set(const Robot& robot, const CableSet& set, const Vec3& p_de
                        const Vec3& start, const EvaluationOptions& options);
 
 /// The same for a set's problem with any commanded lengths (make_degm_problem_with_lengths):
-/// solved from `start`, the error measured from p_des, classified as evaluate_set does.
+/// solved from `start`, the error measured from p_des, classified as evaluate_set does; with
+/// catenary cables (options.model.cable_shape) by evaluate_catenary_set.
 SetResult evaluate_problem(const Robot& robot, const DegmProblem& problem, const Vec3& p_des,
                            const Vec3& start, const EvaluationOptions& options);
 

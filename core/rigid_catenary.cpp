@@ -117,8 +117,7 @@ void classify(const Robot& robot, const Frame& frame, const ModelOptions& model,
       result->tensions.push_back(largest_tension(s.pulls[i]));
       if (s.pulls[i].slack) result->slack.push_back(static_cast<int>(i));
     }
-    const Mat6 K = -0.5 * (s.jacobian + s.jacobian.transpose());
-    result->min_stiffness_eigenvalue = Eigen::SelfAdjointEigenSolver<Mat6>(K, Eigen::EigenvaluesOnly).eigenvalues()(0);
+    result->min_stiffness_eigenvalue = smallest_stiffness_eigenvalue(robot, s.jacobian);
   }
   result->status = rigid_status(robot, frame, model, s.valid, s.residual(), tolerance, *result);
 }

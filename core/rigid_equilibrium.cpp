@@ -215,12 +215,7 @@ double smallest_stiffness(const RigidProblem& problem, const RigidSolve& s) {
   } else {
     platform_wrench_with_jacobian(problem, s.p, s.R, &r, &J);
   }
-  const Mat6 K = -0.5 * (J + J.transpose());
-  const Robot& robot = *problem.robot;
-  bool point = robot.center_of_mass.isZero(0.0);
-  for (const Vec3& b : robot.anchors) point = point && b.isZero(0.0);
-  if (point) return Eigen::SelfAdjointEigenSolver<Mat3>(K.block<3, 3>(0, 0), Eigen::EigenvaluesOnly).eigenvalues()(0);
-  return Eigen::SelfAdjointEigenSolver<Mat6>(K, Eigen::EigenvaluesOnly).eigenvalues()(0);
+  return smallest_stiffness_eigenvalue(*problem.robot, J);
 }
 
 void measure_cables(const RigidProblem& problem, const RigidSolve& s, RigidResult* result) {
@@ -311,6 +306,14 @@ void set_rigid_pose(const Vec3& p, const Mat3& R, const Vec6& wrench, bool valid
   result->iterations = iterations;
 }
 
+double smallest_stiffness_eigenvalue(const Robot& robot, const Mat6& J) {
+  const Mat6 K = -0.5 * (J + J.transpose());
+  bool point = robot.center_of_mass.isZero(0.0);
+  for (const Vec3& b : robot.anchors) point = point && b.isZero(0.0);
+  if (point) return Eigen::SelfAdjointEigenSolver<Mat3>(K.block<3, 3>(0, 0), Eigen::EigenvaluesOnly).eigenvalues()(0);
+  return Eigen::SelfAdjointEigenSolver<Mat6>(K, Eigen::EigenvaluesOnly).eigenvalues()(0);
+}
+
 SetStatus rigid_status(const Robot& robot, const Frame& frame, const ModelOptions& model, bool valid, double residual,
                        double tolerance, const RigidResult& result) {
   if (!valid) return SetStatus::kInaccessible;
@@ -320,7 +323,7 @@ SetStatus rigid_status(const Robot& robot, const Frame& frame, const ModelOption
   // Another branch: a platform turned over onto a few cables (a fallback can reach one from
   // a pose where the desired branch has no equilibrium).
   if (orientation_error(result.R_des, result.R) > kBranchAngle) return SetStatus::kInaccessible;
-  if (residual > tolerance) return SetStatus::kNotConverged;
+  if (!(residual <= tolerance)) return SetStatus::kNotConverged;
   if (const SetStatus limits = tension_limits_status(robot, model, true, result.tensions); limits != SetStatus::kConverged) {
     return limits;
   }

@@ -64,6 +64,10 @@ RigidResult solve_rigid_platform(const Robot& robot, const Vec3& p_des, const Ma
 
 class Frame;
 
+/// The smallest eigenvalue of the stiffness, minus the symmetric part of the wrench's Jacobian J
+/// (d[F; R^T M]/d(p, w)); a point-mass platform (every b_i = 0, c = 0) has only its position block.
+double smallest_stiffness_eigenvalue(const Robot& robot, const Mat6& J);
+
 /// Sets the result's pose, its errors from (p_des, R_des), the residuals of `wrench` ([F; R^T M];
 /// infinite where not `valid`) and the iterations: what every rigid solver reports alike.
 void set_rigid_pose(const Vec3& p, const Mat3& R, const Vec6& wrench, bool valid, int iterations, RigidResult* result);

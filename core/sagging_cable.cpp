@@ -118,6 +118,7 @@ bool sheave_plane(const Robot& robot, int i, const Vec3& P, double unstretched, 
   const Vec3& A = robot.pulleys[static_cast<std::size_t>(i)];
   const Vec3& C = robot.winches[static_cast<std::size_t>(i)];
   const Eigen::Vector2d d = (P - A).head<2>();
+  if (!(d.norm() > 1e-12)) return false;  // on the swivel axis: no pulley plane (as cable_geometry)
   c->u = Vec3(d.x(), d.y(), 0.0) / d.norm();
   c->pulley = robot.pulley_of(i);
   c->radius = effective_radius(c->pulley);
@@ -137,8 +138,9 @@ bool sheave_plane(const Robot& robot, int i, const Vec3& P, double unstretched, 
 // or not reduce the largest equation; once within the tolerance, one more full step (the
 // forces to round-off: 1e-12 m of the end is still 1e-6 N on a stiff cable; from within the
 // tolerance of a simple root it only gets closer, so F keeps the equations before it, an upper
-// bound). Returns the iterations; x and F hold the last iterate, lu the last Jacobian's
-// factors (one step before x).
+// bound). Returns the iterations; x and F hold the last iterate, lu the factors of the last
+// Jacobian evaluated (at x before the polish, or up to two steps before x: the force Jacobian
+// built from it is then off by about the last step, relative).
 using Lu4 = Eigen::PartialPivLU<Eigen::Matrix4d>;
 int newton(const SheavePlane& c, double tolerance, Eigen::Vector4d* x, Eigen::Vector4d* F, Lu4* lu) {
   *F = equations<double>(c, *x);
@@ -214,7 +216,11 @@ SaggingCable solved_cable(const Robot& robot, int i, const SheavePlane& c, const
                           const Lu4& lu, double residual, double tolerance) {
   SaggingCable out;
   out.residual = residual;
-  out.status = residual <= tolerance ? CatenaryStatus::kConverged : CatenaryStatus::kNotConverged;
+  // The tension at D runs along the sheave's travel direction t = (sin theta, -cos theta), not
+  // against it: the other root of the tangency has the cable wrapped the other way round.
+  const double along_travel = c.side * x[1] * std::sin(x[0]) - (x[2] - c.w * x[3]) * std::cos(x[0]);
+  const bool leaves_forward = c.radius == 0.0 || along_travel > 0.0;
+  out.status = residual <= tolerance && leaves_forward ? CatenaryStatus::kConverged : CatenaryStatus::kNotConverged;
   out.unknowns = x;
   out.theta_D = x[0];
   out.forces = {x[1], x[2]};

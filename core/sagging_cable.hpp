@@ -21,8 +21,10 @@ struct SaggingCable {
   double useful_unstretched = 0.0;  ///< L_u, m
   double tension_at_sheave = 0.0;   ///< T_D, N: along the wound part
   Vec3 D = Vec3::Zero();            ///< the tangent point, m
-  Vec3 force_on_platform = Vec3::Zero();  ///< -(H u + V_e e_z), N
-  Vec3 force_on_sheave = Vec3::Zero();    ///< the catenary's pull on D, H u + (V_e - w L_u) e_z, N
+  /// -(sigma H u + V_e e_z), N: sigma = +1, or -1 where the cable leaves the sheave's inner side
+  /// (the platform nearer the swivel axis than D).
+  Vec3 force_on_platform = Vec3::Zero();
+  Vec3 force_on_sheave = Vec3::Zero();    ///< the catenary's pull on D, sigma H u + (V_e - w L_u) e_z, N
   /// d force_on_platform / dP, N/m (implicit function theorem; converged cables only).
   Mat3 force_jacobian = Mat3::Zero();
   Eigen::Vector4d unknowns = Eigen::Vector4d::Zero();  ///< (theta_D, H, V_e, L_u): a warm start near P

@@ -193,6 +193,14 @@ TEST_CASE("Catenary: bad input is refused or gets a status", "[catenary]") {
     CHECK_THROWS_WITH(core::sagging_cable(robot, 0, core::Vec3(1.0, 1.0, 1.0), L0, 0.0625 * 9.81),
                       Catch::Contains("unstretched length") && Catch::Contains("> 0"));
   }
+  // On a pulley's swivel axis there is no pulley plane: a status, not a NaN force.
+  const core::Vec3 under_pulley = robot.pulleys[0] - core::Vec3(0.0, 0.0, 2.0);
+  CHECK(core::sagging_cable(robot, 0, under_pulley, 9.0, 0.0625 * 9.81).status == core::CatenaryStatus::kNotConverged);
+  core::EvaluationOptions all = catenary_options();
+  all.model.cables = core::CableModel::kAll;
+  const core::AllCableResult corner = core::solve_all_cables(robot, under_pulley, all);
+  CHECK((!corner.feasible() || std::isfinite(corner.force_residual)));
+  CHECK(std::isfinite(corner.p.norm()));
   const std::vector<double> short_commands(4, 1.0);
   const core::PointResult point = core::evaluate_point_with_lengths(robot, core::Vec3(0, 0, 2), short_commands, catenary_options());
   CHECK_FALSE(point.feasible());
