@@ -15,6 +15,7 @@
 #include "core/all_cable_problem.hpp"
 #include "core/catenary_equilibrium.hpp"
 #include "core/frame.hpp"
+#include "core/residual_levenberg_marquardt.hpp"
 #include "core/tension_limits.hpp"
 
 namespace cdpr::core {
@@ -109,14 +110,9 @@ Solve finish(const AllCableProblem& problem, const Vec3& x, int iterations) {
 
 template <typename Function>
 Solve levenberg_marquardt(const AllCableProblem& problem, Function& function, const Vec3& start, int max_iterations) {
-  ceres::TinySolver<Function> solver;
-  solver.options.max_num_iterations = max_iterations;
-  solver.options.gradient_tolerance = 0.0;
-  solver.options.parameter_tolerance = 1e-15;
-  solver.options.function_tolerance = 0.0;
   Eigen::Vector3d x = start;
-  const auto summary = solver.Solve(function, &x);
-  return finish(problem, x, summary.iterations);
+  const int iterations = residual_levenberg_marquardt(function, max_iterations, &x);
+  return finish(problem, x, iterations);
 }
 
 Solve minimise_energy(const AllCableProblem& problem, const Vec3& start, int max_iterations) {

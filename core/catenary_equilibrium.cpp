@@ -1,9 +1,8 @@
 #include "core/catenary_equilibrium.hpp"
 
-#include <ceres/tiny_solver.h>
-
 #include <stdexcept>
 
+#include "core/residual_levenberg_marquardt.hpp"
 #include "core/tension_limits.hpp"
 
 namespace cdpr::core {
@@ -54,17 +53,11 @@ SetStatus limits_status(const Robot& robot, const ModelOptions& model, const Vec
 }  // namespace
 
 CatenarySolve solve_catenary_balance(const CatenaryBalance& balance, const Vec3& start, int max_iterations) {
-  ceres::TinySolver<CatenaryFunction> solver;
-  solver.options.max_num_iterations = max_iterations;
-  solver.options.gradient_tolerance = 0.0;
-  solver.options.parameter_tolerance = 1e-15;
-  solver.options.function_tolerance = 0.0;
   CatenaryFunction function{&balance};
   Eigen::Vector3d x = start;
-  const auto summary = solver.Solve(function, &x);
   CatenarySolve out;
+  out.iterations = residual_levenberg_marquardt(function, max_iterations, &x);
   out.p = x;
-  out.iterations = summary.iterations;
   out.valid = function.evaluate(x);  // usually the last point evaluated
   if (out.valid) out.residual = function.r_last.norm();
   out.pulls = std::move(function.pulls);
@@ -125,15 +118,10 @@ std::vector<int> every_cable(const Robot& robot) {
   return cables;
 }
 
-// The straight model's equilibria for the same lengths: every cable's, then each set's.
-std::vector<Vec3> straight_starts(const Robot& robot, const Vec3& p_des, const EvaluationOptions& options,
-                                  const CommandedLengths* commanded) {
-  EvaluationOptions straight = options;
-  straight.model.cable_shape = CableShape::kStraight;
-  straight.model.strict = false;
-  const AllCableResult all = solve_all_cables(robot, p_des, straight, AllCableMethod::kForceBalance, commanded);
-  std::vector<Vec3> starts = {all.p};
-  if (commanded != nullptr) return starts;
+// The straight model's equilibria for the same lengths: every cable's, then (only when the
+// catenary does not converge from that one) each set's.
+std::vector<Vec3> straight_set_starts(const Robot& robot, const Vec3& p_des, const EvaluationOptions& straight) {
+  std::vector<Vec3> starts;
   for (const SetResult& c : evaluate_point(robot, p_des, straight).candidates) {
     if (c.status == SetStatus::kConverged || c.status == SetStatus::kOverTension) starts.push_back(c.p);
   }
@@ -168,11 +156,20 @@ AllCableResult solve_all_cables_catenary(const Robot& robot, const Frame& frame,
                                          const CommandedLengths* commanded) {
   require_catenary_options(robot, options.model);
   const CatenaryBalance balance = make_catenary_balance(robot, every_cable(robot), problem.L0);
+  EvaluationOptions straight = options;
+  straight.model.cable_shape = CableShape::kStraight;
+  straight.model.strict = false;
   CatenarySolve best;
-  for (const Vec3& start : straight_starts(robot, p_des, options, commanded)) {
+  const auto try_from = [&](const Vec3& start) {
     CatenarySolve trial = solve_catenary_balance(balance, start, options.solver.max_iterations);
     if (trial.valid && trial.residual < best.residual) best = std::move(trial);
-    if (best.residual <= kForceTolerance) break;
+    return best.residual <= kForceTolerance;
+  };
+  const bool done = try_from(solve_all_cables(robot, p_des, straight, AllCableMethod::kForceBalance, commanded).p);
+  if (!done && commanded == nullptr) {
+    for (const Vec3& start : straight_set_starts(robot, p_des, straight)) {
+      if (try_from(start)) break;
+    }
   }
   if (!best.valid) best = solve_catenary_balance(balance, p_des, options.solver.max_iterations);
   AllCableResult result;

@@ -1,12 +1,11 @@
 #include "core/rigid_catenary.hpp"
 
-#include <ceres/tiny_solver.h>
-
 #include <Eigen/Eigenvalues>
 #include <limits>
 
 #include "core/catenary_equilibrium.hpp"
 #include "core/frame.hpp"
+#include "core/residual_levenberg_marquardt.hpp"
 
 namespace cdpr::core {
 
@@ -90,16 +89,11 @@ CatenaryPose solve_from(const CatenaryBalance& balance, double tolerance, const 
   s.R = R_start;
   double last = std::numeric_limits<double>::infinity();
   for (int round = 0; round < 3; ++round) {
-    ceres::TinySolver<CatenaryWrench> solver;
-    solver.options.max_num_iterations = max_iterations;
-    solver.options.gradient_tolerance = 0.0;
-    solver.options.parameter_tolerance = 1e-15;
-    solver.options.function_tolerance = 0.0;
-    solver.options.cost_threshold = 0.125 * tolerance * tolerance;
     CatenaryWrench function{&balance, s.R};
     Vec6 x;
     x << s.p, Vec3::Zero();
-    s.iterations += solver.Solve(function, &x).iterations;
+    // Done once |F|^2 + |M|^2 <= (tolerance / 2)^2, as the straight model's rounds.
+    s.iterations += residual_levenberg_marquardt(function, max_iterations, &x, 0.125 * tolerance * tolerance);
     s.p = x.head<3>();
     s.R = s.R * rotation_exp(x.tail<3>());
     s.valid = catenary_wrench(balance, s.p, s.R, &s.wrench, &s.jacobian, &s.pulls);

@@ -13,6 +13,7 @@
 #include <stdexcept>
 
 #include "core/frame.hpp"
+#include "core/residual_levenberg_marquardt.hpp"
 #include "core/rigid_catenary.hpp"
 #include "core/tension_limits.hpp"
 
@@ -135,14 +136,8 @@ struct RigidSolve {
 
 template <typename Function>
 int levenberg_marquardt(Function& function, int max_iterations, double tolerance, Vec6* x) {
-  ceres::TinySolver<Function> solver;
-  solver.options.max_num_iterations = max_iterations;
-  solver.options.gradient_tolerance = 0.0;
-  solver.options.parameter_tolerance = 1e-15;
-  solver.options.function_tolerance = 0.0;
   // Done once |F|^2 + |M|^2 <= (tolerance / 2)^2: both are then within the tolerance.
-  solver.options.cost_threshold = 0.125 * tolerance * tolerance;
-  return solver.Solve(function, x).iterations;
+  return residual_levenberg_marquardt(function, max_iterations, x, 0.125 * tolerance * tolerance);
 }
 
 // One round from (p, R): w starts at 0; the rotation found is folded into R.
