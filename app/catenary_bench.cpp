@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <functional>
+#include <limits>
 #include <nlohmann/json.hpp>
 
 #include "app/model_flags.hpp"
@@ -83,9 +84,15 @@ CatenaryBench measure(const core::Robot& robot, const core::EvaluationOptions& o
     b.largest_move = moves.back();
     b.median_move = moves[moves.size() / 2];
   }
+  // Alternating rounds, so that the machine's drift (a shared virtual CPU) reaches both models
+  // alike; the fastest round of each, as timeit does.
+  constexpr int kRounds = 5;
   double sink = 0.0;
-  b.straight_ns = time_per_pose(points, settings.min_seconds, without, &sink);
-  b.catenary_ns = time_per_pose(points, settings.min_seconds, with_sag, &sink);
+  b.straight_ns = b.catenary_ns = std::numeric_limits<double>::infinity();
+  for (int round = 0; round < kRounds; ++round) {
+    b.straight_ns = std::min(b.straight_ns, time_per_pose(points, settings.min_seconds / kRounds, without, &sink));
+    b.catenary_ns = std::min(b.catenary_ns, time_per_pose(points, settings.min_seconds / kRounds, with_sag, &sink));
+  }
   if (sink == 42.0) b.points += 0;  // keeps the timed work observable
   return b;
 }

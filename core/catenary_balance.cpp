@@ -18,7 +18,7 @@ CatenaryBalance make_catenary_balance(const Robot& robot, std::vector<int> cable
   balance.robot = &robot;
   balance.weight_per_length = robot.cable_weight_per_length();
   balance.w_ext = robot.external_force();
-  balance.warm.assign(cables.size(), Eigen::Vector4d::Zero());
+  balance.warm.assign(cables.size(), SaggingCable{});
   balance.cables = std::move(cables);
   balance.L0 = std::move(L0);
   return balance;
@@ -44,11 +44,10 @@ CatenaryPull catenary_pull(const CatenaryBalance& balance, int k, const Vec3& P)
     pull.valid = pull.slack = true;  // a weightless cable longer than its path holds nothing
     return pull;
   }
-  const Eigen::Vector4d& warm = balance.warm[j];
-  pull.cable = sagging_cable(*balance.robot, i, P, balance.L0[j], balance.weight_per_length, warm[1] > 0.0 ? &warm : nullptr);
+  pull.cable = sagging_cable(*balance.robot, i, P, balance.L0[j], balance.weight_per_length, &balance.warm[j]);
   if (pull.cable.status == CatenaryStatus::kConverged) {
     pull.valid = true;
-    balance.warm[j] = pull.cable.unknowns;
+    balance.warm[j] = pull.cable;
     return pull;
   }
   pull.valid = pull.slack = straight_slack(balance, i, balance.L0[j], P);

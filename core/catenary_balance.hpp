@@ -22,9 +22,9 @@ struct CatenaryBalance {
   std::vector<double> L0;          ///< the unstretched length of each of `cables`, m
   double weight_per_length = 0.0;  ///< w = linear mass x g, N/m
   Vec3 w_ext = Vec3::Zero();       ///< the platform's weight, (0, 0, -M g), N
-  /// The unknowns of each cable's last converged catenary (H = 0: none yet). A warm start
-  /// changes where Newton starts, not what it converges to (1e-12 of the length).
-  mutable std::vector<Eigen::Vector4d> warm;
+  /// Each cable's last converged catenary (none yet: not converged). A warm start changes
+  /// where Newton starts, not what it converges to (1e-12 of the length).
+  mutable std::vector<SaggingCable> warm;
 };
 
 /// `cables` with their unstretched lengths (m, same order).

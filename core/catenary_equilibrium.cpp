@@ -1,5 +1,6 @@
 #include "core/catenary_equilibrium.hpp"
 
+#include <limits>
 #include <stdexcept>
 
 #include "core/residual_levenberg_marquardt.hpp"
@@ -12,34 +13,31 @@ namespace {
 // A step where a catenary fails gets this residual (N) on every axis, so the solver rejects it.
 constexpr double kFailedResidual = 1e7;
 
-// The balance with its Jacobian (TinySolver function; column-major J). TinySolver evaluates a
-// trial step's residual, then, once it accepts the step, the residual and Jacobian at that
-// same point: the last evaluation is kept (each is a catenary per cable).
+// The balance with its Jacobian (TinySolver function; column-major J), the last evaluation
+// kept (each is a catenary per cable), with its cables' pulls.
 struct CatenaryFunction {
   using Scalar = double;
   enum { NUM_RESIDUALS = 3, NUM_PARAMETERS = 3 };
   const CatenaryBalance* balance;
-  mutable bool stored = false, valid = false;  // a cache: TinySolver calls the function as const
-  mutable Vec3 x_last, r_last;
-  mutable Mat3 J_last;
+  mutable LastEvaluation<3> last;  // a cache: TinySolver calls the function as const
   mutable std::vector<CatenaryPull> pulls;
 
-  bool evaluate(const Vec3& x) const {
-    if (!stored || x != x_last) {
-      x_last = x;
-      stored = true;
-      valid = catenary_force_balance(*balance, x, &r_last, &J_last, &pulls);
+  bool evaluate(const double* x) const {
+    if (!last.holds(x)) {
+      last.x = Eigen::Map<const Vec3>(x);
+      last.stored = true;
+      last.valid = catenary_force_balance(*balance, last.x, &last.residual, &last.jacobian, &pulls);
     }
-    return valid;
+    return last.valid;
   }
   bool operator()(const double* x, double* residual, double* jacobian) const {
-    if (!evaluate(Vec3(x[0], x[1], x[2]))) {
+    if (!evaluate(x)) {
       for (int k = 0; k < 3; ++k) residual[k] = kFailedResidual;
       if (jacobian != nullptr) Eigen::Map<Mat3>{jacobian}.setIdentity();
       return false;
     }
-    Eigen::Map<Vec3>{residual} = r_last;
-    if (jacobian != nullptr) Eigen::Map<Mat3>{jacobian} = J_last;
+    Eigen::Map<Vec3>{residual} = last.residual;
+    if (jacobian != nullptr) Eigen::Map<Mat3>{jacobian} = last.jacobian;
     return true;
   }
 };
@@ -53,13 +51,15 @@ SetStatus limits_status(const Robot& robot, const ModelOptions& model, const Vec
 }  // namespace
 
 CatenarySolve solve_catenary_balance(const CatenaryBalance& balance, const Vec3& start, int max_iterations) {
-  CatenaryFunction function{&balance};
+  CatenaryFunction function{&balance, {}, {}};
   Eigen::Vector3d x = start;
   CatenarySolve out;
-  out.iterations = residual_levenberg_marquardt(function, max_iterations, &x);
+  // The starts are the straight model's equilibria, mostly within Newton's basin: damping
+  // 1e-6 rather than 1e-4 saves a step (a catenary per cable) on most poses.
+  out.iterations = residual_levenberg_marquardt(function, max_iterations, &x, std::numeric_limits<double>::epsilon(), 1e6);
   out.p = x;
-  out.valid = function.evaluate(x);  // usually the last point evaluated
-  if (out.valid) out.residual = function.r_last.norm();
+  out.valid = function.evaluate(x.data());  // usually the last point evaluated
+  if (out.valid) out.residual = function.last.residual.norm();
   out.pulls = std::move(function.pulls);
   return out;
 }

@@ -42,27 +42,30 @@ namespace {
 // A step where a catenary fails gets this residual on every equation, so the solver rejects it.
 constexpr double kFailedWrench = 1e7;
 
-// The wrench at R = R_k exp([w]x): the Jacobian about R times the right Jacobian of exp.
+// The wrench at R = R_k exp([w]x): the Jacobian about R times the right Jacobian of exp,
+// kept for TinySolver's second call at an accepted step.
 struct CatenaryWrench {
   using Scalar = double;
   enum { NUM_RESIDUALS = 6, NUM_PARAMETERS = 6 };
   const CatenaryBalance* balance;
   Mat3 R_k;
+  mutable LastEvaluation<6> last;  // a cache: TinySolver calls the function as const
 
   bool operator()(const double* x, double* residual, double* jacobian) const {
-    const Vec3 w(x[3], x[4], x[5]);
-    Vec6 r;
-    Mat6 J;
-    if (!catenary_wrench(*balance, Vec3(x[0], x[1], x[2]), R_k * rotation_exp(w), &r, &J)) {
+    if (!last.holds(x)) {
+      const Vec3 w(x[3], x[4], x[5]);
+      last.x = Eigen::Map<const Vec6>(x);
+      last.stored = true;
+      last.valid = catenary_wrench(*balance, Vec3(x[0], x[1], x[2]), R_k * rotation_exp(w), &last.residual, &last.jacobian);
+      if (last.valid) last.jacobian.rightCols<3>() = last.jacobian.rightCols<3>() * right_jacobian(w);
+    }
+    if (!last.valid) {
       for (int k = 0; k < 6; ++k) residual[k] = kFailedWrench;
       if (jacobian != nullptr) Eigen::Map<Mat6>{jacobian}.setIdentity();
       return false;
     }
-    Eigen::Map<Vec6>{residual} = r;
-    if (jacobian != nullptr) {
-      J.rightCols<3>() = J.rightCols<3>() * right_jacobian(w);
-      Eigen::Map<Mat6>{jacobian} = J;
-    }
+    Eigen::Map<Vec6>{residual} = last.residual;
+    if (jacobian != nullptr) Eigen::Map<Mat6>{jacobian} = last.jacobian;
     return true;
   }
 };
@@ -89,11 +92,12 @@ CatenaryPose solve_from(const CatenaryBalance& balance, double tolerance, const 
   s.R = R_start;
   double last = std::numeric_limits<double>::infinity();
   for (int round = 0; round < 3; ++round) {
-    CatenaryWrench function{&balance, s.R};
+    CatenaryWrench function{&balance, s.R, {}};
     Vec6 x;
     x << s.p, Vec3::Zero();
     // Done once |F|^2 + |M|^2 <= (tolerance / 2)^2, as the straight model's rounds.
-    s.iterations += residual_levenberg_marquardt(function, max_iterations, &x, 0.125 * tolerance * tolerance);
+    // Damping 1e-6, as the point mass's catenary balance: the start is the straight equilibrium.
+    s.iterations += residual_levenberg_marquardt(function, max_iterations, &x, 0.125 * tolerance * tolerance, 1e6);
     s.p = x.head<3>();
     s.R = s.R * rotation_exp(x.tail<3>());
     s.valid = catenary_wrench(balance, s.p, s.R, &s.wrench, &s.jacobian, &s.pulls);

@@ -32,15 +32,6 @@ void invalid(double* residual, double* jacobian) {
   if (jacobian != nullptr) Eigen::Map<Mat6>{jacobian}.setIdentity();
 }
 
-// The last point a TinySolver function evaluated: TinySolver evaluates the residual of a trial
-// step, then, once it accepts the step, the residual and Jacobian at that same point.
-struct LastEvaluation {
-  bool stored = false, valid = false;
-  Vec6 x, residual;
-  Mat6 jacobian;
-  bool holds(const double* at) const { return stored && Eigen::Map<const Vec6>(at) == x; }
-};
-
 // The residual with its analytic Jacobian, at R = R_k exp([w]x): the Jacobian about R (a
 // local rotation exp([d]x) after it) times d d / d w, the right Jacobian of exp. Computed
 // together (the derivatives reuse each cable's geometry) and kept for the next call.
@@ -49,7 +40,7 @@ struct AnalyticWrench {
   enum { NUM_RESIDUALS = 6, NUM_PARAMETERS = 6 };
   const RigidProblem* problem;
   Mat3 R_k;
-  mutable LastEvaluation last;  // a cache: TinySolver calls the function as const
+  mutable LastEvaluation<6> last;  // a cache: TinySolver calls the function as const
 
   bool operator()(const double* x, double* residual, double* jacobian) const {
     if (!last.holds(x)) {
@@ -95,7 +86,7 @@ struct ForwardDifferenceWrench {
   using Scalar = double;
   enum { NUM_RESIDUALS = 6, NUM_PARAMETERS = 6 };
   WrenchFunctor wrench;
-  mutable LastEvaluation last;  // a cache: TinySolver calls the function as const
+  mutable LastEvaluation<6> last;  // a cache: TinySolver calls the function as const
 
   bool operator()(const double* x, double* residual, double* jacobian) const {
     if (!last.holds(x)) {

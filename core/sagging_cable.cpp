@@ -15,13 +15,14 @@ namespace cdpr::core {
 namespace {
 
 using Jet4 = ceres::Jet<double, 4>;
-using Jet6 = ceres::Jet<double, 6>;  // the four unknowns and P's plane coordinates
+using Jet2 = ceres::Jet<double, 2>;  // P's plane coordinates
 
 // The cable in its pulley plane (coordinates (s, z) from A): P and what the sheave's place
-// depends on it (S: double, or Jet6 for the derivatives of a DR pulley's), and the constants.
+// depends on it (S: double, or Jet2 for the derivatives of a DR pulley's in P), and the constants.
 template <typename S>
 struct SheavePlaneT {
   Vec2T<S> P, H, K;
+  S theta_K = S(0.0);                  // the angle of H K: the wrap is theta_K - theta_D, mod 2 pi
   S dead = S(0.0), dead_cos = S(1.0);  // l_d = |K - C| and its angle's cosine to the vertical
   PulleyDesign pulley;
   Vec2T<double> Cp = Vec2T<double>::Zero();  // the winch C
@@ -38,6 +39,7 @@ using SheavePlane = SheavePlaneT<double>;
 // the rays A -> C and A -> P, MODEL.md §3), K and the dead part. False where C is inside it.
 template <typename S>
 bool place_sheave(const Vec2T<S>& P, SheavePlaneT<S>* c) {
+  using std::atan2;
   using std::sqrt;
   c->P = P;
   c->H = pulley_centre<S>(c->pulley, P);
@@ -45,6 +47,7 @@ bool place_sheave(const Vec2T<S>& P, SheavePlaneT<S>* c) {
   Vec2T<S> e_K(S(0.0), S(0.0));
   if (c->radius > 0.0 && !detail::tangent_radial<S>(Cp - c->H, c->radius, -1.0, &e_K)) return false;
   c->K = c->H + c->radius * e_K;
+  c->theta_K = atan2(e_K.y(), e_K.x());
   const Vec2T<S> KC = c->K - Cp;
   c->dead = sqrt(KC.squaredNorm());
   c->dead_cos = value_of(c->dead) > 0.0 ? S(KC.y() / c->dead) : S(1.0);
@@ -55,7 +58,6 @@ bool place_sheave(const Vec2T<S>& P, SheavePlaneT<S>* c) {
 // unstretched length (m).
 template <typename T, typename S = double>
 Eigen::Matrix<T, 4, 1> equations(const SheavePlaneT<S>& c, const Eigen::Matrix<T, 4, 1>& x) {
-  using std::atan2;
   using std::cos;
   using std::sin;
   using std::sqrt;
@@ -66,8 +68,11 @@ Eigen::Matrix<T, 4, 1> equations(const SheavePlaneT<S>& c, const Eigen::Matrix<T
   const Vec2T<T> end = D + Vec2T<T>(c.side * along.x(), along.y()) - c.P.template cast<T>();
   const T V0 = Ve - c.w * Lu;
   const T TD = sqrt(H * H + V0 * V0);
-  T gamma(0.0);  // the wrap: none without a sheave
-  if (c.radius > 0.0) gamma = detail::wrap_angle<T>(e_D, Vec2T<T>(((c.K - c.H) / c.radius).template cast<T>()));
+  T gamma(0.0);  // the wrap, in (0, 2 pi] as detail::wrap_angle: none without a sheave
+  if (c.radius > 0.0) {
+    gamma = c.theta_K - theta;
+    gamma -= 2.0 * M_PI * (std::ceil(value_of(gamma) / (2.0 * M_PI)) - 1.0);
+  }
   const T stretch = 1.0 + TD / c.EA;
   // A fixed exit point (no sheave): D = A, and theta is pinned to keep the system square.
   const T tangency = c.radius > 0.0 ? (-c.side * H * cos(theta) - V0 * sin(theta)) / TD : theta;
@@ -94,19 +99,39 @@ Eigen::Matrix4d jacobian(const SheavePlane& c, const Eigen::Vector4d& x) {
   return J;
 }
 
-// The straight cable's leaving angle and tension, then the catenary through that D.
-Eigen::Vector4d starting_point(const SheavePlane& c) {
+// The straight cable at P: its leaving angle, tension and useful unstretched length, and the
+// span from its tangent point D to P in the catenary's frame (x along the side).
+struct StraightCable {
+  double theta = 0.0, tension = 0.0, useful = 0.0, x_e = 0.0, z_e = 0.0, length = 0.0;
+};
+
+StraightCable straight_cable(const SheavePlane& c) {
   Vec2T<double> e_D(1.0, 0.0);
   if (c.radius > 0.0) detail::tangent_radial<double>(c.P - c.H, c.radius, +1.0, &e_D);
   const Vec2T<double> D = c.H + c.radius * e_D;
-  const double l_E = (c.P - D).norm();
+  StraightCable s;
+  s.length = (c.P - D).norm();
   double gamma = 0.0;
   if (c.radius > 0.0) gamma = detail::wrap_angle<double>(e_D, (c.K - c.H) / c.radius);
-  const double straight = l_E + c.dead + gamma * c.radius;  // L_TE, eq. (5)
-  const double T0 = std::max(c.EA * (straight / c.L0 - 1.0), c.w * l_E + 1.0);
-  const double Lu = l_E / (1.0 + T0 / c.EA);
-  const CatenarySolution s = solve_catenary({Lu, c.EA, c.w}, c.side * (c.P.x() - D.x()), c.P.y() - D.y());
-  return {c.radius > 0.0 ? std::atan2(e_D.y(), e_D.x()) : 0.0, s.forces.horizontal, s.forces.vertical_end, Lu};
+  const double straight = s.length + c.dead + gamma * c.radius;  // L_TE, eq. (5)
+  s.tension = std::max(c.EA * (straight / c.L0 - 1.0), c.w * s.length + 1.0);
+  s.useful = s.length / (1.0 + s.tension / c.EA);
+  s.theta = c.radius > 0.0 ? std::atan2(e_D.y(), e_D.x()) : 0.0;
+  s.x_e = c.side * (c.P.x() - D.x());
+  s.z_e = c.P.y() - D.y();
+  return s;
+}
+
+// The parabola through the straight cable's D (first order in w): the chord's tension on
+// average, the end's vertical force w L_u / 2 above the mean. Cheap, and close where the sag is small.
+Eigen::Vector4d parabola_start(const SheavePlane& c, const StraightCable& s) {
+  return {s.theta, s.tension * s.x_e / s.length, s.tension * s.z_e / s.length + 0.5 * c.w * s.useful, s.useful};
+}
+
+// The catenary solved through the straight cable's D: where the sag is large.
+Eigen::Vector4d catenary_start(const SheavePlane& c, const StraightCable& s) {
+  const CatenarySolution solved = solve_catenary({s.useful, c.EA, c.w}, s.x_e, s.z_e);
+  return {s.theta, solved.forces.horizontal, solved.forces.vertical_end, s.useful};
 }
 
 // The cable's plane at P; false where the sheave cannot be placed (C inside it).
@@ -170,15 +195,15 @@ int newton(const SheavePlane& c, double tolerance, Eigen::Vector4d* x, Eigen::Ve
   return iterations + 1;
 }
 
-// dF/d(s_P, z_P): P enters "end - P" only, unless the sheave's centre moves with it (DR), whose
-// equations are differentiated by Jets in the unknowns and P together; `lu` is then J's.
-Eigen::Matrix<double, 4, 2> equations_by_P(const SheavePlane& c, const Eigen::Vector4d& x, Lu4* lu) {
+// dF/d(s_P, z_P): P enters "end - P" only, unless the sheave's centre moves with it (DR),
+// whose equations are differentiated by Jets in P at the solved unknowns.
+Eigen::Matrix<double, 4, 2> equations_by_P(const SheavePlane& c, const Eigen::Vector4d& x) {
   Eigen::Matrix<double, 4, 2> dF = Eigen::Matrix<double, 4, 2>::Zero();
   if (!centre_moves_in_plane(c.pulley.joint)) {
     dF.topRows<2>() = -Eigen::Matrix2d::Identity();
     return dF;
   }
-  SheavePlaneT<Jet6> cj;
+  SheavePlaneT<Jet2> cj;
   cj.pulley = c.pulley;
   cj.Cp = c.Cp;
   cj.radius = c.radius;
@@ -186,30 +211,27 @@ Eigen::Matrix<double, 4, 2> equations_by_P(const SheavePlane& c, const Eigen::Ve
   cj.EA = c.EA;
   cj.w = c.w;
   cj.side = c.side;
-  place_sheave<Jet6>(Vec2T<Jet6>(Jet6(c.P.x(), 4), Jet6(c.P.y(), 5)), &cj);
-  Eigen::Matrix<Jet6, 4, 1> xj;
-  for (int k = 0; k < 4; ++k) xj[k] = Jet6(x[k], k);
-  const Eigen::Matrix<Jet6, 4, 1> Fj = equations<Jet6, Jet6>(cj, xj);
-  Eigen::Matrix4d J;
-  for (int k = 0; k < 4; ++k) {
-    J.row(k) = Fj[k].v.head<4>().transpose();
-    dF.row(k) = Fj[k].v.tail<2>().transpose();
-  }
-  lu->compute(J);
+  place_sheave<Jet2>(Vec2T<Jet2>(Jet2(c.P.x(), 0), Jet2(c.P.y(), 1)), &cj);
+  const Eigen::Matrix<Jet2, 4, 1> Fj = equations<Jet2, Jet2>(cj, x.cast<Jet2>());
+  for (int k = 0; k < 4; ++k) dF.row(k) = Fj[k].v.transpose();
   return dF;
 }
 
-// d(force on the platform)/dP by the implicit function theorem: dx/d(s_P, z_P) = -J^-1 dF/dP;
-// s_P = |(P - A)_xy| turns u with P.
-Mat3 force_jacobian(const SheavePlane& c, const Eigen::Vector4d& x, Lu4 lu) {
-  const Eigen::Matrix<double, 4, 2> dF = equations_by_P(c, x, &lu);
-  const Eigen::Matrix<double, 4, 2> dx = -lu.solve(dF);
+// d unknowns / dP by the implicit function theorem: dx/d(s_P, z_P) = -J^-1 dF/dP, with
+// s_P = |(P - A)_xy|, so ds_P/dP = u^T; `lu` holds J's factors from the Newton solve.
+Eigen::Matrix<double, 4, 3> unknowns_by_P(const SheavePlane& c, const Eigen::Vector4d& x, const Lu4& lu) {
+  const Eigen::Matrix<double, 4, 2> dF = equations_by_P(c, x);
+  Eigen::Matrix<double, 4, 2> dx;  // column by column: Eigen's fixed-size vector solve
+  dx << -lu.solve(dF.col(0)), -lu.solve(dF.col(1));
   const Eigen::RowVector3d ds(c.u.x(), c.u.y(), 0.0), dz(0.0, 0.0, 1.0);
-  const Eigen::RowVector3d dH = dx(1, 0) * ds + dx(1, 1) * dz;
-  const Eigen::RowVector3d dVe = dx(2, 0) * ds + dx(2, 1) * dz;
+  return dx.col(0) * ds + dx.col(1) * dz;
+}
+
+// d(force on the platform)/dP: H and V_e move with P, and u turns with it.
+Mat3 force_jacobian(const SheavePlane& c, const Eigen::Vector4d& x, const Eigen::Matrix<double, 4, 3>& dx) {
   Mat3 du = Mat3::Zero();
   du.topLeftCorner<2, 2>() = (Eigen::Matrix2d::Identity() - c.u.head<2>() * c.u.head<2>().transpose()) / c.P.x();
-  return -(c.side * (c.u * dH + x[1] * du) + Vec3::UnitZ() * dVe);
+  return -(c.side * (c.u * dx.row(1) + x[1] * du) + Vec3::UnitZ() * dx.row(2));
 }
 
 SaggingCable solved_cable(const Robot& robot, int i, const SheavePlane& c, const Eigen::Vector4d& x,
@@ -232,7 +254,8 @@ SaggingCable solved_cable(const Robot& robot, int i, const SheavePlane& c, const
   out.force_on_platform = -(c.side * x[1] * c.u + Vec3(0.0, 0.0, x[2]));
   out.force_on_sheave = c.side * x[1] * c.u + Vec3(0.0, 0.0, x[2] - c.w * x[3]);
   if (out.status == CatenaryStatus::kConverged) {
-    out.force_jacobian = force_jacobian(c, x, lu);
+    out.unknowns_by_P = unknowns_by_P(c, x, lu);
+    out.force_jacobian = force_jacobian(c, x, out.unknowns_by_P);
   }
   return out;
 }
@@ -240,25 +263,36 @@ SaggingCable solved_cable(const Robot& robot, int i, const SheavePlane& c, const
 }  // namespace
 
 SaggingCable sagging_cable(const Robot& robot, int i, const Vec3& P, double unstretched, double weight_per_length,
-                           const Eigen::Vector4d* start) {
+                           const SaggingCable* near) {
   SheavePlane c;
   if (!sheave_plane(robot, i, P, unstretched, weight_per_length, &c)) return {};
   const double tolerance = 1e-12 * std::max(1.0, c.L0);
   Eigen::Vector4d x, F;
   Lu4 lu;
   int iterations = 0;
-  const bool warm = start != nullptr && (*start)[1] > 0.0 && (*start)[3] > 0.0 && start->allFinite();
-  if (warm) {
-    x = *start;
-    iterations = newton(c, tolerance, &x, &F, &lu);
-  }
-  if (!warm || !(size_of(c, F) <= tolerance)) {  // a cold start where the warm one fails
-    x = starting_point(c);
+  const auto solve_from = [&](const Eigen::Vector4d& start) {
+    x = start;
     iterations += newton(c, tolerance, &x, &F, &lu);
+    SaggingCable out = solved_cable(robot, i, c, x, lu, size_of(c, F), tolerance);
+    out.iterations = iterations;
+    out.P = P;
+    return out;
+  };
+  if (near != nullptr && near->status == CatenaryStatus::kConverged) {
+    // The prediction, then (where a nearly slack cable's forces change too fast for it) the
+    // nearby solve itself.
+    const Eigen::Vector4d predicted = near->unknowns + near->unknowns_by_P * (P - near->P);
+    for (const Eigen::Vector4d& start : {predicted, near->unknowns}) {
+      if (!(start[1] > 0.0 && start[3] > 0.0 && start.allFinite())) continue;
+      SaggingCable warm = solve_from(start);
+      if (warm.status == CatenaryStatus::kConverged) return warm;
+    }
   }
-  SaggingCable out = solved_cable(robot, i, c, x, lu, size_of(c, F), tolerance);
-  out.iterations = iterations;
-  return out;
+  // Cold, where there is no nearby solve or it led elsewhere: the parabola, then the catenary.
+  const StraightCable straight = straight_cable(c);
+  SaggingCable cold = solve_from(parabola_start(c, straight));
+  if (cold.status == CatenaryStatus::kConverged) return cold;
+  return solve_from(catenary_start(c, straight));
 }
 
 double catenary_sag(const SaggingCable& c, const Vec3& P, double axial_stiffness, double weight_per_length) {

@@ -28,6 +28,9 @@ struct SaggingCable {
   /// d force_on_platform / dP, N/m (implicit function theorem; converged cables only).
   Mat3 force_jacobian = Mat3::Zero();
   Eigen::Vector4d unknowns = Eigen::Vector4d::Zero();  ///< (theta_D, H, V_e, L_u): a warm start near P
+  /// d unknowns / dP (converged cables only): a nearby solve starts from the tangent's prediction.
+  Eigen::Matrix<double, 4, 3> unknowns_by_P = Eigen::Matrix<double, 4, 3>::Zero();
+  Vec3 P = Vec3::Zero();  ///< where the cable was solved, m
   int iterations = 0;
   double residual = 0.0;  ///< largest |equation| (m; the tangency in rad)
 };
@@ -36,12 +39,12 @@ struct SaggingCable {
 /// command plus the offset) and weight `weight_per_length` (N per metre of unstretched cable).
 /// Not converged where P or C is inside the sheave, or Newton fails. Where P is nearer the swivel axis
 /// than D (the cable leaving the sheave's inner side), the catenary is mirrored in the plane.
-/// `start`: the unknowns of a nearby solve (Newton starts there, and from the straight cable
-/// if that fails).
+/// `near`: a converged solve nearby (Newton starts at its first-order prediction for P, and
+/// from the straight cable if that fails).
 /// @throws std::invalid_argument for a negative or non-finite weight, or
 ///         an unstretched length that is not finite and > 0.
 SaggingCable sagging_cable(const Robot& robot, int i, const Vec3& P, double unstretched, double weight_per_length,
-                           const Eigen::Vector4d* start = nullptr);
+                           const SaggingCable* near = nullptr);
 
 /// The catenary's largest distance from its chord D P, m (0 for a weightless or unconverged
 /// cable): `c` solved for P with this cable's E S and weight per length.

@@ -134,7 +134,7 @@ TEST_CASE("Sagging cable: from a fixed exit point, the vertical balance; bad wei
   CHECK_THROWS_WITH(core::sagging_cable(robot, 0, core::Vec3(0, 0, 2), 9.0, -1.0), Catch::Matchers::Contains("w = -1 N/m"));
 }
 
-TEST_CASE("Sagging cable: the force's Jacobian is its central differences", "[catenary]") {
+TEST_CASE("Sagging cable: the force's and the unknowns' Jacobians are their central differences", "[catenary]") {
   const double w = 0.0625 * 9.81;
   for (const core::Robot& robot : {cdpr4_with(core::Joint::kSR), cdpr4_with(core::Joint::kDR), cdpr4_with(core::Joint::kNone)})
   for (const SagPose& s : sag_poses(robot, 20, 2e-4)) {
@@ -147,6 +147,13 @@ TEST_CASE("Sagging cable: the force's Jacobian is its central differences", "[ca
       const core::SaggingCable minus = core::sagging_cable(robot, s.cable, s.P - e, s.unstretched, w);
       const core::Vec3 numeric = (plus.force_on_platform - minus.force_on_platform) / (2.0 * step);
       CHECK((c.force_jacobian.col(k) - numeric).norm() <= 1e-6 * c.force_jacobian.norm());
+      // The unknowns' (a warm start's prediction), row by row: theta_D, H, V_e, L_u. Within
+      // 1e-4: the factorisation behind it can be a Newton step behind (docs/sag.md's limits),
+      // off by about 1e-5 here.
+      const Eigen::Vector4d by_P = (plus.unknowns - minus.unknowns) / (2.0 * step);
+      for (int row = 0; row < 4; ++row) {
+        CHECK(std::abs(c.unknowns_by_P(row, k) - by_P[row]) <= 1e-4 * c.unknowns_by_P.row(row).norm() + 1e-12);
+      }
     }
   }
 }
@@ -157,10 +164,17 @@ TEST_CASE("Sagging cable: a warm start converges to the cold start's cable", "[c
   for (const SagPose& s : sag_poses(robot, 20, 2e-4)) {
     const core::SaggingCable near = core::sagging_cable(robot, s.cable, s.P + core::Vec3(0.01, -0.01, 0.02), s.unstretched, w);
     const core::SaggingCable cold = core::sagging_cable(robot, s.cable, s.P, s.unstretched, w);
-    const core::SaggingCable warm = core::sagging_cable(robot, s.cable, s.P, s.unstretched, w, &near.unknowns);
+    const core::SaggingCable warm = core::sagging_cable(robot, s.cable, s.P, s.unstretched, w, &near);
     REQUIRE(warm.status == core::CatenaryStatus::kConverged);
     CHECK((warm.force_on_platform - cold.force_on_platform).norm() < 1e-9 * cold.force_on_platform.norm());
     CHECK((warm.D - cold.D).norm() < 1e-12);
+    // The start is a nearby solve's first-order prediction: 0.024 mm away (2 % of the
+    // cable's stretch) its error is second order, far below the first-order change.
+    const core::SaggingCable close = core::sagging_cable(robot, s.cable, s.P + core::Vec3(1e-5, -1e-5, 2e-5), s.unstretched, w);
+    const Eigen::Vector4d predicted = close.unknowns + close.unknowns_by_P * (s.P - close.P);
+    for (int row = 0; row < 4; ++row) {
+      CHECK(std::abs(predicted[row] - cold.unknowns[row]) < 0.1 * std::abs(close.unknowns[row] - cold.unknowns[row]));
+    }
   }
 }
 
