@@ -8,8 +8,9 @@
 namespace cdpr::app {
 
 std::vector<CatenaryReport> catenaries_at(const core::Robot& robot, const std::vector<int>& cables,
-                                          const std::vector<double>& L0, const std::vector<core::Vec3>& attachments) {
-  const core::CatenaryBalance balance = core::make_catenary_balance(robot, cables, L0);
+                                          const std::vector<double>& L0, const std::vector<core::Vec3>& attachments,
+                                          bool exact_dr) {
+  const core::CatenaryBalance balance = core::make_catenary_balance(robot, cables, L0, exact_dr);
   std::vector<CatenaryReport> out;
   for (std::size_t k = 0; k < cables.size(); ++k) {
     CatenaryReport r{cables[k], core::catenary_pull(balance, static_cast<int>(k), attachments[k]), 0.0};

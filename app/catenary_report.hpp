@@ -18,9 +18,10 @@ struct CatenaryReport {
 };
 
 /// The cables `cables` (0-based) with unstretched lengths L0 (m), attached at `attachments`
-/// (m, same order), solved afresh.
+/// (m, same order), solved afresh; `exact_dr` as the model's.
 std::vector<CatenaryReport> catenaries_at(const core::Robot& robot, const std::vector<int>& cables,
-                                          const std::vector<double>& L0, const std::vector<core::Vec3>& attachments);
+                                          const std::vector<double>& L0, const std::vector<core::Vec3>& attachments,
+                                          bool exact_dr);
 
 /// One object per cable: "cable" (1-based), "slack", "tension_at_sheave" (N), "platform_end"
 /// and "sheave_end" with "horizontal" (N, the tension's horizontal component) and "vertical"

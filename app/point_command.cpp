@@ -39,8 +39,8 @@ bool catenary(const core::EvaluationOptions& options) { return options.model.cab
 
 // Every cable's catenary where a point mass rests at p.
 std::vector<CatenaryReport> catenaries_at_point(const core::Robot& robot, const std::vector<int>& cables,
-                                                    const std::vector<double>& L0, const core::Vec3& p) {
-  return catenaries_at(robot, cables, L0, std::vector<core::Vec3>(cables.size(), p));
+                                                    const std::vector<double>& L0, const core::Vec3& p, bool exact_dr) {
+  return catenaries_at(robot, cables, L0, std::vector<core::Vec3>(cables.size(), p), exact_dr);
 }
 
 // The chosen set's catenaries (none for straight cables or where no set is feasible).
@@ -50,7 +50,7 @@ std::vector<CatenaryReport> chosen_catenaries(const core::Robot& robot, const co
   const core::SetResult& c = point.chosen();
   const core::DegmProblem problem = core::make_degm_problem(robot, c.set, point.p_des, options.model);
   return catenaries_at_point(robot, {c.set.begin(), c.set.end()},
-                             {problem.unstretched_length.begin(), problem.unstretched_length.end()}, c.p);
+                             {problem.unstretched_length.begin(), problem.unstretched_length.end()}, c.p, problem.exact_dr);
 }
 
 // --cables all: the equilibrium of every cable (MODEL.md §8), no set chosen.
@@ -64,7 +64,8 @@ int run_all_cables(const PointFlags& flags, std::ostream& out) {
   for (int i = 0; i < robot.cable_count(); ++i) cables.push_back(i);
   std::vector<CatenaryReport> pulls;
   if (catenary(options) && r.status != core::SetStatus::kInaccessible) {
-    pulls = catenaries_at_point(robot, cables, core::make_all_cable_problem(robot, p_des, options.model.exact_dr).L0, r.p);
+    const core::AllCableProblem problem = core::make_all_cable_problem(robot, p_des, options.model.exact_dr);
+    pulls = catenaries_at_point(robot, cables, problem.L0, r.p, problem.exact_dr);
   }
   if (flags.json) {
     nlohmann::json doc = {{"cables", "all"},

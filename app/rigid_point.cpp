@@ -91,7 +91,8 @@ int run_rigid_point(const core::Robot& robot, const core::EvaluationOptions& opt
   const bool catenary = options.model.cable_shape == core::CableShape::kCatenary;
   std::vector<CatenaryReport> pulls;
   if (catenary && r.status != core::SetStatus::kInaccessible) {
-    pulls = catenaries_at(robot, cables, core::make_rigid_problem(robot, p_des, r.R_des, options.model.exact_dr).L0, attachments);
+    const core::RigidProblem problem = core::make_rigid_problem(robot, p_des, r.R_des, options.model.exact_dr);
+    pulls = catenaries_at(robot, cables, problem.L0, attachments, problem.exact_dr);
   }
   if (json) {
     nlohmann::json doc = rigid_json(r);

@@ -9,7 +9,7 @@
 
 namespace cdpr::core {
 
-CatenaryBalance make_catenary_balance(const Robot& robot, std::vector<int> cables, std::vector<double> L0) {
+CatenaryBalance make_catenary_balance(const Robot& robot, std::vector<int> cables, std::vector<double> L0, bool exact_dr) {
   const double mass = robot.cable.linear_mass;
   if (!std::isfinite(mass) || mass < 0.0) {
     throw std::invalid_argument(fmt::format("cable.linear_mass = {} kg/m must be finite and >= 0", mass));
@@ -18,6 +18,7 @@ CatenaryBalance make_catenary_balance(const Robot& robot, std::vector<int> cable
   balance.robot = &robot;
   balance.weight_per_length = robot.cable_weight_per_length();
   balance.w_ext = robot.external_force();
+  balance.exact_dr = exact_dr;
   balance.warm.assign(cables.size(), SaggingCable{});
   balance.cables = std::move(cables);
   balance.L0 = std::move(L0);
@@ -30,7 +31,8 @@ namespace {
 bool straight_slack(const CatenaryBalance& balance, int i, double L0, const Vec3& P) {
   const Robot& robot = *balance.robot;
   const auto k = static_cast<std::size_t>(i);
-  const CableGeometry<double> g = cable_geometry<double, GeometryOutputs::kLengths>(robot.pulleys[k], robot.winches[k], robot.pulley_of(i), P);
+  const CableGeometry<double> g = cable_geometry<double, GeometryOutputs::kLengths>(robot.pulleys[k], robot.winches[k], robot.pulley_of(i), P,
+                                                                                     balance.exact_dr);
   return g.valid() && g.L_TE <= L0;
 }
 
@@ -44,7 +46,8 @@ CatenaryPull catenary_pull(const CatenaryBalance& balance, int k, const Vec3& P)
     pull.valid = pull.slack = true;  // a weightless cable longer than its path holds nothing
     return pull;
   }
-  pull.cable = sagging_cable(*balance.robot, i, P, balance.L0[j], balance.weight_per_length, &balance.warm[j]);
+  pull.cable = sagging_cable(*balance.robot, i, P, balance.L0[j], balance.weight_per_length, &balance.warm[j],
+                             balance.exact_dr);
   if (pull.cable.status == CatenaryStatus::kConverged) {
     pull.valid = true;
     balance.warm[j] = pull.cable;

@@ -22,14 +22,15 @@ struct CatenaryBalance {
   std::vector<double> L0;          ///< the unstretched length of each of `cables`, m
   double weight_per_length = 0.0;  ///< w = linear mass x g, N/m
   Vec3 w_ext = Vec3::Zero();       ///< the platform's weight, (0, 0, -M g), N
+  bool exact_dr = false;           ///< DR lever arms on the exact universal joint's bisector
   /// Each cable's last converged catenary (none yet: not converged). A warm start changes
   /// where Newton starts, not what it converges to (1e-12 of the length).
   mutable std::vector<SaggingCable> warm;
 };
 
-/// `cables` with their unstretched lengths (m, same order).
+/// `cables` with their unstretched lengths (m, same order); `exact_dr` as the straight model's.
 /// @throws std::invalid_argument for a negative or non-finite linear mass.
-CatenaryBalance make_catenary_balance(const Robot& robot, std::vector<int> cables, std::vector<double> L0);
+CatenaryBalance make_catenary_balance(const Robot& robot, std::vector<int> cables, std::vector<double> L0, bool exact_dr);
 
 /// One cable's pull on the platform at its attachment point.
 struct CatenaryPull {

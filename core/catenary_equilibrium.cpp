@@ -72,7 +72,8 @@ SetResult evaluate_catenary_set(const Robot& robot, const DegmProblem& problem, 
   SetResult result = evaluate_problem(robot, problem, p_des, start, straight);
   if (result.status == SetStatus::kInaccessible && result.iterations == 0) return result;  // no geometry at p_des
   const CatenaryBalance balance = make_catenary_balance(robot, {problem.set.begin(), problem.set.end()},
-                                                        {problem.unstretched_length.begin(), problem.unstretched_length.end()});
+                                                        {problem.unstretched_length.begin(), problem.unstretched_length.end()},
+                                                        problem.exact_dr);
   const bool straight_solved = result.status != SetStatus::kNotConverged && result.status != SetStatus::kInaccessible;
   const CatenarySolve s = solve_catenary_balance(balance, straight_solved ? result.p : start, options.solver.max_iterations);
   result.iterations = s.iterations;
@@ -90,7 +91,9 @@ SetResult evaluate_catenary_set(const Robot& robot, const DegmProblem& problem, 
   for (std::size_t k = 0; k < 3; ++k) {
     const Vec3 p_A = s.p - problem.A[k];
     const Vec2T<double> H = pulley_centre<double>(problem.pulleys[k], Vec2T<double>(p_A.head<2>().norm(), p_A.z()));
-    below = below && p_A.z() < H.y();
+    const CatenaryPull& pull = s.pulls[k];
+    const bool exact_centre = problem.exact_dr && !pull.slack;  // the centre found with the catenary
+    below = below && (exact_centre ? s.p.z() < pull.cable.sheave_centre.z() : p_A.z() < H.y());
   }
   if (!below) result.status = SetStatus::kInaccessible;
   else if (!(s.residual <= kForceTolerance)) result.status = SetStatus::kNotConverged;
@@ -99,10 +102,6 @@ SetResult evaluate_catenary_set(const Robot& robot, const DegmProblem& problem, 
 }
 
 void require_catenary_options(const Robot& robot, const ModelOptions& model) {
-  if (model.exact_dr && has_exact_equilibrium(robot)) {
-    throw std::invalid_argument("--cable-model catenary with --exact-dr: the DR lever arm bisecting the catenary's "
-                                "own tangent is not built; the paper's bisector (without --exact-dr) is (docs/sag.md)");
-  }
   if (model.tension_check == TensionCheck::kDesiredPose) {
     throw std::invalid_argument("--tension-at desired: the catenary model checks the tensions where the platform "
                                 "rests (--tension-at solved)");
@@ -155,7 +154,7 @@ AllCableResult solve_all_cables_catenary(const Robot& robot, const Frame& frame,
                                          const Vec3& p_des, const EvaluationOptions& options,
                                          const CommandedLengths* commanded) {
   require_catenary_options(robot, options.model);
-  const CatenaryBalance balance = make_catenary_balance(robot, every_cable(robot), problem.L0);
+  const CatenaryBalance balance = make_catenary_balance(robot, every_cable(robot), problem.L0, problem.exact_dr);
   EvaluationOptions straight = options;
   straight.model.cable_shape = CableShape::kStraight;
   straight.model.strict = false;

@@ -45,8 +45,7 @@ AllCableResult solve_all_cables_catenary(const Robot& robot, const Frame& frame,
                                          const CommandedLengths* commanded);
 
 /// Refuses options the catenary model does not have: rigid cables (an inextensible catenary
-/// has no finite E S here), --tension-at desired, and the exact DR equilibrium (the lever arm
-/// bisecting the catenary's own tangent: not built; the paper's bisector is).
+/// has no finite E S here) and --tension-at desired.
 void require_catenary_options(const Robot& robot, const ModelOptions& model);
 
 }  // namespace cdpr::core

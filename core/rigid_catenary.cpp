@@ -127,7 +127,7 @@ RigidResult solve_rigid_catenary(const Robot& robot, const Frame& frame, const R
   require_catenary_options(robot, options.model);
   std::vector<int> cables;
   for (int i = 0; i < robot.cable_count(); ++i) cables.push_back(i);
-  const CatenaryBalance balance = make_catenary_balance(robot, cables, problem.L0);
+  const CatenaryBalance balance = make_catenary_balance(robot, cables, problem.L0, problem.exact_dr);
   EvaluationOptions straight = options;
   straight.model.cable_shape = CableShape::kStraight;
   const RigidResult first = solve_rigid_platform(robot, p_des, R_des, straight, RigidJacobian::kAnalytic, commanded);

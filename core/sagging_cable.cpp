@@ -28,6 +28,10 @@ struct SheavePlaneT {
   Vec2T<double> Cp = Vec2T<double>::Zero();  // the winch C
   double radius = 0.0, L0 = 0.0, EA = 0.0, w = 0.0;
   Vec3 u = Vec3::Zero();  // the plane's horizontal unit vector
+  // The exact universal joint (--exact-dr): the lever arm bisects K -> C and the catenary's own
+  // direction at D, so the centre moves with theta_D (H, K above: the straight cable's, a start).
+  bool exact = false;
+  double lever_arm = 0.0;
   // +1 where P is beyond the tangent point D (s grows from D to P), -1 where the cable leaves the
   // sheave's inner side towards the swivel axis: the catenary, written for a span >= 0, is
   // mirrored, its horizontal force H > 0 then pointing towards -s.
@@ -35,14 +39,11 @@ struct SheavePlaneT {
 };
 using SheavePlane = SheavePlaneT<double>;
 
-// Places the sheave for P: its centre H (fixed for SR and none; for DR the paper's bisector of
-// the rays A -> C and A -> P, MODEL.md §3), K and the dead part. False where C is inside it.
+// K, its angle and the dead part for the centre c->H. False where C is inside the sheave.
 template <typename S>
-bool place_sheave(const Vec2T<S>& P, SheavePlaneT<S>* c) {
+bool place_arriving_side(SheavePlaneT<S>* c) {
   using std::atan2;
   using std::sqrt;
-  c->P = P;
-  c->H = pulley_centre<S>(c->pulley, P);
   const Vec2T<S> Cp = c->Cp.template cast<S>();
   Vec2T<S> e_K(S(0.0), S(0.0));
   if (c->radius > 0.0 && !detail::tangent_radial<S>(Cp - c->H, c->radius, -1.0, &e_K)) return false;
@@ -54,30 +55,84 @@ bool place_sheave(const Vec2T<S>& P, SheavePlaneT<S>* c) {
   return true;
 }
 
+// Places the sheave for P: its centre H (fixed for SR and none; for DR the paper's bisector of
+// the rays A -> C and A -> P, MODEL.md §3), K and the dead part. False where C is inside it.
+template <typename S>
+bool place_sheave(const Vec2T<S>& P, SheavePlaneT<S>* c) {
+  c->P = P;
+  c->H = pulley_centre<S>(c->pulley, P);
+  return place_arriving_side(c);
+}
+
+// What the equations need of the sheave: its centre, K's angle and the dead part.
+template <typename T>
+struct SheaveState {
+  Vec2T<T> H, K;
+  T theta_K, dead, dead_cos;
+};
+
+// The exact universal joint's sheave for a leaving angle theta: the fixed point
+// H = h unit(unit(C - K(H)) + t(theta)), t = (sin theta, -cos theta) the cable's direction at D,
+// from the straight cable's centre; a contraction (K moves far less than H), to round-off,
+// which converges the Jets' derivatives too. False where C falls inside the sheave.
+template <typename T, typename S>
+bool exact_sheave(const SheavePlaneT<S>& c, const T& theta, SheaveState<T>* out) {
+  using std::atan2;
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
+  const Vec2T<T> Cp = c.Cp.template cast<T>(), t_D(sin(theta), -cos(theta));
+  Vec2T<T> H(T(value_of(c.H.x())), T(value_of(c.H.y()))), e_K;
+  for (int it = 0; it < 100; ++it) {
+    if (!detail::tangent_radial<T>(Cp - H, c.radius, -1.0, &e_K)) return false;
+    const Vec2T<T> next = c.lever_arm * detail::unit_2d<T>(detail::unit_2d<T>(Cp - (H + c.radius * e_K)) + t_D);
+    const double change = std::hypot(value_of(next.x()) - value_of(H.x()), value_of(next.y()) - value_of(H.y()));
+    H = next;
+    if (!(change >= 1e-15)) break;
+  }
+  if (!detail::tangent_radial<T>(Cp - H, c.radius, -1.0, &e_K)) return false;
+  out->K = H + c.radius * e_K;
+  const Vec2T<T> KC = out->K - Cp;
+  out->H = H;
+  out->theta_K = atan2(e_K.y(), e_K.x());
+  out->dead = sqrt(KC.squaredNorm());
+  out->dead_cos = KC.y() / out->dead;
+  return true;
+}
+
+template <typename T, typename S>
+bool sheave_at(const SheavePlaneT<S>& c, const T& theta, SheaveState<T>* out) {
+  if (c.exact) return exact_sheave<T, S>(c, theta, out);
+  *out = {c.H.template cast<T>(), c.K.template cast<T>(), T(c.theta_K), T(c.dead), T(c.dead_cos)};
+  return true;
+}
+
 // F(theta_D, H, V_e, L_u): the catenary's end at P (2, m), the tangency at D (rad), the
-// unstretched length (m).
+// unstretched length (m); not a number where the sheave cannot be placed.
 template <typename T, typename S = double>
 Eigen::Matrix<T, 4, 1> equations(const SheavePlaneT<S>& c, const Eigen::Matrix<T, 4, 1>& x) {
   using std::cos;
   using std::sin;
   using std::sqrt;
   const T &theta = x[0], &H = x[1], &Ve = x[2], &Lu = x[3];
+  SheaveState<T> sheave;
+  if (!sheave_at<T, S>(c, theta, &sheave)) return Eigen::Matrix<T, 4, 1>::Constant(T(std::numeric_limits<double>::quiet_NaN()));
   const Vec2T<T> e_D(cos(theta), sin(theta));
-  const Vec2T<T> D = c.H.template cast<T>() + c.radius * e_D;
+  const Vec2T<T> D = sheave.H + c.radius * e_D;
   const Vec2T<T> along = catenary_point_t<T>(Lu, c.EA, c.w, H, Ve, Lu);
   const Vec2T<T> end = D + Vec2T<T>(c.side * along.x(), along.y()) - c.P.template cast<T>();
   const T V0 = Ve - c.w * Lu;
   const T TD = sqrt(H * H + V0 * V0);
   T gamma(0.0);  // the wrap, in (0, 2 pi] as detail::wrap_angle: none without a sheave
   if (c.radius > 0.0) {
-    gamma = c.theta_K - theta;
+    gamma = sheave.theta_K - theta;
     gamma -= 2.0 * M_PI * (std::ceil(value_of(gamma) / (2.0 * M_PI)) - 1.0);
   }
   const T stretch = 1.0 + TD / c.EA;
   // A fixed exit point (no sheave): D = A, and theta is pinned to keep the system square.
   const T tangency = c.radius > 0.0 ? (-c.side * H * cos(theta) - V0 * sin(theta)) / TD : theta;
   // The dead part: l_d = l0 (1 + T_D / E S) - w cos(kappa) l0^2 / (2 E S), solved for l0 stably.
-  const T dead0 = 2.0 * c.dead / (stretch + sqrt(stretch * stretch - 2.0 * c.w * c.dead_cos * c.dead / c.EA));
+  const T dead0 = 2.0 * sheave.dead / (stretch + sqrt(stretch * stretch - 2.0 * c.w * sheave.dead_cos * sheave.dead / c.EA));
   Eigen::Matrix<T, 4, 1> F;
   F << end.x(), end.y(), tangency, Lu + gamma * c.radius / stretch + dead0 - c.L0;
   return F;
@@ -135,7 +190,20 @@ Eigen::Vector4d catenary_start(const SheavePlane& c, const StraightCable& s) {
 }
 
 // The cable's plane at P; false where the sheave cannot be placed (C inside it).
-bool sheave_plane(const Robot& robot, int i, const Vec3& P, double unstretched, double w, SheavePlane* c) {
+// The exact universal joint's sheave for the straight cable (as cable_geometry's): where the
+// catenary starts from.
+bool place_exact_straight_sheave(SheavePlane* c) {
+  c->lever_arm = effective_lever_arm(c->pulley);
+  detail::PlaneSheave<double> sheave{c->H, Vec2T<double>::Zero(), Vec2T<double>::Zero()};
+  if (!sheave.tangents(c->P, c->Cp, c->radius) ||
+      !detail::solve_exact_lever_arm<double>(c->P, c->Cp, c->lever_arm, c->radius, &sheave)) {
+    return false;
+  }
+  c->H = sheave.H;
+  return place_arriving_side(c);
+}
+
+bool sheave_plane(const Robot& robot, int i, const Vec3& P, double unstretched, double w, bool exact_dr, SheavePlane* c) {
   if (!(w >= 0.0) || !std::isfinite(w)) throw std::invalid_argument(fmt::format("cable weight per length w = {} N/m must be >= 0", w));
   if (!(unstretched > 0.0) || !std::isfinite(unstretched)) {
     throw std::invalid_argument(fmt::format("cable {}: unstretched length {} m must be finite and > 0", i + 1, unstretched));
@@ -153,6 +221,8 @@ bool sheave_plane(const Robot& robot, int i, const Vec3& P, double unstretched, 
   c->w = w;
   if (!place_sheave<double>(Vec2T<double>(d.norm(), P.z() - A.z()), c)) return false;
   if (c->radius == 0.0) return true;
+  c->exact = exact_dr && has_exact_equilibrium(c->pulley.joint);
+  if (c->exact && !place_exact_straight_sheave(c)) return false;
   Vec2T<double> e_D;  // the straight cable's tangent point tells the side
   if (!detail::tangent_radial<double>(c->P - c->H, c->radius, +1.0, &e_D)) return false;  // P inside the sheave
   c->side = c->P.x() >= (c->H + c->radius * e_D).x() ? 1.0 : -1.0;
@@ -199,7 +269,7 @@ int newton(const SheavePlane& c, double tolerance, Eigen::Vector4d* x, Eigen::Ve
 // whose equations are differentiated by Jets in P at the solved unknowns.
 Eigen::Matrix<double, 4, 2> equations_by_P(const SheavePlane& c, const Eigen::Vector4d& x) {
   Eigen::Matrix<double, 4, 2> dF = Eigen::Matrix<double, 4, 2>::Zero();
-  if (!centre_moves_in_plane(c.pulley.joint)) {
+  if (!centre_moves_in_plane(c.pulley.joint) || c.exact) {  // the exact centre moves with theta_D only
     dF.topRows<2>() = -Eigen::Matrix2d::Identity();
     return dF;
   }
@@ -249,8 +319,12 @@ SaggingCable solved_cable(const Robot& robot, int i, const SheavePlane& c, const
   out.useful_unstretched = x[3];
   out.tension_at_sheave = std::hypot(x[1], x[2] - c.w * x[3]);
   const Vec3& A = robot.pulleys[static_cast<std::size_t>(i)];
-  const Vec2T<double> D = c.H + c.radius * Vec2T<double>(std::cos(x[0]), std::sin(x[0]));
-  out.D = A + D.x() * c.u + Vec3(0.0, 0.0, D.y());
+  const auto lift = [&](const Vec2T<double>& q) { return Vec3(A + q.x() * c.u + Vec3(0.0, 0.0, q.y())); };
+  SheaveState<double> sheave;
+  if (!sheave_at<double, double>(c, x[0], &sheave)) out.status = CatenaryStatus::kNotConverged;
+  out.sheave_centre = lift(sheave.H);
+  out.K = lift(sheave.K);
+  out.D = lift(sheave.H + c.radius * Vec2T<double>(std::cos(x[0]), std::sin(x[0])));
   out.force_on_platform = -(c.side * x[1] * c.u + Vec3(0.0, 0.0, x[2]));
   out.force_on_sheave = c.side * x[1] * c.u + Vec3(0.0, 0.0, x[2] - c.w * x[3]);
   if (out.status == CatenaryStatus::kConverged) {
@@ -263,9 +337,9 @@ SaggingCable solved_cable(const Robot& robot, int i, const SheavePlane& c, const
 }  // namespace
 
 SaggingCable sagging_cable(const Robot& robot, int i, const Vec3& P, double unstretched, double weight_per_length,
-                           const SaggingCable* near) {
+                           const SaggingCable* near, bool exact_dr) {
   SheavePlane c;
-  if (!sheave_plane(robot, i, P, unstretched, weight_per_length, &c)) return {};
+  if (!sheave_plane(robot, i, P, unstretched, weight_per_length, exact_dr, &c)) return {};
   const double tolerance = 1e-12 * std::max(1.0, c.L0);
   Eigen::Vector4d x, F;
   Lu4 lu;

@@ -1,6 +1,7 @@
 #pragma once
 // One cable of a robot with sag (docs/sag.md): over an SR pulley's sheave, a DR pulley's (its
-// lever arm on the paper's bisector of the rays A -> C and A -> P) or from a fixed exit point,
+// lever arm on the paper's bisector of the rays A -> C and A -> P, or on the exact one of the
+// cable's own directions) or from a fixed exit point,
 // the useful part from
 // the tangent point D to the platform's point P an elastic catenary in the pulley plane,
 // leaving the sheave tangentially; the tension continuous over the frictionless sheave; the
@@ -21,6 +22,8 @@ struct SaggingCable {
   double useful_unstretched = 0.0;  ///< L_u, m
   double tension_at_sheave = 0.0;   ///< T_D, N: along the wound part
   Vec3 D = Vec3::Zero();            ///< the tangent point, m
+  Vec3 K = Vec3::Zero();            ///< where the cable arrives on the sheave from the winch, m
+  Vec3 sheave_centre = Vec3::Zero();  ///< H, m
   /// -(sigma H u + V_e e_z), N: sigma = +1, or -1 where the cable leaves the sheave's inner side
   /// (the platform nearer the swivel axis than D).
   Vec3 force_on_platform = Vec3::Zero();
@@ -40,11 +43,12 @@ struct SaggingCable {
 /// Not converged where P or C is inside the sheave, or Newton fails. Where P is nearer the swivel axis
 /// than D (the cable leaving the sheave's inner side), the catenary is mirrored in the plane.
 /// `near`: a converged solve nearby (Newton starts at its first-order prediction for P, and
-/// from the straight cable if that fails).
+/// from the straight cable if that fails). `exact_dr`: a DR pulley's lever arm bisects K -> C
+/// and the catenary's own direction at D (the exact universal joint, MODEL.md §3's option).
 /// @throws std::invalid_argument for a negative or non-finite weight, or
 ///         an unstretched length that is not finite and > 0.
 SaggingCable sagging_cable(const Robot& robot, int i, const Vec3& P, double unstretched, double weight_per_length,
-                           const SaggingCable* near = nullptr);
+                           const SaggingCable* near = nullptr, bool exact_dr = false);
 
 /// The catenary's largest distance from its chord D P, m (0 for a weightless or unconverged
 /// cable): `c` solved for P with this cable's E S and weight per length.

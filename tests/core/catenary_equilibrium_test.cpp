@@ -1,6 +1,6 @@
 // The platform's equilibria with sagging cables (core/catenary_equilibrium.hpp,
 // core/rigid_catenary.hpp): weightless they are the straight model's (three-cable sets, every
-// cable, rigid platforms), with weight their force residual is within 1e-7 N and an
+// cable, rigid platforms; the exact DR too), with weight their force residual is within 1e-7 N and an
 // independent sum of the catenaries' end forces balances the weight.
 #include <catch2/catch.hpp>
 
@@ -67,6 +67,34 @@ TEST_CASE("Catenary sets: weightless they are the straight model's three-cable e
       CHECK(compared >= 100);
     }
   }
+}
+
+TEST_CASE("Catenary, exact DR: weightless it is the straight exact-DR equilibrium, sets and every cable", "[catenary]") {
+  core::Robot robot = with_joint(core::Joint::kDR);
+  robot.cable.linear_mass = 1e-9;
+  core::EvaluationOptions straight, catenary = catenary_options();
+  straight.model.exact_dr = catenary.model.exact_dr = true;
+  int sets = 0, every = 0;
+  for (const core::Vec3& p : core::random_frame_points(robot, 60, 9)) {
+    const core::PointResult s = core::evaluate_point(robot, p, straight), c = core::evaluate_point(robot, p, catenary);
+    REQUIRE(s.candidates.size() == c.candidates.size());
+    for (std::size_t k = 0; k < s.candidates.size(); ++k) {
+      if (!s.candidates[k].feasible() || s.candidates[k].pushing()) continue;
+      REQUIRE(c.candidates[k].feasible());
+      CHECK((c.candidates[k].p - s.candidates[k].p).norm() < 1e-9);
+      ++sets;
+    }
+    core::EvaluationOptions all_straight = straight, all_catenary = catenary;
+    all_straight.model.cables = all_catenary.model.cables = core::CableModel::kAll;
+    const core::AllCableResult a = core::solve_all_cables(robot, p, all_straight);
+    if (!a.feasible()) continue;
+    const core::AllCableResult b = core::solve_all_cables(robot, p, all_catenary);
+    REQUIRE(b.feasible());
+    CHECK((b.p - a.p).norm() < 1e-9);
+    ++every;
+  }
+  CHECK(sets >= 100);
+  CHECK(every >= 50);
 }
 
 TEST_CASE("Catenary, every cable: weightless it is the straight all-cable equilibrium", "[catenary]") {
@@ -149,17 +177,22 @@ TEST_CASE("Catenary, rigid platform: weightless it is the straight equilibrium o
 }
 
 TEST_CASE("Catenary, rigid platform with CoGiRo's cable: the wrench balances", "[catenary]") {
-  core::Robot robot = core::preset_robot("cogiro");
-  robot.cable.linear_mass = 0.141;
-  int converged = 0;
-  for (const core::Vec3& p : core::random_frame_points(robot, 30, 11)) {
-    const core::RigidResult c = core::solve_rigid_platform(robot, p, core::Mat3::Identity(), catenary_options());
-    if (!c.feasible()) continue;
-    ++converged;
-    CHECK(c.force_residual <= 1e-7);
-    CHECK(c.moment_residual <= 1e-7);
+  for (const bool exact_dr : {false, true}) {  // its SR pulleys; DR ones on the exact universal joint
+    core::Robot robot = core::preset_robot("cogiro");
+    robot.cable.linear_mass = 0.141;
+    if (exact_dr) robot.pulley.joint = core::Joint::kDR;
+    core::EvaluationOptions options = catenary_options();
+    options.model.exact_dr = exact_dr;
+    int converged = 0;
+    for (const core::Vec3& p : core::random_frame_points(robot, 30, 11)) {
+      const core::RigidResult c = core::solve_rigid_platform(robot, p, core::Mat3::Identity(), options);
+      if (!c.feasible()) continue;
+      ++converged;
+      CHECK(c.force_residual <= 1e-7);
+      CHECK(c.moment_residual <= 1e-7);
+    }
+    CHECK(converged >= 20);
   }
-  CHECK(converged >= 20);
 }
 
 TEST_CASE("Catenary: bad input is refused or gets a status", "[catenary]") {
@@ -177,10 +210,6 @@ TEST_CASE("Catenary: bad input is refused or gets a status", "[catenary]") {
   core::EvaluationOptions rigid = catenary_options();
   rigid.model.elastic = false;
   CHECK_THROWS_WITH(core::evaluate_point(robot, core::Vec3(0, 0, 2), rigid), Catch::Contains("elastic"));
-  robot.pulley.joint = core::Joint::kDR;
-  core::EvaluationOptions exact = catenary_options();
-  exact.model.exact_dr = true;
-  CHECK_THROWS_WITH(core::evaluate_point(robot, core::Vec3(0, 0, 2), exact), Catch::Contains("--exact-dr"));
   // A cable far too short to reach: a status (stretched beyond T_a, or no catenary), never a
   // crash or a hang.
   robot.pulley.joint = core::Joint::kSR;

@@ -158,6 +158,36 @@ TEST_CASE("Sagging cable: the force's and the unknowns' Jacobians are their cent
   }
 }
 
+TEST_CASE("Sagging cable, exact DR: the lever arm bisects the cable's own directions at the sheave", "[catenary]") {
+  const core::Robot robot = cdpr4_with(core::Joint::kDR);
+  const double w = 0.0625 * 9.81;
+  for (const SagPose& s : sag_poses(robot, 40, 2e-4)) {
+    const core::SaggingCable c = core::sagging_cable(robot, s.cable, s.P, s.unstretched, w, nullptr, true);
+    REQUIRE(c.status == core::CatenaryStatus::kConverged);
+    const core::Vec3& A = robot.pulleys[s.cable];
+    const core::Vec3 arm = c.sheave_centre - A;
+    CHECK(std::abs(arm.norm() - robot.pulley.lever_arm) < 1e-12);
+    // The pulls on the sheave, towards the winch at K and along the catenary at D, have equal
+    // magnitudes (a frictionless sheave): their resultant, along their bisector, passes through A.
+    const core::Vec3 bisector = (robot.winches[s.cable] - c.K).normalized() + c.force_on_sheave.normalized();
+    CHECK(arm.normalized().cross(bisector.normalized()).norm() < 1e-12);
+    CHECK(std::abs((c.K - c.sheave_centre).norm() - robot.pulley.radius) < 1e-12);
+    CHECK(std::abs((c.D - c.sheave_centre).norm() - robot.pulley.radius) < 1e-12);
+    // The paper's bisector of the rays A -> C and A -> P is another centre, millimetres away.
+    const core::SaggingCable paper = core::sagging_cable(robot, s.cable, s.P, s.unstretched, w);
+    CHECK((paper.sheave_centre - c.sheave_centre).norm() > 1e-6);
+    // Its force Jacobian (P enters only at the catenary's end) against central differences.
+    const double step = 1e-6;
+    for (int k = 0; k < 3; ++k) {
+      const core::Vec3 e = step * core::Vec3::Unit(k);
+      const core::SaggingCable plus = core::sagging_cable(robot, s.cable, s.P + e, s.unstretched, w, nullptr, true);
+      const core::SaggingCable minus = core::sagging_cable(robot, s.cable, s.P - e, s.unstretched, w, nullptr, true);
+      const core::Vec3 numeric = (plus.force_on_platform - minus.force_on_platform) / (2.0 * step);
+      CHECK((c.force_jacobian.col(k) - numeric).norm() <= 1e-6 * c.force_jacobian.norm());
+    }
+  }
+}
+
 TEST_CASE("Sagging cable: a warm start converges to the cold start's cable", "[catenary]") {
   const core::Robot robot = core::preset_robot("cdpr4");
   const double w = 0.0625 * 9.81;
