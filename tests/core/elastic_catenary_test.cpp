@@ -1,7 +1,8 @@
 // The elastic catenary (core/elastic_catenary.hpp) against the cable's equilibrium integrated
 // independently: the ODE dx/ds = H/(E S) + H/T, dz/ds = V/(E S) + V/T along the unstretched
-// length, V(s) = V_e - w (L0 - s), by Boost.Odeint's Dormand-Prince stepper at 1e-15; then the
-// solver, given only the end point, finds the same forces and the same curve.
+// length, V(s) = V_e - w (L0 - s), by Boost.Odeint's Dormand-Prince stepper at 1e-15, and
+// Irvine's closed form written out; then the solver, given only the end point, finds the same
+// forces and the same curve.
 #include <catch2/catch.hpp>
 
 #include <array>
@@ -65,6 +66,30 @@ TEST_CASE("Elastic catenary: the solver finds the integrated cable's forces and 
     CHECK(std::abs(solved.forces.vertical_end - c.forces.vertical_end) <= 1e-8 * size);
     const std::vector<Eigen::Vector2d> points = core::catenary_curve(c.cable, solved.forces, 20);
     for (std::size_t k = 0; k < points.size(); ++k) CHECK((points[k] - curve[k]).norm() <= 1e-9);
+  }
+}
+
+TEST_CASE("Elastic catenary: Irvine's closed form, written out with its 1 / w, gives the same curve", "[catenary]") {
+  // x(s) = H s / (E S) + (H / w) (asinh(V(s) / H) - asinh(V(0) / H)),
+  // z(s) = (V(0) s + w s^2 / 2) / (E S) + (sqrt(H^2 + V(s)^2) - sqrt(H^2 + V(0)^2)) / w.
+  for (const CatenaryCase& c : kCases) {
+    const double w = c.cable.weight_per_length, EA = c.cable.axial_stiffness, L0 = c.cable.unstretched_length;
+    if (w == 0.0) continue;  // the closed form divides by w
+    INFO(c.name);
+    const double H = c.forces.horizontal, V0 = c.forces.vertical_end - w * L0;
+    const auto irvine = [&](double s) {
+      const double Vs = V0 + w * s;
+      return Eigen::Vector2d(H * s / EA + H / w * (std::asinh(Vs / H) - std::asinh(V0 / H)),
+                             (V0 * s + 0.5 * w * s * s) / EA + (std::hypot(H, Vs) - std::hypot(H, V0)) / w);
+    };
+    const Eigen::Vector2d end = irvine(L0);
+    const core::CatenarySolution solved = core::solve_catenary(c.cable, end.x(), end.y());
+    REQUIRE(solved.status == core::CatenaryStatus::kConverged);
+    const double size = std::hypot(H, c.forces.vertical_end);
+    CHECK(std::abs(solved.forces.horizontal - H) <= 1e-8 * size);
+    CHECK(std::abs(solved.forces.vertical_end - c.forces.vertical_end) <= 1e-8 * size);
+    const std::vector<Eigen::Vector2d> points = core::catenary_curve(c.cable, solved.forces, 20);
+    for (std::size_t k = 0; k < points.size(); ++k) CHECK((points[k] - irvine(L0 * k / 19.0)).norm() <= 1e-9);
   }
 }
 
