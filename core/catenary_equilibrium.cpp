@@ -3,6 +3,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "core/cable_geometry.hpp"
 #include "core/residual_levenberg_marquardt.hpp"
 #include "core/tension_limits.hpp"
 
@@ -42,6 +43,20 @@ struct CatenaryFunction {
   }
 };
 
+// Whether the platform at p hangs below cable k's sheave centre (the low branch, as
+// evaluate_problem); the exact DR's centre is the catenary's, or the straight cable's where slack.
+bool below_sheave(const DegmProblem& problem, std::size_t k, const CatenaryPull& pull, const Vec3& p) {
+  if (problem.exact_dr) {
+    const Vec3 centre = pull.slack ? cable_geometry<double, GeometryOutputs::kLengths>(problem.A[k], problem.C[k],
+                                                                                         problem.pulleys[k], p, true).H
+                                   : pull.cable.sheave_centre;
+    return p.z() < centre.z();
+  }
+  const Vec3 p_A = p - problem.A[k];
+  const Vec2T<double> H = pulley_centre<double>(problem.pulleys[k], Vec2T<double>(p_A.head<2>().norm(), p_A.z()));
+  return p_A.z() < H.y();
+}
+
 SetStatus limits_status(const Robot& robot, const ModelOptions& model, const Vec3& tensions) {
   if (tensions.maxCoeff() > robot.cable.max_tension) return SetStatus::kOverTension;
   if (model.strict && !(tensions.minCoeff() > 0.0)) return SetStatus::kSlack;
@@ -54,8 +69,9 @@ CatenarySolve solve_catenary_balance(const CatenaryBalance& balance, const Vec3&
   CatenaryFunction function{&balance, {}, {}};
   Eigen::Vector3d x = start;
   CatenarySolve out;
-  // The starts are the straight model's equilibria, mostly within Newton's basin: damping
-  // 1e-6 rather than 1e-4 saves a step (a catenary per cable) on most poses.
+  // The starts are mostly the straight model's equilibria, within Newton's basin: damping 1e-6
+  // rather than 1e-4 saves a step (a catenary per cable) on most poses; from a start farther
+  // away (the desired pose, a last resort) LM raises the damping as steps fail.
   out.iterations = residual_levenberg_marquardt(function, max_iterations, &x, std::numeric_limits<double>::epsilon(), 1e6);
   out.p = x;
   out.valid = function.evaluate(x.data());  // usually the last point evaluated
@@ -66,7 +82,7 @@ CatenarySolve solve_catenary_balance(const CatenaryBalance& balance, const Vec3&
 
 SetResult evaluate_catenary_set(const Robot& robot, const DegmProblem& problem, const Vec3& p_des, const Vec3& start,
                                 const EvaluationOptions& options) {
-  require_catenary_options(robot, options.model);
+  require_catenary_options(options.model);
   EvaluationOptions straight = options;
   straight.model.cable_shape = CableShape::kStraight;
   SetResult result = evaluate_problem(robot, problem, p_des, start, straight);
@@ -88,20 +104,14 @@ SetResult evaluate_catenary_set(const Robot& robot, const DegmProblem& problem, 
   for (int k = 0; k < 3; ++k) result.tensions[k] = largest_tension(s.pulls[static_cast<std::size_t>(k)]);
   result.checked_tensions = result.tensions;
   bool below = true;  // the low branch: below every active sheave centre, as evaluate_problem
-  for (std::size_t k = 0; k < 3; ++k) {
-    const Vec3 p_A = s.p - problem.A[k];
-    const Vec2T<double> H = pulley_centre<double>(problem.pulleys[k], Vec2T<double>(p_A.head<2>().norm(), p_A.z()));
-    const CatenaryPull& pull = s.pulls[k];
-    const bool exact_centre = problem.exact_dr && !pull.slack;  // the centre found with the catenary
-    below = below && (exact_centre ? s.p.z() < pull.cable.sheave_centre.z() : p_A.z() < H.y());
-  }
+  for (std::size_t k = 0; k < 3; ++k) below = below && below_sheave(problem, k, s.pulls[k], s.p);
   if (!below) result.status = SetStatus::kInaccessible;
   else if (!(s.residual <= kForceTolerance)) result.status = SetStatus::kNotConverged;
   else result.status = limits_status(robot, options.model, result.tensions);
   return result;
 }
 
-void require_catenary_options(const Robot& robot, const ModelOptions& model) {
+void require_catenary_options(const ModelOptions& model) {
   if (model.tension_check == TensionCheck::kDesiredPose) {
     throw std::invalid_argument("--tension-at desired: the catenary model checks the tensions where the platform "
                                 "rests (--tension-at solved)");
@@ -153,7 +163,7 @@ void classify_catenary(const Robot& robot, const Frame& frame, const ModelOption
 AllCableResult solve_all_cables_catenary(const Robot& robot, const Frame& frame, const AllCableProblem& problem,
                                          const Vec3& p_des, const EvaluationOptions& options,
                                          const CommandedLengths* commanded) {
-  require_catenary_options(robot, options.model);
+  require_catenary_options(options.model);
   const CatenaryBalance balance = make_catenary_balance(robot, every_cable(robot), problem.L0, problem.exact_dr);
   EvaluationOptions straight = options;
   straight.model.cable_shape = CableShape::kStraight;

@@ -46,6 +46,6 @@ AllCableResult solve_all_cables_catenary(const Robot& robot, const Frame& frame,
 
 /// Refuses options the catenary model does not have: rigid cables (an inextensible catenary
 /// has no finite E S here) and --tension-at desired.
-void require_catenary_options(const Robot& robot, const ModelOptions& model);
+void require_catenary_options(const ModelOptions& model);
 
 }  // namespace cdpr::core

@@ -124,7 +124,7 @@ void classify(const Robot& robot, const Frame& frame, const ModelOptions& model,
 
 RigidResult solve_rigid_catenary(const Robot& robot, const Frame& frame, const RigidProblem& problem, const Vec3& p_des,
                                  const Mat3& R_des, const EvaluationOptions& options, const CommandedLengths* commanded) {
-  require_catenary_options(robot, options.model);
+  require_catenary_options(options.model);
   std::vector<int> cables;
   for (int i = 0; i < robot.cable_count(); ++i) cables.push_back(i);
   const CatenaryBalance balance = make_catenary_balance(robot, cables, problem.L0, problem.exact_dr);

@@ -71,10 +71,19 @@ struct SheaveState {
   T theta_K, dead, dead_cos;
 };
 
+// How far two iterates are apart, Jet derivatives included: an iteration started on its fixed
+// point (a weightless cable from the straight centre) has its value at once, its derivatives not.
+inline double iterate_change(double a, double b) { return std::abs(a - b); }
+template <int N>
+double iterate_change(const ceres::Jet<double, N>& a, const ceres::Jet<double, N>& b) {
+  return std::max(std::abs(a.a - b.a), (a.v - b.v).cwiseAbs().maxCoeff());
+}
+
 // The exact universal joint's sheave for a leaving angle theta: the fixed point
 // H = h unit(unit(C - K(H)) + t(theta)), t = (sin theta, -cos theta) the cable's direction at D,
-// from the straight cable's centre; a contraction (K moves far less than H), to round-off,
-// which converges the Jets' derivatives too. False where C falls inside the sheave.
+// from the straight cable's centre; a contraction (the direction from K to C turns far less
+// than H moves), iterated until neither the values nor the Jets' derivatives change. False
+// where C falls inside the sheave.
 template <typename T, typename S>
 bool exact_sheave(const SheavePlaneT<S>& c, const T& theta, SheaveState<T>* out) {
   using std::atan2;
@@ -86,7 +95,7 @@ bool exact_sheave(const SheavePlaneT<S>& c, const T& theta, SheaveState<T>* out)
   for (int it = 0; it < 100; ++it) {
     if (!detail::tangent_radial<T>(Cp - H, c.radius, -1.0, &e_K)) return false;
     const Vec2T<T> next = c.lever_arm * detail::unit_2d<T>(detail::unit_2d<T>(Cp - (H + c.radius * e_K)) + t_D);
-    const double change = std::hypot(value_of(next.x()) - value_of(H.x()), value_of(next.y()) - value_of(H.y()));
+    const double change = std::max(iterate_change(next.x(), H.x()), iterate_change(next.y(), H.y()));
     H = next;
     if (!(change >= 1e-15)) break;
   }
@@ -189,7 +198,6 @@ Eigen::Vector4d catenary_start(const SheavePlane& c, const StraightCable& s) {
   return {s.theta, solved.forces.horizontal, solved.forces.vertical_end, s.useful};
 }
 
-// The cable's plane at P; false where the sheave cannot be placed (C inside it).
 // The exact universal joint's sheave for the straight cable (as cable_geometry's): where the
 // catenary starts from.
 bool place_exact_straight_sheave(SheavePlane* c) {
@@ -203,6 +211,7 @@ bool place_exact_straight_sheave(SheavePlane* c) {
   return place_arriving_side(c);
 }
 
+// The cable's plane at P; false where the sheave cannot be placed (C inside it).
 bool sheave_plane(const Robot& robot, int i, const Vec3& P, double unstretched, double w, bool exact_dr, SheavePlane* c) {
   if (!(w >= 0.0) || !std::isfinite(w)) throw std::invalid_argument(fmt::format("cable weight per length w = {} N/m must be >= 0", w));
   if (!(unstretched > 0.0) || !std::isfinite(unstretched)) {
@@ -320,7 +329,7 @@ SaggingCable solved_cable(const Robot& robot, int i, const SheavePlane& c, const
   out.tension_at_sheave = std::hypot(x[1], x[2] - c.w * x[3]);
   const Vec3& A = robot.pulleys[static_cast<std::size_t>(i)];
   const auto lift = [&](const Vec2T<double>& q) { return Vec3(A + q.x() * c.u + Vec3(0.0, 0.0, q.y())); };
-  SheaveState<double> sheave;
+  SheaveState<double> sheave{c.H, c.K, c.theta_K, c.dead, c.dead_cos};
   if (!sheave_at<double, double>(c, x[0], &sheave)) out.status = CatenaryStatus::kNotConverged;
   out.sheave_centre = lift(sheave.H);
   out.K = lift(sheave.K);

@@ -42,8 +42,8 @@ struct SaggingCable {
 /// command plus the offset) and weight `weight_per_length` (N per metre of unstretched cable).
 /// Not converged where P or C is inside the sheave, or Newton fails. Where P is nearer the swivel axis
 /// than D (the cable leaving the sheave's inner side), the catenary is mirrored in the plane.
-/// `near`: a converged solve nearby (Newton starts at its first-order prediction for P, and
-/// from the straight cable if that fails). `exact_dr`: a DR pulley's lever arm bisects K -> C
+/// `near`: a converged solve nearby (Newton starts at its first-order prediction for P, then
+/// at `near` itself, then from the straight cable). `exact_dr`: a DR pulley's lever arm bisects K -> C
 /// and the catenary's own direction at D (the exact universal joint, MODEL.md §3's option).
 /// @throws std::invalid_argument for a negative or non-finite weight, or
 ///         an unstretched length that is not finite and > 0.

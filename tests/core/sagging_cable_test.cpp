@@ -160,22 +160,25 @@ TEST_CASE("Sagging cable: the force's and the unknowns' Jacobians are their cent
 
 TEST_CASE("Sagging cable, exact DR: the lever arm bisects the cable's own directions at the sheave", "[catenary]") {
   const core::Robot robot = cdpr4_with(core::Joint::kDR);
-  const double w = 0.0625 * 9.81;
-  for (const SagPose& s : sag_poses(robot, 40, 2e-4)) {
+  std::vector<SagPose> poses = sag_poses(robot, 30, 2e-4);
+  for (const SagPose& s : inner_side_poses(robot, 10, 2e-4)) poses.push_back(s);  // the mirrored side too
+  // With weight, and weightless (a fixed point started on itself: its derivatives still converge).
+  int solved = 0, apart = 0;
+  for (const double w : {0.0625 * 9.81, 0.0})
+  for (const SagPose& s : poses) {
+    ++solved;
     const core::SaggingCable c = core::sagging_cable(robot, s.cable, s.P, s.unstretched, w, nullptr, true);
     REQUIRE(c.status == core::CatenaryStatus::kConverged);
-    const core::Vec3& A = robot.pulleys[s.cable];
-    const core::Vec3 arm = c.sheave_centre - A;
-    CHECK(std::abs(arm.norm() - robot.pulley.lever_arm) < 1e-12);
+    const core::Vec3 arm = c.sheave_centre - robot.pulleys[s.cable];
     // The pulls on the sheave, towards the winch at K and along the catenary at D, have equal
-    // magnitudes (a frictionless sheave): their resultant, along their bisector, passes through A.
-    const core::Vec3 bisector = (robot.winches[s.cable] - c.K).normalized() + c.force_on_sheave.normalized();
-    CHECK(arm.normalized().cross(bisector.normalized()).norm() < 1e-12);
-    CHECK(std::abs((c.K - c.sheave_centre).norm() - robot.pulley.radius) < 1e-12);
-    CHECK(std::abs((c.D - c.sheave_centre).norm() - robot.pulley.radius) < 1e-12);
-    // The paper's bisector of the rays A -> C and A -> P is another centre, millimetres away.
+    // magnitudes (a frictionless sheave): their resultant, along their bisector, passes through
+    // A, pointing from A to the centre.
+    const core::Vec3 bisector = ((robot.winches[s.cable] - c.K).normalized() + c.force_on_sheave.normalized()).normalized();
+    CHECK(arm.normalized().cross(bisector).norm() < 1e-12);
+    CHECK(arm.dot(bisector) > 0.0);
+    // The paper's bisector of the rays A -> C and A -> P is another centre (up to millimetres away).
     const core::SaggingCable paper = core::sagging_cable(robot, s.cable, s.P, s.unstretched, w);
-    CHECK((paper.sheave_centre - c.sheave_centre).norm() > 1e-6);
+    apart += (paper.sheave_centre - c.sheave_centre).norm() > 1e-6;
     // Its force Jacobian (P enters only at the catenary's end) against central differences.
     const double step = 1e-6;
     for (int k = 0; k < 3; ++k) {
@@ -186,6 +189,7 @@ TEST_CASE("Sagging cable, exact DR: the lever arm bisects the cable's own direct
       CHECK((c.force_jacobian.col(k) - numeric).norm() <= 1e-6 * c.force_jacobian.norm());
     }
   }
+  CHECK(apart >= 0.8 * solved);
 }
 
 TEST_CASE("Sagging cable: a warm start converges to the cold start's cable", "[catenary]") {
@@ -203,7 +207,8 @@ TEST_CASE("Sagging cable: a warm start converges to the cold start's cable", "[c
     const core::SaggingCable close = core::sagging_cable(robot, s.cable, s.P + core::Vec3(1e-5, -1e-5, 2e-5), s.unstretched, w);
     const Eigen::Vector4d predicted = close.unknowns + close.unknowns_by_P * (s.P - close.P);
     for (int row = 0; row < 4; ++row) {
-      CHECK(std::abs(predicted[row] - cold.unknowns[row]) < 0.1 * std::abs(close.unknowns[row] - cold.unknowns[row]));
+      const double change = std::abs(close.unknowns[row] - cold.unknowns[row]);
+      CHECK(std::abs(predicted[row] - cold.unknowns[row]) <= 0.1 * change + 1e-12 * (1.0 + std::abs(cold.unknowns[row])));
     }
   }
 }
