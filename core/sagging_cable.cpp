@@ -109,25 +109,22 @@ bool exact_sheave(const SheavePlaneT<S>& c, const T& theta, SheaveState<T>* out)
   return true;
 }
 
-template <typename T, typename S>
-bool sheave_at(const SheavePlaneT<S>& c, const T& theta, SheaveState<T>* out) {
-  if (c.exact) return exact_sheave<T, S>(c, theta, out);
-  *out = {c.H.template cast<T>(), c.K.template cast<T>(), T(c.theta_K), T(c.dead), T(c.dead_cos)};
-  return true;
+// A fixed centre's sheave state, in the plane's own scalar: its constants then stay out of the
+// Jets of the unknowns (typing them as Jets cost the solve about 5 %).
+template <typename S>
+SheaveState<S> fixed_sheave(const SheavePlaneT<S>& c) {
+  return {c.H, c.K, c.theta_K, c.dead, c.dead_cos};
 }
 
-// F(theta_D, H, V_e, L_u): the catenary's end at P (2, m), the tangency at D (rad), the
-// unstretched length (m); not a number where the sheave cannot be placed.
-template <typename T, typename S = double>
-Eigen::Matrix<T, 4, 1> equations(const SheavePlaneT<S>& c, const Eigen::Matrix<T, 4, 1>& x) {
+// The four equations on a given sheave state (U: S for a fixed centre, T for the exact DR's).
+template <typename T, typename U, typename S>
+Eigen::Matrix<T, 4, 1> equations_on(const SheavePlaneT<S>& c, const SheaveState<U>& sheave, const Eigen::Matrix<T, 4, 1>& x) {
   using std::cos;
   using std::sin;
   using std::sqrt;
   const T &theta = x[0], &H = x[1], &Ve = x[2], &Lu = x[3];
-  SheaveState<T> sheave;
-  if (!sheave_at<T, S>(c, theta, &sheave)) return Eigen::Matrix<T, 4, 1>::Constant(T(std::numeric_limits<double>::quiet_NaN()));
   const Vec2T<T> e_D(cos(theta), sin(theta));
-  const Vec2T<T> D = sheave.H + c.radius * e_D;
+  const Vec2T<T> D = sheave.H.template cast<T>() + c.radius * e_D;
   const Vec2T<T> along = catenary_point_t<T>(Lu, c.EA, c.w, H, Ve, Lu);
   const Vec2T<T> end = D + Vec2T<T>(c.side * along.x(), along.y()) - c.P.template cast<T>();
   const T V0 = Ve - c.w * Lu;
@@ -145,6 +142,16 @@ Eigen::Matrix<T, 4, 1> equations(const SheavePlaneT<S>& c, const Eigen::Matrix<T
   Eigen::Matrix<T, 4, 1> F;
   F << end.x(), end.y(), tangency, Lu + gamma * c.radius / stretch + dead0 - c.L0;
   return F;
+}
+
+// F(theta_D, H, V_e, L_u): the catenary's end at P (2, m), the tangency at D (rad), the
+// unstretched length (m); not a number where the exact DR's sheave cannot be placed.
+template <typename T, typename S = double>
+Eigen::Matrix<T, 4, 1> equations(const SheavePlaneT<S>& c, const Eigen::Matrix<T, 4, 1>& x) {
+  if (!c.exact) return equations_on<T, S, S>(c, fixed_sheave(c), x);
+  SheaveState<T> sheave;
+  if (!exact_sheave<T, S>(c, x[0], &sheave)) return Eigen::Matrix<T, 4, 1>::Constant(T(std::numeric_limits<double>::quiet_NaN()));
+  return equations_on<T, T, S>(c, sheave, x);
 }
 
 // The largest equation, in m (the tangency times L0); infinite where one is not a number.
@@ -329,8 +336,8 @@ SaggingCable solved_cable(const Robot& robot, int i, const SheavePlane& c, const
   out.tension_at_sheave = std::hypot(x[1], x[2] - c.w * x[3]);
   const Vec3& A = robot.pulleys[static_cast<std::size_t>(i)];
   const auto lift = [&](const Vec2T<double>& q) { return Vec3(A + q.x() * c.u + Vec3(0.0, 0.0, q.y())); };
-  SheaveState<double> sheave{c.H, c.K, c.theta_K, c.dead, c.dead_cos};
-  if (!sheave_at<double, double>(c, x[0], &sheave)) out.status = CatenaryStatus::kNotConverged;
+  SheaveState<double> sheave = fixed_sheave(c);
+  if (c.exact && !exact_sheave<double, double>(c, x[0], &sheave)) out.status = CatenaryStatus::kNotConverged;
   out.sheave_centre = lift(sheave.H);
   out.K = lift(sheave.K);
   out.D = lift(sheave.H + c.radius * Vec2T<double>(std::cos(x[0]), std::sin(x[0])));
