@@ -21,6 +21,13 @@ std::string checksum_of(const std::string& stages_text) {
   return fmt::format("{:016x}", fnv1a(stages_text.data(), stages_text.size()));
 }
 
+// A text field of an object read from a file, or "" where it is missing or not text (the
+// file is then refused for what that field was to show, never by a JSON type error).
+std::string text_field(const nlohmann::json& object, const char* name) {
+  const auto it = object.find(name);
+  return it != object.end() && it->is_string() ? it->get<std::string>() : std::string();
+}
+
 // The stages of a file, as sealed() wrote them: its format, the build that
 // wrote it and the checksum of the stages must all match, or the file is refused.
 nlohmann::json read_stages(const std::string& path) {
@@ -32,14 +39,14 @@ nlohmann::json read_stages(const std::string& path) {
     refuse_checkpoint(path, fmt::format("is not valid JSON ({})", e.what()));
   }
   if (!file.is_object()) refuse_checkpoint(path, "is not a JSON object");
-  if (file.value("format", "") != kFormat || !file.contains("stages") || !file["stages"].is_object()) {
+  if (text_field(file, "format") != kFormat || !file.contains("stages") || !file["stages"].is_object()) {
     refuse_checkpoint(path, fmt::format("is not a cdpr stage file of format {}", kFormat));
   }
-  if (file.value("build", "") != build_description()) {
-    refuse_checkpoint(path, fmt::format("was written by another build of cdpr ({}; this one: {})", file.value("build", "?"),
+  if (text_field(file, "build") != build_description()) {
+    refuse_checkpoint(path, fmt::format("was written by another build of cdpr ({}; this one: {})", text_field(file, "build"),
                              build_description()));
   }
-  if (file.value("checksum", "") != checksum_of(file["stages"].dump())) refuse_checkpoint(path, "is damaged (its checksum differs)");
+  if (text_field(file, "checksum") != checksum_of(file["stages"].dump())) refuse_checkpoint(path, "is damaged (its checksum differs)");
   return file["stages"];
 }
 
@@ -73,7 +80,7 @@ StageCache::StageCache(std::string path, bool resume, const std::vector<std::str
 std::optional<std::string> StageCache::find(const std::string& name, const std::string& key) const {
   std::lock_guard<std::mutex> lock(mutex_);
   const auto it = stages_.find(name);
-  if (it == stages_.end() || !it->is_object() || it->value("key", "") != key || !it->contains("result")) {
+  if (it == stages_.end() || !it->is_object() || text_field(*it, "key") != key || !it->contains("result")) {
     return std::nullopt;
   }
   return (*it)["result"].dump();
