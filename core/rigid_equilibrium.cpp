@@ -32,31 +32,54 @@ void invalid(double* residual, double* jacobian) {
   if (jacobian != nullptr) Eigen::Map<Mat6>{jacobian}.setIdentity();
 }
 
+// Where TinySolver stops: |r|^2 / 2 below this, with |F|, |M| then within the tolerance.
+double stop_cost(double tolerance) { return 0.125 * tolerance * tolerance; }
+
+// TinySolver asks for the Jacobian at every step it accepts, and only then checks its cost
+// threshold: at the point where it stops, the Jacobian is never read. The functions below
+// leave it out there (a step's worth of derivatives per solve), the iterates unchanged; at
+// half the threshold, so that round-off cannot make them disagree on the point.
+bool jacobian_unread(const Vec6& residual, double stop_cost) { return residual.squaredNorm() < stop_cost; }
+
 // The residual with its analytic Jacobian, at R = R_k exp([w]x): the Jacobian about R (a
-// local rotation exp([d]x) after it) times d d / d w, the right Jacobian of exp. Computed
-// together (the derivatives reuse each cable's geometry) and kept for the next call.
+// local rotation exp([d]x) after it) times d d / d w, the right Jacobian of exp. The
+// residual's pass keeps each cable's geometry, which the derivatives reuse if a Jacobian is
+// asked for at that point (not at a rejected trial step, nor where the solver stops).
 struct AnalyticWrench {
   using Scalar = double;
   enum { NUM_RESIDUALS = 6, NUM_PARAMETERS = 6 };
   const RigidProblem* problem;
   Mat3 R_k;
-  mutable LastEvaluation<6> last;  // a cache: TinySolver calls the function as const
+  double stop_cost;
+  // Caches: TinySolver calls the function as const.
+  mutable LastEvaluation<6> last;
+  mutable bool differentiated = false;
+  mutable std::vector<CableGeometry<double>> cables;
 
   bool operator()(const double* x, double* residual, double* jacobian) const {
+    const Vec3 p(x[0], x[1], x[2]), w(x[3], x[4], x[5]);
     if (!last.holds(x)) {
-      const Vec3 w(x[3], x[4], x[5]);
       last.x = Eigen::Map<const Vec6>(x);
       last.stored = true;
-      last.valid = platform_wrench_with_jacobian(*problem, Vec3(x[0], x[1], x[2]), R_k * rotation_exp(w), &last.residual,
-                                                 &last.jacobian);
-      if (last.valid) last.jacobian.rightCols<3>() = last.jacobian.rightCols<3>() * right_jacobian(w);
+      last.valid = platform_wrench_keeping_cables(*problem, p, R_k * rotation_exp(w), &last.residual, &cables);
+      differentiated = false;
     }
     if (!last.valid) {
       invalid(residual, jacobian);
       return false;
     }
     Eigen::Map<Vec6>{residual} = last.residual;
-    if (jacobian != nullptr) Eigen::Map<Mat6>{jacobian} = last.jacobian;
+    if (jacobian == nullptr) return true;
+    if (!differentiated && !jacobian_unread(last.residual, stop_cost)) {
+      last.jacobian = platform_wrench_jacobian(*problem, p, R_k * rotation_exp(w), cables);
+      last.jacobian.rightCols<3>() = last.jacobian.rightCols<3>() * right_jacobian(w);
+      differentiated = true;
+    }
+    if (differentiated) {
+      Eigen::Map<Mat6>{jacobian} = last.jacobian;
+    } else {
+      Eigen::Map<Mat6>{jacobian}.setIdentity();
+    }
     return true;
   }
 };
@@ -86,6 +109,7 @@ struct ForwardDifferenceWrench {
   using Scalar = double;
   enum { NUM_RESIDUALS = 6, NUM_PARAMETERS = 6 };
   WrenchFunctor wrench;
+  double stop_cost;
   mutable LastEvaluation<6> last;  // a cache: TinySolver calls the function as const
 
   bool operator()(const double* x, double* residual, double* jacobian) const {
@@ -100,6 +124,10 @@ struct ForwardDifferenceWrench {
     }
     Eigen::Map<Vec6>{residual} = last.residual;
     if (jacobian == nullptr) return true;
+    if (jacobian_unread(last.residual, stop_cost)) {
+      Eigen::Map<Mat6>{jacobian}.setIdentity();
+      return true;
+    }
     const double step_scale = std::sqrt(std::numeric_limits<double>::epsilon());
     for (int j = 0; j < 6; ++j) {
       double shifted[6];
@@ -128,7 +156,7 @@ struct RigidSolve {
 template <typename Function>
 int levenberg_marquardt(Function& function, int max_iterations, double tolerance, Vec6* x) {
   // Done once |F|^2 + |M|^2 <= (tolerance / 2)^2: both are then within the tolerance.
-  return residual_levenberg_marquardt(function, max_iterations, x, 0.125 * tolerance * tolerance);
+  return residual_levenberg_marquardt(function, max_iterations, x, stop_cost(tolerance));
 }
 
 // One round from (p, R): w starts at 0; the rotation found is folded into R.
@@ -138,10 +166,10 @@ int solve_round(const RigidProblem& problem, RigidJacobian method, int max_itera
   int iterations = 0;
   const WrenchFunctor functor{&problem, *R};
   if (method == RigidJacobian::kForwardDifferences) {
-    ForwardDifferenceWrench function{functor, {}};
+    ForwardDifferenceWrench function{functor, stop_cost(problem.wrench_tolerance), {}};
     iterations = levenberg_marquardt(function, max_iterations, problem.wrench_tolerance, &x);
   } else if (method == RigidJacobian::kAnalytic && !problem.exact_dr) {
-    AnalyticWrench function{&problem, *R, {}};
+    AnalyticWrench function{&problem, *R, stop_cost(problem.wrench_tolerance), {}};
     iterations = levenberg_marquardt(function, max_iterations, problem.wrench_tolerance, &x);
   } else {
     ceres::TinySolverAutoDiffFunction<WrenchFunctor, 6, 6> function(functor);  // keeps a reference to functor
@@ -237,13 +265,42 @@ struct RigidEnergyFunctor {
   }
 };
 
+// V with minus the residual as its gradient, where the residual is V's gradient (SR, none,
+// exact DR): R = R_k exp([w]x) turns by exp([J_r(w) dw]x) after itself, so dV/dw is
+// -J_r(w)^T (R^T M). Two passes over the cables, against a six-component Jet's one.
+class AnalyticEnergy final : public ceres::FirstOrderFunction {
+ public:
+  AnalyticEnergy(const RigidProblem* problem, const Mat3& R_k) : problem_(problem), R_k_(R_k) {}
+  int NumParameters() const override { return 6; }
+  bool Evaluate(const double* x, double* energy, double* gradient) const override {
+    const Vec3 p(x[0], x[1], x[2]), w(x[3], x[4], x[5]);
+    if (!platform_energy<double>(*problem_, p, R_k_, w, energy)) return false;
+    if (gradient == nullptr) return true;
+    Vec6 r;
+    if (!platform_wrench<double>(*problem_, p, R_k_, w, &r)) return false;
+    Eigen::Map<Vec6> g(gradient);
+    g.head<3>() = -r.head<3>();
+    g.tail<3>() = -(right_jacobian(w).transpose() * r.tail<3>());
+    return true;
+  }
+
+ private:
+  const RigidProblem* problem_;
+  Mat3 R_k_;
+};
+
+// The bisector DR's residual is not V's gradient (they differ by ~1e-7 m): Jets there.
+ceres::FirstOrderFunction* energy_function(const RigidProblem& problem, const Mat3& R_k) {
+  if (problem.exact_dr || !has_exact_equilibrium(*problem.robot)) return new AnalyticEnergy(&problem, R_k);
+  return new ceres::AutoDiffFirstOrderFunction<RigidEnergyFunctor, 6>(new RigidEnergyFunctor{&problem, R_k});
+}
+
 // When LM stalls where the slack/taut switches make |residual|^2 non-convex (a minimum of it
 // that is no equilibrium): the potential energy's minimum by BFGS, which a line search on V
 // reaches from anywhere, then LM from there to the tolerance.
 RigidSolve solve_by_energy(const RigidProblem& problem, RigidJacobian method, const Vec3& start, const Mat3& R_start,
                       int max_iterations) {
-  ceres::GradientProblem energy(
-      new ceres::AutoDiffFirstOrderFunction<RigidEnergyFunctor, 6>(new RigidEnergyFunctor{&problem, R_start}));
+  ceres::GradientProblem energy(energy_function(problem, R_start));
   ceres::GradientProblemSolver::Options options;
   options.max_num_iterations = 20 * max_iterations;  // a line search needs more steps than LM
   options.function_tolerance = 1e-16;
@@ -278,6 +335,29 @@ RigidSolve solve_by_continuation(const RigidProblem& problem, RigidJacobian meth
     s = next;
     if (scale == 1.0) return s;
   }
+}
+
+bool converged(const RigidProblem& problem, const RigidSolve& s) { return s.residual() <= problem.wrench_tolerance; }
+
+// The first start, then the fallbacks, cheapest first. The energy's minimum can be another
+// branch (a platform turned over onto a few cables, where the path down the energy leaves
+// the desired one): it is kept then only if the second start and the continuation fail too.
+RigidSolve solve_equilibrium(const RigidProblem& problem, RigidJacobian method, const Vec3& first, const Mat3& R_des,
+                             int max_iterations) {
+  const std::vector<Vec3> from = starts(problem, first, R_des);
+  RigidSolve best = solve_from(problem, method, from.front(), R_des, max_iterations);
+  if (converged(problem, best)) return best;
+  const RigidSolve settled = solve_by_energy(problem, method, from.front(), R_des, max_iterations);
+  if (converged(problem, settled) && orientation_error(R_des, settled.R) <= kBranchAngle) return settled;
+  const auto keep = [&](const RigidSolve& trial) {
+    if (trial.residual() < best.residual()) best = trial;
+    return converged(problem, best);
+  };
+  if (keep(solve_from(problem, method, from.back(), R_des, max_iterations))) return best;
+  if (keep(solve_by_continuation(problem, method, first, R_des, max_iterations))) return best;
+  keep(settled);
+  if (!best.valid) best = solve_from(problem, method, first, R_des, max_iterations);
+  return best;
 }
 
 }  // namespace
@@ -340,23 +420,8 @@ RigidResult solve_rigid_platform(const Robot& robot, const Vec3& p_des, const Ma
   RigidResult result;
   result.p_des = p_des;
   result.R_des = R_des;
-  RigidSolve best;
-  for (const Vec3& start : starts(problem, first, R_des)) {
-    const RigidSolve trial = solve_from(problem, method, start, R_des, options.solver.max_iterations);
-    if (trial.residual() < best.residual()) best = trial;
-    if (best.residual() <= problem.wrench_tolerance) break;
-  }
-  if (!(best.residual() <= problem.wrench_tolerance)) {
-    const RigidSolve ramped = solve_by_continuation(problem, method, first, R_des, options.solver.max_iterations);
-    if (ramped.residual() < best.residual()) best = ramped;
-  }
-  if (!(best.residual() <= problem.wrench_tolerance)) {
-    const RigidSolve settled = solve_by_energy(problem, method, starts(problem, first, R_des).front(), R_des,
-                                          options.solver.max_iterations);
-    if (settled.residual() < best.residual()) best = settled;
-  }
-  if (!best.valid) best = solve_from(problem, method, first, R_des, options.solver.max_iterations);
-  classify(problem, frame, options.model, best, &result);
+  classify(problem, frame, options.model, solve_equilibrium(problem, method, first, R_des, options.solver.max_iterations),
+           &result);
   return result;
 }
 

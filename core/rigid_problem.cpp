@@ -44,37 +44,57 @@ void add_cable_jacobian(const Mat3& K, const Mat3& R, const Vec3& b, const Vec3&
   J->block<3, 3>(3, 3) += b_x * (skew(f_body) + R.transpose() * K_R_b);
 }
 
-bool platform_wrench_with_jacobian(const RigidProblem& problem, const Vec3& p, const Mat3& R, Vec6* residual,
-                                   Mat6* jacobian) {
+bool platform_wrench_keeping_cables(const RigidProblem& problem, const Vec3& p, const Mat3& R, Vec6* residual,
+                                    std::vector<CableGeometry<double>>* cables) {
   assert(!problem.exact_dr);
   const Robot& robot = *problem.robot;
   const Vec3 weight(0.0, 0.0, -robot.platform_mass * robot.gravity);
   Vec3 force = weight;
   Vec3 moment = (R * robot.center_of_mass).cross(weight);
-  Mat6 J = Mat6::Zero();
+  cables->clear();
   for (int i = 0; i < robot.cable_count(); ++i) {
     const auto k = static_cast<std::size_t>(i);
     const Vec3 arm = R * robot.anchor(i);
-    const Vec3 B = p + arm;
-    const CableGeometry<double> g =
-        cable_geometry<double, GeometryOutputs::kLengths>(robot.pulleys[k], robot.winches[k], robot.pulley_of(i), B);
+    cables->push_back(
+        cable_geometry<double, GeometryOutputs::kLengths>(robot.pulleys[k], robot.winches[k], robot.pulley_of(i), p + arm));
+    const CableGeometry<double>& g = cables->back();
     if (!g.valid()) return false;
+    const double stretch = g.L_TE - problem.L0[k];
+    if (!(stretch > 0.0)) continue;
+    const Vec3 f = -(problem.stiffness[k] * stretch) * g.u_E;
+    force += f;
+    moment += arm.cross(f);
+  }
+  residual->head<3>() = force;
+  residual->tail<3>() = R.transpose() * moment;
+  return true;
+}
+
+Mat6 platform_wrench_jacobian(const RigidProblem& problem, const Vec3& p, const Mat3& R,
+                              const std::vector<CableGeometry<double>>& cables) {
+  const Robot& robot = *problem.robot;
+  Mat6 J = Mat6::Zero();
+  for (int i = 0; i < robot.cable_count(); ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    const CableGeometry<double>& g = cables[k];
     const double stretch = g.L_TE - problem.L0[k];
     if (!(stretch > 0.0)) continue;
     const double stiffness = problem.stiffness[k];
     const Vec3 f = -(stiffness * stretch) * g.u_E;
-    force += f;
-    moment += arm.cross(f);
-    if (jacobian == nullptr) continue;
+    const Vec3 B = p + R * robot.anchor(i);
     const CableDerivatives d = cable_derivatives(robot.pulleys[k], robot.winches[k], robot.pulley_of(i), B, g);
     add_cable_jacobian(stiffness * (g.u_E * d.grad_L_TE + stretch * d.du_E_dp), R, robot.anchor(i), R.transpose() * f, &J);
   }
-  if (jacobian != nullptr) {
-    J.block<3, 3>(3, 3) += skew(robot.center_of_mass) * skew(R.transpose() * weight);
-    *jacobian = J;
-  }
-  residual->head<3>() = force;
-  residual->tail<3>() = R.transpose() * moment;
+  const Vec3 weight(0.0, 0.0, -robot.platform_mass * robot.gravity);
+  J.block<3, 3>(3, 3) += skew(robot.center_of_mass) * skew(R.transpose() * weight);
+  return J;
+}
+
+bool platform_wrench_with_jacobian(const RigidProblem& problem, const Vec3& p, const Mat3& R, Vec6* residual,
+                                   Mat6* jacobian) {
+  std::vector<CableGeometry<double>> cables;
+  if (!platform_wrench_keeping_cables(problem, p, R, residual, &cables)) return false;
+  if (jacobian != nullptr) *jacobian = platform_wrench_jacobian(problem, p, R, cables);
   return true;
 }
 

@@ -101,6 +101,14 @@ bool platform_energy(const RigidProblem& problem, const Vec3T<T>& p, const Mat3&
 bool platform_wrench_with_jacobian(const RigidProblem& problem, const Vec3& p, const Mat3& R, Vec6* residual,
                                    Mat6* jacobian);
 
+/// The same in two passes, for a solver that needs the Jacobian at only some of the points
+/// it evaluates: the residual, keeping each cable's geometry in `cables`; then, from them, the
+/// Jacobian (the same bits as platform_wrench_with_jacobian's).
+bool platform_wrench_keeping_cables(const RigidProblem& problem, const Vec3& p, const Mat3& R, Vec6* residual,
+                                    std::vector<CableGeometry<double>>* cables);
+Mat6 platform_wrench_jacobian(const RigidProblem& problem, const Vec3& p, const Mat3& R,
+                              const std::vector<CableGeometry<double>>& cables);
+
 /// What one cable pulling with f (f_body = R^T f, in the platform frame) at B = p + R b adds to
 /// the wrench's Jacobian d[F; R^T M]/d(p, w) at w = 0 (derivation in docs/six_dof.md), with
 /// K = -df/dB the cable's stiffness at its end: dB/dp = I and dB/dw = -R [b]x.

@@ -93,6 +93,30 @@ TEST_CASE("rigid platform: an independent energy minimisation finds the same CoG
   }
 }
 
+// Near the frame's edges the platform swings far from the desired pose onto fewer cables, and
+// Levenberg-Marquardt from the desired pose stalls: the fallbacks (the continuation, the
+// potential energy's minimum by BFGS on its analytic gradient) solve these.
+TEST_CASE("rigid platform: the poses the fallbacks solve are minima of the reference's energy", "[rigid_platform]") {
+  const core::Robot robot = core::preset_robot("cogiro");
+  const rr::Robot reference = as_reference_robot(robot);
+  int swung = 0;
+  for (const core::Vec3& p_des : core::random_frame_points(robot, 700, 1)) {
+    const core::RigidResult r = core::solve_rigid_platform(robot, p_des, core::Mat3::Identity(), {});
+    if (!r.feasible() || r.error < 0.1 || r.slack.size() < 2) continue;
+    INFO("pose " << p_des.transpose() << ", error " << r.error << " m");
+    CHECK(r.force_residual <= core::kWrenchTolerance);
+    CHECK(r.moment_residual <= core::kWrenchTolerance);
+    CHECK(r.min_stiffness_eigenvalue > 0.0);
+    CHECK(r.orientation_error < 0.5);
+    const rr::Equilibrium e = rr::solve(reference, {p_des, core::Mat3::Identity()}, {r.p, r.R});
+    REQUIRE(e.converged);
+    CHECK((e.pose.p - r.p).norm() < 1e-7);
+    CHECK(rr::orientation_error(e.pose.R, r.R) < 1e-7);
+    ++swung;
+  }
+  CHECK(swung >= 5);
+}
+
 TEST_CASE("rigid platform: the analytic Jacobian is the Jets' and the methods agree", "[rigid_platform]") {
   const core::Robot robot = core::preset_robot("cogiro");
   for (std::uint64_t i = 0; i < 30; ++i) {
