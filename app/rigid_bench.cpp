@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <limits>
 #include <nlohmann/json.hpp>
 
 #include "app/model_flags.hpp"
@@ -23,23 +24,27 @@ struct MethodRun {
   double max_gap = 0.0;  ///< largest distance from the analytic method's pose, m
 };
 
-// Solves every pose once with `method` (feasibility, iterations, agreement), then times the
-// poses the analytic method solved, repeated until min_seconds have passed.
-MethodRun measure(const core::Robot& robot, const core::EvaluationOptions& options, const core::Mat3& R_des,
-                  const std::vector<core::Vec3>& poses, const std::vector<core::RigidResult>& reference,
-                  core::RigidJacobian method, double min_seconds) {
+// Solves every pose once with `method`: feasibility, iterations, agreement with the analytic
+// method's poses; keeps the poses the analytic method solved, the ones timed.
+MethodRun check(const core::Robot& robot, const core::EvaluationOptions& options, const core::Mat3& R_des,
+                const std::vector<core::Vec3>& poses, const std::vector<core::RigidResult>& reference,
+                core::RigidJacobian method, std::vector<core::Vec3>* timed) {
   MethodRun run{method};
-  std::vector<core::Vec3> timed;
+  timed->clear();
   for (std::size_t i = 0; i < poses.size(); ++i) {
     const core::RigidResult r = core::solve_rigid_platform(robot, poses[i], R_des, options, method);
     run.feasible += r.feasible();
     run.mean_iterations += r.iterations;
-    if (!reference.empty() && r.feasible() && reference[i].feasible()) {
-      run.max_gap = std::max(run.max_gap, (r.p - reference[i].p).norm());
-    }
-    if (reference.empty() ? r.feasible() : reference[i].feasible()) timed.push_back(poses[i]);
+    if (r.feasible() && reference[i].feasible()) run.max_gap = std::max(run.max_gap, (r.p - reference[i].p).norm());
+    if (reference[i].feasible()) timed->push_back(poses[i]);
   }
   run.mean_iterations /= static_cast<double>(std::max<std::size_t>(1, poses.size()));
+  return run;
+}
+
+// Nanoseconds per pose, the poses repeated until `min_seconds` have passed.
+double time_per_pose(const core::Robot& robot, const core::EvaluationOptions& options, const core::Mat3& R_des,
+                     const std::vector<core::Vec3>& timed, core::RigidJacobian method, double min_seconds) {
   using Clock = std::chrono::steady_clock;
   long long solves = 0;
   double sink = 0.0, elapsed = 0.0;
@@ -49,8 +54,29 @@ MethodRun measure(const core::Robot& robot, const core::EvaluationOptions& optio
     solves += static_cast<long long>(timed.size());
     elapsed = std::chrono::duration<double>(Clock::now() - start).count();
   } while (elapsed < min_seconds && !timed.empty());
-  run.ns_per_pose = solves > 0 ? elapsed * 1e9 / static_cast<double>(solves) + 0.0 * sink : 0.0;
-  return run;
+  return solves > 0 ? elapsed * 1e9 / static_cast<double>(solves) + 0.0 * sink : 0.0;
+}
+
+// Every method in alternating rounds, so that the machine's drift (a shared virtual CPU)
+// reaches them alike; the fastest round of each, as timeit does.
+std::vector<MethodRun> measure_methods(const core::Robot& robot, const core::EvaluationOptions& options,
+                                       const core::Mat3& R_des, const std::vector<core::Vec3>& poses,
+                                       double min_seconds) {
+  std::vector<core::RigidResult> reference;
+  for (const core::Vec3& p : poses) reference.push_back(core::solve_rigid_platform(robot, p, R_des, options));
+  std::vector<MethodRun> runs;
+  std::vector<core::Vec3> timed;
+  for (core::RigidJacobian method : core::kRigidJacobianNames.values()) {
+    runs.push_back(check(robot, options, R_des, poses, reference, method, &timed));
+    runs.back().ns_per_pose = std::numeric_limits<double>::infinity();
+  }
+  constexpr int kRounds = 5;
+  for (int round = 0; round < kRounds; ++round) {
+    for (MethodRun& run : runs) {
+      run.ns_per_pose = std::min(run.ns_per_pose, time_per_pose(robot, options, R_des, timed, run.method, min_seconds / kRounds));
+    }
+  }
+  return runs;
 }
 
 nlohmann::json run_json(const MethodRun& r, const MethodRun& analytic) {
@@ -68,19 +94,15 @@ int run_rigid_bench(const core::Robot& robot, const core::EvaluationOptions& opt
                     std::ostream& out) {
   const core::Mat3 R_des = core::rotation_from_rpy(options.model.orientation);
   const std::vector<core::Vec3> poses = core::random_frame_points(robot, settings.points, settings.seed);
-  std::vector<core::RigidResult> reference;
-  for (const core::Vec3& p : poses) reference.push_back(core::solve_rigid_platform(robot, p, R_des, options));
-  std::vector<MethodRun> runs;
-  for (core::RigidJacobian method : core::kRigidJacobianNames.values()) {
-    runs.push_back(measure(robot, options, R_des, poses, reference, method, settings.min_seconds));
-  }
+  const std::vector<MethodRun> runs = measure_methods(robot, options, R_des, poses, settings.min_seconds);
   if (settings.json) {
     nlohmann::json doc = {{"robot", robot.name}, {"points", settings.points}, {"seed", settings.seed}, {"threads", 1}};
     for (const MethodRun& r : runs) doc["rigid_platform"].push_back(run_json(r, runs.front()));
     out << doc.dump(2) << '\n';
     return 0;
   }
-  fmt::print(out, "{}\n{} random poses (seed {}), 1 thread; times over the poses the analytic method solves\n",
+  fmt::print(out, "{}\n{} random poses (seed {}), 1 thread; times over the poses the analytic method solves "
+             "(five alternating rounds, the fastest of each)\n",
              describe(robot, options), settings.points, settings.seed);
   for (const MethodRun& r : runs) {
     fmt::print(out, "rigid platform, LM, {:<20} {:8.1f} us/pose  = {:5.2f} x analytic  feasible {}/{}  "

@@ -13,7 +13,7 @@ namespace cdpr::app {
 struct RigidBenchSettings {
   int points = 2000;         ///< seeded random reference points in the frame
   std::size_t seed = 1;
-  double min_seconds = 0.5;  ///< per measurement
+  double min_seconds = 0.5;  ///< per method, over its five rounds
   bool json = false;
 };
 

@@ -308,6 +308,11 @@ RigidSolve solve_by_energy(const RigidProblem& problem, RigidJacobian method, co
   options.gradient_tolerance = 0.1 * problem.wrench_tolerance;
   options.logging_type = ceres::SILENT;
   options.line_search_direction_type = ceres::BFGS;
+  // The first inverse Hessian scaled to the curvature seen along the first step: V's
+  // curvatures in position (cable stiffness, N/m) and rotation (N m/rad) are far apart, and
+  // from the identity BFGS took about three times the iterations (and settled more often on
+  // a platform turned over).
+  options.use_approximate_eigenvalue_bfgs_scaling = true;
   ceres::GradientProblemSolver::Summary summary;
   Vec6 x;
   x << start, Vec3::Zero();
