@@ -180,8 +180,9 @@ int solve_round(const RigidProblem& problem, RigidJacobian method, int max_itera
   return iterations;
 }
 
-// Rounds until the residual is below tolerance or stops falling (a rotation folded into R
-// makes the next round's Jacobian exact at its start).
+// Rounds until the residual is below tolerance or stalls (a rotation folded into R makes the
+// next round's Jacobian exact at its start). A round that does not halve the residual is
+// the last: where LM creeps along a slack/taut switch, the fallbacks are cheaper.
 RigidSolve solve_from(const RigidProblem& problem, RigidJacobian method, const Vec3& start, const Mat3& R_start,
                  int max_iterations) {
   constexpr int kRounds = 3;
@@ -192,7 +193,7 @@ RigidSolve solve_from(const RigidProblem& problem, RigidJacobian method, const V
   for (int round = 0; round < kRounds; ++round) {
     s.iterations += solve_round(problem, method, max_iterations, &s.p, &s.R);
     s.valid = platform_wrench<double>(problem, s.p, s.R, Vec3::Zero(), &s.wrench);
-    if (!s.valid || s.residual() <= problem.wrench_tolerance || !(s.residual() < last)) break;
+    if (!s.valid || s.residual() <= problem.wrench_tolerance || !(s.residual() < 0.5 * last)) break;
     last = s.residual();
   }
   return s;
