@@ -35,10 +35,12 @@ void invalid(double* residual, double* jacobian) {
 // Where TinySolver stops: |r|^2 / 2 below this, with |F|, |M| then within the tolerance.
 double stop_cost(double tolerance) { return 0.125 * tolerance * tolerance; }
 
-// TinySolver asks for the Jacobian at every step it accepts, and only then checks its cost
-// threshold: at the point where it stops, the Jacobian is never read. The functions below
-// leave it out there (a step's worth of derivatives per solve), the iterates unchanged; at
-// half the threshold, so that round-off cannot make them disagree on the point.
+// TinySolver (Ceres 2.1) asks for the Jacobian at every step it accepts, and only then checks
+// its cost threshold: at the point where it stops, the Jacobian is never read (nor at the
+// start, when that is already below the threshold). The functions below leave it out there
+// (a step's worth of derivatives per solve), the iterates unchanged; at half the threshold,
+// so that round-off cannot make them disagree on the point. levenberg_marquardt() takes the
+// threshold from the function, so that the two cannot differ.
 bool jacobian_unread(const Vec6& residual, double stop_cost) { return residual.squaredNorm() < stop_cost; }
 
 // The residual with its analytic Jacobian, at R = R_k exp([w]x): the Jacobian about R (a
@@ -154,9 +156,8 @@ struct RigidSolve {
 };
 
 template <typename Function>
-int levenberg_marquardt(Function& function, int max_iterations, double tolerance, Vec6* x) {
-  // Done once |F|^2 + |M|^2 <= (tolerance / 2)^2: both are then within the tolerance.
-  return residual_levenberg_marquardt(function, max_iterations, x, stop_cost(tolerance));
+int levenberg_marquardt(Function& function, int max_iterations, double cost_threshold, Vec6* x) {
+  return residual_levenberg_marquardt(function, max_iterations, x, cost_threshold);
 }
 
 // One round from (p, R): w starts at 0; the rotation found is folded into R.
@@ -165,15 +166,17 @@ int solve_round(const RigidProblem& problem, RigidJacobian method, int max_itera
   x << *p, Vec3::Zero();
   int iterations = 0;
   const WrenchFunctor functor{&problem, *R};
+  // Done once |F|^2 + |M|^2 <= (tolerance / 2)^2: both are then within the tolerance.
+  const double stop = stop_cost(problem.wrench_tolerance);
   if (method == RigidJacobian::kForwardDifferences) {
-    ForwardDifferenceWrench function{functor, stop_cost(problem.wrench_tolerance), {}};
-    iterations = levenberg_marquardt(function, max_iterations, problem.wrench_tolerance, &x);
+    ForwardDifferenceWrench function{functor, stop, {}};
+    iterations = levenberg_marquardt(function, max_iterations, function.stop_cost, &x);
   } else if (method == RigidJacobian::kAnalytic && !problem.exact_dr) {
-    AnalyticWrench function{&problem, *R, stop_cost(problem.wrench_tolerance), {}};
-    iterations = levenberg_marquardt(function, max_iterations, problem.wrench_tolerance, &x);
+    AnalyticWrench function{&problem, *R, stop, {}};
+    iterations = levenberg_marquardt(function, max_iterations, function.stop_cost, &x);
   } else {
     ceres::TinySolverAutoDiffFunction<WrenchFunctor, 6, 6> function(functor);  // keeps a reference to functor
-    iterations = levenberg_marquardt(function, max_iterations, problem.wrench_tolerance, &x);
+    iterations = levenberg_marquardt(function, max_iterations, stop, &x);
   }
   *p = x.head<3>();
   *R = *R * rotation_exp(x.tail<3>());
@@ -266,22 +269,18 @@ struct RigidEnergyFunctor {
   }
 };
 
-// V with minus the residual as its gradient, where the residual is V's gradient (SR, none,
-// exact DR): R = R_k exp([w]x) turns by exp([J_r(w) dw]x) after itself, so dV/dw is
-// -J_r(w)^T (R^T M). Two passes over the cables, against a six-component Jet's one.
+// V for Ceres' line search, its gradient from the residual (platform_energy_gradient): two
+// passes over the cables, against a six-component Jet's one.
 class AnalyticEnergy final : public ceres::FirstOrderFunction {
  public:
   AnalyticEnergy(const RigidProblem* problem, const Mat3& R_k) : problem_(problem), R_k_(R_k) {}
   int NumParameters() const override { return 6; }
   bool Evaluate(const double* x, double* energy, double* gradient) const override {
     const Vec3 p(x[0], x[1], x[2]), w(x[3], x[4], x[5]);
-    if (!platform_energy<double>(*problem_, p, R_k_, w, energy)) return false;
-    if (gradient == nullptr) return true;
-    Vec6 r;
-    if (!platform_wrench<double>(*problem_, p, R_k_, w, &r)) return false;
-    Eigen::Map<Vec6> g(gradient);
-    g.head<3>() = -r.head<3>();
-    g.tail<3>() = -(right_jacobian(w).transpose() * r.tail<3>());
+    if (gradient == nullptr) return platform_energy<double>(*problem_, p, R_k_, w, energy);
+    Vec6 g;
+    if (!platform_energy_gradient(*problem_, p, R_k_, w, energy, &g)) return false;
+    Eigen::Map<Vec6>{gradient} = g;
     return true;
   }
 
@@ -309,10 +308,10 @@ RigidSolve solve_by_energy(const RigidProblem& problem, RigidJacobian method, co
   options.gradient_tolerance = 0.1 * problem.wrench_tolerance;
   options.logging_type = ceres::SILENT;
   options.line_search_direction_type = ceres::BFGS;
-  // The first inverse Hessian scaled to the curvature seen along the first step: V's
-  // curvatures in position (cable stiffness, N/m) and rotation (N m/rad) are far apart, and
-  // from the identity BFGS took about three times the iterations (and settled more often on
-  // a platform turned over).
+  // The first inverse Hessian is the identity times the curvature seen along the first step
+  // (one scalar): the identity alone is off by the cables' stiffness (about 1e5 N/m), and
+  // from it BFGS took about three times the iterations (and settled more often on a platform
+  // turned over).
   options.use_approximate_eigenvalue_bfgs_scaling = true;
   ceres::GradientProblemSolver::Summary summary;
   Vec6 x;
@@ -345,16 +344,27 @@ RigidSolve solve_by_continuation(const RigidProblem& problem, RigidJacobian meth
 
 bool converged(const RigidProblem& problem, const RigidSolve& s) { return s.residual() <= problem.wrench_tolerance; }
 
+// Below every pulley and inside the frame: where rigid_status() accepts a pose.
+bool within_reach(const Robot& robot, const Frame& frame, const Vec3& p) {
+  bool below = true;
+  for (const Vec3& a : robot.pulleys) below = below && p.z() < a.z();
+  return below && frame.contains(p);
+}
+
 // The first start, then the fallbacks, cheapest first. The energy's minimum can be another
 // branch (a platform turned over onto a few cables, where the path down the energy leaves
-// the desired one): it is kept then only if the second start and the continuation fail too.
-RigidSolve solve_equilibrium(const RigidProblem& problem, RigidJacobian method, const Vec3& first, const Mat3& R_des,
-                             int max_iterations) {
+// the desired one), or out of reach: it is kept then only if the second start and the
+// continuation fail too.
+RigidSolve solve_equilibrium(const RigidProblem& problem, const Frame& frame, RigidJacobian method, const Vec3& first,
+                             const Mat3& R_des, int max_iterations) {
   const std::vector<Vec3> from = starts(problem, first, R_des);
   RigidSolve best = solve_from(problem, method, from.front(), R_des, max_iterations);
   if (converged(problem, best)) return best;
   const RigidSolve settled = solve_by_energy(problem, method, from.front(), R_des, max_iterations);
-  if (converged(problem, settled) && orientation_error(R_des, settled.R) <= kBranchAngle) return settled;
+  if (converged(problem, settled) && orientation_error(R_des, settled.R) <= kBranchAngle &&
+      within_reach(*problem.robot, frame, settled.p)) {
+    return settled;
+  }
   const auto keep = [&](const RigidSolve& trial) {
     if (trial.residual() < best.residual()) best = trial;
     return converged(problem, best);
@@ -389,9 +399,7 @@ double smallest_stiffness_eigenvalue(const Robot& robot, const Mat6& J) {
 SetStatus rigid_status(const Robot& robot, const Frame& frame, const ModelOptions& model, bool valid, double residual,
                        double tolerance, const RigidResult& result) {
   if (!valid) return SetStatus::kInaccessible;
-  bool below = true;
-  for (const Vec3& a : robot.pulleys) below = below && result.p.z() < a.z();
-  if (!below || !frame.contains(result.p)) return SetStatus::kInaccessible;  // above a pulley, or through the floor
+  if (!within_reach(robot, frame, result.p)) return SetStatus::kInaccessible;  // above a pulley, or through the floor
   // Another branch: a platform turned over onto a few cables (a fallback can reach one from
   // a pose where the desired branch has no equilibrium).
   if (orientation_error(result.R_des, result.R) > kBranchAngle) return SetStatus::kInaccessible;
@@ -426,8 +434,8 @@ RigidResult solve_rigid_platform(const Robot& robot, const Vec3& p_des, const Ma
   RigidResult result;
   result.p_des = p_des;
   result.R_des = R_des;
-  classify(problem, frame, options.model, solve_equilibrium(problem, method, first, R_des, options.solver.max_iterations),
-           &result);
+  classify(problem, frame, options.model,
+           solve_equilibrium(problem, frame, method, first, R_des, options.solver.max_iterations), &result);
   return result;
 }
 

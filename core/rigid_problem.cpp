@@ -81,7 +81,8 @@ Mat6 platform_wrench_jacobian(const RigidProblem& problem, const Vec3& p, const 
     if (!(stretch > 0.0)) continue;
     const double stiffness = problem.stiffness[k];
     const Vec3 f = -(stiffness * stretch) * g.u_E;
-    const Vec3 B = p + R * robot.anchor(i);
+    const Vec3 arm = R * robot.anchor(i);
+    const Vec3 B = p + arm;
     const CableDerivatives d = cable_derivatives(robot.pulleys[k], robot.winches[k], robot.pulley_of(i), B, g);
     add_cable_jacobian(stiffness * (g.u_E * d.grad_L_TE + stretch * d.du_E_dp), R, robot.anchor(i), R.transpose() * f, &J);
   }
@@ -95,6 +96,17 @@ bool platform_wrench_with_jacobian(const RigidProblem& problem, const Vec3& p, c
   std::vector<CableGeometry<double>> cables;
   if (!platform_wrench_keeping_cables(problem, p, R, residual, &cables)) return false;
   if (jacobian != nullptr) *jacobian = platform_wrench_jacobian(problem, p, R, cables);
+  return true;
+}
+
+bool platform_energy_gradient(const RigidProblem& problem, const Vec3& p, const Mat3& R_k, const Vec3& w,
+                              double* energy, Vec6* gradient) {
+  Vec6 r;
+  if (!platform_energy<double>(problem, p, R_k, w, energy) || !platform_wrench<double>(problem, p, R_k, w, &r)) {
+    return false;
+  }
+  gradient->head<3>() = -r.head<3>();
+  gradient->tail<3>() = -(right_jacobian(w).transpose() * r.tail<3>());
   return true;
 }
 

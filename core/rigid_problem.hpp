@@ -95,6 +95,13 @@ bool platform_energy(const RigidProblem& problem, const Vec3T<T>& p, const Mat3&
   return true;
 }
 
+/// V and its gradient d/d(p, w) at (p, R_k exp([w]x)) from the residual, where the residual
+/// is minus V's gradient (SR, none, exact DR; not the bisector DR): R turns by
+/// exp([J_r(w) dw]x) after itself, so dV/dp = -F and dV/dw = -J_r(w)^T (R^T M).
+/// False where a cable's geometry breaks.
+bool platform_energy_gradient(const RigidProblem& problem, const Vec3& p, const Mat3& R_k, const Vec3& w,
+                              double* energy, Vec6* gradient);
+
 /// The residual at (p, R) (w = 0) and its analytic Jacobian d/d(p, w) from each cable's
 /// derivatives with respect to its attachment point (core/cable_derivatives.hpp).
 /// @pre the exact-DR option is off (its lever arm is a fixed point: use Jets there).
@@ -103,7 +110,7 @@ bool platform_wrench_with_jacobian(const RigidProblem& problem, const Vec3& p, c
 
 /// The same in two passes, for a solver that needs the Jacobian at only some of the points
 /// it evaluates: the residual, keeping each cable's geometry in `cables`; then, from them, the
-/// Jacobian (the same bits as platform_wrench_with_jacobian's).
+/// Jacobian (the same bits as the single pass these two replaced).
 bool platform_wrench_keeping_cables(const RigidProblem& problem, const Vec3& p, const Mat3& R, Vec6* residual,
                                     std::vector<CableGeometry<double>>* cables);
 Mat6 platform_wrench_jacobian(const RigidProblem& problem, const Vec3& p, const Mat3& R,

@@ -42,9 +42,9 @@ nlohmann::json read_stages(const std::string& path) {
   if (text_field(file, "format") != kFormat || !file.contains("stages") || !file["stages"].is_object()) {
     refuse_checkpoint(path, fmt::format("is not a cdpr stage file of format {}", kFormat));
   }
-  if (text_field(file, "build") != build_description()) {
-    refuse_checkpoint(path, fmt::format("was written by another build of cdpr ({}; this one: {})", text_field(file, "build"),
-                             build_description()));
+  if (const std::string build = text_field(file, "build"); build != build_description()) {
+    refuse_checkpoint(path, fmt::format("was written by another build of cdpr ({}; this one: {})",
+                                        build.empty() ? "?" : build, build_description()));
   }
   if (text_field(file, "checksum") != checksum_of(file["stages"].dump())) refuse_checkpoint(path, "is damaged (its checksum differs)");
   return file["stages"];

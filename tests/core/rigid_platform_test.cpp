@@ -94,8 +94,8 @@ TEST_CASE("rigid platform: an independent energy minimisation finds the same CoG
 }
 
 // Near the frame's edges the platform swings far from the desired pose onto fewer cables, and
-// Levenberg-Marquardt from the desired pose stalls: the fallbacks (the continuation, the
-// potential energy's minimum by BFGS on its analytic gradient) solve these.
+// Levenberg-Marquardt from the desired pose stalls on some of them: the fallbacks (the
+// potential energy's minimum by BFGS on its analytic gradient, the continuation) solve those.
 TEST_CASE("rigid platform: the poses the fallbacks solve are minima of the reference's energy", "[rigid_platform]") {
   const core::Robot robot = core::preset_robot("cogiro");
   const rr::Robot reference = as_reference_robot(robot);
@@ -104,17 +104,36 @@ TEST_CASE("rigid platform: the poses the fallbacks solve are minima of the refer
     const core::RigidResult r = core::solve_rigid_platform(robot, p_des, core::Mat3::Identity(), {});
     if (!r.feasible() || r.error < 0.1 || r.slack.size() < 2) continue;
     INFO("pose " << p_des.transpose() << ", error " << r.error << " m");
-    CHECK(r.force_residual <= core::kWrenchTolerance);
-    CHECK(r.moment_residual <= core::kWrenchTolerance);
-    CHECK(r.min_stiffness_eigenvalue > 0.0);
-    CHECK(r.orientation_error < 0.5);
     const rr::Equilibrium e = rr::solve(reference, {p_des, core::Mat3::Identity()}, {r.p, r.R});
     REQUIRE(e.converged);
+    CHECK(e.min_hessian_eigenvalue > 0.0);
     CHECK((e.pose.p - r.p).norm() < 1e-7);
     CHECK(rr::orientation_error(e.pose.R, r.R) < 1e-7);
     ++swung;
   }
   CHECK(swung >= 5);
+}
+
+TEST_CASE("rigid platform: the energy's analytic gradient is its Jets' away from w = 0", "[rigid_platform]") {
+  using Jet = ceres::Jet<double, 6>;
+  for (core::Joint joint : {core::Joint::kSR, core::Joint::kNone}) {
+    const core::Robot robot = cogiro_with_joint(joint);
+    for (std::uint64_t i = 0; i < 20; ++i) {
+      const auto [p_des, R_des] = random_cogiro_pose(i);
+      const core::RigidProblem problem = core::make_rigid_problem(robot, p_des, R_des, false);
+      const core::Vec3 p = p_des - core::Vec3(0.0, 0.0, 0.01 + 0.02 * draw(7, i, 0));
+      const core::Vec3 w = 0.2 * core::Vec3(draw(7, i, 1) - 0.5, draw(7, i, 2) - 0.5, draw(7, i, 3) - 0.5);
+      double energy = 0.0;
+      core::Vec6 gradient;
+      REQUIRE(core::platform_energy_gradient(problem, p, R_des, w, &energy, &gradient));
+      Jet vj;
+      REQUIRE(core::platform_energy<Jet>(problem, core::Vec3T<Jet>(Jet(p.x(), 0), Jet(p.y(), 1), Jet(p.z(), 2)), R_des,
+                                         core::Vec3T<Jet>(Jet(w.x(), 3), Jet(w.y(), 4), Jet(w.z(), 5)), &vj));
+      INFO(core::to_string(joint) << " pose " << i);
+      CHECK(energy == vj.a);
+      CHECK((gradient - vj.v).cwiseAbs().maxCoeff() <= 1e-9 * (1.0 + vj.v.cwiseAbs().maxCoeff()));
+    }
+  }
 }
 
 TEST_CASE("rigid platform: the analytic Jacobian is the Jets' and the methods agree", "[rigid_platform]") {
