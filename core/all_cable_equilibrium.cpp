@@ -160,9 +160,7 @@ void classify(const Robot& robot, const Frame& frame, const AllCableProblem& pro
     result->tensions.push_back(t);
     if (t <= 0.0) result->slack.push_back(i);
   }
-  bool below = true;
-  for (const Vec3& a : robot.pulleys) below = below && s.p.z() < a.z();
-  if (!below || !frame.contains(s.p)) result->status = SetStatus::kInaccessible;  // above a pulley, or through the floor
+  if (!frame.holds_platform(s.p)) result->status = SetStatus::kInaccessible;
   else if (s.residual > kForceTolerance) result->status = SetStatus::kNotConverged;
   else result->status = tension_limits_status(robot, ModelOptions{}, false, result->tensions);
 }

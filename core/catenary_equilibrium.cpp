@@ -151,9 +151,7 @@ void classify_catenary(const Robot& robot, const Frame& frame, const ModelOption
     result->tensions.push_back(largest_tension(s.pulls[i]));
     if (s.pulls[i].slack) result->slack.push_back(static_cast<int>(i));
   }
-  bool below = true;
-  for (const Vec3& a : robot.pulleys) below = below && s.p.z() < a.z();
-  if (!below || !frame.contains(s.p)) result->status = SetStatus::kInaccessible;
+  if (!frame.holds_platform(s.p)) result->status = SetStatus::kInaccessible;
   else if (!(s.residual <= kForceTolerance)) result->status = SetStatus::kNotConverged;
   else result->status = tension_limits_status(robot, model, false, result->tensions);
 }

@@ -13,6 +13,9 @@ class Frame {
 
   /// True when p is finite and inside (boundary included, within 1e-9 m).
   bool contains(const Vec3& p) const;
+  /// Inside and strictly below every pulley: where the solvers accept a platform at rest
+  /// (above a pulley, or through the floor, it is inaccessible).
+  bool holds_platform(const Vec3& p) const { return p.z() < ceiling_ && contains(p); }
   /// @throws std::invalid_argument naming the coordinate and the limit when p is not inside.
   void require(const Vec3& p) const;
   /// Volume of the envelope, m^3.

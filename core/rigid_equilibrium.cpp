@@ -39,8 +39,8 @@ double stop_cost(double tolerance) { return 0.125 * tolerance * tolerance; }
 // its cost threshold: at the point where it stops, the Jacobian is never read (nor at the
 // start, when that is already below the threshold). The functions below leave it out there
 // (a step's worth of derivatives per solve), the iterates unchanged; at half the threshold,
-// so that round-off cannot make them disagree on the point. levenberg_marquardt() takes the
-// threshold from the function, so that the two cannot differ.
+// so that round-off cannot make them disagree on the point. TinySolver takes its threshold
+// from the function, so that the two cannot differ.
 bool jacobian_unread(const Vec6& residual, double stop_cost) { return residual.squaredNorm() < stop_cost; }
 
 // The residual with its analytic Jacobian, at R = R_k exp([w]x): the Jacobian about R (a
@@ -155,11 +155,6 @@ struct RigidSolve {
   }
 };
 
-template <typename Function>
-int levenberg_marquardt(Function& function, int max_iterations, double cost_threshold, Vec6* x) {
-  return residual_levenberg_marquardt(function, max_iterations, x, cost_threshold);
-}
-
 // One round from (p, R): w starts at 0; the rotation found is folded into R.
 int solve_round(const RigidProblem& problem, RigidJacobian method, int max_iterations, Vec3* p, Mat3* R) {
   Vec6 x;
@@ -170,13 +165,13 @@ int solve_round(const RigidProblem& problem, RigidJacobian method, int max_itera
   const double stop = stop_cost(problem.wrench_tolerance);
   if (method == RigidJacobian::kForwardDifferences) {
     ForwardDifferenceWrench function{functor, stop, {}};
-    iterations = levenberg_marquardt(function, max_iterations, function.stop_cost, &x);
+    iterations = residual_levenberg_marquardt(function, max_iterations, &x, function.stop_cost);
   } else if (method == RigidJacobian::kAnalytic && !problem.exact_dr) {
     AnalyticWrench function{&problem, *R, stop, {}};
-    iterations = levenberg_marquardt(function, max_iterations, function.stop_cost, &x);
+    iterations = residual_levenberg_marquardt(function, max_iterations, &x, function.stop_cost);
   } else {
     ceres::TinySolverAutoDiffFunction<WrenchFunctor, 6, 6> function(functor);  // keeps a reference to functor
-    iterations = levenberg_marquardt(function, max_iterations, stop, &x);
+    iterations = residual_levenberg_marquardt(function, max_iterations, &x, stop);
   }
   *p = x.head<3>();
   *R = *R * rotation_exp(x.tail<3>());
@@ -344,13 +339,6 @@ RigidSolve solve_by_continuation(const RigidProblem& problem, RigidJacobian meth
 
 bool converged(const RigidProblem& problem, const RigidSolve& s) { return s.residual() <= problem.wrench_tolerance; }
 
-// Below every pulley and inside the frame: where rigid_status() accepts a pose.
-bool within_reach(const Robot& robot, const Frame& frame, const Vec3& p) {
-  bool below = true;
-  for (const Vec3& a : robot.pulleys) below = below && p.z() < a.z();
-  return below && frame.contains(p);
-}
-
 // The first start, then the fallbacks, cheapest first. The energy's minimum can be another
 // branch (a platform turned over onto a few cables, where the path down the energy leaves
 // the desired one), or out of reach: it is kept then only if the second start and the
@@ -362,7 +350,7 @@ RigidSolve solve_equilibrium(const RigidProblem& problem, const Frame& frame, Ri
   if (converged(problem, best)) return best;
   const RigidSolve settled = solve_by_energy(problem, method, from.front(), R_des, max_iterations);
   if (converged(problem, settled) && orientation_error(R_des, settled.R) <= kBranchAngle &&
-      within_reach(*problem.robot, frame, settled.p)) {
+      frame.holds_platform(settled.p)) {
     return settled;
   }
   const auto keep = [&](const RigidSolve& trial) {
@@ -399,7 +387,7 @@ double smallest_stiffness_eigenvalue(const Robot& robot, const Mat6& J) {
 SetStatus rigid_status(const Robot& robot, const Frame& frame, const ModelOptions& model, bool valid, double residual,
                        double tolerance, const RigidResult& result) {
   if (!valid) return SetStatus::kInaccessible;
-  if (!within_reach(robot, frame, result.p)) return SetStatus::kInaccessible;  // above a pulley, or through the floor
+  if (!frame.holds_platform(result.p)) return SetStatus::kInaccessible;
   // Another branch: a platform turned over onto a few cables (a fallback can reach one from
   // a pose where the desired branch has no equilibrium).
   if (orientation_error(result.R_des, result.R) > kBranchAngle) return SetStatus::kInaccessible;
