@@ -105,7 +105,7 @@ int run_rigid_bench(const core::Robot& robot, const core::EvaluationOptions& opt
              "(five alternating rounds, the fastest of each)\n",
              describe(robot, options), settings.points, settings.seed);
   for (const MethodRun& r : runs) {
-    fmt::print(out, "rigid platform, LM, {:<20} {:8.1f} us/pose  = {:5.2f} x analytic  feasible {}/{}  "
+    fmt::print(out, "rigid platform, {:<20} {:8.1f} us/pose  = {:5.2f} x analytic  feasible {}/{}  "
                "({:.1f} iterations, largest pose gap {:.1e} m)\n",
                core::to_string(r.method) + " J", r.ns_per_pose * 1e-3, r.ns_per_pose / runs.front().ns_per_pose, r.feasible,
                settings.points, r.mean_iterations, r.max_gap);

@@ -1,7 +1,8 @@
 #pragma once
-// `cdpr bench solver` on a rigid platform: one six-equation equilibrium per pose by
-// Levenberg-Marquardt with the analytic Jacobian, with Jets, and with forward differences
-// (the method of the open-source WireX library), timed in the same run.
+// `cdpr bench solver` on a rigid platform: one six-equation equilibrium per pose by the same
+// solver (Newton on the energy, Levenberg-Marquardt as fallback) with the analytic Jacobian,
+// with Jets, and with forward differences (how the open-source WireX library differentiates),
+// timed in the same run.
 
 #include <cstddef>
 #include <ostream>

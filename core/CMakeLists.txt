@@ -29,6 +29,7 @@ add_library(cdpr_core
   rigid_catenary.cpp
   rigid_equilibrium.cpp
   rigid_problem.cpp
+  rigid_energy_newton.cpp
   robot.cpp
   rotation.cpp
   robot_file.cpp

@@ -15,6 +15,7 @@
 #include "core/frame.hpp"
 #include "core/residual_levenberg_marquardt.hpp"
 #include "core/rigid_catenary.hpp"
+#include "core/rigid_energy_newton.hpp"
 #include "core/tension_limits.hpp"
 
 namespace cdpr::core {
@@ -150,6 +151,7 @@ struct RigidSolve {
   Vec6 wrench = Vec6::Zero();
   int iterations = 0;
   bool valid = false;
+  std::vector<CableGeometry<double>> cables;  ///< each cable at (p, R), where the solve kept them
   double residual() const {
     return valid ? std::max(wrench.head<3>().norm(), wrench.tail<3>().norm()) : std::numeric_limits<double>::infinity();
   }
@@ -167,7 +169,7 @@ int solve_round(const RigidProblem& problem, RigidJacobian method, int max_itera
     ForwardDifferenceWrench function{functor, stop, {}};
     iterations = residual_levenberg_marquardt(function, max_iterations, &x, function.stop_cost);
   } else if (method == RigidJacobian::kAnalytic && !problem.exact_dr) {
-    AnalyticWrench function{&problem, *R, stop, {}};
+    AnalyticWrench function{&problem, *R, stop, {}, false, {}};
     iterations = residual_levenberg_marquardt(function, max_iterations, &x, function.stop_cost);
   } else {
     ceres::TinySolverAutoDiffFunction<WrenchFunctor, 6, 6> function(functor);  // keeps a reference to functor
@@ -219,7 +221,9 @@ std::vector<Vec3> starts(const RigidProblem& problem, const Vec3& p_des, const M
 double smallest_stiffness(const RigidProblem& problem, const RigidSolve& s) {
   Mat6 J;
   Vec6 r;
-  if (problem.exact_dr) {
+  if (!s.cables.empty()) {
+    J = platform_wrench_jacobian(problem, s.p, s.R, s.cables);
+  } else if (problem.exact_dr) {
     const WrenchFunctor functor{&problem, s.R};
     ceres::TinySolverAutoDiffFunction<WrenchFunctor, 6, 6> function(functor);
     Vec6 x;
@@ -235,8 +239,11 @@ void measure_cables(const RigidProblem& problem, const RigidSolve& s, RigidResul
   const Robot& robot = *problem.robot;
   for (int i = 0; i < robot.cable_count(); ++i) {
     const auto k = static_cast<std::size_t>(i);
-    const CableGeometry<double> g = cable_geometry<double, GeometryOutputs::kLengths>(
-        robot.pulleys[k], robot.winches[k], robot.pulley_of(i), attachment(robot, i, s.p, s.R), problem.exact_dr);
+    const CableGeometry<double> g =
+        !s.cables.empty() ? s.cables[k]
+                          : cable_geometry<double, GeometryOutputs::kLengths>(robot.pulleys[k], robot.winches[k],
+                                                                             robot.pulley_of(i),
+                                                                             attachment(robot, i, s.p, s.R), problem.exact_dr);
     const double t = problem.stiffness[k] * std::max(0.0, g.L_TE - problem.L0[k]);
     result->tensions.push_back(t);
     if (t <= 0.0) result->slack.push_back(i);
@@ -290,9 +297,9 @@ ceres::FirstOrderFunction* energy_function(const RigidProblem& problem, const Ma
   return new ceres::AutoDiffFirstOrderFunction<RigidEnergyFunctor, 6>(new RigidEnergyFunctor{&problem, R_k});
 }
 
-// When LM stalls where the slack/taut switches make |residual|^2 non-convex (a minimum of it
-// that is no equilibrium): the potential energy's minimum by BFGS, which a line search on V
-// reaches from anywhere, then LM from there to the tolerance.
+// When Newton and LM stall where the slack/taut switches make |residual|^2 non-convex (a
+// minimum of it that is no equilibrium): the potential energy's minimum by BFGS, which a line
+// search on V reaches from anywhere, then LM from there to the tolerance.
 RigidSolve solve_by_energy(const RigidProblem& problem, RigidJacobian method, const Vec3& start, const Mat3& R_start,
                       int max_iterations) {
   ceres::GradientProblem energy(energy_function(problem, R_start));
@@ -339,20 +346,65 @@ RigidSolve solve_by_continuation(const RigidProblem& problem, RigidJacobian meth
 
 bool converged(const RigidProblem& problem, const RigidSolve& s) { return s.residual() <= problem.wrench_tolerance; }
 
-// The first start, then the fallbacks, cheapest first. The energy's minimum can be another
-// branch (a platform turned over onto a few cables, where the path down the energy leaves
-// the desired one), or out of reach: it is kept then only if the second start and the
-// continuation fail too.
+// The wrench's Jacobian at an iterate by `method`: from its cables, by Jets (the exact DR's
+// lever arm is a fixed point), or by forward differences from its residual.
+WrenchJacobian jacobian_by(const RigidProblem& problem, RigidJacobian method) {
+  return [&problem, method](const EnergyIterate& at) {
+    Vec6 x, r;
+    x << at.p, Vec3::Zero();
+    Mat6 J;
+    const WrenchFunctor functor{&problem, at.R};
+    if (method == RigidJacobian::kForwardDifferences) {
+      ForwardDifferenceWrench function{functor, -1.0, {}};  // every Jacobian read
+      function.last.x = x;
+      function.last.residual = at.residual;
+      function.last.stored = function.last.valid = true;
+      function(x.data(), r.data(), J.data());
+    } else if (method == RigidJacobian::kAnalytic && !at.cables.empty()) {
+      J = platform_wrench_jacobian(problem, at.p, at.R, at.cables);
+    } else {
+      ceres::TinySolverAutoDiffFunction<WrenchFunctor, 6, 6> function(functor);
+      function(x.data(), r.data(), J.data());
+    }
+    return J;
+  };
+}
+
+// Newton on the potential energy (core/rigid_energy_newton.hpp), which the slack/taut
+// switches do not slow down as they do LM on |r|^2.
+RigidSolve solve_by_newton(const RigidProblem& problem, RigidJacobian method, const Vec3& start, const Mat3& R_start,
+                      int max_iterations) {
+  EnergyNewtonResult n = newton_on_energy(problem, start, R_start, max_iterations, stop_cost(problem.wrench_tolerance),
+                                          jacobian_by(problem, method));
+  RigidSolve s;
+  s.p = n.at.p;
+  s.R = n.at.R;
+  s.wrench = n.at.residual;
+  s.valid = n.at.valid;
+  s.iterations = n.iterations;
+  s.cables = std::move(n.at.cables);
+  return s;
+}
+
+// Converged on the desired branch, below the pulleys and in the frame.
+bool settled_within_reach(const RigidProblem& problem, const Frame& frame, const Mat3& R_des, const RigidSolve& s) {
+  return converged(problem, s) && orientation_error(R_des, s.R) <= kBranchAngle && frame.holds_platform(s.p);
+}
+
+// Newton on the energy from the first start, then the fallbacks, cheapest first: LM from
+// there, BFGS down the energy, LM from the second start, the continuation. A minimum of the
+// energy can be another branch (a platform turned over onto a few cables, where the path
+// down the energy leaves the desired one), or out of reach: it is kept then only if every
+// other fallback fails too.
 RigidSolve solve_equilibrium(const RigidProblem& problem, const Frame& frame, RigidJacobian method, const Vec3& first,
                              const Mat3& R_des, int max_iterations) {
   const std::vector<Vec3> from = starts(problem, first, R_des);
+  RigidSolve newton = solve_by_newton(problem, method, from.front(), R_des, max_iterations);
+  if (settled_within_reach(problem, frame, R_des, newton)) return newton;
   RigidSolve best = solve_from(problem, method, from.front(), R_des, max_iterations);
   if (converged(problem, best)) return best;
   const RigidSolve settled = solve_by_energy(problem, method, from.front(), R_des, max_iterations);
-  if (converged(problem, settled) && orientation_error(R_des, settled.R) <= kBranchAngle &&
-      frame.holds_platform(settled.p)) {
-    return settled;
-  }
+  if (settled_within_reach(problem, frame, R_des, settled)) return settled;
   const auto keep = [&](const RigidSolve& trial) {
     if (trial.residual() < best.residual()) best = trial;
     return converged(problem, best);
@@ -360,6 +412,7 @@ RigidSolve solve_equilibrium(const RigidProblem& problem, const Frame& frame, Ri
   if (keep(solve_from(problem, method, from.back(), R_des, max_iterations))) return best;
   if (keep(solve_by_continuation(problem, method, first, R_des, max_iterations))) return best;
   keep(settled);
+  keep(newton);
   if (!best.valid) best = solve_from(problem, method, first, R_des, max_iterations);
   return best;
 }

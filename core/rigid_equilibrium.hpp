@@ -3,7 +3,9 @@
 // to push, the winches paying out the standard lengths of the desired pose (p_des, R_des),
 // the platform at rest where the cables' forces and moments balance its weight. Six
 // equations in the position p and a local rotation (core/rigid_problem.hpp), solved by
-// Levenberg-Marquardt (Ceres TinySolver).
+// Newton's method on the potential energy (core/rigid_energy_newton.hpp), with
+// Levenberg-Marquardt on the residual (Ceres TinySolver) and a BFGS descent of the energy as
+// fallbacks.
 
 #include <string>
 #include <vector>

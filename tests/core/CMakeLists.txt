@@ -21,6 +21,7 @@ cdpr_add_test_suite(core_tests
     parameter_values_test.cpp
     reference_model_test.cpp
     reference_table_test.cpp
+    rigid_energy_newton_test.cpp
     rigid_platform_test.cpp
     rigid_reference_test.cpp
     robot_validation_test.cpp

@@ -93,9 +93,9 @@ TEST_CASE("rigid platform: an independent energy minimisation finds the same CoG
   }
 }
 
-// Near the frame's edges the platform swings far from the desired pose onto fewer cables, and
-// Levenberg-Marquardt from the desired pose stalls on some of them: the fallbacks (the
-// potential energy's minimum by BFGS on its analytic gradient, the continuation) solve those.
+// Near the frame's edges the platform swings far from the desired pose onto fewer cables
+// (where Levenberg-Marquardt on |r|^2 from the desired pose stalled, and Newton on the energy
+// crosses the slack/taut switches): the poses found are the reference energy's minima.
 TEST_CASE("rigid platform: the poses the fallbacks solve are minima of the reference's energy", "[rigid_platform]") {
   const core::Robot robot = core::preset_robot("cogiro");
   const rr::Robot reference = as_reference_robot(robot);
