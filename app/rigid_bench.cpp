@@ -22,6 +22,13 @@ struct MethodRun {
   int feasible = 0;
   double mean_iterations = 0.0;
   double max_gap = 0.0;  ///< largest distance from the analytic method's pose, m
+  double ns_per_step = 0.0;  ///< one wrench with its Jacobian at the analytic method's equilibria
+};
+
+// Where the steps are timed: each feasible equilibrium of the analytic method, evaluated.
+struct StepPoint {
+  core::RigidProblem problem;
+  core::EnergyIterate at;
 };
 
 // Solves every pose once with `method`: feasibility, iterations, agreement with the analytic
@@ -57,6 +64,38 @@ double time_per_pose(const core::Robot& robot, const core::EvaluationOptions& op
   return solves > 0 ? elapsed * 1e9 / static_cast<double>(solves) + 0.0 * sink : 0.0;
 }
 
+// Nanoseconds per solver step (the wrench with its Jacobian by `method`, what one Newton
+// iteration pays besides its line search) at the equilibria, repeated until `min_seconds`.
+double time_per_step(const std::vector<StepPoint>& points, core::RigidJacobian method, double min_seconds) {
+  using Clock = std::chrono::steady_clock;
+  long long steps = 0;
+  double sink = 0.0, elapsed = 0.0;
+  core::EnergyIterate at;
+  const auto start = Clock::now();
+  do {
+    for (const StepPoint& s : points) {
+      core::evaluate_energy_iterate(s.problem, s.at.p, s.at.R, &at);
+      sink += core::rigid_wrench_jacobian(s.problem, method, at)(0, 0);
+    }
+    steps += static_cast<long long>(points.size());
+    elapsed = std::chrono::duration<double>(Clock::now() - start).count();
+  } while (elapsed < min_seconds && !points.empty());
+  return steps > 0 ? elapsed * 1e9 / static_cast<double>(steps) + 0.0 * sink : 0.0;
+}
+
+std::vector<StepPoint> step_points(const core::Robot& robot, const core::EvaluationOptions& options,
+                                   const core::Mat3& R_des, const std::vector<core::Vec3>& poses,
+                                   const std::vector<core::RigidResult>& reference) {
+  std::vector<StepPoint> points;
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    if (!reference[i].feasible()) continue;
+    StepPoint s{core::make_rigid_problem(robot, poses[i], R_des, options.model.exact_dr), {}};
+    core::evaluate_energy_iterate(s.problem, reference[i].p, reference[i].R, &s.at);
+    points.push_back(std::move(s));
+  }
+  return points;
+}
+
 // Every method in alternating rounds, so that the machine's drift (a shared virtual CPU)
 // reaches them alike; the fastest round of each, as timeit does.
 std::vector<MethodRun> measure_methods(const core::Robot& robot, const core::EvaluationOptions& options,
@@ -70,10 +109,13 @@ std::vector<MethodRun> measure_methods(const core::Robot& robot, const core::Eva
     runs.push_back(check(robot, options, R_des, poses, reference, method, &timed));
     runs.back().ns_per_pose = std::numeric_limits<double>::infinity();
   }
+  const std::vector<StepPoint> points = step_points(robot, options, R_des, poses, reference);
+  for (MethodRun& run : runs) run.ns_per_step = std::numeric_limits<double>::infinity();
   constexpr int kRounds = 5;
   for (int round = 0; round < kRounds; ++round) {
     for (MethodRun& run : runs) {
       run.ns_per_pose = std::min(run.ns_per_pose, time_per_pose(robot, options, R_des, timed, run.method, min_seconds / kRounds));
+      run.ns_per_step = std::min(run.ns_per_step, time_per_step(points, run.method, 0.2 * min_seconds / kRounds));
     }
   }
   return runs;
@@ -85,7 +127,9 @@ nlohmann::json run_json(const MethodRun& r, const MethodRun& analytic) {
           {"feasible", r.feasible},
           {"mean_iterations", r.mean_iterations},
           {"max_pose_gap_m", r.max_gap},
-          {"over_analytic", r.ns_per_pose / analytic.ns_per_pose}};
+          {"over_analytic", r.ns_per_pose / analytic.ns_per_pose},
+          {"ns_per_step", r.ns_per_step},
+          {"step_over_analytic", r.ns_per_step / analytic.ns_per_step}};
 }
 
 }  // namespace
@@ -110,6 +154,12 @@ int run_rigid_bench(const core::Robot& robot, const core::EvaluationOptions& opt
                core::to_string(r.method) + " J", r.ns_per_pose * 1e-3, r.ns_per_pose / runs.front().ns_per_pose, r.feasible,
                settings.points, r.mean_iterations, r.max_gap);
   }
+  fmt::print(out, "one step (the wrench and its Jacobian) at the analytic method's equilibria:");
+  for (const MethodRun& r : runs) {
+    fmt::print(out, "  {} {:.2f} us ({:.2f} x)", core::to_string(r.method), r.ns_per_step * 1e-3,
+               r.ns_per_step / runs.front().ns_per_step);
+  }
+  fmt::print(out, "\n");
   return 0;
 }
 

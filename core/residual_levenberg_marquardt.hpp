@@ -21,6 +21,12 @@ struct LastEvaluation {
   Eigen::Matrix<double, N, 1> x, residual;
   Eigen::Matrix<double, N, N> jacobian;
   bool holds(const double* at) const { return stored && Eigen::Map<const Eigen::Matrix<double, N, 1>>(at) == x; }
+  /// A valid evaluation made elsewhere, kept as this function's own.
+  void store(const Eigen::Matrix<double, N, 1>& at, const Eigen::Matrix<double, N, 1>& r) {
+    x = at;
+    residual = r;
+    stored = valid = true;
+  }
 };
 
 /// TinySolver's default trust region: damping 1e-4 of J^T J's diagonal at the first step.

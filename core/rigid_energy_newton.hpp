@@ -9,11 +9,13 @@
 // the switch at a few per cent per step (tens of iterations at a tenth of CoGiRo's poses).
 // V is continuous with its gradient there and falls along every Newton step while the
 // stiffness is positive definite, so the line search on V takes the step up to the switch in
-// one go. Within the tolerance's round-off of V, a step that halves |r| is taken too.
+// one go. A step that halves |r| is taken too if V rises by no more than the step's
+// first-order change and its round-off: near the root V's changes are below its round-off.
 //
-// For the bisector DR the residual is not quite V's gradient (MODEL.md §9: they differ by
-// about 1e-7 m): the steps still follow the residual's Jacobian, and the last ones are taken
-// for halving |r|, so the root found is the residual's.
+// For the bisector DR the residual is not quite V's gradient (their roots differ by about
+// 1e-7 m): the step solves the symmetric part of the residual's Jacobian, the last steps are
+// taken for halving |r|, and the root found is the residual's (the convergence is linear
+// there, at the rate of the Jacobian's small antisymmetric part).
 
 #include <functional>
 #include <vector>
@@ -31,6 +33,9 @@ struct EnergyIterate {
   bool valid = false;  ///< false where a cable's geometry breaks
   Vec6 residual = Vec6::Zero();
   double energy = 0.0;  ///< J
+  /// V's round-off, J: 16 machine epsilons of the sizes its terms are computed from (each
+  /// taut cable's tension times its length, the weight times the height of G).
+  double energy_round_off = 0.0;
   std::vector<CableGeometry<double>> cables;
 };
 

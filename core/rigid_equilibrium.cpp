@@ -44,6 +44,9 @@ double stop_cost(double tolerance) { return 0.125 * tolerance * tolerance; }
 // from the function, so that the two cannot differ.
 bool jacobian_unread(const Vec6& residual, double stop_cost) { return residual.squaredNorm() < stop_cost; }
 
+// A stop cost below every residual's: for a Jacobian asked outside TinySolver.
+constexpr double kEveryJacobianRead = -1.0;
+
 // The residual with its analytic Jacobian, at R = R_k exp([w]x): the Jacobian about R (a
 // local rotation exp([d]x) after it) times d d / d w, the right Jacobian of exp. The
 // residual's pass keeps each cable's geometry, which the derivatives reuse if a Jacobian is
@@ -152,6 +155,7 @@ struct RigidSolve {
   int iterations = 0;
   bool valid = false;
   std::vector<CableGeometry<double>> cables;  ///< each cable at (p, R), where the solve kept them
+  double stiffness = std::numeric_limits<double>::quiet_NaN();  ///< smallest eigenvalue, once computed
   double residual() const {
     return valid ? std::max(wrench.head<3>().norm(), wrench.tail<3>().norm()) : std::numeric_limits<double>::infinity();
   }
@@ -219,20 +223,11 @@ std::vector<Vec3> starts(const RigidProblem& problem, const Vec3& p_des, const M
 // Minus the symmetric part of the wrench's Jacobian at the solution: the Hessian of the
 // potential energy where there is one. A point-mass platform has no rotational stiffness.
 double smallest_stiffness(const RigidProblem& problem, const RigidSolve& s) {
-  Mat6 J;
-  Vec6 r;
-  if (!s.cables.empty()) {
-    J = platform_wrench_jacobian(problem, s.p, s.R, s.cables);
-  } else if (problem.exact_dr) {
-    const WrenchFunctor functor{&problem, s.R};
-    ceres::TinySolverAutoDiffFunction<WrenchFunctor, 6, 6> function(functor);
-    Vec6 x;
-    x << s.p, Vec3::Zero();
-    function(x.data(), r.data(), J.data());
-  } else {
-    platform_wrench_with_jacobian(problem, s.p, s.R, &r, &J);
-  }
-  return smallest_stiffness_eigenvalue(*problem.robot, J);
+  if (!std::isnan(s.stiffness)) return s.stiffness;
+  if (!s.cables.empty()) return smallest_stiffness_eigenvalue(*problem.robot, platform_wrench_jacobian(problem, s.p, s.R, s.cables));
+  EnergyIterate at;
+  evaluate_energy_iterate(problem, s.p, s.R, &at);  // the exact DR keeps no cables: Jets then
+  return smallest_stiffness_eigenvalue(*problem.robot, rigid_wrench_jacobian(problem, RigidJacobian::kAnalytic, at));
 }
 
 void measure_cables(const RigidProblem& problem, const RigidSolve& s, RigidResult* result) {
@@ -293,7 +288,7 @@ class AnalyticEnergy final : public ceres::FirstOrderFunction {
 
 // The bisector DR's residual is not V's gradient (they differ by ~1e-7 m): Jets there.
 ceres::FirstOrderFunction* energy_function(const RigidProblem& problem, const Mat3& R_k) {
-  if (problem.exact_dr || !has_exact_equilibrium(*problem.robot)) return new AnalyticEnergy(&problem, R_k);
+  if (residual_is_energy_gradient(problem)) return new AnalyticEnergy(&problem, R_k);
   return new ceres::AutoDiffFirstOrderFunction<RigidEnergyFunctor, 6>(new RigidEnergyFunctor{&problem, R_k});
 }
 
@@ -346,28 +341,8 @@ RigidSolve solve_by_continuation(const RigidProblem& problem, RigidJacobian meth
 
 bool converged(const RigidProblem& problem, const RigidSolve& s) { return s.residual() <= problem.wrench_tolerance; }
 
-// The wrench's Jacobian at an iterate by `method`: from its cables, by Jets (the exact DR's
-// lever arm is a fixed point), or by forward differences from its residual.
 WrenchJacobian jacobian_by(const RigidProblem& problem, RigidJacobian method) {
-  return [&problem, method](const EnergyIterate& at) {
-    Vec6 x, r;
-    x << at.p, Vec3::Zero();
-    Mat6 J;
-    const WrenchFunctor functor{&problem, at.R};
-    if (method == RigidJacobian::kForwardDifferences) {
-      ForwardDifferenceWrench function{functor, -1.0, {}};  // every Jacobian read
-      function.last.x = x;
-      function.last.residual = at.residual;
-      function.last.stored = function.last.valid = true;
-      function(x.data(), r.data(), J.data());
-    } else if (method == RigidJacobian::kAnalytic && !at.cables.empty()) {
-      J = platform_wrench_jacobian(problem, at.p, at.R, at.cables);
-    } else {
-      ceres::TinySolverAutoDiffFunction<WrenchFunctor, 6, 6> function(functor);
-      function(x.data(), r.data(), J.data());
-    }
-    return J;
-  };
+  return [&problem, method](const EnergyIterate& at) { return rigid_wrench_jacobian(problem, method, at); };
 }
 
 // Newton on the potential energy (core/rigid_energy_newton.hpp), which the slack/taut
@@ -391,16 +366,14 @@ bool settled_within_reach(const RigidProblem& problem, const Frame& frame, const
   return converged(problem, s) && orientation_error(R_des, s.R) <= kBranchAngle && frame.holds_platform(s.p);
 }
 
-// Newton on the energy from the first start, then the fallbacks, cheapest first: LM from
-// there, BFGS down the energy, LM from the second start, the continuation. A minimum of the
+// Where Newton on the energy stops short, or on a point that will not do: LM from the first
+// start, BFGS down the energy, LM from the second start, the continuation. A minimum of the
 // energy can be another branch (a platform turned over onto a few cables, where the path
-// down the energy leaves the desired one), or out of reach: it is kept then only if every
-// other fallback fails too.
-RigidSolve solve_equilibrium(const RigidProblem& problem, const Frame& frame, RigidJacobian method, const Vec3& first,
-                             const Mat3& R_des, int max_iterations) {
+// down the energy leaves the desired one), or out of reach: BFGS's, then Newton's, are kept
+// then only if every other fallback fails too (the least residual wins, whatever its status).
+RigidSolve solve_by_fallbacks(const RigidProblem& problem, const Frame& frame, RigidJacobian method, const Vec3& first,
+                              const Mat3& R_des, int max_iterations, const RigidSolve& newton) {
   const std::vector<Vec3> from = starts(problem, first, R_des);
-  RigidSolve newton = solve_by_newton(problem, method, from.front(), R_des, max_iterations);
-  if (settled_within_reach(problem, frame, R_des, newton)) return newton;
   RigidSolve best = solve_from(problem, method, from.front(), R_des, max_iterations);
   if (converged(problem, best)) return best;
   const RigidSolve settled = solve_by_energy(problem, method, from.front(), R_des, max_iterations);
@@ -417,6 +390,23 @@ RigidSolve solve_equilibrium(const RigidProblem& problem, const Frame& frame, Ri
   return best;
 }
 
+// Newton on the energy from the first start; kept where it settles within reach on a stable
+// equilibrium (its steps go down V, but can end on a saddle's side of a slack/taut switch),
+// else the fallbacks, their iterations counted after Newton's.
+RigidSolve solve_equilibrium(const RigidProblem& problem, const Frame& frame, RigidJacobian method, const Vec3& first,
+                             const Mat3& R_des, int max_iterations) {
+  RigidSolve newton = solve_by_newton(problem, method, starts(problem, first, R_des).front(), R_des, max_iterations);
+  if (settled_within_reach(problem, frame, R_des, newton)) {
+    newton.stiffness = smallest_stiffness(problem, newton);
+    if (newton.stiffness > 0.0) return newton;
+  }
+  RigidSolve unsettled = newton;
+  unsettled.iterations = 0;  // counted once, below, whichever solve is kept
+  RigidSolve s = solve_by_fallbacks(problem, frame, method, first, R_des, max_iterations, unsettled);
+  s.iterations += newton.iterations;
+  return s;
+}
+
 }  // namespace
 
 void set_rigid_pose(const Vec3& p, const Mat3& R, const Vec6& wrench, bool valid, int iterations, RigidResult* result) {
@@ -427,6 +417,24 @@ void set_rigid_pose(const Vec3& p, const Mat3& R, const Vec6& wrench, bool valid
   result->force_residual = valid ? wrench.head<3>().norm() : std::numeric_limits<double>::infinity();
   result->moment_residual = valid ? wrench.tail<3>().norm() : std::numeric_limits<double>::infinity();
   result->iterations = iterations;
+}
+
+Mat6 rigid_wrench_jacobian(const RigidProblem& problem, RigidJacobian method, const EnergyIterate& at) {
+  Vec6 x, r;
+  x << at.p, Vec3::Zero();
+  Mat6 J;
+  const WrenchFunctor functor{&problem, at.R};
+  if (method == RigidJacobian::kForwardDifferences) {
+    ForwardDifferenceWrench function{functor, kEveryJacobianRead, {}};
+    function.last.store(x, at.residual);
+    function(x.data(), r.data(), J.data());
+  } else if (method == RigidJacobian::kAnalytic && !at.cables.empty()) {
+    J = platform_wrench_jacobian(problem, at.p, at.R, at.cables);
+  } else {
+    ceres::TinySolverAutoDiffFunction<WrenchFunctor, 6, 6> function(functor);
+    function(x.data(), r.data(), J.data());
+  }
+  return J;
 }
 
 double smallest_stiffness_eigenvalue(const Robot& robot, const Mat6& J) {

@@ -12,6 +12,7 @@
 
 #include "core/commanded_lengths.hpp"
 #include "core/point_evaluation.hpp"
+#include "core/rigid_energy_newton.hpp"
 #include "core/rigid_problem.hpp"
 
 namespace cdpr::core {
@@ -65,6 +66,11 @@ RigidResult solve_rigid_platform(const Robot& robot, const Vec3& p_des, const Ma
                                  const CommandedLengths* commanded = nullptr);
 
 class Frame;
+
+/// The wrench's Jacobian d[F; R^T M]/d(p, w) at an evaluated pose (w = 0) by `method`: from
+/// its cables (analytic), by Jets (and for the exact DR, whose iterates keep no cables), or
+/// by forward differences from its residual (six more evaluations of the wrench).
+Mat6 rigid_wrench_jacobian(const RigidProblem& problem, RigidJacobian method, const EnergyIterate& at);
 
 /// The smallest eigenvalue of the stiffness, minus the symmetric part of the wrench's Jacobian J
 /// (d[F; R^T M]/d(p, w)); a point-mass platform (every b_i = 0, c = 0) has only its position block.

@@ -42,6 +42,12 @@ RigidProblem make_rigid_problem(const Robot& robot, const Vec3& p_des, const Mat
 /// B_i = p + R b_i, m.
 inline Vec3 attachment(const Robot& robot, int i, const Vec3& p, const Mat3& R) { return p + R * robot.anchor(i); }
 
+/// Whether the residual is minus V's gradient (SR, none, exact DR), not only close to it
+/// (the bisector DR: the force balance defines its equilibrium, MODEL.md §8).
+inline bool residual_is_energy_gradient(const RigidProblem& problem) {
+  return problem.exact_dr || !has_exact_equilibrium(*problem.robot);
+}
+
 /// The standard length L_TS,i = |B_i - A_i| + |A_i - C_i| of every cable at (p, R), m
 /// (MODEL.md §9; a point mass has B_i = p).
 std::vector<double> standard_lengths(const Robot& robot, const Vec3& p, const Mat3& R);

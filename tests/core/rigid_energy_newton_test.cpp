@@ -1,7 +1,8 @@
 // Newton's method on the rigid platform's potential energy (core/rigid_energy_newton.hpp):
-// every step it takes goes down V or halves the residual, it reaches the minima the
-// independent reference (rigid_reference.hpp) finds, in a few steps where Levenberg-Marquardt
-// on |r|^2 creeps along a slack/taut switch, and from a start with every cable slack.
+// every step it takes goes down V or halves the residual (its line search's contract), it
+// reaches the minima the independent reference (rigid_reference.hpp) finds, in a few steps
+// where Levenberg-Marquardt on |r|^2 creeps along a slack/taut switch, from a start with
+// every cable slack, and the stable minimum beside a saddle where LM stopped.
 #include <catch2/catch.hpp>
 
 #include <vector>
@@ -32,7 +33,10 @@ Run newton(const core::RigidProblem& problem, const core::Vec3& start, const cor
     return core::platform_wrench_jacobian(problem, at.p, at.R, at.cables);
   };
   run.result = core::newton_on_energy(problem, start, R, max_iterations, kStopCost, jacobian);
-  run.iterates.push_back(run.result.at);
+  // The last iterate, unless it stopped there without a step (it is then iterates' last).
+  if (run.iterates.empty() || run.iterates.back().p != run.result.at.p || run.iterates.back().R != run.result.at.R) {
+    run.iterates.push_back(run.result.at);
+  }
   return run;
 }
 
@@ -114,6 +118,27 @@ TEST_CASE("Newton on the energy: from a start with every cable slack", "[rigid_n
   REQUIRE(core::taut_cables(problem, high, core::Mat3::Identity()) == 0);
   const Run far = newton(problem, high, core::Mat3::Identity(), 200);
   REQUIRE(converged(far.result));
+  CHECK(far.result.iterations <= 20);
   CHECK((far.result.at.p - near.result.at.p).norm() < 1e-9);
   CHECK(core::orientation_error(far.result.at.R, near.result.at.R) < 1e-9);
+  const rr::Equilibrium e = rr::solve(cdpr::test::as_reference_robot(robot), {p_des, core::Mat3::Identity()});
+  REQUIRE(e.converged);
+  CHECK((e.pose.p - far.result.at.p).norm() < 1e-7);
+}
+
+// At this pose (SR, h = 150 mm, r_p = 35 mm: one of the CoGiRo plan's tests), Levenberg-
+// Marquardt on |r|^2 from the desired pose converged to a saddle of V 1 cm from the minimum
+// (smallest stiffness eigenvalue -124 N/m: unstable), which cut the plan's RW_C in two.
+TEST_CASE("Newton on the energy: the minimum beside a saddle that LM reached", "[rigid_newton]") {
+  core::Robot robot = core::preset_robot("cogiro");
+  robot.pulley = {core::Joint::kSR, 0.150, 0.035};
+  const core::Vec3 p_des(-0.636364, 0.533333, 1.26);
+  const core::RigidResult r = core::solve_rigid_platform(robot, p_des, core::Mat3::Identity(), {});
+  REQUIRE(r.feasible());
+  CHECK(r.min_stiffness_eigenvalue > 1e4);
+  const rr::Equilibrium e = rr::solve(cdpr::test::as_reference_robot(robot), {p_des, core::Mat3::Identity()});
+  REQUIRE(e.converged);
+  CHECK(e.min_hessian_eigenvalue > 0.0);
+  CHECK((e.pose.p - r.p).norm() < 1e-7);
+  CHECK(rr::orientation_error(e.pose.R, r.R) < 1e-7);
 }

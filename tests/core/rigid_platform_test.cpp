@@ -167,6 +167,23 @@ TEST_CASE("rigid platform: the analytic Jacobian is the Jets' and the methods ag
     CHECK((a.p - j.p).norm() < 1e-9);
     CHECK((a.p - f.p).norm() < 1e-8);
   }
+  // The exact DR: its lever arm a fixed point, Jets in place of the analytic Jacobian.
+  core::Robot dr = core::preset_robot("cogiro");
+  dr.pulley.joint = core::Joint::kDR;
+  core::EvaluationOptions exact;
+  exact.model.exact_dr = true;
+  int exact_feasible = 0;
+  for (std::uint64_t i = 0; i < 6; ++i) {
+    const auto [p_des, R_des] = random_cogiro_pose(i);
+    const core::RigidResult a = core::solve_rigid_platform(dr, p_des, R_des, exact, core::RigidJacobian::kAnalytic);
+    const core::RigidResult f = core::solve_rigid_platform(dr, p_des, R_des, exact, core::RigidJacobian::kForwardDifferences);
+    CHECK(a.status == f.status);
+    if (!a.feasible()) continue;
+    CHECK(std::max(a.force_residual, a.moment_residual) <= core::kWrenchTolerance);
+    CHECK((a.p - f.p).norm() < 1e-8);
+    ++exact_feasible;
+  }
+  CHECK(exact_feasible >= 4);
 }
 
 TEST_CASE("rigid platform: E -> infinity leaves only the pulleys' geometry", "[rigid_platform]") {
