@@ -85,8 +85,8 @@ Workspace compute_workspace(const StudyContext& ctx, const WorkspaceSettings& se
     ws.grid = grid;
     std::optional<FeasibleNodes> nodes;
     // The column search's premise (each column's feasible nodes are one run) holds for the
-    // three-cable sets, not for every cable: on CoGiRo it gave a box of 645 m^3 where every
-    // node gives 527 m^3 (docs/six_dof.md). There every node is solved.
+    // three-cable sets; for every cable it is not proven (docs/six_dof.md, "Limits"). There
+    // every node is solved.
     if (settings.search == RwSearch::kColumns && !every_cable_equilibrium(ctx)) nodes = column_nodes(ctx, grid);
     ws.search = nodes ? RwSearch::kColumns : RwSearch::kExhaustive;
     if (!nodes) nodes = every_node(ctx, grid, name);
