@@ -34,8 +34,9 @@ std::vector<Design> cdpr4_designs() {
   return designs;
 }
 
-// CoGiRo: the paper's §3 pulleys, none, and each joint's best pulley in Table 2's field
-// (docs/six_dof.md, question 1).
+// CoGiRo: the paper's §3 pulleys, none, and each joint's best pulley in Table 2's field as
+// `cdpr study cogiro` found them on 2026-12-17 (it now finds r_p = 50.9 and 86.8 mm,
+// docs/six_dof.md question 1), kept so that docs/compensation.md's numbers stay reproducible.
 std::vector<Design> cogiro_designs() {
   return {{"SR (h 100, r_p 66.5)", {core::Joint::kSR, 0.1, 0.0665}},
           {"DR (h 100, r_p 66.5)", {core::Joint::kDR, 0.1, 0.0665}},
@@ -44,7 +45,9 @@ std::vector<Design> cogiro_designs() {
           {"best DR (h 100, r_p 88.1)", {core::Joint::kDR, 0.1, 0.0881}}};
 }
 
-// The largest box feasible for all eight of CoGiRo's plan tests (docs/six_dof.md, "RW_C").
+// The largest box feasible for all eight of CoGiRo's plan tests as found on 2026-12-17
+// (64.7 m^3; with Newton on the energy `cdpr study cogiro` now finds 465.5 m^3,
+// docs/six_dof.md "RW_C"), kept for the same reason.
 core::AxisBox cogiro_box() { return {core::Vec3(-5.54, -5.07, 1.76), core::Vec3(0.60, -0.15, 3.90)}; }
 
 core::Robot compensation_cogiro(const core::PulleyDesign& pulley) {
