@@ -257,6 +257,14 @@ Parameter::Parameter(const std::string& name, int cable_count) : name_(name) {
     if (e.pattern == pattern) entry_ = &e;
   }
   if (entry_ == nullptr) unknown_parameter(name);
+  // The registry's own pattern, "pulleys[i].z", names no cable (found by fuzzing: it was
+  // applied to cable -1).
+  if (!has_index && pattern.find("[i]") != std::string::npos) {
+    std::string example = pattern;
+    example.replace(example.find("[i]"), 3, "[1]");
+    throw std::invalid_argument(fmt::format("parameter \"{}\": i stands for a cable's number, 1 to {} (e.g. \"{}\")",
+                                            name, cable_count, example));
+  }
   if (!has_index) return;
   // Digits beyond an int (found by fuzzing: std::stoi threw out_of_range) are out of range too.
   const std::string digits = m[2];

@@ -138,6 +138,8 @@ TEST_CASE("bad parameter names and values are refused with the name and the limi
   cdpr::core::EvaluationOptions options;
   REQUIRE_THROWS_WITH(cdpr::core::Parameter("pulley.levr_arm", 4), Contains("did you mean \"pulley.lever_arm\""));
   REQUIRE_THROWS_WITH(cdpr::core::Parameter("pulleys[5].x", 4), Contains("index 5 must be between 1 and 4"));
+  REQUIRE_THROWS_WITH(cdpr::core::Parameter("pulleys[i].z", 4),
+                      Contains("i stands for a cable's number, 1 to 4 (e.g. \"pulleys[1].z\")"));
   REQUIRE_THROWS_WITH(cdpr::core::Parameter("winches[1].x", 4), Contains("unknown parameter \"winches[1].x\""));
   REQUIRE_THROWS_WITH(cdpr::core::Parameter("pulley.joint", 4).apply(2.0, &robot, &options),
                       Contains("takes the labels none, sr, dr, not the number 2"));
