@@ -25,10 +25,11 @@ struct MethodRun {
   double ns_per_step = 0.0;  ///< one wrench with its Jacobian at the analytic method's equilibria
 };
 
-// Where the steps are timed: each feasible equilibrium of the analytic method, evaluated.
+// Where the steps are timed: each feasible equilibrium of the analytic method.
 struct StepPoint {
   core::RigidProblem problem;
-  core::EnergyIterate at;
+  core::Vec3 p;
+  core::Mat3 R;
 };
 
 // Solves every pose once with `method`: feasibility, iterations, agreement with the analytic
@@ -74,7 +75,7 @@ double time_per_step(const std::vector<StepPoint>& points, core::RigidJacobian m
   const auto start = Clock::now();
   do {
     for (const StepPoint& s : points) {
-      core::evaluate_energy_iterate(s.problem, s.at.p, s.at.R, &at);
+      core::evaluate_energy_iterate(s.problem, s.p, s.R, &at);
       sink += core::rigid_wrench_jacobian(s.problem, method, at)(0, 0);
     }
     steps += static_cast<long long>(points.size());
@@ -89,9 +90,8 @@ std::vector<StepPoint> step_points(const core::Robot& robot, const core::Evaluat
   std::vector<StepPoint> points;
   for (std::size_t i = 0; i < poses.size(); ++i) {
     if (!reference[i].feasible()) continue;
-    StepPoint s{core::make_rigid_problem(robot, poses[i], R_des, options.model.exact_dr), {}};
-    core::evaluate_energy_iterate(s.problem, reference[i].p, reference[i].R, &s.at);
-    points.push_back(std::move(s));
+    points.push_back({core::make_rigid_problem(robot, poses[i], R_des, options.model.exact_dr), reference[i].p,
+                      reference[i].R});
   }
   return points;
 }

@@ -52,11 +52,12 @@ bool accept(const EnergyIterate& here, const EnergyIterate& trial, const Vec6& s
 
 // The first of the fractions 1, 1/2, 1/4, ... of the step that `accept` takes.
 bool line_search(const RigidProblem& problem, const EnergyIterate& here, const Vec6& step, EnergyIterate* trial) {
+  const bool exact_energy = residual_is_energy_gradient(problem);
   double fraction = 1.0;
   for (int k = 0; k < kHalvings; ++k, fraction *= 0.5) {
     const Vec3 w = fraction * step.tail<3>();
     evaluate_energy_iterate(problem, here.p + fraction * step.head<3>(), here.R * rotation_exp(w), trial);
-    if (trial->valid && accept(here, *trial, step, fraction, residual_is_energy_gradient(problem))) return true;
+    if (trial->valid && accept(here, *trial, step, fraction, exact_energy)) return true;
   }
   return false;
 }
@@ -70,7 +71,7 @@ void evaluate_energy_iterate(const RigidProblem& problem, const Vec3& p, const M
   if (problem.exact_dr) {
     at->valid = platform_wrench<double>(problem, p, R, Vec3::Zero(), &at->residual) &&
                 platform_energy<double>(problem, p, R, Vec3::Zero(), &at->energy);
-    // The sizes of V's terms are not kept here: bounded by V over its smallest term's share.
+    // The terms' sizes are not kept here: 1e3 eps of V, a looser bound than 16 eps of them.
     at->energy_round_off = 1e3 * std::numeric_limits<double>::epsilon() * (std::abs(at->energy) + 1.0);
     return;
   }
@@ -96,7 +97,8 @@ EnergyNewtonResult newton_on_energy(const RigidProblem& problem, const Vec3& sta
   EnergyIterate trial;
   while (out.iterations < max_iterations && out.at.valid && !(0.5 * out.at.residual.squaredNorm() < stop_cost)) {
     Vec6 step;
-    if (!newton_step(jacobian(out.at), out.at.residual, problem.stiffness, &step) || !line_search(problem, out.at, step, &trial)) break;
+    if (!newton_step(jacobian(out.at), out.at.residual, problem.stiffness, &step)) break;
+    if (!line_search(problem, out.at, step, &trial)) break;
     std::swap(out.at, trial);
     ++out.iterations;
   }
