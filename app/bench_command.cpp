@@ -286,8 +286,10 @@ void add_index_bench(CLI::App& bench, const std::shared_ptr<IndexBenchFlags>& fl
   flags->model.add_to(*cmd);
   paper::BenchmarkSettings& s = flags->settings;
   flags->options.add(*cmd, {studies::StudyOption::within("--points", "nodes of the grid index", &s.grid_points, 8),
-                            studies::StudyOption::within("--index-cells", "K of the fast rule (even)", &s.fast.cells, 2,
-                                                         studies::kMaxIndexCells),
+                            studies::StudyOption::within("--index-cells",
+                                                         "K of the fast rule (even; 0: the studies' own, 6, or 8 where "
+                                                         "every cable is in the equilibrium)",
+                                                         &s.fast.cells, 0, studies::kMaxIndexCells),
                             studies::StudyOption::within("--index-samples", "quasi-random points per cell of the fast rule",
                                                          &s.fast.samples, 1, studies::kMaxIndexSamples),
                             studies::StudyOption::within("--reference-cells", "first K of the reference (doubled until it settles)",

@@ -16,7 +16,7 @@ namespace cdpr::paper {
 using studies::StudyContext;
 
 CogiroSettings::CogiroSettings() {
-  plan.index = {studies::IndexRule::kSurrogate, 8000, 6, 1024};
+  plan.index = {studies::IndexRule::kSurrogate, 8000, studies::kEveryCableFastIndexCells, 1024};
   plan.rw_max.spacing = 0.2;
   volume.limits = {0.05, 0.1, 0.15};
   volume.orientation_limits = {0.002, 0.005, 0.01};

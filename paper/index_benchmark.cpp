@@ -136,7 +136,9 @@ bool RwMaxCase::same_box() const {
 
 void validate(const BenchmarkSettings& s) {
   studies::validate(studies::IndexSettings{studies::IndexRule::kGrid, s.grid_points});
-  studies::validate(s.fast);
+  studies::IndexSettings fast = s.fast;
+  if (fast.cells == 0) fast.cells = studies::kFastIndexCells;  // K = 0: the studies' own, checked as such
+  studies::validate(fast);
   if (s.reference_cells < 2 || s.reference_cells % 2 != 0 || 2 * s.reference_cells > studies::kMaxIndexCells) {
     throw std::invalid_argument(fmt::format("--reference-cells = {} must be even, from 2 to {}", s.reference_cells,
                                             studies::kMaxIndexCells / 2));
@@ -160,6 +162,9 @@ Benchmark run_benchmark(const studies::StudyContext& ctx, const BenchmarkSetting
   validate(given);
   BenchmarkSettings settings = given;
   settings.rw_spacing = rw_spacing_of(ctx.robot, given.rw_spacing);
+  if (settings.fast.cells == 0) {
+    settings.fast.cells = studies::every_cable_equilibrium(ctx) ? studies::kEveryCableFastIndexCells : studies::kFastIndexCells;
+  }
   studies::validate(ctx, studies::WorkspaceSettings{settings.rw_spacing});
   Benchmark b;
   b.settings = settings;

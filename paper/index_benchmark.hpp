@@ -16,7 +16,9 @@ namespace cdpr::paper {
 
 struct BenchmarkSettings {
   std::size_t grid_points = 250000;  ///< the paper's grid (63^3 = 250 047 nodes)
-  studies::IndexSettings fast{studies::IndexRule::kSurrogate, 0, 6, 1024};
+  /// The fast rule; K = 0: the studies' own, kFastIndexCells or, where the equilibrium
+  /// holds every cable, kEveryCableFastIndexCells.
+  studies::IndexSettings fast{studies::IndexRule::kSurrogate, 0, 0, 1024};
   int reference_cells = 12;            ///< first K of the reference; doubled until it settles
   double reference_tolerance = 1e-5;   ///< m: the reference's last change is below this
   double reference_orientation_tolerance = 1e-6;  ///< rad, the same for a rigid platform's orientation

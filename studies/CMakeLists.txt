@@ -38,6 +38,7 @@ add_library(cdpr_studies
   index/quadratic_cell.cpp
   index/surrogate_index.cpp
   index/every_cable_index.cpp
+  index/graded_box.cpp
   index/cell_sums.cpp
   output/gnuplot.cpp
   output/pareto_chart.cpp

@@ -127,9 +127,10 @@ std::vector<SetRecord> StudyContext::evaluate_sets(const std::string& name, cons
 }
 
 std::string StudyContext::stage_key(const std::string& extra) const {
-  // The version names the layout of the stored results: a cache written by another layout
-  // is never matched.
-  constexpr int kStageFormat = 6;
+  // The version names the layout of the stored results and the rules that computed them
+  // (7: the every-cable index on a graded lattice): a cache written by another is never
+  // matched.
+  constexpr int kStageFormat = 7;
   return fmt::format("v{}|{:016x}|{}", kStageFormat, study_key(robot, options, {}), extra);
 }
 

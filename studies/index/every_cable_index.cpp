@@ -1,14 +1,21 @@
 // The surrogate rule for robots whose equilibrium holds every cable (a rigid platform, or a
-// point mass under --cables all): no set is chosen, so each cell has one equilibrium to
-// interpolate. It is solved once at every lattice node; the error, the orientation error and
-// every cable's tension, continuous across the cell (a cable going slack bends them, it does
-// not break them), are interpolated; the tension limits (MODEL.md §8-9) are applied to the
-// interpolated tensions at quasi-random points of the cell, so that the edge of the feasible
-// region falls where the model puts it. A cell whose interpolated tensions provably stay
-// within the limits needs no points: Simpson's rule integrates its interpolants exactly.
-// Cells with a node where the equilibrium is unknown or unusable (outside the frame,
-// inaccessible, not converged, unstable) take the tensor Simpson rule on the nodes' records.
-// The same rule on the cells of twice the size estimates the error.
+// point mass under --cables all): no set is chosen, so each cell has one equilibrium. It is
+// solved once at every node of a lattice crowded towards the box's faces
+// (studies/index/graded_box.hpp: where one more cable goes slack, the errors climb in a thin
+// layer along the walls), and the error and orientation error are integrated, with the volume
+// the lattice's coordinates map to, by the trapezoid rule on the nodes. Why not Simpson's:
+// the mapped integrand vanishes with its slope at the faces, so the trapezoid rule is as
+// accurate on its smooth parts, and inside the box, where a cable goes slack the platform
+// swings in layers a few decimetres thick that no lattice of this size resolves; Simpson's
+// rule, 4/3 of the trapezoid rule less 1/3 of it on every other node, adds the coarser
+// lattice's larger error there (on CoGiRo, 2-3 times the trapezoid rule's).
+// The tension limits (MODEL.md §8-9) are applied to every cable's tension, continuous across
+// the cell and interpolated by the quadratic on its 27 nodes, at quasi-random points of the
+// cell, so that the edge of the feasible region falls where the model puts it; a cell whose
+// interpolated tensions provably stay within the limits needs no points. Cells with a node
+// where the equilibrium is unknown or unusable (outside the frame, inaccessible, not
+// converged, unstable) take the rule on the feasible nodes' records. The same rule on the
+// cells of twice the size (every other node) estimates the error.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -16,6 +23,7 @@
 #include "core/tension_limits.hpp"
 #include "studies/index/cell_sums.hpp"
 #include "studies/index/global_index.hpp"
+#include "studies/index/graded_box.hpp"
 
 namespace cdpr::studies {
 
@@ -38,31 +46,36 @@ bool interpolable(PointStatus status) {
 
 class EveryCableIntegrator {
  public:
-  EveryCableIntegrator(const StudyContext& ctx, const core::GridSpec& lattice, const std::vector<AllCableRecord>& records,
-                       int samples)
+  EveryCableIntegrator(const StudyContext& ctx, const GradedBox& graded, const core::GridSpec& lattice,
+                       const std::vector<AllCableRecord>& records, int samples)
       : robot_(ctx.robot), model_(ctx.options.model), rigid_(ctx.robot.rigid_platform()), frame_(ctx.robot),
-        lattice_(lattice), records_(records), simpson_(simpson_weights()), samples_(samples) {}
+        graded_(graded), lattice_(lattice), records_(records), trapezoid_(trapezoid_weights()), samples_(samples) {
+    jacobian_.reserve(lattice.size());
+    for (std::size_t node = 0; node < lattice.size(); ++node) jacobian_.push_back(graded.jacobian(lattice.node(node)));
+  }
 
   CellSums level(int stride) const {
     return sum_over_cells(lattice_cells(lattice_, stride), [&](const QuadraticCell& c) { return cell(c); });
   }
 
  private:
-  // The values of the cell's 27 nodes, in the order of QuadraticCell::nodes.
+  // The values of the cell's 27 nodes, in the order of QuadraticCell::nodes, with their
+  // weights in the trapezoid rule (the volume their coordinates map to included).
   struct CellValues {
-    std::array<double, 27> error{}, orientation{};
+    std::array<double, 27> error{}, orientation{}, weight{};
     std::vector<std::array<double, 27>> tension;  ///< one per cable
   };
 
+  // `u`: the cell in lattice coordinates.
   CellSums cell(const QuadraticCell& cell) const {
-    const core::AxisBox box = cell.box(lattice_);
+    const core::AxisBox u = cell.box(lattice_);
     const std::array<std::size_t, 27> nodes = cell.nodes(lattice_);
-    bool usable = inside_frame(frame_, box);
+    bool usable = inside_frame(frame_, graded_.image(u));
     for (std::size_t node : nodes) usable = usable && interpolable(records_[node].point.status);
-    if (!usable) return simpson_of_records(nodes, box);
+    if (!usable) return trapezoid_of_records(nodes, u);
     const CellValues values = values_at(nodes);
-    if (within_limits_everywhere(values)) return exact(values, box);
-    return sampled(values, box);
+    if (within_limits_everywhere(values)) return exact(values, u);
+    return sampled(values, u);
   }
 
   CellValues values_at(const std::array<std::size_t, 27>& nodes) const {
@@ -72,6 +85,7 @@ class EveryCableIntegrator {
       const AllCableRecord& r = records_[nodes[i]];
       v.error[i] = r.point.error;
       v.orientation[i] = r.point.orientation_error;
+      v.weight[i] = trapezoid_[i] * jacobian_[nodes[i]];
       for (std::size_t k = 0; k < v.tension.size(); ++k) v.tension[k][i] = r.tensions[k];
     }
     return v;
@@ -87,48 +101,62 @@ class EveryCableIntegrator {
     return true;
   }
 
-  CellSums exact(const CellValues& v, const core::AxisBox& box) const {
-    CellSums s{0.0, 0.0, 1.0};
+  CellSums exact(const CellValues& v, const core::AxisBox& u) const {
+    CellSums s;
     for (std::size_t i = 0; i < 27; ++i) {
-      s.error += simpson_[i] * v.error[i];
-      s.orientation += simpson_[i] * v.orientation[i];
+      s.error += v.weight[i] * v.error[i];
+      s.orientation += v.weight[i] * v.orientation[i];
+      s.feasible += v.weight[i];
     }
-    return s.scaled(box.volume());
+    return s.scaled(u.volume());
   }
 
-  CellSums sampled(const CellValues& v, const core::AxisBox& box) const {
-    CellSums s;
+  // The quasi-random points integrate the smaller of the cell's feasible and infeasible
+  // parts; the other is the rule's integral of the whole cell less it. A cell that a few
+  // points find over the limits keeps the rule's accuracy, not the points' noise.
+  CellSums sampled(const CellValues& v, const core::AxisBox& u) const {
+    CellSums kept, cut;  // the points within the limits, and beyond them
     std::vector<double> t(v.tension.size());
-    for (const std::array<double, 27>& b : samples_.basis) {
+    for (std::size_t point = 0; point < samples_.basis.size(); ++point) {
+      const std::array<double, 27>& b = samples_.basis[point];
       // A cable cannot push: the interpolant of a tension that falls to 0 dips below it.
       for (std::size_t k = 0; k < t.size(); ++k) t[k] = std::max(0.0, interpolate(b, v.tension[k]));
-      if (core::tension_limits_status(robot_, model_, rigid_, t) != core::SetStatus::kConverged) continue;
-      s.error += interpolate(b, v.error);
-      s.orientation += interpolate(b, v.orientation);
-      s.feasible += 1.0;
+      const bool within = core::tension_limits_status(robot_, model_, rigid_, t) == core::SetStatus::kConverged;
+      const double volume = graded_.jacobian(u.min + samples_.unit[point].cwiseProduct(u.max - u.min));
+      CellSums& part = within ? kept : cut;
+      part.error += volume * interpolate(b, v.error);
+      part.orientation += volume * interpolate(b, v.orientation);
+      part.feasible += volume;
     }
-    return s.scaled(box.volume() / static_cast<double>(samples_.basis.size()));
+    const double per_point = u.volume() / static_cast<double>(samples_.basis.size());
+    if (cut.feasible >= kept.feasible) return kept.scaled(per_point);
+    CellSums s = exact(v, u);
+    s += cut.scaled(-per_point);
+    return s;
   }
 
-  CellSums simpson_of_records(const std::array<std::size_t, 27>& nodes, const core::AxisBox& box) const {
+  CellSums trapezoid_of_records(const std::array<std::size_t, 27>& nodes, const core::AxisBox& u) const {
     CellSums s;
     for (std::size_t i = 0; i < 27; ++i) {
       const PointRecord& r = records_[nodes[i]].point;
       if (!r.feasible()) continue;
-      s.error += simpson_[i] * r.error;
-      s.orientation += simpson_[i] * r.orientation_error;
-      s.feasible += simpson_[i];
+      const double weight = trapezoid_[i] * jacobian_[nodes[i]];
+      s.error += weight * r.error;
+      s.orientation += weight * r.orientation_error;
+      s.feasible += weight;
     }
-    return s.scaled(box.volume());
+    return s.scaled(u.volume());
   }
 
   const core::Robot& robot_;
   const core::ModelOptions& model_;
   bool rigid_;
   core::Frame frame_;
+  const GradedBox& graded_;
   const core::GridSpec& lattice_;
   const std::vector<AllCableRecord>& records_;
-  std::array<double, 27> simpson_;
+  std::array<double, 27> trapezoid_;
+  std::vector<double> jacobian_;  ///< the volume each node's coordinates map to, per unit of u^3
   CellSamples samples_;
 };
 
@@ -137,9 +165,13 @@ class EveryCableIntegrator {
 GlobalIndex every_cable_surrogate_index(const StudyContext& ctx, const core::AxisBox& box,
                                         const IndexSettings& settings, const std::string& name) {
   validate(settings);
-  const core::GridSpec lattice = surrogate_lattice(box, settings.cells);
-  const std::vector<AllCableRecord> records = ctx.evaluate_every_cable(name, lattice.nodes());
-  const EveryCableIntegrator integrator(ctx, lattice, records, settings.samples);
+  const GradedBox graded(box);
+  const core::GridSpec lattice = surrogate_lattice(unit_box(), settings.cells);
+  std::vector<core::Vec3> points;
+  points.reserve(lattice.size());
+  for (std::size_t node = 0; node < lattice.size(); ++node) points.push_back(graded.position(lattice.node(node)));
+  const std::vector<AllCableRecord> records = ctx.evaluate_every_cable(name, points);
+  const EveryCableIntegrator integrator(ctx, graded, lattice, records, settings.samples);
   const CellSums fine = integrator.level(kFineStride);
   const CellSums coarse = integrator.level(kCoarseStride);
   std::vector<PointRecord> nodes;

@@ -37,6 +37,12 @@ struct IndexSettings {
   int samples = 1024;           ///< surrogate: quasi-random points per cell
 };
 
+/// K of the fast rule: 6 where a set of cables is chosen; 8 where the equilibrium holds every
+/// cable (a rigid platform, --cables all), whose errors climb in layers where a cable goes
+/// slack: the largest lattice (17^3 nodes) within 1/50 of the paper's 63^3-node grid
+/// (docs/performance.md).
+constexpr int kFastIndexCells = 6, kEveryCableFastIndexCells = 8;
+
 /// Smallest N of a grid index: two nodes per axis.
 constexpr std::size_t kMinIndexPoints = 8;
 /// Largest K of a surrogate index (a (2K+1)^3 lattice).

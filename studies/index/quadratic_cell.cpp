@@ -48,10 +48,9 @@ std::array<double, 3> basis_1d(double t) {
   return {2.0 * (t - 0.5) * (t - 1.0), -4.0 * t * (t - 1.0), 2.0 * t * (t - 0.5)};
 }
 
-}  // namespace
-
-std::array<double, 27> quadratic_basis(const core::Vec3& u) {
-  const std::array<double, 3> x = basis_1d(u.x()), y = basis_1d(u.y()), z = basis_1d(u.z());
+// x_a y_b z_c in the node order a + 3 b + 9 c.
+std::array<double, 27> tensor(const std::array<double, 3>& x, const std::array<double, 3>& y,
+                              const std::array<double, 3>& z) {
   std::array<double, 27> out{};
   for (int c = 0; c < 3; ++c) {
     for (int b = 0; b < 3; ++b) {
@@ -61,15 +60,20 @@ std::array<double, 27> quadratic_basis(const core::Vec3& u) {
   return out;
 }
 
+}  // namespace
+
+std::array<double, 27> quadratic_basis(const core::Vec3& u) {
+  return tensor(basis_1d(u.x()), basis_1d(u.y()), basis_1d(u.z()));
+}
+
 std::array<double, 27> simpson_weights() {
-  constexpr double w[3] = {1.0 / 6.0, 4.0 / 6.0, 1.0 / 6.0};
-  std::array<double, 27> out{};
-  for (int c = 0; c < 3; ++c) {
-    for (int b = 0; b < 3; ++b) {
-      for (int a = 0; a < 3; ++a) out[static_cast<std::size_t>(a + 3 * b + 9 * c)] = w[a] * w[b] * w[c];
-    }
-  }
-  return out;
+  constexpr std::array<double, 3> w{1.0 / 6.0, 4.0 / 6.0, 1.0 / 6.0};
+  return tensor(w, w, w);
+}
+
+std::array<double, 27> trapezoid_weights() {
+  constexpr std::array<double, 3> w{0.25, 0.5, 0.25};
+  return tensor(w, w, w);
 }
 
 std::pair<double, double> interpolant_bounds(const std::array<double, 27>& values) {

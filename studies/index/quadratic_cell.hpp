@@ -31,6 +31,10 @@ std::array<double, 27> quadratic_basis(const core::Vec3& u);
 /// they integrate the interpolant of quadratic_basis exactly.
 std::array<double, 27> simpson_weights();
 
+/// The tensor trapezoid weights (1/4, 2/4, 1/4 per axis), summing to 1, in the same order:
+/// the integral of the trilinear interpolant on each of the cell's eight octants.
+std::array<double, 27> trapezoid_weights();
+
 /// Bounds of the interpolant of `values` over the whole cell: the quadratic Lagrange basis
 /// sums to 1 and its negative part to at most (1.25^3 - 1) / 2, so the interpolant stays
 /// within min - 0.477 (max - min) and max + 0.477 (max - min).

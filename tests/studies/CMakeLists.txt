@@ -4,6 +4,7 @@ cdpr_add_test_suite(studies_tests
     correction_table_test.cpp
     evaluate_points_test.cpp
     every_cable_index_test.cpp
+    graded_box_test.cpp
     calibration_fit_test.cpp
     campaign_design_test.cpp
     calibration_posterior_test.cpp
