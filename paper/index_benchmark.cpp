@@ -294,9 +294,11 @@ void print_benchmark(std::ostream& out, const Benchmark& b) {
   }
   double grid_s = 0.0, fast_s = 0.0;
   for (const IndexCase& c : b.index) grid_s += c.grid.seconds, fast_s += c.fast.seconds;
+  const bool rigid = !b.index.empty() && std::isfinite(b.index.front().reference.orientation_index);
   fmt::print(out, "index time: grid {:.1f} s, fast {:.1f} s ({:.0f}x); ratio = fast solves / grid solves; "
-                  "! = reference not settled below {:g} mm\n",
-             grid_s, fast_s, ratio(grid_s, fast_s), 1e3 * b.settings.reference_tolerance);
+                  "! = reference not settled below {:g} mm{}\n",
+             grid_s, fast_s, ratio(grid_s, fast_s), 1e3 * b.settings.reference_tolerance,
+             rigid ? fmt::format(" and {:g} mrad", 1e3 * b.settings.reference_orientation_tolerance) : "");
   print_orientation(out, b);
 }
 

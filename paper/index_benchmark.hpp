@@ -21,7 +21,9 @@ struct BenchmarkSettings {
   studies::IndexSettings fast{studies::IndexRule::kSurrogate, 0, 0, 1024};
   int reference_cells = 12;            ///< first K of the reference; doubled until it settles
   double reference_tolerance = 1e-5;   ///< m: the reference's last change is below this
-  double reference_orientation_tolerance = 1e-6;  ///< rad, the same for a rigid platform's orientation
+  /// rad, the same for a rigid platform's orientation: a tenth of the fast rule's target
+  /// (1e-4 rad), as the position's is a fifth of its 0.05 mm
+  double reference_orientation_tolerance = 1e-5;
   double rw_spacing = 0.0;  ///< m; 0: kPointMassRwSpacing, or kRigidRwSpacing for a rigid platform
   /// The first of the robots: a point mass, the paper's tests 1-8 on CDPR4, SR* and DR* (Table
   /// 3's pulleys); a rigid platform, the same plan on the robot itself, then without pulleys.
