@@ -287,8 +287,8 @@ void add_index_bench(CLI::App& bench, const std::shared_ptr<IndexBenchFlags>& fl
   paper::BenchmarkSettings& s = flags->settings;
   flags->options.add(*cmd, {studies::StudyOption::within("--points", "nodes of the grid index", &s.grid_points, 8),
                             studies::StudyOption::within("--index-cells",
-                                                         "K of the fast rule (even; 0: the studies' own, 6, or 8 where "
-                                                         "every cable is in the equilibrium)",
+                                                         "K of the fast rule (even; 0: 6, or 8 where every cable is in "
+                                                         "the equilibrium, as study cogiro)",
                                                          &s.fast.cells, 0, studies::kMaxIndexCells),
                             studies::StudyOption::within("--index-samples", "quasi-random points per cell of the fast rule",
                                                          &s.fast.samples, 1, studies::kMaxIndexSamples),

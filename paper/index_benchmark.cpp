@@ -153,6 +153,11 @@ void validate(const BenchmarkSettings& s) {
   if (!(s.rw_spacing >= 0.0)) throw std::invalid_argument(fmt::format("--rw-spacing = {} m must be >= 0", s.rw_spacing));
 }
 
+int fast_index_cells(const studies::StudyContext& ctx, int cells) {
+  if (cells != 0) return cells;
+  return studies::every_cable_equilibrium(ctx) ? studies::kEveryCableFastIndexCells : studies::kFastIndexCells;
+}
+
 double rw_spacing_of(const core::Robot& robot, double spacing) {
   if (spacing > 0.0) return spacing;
   return robot.rigid_platform() ? kRigidRwSpacing : kPointMassRwSpacing;
@@ -162,9 +167,7 @@ Benchmark run_benchmark(const studies::StudyContext& ctx, const BenchmarkSetting
   validate(given);
   BenchmarkSettings settings = given;
   settings.rw_spacing = rw_spacing_of(ctx.robot, given.rw_spacing);
-  if (settings.fast.cells == 0) {
-    settings.fast.cells = studies::every_cable_equilibrium(ctx) ? studies::kEveryCableFastIndexCells : studies::kFastIndexCells;
-  }
+  settings.fast.cells = fast_index_cells(ctx, given.fast.cells);
   studies::validate(ctx, studies::WorkspaceSettings{settings.rw_spacing});
   Benchmark b;
   b.settings = settings;

@@ -16,8 +16,8 @@ namespace cdpr::paper {
 
 struct BenchmarkSettings {
   std::size_t grid_points = 250000;  ///< the paper's grid (63^3 = 250 047 nodes)
-  /// The fast rule; K = 0: the studies' own, kFastIndexCells or, where the equilibrium
-  /// holds every cable, kEveryCableFastIndexCells.
+  /// The fast rule; K = 0: kFastIndexCells or, where the equilibrium holds every cable,
+  /// kEveryCableFastIndexCells (fast_index_cells).
   studies::IndexSettings fast{studies::IndexRule::kSurrogate, 0, 0, 1024};
   int reference_cells = 12;            ///< first K of the reference; doubled until it settles
   double reference_tolerance = 1e-5;   ///< m: the reference's last change is below this
@@ -36,6 +36,10 @@ constexpr double kPointMassRwSpacing = 0.05, kRigidRwSpacing = 0.2;
 
 /// @throws std::invalid_argument naming the value and its limit.
 void validate(const BenchmarkSettings& settings);
+
+/// K of the fast rule the benchmark runs: `cells`, or for 0 kEveryCableFastIndexCells where
+/// the equilibrium holds every cable (as `cdpr study cogiro`) and kFastIndexCells elsewhere.
+int fast_index_cells(const studies::StudyContext& ctx, int cells);
 
 struct TimedIndex {
   studies::GlobalIndex index;

@@ -74,7 +74,7 @@ class EveryCableIntegrator {
     for (std::size_t node : nodes) usable = usable && interpolable(records_[node].point.status);
     if (!usable) return trapezoid_of_records(nodes, u);
     const CellValues values = values_at(nodes);
-    if (within_limits_everywhere(values)) return exact(values, u);
+    if (within_limits_everywhere(values)) return whole_cell(values, u);
     return sampled(values, u);
   }
 
@@ -101,7 +101,8 @@ class EveryCableIntegrator {
     return true;
   }
 
-  CellSums exact(const CellValues& v, const core::AxisBox& u) const {
+  // The rule on the cell's nodes, every point of the cell feasible.
+  CellSums whole_cell(const CellValues& v, const core::AxisBox& u) const {
     CellSums s;
     for (std::size_t i = 0; i < 27; ++i) {
       s.error += v.weight[i] * v.error[i];
@@ -111,11 +112,12 @@ class EveryCableIntegrator {
     return s.scaled(u.volume());
   }
 
-  // The quasi-random points integrate the smaller of the cell's feasible and infeasible
-  // parts; the other is the rule's integral of the whole cell less it. A cell that a few
-  // points find over the limits keeps the rule's accuracy, not the points' noise.
+  // The points' mean over the feasible part, corrected by the feasible fraction f of the
+  // points times the rule's difference from the points' mean over the whole cell: the rule
+  // where every point is feasible (f = 1), 0 where none is, continuous between, so that a
+  // cell a few points find over the limits keeps the rule's accuracy, not the points' noise.
   CellSums sampled(const CellValues& v, const core::AxisBox& u) const {
-    CellSums kept, cut;  // the points within the limits, and beyond them
+    CellSums kept, all;  // the points within the limits; every point
     std::vector<double> t(v.tension.size());
     for (std::size_t point = 0; point < samples_.basis.size(); ++point) {
       const std::array<double, 27>& b = samples_.basis[point];
@@ -123,15 +125,16 @@ class EveryCableIntegrator {
       for (std::size_t k = 0; k < t.size(); ++k) t[k] = std::max(0.0, interpolate(b, v.tension[k]));
       const bool within = core::tension_limits_status(robot_, model_, rigid_, t) == core::SetStatus::kConverged;
       const double volume = graded_.jacobian(u.min + samples_.unit[point].cwiseProduct(u.max - u.min));
-      CellSums& part = within ? kept : cut;
-      part.error += volume * interpolate(b, v.error);
-      part.orientation += volume * interpolate(b, v.orientation);
-      part.feasible += volume;
+      const CellSums here{volume * interpolate(b, v.error), volume * interpolate(b, v.orientation), volume};
+      all += here;
+      if (within) kept += here;
     }
     const double per_point = u.volume() / static_cast<double>(samples_.basis.size());
-    if (cut.feasible >= kept.feasible) return kept.scaled(per_point);
-    CellSums s = exact(v, u);
-    s += cut.scaled(-per_point);
+    if (!(kept.feasible > 0.0)) return {};
+    const double fraction = kept.feasible / all.feasible;
+    CellSums s = kept.scaled(per_point);
+    s += whole_cell(v, u).scaled(fraction);
+    s += all.scaled(-fraction * per_point);
     return s;
   }
 

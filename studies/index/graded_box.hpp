@@ -6,10 +6,11 @@
 // Why: where every cable is in the equilibrium, the faces of a workspace box are where one
 // more cable goes slack, and there the pose error bends and the orientation error climbs
 // steeply in a layer a few centimetres thick (CoGiRo: 52 to 116 mrad in the last 8.5 cm
-// before a wall). A uniform lattice puts a whole node's weight on such a face and
-// overestimates the mean (by 3 mrad on one line of CoGiRo's RW_C at K = 6); phi' vanishes at
-// the faces like u^2, so the layer is resolved by the crowded nodes and weighted by the
-// volume it has (docs/performance.md "Every cable in the equilibrium").
+// before a wall). A uniform lattice gives the node on such a face a weight far larger than
+// the layer (with Simpson's rule at K = 6, a sixth of a cell: 0.40 m of CoGiRo's 14.25 m
+// along x) and overestimates the mean (by 3.1 mrad along one line of CoGiRo's RW_C); phi'
+// vanishes at the faces like u^2, so the layer is resolved by the crowded nodes and weighted
+// by the volume it has (docs/performance.md "Every cable in the equilibrium").
 
 #include "core/workspace.hpp"
 

@@ -37,10 +37,11 @@ struct IndexSettings {
   int samples = 1024;           ///< surrogate: quasi-random points per cell
 };
 
-/// K of the fast rule: 6 where a set of cables is chosen; 8 where the equilibrium holds every
+/// K of the fast rule: 6 (IndexSettings' default, and every study's where a set of cables is
+/// chosen); 8 in `cdpr study cogiro` and `cdpr bench index` where the equilibrium holds every
 /// cable (a rigid platform, --cables all), whose errors climb in layers where a cable goes
 /// slack: the largest lattice (17^3 nodes) within 1/50 of the paper's 63^3-node grid
-/// (docs/performance.md).
+/// (docs/performance.md). Plan files take 6 unless they give `cells`.
 constexpr int kFastIndexCells = 6, kEveryCableFastIndexCells = 8;
 
 /// Smallest N of a grid index: two nodes per axis.

@@ -1,6 +1,6 @@
 #pragma once
-// Cells of 3 x 3 x 3 nodes of a regular lattice: the tensor quadratic interpolation and the
-// tensor Simpson rule on one cell.
+// Cells of 3 x 3 x 3 nodes of a regular lattice: the tensor quadratic interpolation, and the
+// tensor Simpson and trapezoid rules on one cell.
 
 #include <array>
 

@@ -7,6 +7,7 @@ cdpr_add_test_suite(paper_tests
     compensation_study_test.cpp
     conventions_test.cpp
     doe_study_test.cpp
+    index_benchmark_test.cpp
     paper_study_test.cpp
     redundancy_test.cpp
   LIBS cdpr::paper cdpr::app fmt::fmt)

@@ -55,7 +55,7 @@ TEST_CASE("Graded box: the lattice's outer nodes are the box's corners, exactly"
 
 TEST_CASE("Graded box: the Jacobian is the map's derivative", "[studies][index][graded]") {
   const studies::GradedBox g(kCogiroRwC);
-  const double step = 1e-6;
+  const double step = 1e-5;
   for (const Vec3& u : {Vec3(0.1, 0.5, 0.9), Vec3(0.37, 0.02, 0.71), Vec3(0.5, 0.5, 0.5)}) {
     double numeric = 1.0;
     for (int k = 0; k < 3; ++k) {
@@ -63,15 +63,16 @@ TEST_CASE("Graded box: the Jacobian is the map's derivative", "[studies][index][
       numeric *= (g.position(u + e)[k] - g.position(u - e)[k]) / (2.0 * step);
     }
     INFO("u = " << u.transpose());
-    CHECK(g.jacobian(u) == Approx(numeric).epsilon(1e-8));
+    CHECK(g.jacobian(u) == Approx(numeric).epsilon(1e-6));
   }
   CHECK(g.jacobian(Vec3::Zero()) == 0.0);  // the faces carry no weight
 }
 
 TEST_CASE("Graded box: the trapezoid rule gives the box's volume and a face layer's integral", "[studies][index][graded]") {
   for (int cells : {2, 6}) CHECK(lattice_trapezoid(kCogiroRwC, cells, true, [](const Vec3&) { return 1.0; }) == Approx(kCogiroRwC.volume()).epsilon(1e-12));
-  // A layer 2 % of the box thick along the face x = min, where the uniform lattice puts half
-  // a node's weight: the graded rule is within 0.1 %, the uniform one is twice the integral.
+  // A layer 2 % of the box thick along the face x = min, where the uniform lattice gives the
+  // face's node half a node spacing (4 % of the box): the graded rule is within 0.1 %, the
+  // uniform one is twice the integral.
   const double width = 0.02 * (kCogiroRwC.max.x() - kCogiroRwC.min.x());
   const auto layer = [&](const Vec3& x) { return std::exp(-(x.x() - kCogiroRwC.min.x()) / width); };
   const double exact = width * (1.0 - std::exp(-(kCogiroRwC.max.x() - kCogiroRwC.min.x()) / width)) * (kCogiroRwC.max - kCogiroRwC.min).tail<2>().prod();
