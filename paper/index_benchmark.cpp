@@ -228,8 +228,13 @@ nlohmann::json orientation_json(const IndexCase& c) {
           {"fast_minus_reference", c.fast.index.orientation_index - c.reference.orientation_index}};
 }
 
+// A rigid platform's benchmark has orientation indices.
+bool has_orientation(const Benchmark& b) {
+  return !b.index.empty() && std::isfinite(b.index.front().reference.orientation_index);
+}
+
 void print_orientation(std::ostream& out, const Benchmark& b) {
-  if (b.index.empty() || !std::isfinite(b.index.front().reference.orientation_index)) return;
+  if (!has_orientation(b)) return;
   fmt::print(out, "\nOrientation index over RW_C, mrad\n");
   fmt::print(out, "{:<14} {:>9} {:>9} {:>8} {:>9} {:>8} {:>8}\n", "robot", "reference", "grid", "-ref", "fast", "-ref",
              "est.err");
@@ -297,11 +302,10 @@ void print_benchmark(std::ostream& out, const Benchmark& b) {
   }
   double grid_s = 0.0, fast_s = 0.0;
   for (const IndexCase& c : b.index) grid_s += c.grid.seconds, fast_s += c.fast.seconds;
-  const bool rigid = !b.index.empty() && std::isfinite(b.index.front().reference.orientation_index);
   fmt::print(out, "index time: grid {:.1f} s, fast {:.1f} s ({:.0f}x); ratio = fast solves / grid solves; "
                   "! = reference not settled below {:g} mm{}\n",
              grid_s, fast_s, ratio(grid_s, fast_s), 1e3 * b.settings.reference_tolerance,
-             rigid ? fmt::format(" and {:g} mrad", 1e3 * b.settings.reference_orientation_tolerance) : "");
+             has_orientation(b) ? fmt::format(" and {:g} mrad", 1e3 * b.settings.reference_orientation_tolerance) : "");
   print_orientation(out, b);
 }
 

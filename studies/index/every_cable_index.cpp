@@ -78,6 +78,10 @@ class EveryCableIntegrator {
     return sampled(values, u);
   }
 
+  // The trapezoid rule's weight of a cell's i-th node, the volume its coordinates map to
+  // included (per unit of the cell's volume in u).
+  double weight(std::size_t i, std::size_t node) const { return trapezoid_[i] * jacobian_[node]; }
+
   CellValues values_at(const std::array<std::size_t, 27>& nodes) const {
     CellValues v;
     v.tension.resize(static_cast<std::size_t>(robot_.cable_count()));
@@ -85,7 +89,7 @@ class EveryCableIntegrator {
       const AllCableRecord& r = records_[nodes[i]];
       v.error[i] = r.point.error;
       v.orientation[i] = r.point.orientation_error;
-      v.weight[i] = trapezoid_[i] * jacobian_[nodes[i]];
+      v.weight[i] = weight(i, nodes[i]);
       for (std::size_t k = 0; k < v.tension.size(); ++k) v.tension[k][i] = r.tensions[k];
     }
     return v;
@@ -143,10 +147,10 @@ class EveryCableIntegrator {
     for (std::size_t i = 0; i < 27; ++i) {
       const PointRecord& r = records_[nodes[i]].point;
       if (!r.feasible()) continue;
-      const double weight = trapezoid_[i] * jacobian_[nodes[i]];
-      s.error += weight * r.error;
-      s.orientation += weight * r.orientation_error;
-      s.feasible += weight;
+      const double w = weight(i, nodes[i]);
+      s.error += w * r.error;
+      s.orientation += w * r.orientation_error;
+      s.feasible += w;
     }
     return s.scaled(u.volume());
   }
