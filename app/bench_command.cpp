@@ -288,9 +288,10 @@ void add_index_bench(CLI::App& bench, const std::shared_ptr<IndexBenchFlags>& fl
   flags->options.add(*cmd, {studies::StudyOption::within("--points", "nodes of the grid index", &s.grid_points, 8),
                             studies::StudyOption::within("--index-cells",
                                                          "K of the fast rule (even; 0: 6, or 8 where every cable is in "
-                                                         "the equilibrium, as study cogiro)",
+                                                         "the equilibrium, as study cogiro: a lattice rule of "
+                                                         "(2K+1)^3 - 1 points)",
                                                          &s.fast.cells, 0, studies::kMaxIndexCells),
-                            studies::StudyOption::within("--index-samples", "quasi-random points per cell of the fast rule",
+                            studies::StudyOption::within("--index-samples", "quasi-random points per cell of the fast rule (not where every cable is in the equilibrium)",
                                                          &s.fast.samples, 1, studies::kMaxIndexSamples),
                             studies::StudyOption::within("--reference-cells", "first K of the reference (doubled until it settles)",
                                                          &s.reference_cells, 2, studies::kMaxIndexCells / 2),

@@ -171,6 +171,7 @@ Benchmark run_benchmark(const studies::StudyContext& ctx, const BenchmarkSetting
   studies::validate(ctx, studies::WorkspaceSettings{settings.rw_spacing});
   Benchmark b;
   b.settings = settings;
+  b.every_cable = studies::every_cable_equilibrium(ctx);
   b.threads = ctx.engine.threads > 0 ? ctx.engine.threads : static_cast<int>(std::thread::hardware_concurrency());
   const std::vector<Named> robots = bench_robots(ctx.robot);
   if (settings.robots > robots.size()) {
@@ -216,6 +217,10 @@ nlohmann::json timed_json(const TimedIndex& t) {
 }
 
 double ratio(double a, double b) { return b > 0.0 ? a / b : 0.0; }
+
+std::string fast_rule(const Benchmark& b) {
+  return b.every_cable ? studies::describe_every_cable(b.settings.fast) : studies::describe(b.settings.fast);
+}
 
 // A rigid platform's orientation index by the three rules, rad.
 nlohmann::json orientation_json(const IndexCase& c) {
@@ -267,7 +272,7 @@ nlohmann::json benchmark_json(const Benchmark& b) {
   }
   return {{"benchmark", "index"},
           {"threads", b.threads},
-          {"settings", {{"grid_points", b.settings.grid_points}, {"fast", studies::describe(b.settings.fast)},
+          {"settings", {{"grid_points", b.settings.grid_points}, {"fast", fast_rule(b)},
                         {"reference_cells", b.settings.reference_cells}, {"reference_tolerance", b.settings.reference_tolerance},
                         {"reference_orientation_tolerance", b.settings.reference_orientation_tolerance},
                         {"rw_spacing", b.settings.rw_spacing}}},
@@ -290,7 +295,7 @@ void print_benchmark(std::ostream& out, const Benchmark& b) {
     fmt::print(out, "(every cable in the equilibrium: the column search solves every node, its premise unproven)\n");
   }
   fmt::print(out, "\nGlobal index over RW_C ({:.2f} m^3), mm: the grid ({}), {}, and the reference\n", b.rw_c.volume(),
-             studies::describe({studies::IndexRule::kGrid, b.settings.grid_points}), studies::describe(b.settings.fast));
+             studies::describe({studies::IndexRule::kGrid, b.settings.grid_points}), fast_rule(b));
   fmt::print(out, "{:<14} {:>9} {:>8} {:>9} {:>8} {:>8} {:>9} {:>8} {:>8} {:>9}\n", "robot", "reference", "K", "grid",
              "-ref", "fast", "-ref", "est.err", "solves", "ratio");
   for (const IndexCase& c : b.index) {

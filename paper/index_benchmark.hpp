@@ -74,6 +74,7 @@ struct RwMaxCase {
 struct Benchmark {
   BenchmarkSettings settings;
   int threads = 0;
+  bool every_cable = false;  ///< the equilibrium holds every cable: the fast rule is a lattice rule
   core::AxisBox rw_c;  ///< the intersection of the eight tests' RW_max (every node); a rigid platform: the largest box feasible for all
   std::vector<RwMaxCase> rw_max;
   std::vector<IndexCase> index;

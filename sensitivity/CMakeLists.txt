@@ -1,6 +1,6 @@
 # Sensitivity analysis: sweeps of response functions, loci of minima, line fits, constrained
 # optima, uncertainty bands and curve crossings; input distributions, Monte Carlo, Latin
-# hypercube and Sobol' points, Sobol' indices with bootstrap intervals, Morris screening. Knows nothing about robots; depends only on
+# hypercube and Sobol' points, rank-1 lattice rules, Sobol' indices with bootstrap intervals, Morris screening. Knows nothing about robots; depends only on
 # Eigen, TBB, Boost.Math, Boost.Random and the standard library.
 add_library(cdpr_sensitivity
   constrained_optimum.cpp
@@ -13,6 +13,7 @@ add_library(cdpr_sensitivity
   morris.cpp
   sample_statistics.cpp
   sobol_indices.cpp
+  lattice_rule.cpp
   sobol_points.cpp
   sweep.cpp
   uncertainty_band.cpp

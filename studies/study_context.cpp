@@ -128,9 +128,9 @@ std::vector<SetRecord> StudyContext::evaluate_sets(const std::string& name, cons
 
 std::string StudyContext::stage_key(const std::string& extra) const {
   // The version names the layout of the stored results and the rules that computed them
-  // (7: the every-cable index on a graded lattice): a cache written by another is never
+  // (8: the every-cable index by a rank-1 lattice rule): a cache written by another is never
   // matched.
-  constexpr int kStageFormat = 7;
+  constexpr int kStageFormat = 8;
   return fmt::format("v{}|{:016x}|{}", kStageFormat, study_key(robot, options, {}), extra);
 }
 

@@ -11,7 +11,8 @@ function(cdpr_add_test_suite name)
   if(CDPR_SANITIZED)
     target_compile_definitions(${name} PRIVATE CDPR_SANITIZED=1)
   endif()
-  catch_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
+  # -w NoTests: a test that runs no test case fails (a name CTest splits, at a ';', matches none).
+  catch_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_BINARY_DIR} EXTRA_ARGS -w NoTests)
 endfunction()
 
 foreach(folder core doe sensitivity engine studies paper app fuzz package)

@@ -40,9 +40,10 @@ std::vector<studies::StudyOption> index_rule_options(studies::IndexSettings* ind
           StudyOption::within("--points", "grid rule: N, points of each global index (a grid in RW_C)", &index->points,
                               static_cast<double>(studies::kMinIndexPoints)),
           StudyOption::within("--index-cells",
-                              "surrogate rule: K cells per axis ((2K+1)^3 nodes), even; its error compares K/2",
+                              "surrogate rule: K cells per axis ((2K+1)^3 nodes), even; its error compares K/2 (where every cable is "
+                              "held: a lattice rule of (2K+1)^3 - 1 points, its error from the even points)",
                               &index->cells, 2, studies::kMaxIndexCells),
-          StudyOption::within("--index-samples", "surrogate rule: quasi-random points per cell", &index->samples, 1,
+          StudyOption::within("--index-samples", "surrogate rule: quasi-random points per cell (not where every cable is held)", &index->samples, 1,
                               studies::kMaxIndexSamples)};
 }
 

@@ -48,7 +48,7 @@ GlobalIndex grid_index(const StudyContext& ctx, const core::AxisBox& box, std::s
 GlobalIndex surrogate_index(const StudyContext& ctx, const core::AxisBox& box, const IndexSettings& settings,
                             const std::string& name);
 /// The surrogate rule where the equilibrium holds every cable (a rigid platform, or
-/// --cables all): one interpolant per cell (every_cable_index.cpp).
+/// --cables all): a rank-1 lattice rule on the graded box (every_cable_index.cpp).
 GlobalIndex every_cable_surrogate_index(const StudyContext& ctx, const core::AxisBox& box,
                                         const IndexSettings& settings, const std::string& name);
 

@@ -11,7 +11,7 @@ constexpr double kTwoPi = 6.283185307179586476925286766559;
 double sin2_map(double u) { return u - std::sin(kTwoPi * u) / kTwoPi; }
 double sin2_derivative(double u) { return 1.0 - std::cos(kTwoPi * u); }
 
-// The faces exactly: the lattice's outer nodes are the box's own corners, not a rounding off.
+// The faces exactly: u = 0 and 1 are the box's own faces, not a rounding off.
 double along(double min, double max, double u) {
   if (u <= 0.0) return min;
   if (u >= 1.0) return max;
@@ -28,9 +28,5 @@ core::Vec3 GradedBox::position(const core::Vec3& u) const {
 double GradedBox::jacobian(const core::Vec3& u) const {
   return (box_.max - box_.min).prod() * sin2_derivative(u.x()) * sin2_derivative(u.y()) * sin2_derivative(u.z());
 }
-
-core::AxisBox GradedBox::image(const core::AxisBox& u) const { return {position(u.min), position(u.max)}; }
-
-core::AxisBox unit_box() { return {core::Vec3::Zero(), core::Vec3::Ones()}; }
 
 }  // namespace cdpr::studies

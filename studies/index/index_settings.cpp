@@ -64,6 +64,16 @@ std::string index_key(const core::AxisBox& box, const IndexSettings& settings) {
   throw std::logic_error("unknown index rule");
 }
 
+std::int64_t every_cable_lattice_points(int cells) {
+  const std::int64_t side = 2 * static_cast<std::int64_t>(cells) + 1;
+  return side * side * side - 1;
+}
+
+std::string describe_every_cable(const IndexSettings& settings) {
+  if (settings.rule == IndexRule::kGrid) return describe(settings);
+  return fmt::format("rank-1 lattice, K = {} ({} points)", settings.cells, every_cable_lattice_points(settings.cells));
+}
+
 std::string describe(const IndexSettings& settings) {
   switch (settings.rule) {
     case IndexRule::kGrid: {

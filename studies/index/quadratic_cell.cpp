@@ -71,11 +71,6 @@ std::array<double, 27> simpson_weights() {
   return tensor(w, w, w);
 }
 
-std::array<double, 27> trapezoid_weights() {
-  constexpr std::array<double, 3> w{0.25, 0.5, 0.25};
-  return tensor(w, w, w);
-}
-
 std::pair<double, double> interpolant_bounds(const std::array<double, 27>& values) {
   // Lebesgue constant of the 1-D quadratic on nodes 0, 1/2, 1: 1.25 (at 1/4 and 3/4).
   constexpr double kNegativePart = (1.25 * 1.25 * 1.25 - 1.0) / 2.0;

@@ -1,6 +1,6 @@
 #pragma once
 // Cells of 3 x 3 x 3 nodes of a regular lattice: the tensor quadratic interpolation, and the
-// tensor Simpson and trapezoid rules on one cell.
+// tensor Simpson rule on one cell.
 
 #include <array>
 
@@ -30,10 +30,6 @@ std::array<double, 27> quadratic_basis(const core::Vec3& u);
 /// The tensor Simpson weights (1/6, 4/6, 1/6 per axis), summing to 1, in the same order:
 /// they integrate the interpolant of quadratic_basis exactly.
 std::array<double, 27> simpson_weights();
-
-/// The tensor trapezoid weights (1/4, 2/4, 1/4 per axis), summing to 1, in the same order:
-/// the integral of the trilinear interpolant on each of the cell's eight octants.
-std::array<double, 27> trapezoid_weights();
 
 /// Bounds of the interpolant of `values` over the whole cell: the quadratic Lagrange basis
 /// sums to 1 and its negative part to at most (1.25^3 - 1) / 2, so the interpolant stays

@@ -117,7 +117,7 @@ TEST_CASE("Sagging cable: the catenary ends at P and leaves along the sheave", "
   }
 }
 
-TEST_CASE("Sagging cable: from a fixed exit point, the vertical balance; bad weights refused", "[catenary]") {
+TEST_CASE("Sagging cable: from a fixed exit point, the vertical balance, and bad weights refused", "[catenary]") {
   core::Robot robot = core::preset_robot("cdpr4");
   robot.pulley.joint = core::Joint::kNone;
   const double w = 0.0625 * 9.81;

@@ -6,6 +6,7 @@ cdpr_add_test_suite(sensitivity_tests
     golden_section_test.cpp
     line_fit_test.cpp
     sobol_indices_test.cpp
+    lattice_rule_test.cpp
     sobol_points_test.cpp
     minima_locus_test.cpp
     morris_test.cpp

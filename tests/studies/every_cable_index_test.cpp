@@ -20,7 +20,7 @@ using core::Vec3;
 namespace {
 
 // Boxes that reach past the feasible region (over-tension or slack corners), so that the
-// rule's feasibility at its quasi-random points is exercised.
+// rule's feasibility at its points, each solved, is exercised.
 const core::AxisBox kCdpr4Box{Vec3(-1.8, -1.5, 0.5), Vec3(1.5, 1.8, 4.6)};
 const core::AxisBox kCogiroBox{Vec3(-6.8, -4.9, 0.5), Vec3(6.8, 4.9, 5.0)};
 
@@ -77,8 +77,8 @@ double check_against_monte_carlo(const studies::StudyContext& ctx, const core::A
   CHECK(fraction > 0.3);
   CHECK(std::abs(g.index - mc.error.mean(mc.feasible)) < 4 * mc.error.standard_error(mc.feasible) + g.error);
   CHECK(std::abs(g.feasible_fraction - fraction) < 4 * std::sqrt(fraction * (1 - fraction) / mc.points) + 0.01);
-  CHECK(g.solves == g.set_solves);  // one equilibrium per node, no set
-  CHECK(g.solves <= 13 * 13 * 13);
+  CHECK(g.solves == g.set_solves);  // one equilibrium per point, no set
+  CHECK(g.solves <= 13 * 13 * 13 - 2);  // K = 6: 2196 points, the corner u = 0 not solved
   if (ctx.robot.rigid_platform()) {
     INFO("orientation: fast " << g.orientation_index << " +- " << g.orientation_index_error << ", Monte Carlo "
                               << mc.orientation.mean(mc.feasible) << " +- " << mc.orientation.standard_error(mc.feasible));

@@ -1,13 +1,12 @@
-// The graded lattice of the every-cable index: its faces exact, its Jacobian the derivative
-// of its map, and the trapezoid rule on it exact for the volume and accurate on a face layer
-// where the uniform lattice is not.
+// The graded box of the every-cable index: its faces exact, its Jacobian the derivative of its
+// map, and the lattice rule on it exact for the volume and accurate on a face layer where the
+// same points uniform in x are not.
 #include <catch2/catch.hpp>
 
 #include <cmath>
 
-#include "studies/index/cell_sums.hpp"
+#include "sensitivity/lattice_rule.hpp"
 #include "studies/index/graded_box.hpp"
-#include "studies/index/quadratic_cell.hpp"
 
 using namespace cdpr;
 using core::Vec3;
@@ -16,38 +15,31 @@ namespace {
 
 const core::AxisBox kCogiroRwC{Vec3(-7.12, -4.88, 0.59), Vec3(7.13, 4.98, 3.9)};
 
-// The trapezoid rule over the box on a lattice of K cells per axis in the graded coordinates
-// (graded) or in x itself (uniform), of f(x) dx.
+// The rank-1 lattice rule of N points over the box, of f(x) dx, in the graded coordinates
+// (graded) or in x itself (uniform).
 template <typename F>
-double lattice_trapezoid(const core::AxisBox& box, int cells, bool graded, F f) {
+double lattice_integral(const core::AxisBox& box, std::int64_t n, bool graded, F f) {
   const studies::GradedBox g(box);
-  const core::GridSpec lattice = studies::surrogate_lattice(studies::unit_box(), cells);
-  const std::array<double, 27> w = studies::trapezoid_weights();
+  const sensitivity::RankOneLattice lattice = sensitivity::embedded_lattice(n, {1.0, 0.5, 0.05});
   double sum = 0.0;
-  for (const studies::QuadraticCell& cell : studies::lattice_cells(lattice, 1)) {
-    const std::array<std::size_t, 27> nodes = cell.nodes(lattice);
-    const double u_volume = cell.box(lattice).volume();
-    for (std::size_t i = 0; i < 27; ++i) {
-      const Vec3 u = lattice.node(nodes[i]);
-      const Vec3 x = graded ? g.position(u) : Vec3(box.min + u.cwiseProduct(box.max - box.min));
-      sum += w[i] * u_volume * f(x) * (graded ? g.jacobian(u) : box.volume());
-    }
+  for (std::int64_t k = 0; k < n; ++k) {
+    const Eigen::VectorXd p = lattice.point(k);
+    const Vec3 u(p[0], p[1], p[2]);
+    const Vec3 x = graded ? g.position(u) : Vec3(box.min + u.cwiseProduct(box.max - box.min));
+    sum += f(x) * (graded ? g.jacobian(u) : box.volume());
   }
-  return sum;
+  return sum / static_cast<double>(n);
 }
 
 }  // namespace
 
-TEST_CASE("Graded box: the lattice's outer nodes are the box's corners, exactly", "[studies][index][graded]") {
+TEST_CASE("Graded box: u = 0 and 1 are the box's faces exactly, and the points crowd towards them",
+          "[studies][index][graded]") {
   const studies::GradedBox g(kCogiroRwC);
   CHECK(g.position(Vec3::Zero()) == kCogiroRwC.min);
   CHECK(g.position(Vec3::Ones()) == kCogiroRwC.max);
   const Vec3 centre = g.position(Vec3::Constant(0.5));
   CHECK((centre - 0.5 * (kCogiroRwC.min + kCogiroRwC.max)).norm() < 1e-12);
-  const core::AxisBox image = g.image(studies::unit_box());
-  CHECK(image.min == kCogiroRwC.min);
-  CHECK(image.max == kCogiroRwC.max);
-  // the nodes crowd towards the faces: the first step is far below the uniform one
   const double first = g.position(Vec3(1.0 / 12.0, 0.0, 0.0)).x() - kCogiroRwC.min.x();
   CHECK(first < 0.1 * (kCogiroRwC.max.x() - kCogiroRwC.min.x()) / 12.0);
   CHECK(first > 0.0);
@@ -68,16 +60,21 @@ TEST_CASE("Graded box: the Jacobian is the map's derivative", "[studies][index][
   CHECK(g.jacobian(Vec3::Zero()) == 0.0);  // the faces carry no weight
 }
 
-TEST_CASE("Graded box: the trapezoid rule gives the box's volume and a face layer's integral", "[studies][index][graded]") {
-  for (int cells : {2, 6}) CHECK(lattice_trapezoid(kCogiroRwC, cells, true, [](const Vec3&) { return 1.0; }) == Approx(kCogiroRwC.volume()).epsilon(1e-12));
-  // A layer 2 % of the box thick along the face x = min, where the uniform lattice gives the
-  // face's node half a node spacing (4 % of the box): the graded rule is within 0.1 %, the
-  // uniform one is twice the integral.
+TEST_CASE("Graded box: a lattice rule on it gives the box's volume and a face layer's integral",
+          "[studies][index][graded]") {
+  // The Jacobian is a trigonometric polynomial of degree 1 per axis, integrated exactly.
+  for (std::int64_t n : {124, 2196}) {
+    CHECK(lattice_integral(kCogiroRwC, n, true, [](const Vec3&) { return 1.0; }) == Approx(kCogiroRwC.volume()).epsilon(1e-12));
+  }
+  // A layer 2 % of the box thick along the face x = min: on the graded points within 0.1 %;
+  // the same points uniform in x are off by far more (the integrand is not periodic there).
   const double width = 0.02 * (kCogiroRwC.max.x() - kCogiroRwC.min.x());
   const auto layer = [&](const Vec3& x) { return std::exp(-(x.x() - kCogiroRwC.min.x()) / width); };
-  const double exact = width * (1.0 - std::exp(-(kCogiroRwC.max.x() - kCogiroRwC.min.x()) / width)) * (kCogiroRwC.max - kCogiroRwC.min).tail<2>().prod();
-  const double graded = lattice_trapezoid(kCogiroRwC, 6, true, layer), uniform = lattice_trapezoid(kCogiroRwC, 6, false, layer);
+  const double exact = width * (1.0 - std::exp(-(kCogiroRwC.max.x() - kCogiroRwC.min.x()) / width)) *
+                       (kCogiroRwC.max - kCogiroRwC.min).tail<2>().prod();
+  const double graded = lattice_integral(kCogiroRwC, 2196, true, layer);
+  const double uniform = lattice_integral(kCogiroRwC, 2196, false, layer);
   INFO("exact " << exact << ", graded " << graded << ", uniform " << uniform);
   CHECK(std::abs(graded / exact - 1.0) < 1e-3);
-  CHECK(uniform / exact - 1.0 > 1.0);
+  CHECK(std::abs(uniform / exact - 1.0) > 10 * std::abs(graded / exact - 1.0));
 }

@@ -47,7 +47,7 @@ studies::PlanResult run(int seed, int threads) {
 
 }  // namespace
 
-TEST_CASE("Plan properties: the same values for any thread count and run order; effects = least squares", "[studies][plan][properties]") {
+TEST_CASE("Plan properties: the same values for any thread count and run order, and effects = least squares", "[studies][plan][properties]") {
   const studies::PlanResult a = run(1, 1), b = run(12345, 2);
   REQUIRE(a.runs.size() == 8);
   bool orders_differ = false;

@@ -77,7 +77,7 @@ TEST_CASE("Sampling plans: Ishigami's indices through a plan of expressions", "[
   CHECK(std::filesystem::exists(dir.file("out") + "/sobol_y.gp"));
 }
 
-TEST_CASE("Sampling plans: Morris ranks an expression's inputs; a Latin hypercube samples a normal", "[studies][plan][morris]") {
+TEST_CASE("Sampling plans: Morris ranks an expression's inputs, a Latin hypercube samples a normal", "[studies][plan][morris]") {
   std::string text = "name = \"morris\"\n[design]\ntype = \"morris\"\nsamples = 40\nseed = 5\n";
   for (const char* x : {"x1", "x2", "x3", "x4", "x5"}) text += factor(x, 0.0, 1.0);
   text += "[[response]]\nname = \"y\"\nkind = \"expression\"\nexpression = \"8*x1^2 + 4*x2 + 2*x3*x4 + 0.1*x5\"\n";
