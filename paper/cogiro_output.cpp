@@ -25,7 +25,7 @@ using studies::number_or_null;
 namespace {
 
 nlohmann::json settings_json(const CogiroSettings& s) {
-  return {{"index", studies::index_settings_json(s.plan.index)},
+  return {{"index", studies::index_settings_json(s.plan.index, true)},  // a rigid platform
           {"rw_max", {{"spacing", s.plan.rw_max.spacing},
                       {"shape", core::to_string(s.plan.rw_max.shape)},
                       {"search", studies::to_string(s.plan.rw_max.search)}}},

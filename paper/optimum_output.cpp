@@ -80,8 +80,8 @@ nlohmann::json optimum_summary_json(const OptimumResult& result) {
   const PaperTable& t = table();
   nlohmann::json summary = {{"study", "optimum"},
                             {"rw_c", studies::box_json(result.rw_c)},
-                            {"index_settings", studies::index_settings_json(result.index)},
-                            {"index_points", static_cast<long long>(studies::index_nodes(result.index))},
+                            {"index_settings", studies::index_settings_json(result.index, result.every_cable)},
+                            {"index_points", studies::index_points(result.index, result.every_cable)},
                             {"field", fmt::format("{:g} <= h <= {:g} mm, {:g} <= r_p <= {:g} mm, h >= r_p", t.h_low * 1e3,
                                                   t.h_high * 1e3, t.r_p_low * 1e3, t.r_p_high * 1e3)}};
   for (const JointOptimum& j : result.joints) {

@@ -165,6 +165,7 @@ OptimumResult run_optimum(const StudyContext& ctx, const OptimumProblem& problem
     result.rw_c = plan.rw_c;
   }
   result.index = settings.index;
+  result.every_cable = studies::every_cable_equilibrium(ctx);
   for (core::Joint joint : problem.joints) result.joints.push_back(run_joint(ctx, problem, result.rw_c, joint, settings));
   return result;
 }

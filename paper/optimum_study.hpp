@@ -112,6 +112,7 @@ OptimumProblem paper_optimum_problem(const core::Robot& base);
 struct OptimumResult {
   core::AxisBox rw_c;
   studies::IndexSettings index;
+  bool every_cable = false;  ///< the equilibrium holds every cable (index_settings_json)
   std::vector<JointOptimum> joints;  ///< SR, DR
   const JointOptimum& of(core::Joint joint) const;
 };

@@ -53,8 +53,8 @@ nlohmann::json pulley_json(const PulleyYoung& p) {
 
 nlohmann::json young_summary_json(const YoungResult& result) {
   nlohmann::json summary = {{"study", "young"}, {"rw_c", studies::box_json(result.rw_c)},
-                            {"index_settings", studies::index_settings_json(result.index)},
-                            {"index_points", static_cast<long long>(studies::index_nodes(result.index))},
+                            {"index_settings", studies::index_settings_json(result.index, result.every_cable)},
+                            {"index_points", studies::index_points(result.index, result.every_cable)},
                             {"E", result.e_values}};
   for (const PulleyYoung& p : result.pulleys) summary[core::to_string(p.pulley.joint)] = pulley_json(p);
   return summary;

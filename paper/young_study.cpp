@@ -87,6 +87,7 @@ YoungResult run_young(const StudyContext& ctx, const YoungSettings& settings) {
   YoungResult result;
   result.rw_c = rw_c;
   result.index = settings.index;
+  result.every_cable = studies::every_cable_equilibrium(ctx);
   result.e_values = e_grid.values();
   for (const core::PulleyDesign& pulley : {settings.sr, settings.dr}) {
     PulleyYoung p;

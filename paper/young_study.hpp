@@ -53,6 +53,7 @@ struct PulleyYoung {
 struct YoungResult {
   core::AxisBox rw_c;
   studies::IndexSettings index;
+  bool every_cable = false;  ///< the equilibrium holds every cable (index_settings_json)
   std::vector<double> e_values;
   std::vector<PulleyYoung> pulleys;  ///< SR*, DR*
   const PulleyYoung& of(core::Joint joint) const;

@@ -25,8 +25,8 @@ void add_orientation_effects(const doe::EffectTable& effects, nlohmann::json* ou
 nlohmann::json experiment_json(const RobotExperiment& experiment, const ExperimentResult& result) {
   nlohmann::json out;
   out["rw_c"] = box_json(result.rw_c);
-  out["index_settings"] = index_settings_json(result.index_settings);
-  out["index_points"] = static_cast<std::size_t>(index_nodes(result.index_settings));
+  out["index_settings"] = index_settings_json(result.index_settings, result.every_cable);
+  out["index_points"] = index_points(result.index_settings, result.every_cable);
   out["effect_definition"] = doe::kEffectDefinition;
   out["grand_mean"] = result.effects.grand_mean;
   out["effects"] = nlohmann::json::object();

@@ -107,6 +107,7 @@ void common_feasible_workspace(const StudyContext& base, const RobotExperiment& 
 void run_indices(const StudyContext& base, const RobotExperiment& experiment, const IndexSettings& index,
                  ExperimentResult* result) {
   result->index_settings = index;
+  result->every_cable = every_cable_equilibrium(base);
   const std::size_t runs = result->runs.size();
   Eigen::VectorXd response(static_cast<Eigen::Index>(runs)), orientation(static_cast<Eigen::Index>(runs));
   for (std::size_t run = 0; run < runs; ++run) {

@@ -38,6 +38,7 @@ struct ExperimentResult {
   std::vector<RunResult> runs;  ///< standard order
   core::AxisBox rw_c;
   IndexSettings index_settings;
+  bool every_cable = false;     ///< the equilibrium holds every cable (index_settings_json)
   doe::EffectTable effects;     ///< Yates
   doe::EffectTable least_squares;
   /// Of the runs' orientation indices (rad), when every run is a rigid platform (else absent).

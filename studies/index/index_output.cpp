@@ -17,17 +17,22 @@ void add_index_json(const GlobalIndex& g, nlohmann::json* out) {
   (*out)["statuses"] = status_counts_json(g.counts);
 }
 
-nlohmann::json index_settings_json(const IndexSettings& settings) {
-  nlohmann::json out = {{"rule", to_string(settings.rule)}, {"nodes", static_cast<long long>(index_nodes(settings))},
-                      {"description", describe(settings)}};
+nlohmann::json index_settings_json(const IndexSettings& settings, bool every_cable) {
+  nlohmann::json out = {{"rule", to_string(settings.rule)}, {"nodes", static_cast<long long>(index_points(settings, every_cable))},
+                      {"description", every_cable ? describe_every_cable(settings) : describe(settings)}};
   switch (settings.rule) {
     case IndexRule::kGrid: out["points"] = settings.points; break;
     case IndexRule::kSurrogate:
       out["cells"] = settings.cells;
-      out["samples_per_cell"] = settings.samples;
+      if (!every_cable) out["samples_per_cell"] = settings.samples;
       break;
   }
   return out;
+}
+
+long long index_points(const IndexSettings& settings, bool every_cable) {
+  if (every_cable && settings.rule == IndexRule::kSurrogate) return every_cable_lattice_points(settings.cells);
+  return static_cast<long long>(index_nodes(settings));
 }
 
 }  // namespace cdpr::studies

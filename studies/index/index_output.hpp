@@ -11,7 +11,12 @@ namespace cdpr::studies {
 /// (feasible nodes), feasible_fraction and statuses (of the nodes) to `out`.
 void add_index_json(const GlobalIndex& index, nlohmann::json* out);
 
-/// {"rule", "points"} or {"rule", "cells", "nodes", "samples_per_cell"}.
-nlohmann::json index_settings_json(const IndexSettings& settings);
+/// {"rule", "points"} or {"rule", "cells", "nodes", "samples_per_cell"}, with "description";
+/// `every_cable`: the equilibrium holds every cable, the surrogate rule is a lattice rule of
+/// (2K+1)^3 - 1 points ("nodes"), no points per cell.
+nlohmann::json index_settings_json(const IndexSettings& settings, bool every_cable = false);
+
+/// The points an index evaluates: index_nodes, or the lattice rule's where every cable is held.
+long long index_points(const IndexSettings& settings, bool every_cable);
 
 }  // namespace cdpr::studies

@@ -12,6 +12,7 @@
 #include "app/run_cli.hpp"
 #include "paper/cogiro_output.hpp"
 #include "paper/paper_plan.hpp"
+#include "studies/index/index_settings.hpp"
 #include "tests/sanitized.hpp"
 #include "tests/temp_dir.hpp"
 
@@ -189,6 +190,13 @@ void check_outputs(const std::string& out) {
   }
   CHECK(s["plan"]["effects"].size() == 7);
   CHECK(s["plan"]["orientation_effects"].size() == 7);
+  // The index settings name the rule a rigid platform gets: the lattice rule and its points.
+  for (const nlohmann::json& settings : {s["settings"]["index"], s["plan"]["index_settings"], s["optimum"]["index_settings"]}) {
+    INFO(settings.dump());
+    CHECK(settings["description"].get<std::string>().find("rank-1 lattice") != std::string::npos);
+    CHECK(settings["nodes"] == studies::every_cable_lattice_points(settings["cells"].get<int>()));
+    CHECK_FALSE(settings.contains("samples_per_cell"));
+  }
   CHECK(s["plan"]["tests"].size() == 8);
   CHECK(s["plan"]["tests"][0]["orientation_index"].is_number());
   for (const char* answer : {"dr_beats_sr", "joint_rp_dominates", "optimal_lines"}) CHECK(s["answers"].contains(answer));
