@@ -12,8 +12,9 @@
 // (periodic), which is what lattice rules need to converge fast; a lattice rule's points have
 // N distinct coordinates along every axis, where a tensor rule of the same N has N^(1/3), so
 // it resolves the layers' positions far better (docs/performance.md "Every cable in the
-// equilibrium"). The generating vector weights each axis by its length squared. Feasibility (the tension limits at the solved pose) is each point's own. The rule on
-// the even-k points, itself a lattice of N/2 points, estimates the error.
+// equilibrium"). The generating vector weights each axis by its length squared. Feasibility
+// (the tension limits at the solved pose) is each point's own. The rule on the even-k points,
+// itself a lattice of N/2 points, estimates the error.
 #include <cmath>
 #include <cstdint>
 #include <map>
