@@ -148,7 +148,7 @@ void write_cogiro_report(const std::string& path, const CogiroResult& result, co
   if (!out) throw std::runtime_error("cannot write " + path);
   fmt::print(out, "# CoGiRo: the paper's questions on a rigid platform with eight cables\n\n"
                   "`cdpr study cogiro`{}: global index {}, RW_max at {:g} m, maps {} x {} over (r_p, h); {:.0f} s.\n\n",
-             s.quick ? " --quick" : "", studies::describe_every_cable(s.plan.index), s.plan.rw_max.spacing, s.n_rp, s.n_h, seconds);
+             s.quick ? " --quick" : "", studies::describe(s.plan.index, true), s.plan.rw_max.spacing, s.n_rp, s.n_h, seconds);
   configurations_section(out, result, s);
   question_1(out, a, result.optimum);
   question_2(out, a);

@@ -218,10 +218,6 @@ nlohmann::json timed_json(const TimedIndex& t) {
 
 double ratio(double a, double b) { return b > 0.0 ? a / b : 0.0; }
 
-std::string fast_rule(const Benchmark& b) {
-  return b.every_cable ? studies::describe_every_cable(b.settings.fast) : studies::describe(b.settings.fast);
-}
-
 // A rigid platform's orientation index by the three rules, rad.
 nlohmann::json orientation_json(const IndexCase& c) {
   return {{"reference", c.reference.orientation_index},
@@ -272,7 +268,7 @@ nlohmann::json benchmark_json(const Benchmark& b) {
   }
   return {{"benchmark", "index"},
           {"threads", b.threads},
-          {"settings", {{"grid_points", b.settings.grid_points}, {"fast", fast_rule(b)},
+          {"settings", {{"grid_points", b.settings.grid_points}, {"fast", studies::describe(b.settings.fast, b.every_cable)},
                         {"reference_cells", b.settings.reference_cells}, {"reference_tolerance", b.settings.reference_tolerance},
                         {"reference_orientation_tolerance", b.settings.reference_orientation_tolerance},
                         {"rw_spacing", b.settings.rw_spacing}}},
@@ -295,7 +291,7 @@ void print_benchmark(std::ostream& out, const Benchmark& b) {
     fmt::print(out, "(every cable in the equilibrium: the column search solves every node, its premise unproven)\n");
   }
   fmt::print(out, "\nGlobal index over RW_C ({:.2f} m^3), mm: the grid ({}), {}, and the reference\n", b.rw_c.volume(),
-             studies::describe({studies::IndexRule::kGrid, b.settings.grid_points}), fast_rule(b));
+             studies::describe({studies::IndexRule::kGrid, b.settings.grid_points}), studies::describe(b.settings.fast, b.every_cable));
   fmt::print(out, "{:<14} {:>9} {:>8} {:>9} {:>8} {:>8} {:>9} {:>8} {:>8} {:>9}\n", "robot", "reference", "K", "grid",
              "-ref", "fast", "-ref", "est.err", "solves", "ratio");
   for (const IndexCase& c : b.index) {

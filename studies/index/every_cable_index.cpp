@@ -72,14 +72,20 @@ GlobalIndex every_cable_surrogate_index(const StudyContext& ctx, const core::Axi
   // The point k = 0 is the corner u = 0, where the Jacobian, and so its weight, vanishes: it
   // is not solved. points[i] is lattice point k = i + 1.
   std::vector<core::Vec3> points;
+  std::vector<double> volumes;  // the Jacobian at each point: the volume its u stands for
   points.reserve(static_cast<std::size_t>(lattice.points - 1));
-  for (std::int64_t k = 1; k < lattice.points; ++k) points.push_back(graded.position(lattice_point(lattice, k)));
+  volumes.reserve(points.capacity());
+  for (std::int64_t k = 1; k < lattice.points; ++k) {
+    const core::Vec3 u = lattice_point(lattice, k);
+    points.push_back(graded.position(u));
+    volumes.push_back(graded.jacobian(u));
+  }
   const std::vector<AllCableRecord> records = ctx.evaluate_every_cable(name, points);
   CellSums all, even;  // every point; the N/2-point lattice of the even k
   for (std::int64_t k = 1; k < lattice.points; ++k) {
     const PointRecord& r = records[static_cast<std::size_t>(k - 1)].point;
     if (!r.feasible()) continue;
-    const double volume = graded.jacobian(lattice_point(lattice, k));
+    const double volume = volumes[static_cast<std::size_t>(k - 1)];
     const CellSums here{volume * r.error, volume * r.orientation_error, volume};
     all += here;
     if (k % 2 == 0) even += here;

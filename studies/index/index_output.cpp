@@ -18,8 +18,8 @@ void add_index_json(const GlobalIndex& g, nlohmann::json* out) {
 }
 
 nlohmann::json index_settings_json(const IndexSettings& settings, bool every_cable) {
-  nlohmann::json out = {{"rule", to_string(settings.rule)}, {"nodes", static_cast<long long>(index_points(settings, every_cable))},
-                      {"description", every_cable ? describe_every_cable(settings) : describe(settings)}};
+  nlohmann::json out = {{"rule", to_string(settings.rule)}, {"nodes", index_points(settings, every_cable)},
+                      {"description", describe(settings, every_cable)}};
   switch (settings.rule) {
     case IndexRule::kGrid: out["points"] = settings.points; break;
     case IndexRule::kSurrogate:
@@ -28,11 +28,6 @@ nlohmann::json index_settings_json(const IndexSettings& settings, bool every_cab
       break;
   }
   return out;
-}
-
-long long index_points(const IndexSettings& settings, bool every_cable) {
-  if (every_cable && settings.rule == IndexRule::kSurrogate) return every_cable_lattice_points(settings.cells);
-  return static_cast<long long>(index_nodes(settings));
 }
 
 }  // namespace cdpr::studies

@@ -16,7 +16,4 @@ void add_index_json(const GlobalIndex& index, nlohmann::json* out);
 /// (2K+1)^3 - 1 points ("nodes"), no points per cell.
 nlohmann::json index_settings_json(const IndexSettings& settings, bool every_cable = false);
 
-/// The points an index evaluates: index_nodes, or the lattice rule's where every cable is held.
-long long index_points(const IndexSettings& settings, bool every_cable);
-
 }  // namespace cdpr::studies

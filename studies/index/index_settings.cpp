@@ -69,9 +69,14 @@ std::int64_t every_cable_lattice_points(int cells) {
   return side * side * side - 1;
 }
 
-std::string describe_every_cable(const IndexSettings& settings) {
-  if (settings.rule == IndexRule::kGrid) return describe(settings);
+std::string describe(const IndexSettings& settings, bool every_cable) {
+  if (!every_cable || settings.rule == IndexRule::kGrid) return describe(settings);
   return fmt::format("rank-1 lattice, K = {} ({} points)", settings.cells, every_cable_lattice_points(settings.cells));
+}
+
+long long index_points(const IndexSettings& settings, bool every_cable) {
+  if (every_cable && settings.rule == IndexRule::kSurrogate) return every_cable_lattice_points(settings.cells);
+  return static_cast<long long>(index_nodes(settings));
 }
 
 std::string describe(const IndexSettings& settings) {

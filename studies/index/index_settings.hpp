@@ -65,7 +65,7 @@ double index_nodes(const IndexSettings& settings);
 std::string index_key(const core::AxisBox& box, const IndexSettings& settings);
 
 /// "grid, N = 250047 (63^3)" or "surrogate, K = 6 (2197 nodes), 1024 points per cell" (the
-/// rule for a set of cables; describe_every_cable where every cable is held).
+/// rule for a set of cables; describe(settings, true) where every cable is held).
 std::string describe(const IndexSettings& settings);
 
 /// Points of the surrogate rule where the equilibrium holds every cable (a rigid platform,
@@ -73,7 +73,11 @@ std::string describe(const IndexSettings& settings);
 /// that its even points are a lattice of half the size (studies/index/every_cable_index.cpp).
 std::int64_t every_cable_lattice_points(int cells);
 
-/// describe() where the equilibrium holds every cable: "rank-1 lattice, K = 8 (4912 points)".
-std::string describe_every_cable(const IndexSettings& settings);
+/// describe(), or where the equilibrium holds every cable (`every_cable`) the lattice rule's
+/// surrogate: "rank-1 lattice, K = 8 (4912 points)".
+std::string describe(const IndexSettings& settings, bool every_cable);
+
+/// The points an index evaluates: index_nodes, or the lattice rule's where every cable is held.
+long long index_points(const IndexSettings& settings, bool every_cable);
 
 }  // namespace cdpr::studies
