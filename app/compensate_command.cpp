@@ -134,6 +134,7 @@ void print_compensation_text(const core::Robot& robot, const core::EvaluationOpt
 int run_compensate(const CompensateFlags& flags, std::ostream& out) {
   const core::Robot robot = flags.model.robot_model();
   const core::EvaluationOptions options = flags.model.evaluation_options();
+  core::require_straight_compensation(options.model);  // before any work, for --grid too
   if (flags.table.spacing) {
     if (!flags.at.empty()) throw std::invalid_argument("cdpr compensate: give --at (one pose) or --grid (a table), not both");
     if (!flags.from_calibration.empty()) throw std::invalid_argument("cdpr compensate: --from-calibration takes --at, not --grid");

@@ -2,12 +2,14 @@ add_library(cdpr_core
   all_cable_equilibrium.cpp
   all_cable_problem.cpp
   cable_derivatives.cpp
+  cable_law.cpp
   commanded_lengths.cpp
   compensation.cpp
   force_distribution.cpp
   model_serialisation.cpp
   parameters.cpp
   parameter_values.cpp
+  equilibrium_model.cpp
   equilibrium_sensitivity.cpp
   cable_sets.cpp
   convex_hull.cpp

@@ -156,7 +156,7 @@ void classify(const Robot& robot, const Frame& frame, const AllCableProblem& pro
     const auto k = static_cast<std::size_t>(i);
     const CableGeometry<double> g =
         cable_geometry<double, GeometryOutputs::kLengths>(robot.pulleys[k], robot.winches[k], robot.pulley_of(static_cast<int>(k)), s.p, problem.exact_dr);
-    const double t = problem.stiffness[k] * std::max(0.0, g.L_TE - problem.L0[k]);
+    const double t = problem.laws[k].tension(std::max(0.0, g.L_TE - problem.L0[k]));
     result->tensions.push_back(t);
     if (t <= 0.0) result->slack.push_back(i);
   }
@@ -208,7 +208,7 @@ AllCableResult solve_all_cables(const Robot& robot, const Vec3& p_des, const Eva
   }
   const Vec3 below = starting_pose(problem, first);
   double largest = 0.0;
-  for (double k : problem.stiffness) largest = std::max(largest, -problem.w_ext.z() / k);
+  for (const StretchLaw& law : problem.laws) largest = std::max(largest, -problem.w_ext.z() / law.stiffness);
   starts.push_back(below);
   starts.push_back(below - Vec3(0.0, 0.0, largest));
   Solve s;

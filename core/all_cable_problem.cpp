@@ -15,7 +15,7 @@ AllCableProblem make_all_cable_problem(const Robot& robot, const Vec3& p_des, bo
     const auto k = static_cast<std::size_t>(i);
     const double L0 = standard_length<double>(robot.pulleys[k], robot.winches[k], p_des) + robot.length_offset(i);
     problem.L0.push_back(L0);
-    problem.stiffness.push_back(robot.axial_stiffness(i) / L0);
+    problem.laws.push_back(CableLaw::of(robot, i).at_length(L0));
   }
   return problem;
 }
@@ -32,11 +32,11 @@ bool force_balance_with_jacobian(const AllCableProblem& problem, const Vec3& p, 
     if (!g.valid()) return false;
     const double stretch = g.L_TE - problem.L0[i];
     if (!(stretch > 0.0)) continue;
-    const double k = problem.stiffness[i];
-    force += k * stretch * g.u_E;
+    const StretchLaw& law = problem.laws[i];
+    force += law.tension(stretch) * g.u_E;
     if (jacobian != nullptr) {
       const CableDerivatives d = cable_derivatives(robot.pulleys[i], robot.winches[i], robot.pulley_of(static_cast<int>(i)), p, g);
-      J += k * (g.u_E * d.grad_L_TE + stretch * d.du_E_dp);
+      J += law.secant(stretch) * (g.u_E * d.grad_L_TE + stretch * d.du_E_dp) + law.tangent_excess(stretch) * (g.u_E * d.grad_L_TE);
     }
   }
   *residual = force;

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/cable_geometry.hpp"
+#include "core/cable_law.hpp"
 #include "core/robot.hpp"
 
 namespace cdpr::core {
@@ -15,13 +16,13 @@ struct AllCableProblem {
   const Robot* robot = nullptr;
   bool exact_dr = false;          ///< exact universal-joint equilibrium (MODEL.md §3)
   std::vector<double> L0;         ///< unstretched lengths L_TS,i(p_des), m
-  std::vector<double> stiffness;  ///< E_i S / L0_i, N/m
+  std::vector<StretchLaw> laws;   ///< each cable's law at its L0 (E_i S / L0_i for the linear law)
   Vec3 w_ext = Vec3::Zero();      ///< (0, 0, -M g), N
 };
 
 AllCableProblem make_all_cable_problem(const Robot& robot, const Vec3& p_des, bool exact_dr);
 
-/// sum_i t_i(p) u_Ei(p) - w_ext, N, with t_i = k_i max(0, L_TE,i - L0_i); false where a
+/// sum_i t_i(p) u_Ei(p) - w_ext, N, with t_i the law's tension of max(0, L_TE,i - L0_i); false where a
 /// cable's geometry breaks (the residual is then left unset).
 template <typename T>
 bool force_balance(const AllCableProblem& problem, const Vec3T<T>& p, Vec3T<T>* residual) {
@@ -32,19 +33,21 @@ bool force_balance(const AllCableProblem& problem, const Vec3T<T>& p, Vec3T<T>* 
                                                                              p, problem.exact_dr);
     if (!g.valid()) return false;
     const T stretch = g.L_TE - T(problem.L0[i]);
-    if (stretch > T(0.0)) force += (T(problem.stiffness[i]) * stretch) * g.u_E;
+    if (stretch > T(0.0)) force += problem.laws[i].tension(stretch) * g.u_E;
   }
   *residual = force;
   return true;
 }
 
 /// The force balance and its analytic Jacobian d/dp (core/cable_derivatives.hpp):
-/// J = sum over taut cables of k_i (u_Ei grad L_TE,i + (L_TE,i - L0_i) du_Ei/dp).
+/// J = sum over taut cables of t_i' u_Ei grad L_TE,i + t_i du_Ei/dp (k_i (u_Ei grad L_TE,i +
+/// (L_TE,i - L0_i) du_Ei/dp) for the linear law).
 /// @pre the exact-DR option is off (its lever arm is a fixed point: use Jets there).
 bool force_balance_with_jacobian(const AllCableProblem& problem, const Vec3& p, Vec3* residual,
                                  Eigen::Matrix3d* jacobian);
 
-/// V(p) = sum_i k_i (L_TE,i - L0_i)_+^2 / 2 - w_ext . p, J: its stationary points are the
+/// V(p) = sum_i e_i((L_TE,i - L0_i)_+) - w_ext . p, J, e_i the law's energy (k_i s^2 / 2 for the
+/// linear law): its stationary points are the
 /// equilibria for SR pulleys and exact DR (for the bisector DR the force balance is the
 /// definition). False where a cable's geometry breaks.
 template <typename T>
@@ -56,7 +59,7 @@ bool potential_energy(const AllCableProblem& problem, const Vec3T<T>& p, T* ener
                                                                              p, problem.exact_dr);
     if (!g.valid()) return false;
     const T stretch = g.L_TE - T(problem.L0[i]);
-    if (stretch > T(0.0)) v += T(0.5 * problem.stiffness[i]) * stretch * stretch;
+    if (stretch > T(0.0)) v += problem.laws[i].energy(stretch);
   }
   *energy = v;
   return true;

@@ -6,14 +6,24 @@
 #include <stdexcept>
 
 #include "core/cable_geometry.hpp"
+#include "core/cable_law.hpp"
 
 namespace cdpr::core {
+
+void require_linear_law_for_catenary(const Robot& robot) {
+  if (!CableLaw::of(robot, 0).stiffens()) return;
+  throw std::invalid_argument(fmt::format(
+      "--cable-model catenary with the polynomial cable law ({}) is not available: the elastic catenary's closed form "
+      "holds for the linear law; use --cable-model straight, or cable.law_e2 = cable.law_e3 = 0",
+      describe_cable_law(robot)));
+}
 
 CatenaryBalance make_catenary_balance(const Robot& robot, std::vector<int> cables, std::vector<double> L0, bool exact_dr) {
   const double mass = robot.cable.linear_mass;
   if (!std::isfinite(mass) || mass < 0.0) {
     throw std::invalid_argument(fmt::format("cable.linear_mass = {} kg/m must be finite and >= 0", mass));
   }
+  require_linear_law_for_catenary(robot);
   CatenaryBalance balance;
   balance.robot = &robot;
   balance.weight_per_length = robot.cable_weight_per_length();

@@ -28,8 +28,13 @@ struct CatenaryBalance {
   mutable std::vector<SaggingCable> warm;
 };
 
+/// Refuses a robot whose cable law is not linear: the elastic catenary (core/elastic_catenary.hpp)
+/// is the linear law's. @throws std::invalid_argument naming the law.
+void require_linear_law_for_catenary(const Robot& robot);
+
 /// `cables` with their unstretched lengths (m, same order); `exact_dr` as the straight model's.
-/// @throws std::invalid_argument for a negative or non-finite linear mass.
+/// @throws std::invalid_argument for a negative or non-finite linear mass, or as
+///         require_linear_law_for_catenary.
 CatenaryBalance make_catenary_balance(const Robot& robot, std::vector<int> cables, std::vector<double> L0, bool exact_dr);
 
 /// One cable's pull on the platform at its attachment point.

@@ -121,12 +121,6 @@ void require_catenary_options(const ModelOptions& model) {
 
 namespace {
 
-std::vector<int> every_cable(const Robot& robot) {
-  std::vector<int> cables;
-  for (int i = 0; i < robot.cable_count(); ++i) cables.push_back(i);
-  return cables;
-}
-
 // The straight model's equilibria for the same lengths: every cable's, then (only when the
 // catenary does not converge from that one) each set's.
 std::vector<Vec3> straight_set_starts(const Robot& robot, const Vec3& p_des, const EvaluationOptions& straight) {
@@ -162,7 +156,7 @@ AllCableResult solve_all_cables_catenary(const Robot& robot, const Frame& frame,
                                          const Vec3& p_des, const EvaluationOptions& options,
                                          const CommandedLengths* commanded) {
   require_catenary_options(options.model);
-  const CatenaryBalance balance = make_catenary_balance(robot, every_cable(robot), problem.L0, problem.exact_dr);
+  const CatenaryBalance balance = make_catenary_balance(robot, all_cables(robot), problem.L0, problem.exact_dr);
   EvaluationOptions straight = options;
   straight.model.cable_shape = CableShape::kStraight;
   straight.model.strict = false;

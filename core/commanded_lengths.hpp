@@ -4,6 +4,7 @@
 
 #include <vector>
 
+#include "core/cable_law.hpp"
 #include "core/robot.hpp"
 
 namespace cdpr::core {
@@ -20,7 +21,7 @@ struct CommandedLengths {
 void require_commanded_lengths(const CommandedLengths& commanded, int cables);
 
 /// Replaces a problem's unstretched lengths (AllCableProblem, RigidProblem) by the commanded
-/// ones plus each cable's length offset, and the stiffnesses E_i S / L0_i with them.
+/// ones plus each cable's length offset, and the cable laws at those lengths with them.
 template <typename Problem>
 void use_commanded_lengths(const Robot& robot, const CommandedLengths& commanded, Problem* problem) {
   require_commanded_lengths(commanded, robot.cable_count());
@@ -28,7 +29,7 @@ void use_commanded_lengths(const Robot& robot, const CommandedLengths& commanded
   for (int i = 0; i < robot.cable_count(); ++i) {
     const auto k = static_cast<std::size_t>(i);
     problem->L0[k] += robot.length_offset(i);
-    problem->stiffness[k] = robot.axial_stiffness(i) / problem->L0[k];
+    problem->laws[k] = CableLaw::of(robot, i).at_length(problem->L0[k]);
   }
 }
 

@@ -1,6 +1,7 @@
 #include "core/compensation.hpp"
 
 #include <limits>
+#include <stdexcept>
 
 #include "core/cable_sets.hpp"
 
@@ -10,7 +11,15 @@ bool CompensatedSet::holds(double max_tension) const {
   return valid && tensions.minCoeff() > -kZeroTension && tensions.maxCoeff() <= max_tension;
 }
 
+void require_straight_compensation(const ModelOptions& model) {
+  if (model.cable_shape != CableShape::kCatenary) return;
+  throw std::invalid_argument("compensation with --cable-model catenary is not available: the compensated lengths "
+                              "stretch to the straight path (L0 = L_TE / (1 + eps(t))), which a sagging cable does not "
+                              "follow; use --cable-model straight");
+}
+
 CompensatedSet compensate_set(const Robot& robot, const CableSet& set, const Vec3& p_des, const ModelOptions& options) {
+  require_straight_compensation(options);
   CompensatedSet out;
   out.set = set;
   const DegmProblem problem = make_degm_problem(robot, set, p_des, options);
@@ -23,7 +32,7 @@ CompensatedSet compensate_set(const Robot& robot, const CableSet& set, const Vec
   out.tensions = at_desired.tensions;
   for (int k = 0; k < 3; ++k) {
     // The unstretched length wanted, less what the cable's encoder adds to the command.
-    out.compensated[k] = at_desired.cables[k].L_TE / (1.0 + at_desired.tensions[k] * problem.compliance[k]) -
+    out.compensated[k] = at_desired.cables[k].L_TE / (1.0 + problem.laws[k].strain(at_desired.tensions[k])) -
                          robot.length_offset(set[k]);
   }
   return out;

@@ -13,6 +13,11 @@
 
 namespace cdpr::core {
 
+/// Compensated lengths are computed for straight cables (L_TE over the straight path); with
+/// catenaries (docs/sag.md) they would not put the platform at p_des, so they are refused.
+/// @throws std::invalid_argument naming --cable-model catenary.
+void require_straight_compensation(const ModelOptions& model);
+
 /// The compensated command of one three-cable set at p_des.
 struct CompensatedSet {
   CableSet set{};
@@ -30,6 +35,7 @@ struct CompensatedSet {
 };
 
 /// L0 of `set` at p_des (see the header). Rigid cables (options.elastic false) give L_TE.
+/// @throws std::invalid_argument as require_straight_compensation.
 /// @pre the robot is valid and p_des is inside its frame.
 CompensatedSet compensate_set(const Robot& robot, const CableSet& set, const Vec3& p_des, const ModelOptions& options);
 

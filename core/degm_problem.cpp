@@ -18,7 +18,7 @@ DegmProblem make_degm_problem_with_lengths(const Robot& robot, const CableSet& s
     problem.A[k] = robot.pulleys[set[k]];
     problem.C[k] = robot.winches[set[k]];
     problem.unstretched_length[k] = commanded[k] + robot.length_offset(set[k]);
-    problem.compliance[k] = options.elastic ? 1.0 / robot.axial_stiffness(set[k]) : 0.0;
+    problem.laws[k] = CableLaw::of(robot, set[k], options.elastic);
   }
   return problem;
 }
@@ -47,7 +47,7 @@ Eigen::Matrix3d degm_jacobian(const DegmProblem& problem, const Vec3& p,
   Eigen::Matrix3d J;
   for (int k = 0; k < 3; ++k) {
     J.row(k) = d[k].grad_L_TE -
-               problem.unstretched_length[k] * problem.compliance[k] * dt_dp.row(k);
+               problem.unstretched_length[k] * problem.laws[k].strain_slope(state.tensions[k]) * dt_dp.row(k);
   }
   return J;
 }

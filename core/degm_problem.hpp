@@ -1,12 +1,14 @@
 #pragma once
 // DEGM_E for one three-cable set (MODEL.md §5): find p with
-//   L_TE,i(p) = L0_i (1 + t_i(p) / (E S)),   i in the active set,
+//   L_TE,i(p) = L0_i (1 + ε_i(t_i(p))),   i in the active set,
+// ε_i the cable law's strain at a tension (t / (E S) for the linear law, MODEL.md §10),
 // where L0_i = L_TS,i(p_des) are the lengths the standard model commands.
 
 #include <array>
 #include <string>
 
 #include "core/cable_geometry.hpp"
+#include "core/cable_law.hpp"
 #include "core/cable_model.hpp"
 #include "core/robot.hpp"
 #include "core/statics.hpp"
@@ -60,7 +62,9 @@ struct DegmProblem {
   bool exact_dr = false;  ///< the exact-DR option, where some cable of the set has a DR pulley
   Vec3 w_ext = Vec3::Zero();
   Vec3 unstretched_length = Vec3::Zero();  ///< L0 of the set's cables, m
-  Vec3 compliance = Vec3::Zero();          ///< 1 / (E S) of each cable of the set, 1/N; 0 for rigid cables
+  std::array<CableLaw, 3> laws;  ///< each cable's of the set; inextensible for rigid cables
+  /// Rigid cables (the DGM_E alone): no tension stretches them.
+  bool inextensible() const { return laws[0].compliance() == 0.0; }
 };
 
 /// Builds the problem of `set` for the standard lengths commanded at p_des.
@@ -78,7 +82,7 @@ template <typename T>
 struct DegmState {
   std::array<CableGeometry<T>, 3> cables;
   Vec3T<T> tensions;
-  Vec3T<T> residual;  ///< L_TE - L0 (1 + t / (E S)), m
+  Vec3T<T> residual;  ///< L_TE - L0 (1 + ε(t)), m (ε(t) = t / (E S) for the linear law)
   bool valid = false;  ///< every tangent construction valid and the directions span space
 };
 
@@ -97,8 +101,8 @@ DegmState<T> evaluate_degm(const DegmProblem& problem, const Vec3T<T>& p) {
   }
   for (int k = 0; k < 3; ++k) {
     state.residual[k] = state.cables[k].L_TE -
-                        problem.unstretched_length[k] *
-                            (T(1.0) + state.tensions[k] * problem.compliance[k]);
+                        problem.unstretched_length[k] * (T(1.0) + problem.laws[k].strain(state.tensions[k]));
+    if (!(value_of(state.residual[k]) == value_of(state.residual[k]))) return state;  // beyond a law's largest tension
   }
   state.valid = true;
   return state;

@@ -152,13 +152,14 @@ DegmSolution solve_degm_paper(const DegmProblem& problem, const Vec3& start,
       if (solution.iterations >= options.max_paper_iterations) return fail();
     }
     const bool settled = pass > 0 && (p - p_previous_pass).norm() < options.epsilon_p;
-    if (settled || problem.compliance.isZero(0.0)) break;
+    if (settled || problem.inextensible()) break;
     p_previous_pass = p;
     // Elastic step: tensions at the current pose stretch the commanded lengths, eq. (13).
     const DegmState<double> state = evaluate_degm<double>(problem, p);
     if (!state.valid) return fail();
-    lengths = problem.unstretched_length.cwiseProduct(
-        (Vec3::Ones() + problem.compliance.cwiseProduct(state.tensions)).eval());
+    for (int k = 0; k < 3; ++k) {
+      lengths[k] = problem.unstretched_length[k] * (1.0 + problem.laws[k].strain(state.tensions[k]));
+    }
   }
   solution.p = p;
   solution.state = evaluate_degm<double>(problem, p);

@@ -5,8 +5,10 @@
 
 #include "core/all_cable_equilibrium.hpp"
 #include "core/all_cable_problem.hpp"
+#include "core/catenary_balance.hpp"
 #include "core/commanded_lengths.hpp"
 #include "core/degm_problem.hpp"
+#include "core/rigid_catenary.hpp"
 #include "core/rigid_problem.hpp"
 #include "core/rotation.hpp"
 #include "core/scalar.hpp"
@@ -68,6 +70,40 @@ bool rigid_residual(const Robot& robot, const ModelOptions& model, const Equilib
   return true;
 }
 
+// The unstretched lengths the equations command (commanded + offset), for `cables`.
+std::vector<double> unstretched(const Robot& robot, const EquilibriumEquations& e, const std::vector<int>& cables) {
+  std::vector<double> L0;
+  for (int i : cables) L0.push_back(e.commanded[static_cast<std::size_t>(i)] + robot.length_offset(i));
+  return L0;
+}
+
+// The catenaries' force balance on a point mass (docs/sag.md), N, for the set or every cable.
+bool catenary_point_residual(const Robot& robot, const ModelOptions& model, const EquilibriumEquations& e, const Vec3& p,
+                             Eigen::VectorXd* F, Eigen::MatrixXd* F_x) {
+  const std::vector<int> cables =
+      e.kind == EquilibriumKind::kThreeCables ? std::vector<int>(e.set.begin(), e.set.end()) : all_cables(robot);
+  const CatenaryBalance balance = make_catenary_balance(robot, cables, unstretched(robot, e, cables), model.exact_dr);
+  Vec3 residual;
+  Mat3 jacobian;
+  if (!catenary_force_balance(balance, p, &residual, &jacobian)) return false;
+  *F = residual;
+  if (F_x) *F_x = jacobian;
+  return true;
+}
+
+// The catenaries' wrench [F; R^T M] on a rigid platform, N and N m.
+bool catenary_rigid_residual(const Robot& robot, const ModelOptions& model, const EquilibriumEquations& e,
+                             const PlatformPose& pose, Eigen::VectorXd* F, Eigen::MatrixXd* F_x) {
+  const std::vector<int> cables = all_cables(robot);
+  const CatenaryBalance balance = make_catenary_balance(robot, cables, unstretched(robot, e, cables), model.exact_dr);
+  Vec6 wrench;
+  Mat6 jacobian;
+  if (!catenary_wrench(balance, pose.p, pose.R, &wrench, &jacobian)) return false;
+  *F = wrench;
+  if (F_x) *F_x = jacobian;
+  return true;
+}
+
 // The pose moved by dx: p + dx_p, R exp([dx_w]x).
 PlatformPose moved(const PlatformPose& pose, const Eigen::VectorXd& dx) {
   PlatformPose out{pose.p + dx.head<3>(), pose.R};
@@ -79,6 +115,10 @@ PlatformPose moved(const PlatformPose& pose, const Eigen::VectorXd& dx) {
 
 bool equilibrium_residual(const Robot& robot, const ModelOptions& model, const EquilibriumEquations& equations,
                           const PlatformPose& pose, Eigen::VectorXd* F, Eigen::MatrixXd* F_x) {
+  if (model.cable_shape == CableShape::kCatenary) {
+    if (equations.kind == EquilibriumKind::kRigidPlatform) return catenary_rigid_residual(robot, model, equations, pose, F, F_x);
+    return catenary_point_residual(robot, model, equations, pose.p, F, F_x);
+  }
   switch (equations.kind) {
     case EquilibriumKind::kThreeCables:
       return three_cable_residual(robot, model, equations, pose.p, F, F_x);
@@ -93,7 +133,8 @@ bool equilibrium_residual(const Robot& robot, const ModelOptions& model, const E
 double equilibrium_tolerance(const Robot& robot, const EvaluationOptions& options, const EquilibriumEquations& equations) {
   switch (equations.kind) {
     case EquilibriumKind::kThreeCables:
-      return options.solver.residual_tolerance;
+      // The catenaries' balance is in N (core/catenary_equilibrium.hpp), the straight DEGM_E in m.
+      return options.model.cable_shape == CableShape::kCatenary ? kForceTolerance : options.solver.residual_tolerance;
     case EquilibriumKind::kEveryCable:
       return kForceTolerance;
     case EquilibriumKind::kRigidPlatform:
@@ -137,13 +178,26 @@ bool pose_derivatives(const Robot& robot, const ModelOptions& model, const Equil
   Eigen::MatrixXd F_x;
   if (!equilibrium_residual(robot, model, equations, pose, &F, &F_x)) return false;
   Eigen::MatrixXd F_theta(F.size(), static_cast<Eigen::Index>(steps.size()));
-  for (std::size_t j = 0; j < steps.size(); ++j) {
-    const int parameter = static_cast<int>(j);
-    if (!equilibrium_residual(vary(parameter, steps[j]), model, equations, pose, &F_plus, nullptr) ||
-        !equilibrium_residual(vary(parameter, -steps[j]), model, equations, pose, &F_minus, nullptr)) {
+  const auto central = [&](int parameter, double h, Eigen::VectorXd* D) {
+    if (!equilibrium_residual(vary(parameter, h), model, equations, pose, &F_plus, nullptr) ||
+        !equilibrium_residual(vary(parameter, -h), model, equations, pose, &F_minus, nullptr)) {
       return false;
     }
-    F_theta.col(static_cast<Eigen::Index>(j)) = (F_plus - F_minus) / (2.0 * steps[j]);
+    *D = (F_plus - F_minus) / (2.0 * h);
+    return true;
+  };
+  // A catenary's pull bends with its unstretched length far more than a straight cable's (at
+  // a step of 1e-4 m its central difference is 1e-4 off): extrapolated from h and h/2 there.
+  const bool extrapolate = model.cable_shape == CableShape::kCatenary;
+  Eigen::VectorXd D, D_half;
+  for (std::size_t j = 0; j < steps.size(); ++j) {
+    const int parameter = static_cast<int>(j);
+    if (!central(parameter, steps[j], &D)) return false;
+    if (extrapolate) {
+      if (!central(parameter, 0.5 * steps[j], &D_half)) return false;
+      D = (4.0 * D_half - D) / 3.0;
+    }
+    F_theta.col(static_cast<Eigen::Index>(j)) = D;
   }
   const Eigen::FullPivLU<Eigen::MatrixXd> lu(F_x);
   if (!lu.isInvertible()) return false;

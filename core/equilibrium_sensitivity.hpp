@@ -2,7 +2,8 @@
 // One commanded pose's equilibrium as equations F(x; robot) = 0 in the pose unknowns x, and
 // how the pose moves with the robot's parameters: what calibration fits (docs/calibration.md).
 // The pose derivatives come from the implicit function theorem, dx/dθ = -F_x⁻¹ ∂F/∂θ, with
-// F_x by Jets and ∂F/∂θ by central differences of F at the fixed pose: no solve per parameter.
+// F_x by Jets (straight cables) or the catenaries' implicit Jacobians (options.model.cable_shape,
+// docs/sag.md), and ∂F/∂θ by central differences of F at the fixed pose: no solve per parameter.
 
 #include <Eigen/Core>
 #include <functional>
@@ -12,9 +13,10 @@
 
 namespace cdpr::core {
 
-/// Which equations hold the platform.
+/// Which equations hold the platform. With catenary cables each is the catenaries' balance of
+/// the same cables (core/catenary_balance.hpp), in N (and N m).
 enum class EquilibriumKind {
-  kThreeCables,    ///< DEGM_E of one three-cable set (MODEL.md §5), residual in m
+  kThreeCables,    ///< DEGM_E of one three-cable set (MODEL.md §5), residual in m (catenaries: N)
   kEveryCable,     ///< the every-cable force balance of a point mass (§8), N
   kRigidPlatform,  ///< the wrench on a rigid platform [F; R^T M] (§9), N and N m
 };

@@ -57,6 +57,8 @@ const std::map<std::string, Getter>& getters() {
       {"cable.diameter", [](const Robot& r, const EvaluationOptions&, int) { return r.cable.diameter; }},
       {"cable.max_tension", [](const Robot& r, const EvaluationOptions&, int) { return r.cable.max_tension; }},
       {"cable.linear_mass", [](const Robot& r, const EvaluationOptions&, int) { return r.cable.linear_mass; }},
+      {"cable.law_e2", [](const Robot& r, const EvaluationOptions&, int) { return r.cable.law_e2; }},
+      {"cable.law_e3", [](const Robot& r, const EvaluationOptions&, int) { return r.cable.law_e3; }},
       {"gravity", [](const Robot& r, const EvaluationOptions&, int) { return r.gravity; }},
       {"winches.z", [](const Robot& r, const EvaluationOptions&, int) {
          return shared_value(r, "winches.z", "winches[i].z", [&r](int i) { return r.winches[index(i)].z(); });

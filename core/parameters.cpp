@@ -152,6 +152,13 @@ void add_cable_entries(Entries* out) {
                   "mass per metre of unstretched cable, kg/m, read by --cable-model catenary (default: the robot's; "
                   "0 for the presets)",
                   [](double v, int, Robot* r, EvaluationOptions*) { r->cable.linear_mass = v; }});
+  out->push_back({"cable.law_e2", "Pa", {}, "--law-e2", FlagStyle::kValue,
+                  "cable law's quadratic modulus E2, Pa: t = S (E e + E2 e^2 + E3 e^3), fibre ropes that stiffen "
+                  "(MODEL.md §10; default: the robot's, 0 for the presets: the linear law)",
+                  [](double v, int, Robot* r, EvaluationOptions*) { r->cable.law_e2 = v; }});
+  out->push_back({"cable.law_e3", "Pa", {}, "--law-e3", FlagStyle::kValue,
+                  "cable law's cubic modulus E3, Pa (default: the robot's, 0 for the presets)",
+                  [](double v, int, Robot* r, EvaluationOptions*) { r->cable.law_e3 = v; }});
 }
 
 void add_robot_entries(Entries* out) {

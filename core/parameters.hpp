@@ -7,7 +7,7 @@
 // Names (indices 1-based, like the cable numbers of `cdpr point`; SI units as robot files):
 //   pulley.joint (none | sr | dr), pulley.lever_arm, pulley.radius,
 //   cable.young_modulus (every cable), cable.young_modulus[i] (cable i), cable.diameter,
-//   cable.max_tension, cables[i].length_offset (cable i's encoder zero), platform_mass, gravity, winches.z (every winch), winches[i].z,
+//   cable.max_tension, cable.linear_mass, cable.law_e2, cable.law_e3, cables[i].length_offset (cable i's encoder zero), platform_mass, gravity, winches.z (every winch), winches[i].z,
 //   pulleys[i].x | .y | .z (its winch follows on the vertical), frame.scale (every coordinate
 //   of pulleys and winches, and the floor), model.strict (on | off), model.tension_check
 //   (solved | desired), model.exact_dr (on | off), model.rigid (on | off), model.cables

@@ -108,14 +108,43 @@ void evaluate_point(const Robot& robot, const Vec3& p_des, const EvaluationOptio
 }
 
 PointResult evaluate_point_with_lengths(const Robot& robot, const Vec3& p_des, const std::vector<double>& commanded,
-                                        const EvaluationOptions& options) {
+                                        const EvaluationOptions& options, const Vec3& start_offset) {
   PointResult point;
   choose_candidate(robot, p_des, &point, [&](const CableSet& set) {
     const Vec3 lengths(commanded[static_cast<std::size_t>(set[0])], commanded[static_cast<std::size_t>(set[1])],
                        commanded[static_cast<std::size_t>(set[2])]);
-    return evaluate_problem(robot, make_degm_problem_with_lengths(robot, set, lengths, options.model), p_des, p_des, options);
+    return evaluate_problem(robot, make_degm_problem_with_lengths(robot, set, lengths, options.model), p_des,
+                            p_des + start_offset, options);
   });
   return point;
+}
+
+namespace {
+
+// Lower is more telling.
+int failure_rank(SetStatus status) {
+  switch (status) {
+    case SetStatus::kOverTension: return 0;
+    case SetStatus::kSlack: return 1;
+    case SetStatus::kUnstable: return 2;
+    case SetStatus::kNotConverged: return 2;
+    case SetStatus::kInaccessible: return 3;
+    case SetStatus::kConverged: return -1;
+  }
+  return 4;  // not reached: the switch is exhaustive
+}
+
+}  // namespace
+
+int reported_candidate(const PointResult& point) {
+  int reported = point.best;
+  if (reported >= 0) return reported;
+  for (std::size_t i = 0; i < point.candidates.size(); ++i) {
+    if (reported < 0 || failure_rank(point.candidates[i].status) < failure_rank(point.candidates[reported].status)) {
+      reported = static_cast<int>(i);
+    }
+  }
+  return reported;
 }
 
 }  // namespace cdpr::core

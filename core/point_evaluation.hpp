@@ -97,9 +97,15 @@ void evaluate_point(const Robot& robot, const Vec3& p_des, const EvaluationOptio
 
 /// evaluate_point for a controller that commands other lengths than the standard ones: every
 /// candidate set with its cables' commanded lengths (m, cable order; the unstretched length
-/// is each plus its cable's offset), and the feasible set of smallest error.
+/// is each plus its cable's offset), and the feasible set of smallest error; every set is solved
+/// from p_des + start_offset.
 /// @pre p_des is inside the frame (checked by the caller, e.g. with a Frame).
 PointResult evaluate_point_with_lengths(const Robot& robot, const Vec3& p_des, const std::vector<double>& commanded,
-                                        const EvaluationOptions& options);
+                                        const EvaluationOptions& options, const Vec3& start_offset = Vec3::Zero());
+
+/// The candidate a point reports: the chosen set when one is feasible, else the one carrying
+/// the most telling failure (over tension, then slack, unstable or not converged, then
+/// inaccessible: the tension limit is what bounds the paper's workspaces); -1 without any.
+int reported_candidate(const PointResult& point);
 
 }  // namespace cdpr::core

@@ -33,6 +33,7 @@ Statics redundant_statics(const Robot& robot, const Vec3& p, const Mat3& R, bool
 }
 
 RedundantCommand compensate_redundant(const Robot& robot, const Vec3& p_des, const Mat3& R_des, const ModelOptions& model) {
+  require_straight_compensation(model);
   const Mat3 R = robot.rigid_platform() ? R_des : Mat3::Identity();
   RedundantCommand c;
   c.lower = std::max(0.0, model.min_tension);
@@ -48,8 +49,8 @@ RedundantCommand compensate_redundant(const Robot& robot, const Vec3& p_des, con
   if (!c.distribution.feasible()) return c;
   for (int i = 0; i < robot.cable_count(); ++i) {
     const auto k = static_cast<std::size_t>(i);
-    const double compliance = model.elastic ? 1.0 / robot.axial_stiffness(i) : 0.0;
-    c.compensated.push_back(statics.path[k] / (1.0 + c.distribution.tensions[i] * compliance) - robot.length_offset(i));
+    const CableLaw law = CableLaw::of(robot, i, model.elastic);
+    c.compensated.push_back(statics.path[k] / (1.0 + law.strain(c.distribution.tensions[i])) - robot.length_offset(i));
   }
   return c;
 }

@@ -41,6 +41,7 @@ struct RedundantCommand {
 
 /// The command at (p_des, R_des) (R_des is ignored for a point mass). Rigid cables
 /// (model.elastic false) are commanded their paths.
+/// @throws std::invalid_argument as require_straight_compensation (catenary cables).
 /// @pre the robot is valid and p_des inside its frame.
 RedundantCommand compensate_redundant(const Robot& robot, const Vec3& p_des, const Mat3& R_des, const ModelOptions& model);
 

@@ -125,9 +125,7 @@ void classify(const Robot& robot, const Frame& frame, const ModelOptions& model,
 RigidResult solve_rigid_catenary(const Robot& robot, const Frame& frame, const RigidProblem& problem, const Vec3& p_des,
                                  const Mat3& R_des, const EvaluationOptions& options, const CommandedLengths* commanded) {
   require_catenary_options(options.model);
-  std::vector<int> cables;
-  for (int i = 0; i < robot.cable_count(); ++i) cables.push_back(i);
-  const CatenaryBalance balance = make_catenary_balance(robot, cables, problem.L0, problem.exact_dr);
+  const CatenaryBalance balance = make_catenary_balance(robot, all_cables(robot), problem.L0, problem.exact_dr);
   EvaluationOptions straight = options;
   straight.model.cable_shape = CableShape::kStraight;
   const RigidResult first = solve_rigid_platform(robot, p_des, R_des, straight, RigidJacobian::kAnalytic, commanded);

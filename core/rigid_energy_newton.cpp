@@ -25,11 +25,11 @@ bool descends(const Eigen::LDLT<Mat6>& ldlt, const Vec6& step, const Vec6& resid
 // term (or of the stiffest cable's k: with every cable slack and c = 0, H is 0) and ten times
 // larger each time. A point-mass platform's rotation block is zero: LDLT leaves its zero
 // pivots' components of the step at 0. False when no shift gives a step down V.
-bool newton_step(const Mat6& J, const Vec6& residual, const std::vector<double>& stiffness, Vec6* step) {
+bool newton_step(const Mat6& J, const Vec6& residual, const std::vector<StretchLaw>& laws, Vec6* step) {
   const Mat6 H = -0.5 * (J + J.transpose());
   Eigen::LDLT<Mat6> ldlt(H);
   *step = ldlt.solve(residual);
-  const double scale = std::max(H.diagonal().cwiseAbs().maxCoeff(), *std::max_element(stiffness.begin(), stiffness.end()));
+  const double scale = std::max(H.diagonal().cwiseAbs().maxCoeff(), stiffest_cable(laws));
   for (double mu = 1e-6 * scale; !descends(ldlt, *step, residual) && mu < 1e3 * scale; mu *= 10.0) {
     ldlt.compute(H + mu * Mat6::Identity());
     *step = ldlt.solve(residual);
@@ -83,8 +83,8 @@ void evaluate_energy_iterate(const RigidProblem& problem, const Vec3& p, const M
   for (std::size_t k = 0; k < at->cables.size(); ++k) {
     const double stretch = at->cables[k].L_TE - problem.L0[k];
     if (!(stretch > 0.0)) continue;
-    energy += 0.5 * problem.stiffness[k] * stretch * stretch;
-    sizes += problem.stiffness[k] * stretch * at->cables[k].L_TE;
+    energy += problem.laws[k].energy(stretch);
+    sizes += problem.laws[k].tension(stretch) * at->cables[k].L_TE;
   }
   at->energy = energy;
   at->energy_round_off = 16.0 * std::numeric_limits<double>::epsilon() * sizes;
@@ -97,7 +97,7 @@ EnergyNewtonResult newton_on_energy(const RigidProblem& problem, const Vec3& sta
   EnergyIterate trial;
   while (out.iterations < max_iterations && out.at.valid && !(0.5 * out.at.residual.squaredNorm() < stop_cost)) {
     Vec6 step;
-    if (!newton_step(jacobian(out.at), out.at.residual, problem.stiffness, &step)) break;
+    if (!newton_step(jacobian(out.at), out.at.residual, problem.laws, &step)) break;
     if (!line_search(problem, out.at, step, &trial)) break;
     std::swap(out.at, trial);
     ++out.iterations;

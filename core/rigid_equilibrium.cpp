@@ -216,7 +216,7 @@ std::vector<Vec3> starts(const RigidProblem& problem, const Vec3& p_des, const M
     first = p_des - Vec3(0.0, 0.0, drop);
   }
   double largest = 0.0;
-  for (double k : problem.stiffness) largest = std::max(largest, robot.platform_mass * robot.gravity / k);
+  for (const StretchLaw& law : problem.laws) largest = std::max(largest, robot.platform_mass * robot.gravity / law.stiffness);
   return {first, first - Vec3(0.0, 0.0, largest)};
 }
 
@@ -239,7 +239,7 @@ void measure_cables(const RigidProblem& problem, const RigidSolve& s, RigidResul
                           : cable_geometry<double, GeometryOutputs::kLengths>(robot.pulleys[k], robot.winches[k],
                                                                              robot.pulley_of(i),
                                                                              attachment(robot, i, s.p, s.R), problem.exact_dr);
-    const double t = problem.stiffness[k] * std::max(0.0, g.L_TE - problem.L0[k]);
+    const double t = problem.laws[k].tension(std::max(0.0, g.L_TE - problem.L0[k]));
     result->tensions.push_back(t);
     if (t <= 0.0) result->slack.push_back(i);
   }
@@ -324,14 +324,14 @@ RigidSolve solve_by_energy(const RigidProblem& problem, RigidJacobian method, co
 RigidSolve solve_by_continuation(const RigidProblem& problem, RigidJacobian method, const Vec3& p_des, const Mat3& R_des,
                             int max_iterations) {
   constexpr double kSoftStiffness = 1e5;  // N/m: a cable of a few mm and tens of m, at a tenth of steel's E
-  const double stiffest = *std::max_element(problem.stiffness.begin(), problem.stiffness.end());
+  const double stiffest = stiffest_cable(problem.laws);
   double scale = std::min(1.0, kSoftStiffness / stiffest);
   RigidSolve s;
   s.p = starts(problem, p_des, R_des).front();
   s.R = R_des;
   for (;; scale = std::min(1.0, 10.0 * scale)) {
     RigidProblem softer = problem;
-    for (double& k : softer.stiffness) k *= scale;
+    for (StretchLaw& law : softer.laws) law = law.scaled(scale);
     const RigidSolve next = solve_from(softer, method, s.p, s.R, max_iterations);
     if (!next.valid) return next;
     s = next;

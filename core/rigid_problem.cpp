@@ -29,7 +29,7 @@ RigidProblem make_rigid_problem(const Robot& robot, const Vec3& p_des, const Mat
     const auto k = static_cast<std::size_t>(i);
     const double L0 = standard[k] + robot.length_offset(i);
     problem.L0.push_back(L0);
-    problem.stiffness.push_back(robot.axial_stiffness(i) / L0);
+    problem.laws.push_back(CableLaw::of(robot, i).at_length(L0));
   }
   problem.wrench_tolerance = std::max(kWrenchTolerance, std::numeric_limits<double>::epsilon() * axial);
   return problem;
@@ -61,7 +61,7 @@ bool platform_wrench_keeping_cables(const RigidProblem& problem, const Vec3& p, 
     if (!g.valid()) return false;
     const double stretch = g.L_TE - problem.L0[k];
     if (!(stretch > 0.0)) continue;
-    const Vec3 f = -(problem.stiffness[k] * stretch) * g.u_E;
+    const Vec3 f = -problem.laws[k].tension(stretch) * g.u_E;
     force += f;
     moment += arm.cross(f);
   }
@@ -79,12 +79,13 @@ Mat6 platform_wrench_jacobian(const RigidProblem& problem, const Vec3& p, const 
     const CableGeometry<double>& g = cables[k];
     const double stretch = g.L_TE - problem.L0[k];
     if (!(stretch > 0.0)) continue;
-    const double stiffness = problem.stiffness[k];
-    const Vec3 f = -(stiffness * stretch) * g.u_E;
+    const StretchLaw& law = problem.laws[k];
+    const Vec3 f = -law.tension(stretch) * g.u_E;
     const Vec3 arm = R * robot.anchor(i);
     const Vec3 B = p + arm;
     const CableDerivatives d = cable_derivatives(robot.pulleys[k], robot.winches[k], robot.pulley_of(i), B, g);
-    add_cable_jacobian(stiffness * (g.u_E * d.grad_L_TE + stretch * d.du_E_dp), R, robot.anchor(i), R.transpose() * f, &J);
+    const Mat3 K = law.secant(stretch) * (g.u_E * d.grad_L_TE + stretch * d.du_E_dp) + law.tangent_excess(stretch) * (g.u_E * d.grad_L_TE);
+    add_cable_jacobian(K, R, robot.anchor(i), R.transpose() * f, &J);
   }
   const Vec3 weight(0.0, 0.0, -robot.platform_mass * robot.gravity);
   J.block<3, 3>(3, 3) += skew(robot.center_of_mass) * skew(R.transpose() * weight);

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "core/cable_geometry.hpp"
+#include "core/cable_law.hpp"
 #include "core/rotation.hpp"
 
 namespace cdpr::core {
@@ -27,7 +28,7 @@ struct RigidProblem {
   const Robot* robot = nullptr;
   bool exact_dr = false;          ///< exact universal-joint equilibrium (MODEL.md §3)
   std::vector<double> L0;         ///< |B_i(p_des, R_des) - A_i| + |A_i - C_i|, m
-  std::vector<double> stiffness;  ///< E_i S / L0_i, N/m
+  std::vector<StretchLaw> laws;   ///< each cable's law at its L0 (E_i S / L0_i for the linear law)
   /// The wrench residual of a converged pose, N and N m: kWrenchTolerance, or the round-off
   /// of the cables' forces (machine epsilon times the sum of E_i S) when that is larger.
   double wrench_tolerance = 0.0;
@@ -71,7 +72,7 @@ bool platform_wrench(const RigidProblem& problem, const Vec3T<T>& p, const Mat3&
     if (!g.valid()) return false;
     const T stretch = g.L_TE - T(problem.L0[k]);
     if (!(value_of(stretch) > 0.0)) continue;
-    const Vec3T<T> f = -(T(problem.stiffness[k]) * stretch) * g.u_E;
+    const Vec3T<T> f = -problem.laws[k].tension(stretch) * g.u_E;
     force += f;
     moment += arm.cross(f);
   }
@@ -80,7 +81,7 @@ bool platform_wrench(const RigidProblem& problem, const Vec3T<T>& p, const Mat3&
   return true;
 }
 
-/// V = sum_i k_i (L_TE,i - L0_i)_+^2 / 2 + M g z_G at (p, R_k exp([w]x)), J: minus its gradient
+/// V = sum_i e_i((L_TE,i - L0_i)_+) + M g z_G (e_i the law's energy, k_i s^2 / 2 when linear) at (p, R_k exp([w]x)), J: minus its gradient
 /// is the residual for SR, none and exact DR (for the bisector DR the two differ by ~1e-7 m).
 /// False where a cable's geometry breaks.
 template <typename T>
@@ -95,7 +96,7 @@ bool platform_energy(const RigidProblem& problem, const Vec3T<T>& p, const Mat3&
         problem.exact_dr);
     if (!g.valid()) return false;
     const T stretch = g.L_TE - T(problem.L0[k]);
-    if (value_of(stretch) > 0.0) v += T(0.5 * problem.stiffness[k]) * stretch * stretch;
+    if (value_of(stretch) > 0.0) v += problem.laws[k].energy(stretch);
   }
   *energy = v;
   return true;

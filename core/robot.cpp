@@ -5,6 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/cable_law.hpp"
 #include "core/frame.hpp"
 
 namespace cdpr::core {
@@ -97,6 +98,7 @@ void validate_loads_and_cables(const Robot& robot) {
   if (!std::isfinite(robot.cable.linear_mass) || robot.cable.linear_mass < 0.0) {
     throw std::invalid_argument(fmt::format("cable.linear_mass = {} kg/m must be finite and >= 0", robot.cable.linear_mass));
   }
+  validate_cable_law(robot);
 }
 
 void validate_floor(const Robot& robot) {

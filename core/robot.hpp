@@ -22,6 +22,10 @@ struct CableSpec {
   /// Mass per metre of unstretched cable, kg/m (Irvine's; 0: weightless, the paper's). Read
   /// by the catenary model only (--cable-model catenary).
   double linear_mass = 0.0;
+  /// The cable law's quadratic and cubic moduli, Pa (MODEL.md §10: t = S (E ε + E2 ε² + E3 ε³),
+  /// core/cable_law.hpp); both 0: the linear law, the paper's.
+  double law_e2 = 0.0;
+  double law_e3 = 0.0;
   /// Cross-section S = pi d_c^2 / 4, m^2.
   double area() const;
   /// Axial stiffness E S, N.
@@ -76,6 +80,13 @@ struct Robot {
   /// External wrench on the point mass, w_ext = (0, 0, -M g), N.
   Vec3 external_force() const { return Vec3(0.0, 0.0, -platform_mass * gravity); }
 };
+
+/// Every cable's number, 0-based, 0..m-1.
+inline std::vector<int> all_cables(const Robot& robot) {
+  std::vector<int> cables;
+  for (int i = 0; i < robot.cable_count(); ++i) cables.push_back(i);
+  return cables;
+}
 
 /// True when some cable's pulley has the exact-equilibrium option (a DR pulley).
 inline bool has_exact_equilibrium(const Robot& robot) {

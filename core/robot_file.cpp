@@ -63,12 +63,15 @@ std::vector<Vec3> read_points(const json& value, const std::string& where) {
 
 CableSpec read_cable(const json& cable, const std::string& where) {
   if (!cable.is_object()) throw std::invalid_argument(fmt::format("{} must be an object", where));
-  reject_unknown_keys(cable, where, {"young_modulus", "diameter", "max_tension", "linear_mass", "young_modulus_per_cable", "length_offset_per_cable"});
+  reject_unknown_keys(cable, where, {"young_modulus", "diameter", "max_tension", "linear_mass", "law_e2", "law_e3",
+                                     "young_modulus_per_cable", "length_offset_per_cable"});
   CableSpec spec;
   spec.young_modulus = read_number(require_key(cable, "young_modulus", where), where + ".young_modulus");
   spec.diameter = read_number(require_key(cable, "diameter", where), where + ".diameter");
   spec.max_tension = read_number(require_key(cable, "max_tension", where), where + ".max_tension");
   if (cable.contains("linear_mass")) spec.linear_mass = read_number(cable["linear_mass"], where + ".linear_mass");
+  if (cable.contains("law_e2")) spec.law_e2 = read_number(cable["law_e2"], where + ".law_e2");
+  if (cable.contains("law_e3")) spec.law_e3 = read_number(cable["law_e3"], where + ".law_e3");
   return spec;
 }
 
@@ -191,7 +194,7 @@ Robot load_robot_file(const std::string& path) {
 
 // A field added to one of these structs must be written below (and read above), and counted.
 static_assert(field_count<Robot>() == 13, "write every Robot field in robot_to_json");
-static_assert(field_count<CableSpec>() == 4, "write every CableSpec field in robot_to_json");
+static_assert(field_count<CableSpec>() == 6, "write every CableSpec field in robot_to_json");
 static_assert(field_count<PulleyDesign>() == 3, "write every PulleyDesign field in robot_to_json");
 
 namespace {
@@ -219,6 +222,8 @@ std::string robot_to_json(const Robot& robot) {
                 {"max_tension", robot.cable.max_tension}}},
               {"pulley", pulley_json(robot.pulley)}};
   if (robot.cable.linear_mass != 0.0) doc["cable"]["linear_mass"] = robot.cable.linear_mass;  // weightless: as before
+  if (robot.cable.law_e2 != 0.0) doc["cable"]["law_e2"] = robot.cable.law_e2;  // the linear law: as before
+  if (robot.cable.law_e3 != 0.0) doc["cable"]["law_e3"] = robot.cable.law_e3;
   if (robot.rigid_platform()) {
     const Vec3& c = robot.center_of_mass;
     doc["platform"] = {{"mass", robot.platform_mass}, {"anchors", points_json(robot.anchors)}, {"center_of_mass", {c.x(), c.y(), c.z()}}};

@@ -4,6 +4,7 @@
 // { "name": "...", "pulleys": [[x,y,z], ...], "winches": [[x,y,z], ...],
 //   "platform_mass": 300, "gravity": 9.81,
 //   "cable":  { "young_modulus": 102.2e9, "diameter": 0.004, "max_tension": 5140 },
+//             (optional: "linear_mass" kg/m, "law_e2" and "law_e3" Pa for a stiffening rope, MODEL.md §10)
 //   "pulley": { "joint": "sr", "lever_arm": 0.1, "radius": 0.0665 }, "floor": 0 }
 // ("floor" optional: the workspace floor when the winches' exit points are above it)
 

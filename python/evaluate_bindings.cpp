@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "core/equilibrium_model.hpp"
 #include "engine/engine_options.hpp"
 #include "python/bindings.hpp"
 #include "studies/evaluation/all_cable_record.hpp"
@@ -139,15 +140,15 @@ py::dict rigid_arrays(const std::vector<studies::RigidRecord>& records, int cabl
 
 py::dict evaluate(const core::Robot& robot, const Points& points, const std::optional<Points>& orientations,
                   const core::EvaluationOptions& options, int threads) {
-  core::validate(robot);
+  const core::EquilibriumModel model(robot, options);  // the kind, and the combination refused before any work
   const std::vector<core::Vec3> poses = desired_poses(points);
   engine::EngineOptions engine;
   engine.threads = threads;
   engine::validate(engine);
-  if (orientations && !robot.rigid_platform()) {
+  if (orientations && model.kind() != core::EquilibriumKind::kRigidPlatform) {
     throw std::invalid_argument("orientations apply to a rigid platform; robot \"" + robot.name + "\" is a point mass");
   }
-  if (robot.rigid_platform()) {
+  if (model.kind() == core::EquilibriumKind::kRigidPlatform) {
     const std::vector<core::Vec3> rpy = orientations ? desired_poses(*orientations, "orientations", "(roll, pitch, yaw) in rad")
                                                   : std::vector<core::Vec3>{};
     std::vector<studies::RigidRecord> records;
@@ -157,7 +158,7 @@ py::dict evaluate(const core::Robot& robot, const Points& points, const std::opt
     }
     return rigid_arrays(records, robot.cable_count());
   }
-  if (options.model.cables == core::CableModel::kAll) {
+  if (model.kind() == core::EquilibriumKind::kEveryCable) {
     std::vector<studies::AllCableRecord> records;
     {
       py::gil_scoped_release release;

@@ -82,6 +82,13 @@ void bind_cable(py::module_& m) {
           "linear_mass", [](const CableView& c) { return c.robot->cable.linear_mass; },
           [](CableView& c, double m) { set_on(c.robot, "cable.linear_mass", m); },
           "mass per metre of unstretched cable, kg/m (read by cable_model=\"catenary\")")
+      .def_property(
+          "law_e2", [](const CableView& c) { return c.robot->cable.law_e2; },
+          [](CableView& c, double e) { set_on(c.robot, "cable.law_e2", e); },
+          "the cable law's quadratic modulus E2, Pa: t = S (E e + E2 e^2 + E3 e^3) (MODEL.md §10; 0: linear)")
+      .def_property(
+          "law_e3", [](const CableView& c) { return c.robot->cable.law_e3; },
+          [](CableView& c, double e) { set_on(c.robot, "cable.law_e3", e); }, "the cable law's cubic modulus E3, Pa")
       .def_property_readonly("area", [](const CableView& c) { return c.robot->cable.area(); },
                              "cross-section S = pi d_c^2 / 4, m^2")
       .def("__repr__", [](const CableView& v) {

@@ -147,7 +147,8 @@ def test_reprs_name_the_robot_and_its_pulley():
 FLAG_SAMPLES = {"pulley.joint": "dr", "pulley.lever_arm": 0.125, "pulley.radius": 0.05, "cable.young_modulus": 9e10,
                 "platform_mass": 250.0, "winches.z": 0.5, "model.tension_check": "desired", "model.solver": "paper",
                 "model.strict": True, "model.exact_dr": True, "model.rigid": True, "model.cables": "all",
-                "model.min_tension": 20.0, "cable.linear_mass": 0.0625, "model.cable": "catenary"}
+                "model.min_tension": 20.0, "cable.linear_mass": 0.0625, "model.cable": "catenary",
+                "cable.law_e2": 1.5e12, "cable.law_e3": 1e13}
 
 
 def flag_arguments(entry, value):

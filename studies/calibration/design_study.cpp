@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <numeric>
 
-#include "core/redundant_compensation.hpp"
+#include "core/equilibrium_model.hpp"
 #include "sensitivity/sobol_points.hpp"
 #include "core/frame.hpp"
 #include "studies/output/json_output.hpp"
@@ -18,12 +18,8 @@ namespace cdpr::studies {
 
 namespace {
 
-bool feasible_at(const core::Robot& robot, const core::EvaluationOptions& options, const core::Vec3& p) {
-  if (!core::inside_frame(robot, p)) return false;
-  if (core::every_cable_equilibrium(robot, options.model)) {
-    return core::solve_every_cable(robot, p, core::desired_rotation(robot, options.model), options, nullptr).feasible();
-  }
-  return core::evaluate_point(robot, p, options).feasible();
+bool feasible_at(const core::EquilibriumModel& model, const core::Vec3& p) {
+  return core::inside_frame(model.robot(), p) && model.solve(core::Command{p}).feasible();
 }
 
 // The nodes of an n x n x n grid over the box (n^3 nearest the design's size).
@@ -71,9 +67,10 @@ std::vector<core::Vec3> sobol_poses(const core::AxisBox& box, std::size_t n) {
 
 std::vector<core::Vec3> feasible_poses(const core::Robot& robot, const core::EvaluationOptions& options,
                                        const std::vector<core::Vec3>& poses) {
+  const core::EquilibriumModel model(robot, options);
   std::vector<core::Vec3> out;
   for (const core::Vec3& p : poses) {
-    if (feasible_at(robot, options, p)) out.push_back(p);
+    if (feasible_at(model, p)) out.push_back(p);
   }
   return out;
 }

@@ -15,25 +15,8 @@ namespace cdpr::studies {
 
 namespace {
 
-// The truth's equilibrium with the commanded lengths: the best-three model's feasible set of
-// smallest error (its last candidate's status when none is feasible), or every cable.
-ExecutedCommand truth_pose(const core::Robot& truth, const core::Vec3& p_des, const std::vector<double>& commanded,
-                           const core::EvaluationOptions& options) {
-  if (core::every_cable_equilibrium(truth, options.model)) {
-    return execute_command(truth, p_des, LengthCommand{commanded, false, {}, {}}, options);
-  }
-  const core::PointResult r = core::evaluate_point_with_lengths(truth, p_des, commanded, options);
-  ExecutedCommand out;
-  out.status = r.candidates.empty() ? core::SetStatus::kInaccessible : r.candidates.back().status;
-  if (r.feasible()) {
-    out.status = r.chosen().status;
-    out.p = r.chosen().p;
-  }
-  return out;
-}
-
-// Every cable's model: a tension below the minimum (a slack cable, or one near its slack
-// transition, whose parameters the pose barely shows) is not measured.
+// A tension below the minimum (a slack cable, or one near its slack transition, whose
+// parameters the pose barely shows; a pushing cable of the three-cable model) is not measured.
 bool below_min_tension(const ExecutedCommand& r, double min_tension) {
   for (double t : r.tensions) {
     if (!std::isnan(t) && t < min_tension) return true;
@@ -79,7 +62,9 @@ SimulatedCampaign simulate_measurements(const core::Robot& truth, const core::Ro
   SimulatedCampaign out;
   for (std::size_t i = 0; i < poses.size(); ++i) {
     Measurement m{i + 1, poses[i], true, standard_lengths(nominal, poses[i], options)};
-    ExecutedCommand r = truth_pose(truth, poses[i], m.commanded, options);
+    // The truth's equilibrium with the commanded lengths (the three-cable model's feasible set
+    // of smallest error), whatever the model's kind.
+    ExecutedCommand r = execute_command(truth, poses[i], LengthCommand{m.commanded, false, {}, {}}, options);
     if (r.status == core::SetStatus::kConverged && below_min_tension(r, options.model.min_tension)) r.status = core::SetStatus::kSlack;
     if (r.status != core::SetStatus::kConverged) {
       out.skipped.emplace_back(i + 1, r.status);

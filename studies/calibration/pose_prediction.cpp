@@ -1,15 +1,11 @@
 #include "studies/calibration/pose_prediction.hpp"
 
+#include "core/equilibrium_model.hpp"
 #include "studies/compensation/command_execution.hpp"
 
 namespace cdpr::studies {
 
 namespace {
-
-core::EquilibriumKind equilibrium_kind(const core::Robot& robot, const core::ModelOptions& model) {
-  if (robot.rigid_platform()) return core::EquilibriumKind::kRigidPlatform;
-  return model.cables == core::CableModel::kAll ? core::EquilibriumKind::kEveryCable : core::EquilibriumKind::kThreeCables;
-}
 
 // The solvers' equilibrium of the equations (every candidate set's start and fallbacks).
 std::optional<core::PlatformPose> full_solve(const core::Robot& robot, const core::EquilibriumEquations& e,
@@ -40,9 +36,8 @@ bool solve_candidate(const core::Robot& robot, const core::EvaluationOptions& op
 }
 
 // Every set the three-cable model solves at p_des with the commanded lengths.
-std::vector<core::CableSet> solved_sets(const core::Robot& robot, const Measurement& m, const core::EvaluationOptions& options,
-                                        core::SetStatus* status) {
-  const core::PointResult r = core::evaluate_point_with_lengths(robot, m.p_des, m.commanded, options);
+std::vector<core::CableSet> solved_sets(const core::EquilibriumModel& model, const Measurement& m, core::SetStatus* status) {
+  const core::Equilibrium r = model.solve(core::Command{m.p_des, std::nullopt, m.commanded, std::nullopt, core::Vec3::Zero()});
   std::vector<core::CableSet> sets;
   *status = core::SetStatus::kInaccessible;
   for (const core::SetResult& c : r.candidates) {
@@ -56,11 +51,11 @@ std::vector<core::CableSet> solved_sets(const core::Robot& robot, const Measurem
 
 std::optional<PosePrediction> predict_pose(const core::Robot& robot, const Measurement& m,
                                            const core::EvaluationOptions& options, core::SetStatus* status) {
-  const core::EquilibriumEquations base{equilibrium_kind(robot, options.model), {}, m.commanded, m.p_des,
-                                        core::desired_rotation(robot, options.model)};
+  const core::EquilibriumModel model(robot, options);
+  const core::EquilibriumEquations base{model.kind(), {}, m.commanded, m.p_des, model.desired_rotation()};
   PosePrediction out;
   if (base.kind == core::EquilibriumKind::kThreeCables) {
-    for (const core::CableSet& set : solved_sets(robot, m, options, status)) {
+    for (const core::CableSet& set : solved_sets(model, m, status)) {
       out.candidates.push_back(base);
       out.candidates.back().set = set;
     }

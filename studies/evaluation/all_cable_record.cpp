@@ -21,6 +21,7 @@ std::vector<AllCableRecord> evaluate_all_cables(const core::Robot& robot, const 
   core::EvaluationOptions all = options;
   all.model.cables = core::CableModel::kAll;
   const core::Frame frame(robot);
+  const core::EquilibriumModel model(robot, all);
   const std::uint64_t key = study_key(robot, all, points) ^ 0xa11ca61eULL;  // not a PointRecord checkpoint
   return engine::evaluate_chunks<AllCableRecord>(
       points.size(), key, engine, [&](std::size_t begin, std::size_t end, AllCableRecord* out) {
@@ -30,9 +31,9 @@ std::vector<AllCableRecord> evaluate_all_cables(const core::Robot& robot, const 
             out->point = outside_frame_record(points[i]);
             continue;
           }
-          const core::AllCableResult r = core::solve_all_cables(robot, points[i], all);
-          out->point = make_record(r);
-          for (std::size_t k = 0; k < r.tensions.size(); ++k) out->tensions[k] = r.tensions[k];
+          const core::Equilibrium e = model.solve(core::Command{points[i]});
+          out->point = make_record(e);
+          for (std::size_t k = 0; k < e.tensions.size(); ++k) out->tensions[k] = e.tensions[k];
         }
       });
 }

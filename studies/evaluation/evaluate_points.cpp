@@ -20,22 +20,12 @@ std::vector<PointRecord> evaluate_points(const core::Robot& robot,
                                          const core::EvaluationOptions& options,
                                          const engine::EngineOptions& engine) {
   const core::Frame frame(robot);
-  const core::Mat3 R_des = core::rotation_from_rpy(options.model.orientation);
+  const core::EquilibriumModel model(robot, options);
   return engine::evaluate_chunks<PointRecord>(
       points.size(), study_key(robot, options, points), engine,
       [&](std::size_t begin, std::size_t end, PointRecord* out) {
-        core::PointResult scratch;  // reused: no allocation per point
         for (std::size_t i = begin; i < end; ++i, ++out) {
-          if (!frame.contains(points[i])) {
-            *out = outside_frame_record(points[i]);
-          } else if (robot.rigid_platform()) {
-            *out = make_record(core::solve_rigid_platform(robot, points[i], R_des, options));
-          } else if (options.model.cables == core::CableModel::kAll) {
-            *out = make_record(core::solve_all_cables(robot, points[i], options));
-          } else {
-            core::evaluate_point(robot, points[i], options, &scratch);
-            *out = make_record(scratch);
-          }
+          *out = frame.contains(points[i]) ? make_record(model.solve(core::Command{points[i]})) : outside_frame_record(points[i]);
         }
       });
 }

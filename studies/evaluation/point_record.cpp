@@ -19,37 +19,12 @@ PointStatus point_status(core::SetStatus status) {
   return PointStatus::kNotConverged;  // not reached: the switch is exhaustive
 }
 
-namespace {
-
-// Lower is more telling: the tension limit is what bounds the paper's workspaces.
-int failure_rank(core::SetStatus status) {
-  switch (status) {
-    case core::SetStatus::kOverTension: return 0;
-    case core::SetStatus::kSlack: return 1;
-    case core::SetStatus::kUnstable: return 2;
-    case core::SetStatus::kNotConverged: return 2;
-    case core::SetStatus::kInaccessible: return 3;
-    case core::SetStatus::kConverged: return -1;
-  }
-  return 4;  // not reached: the switch is exhaustive
-}
-
-}  // namespace
-
 PointRecord make_record(const core::PointResult& point) {
   PointRecord record;
   record.p_des = point.p_des;
   record.candidates = static_cast<std::int32_t>(point.candidates.size());
   for (const core::SetResult& c : point.candidates) record.feasible_candidates += c.feasible();
-  int reported = point.best;
-  if (reported < 0) {
-    for (std::size_t i = 0; i < point.candidates.size(); ++i) {
-      if (reported < 0 || failure_rank(point.candidates[i].status) <
-                              failure_rank(point.candidates[reported].status)) {
-        reported = static_cast<int>(i);
-      }
-    }
-  }
+  const int reported = core::reported_candidate(point);
   if (reported < 0) {
     record.status = PointStatus::kInaccessible;  // no candidate set at all
     record.p = point.p_des;
@@ -102,6 +77,27 @@ PointRecord make_record(const core::RigidResult& result) {
                                           PointRecord::kAllCablesFlag | PointRecord::kRigidFlag);
   record.orientation_error = result.orientation_error;
   return record;
+}
+
+PointRecord make_record(const core::Equilibrium& e) {
+  switch (e.kind) {
+    case core::EquilibriumKind::kThreeCables: {
+      core::PointResult point{e.p_des, e.candidates, -1};
+      for (std::size_t i = 0; i < e.candidates.size() && e.feasible(); ++i) {
+        if (e.candidates[i].set == *e.set && e.candidates[i].feasible()) point.best = static_cast<int>(i);
+      }
+      return make_record(point);
+    }
+    case core::EquilibriumKind::kEveryCable:
+      return every_cable_record(e, e.residual, PointRecord::kAllCablesFlag);
+    case core::EquilibriumKind::kRigidPlatform: {
+      PointRecord record = every_cable_record(e, std::max(e.residual, e.moment_residual),
+                                              PointRecord::kAllCablesFlag | PointRecord::kRigidFlag);
+      record.orientation_error = e.orientation_error;
+      return record;
+    }
+  }
+  return outside_frame_record(e.p_des);  // not reached: the switch is exhaustive
 }
 
 PointRecord outside_frame_record(const core::Vec3& p_des) {

@@ -7,6 +7,7 @@
 #include <type_traits>
 
 #include "core/all_cable_equilibrium.hpp"
+#include "core/equilibrium_model.hpp"
 #include "core/point_evaluation.hpp"
 #include "core/rigid_equilibrium.hpp"
 
@@ -77,6 +78,10 @@ PointRecord make_record(const core::AllCableResult& result);
 /// The record of a rigid platform's equilibrium (set {-1, -1, -1}, kAllCablesFlag | kRigidFlag;
 /// residual: the larger of the force and moment residuals).
 PointRecord make_record(const core::RigidResult& result);
+
+/// The record of any model's equilibrium (core/equilibrium_model.hpp): as the three overloads
+/// above make it from the kind's own result.
+PointRecord make_record(const core::Equilibrium& equilibrium);
 
 /// A grid node outside the frame: not evaluated.
 PointRecord outside_frame_record(const core::Vec3& p_des);

@@ -29,7 +29,7 @@ void check_inputs(const core::Robot& robot, const std::vector<core::Vec3>& point
   for (std::size_t i = 0; i < orientations.size(); ++i) core::require_valid_rpy(orientations[i], fmt::format("orientations[{}]", i));
 }
 
-RigidRecord record_of(const core::RigidResult& r) {
+RigidRecord record_of(const core::Equilibrium& r) {
   RigidRecord out;
   out.cables.point = make_record(r);
   for (std::size_t k = 0; k < r.tensions.size(); ++k) out.cables.tensions[k] = r.tensions[k];
@@ -46,6 +46,7 @@ std::vector<RigidRecord> evaluate_rigid(const core::Robot& robot, const std::vec
                                         const core::EvaluationOptions& options, const engine::EngineOptions& engine) {
   check_inputs(robot, points, orientations);
   const core::Frame frame(robot);
+  const core::EquilibriumModel model(robot, options);
   std::uint64_t key = engine::fnv1a(orientations.data(), orientations.size() * sizeof(core::Vec3),
                                     study_key(robot, options, points) ^ 0x51dedULL);  // not a PointRecord checkpoint
   return engine::evaluate_chunks<RigidRecord>(points.size(), key, engine, [&](std::size_t begin, std::size_t end, RigidRecord* out) {
@@ -56,7 +57,7 @@ std::vector<RigidRecord> evaluate_rigid(const core::Robot& robot, const std::vec
         continue;
       }
       const core::Vec3 rpy = orientations.empty() ? options.model.orientation : orientations[i];
-      *out = record_of(core::solve_rigid_platform(robot, points[i], core::rotation_from_rpy(rpy), options));
+      *out = record_of(model.solve(core::Command{points[i], core::rotation_from_rpy(rpy)}));
     }
   });
 }

@@ -32,7 +32,8 @@ const std::map<std::string, std::string>& sample_values() {
       {"platform.anchors[i].z", "0.1"}, {"platform.center_of_mass.x", "0.05"}, {"platform.center_of_mass.y", "-0.05"},
       {"platform.center_of_mass.z", "0.3"}, {"orientation.roll", "0.05"}, {"orientation.pitch", "-0.04"},
       {"orientation.yaw", "0.1"},      {"model.min_tension", "20"},     {"cables[i].length_offset", "0.004"},
-      {"cable.linear_mass", "0.0625"}, {"model.cable", "catenary"}};
+      {"cable.linear_mass", "0.0625"}, {"model.cable", "catenary"},   {"cable.law_e2", "1.5e12"},
+      {"cable.law_e3", "1e13"}};
   return values;
 }
 
@@ -107,8 +108,8 @@ TEST_CASE("the flag, the plan factor and the registry give the same model, bit f
     ++flags;
   }
   // --joint --h --rp --E --mass --winch-z --tension-at --solver --strict --exact-dr --rigid --min-tension --cables
-  // --linear-mass --cable-model
-  CHECK(flags == 15);
+  // --linear-mass --cable-model --law-e2 --law-e3
+  CHECK(flags == 17);
 }
 
 TEST_CASE("cable.young_modulus (the flag --E) on a robot with each cable's own E sets every cable", "[parameters]") {

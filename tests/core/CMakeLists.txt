@@ -6,6 +6,7 @@ cdpr_add_test_suite(core_tests
     redundant_compensation_test.cpp
     property_test.cpp
     cable_geometry_test.cpp
+    cable_law_test.cpp
     pulley_test.cpp
     degm_solver_test.cpp
     conventions_test.cpp

@@ -5,11 +5,14 @@
 #include <catch2/catch.hpp>
 
 #include <Eigen/Geometry>
+#include <Eigen/LU>
 #include <cmath>
 #include <string>
 
 #include "core/equilibrium_sensitivity.hpp"
+#include "core/degm_problem.hpp"
 #include "core/parameters.hpp"
+#include "core/redundant_compensation.hpp"
 #include "core/rigid_problem.hpp"
 #include "core/rigid_equilibrium.hpp"
 #include "tests/core/test_robots.hpp"
@@ -59,7 +62,10 @@ Eigen::VectorXd solved_pose(const Case& c, const core::Robot& robot) {
   return x;
 }
 
-void check_against_differences(const Case& c) {
+// `relative`: the tolerance relative to the column (the catenaries' pulls bend with a cable's
+// unstretched length on a scale of millimetres: their ∂F/∂θ, extrapolated from two central
+// differences, is within a few 1e-6 of the limit).
+void check_against_differences(const Case& c, double relative = 1e-6) {
   std::vector<double> steps;
   for (const std::string& name : kParameters) steps.push_back(step_of(c.robot, name));
   const core::RobotVariation vary = [&](int j, double d) { return varied(c.robot, kParameters[static_cast<std::size_t>(j)], d); };
@@ -73,7 +79,7 @@ void check_against_differences(const Case& c) {
     INFO(kParameters[j] << ": IFT " << ift.transpose() << ", differences " << differences.transpose());
     // Relative to the column; a parameter of a slack or inactive cable has none, hence the
     // floor (1e-10 of a unit response per typical size of the parameter).
-    CHECK((ift - differences).norm() <= 1e-6 * differences.norm() + 1e-14 / steps[j]);
+    CHECK((ift - differences).norm() <= relative * differences.norm() + 1e-14 / steps[j]);
   }
 }
 
@@ -123,4 +129,50 @@ TEST_CASE("Equilibrium sensitivity: CoGiRo's rigid platform, position and rotati
   REQUIRE(core::newton_equilibrium(c.robot, c.options, c.equations, &c.pose));
   CHECK((c.pose.p - r.p).norm() < 1e-8);
   check_against_differences(c);
+}
+
+TEST_CASE("Equilibrium sensitivity: catenary cables, every kind, the catenary solvers' equilibrium and IFT", "[core][calibration]") {
+  // The equations of sagging cables are the catenaries' balance (N), not the straight model's:
+  // Newton on them keeps the catenary solvers' equilibrium, which is millimetres from the straight one.
+  struct Kind {
+    core::Robot robot;
+    core::EquilibriumKind kind;
+    core::Vec3 p_des;
+  };
+  const std::vector<Kind> kinds = {{test::make_robot("cdpr4", core::Joint::kSR), core::EquilibriumKind::kThreeCables, {0.5, -0.3, 1.5}},
+                                   {test::make_robot("cdpr4", core::Joint::kDR), core::EquilibriumKind::kEveryCable, {-0.4, 0.6, 2.0}},
+                                   {core::preset_robot("cogiro"), core::EquilibriumKind::kRigidPlatform, {-2.4, -2.6, 2.8}}};
+  for (const Kind& k : kinds) {
+    Case c{k.robot, {}, {}, {}};
+    c.robot.cable.linear_mass = 0.3;
+    c.options.model.cable_shape = core::CableShape::kCatenary;
+    if (k.kind == core::EquilibriumKind::kEveryCable) c.options.model.cables = core::CableModel::kAll;
+    const std::vector<double> L = core::standard_lengths(c.robot, k.p_des, core::Mat3::Identity());
+    c.equations = {k.kind, {}, L, k.p_des, core::Mat3::Identity()};
+    core::Vec3 straight_p, catenary_p;
+    if (k.kind == core::EquilibriumKind::kThreeCables) {
+      const core::PointResult r = core::evaluate_point(c.robot, k.p_des, c.options);
+      REQUIRE(r.feasible());
+      c.equations.set = r.chosen().set;
+      catenary_p = r.chosen().p;
+      core::EvaluationOptions straight = c.options;
+      straight.model.cable_shape = core::CableShape::kStraight;
+      const core::DegmProblem problem = core::make_degm_problem(c.robot, r.chosen().set, k.p_des, straight.model);
+      straight_p = core::evaluate_problem(c.robot, problem, k.p_des, k.p_des, straight).p;
+    } else {
+      const core::RigidResult r = core::solve_every_cable(c.robot, k.p_des, core::Mat3::Identity(), c.options, nullptr);
+      REQUIRE(r.feasible());
+      catenary_p = r.p;
+      c.pose.R = r.R;
+      core::EvaluationOptions straight = c.options;
+      straight.model.cable_shape = core::CableShape::kStraight;
+      straight_p = core::solve_every_cable(c.robot, k.p_des, core::Mat3::Identity(), straight, nullptr).p;
+    }
+    INFO("kind " << static_cast<int>(k.kind) << ": catenary " << catenary_p.transpose() << ", straight " << straight_p.transpose());
+    REQUIRE((catenary_p - straight_p).norm() > 2e-5);  // the sag moves the platform: the test can tell the two apart
+    c.pose.p = catenary_p;
+    REQUIRE(core::newton_equilibrium(c.robot, c.options, c.equations, &c.pose));
+    CHECK((c.pose.p - catenary_p).norm() < 1e-8);
+    check_against_differences(c, 1e-5);
+  }
 }

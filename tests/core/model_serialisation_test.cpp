@@ -39,7 +39,8 @@ const std::vector<RobotEdit>& robot_edits() {
 const std::vector<RobotEdit>& part_edits() {
   static const std::vector<RobotEdit> edits = {
       [](core::Robot* r) { r->cable.diameter = 0.005; },      [](core::Robot* r) { r->cable.max_tension = 5000; },
-      [](core::Robot* r) { r->cable.linear_mass = 0.0625; },
+      [](core::Robot* r) { r->cable.linear_mass = 0.0625; },   [](core::Robot* r) { r->cable.law_e2 = 1e12; },
+      [](core::Robot* r) { r->cable.law_e3 = 1e13; },
       [](core::Robot* r) { r->pulley.joint = core::Joint::kDR; }, [](core::Robot* r) { r->pulley.radius = 0.05; }};
   return edits;
 }

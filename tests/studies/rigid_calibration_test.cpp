@@ -131,6 +131,41 @@ TEST_CASE("Rigid calibration round trip: CoGiRo with measured orientations", "[s
   }
 }
 
+TEST_CASE("Calibration with catenary cables: simulated with sag, fitted with sag, the truth within 3 sigma", "[studies][calibration]") {
+  // The fit's predictions and derivatives solve the catenaries' balance, as the simulation does:
+  // fitted with straight cables instead, the same measurements leave residuals of millimetres.
+  core::Robot nominal = core::preset_robot("cogiro");
+  nominal.cable.linear_mass = 0.3;
+  core::EvaluationOptions options;
+  options.model.cable_shape = core::CableShape::kCatenary;
+  options.model.min_tension = 20.0;  // measured where every cable pulls, as the straight round trip
+  const studies::Perturbation perturbation{0.002, 0.002, 0.0};
+  const core::Robot truth = studies::perturbed_robot(nominal, perturbation, 31);
+  const studies::MeasurementNoise noise{kRigidNoise, kRigidNoise, true};
+  studies::SimulatedCampaign m = studies::simulate_measurements(truth, nominal, rigid_poses(60, 32), options, noise, 33);
+  REQUIRE(m.measurements.size() >= 30);
+  m.measurements.resize(30);
+  const std::vector<std::string> identified = {"pulleys[*].x", "pulleys[*].y", "pulleys[*].z", "cables[*].length_offset"};
+  const studies::CalibrationParameters parameters(identified, nominal, options);
+  const studies::CalibrationResult fit = studies::calibrate(nominal, options, m.measurements, parameters, {});
+  INFO(fit.termination);
+  REQUIRE(fit.parameters.size() == 32);
+  CHECK(fit.excluded.empty());
+  CHECK(fit.rms_before > 10 * kRigidNoise);
+  CHECK(fit.rms_after < 1.3 * kRigidNoise);
+  CHECK(fit.rms_after > 0.5 * kRigidNoise);
+  for (const studies::FittedParameter& p : fit.parameters) {
+    INFO(p.parameter.name << ": estimate " << p.estimate << ", truth " << truth_value(truth, p) << ", sigma " << p.sigma);
+    CHECK(std::abs(p.estimate - truth_value(truth, p)) < 3.0 * p.sigma);
+  }
+  // The straight model cannot explain the sag: its best fit stays far above the noise.
+  core::EvaluationOptions straight = options;
+  straight.model.cable_shape = core::CableShape::kStraight;
+  const studies::CalibrationParameters straight_parameters(identified, nominal, straight);
+  const studies::CalibrationResult straight_fit = studies::calibrate(nominal, straight, m.measurements, straight_parameters, {});
+  CHECK(straight_fit.rms_after > 5 * kRigidNoise);
+}
+
 TEST_CASE("Rigid calibration coverage over 40 CoGiRo campaigns (long: run by name)", "[.long][calibration]") {
   // About 3 minutes: not in the default run. 40 campaigns as in the round trip (a truth whose
   // cables all pull with 20 N at fewer than 30 of 180 poses is skipped and counted), each fitted

@@ -87,7 +87,9 @@ TEST_CASE("RW_max: the column search finds the exhaustive search's box on random
     ctx.robot.pulley.lever_arm = 0.05 + 0.15 * u(1);
     ctx.robot.pulley.radius = ctx.robot.pulley.lever_arm * (0.2 + 0.75 * u(2));
     ctx.robot.platform_mass = 100 + 400 * u(3);
-    for (core::Vec3& a : ctx.robot.pulleys) a += 0.3 * core::Vec3(u(4) - 0.5, u(5) - 0.5, 0.0);
+    const core::Vec3 shift = 0.3 * core::Vec3(u(4) - 0.5, u(5) - 0.5, 0.0);  // each winch stays below its pulley
+    for (core::Vec3& a : ctx.robot.pulleys) a += shift;
+    for (core::Vec3& c : ctx.robot.winches) c += shift;
     ctx.options.model.strict = u(6) < 0.5;
     INFO("seed " << seed << ", " << ctx.configuration() << ", h " << ctx.robot.pulley.lever_arm << ", r_p "
                  << ctx.robot.pulley.radius << ", strict " << ctx.options.model.strict);

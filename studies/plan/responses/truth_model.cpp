@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/compensation.hpp"
 #include "core/parameters.hpp"
 #include "sensitivity/unit_designs.hpp"
 #include "studies/plan/plan_distribution.hpp"
@@ -28,6 +29,7 @@ TruthModel TruthModel::parse(const Section& s) {
 }
 
 void TruthModel::validate(const ResponseCheck& check) const {
+  check_as(check.what, [&] { core::require_straight_compensation(check.ctx.options.model); });
   for (const std::string& name : parameters) {
     check_as(check.what + ": truth", [&] {
       const core::Parameter p(name, check.ctx.robot.cable_count());

@@ -1,0 +1,251 @@
+#include "core/equilibrium_model.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "core/all_cable_equilibrium.hpp"
+#include "core/catenary_balance.hpp"
+#include "core/catenary_equilibrium.hpp"
+#include "core/compensation.hpp"
+#include "core/degm_problem.hpp"
+#include "core/redundant_compensation.hpp"
+#include "core/rigid_equilibrium.hpp"
+
+namespace cdpr::core {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+const Robot& validated(const Robot& robot) {
+  validate(robot);
+  return robot;
+}
+
+// Refuses before any work the combinations of options and robot the equations do not have.
+void require_combination(const Robot& robot, const ModelOptions& model, EquilibriumKind kind) {
+  if (model.cable_shape == CableShape::kCatenary) {
+    require_catenary_options(model);
+    require_linear_law_for_catenary(robot);
+  }
+  if (kind != EquilibriumKind::kThreeCables && !model.elastic) {
+    throw std::invalid_argument(fmt::format("{} model with rigid cables (--rigid): the lengths over-determine the pose; "
+                                            "use --cables best3 on a point-mass robot",
+                                            to_string(kind)));
+  }
+  if (!robot.rigid_platform() && !model.orientation.isZero(0.0)) {
+    throw std::invalid_argument("a desired orientation (--rpy) for a point-mass platform, which has none: give the "
+                                "robot platform anchors (a rigid platform) or leave --rpy at 0,0,0");
+  }
+}
+
+// What every kind's result fills alike.
+template <typename Result>
+void set_pose(const Result& r, Equilibrium* e) {
+  e->status = r.status;
+  e->p_des = r.p_des;
+  e->p = r.p;
+  e->error = r.error;
+  e->iterations = r.iterations;
+}
+
+Equilibrium from_every_cable(const AllCableResult& r, const Mat3& R_des) {
+  Equilibrium e;
+  e.kind = EquilibriumKind::kEveryCable;
+  set_pose(r, &e);
+  e.R_des = e.R = R_des;
+  e.tensions = r.tensions;
+  e.slack = r.slack;
+  e.residual = r.force_residual;
+  e.residual_unit = ResidualUnit::kNewton;
+  return e;
+}
+
+Equilibrium from_rigid(const RigidResult& r) {
+  Equilibrium e;
+  e.kind = EquilibriumKind::kRigidPlatform;
+  set_pose(r, &e);
+  e.R_des = r.R_des;
+  e.R = r.R;
+  e.orientation_error = r.orientation_error;
+  e.tensions = r.tensions;
+  e.slack = r.slack;
+  e.residual = r.force_residual;
+  e.residual_unit = ResidualUnit::kNewton;
+  e.moment_residual = r.moment_residual;
+  e.min_stiffness_eigenvalue = r.min_stiffness_eigenvalue;
+  return e;
+}
+
+// One set's result as the equilibrium of the three-cable model (the set's cables only).
+void set_from(const SetResult& s, bool catenary, Equilibrium* e) {
+  e->status = s.status;
+  e->p = s.p;
+  e->error = s.error;
+  e->iterations = s.iterations;
+  e->residual = s.residual;
+  e->residual_unit = catenary ? ResidualUnit::kNewton : ResidualUnit::kMetre;
+  e->set = s.set;
+  for (int k = 0; k < 3; ++k) e->tensions[static_cast<std::size_t>(s.set[k])] = s.tensions[k];
+}
+
+Equilibrium from_point(const PointResult& r, int cables, bool catenary) {
+  Equilibrium e;
+  e.kind = EquilibriumKind::kThreeCables;
+  e.p_des = e.p = r.p_des;
+  e.status = SetStatus::kInaccessible;  // no candidate set at all
+  e.tensions.assign(static_cast<std::size_t>(cables), kNaN);
+  e.candidates = r.candidates;
+  const int reported = reported_candidate(r);
+  if (reported >= 0) set_from(r.candidates[static_cast<std::size_t>(reported)], catenary, &e);
+  return e;
+}
+
+// The commanded lengths of every cable: the command's (those of its set, for a set), or the
+// standard ones.
+std::vector<double> commanded_lengths(const EquilibriumModel& model, const Command& command) {
+  if (command.lengths.empty()) return core::standard_lengths(model.robot(), command.p_des, model.desired_rotation(command));
+  const int m = model.robot().cable_count();
+  if (!command.set) {
+    require_commanded_lengths(CommandedLengths{command.lengths, Vec3::Zero()}, m);
+    return command.lengths;
+  }
+  std::vector<double> of_set(command.lengths.size(), 1.0);  // only the set's are paid out
+  for (const int i : *command.set) {
+    if (i < 0 || i >= m || command.lengths.size() != static_cast<std::size_t>(m)) {
+      throw std::invalid_argument(fmt::format("a commanded set needs one length per cable ({}) and cables 1 to {}", m, m));
+    }
+    of_set[static_cast<std::size_t>(i)] = command.lengths[static_cast<std::size_t>(i)];
+  }
+  require_commanded_lengths(CommandedLengths{of_set, Vec3::Zero()}, m);
+  return command.lengths;
+}
+
+// The three-cable model: one commanded set, or every candidate set and the best feasible one.
+Equilibrium solve_three_cables(const EquilibriumModel& model, const Command& command, const std::vector<double>& lengths) {
+  const Robot& robot = model.robot();
+  const bool catenary = model.options().model.cable_shape == CableShape::kCatenary;
+  if (!command.set) {
+    if (command.lengths.empty() && command.start_offset.isZero(0.0)) {
+      return from_point(evaluate_point(robot, command.p_des, model.options()), robot.cable_count(), catenary);
+    }
+    return from_point(evaluate_point_with_lengths(robot, command.p_des, lengths, model.options(), command.start_offset),
+                      robot.cable_count(), catenary);
+  }
+  const CableSet& set = *command.set;
+  const Vec3 L(lengths[static_cast<std::size_t>(set[0])], lengths[static_cast<std::size_t>(set[1])],
+               lengths[static_cast<std::size_t>(set[2])]);
+  const DegmProblem problem = make_degm_problem_with_lengths(robot, set, L, model.options().model);
+  Equilibrium e;
+  e.p_des = command.p_des;
+  e.tensions.assign(static_cast<std::size_t>(robot.cable_count()), kNaN);
+  e.candidates = {evaluate_problem(robot, problem, command.p_des, command.p_des + command.start_offset, model.options())};
+  set_from(e.candidates.front(), catenary, &e);
+  return e;
+}
+
+}  // namespace
+
+EquilibriumKind equilibrium_kind(const Robot& robot, const ModelOptions& model) {
+  if (robot.rigid_platform()) return EquilibriumKind::kRigidPlatform;
+  return model.cables == CableModel::kAll ? EquilibriumKind::kEveryCable : EquilibriumKind::kThreeCables;
+}
+
+std::string to_string(EquilibriumKind kind) {
+  switch (kind) {
+    case EquilibriumKind::kThreeCables: return "three-cable";
+    case EquilibriumKind::kEveryCable: return "every-cable";
+    case EquilibriumKind::kRigidPlatform: return "rigid-platform";
+  }
+  return "";  // not reached: the switch is exhaustive
+}
+
+EquilibriumModel::EquilibriumModel(Robot robot, EvaluationOptions options)
+    : robot_(std::move(robot)), options_(std::move(options)), frame_(validated(robot_)) {
+  kind_ = equilibrium_kind(robot_, options_.model);
+  require_combination(robot_, options_.model, kind_);
+  R_des_ = core::desired_rotation(robot_, options_.model);
+}
+
+std::vector<double> EquilibriumModel::standard_lengths(const Vec3& p_des) const {
+  return core::standard_lengths(robot_, p_des, R_des_);
+}
+
+Mat3 EquilibriumModel::desired_rotation(const Command& command) const {
+  if (!command.R_des) return R_des_;
+  if (kind_ != EquilibriumKind::kRigidPlatform) {
+    throw std::invalid_argument(fmt::format("a desired orientation for robot \"{}\", whose platform is a point mass", robot_.name));
+  }
+  return *command.R_des;
+}
+
+Equilibrium EquilibriumModel::solve(const Command& command) const {
+  frame_.require(command.p_des);
+  if (command.set && kind_ != EquilibriumKind::kThreeCables) {
+    throw std::invalid_argument(fmt::format("a commanded three-cable set for the {} model, which holds the platform by "
+                                            "every cable", to_string(kind_)));
+  }
+  const std::vector<double> lengths = commanded_lengths(*this, command);
+  const bool given = !command.lengths.empty() || !command.start_offset.isZero(0.0);
+  const CommandedLengths commanded{lengths, command.start_offset};
+  Equilibrium e;
+  switch (kind_) {
+    case EquilibriumKind::kThreeCables:
+      e = solve_three_cables(*this, command, lengths);
+      break;
+    case EquilibriumKind::kEveryCable:
+      e = from_every_cable(solve_all_cables(robot_, command.p_des, options_, AllCableMethod::kForceBalance,
+                                            given ? &commanded : nullptr),
+                           R_des_);
+      break;
+    case EquilibriumKind::kRigidPlatform:
+      e = from_rigid(solve_rigid_platform(robot_, command.p_des, desired_rotation(command), options_,
+                                          RigidJacobian::kAnalytic, given ? &commanded : nullptr));
+      break;
+  }
+  e.commanded = lengths;
+  if (e.set) {
+    for (int i = 0; i < robot_.cable_count(); ++i) {
+      const auto& s = *e.set;
+      if (i != s[0] && i != s[1] && i != s[2]) e.commanded[static_cast<std::size_t>(i)] = kNaN;
+    }
+  }
+  return e;
+}
+
+EquilibriumEquations EquilibriumModel::equations(const Equilibrium& at) const {
+  EquilibriumEquations e{kind_, at.set.value_or(CableSet{}), at.commanded, at.p_des, at.R_des};
+  for (std::size_t i = 0; i < e.commanded.size(); ++i) {
+    if (std::isnan(e.commanded[i])) e.commanded[i] = 0.0;  // outside the set: not read
+  }
+  return e;
+}
+
+std::optional<CompensatedCommand> EquilibriumModel::compensate(const Vec3& p_des) const {
+  require_straight_compensation(options_.model);
+  frame_.require(p_des);
+  const auto m = static_cast<std::size_t>(robot_.cable_count());
+  CompensatedCommand out{Command{p_des, std::nullopt, {}, std::nullopt, Vec3::Zero()}, standard_lengths(p_des), {}};
+  if (kind_ != EquilibriumKind::kThreeCables) {
+    const RedundantCommand c = compensate_redundant(robot_, p_des, R_des_, options_.model);
+    if (!c.holds()) return std::nullopt;
+    out.command.lengths = c.compensated;
+    out.planned.assign(c.distribution.tensions.data(), c.distribution.tensions.data() + c.distribution.tensions.size());
+    return out;
+  }
+  const CompensationResult c = compensate_point(robot_, p_des, options_);
+  if (!c.feasible()) return std::nullopt;
+  const CompensatedSet& s = c.commands[static_cast<std::size_t>(c.chosen)];
+  out.command.set = s.set;
+  out.command.lengths.assign(m, kNaN);
+  out.planned.assign(m, kNaN);
+  for (int k = 0; k < 3; ++k) {
+    out.command.lengths[static_cast<std::size_t>(s.set[k])] = s.compensated[k];
+    out.planned[static_cast<std::size_t>(s.set[k])] = s.tensions[k];
+  }
+  return out;
+}
+
+}  // namespace cdpr::core
