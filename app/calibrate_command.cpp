@@ -29,8 +29,9 @@ struct SimulateFlags {
 };
 
 int run_simulate(const SimulateFlags& flags, std::ostream& out) {
-  const core::Robot truth = flags.model.robot_model();
-  const core::EvaluationOptions options = flags.model.evaluation_options();
+  const core::EquilibriumModel model = flags.model.equilibrium_model();  // combinations refused before any work
+  const core::Robot& truth = model.robot();
+  const core::EvaluationOptions& options = model.options();
   const core::Robot nominal = flags.nominal.empty() ? truth : core::robot_from_spec(flags.nominal);
   core::validate(nominal);
   const std::vector<core::Vec3> poses = studies::read_desired_poses(flags.poses);
@@ -65,8 +66,9 @@ struct FitFlags {
 };
 
 int run_fit(const FitFlags& flags, std::ostream& out) {
-  const core::Robot nominal = flags.model.robot_model();
-  const core::EvaluationOptions options = flags.model.evaluation_options();
+  const core::EquilibriumModel model = flags.model.equilibrium_model();  // combinations refused before any work
+  const core::Robot& nominal = model.robot();
+  const core::EvaluationOptions& options = model.options();
   const studies::FitOptions fit{studies::parse_loss(flags.loss)};
   const studies::CalibrationParameters parameters(studies::split_identify_list(flags.identify), nominal, options);
   const std::vector<studies::Measurement> m = studies::read_measurements(flags.measurements, nominal, options, flags.sigma);
@@ -145,8 +147,9 @@ std::vector<core::Vec3> design_candidates(const DesignFlags& flags, const core::
 }
 
 int run_design(const DesignFlags& flags, std::ostream& out) {
-  const core::Robot nominal = flags.model.robot_model();
-  const core::EvaluationOptions options = flags.model.evaluation_options();
+  const core::EquilibriumModel model = flags.model.equilibrium_model();  // combinations refused before any work
+  const core::Robot& nominal = model.robot();
+  const core::EvaluationOptions& options = model.options();
   const studies::CalibrationParameters parameters(studies::split_identify_list(flags.identify), nominal, options);
   studies::MeasurementNoise noise = flags.noise;
   noise.orientation = !flags.positions_only;

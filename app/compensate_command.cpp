@@ -132,8 +132,9 @@ void print_compensation_text(const core::Robot& robot, const core::EvaluationOpt
 }
 
 int run_compensate(const CompensateFlags& flags, std::ostream& out) {
-  const core::Robot robot = flags.model.robot_model();
-  const core::EvaluationOptions options = flags.model.evaluation_options();
+  const core::EquilibriumModel model = flags.model.equilibrium_model();  // its kind; combinations refused first
+  const core::Robot& robot = model.robot();
+  const core::EvaluationOptions& options = model.options();
   core::require_straight_compensation(options.model);  // before any work, for --grid too
   if (flags.table.spacing) {
     if (!flags.at.empty()) throw std::invalid_argument("cdpr compensate: give --at (one pose) or --grid (a table), not both");
@@ -143,7 +144,7 @@ int run_compensate(const CompensateFlags& flags, std::ostream& out) {
   if (flags.at.empty()) throw std::invalid_argument("cdpr compensate: --at X,Y,Z (one pose) or --grid SPACING --box MIN:MAX (a table) is required");
   const core::Vec3 p_des = studies::parse_point(flags.at, "--at");
   if (!flags.from_calibration.empty()) return run_from_calibration(flags, options, p_des, out);
-  if (core::every_cable_equilibrium(robot, options.model)) {
+  if (model.kind() != core::EquilibriumKind::kThreeCables) {
     return run_redundant_compensation(robot, options, p_des, flags.json, out);
   }
   const core::CompensationResult r = core::compensate_point(robot, p_des, options);

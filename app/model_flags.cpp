@@ -5,6 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/cable_law.hpp"
 #include "core/robot_file.hpp"
 #include "studies/text_input.hpp"
 
@@ -53,7 +54,7 @@ void apply_given(const std::deque<ModelFlags::Given>& given, bool options, core:
 }  // namespace
 
 void ModelFlags::add_to(CLI::App& app, const std::vector<std::string>& hidden) {
-  app.add_option("--robot", robot, "cdpr3, cdpr4 or a robot file (JSON)")->capture_default_str();
+  app.add_option("--robot", robot, robot_choices())->capture_default_str();
   for (const core::ParameterEntry& entry : core::parameter_registry()) {
     if (entry.flag_style == core::FlagStyle::kNone) continue;
     given.push_back({&entry, std::nullopt, std::nullopt});
@@ -65,6 +66,12 @@ void ModelFlags::add_to(CLI::App& app, const std::vector<std::string>& hidden) {
   for (const std::string& flag : hidden) app.get_option(flag)->group("");
 }
 
+std::string robot_choices() {
+  std::string presets;
+  for (const std::string& name : core::preset_names()) presets += (presets.empty() ? "" : ", ") + name;
+  return "a preset (" + presets + ") or a robot file (JSON)";
+}
+
 core::Robot ModelFlags::robot_model() const {
   core::Robot model = core::robot_from_spec(robot);
   core::EvaluationOptions unused;
@@ -72,6 +79,8 @@ core::Robot ModelFlags::robot_model() const {
   core::validate(model);
   return model;
 }
+
+core::EquilibriumModel ModelFlags::equilibrium_model() const { return core::EquilibriumModel(robot_model(), evaluation_options()); }
 
 core::EvaluationOptions ModelFlags::evaluation_options() const {
   core::EvaluationOptions options;
@@ -122,6 +131,7 @@ std::string describe(const core::Robot& robot, const core::EvaluationOptions& op
   if (options.model.cable_shape == core::CableShape::kCatenary) {
     conventions += fmt::format(", catenary cables of {:g} kg/m", robot.cable.linear_mass);
   }
+  if (robot.cable.law_e2 != 0.0 || robot.cable.law_e3 != 0.0) conventions += ", " + core::describe_cable_law(robot) + " cable law";
   std::string E = fmt::format("{:g}", robot.cable.young_modulus / 1e9);
   if (!robot.cable_young_modulus.empty()) {
     E.clear();

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "core/equilibrium_model.hpp"
 #include "core/parameters.hpp"
 #include "core/point_evaluation.hpp"
 #include "core/robot.hpp"
@@ -37,7 +38,13 @@ struct ModelFlags {
   core::Robot robot_model() const;
   /// `defaults` with every given model flag applied.
   core::EvaluationOptions evaluation_options() const;
+  /// The model of robot_model() under evaluation_options(): its kind, and every combination
+  /// it does not have refused by name before any work. @throws std::invalid_argument.
+  core::EquilibriumModel equilibrium_model() const;
 };
+
+/// "a preset (cdpr3, cdpr4, cogiro) or a robot file (JSON)": the --robot help, from the presets.
+std::string robot_choices();
 
 /// One-line description of a robot and its pulleys, for human-readable output.
 std::string describe(const core::Robot& robot, const core::EvaluationOptions& options);

@@ -8,9 +8,9 @@
 #include <cmath>
 #include <memory>
 
-#include "core/all_cable_equilibrium.hpp"
-#include "core/all_cable_problem.hpp"
 #include "core/cable_geometry.hpp"
+#include "core/degm_problem.hpp"
+#include "core/equilibrium_model.hpp"
 #include "app/catenary_report.hpp"
 #include "app/model_flags.hpp"
 #include "app/point_json.hpp"
@@ -54,20 +54,20 @@ std::vector<CatenaryReport> chosen_catenaries(const core::Robot& robot, const co
 }
 
 // --cables all: the equilibrium of every cable (MODEL.md §8), no set chosen.
-int run_all_cables(const PointFlags& flags, std::ostream& out) {
-  const core::Robot robot = flags.model.robot_model();
-  const core::EvaluationOptions options = flags.model.evaluation_options();
-  const core::Vec3 p_des = studies::parse_point(flags.at, "--at");
-  const core::AllCableResult r = core::solve_all_cables(robot, p_des, options);
+int print_every_cable(const core::EquilibriumModel& model, const core::Equilibrium& r, bool json, std::ostream& out) {
+  const core::Robot& robot = model.robot();
+  const core::EvaluationOptions& options = model.options();
+  const core::Vec3& p_des = r.p_des;
   std::vector<int> slack, cables;
   for (int i : r.slack) slack.push_back(i + 1);
   for (int i = 0; i < robot.cable_count(); ++i) cables.push_back(i);
   std::vector<CatenaryReport> pulls;
   if (catenary(options) && r.status != core::SetStatus::kInaccessible) {
-    const core::AllCableProblem problem = core::make_all_cable_problem(robot, p_des, options.model.exact_dr);
-    pulls = catenaries_at_point(robot, cables, problem.L0, r.p, problem.exact_dr);
+    std::vector<double> L0 = r.commanded;
+    for (int i = 0; i < robot.cable_count(); ++i) L0[static_cast<std::size_t>(i)] += robot.length_offset(i);
+    pulls = catenaries_at_point(robot, cables, L0, r.p, options.model.exact_dr && core::has_exact_equilibrium(robot));
   }
-  if (flags.json) {
+  if (json) {
     nlohmann::json doc = {{"cables", "all"},
                           {"p_des", {p_des.x(), p_des.y(), p_des.z()}},
                           {"status", core::to_string(r.status)},
@@ -76,7 +76,7 @@ int run_all_cables(const PointFlags& flags, std::ostream& out) {
                           {"error", studies::number_or_null(r.error)},
                           {"tensions", r.tensions},
                           {"slack", slack},
-                          {"force_residual", studies::number_or_null(r.force_residual)},
+                          {"force_residual", studies::number_or_null(r.residual)},
                           {"iterations", r.iterations}};
     if (catenary(options)) doc["catenaries"] = catenaries_json(pulls);
     add_model_fields(robot, options, &doc);
@@ -90,7 +90,7 @@ int run_all_cables(const PointFlags& flags, std::ostream& out) {
   fmt::print(out, "error          {:.3f} mm\n", r.error * 1e3);
   fmt::print(out, "tensions       {} N\n", format_lengths(r.tensions));
   fmt::print(out, "slack cables   {}\n", slack.empty() ? "none" : fmt::format("{}", fmt::join(slack, ", ")));
-  fmt::print(out, "force residual {:.1e} N after {} iterations\n", r.force_residual, r.iterations);
+  fmt::print(out, "force residual {:.1e} N after {} iterations\n", r.residual, r.iterations);
   if (catenary(options)) print_catenaries(pulls, out);
   return 0;
 }
@@ -106,15 +106,12 @@ void print_candidates(const core::PointResult& point, bool catenary, std::ostrea
   }
 }
 
-int run_point(const PointFlags& flags, std::ostream& out) {
-  if (const core::Robot robot = flags.model.robot_model(); robot.rigid_platform()) {
-    return run_rigid_point(robot, flags.model.evaluation_options(), studies::parse_point(flags.at, "--at"), flags.json, out);
-  }
-  if (flags.model.evaluation_options().model.cables == core::CableModel::kAll) return run_all_cables(flags, out);
-  const core::Robot robot = flags.model.robot_model();
-  const core::EvaluationOptions options = flags.model.evaluation_options();
-  const core::Vec3 p_des = studies::parse_point(flags.at, "--at");
-  const core::PointResult point = core::evaluate_point(robot, p_des, options);
+// The paper's three-cable model: every candidate set, the chosen one.
+int print_three_cables(const core::EquilibriumModel& model, const core::Equilibrium& e, bool json, std::ostream& out) {
+  const core::Robot& robot = model.robot();
+  const core::EvaluationOptions& options = model.options();
+  const core::Vec3& p_des = e.p_des;
+  const core::PointResult point = core::candidate_point(e);
 
   // Lengths of every cable at p_des: what the standard model commands, and the extended model.
   std::vector<double> standard, extended;
@@ -126,7 +123,7 @@ int run_point(const PointFlags& flags, std::ostream& out) {
   }
 
   const std::vector<CatenaryReport> pulls = chosen_catenaries(robot, options, point);
-  if (flags.json) {
+  if (json) {
     nlohmann::json doc = to_json(point);
     if (catenary(options)) doc["catenaries"] = catenaries_json(pulls);
     add_model_fields(robot, options, &doc);
@@ -158,6 +155,17 @@ int run_point(const PointFlags& flags, std::ostream& out) {
   print_candidates(point, catenary(options), out);
   if (!pulls.empty()) print_catenaries(pulls, out);
   return 0;
+}
+
+int run_point(const PointFlags& flags, std::ostream& out) {
+  const core::EquilibriumModel model = flags.model.equilibrium_model();
+  const core::Equilibrium e = model.solve(core::Command{studies::parse_point(flags.at, "--at")});
+  switch (model.kind()) {
+    case core::EquilibriumKind::kThreeCables: return print_three_cables(model, e, flags.json, out);
+    case core::EquilibriumKind::kEveryCable: return print_every_cable(model, e, flags.json, out);
+    case core::EquilibriumKind::kRigidPlatform: return print_rigid_point(model, e, flags.json, out);
+  }
+  return 0;  // not reached: the switch is exhaustive
 }
 
 }  // namespace

@@ -33,7 +33,13 @@ std::vector<int> one_based(const std::vector<int>& cables) {
 
 }  // namespace
 
-nlohmann::json rigid_json(const core::RigidResult& r) {
+namespace {
+
+double force_residual(const core::RigidResult& r) { return r.force_residual; }
+double force_residual(const core::Equilibrium& e) { return e.residual; }
+
+template <typename Result>
+nlohmann::json rigid_json_of(const Result& r) {
   return {{"p_des", to_json(r.p_des)},
           {"R_des", rows_json(r.R_des)},
           {"rpy_des", to_json(core::rpy_from_rotation(r.R_des))},
@@ -47,10 +53,15 @@ nlohmann::json rigid_json(const core::RigidResult& r) {
           {"tensions", r.tensions},
           {"slack", one_based(r.slack)},
           {"min_stiffness_eigenvalue", studies::number_or_null(r.min_stiffness_eigenvalue)},
-          {"force_residual", studies::number_or_null(r.force_residual)},
+          {"force_residual", studies::number_or_null(force_residual(r))},
           {"moment_residual", studies::number_or_null(r.moment_residual)},
           {"iterations", r.iterations}};
 }
+
+}  // namespace
+
+nlohmann::json rigid_json(const core::RigidResult& r) { return rigid_json_of(r); }
+nlohmann::json rigid_json(const core::Equilibrium& e) { return rigid_json_of(e); }
 
 std::string format_angles(const core::Vec3& rpy) {
   return fmt::format("roll {:.4f}, pitch {:.4f}, yaw {:.4f} deg", rpy.x() * kDegrees, rpy.y() * kDegrees,
@@ -59,7 +70,7 @@ std::string format_angles(const core::Vec3& rpy) {
 
 namespace {
 
-void print_rigid(const core::RigidResult& r, std::ostream& out) {
+void print_rigid(const core::Equilibrium& r, std::ostream& out) {
   fmt::print(out, "p_des            {} m, {}\n", format_point(r.p_des), format_angles(core::rpy_from_rotation(r.R_des)));
   fmt::print(out, "status           {}\n", core::to_string(r.status));
   fmt::print(out, "solved p         {} m\n", format_point(r.p));
@@ -72,16 +83,15 @@ void print_rigid(const core::RigidResult& r, std::ostream& out) {
   fmt::print(out, "tensions         {} N\n", tensions);
   fmt::print(out, "slack cables     {}\n", r.slack.empty() ? "none" : fmt::format("{}", fmt::join(one_based(r.slack), ", ")));
   fmt::print(out, "min stiffness    {:.4g} (smallest eigenvalue; > 0: stable)\n", r.min_stiffness_eigenvalue);
-  fmt::print(out, "residual         {:.1e} N, {:.1e} N m after {} iterations\n", r.force_residual, r.moment_residual,
+  fmt::print(out, "residual         {:.1e} N, {:.1e} N m after {} iterations\n", r.residual, r.moment_residual,
              r.iterations);
 }
 
 }  // namespace
 
-int run_rigid_point(const core::Robot& robot, const core::EvaluationOptions& options, const core::Vec3& p_des,
-                    bool json, std::ostream& out) {
-  const core::RigidResult r =
-      core::solve_rigid_platform(robot, p_des, core::rotation_from_rpy(options.model.orientation), options);
+int print_rigid_point(const core::EquilibriumModel& model, const core::Equilibrium& r, bool json, std::ostream& out) {
+  const core::Robot& robot = model.robot();
+  const core::EvaluationOptions& options = model.options();
   std::vector<int> cables;
   std::vector<core::Vec3> attachments;
   for (int i = 0; i < robot.cable_count(); ++i) {
@@ -91,8 +101,9 @@ int run_rigid_point(const core::Robot& robot, const core::EvaluationOptions& opt
   const bool catenary = options.model.cable_shape == core::CableShape::kCatenary;
   std::vector<CatenaryReport> pulls;
   if (catenary && r.status != core::SetStatus::kInaccessible) {
-    const core::RigidProblem problem = core::make_rigid_problem(robot, p_des, r.R_des, options.model.exact_dr);
-    pulls = catenaries_at(robot, cables, problem.L0, attachments, problem.exact_dr);
+    std::vector<double> L0 = r.commanded;
+    for (int i = 0; i < robot.cable_count(); ++i) L0[static_cast<std::size_t>(i)] += robot.length_offset(i);
+    pulls = catenaries_at(robot, cables, L0, attachments, options.model.exact_dr && core::has_exact_equilibrium(robot));
   }
   if (json) {
     nlohmann::json doc = rigid_json(r);

@@ -6,6 +6,7 @@
 #include <ostream>
 #include <string>
 
+#include "core/equilibrium_model.hpp"
 #include "core/point_evaluation.hpp"
 #include "core/rigid_equilibrium.hpp"
 
@@ -14,13 +15,13 @@ namespace cdpr::app {
 /// The `cdpr point --json` object of a rigid platform's equilibrium (p, R, rpy, errors,
 /// tensions, slack cables, stiffness, residuals, status).
 nlohmann::json rigid_json(const core::RigidResult& r);
+nlohmann::json rigid_json(const core::Equilibrium& e);
 
 /// "roll R, pitch P, yaw Y deg" of rpy in rad.
 std::string format_angles(const core::Vec3& rpy);
 
-/// Solves the pose p_des with the desired orientation of options.model.orientation and
-/// prints it. Returns the exit code (0).
-int run_rigid_point(const core::Robot& robot, const core::EvaluationOptions& options, const core::Vec3& p_des,
-                    bool json, std::ostream& out);
+/// Prints a rigid platform's equilibrium `e` of `model` (its desired orientation the
+/// options'). Returns the exit code (0).
+int print_rigid_point(const core::EquilibriumModel& model, const core::Equilibrium& e, bool json, std::ostream& out);
 
 }  // namespace cdpr::app

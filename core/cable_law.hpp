@@ -108,7 +108,7 @@ class CableLaw {
 ///         tension where dt/dε reaches 0.
 void validate_cable_law(const Robot& robot);
 
-/// "linear" or "polynomial (E2 = ..., E3 = ... Pa)", for reports.
+/// "linear" or "polynomial E2 = ... Pa, E3 = ... Pa", for reports.
 std::string describe_cable_law(const Robot& robot);
 
 }  // namespace cdpr::core

@@ -13,8 +13,8 @@ namespace cdpr::core {
 void require_linear_law_for_catenary(const Robot& robot) {
   if (!CableLaw::of(robot, 0).stiffens()) return;
   throw std::invalid_argument(fmt::format(
-      "--cable-model catenary with the polynomial cable law ({}) is not available: the elastic catenary's closed form "
-      "holds for the linear law; use --cable-model straight, or cable.law_e2 = cable.law_e3 = 0",
+      "--cable-model catenary with the {} cable law is not available: the elastic catenary's closed form holds for "
+      "the linear law; use --cable-model straight, or cable.law_e2 = cable.law_e3 = 0",
       describe_cable_law(robot)));
 }
 

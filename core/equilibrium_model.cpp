@@ -31,8 +31,8 @@ void require_combination(const Robot& robot, const ModelOptions& model, Equilibr
     require_linear_law_for_catenary(robot);
   }
   if (kind != EquilibriumKind::kThreeCables && !model.elastic) {
-    throw std::invalid_argument(fmt::format("{} model with rigid cables (--rigid): the lengths over-determine the pose; "
-                                            "use --cables best3 on a point-mass robot",
+    throw std::invalid_argument(fmt::format("the {} model needs elastic cables (not --rigid): with rigid cables the "
+                                            "lengths over-determine the pose; use --cables best3 on a point-mass robot",
                                             to_string(kind)));
   }
   if (!robot.rigid_platform() && !model.orientation.isZero(0.0)) {
@@ -147,6 +147,14 @@ Equilibrium solve_three_cables(const EquilibriumModel& model, const Command& com
 }
 
 }  // namespace
+
+PointResult candidate_point(const Equilibrium& e) {
+  PointResult point{e.p_des, e.candidates, -1};
+  for (std::size_t i = 0; i < e.candidates.size() && e.feasible(); ++i) {
+    if (e.candidates[i].set == *e.set && e.candidates[i].feasible()) point.best = static_cast<int>(i);
+  }
+  return point;
+}
 
 EquilibriumKind equilibrium_kind(const Robot& robot, const ModelOptions& model) {
   if (robot.rigid_platform()) return EquilibriumKind::kRigidPlatform;

@@ -119,6 +119,10 @@ class EquilibriumModel {
   Mat3 R_des_ = Mat3::Identity();
 };
 
+/// A three-cable equilibrium's candidates as the point they were chosen at (best: the chosen
+/// set when it is feasible, else -1).
+PointResult candidate_point(const Equilibrium& equilibrium);
+
 /// The kind of equations that hold the platform of `robot` under `model`.
 EquilibriumKind equilibrium_kind(const Robot& robot, const ModelOptions& model);
 

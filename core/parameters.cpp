@@ -66,9 +66,9 @@ void add_pulley_entries(Entries* out) {
                     const Joint joint = parse_joint(label);
                     for_every_pulley(r, [joint](PulleyDesign* p) { set_joint(p, joint); });
                   }});
-  out->push_back({"pulley.lever_arm", "m", {}, "--h", FlagStyle::kValue, "pulley lever arm h of every cable, m (default 0.1)",
+  out->push_back({"pulley.lever_arm", "m", {}, "--h", FlagStyle::kValue, "pulley lever arm h of every cable, m (default: the robot's; 0.1 on the paper's presets)",
                   [](double v, int, Robot* r, EvaluationOptions*) { for_every_pulley(r, [v](PulleyDesign* p) { p->lever_arm = v; }); }});
-  out->push_back({"pulley.radius", "m", {}, "--rp", FlagStyle::kValue, "pulley radius r_p of every cable, m (default 0.0665)",
+  out->push_back({"pulley.radius", "m", {}, "--rp", FlagStyle::kValue, "pulley radius r_p of every cable, m (default: the robot's; 0.0665 on the paper's presets)",
                   [](double v, int, Robot* r, EvaluationOptions*) { for_every_pulley(r, [v](PulleyDesign* p) { p->radius = v; }); }});
   out->push_back({"pulleys[i].joint", "", kJointNames.names(), "", FlagStyle::kNone, "pulley joint of cable i", nullptr,
                   [](const std::string& label, int cable, Robot* r, EvaluationOptions*) {
@@ -128,7 +128,8 @@ void add_platform_entries(Entries* out) {
 
 void add_cable_entries(Entries* out) {
   out->push_back({"cable.young_modulus", "Pa", {}, "--E", FlagStyle::kValue,
-                  "Young's modulus of every cable, Pa (default 102.2e9; replaces a robot file's per-cable values)",
+                  "Young's modulus of every cable, Pa (default: the robot's, 102.2e9 on cdpr3 and cdpr4; replaces a robot file's "
+                  "per-cable values)",
                   [](double v, int, Robot* r, EvaluationOptions*) {
                     r->cable.young_modulus = v;
                     r->cable_young_modulus.clear();  // one E for all
@@ -162,7 +163,7 @@ void add_cable_entries(Entries* out) {
 }
 
 void add_robot_entries(Entries* out) {
-  out->push_back({"platform_mass", "kg", {}, "--mass", FlagStyle::kValue, "platform mass, kg (default 300)",
+  out->push_back({"platform_mass", "kg", {}, "--mass", FlagStyle::kValue, "platform mass, kg (default: the robot's, 300 on cdpr3 and cdpr4)",
                   [](double v, int, Robot* r, EvaluationOptions*) { r->platform_mass = v; }});
   out->push_back({"gravity", "m/s^2", {}, "", FlagStyle::kNone, "gravity g, m/s^2",
                   [](double v, int, Robot* r, EvaluationOptions*) { r->gravity = v; }});

@@ -81,13 +81,8 @@ PointRecord make_record(const core::RigidResult& result) {
 
 PointRecord make_record(const core::Equilibrium& e) {
   switch (e.kind) {
-    case core::EquilibriumKind::kThreeCables: {
-      core::PointResult point{e.p_des, e.candidates, -1};
-      for (std::size_t i = 0; i < e.candidates.size() && e.feasible(); ++i) {
-        if (e.candidates[i].set == *e.set && e.candidates[i].feasible()) point.best = static_cast<int>(i);
-      }
-      return make_record(point);
-    }
+    case core::EquilibriumKind::kThreeCables:
+      return make_record(core::candidate_point(e));
     case core::EquilibriumKind::kEveryCable:
       return every_cable_record(e, e.residual, PointRecord::kAllCablesFlag);
     case core::EquilibriumKind::kRigidPlatform: {

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "app/run_cli.hpp"
+#include "core/robot.hpp"
 #include "engine/version.hpp"
 #include "tests/sanitized.hpp"
 #include "tests/temp_dir.hpp"
@@ -611,4 +612,14 @@ TEST_CASE("every summary.json names the build that wrote it", "[cli]") {
   CHECK(summary["cdpr"]["version"] == cdpr::engine::version_info().version);
   CHECK(summary["cdpr"]["commit"] == cdpr::engine::version_info().commit);
   CHECK(summary["cdpr"]["build_type"] == cdpr::engine::version_info().build_type);
+}
+
+TEST_CASE("cdpr point --help: the presets from the robot registry, defaults that are the robot's", "[cli]") {
+  const Run run = run_cdpr({"point", "--help"});
+  REQUIRE(run.code == 0);
+  const std::string help = run.out + run.err;
+  for (const std::string& name : cdpr::core::preset_names()) CHECK_THAT(help, Contains(name));
+  CHECK_THAT(help, Contains("platform mass, kg (default: the robot's"));
+  CHECK_THAT(help, Contains("Young's modulus of every cable, Pa (default: the robot's"));
+  CHECK_THAT(help, Contains("--law-e2"));
 }

@@ -10,6 +10,7 @@ cdpr_add_test_suite(studies_tests
     calibration_posterior_test.cpp
     rigid_calibration_test.cpp
     measurement_simulation_test.cpp
+    model_combinations_test.cpp
     global_index_test.cpp
     path_study_test.cpp
     plan_overrides_test.cpp
