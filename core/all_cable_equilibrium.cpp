@@ -22,9 +22,6 @@ namespace cdpr::core {
 
 namespace {
 
-// A step into broken geometry gets this residual (N) on every axis, so the solver rejects it.
-constexpr double kInvalidResidual = 1e7;
-
 // The force balance with its analytic Jacobian (TinySolver function; column-major J).
 struct AnalyticForceBalance {
   using Scalar = double;
@@ -35,8 +32,7 @@ struct AnalyticForceBalance {
     Vec3 r;
     Eigen::Matrix3d J;
     if (!force_balance_with_jacobian(*problem, Vec3(x[0], x[1], x[2]), &r, jacobian != nullptr ? &J : nullptr)) {
-      for (int k = 0; k < 3; ++k) residual[k] = kInvalidResidual;
-      if (jacobian != nullptr) Eigen::Map<Eigen::Matrix3d>{jacobian}.setIdentity();
+      reject_step<3>(residual, jacobian);
       return false;
     }
     Eigen::Map<Vec3>{residual} = r;
@@ -54,7 +50,7 @@ struct JetForceBalance {
   bool operator()(const T* x, T* residual) const {
     Vec3T<T> r;
     if (!force_balance<T>(*problem, Vec3T<T>(x[0], x[1], x[2]), &r)) {
-      for (int k = 0; k < 3; ++k) residual[k] = T(kInvalidResidual);
+      reject_step<3>(residual);
       return false;
     }
     for (int k = 0; k < 3; ++k) residual[k] = r[k];

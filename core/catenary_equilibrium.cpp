@@ -11,9 +11,6 @@ namespace cdpr::core {
 
 namespace {
 
-// A step where a catenary fails gets this residual (N) on every axis, so the solver rejects it.
-constexpr double kFailedResidual = 1e7;
-
 // The balance with its Jacobian (TinySolver function; column-major J), the last evaluation
 // kept (each is a catenary per cable), with its cables' pulls.
 struct CatenaryFunction {
@@ -33,8 +30,7 @@ struct CatenaryFunction {
   }
   bool operator()(const double* x, double* residual, double* jacobian) const {
     if (!evaluate(x)) {
-      for (int k = 0; k < 3; ++k) residual[k] = kFailedResidual;
-      if (jacobian != nullptr) Eigen::Map<Mat3>{jacobian}.setIdentity();
+      reject_step<3>(residual, jacobian);
       return false;
     }
     Eigen::Map<Vec3>{residual} = last.residual;

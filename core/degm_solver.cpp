@@ -10,6 +10,7 @@
 #include <type_traits>
 #include <stdexcept>
 
+#include "core/residual_levenberg_marquardt.hpp"
 #include "core/trilateration.hpp"
 
 namespace cdpr::core {
@@ -45,8 +46,7 @@ class AnalyticDegmFunction {
       if (cached_state_.valid) cached_jacobian_ = degm_jacobian(problem_, p, cached_state_);
     }
     if (!cached_state_.valid) {
-      for (int k = 0; k < 3; ++k) residual[k] = DegmResidualFunctor::kInvalidResidual;
-      if (jacobian) Eigen::Map<Eigen::Matrix3d>{jacobian}.setIdentity();
+      reject_step<3>(residual, jacobian, DegmResidualFunctor::kInvalidResidual);  // m: DEGM_E's unit
       return false;
     }
     Eigen::Map<Vec3> residual_out(residual);

@@ -29,6 +29,18 @@ struct LastEvaluation {
   }
 };
 
+/// The residual a step into broken geometry (or a catenary that does not reach) gets on every
+/// equation of a force balance or wrench (N, N m), so that the solver rejects the step.
+inline constexpr double kRejectedResidual = 1e7;
+
+/// Fills a rejected step's residual with `value` (and its Jacobian, when asked, with the
+/// identity): what every TinySolver function of the equilibrium solvers returns there.
+template <int N, typename T>
+void reject_step(T* residual, double* jacobian = nullptr, double value = kRejectedResidual) {
+  for (int k = 0; k < N; ++k) residual[k] = T(value);
+  if (jacobian != nullptr) Eigen::Map<Eigen::Matrix<double, N, N>>{jacobian}.setIdentity();
+}
+
 /// TinySolver's default trust region: damping 1e-4 of J^T J's diagonal at the first step.
 inline constexpr double kDefaultTrustRegion = 1e4;
 

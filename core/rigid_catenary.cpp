@@ -39,9 +39,6 @@ bool catenary_wrench(const CatenaryBalance& balance, const Vec3& p, const Mat3& 
 
 namespace {
 
-// A step where a catenary fails gets this residual on every equation, so the solver rejects it.
-constexpr double kFailedWrench = 1e7;
-
 // The wrench at R = R_k exp([w]x): the Jacobian about R times the right Jacobian of exp,
 // kept for TinySolver's second call at an accepted step.
 struct CatenaryWrench {
@@ -60,8 +57,7 @@ struct CatenaryWrench {
       if (last.valid) last.jacobian.rightCols<3>() = last.jacobian.rightCols<3>() * right_jacobian(w);
     }
     if (!last.valid) {
-      for (int k = 0; k < 6; ++k) residual[k] = kFailedWrench;
-      if (jacobian != nullptr) Eigen::Map<Mat6>{jacobian}.setIdentity();
+      reject_step<6>(residual, jacobian);
       return false;
     }
     Eigen::Map<Vec6>{residual} = last.residual;

@@ -25,14 +25,6 @@ namespace {
 // The largest orientation error of an equilibrium on the desired pose's branch, rad (29 deg).
 constexpr double kBranchAngle = 0.5;
 
-// A step into broken geometry gets this residual on every equation, so the solver rejects it.
-constexpr double kInvalidWrenchResidual = 1e7;
-
-void invalid(double* residual, double* jacobian) {
-  for (int k = 0; k < 6; ++k) residual[k] = kInvalidWrenchResidual;
-  if (jacobian != nullptr) Eigen::Map<Mat6>{jacobian}.setIdentity();
-}
-
 // Where TinySolver stops: |r|^2 / 2 below this, with |F|, |M| then within the tolerance.
 double stop_cost(double tolerance) { return 0.125 * tolerance * tolerance; }
 
@@ -71,7 +63,7 @@ struct AnalyticWrench {
       differentiated = false;
     }
     if (!last.valid) {
-      invalid(residual, jacobian);
+      reject_step<6>(residual, jacobian);
       return false;
     }
     Eigen::Map<Vec6>{residual} = last.residual;
@@ -100,7 +92,7 @@ struct WrenchFunctor {
   bool operator()(const T* x, T* residual) const {
     Vec6T<T> r;
     if (!platform_wrench<T>(*problem, Vec3T<T>(x[0], x[1], x[2]), R_k, Vec3T<T>(x[3], x[4], x[5]), &r)) {
-      for (int k = 0; k < 6; ++k) residual[k] = T(kInvalidWrenchResidual);
+      reject_step<6>(residual);
       return false;
     }
     for (int k = 0; k < 6; ++k) residual[k] = r[k];
@@ -125,7 +117,7 @@ struct ForwardDifferenceWrench {
       last.valid = wrench(x, last.residual.data());
     }
     if (!last.valid) {
-      invalid(residual, jacobian);
+      reject_step<6>(residual, jacobian);
       return false;
     }
     Eigen::Map<Vec6>{residual} = last.residual;
@@ -141,7 +133,7 @@ struct ForwardDifferenceWrench {
       const double step = step_scale * std::max(1.0, std::abs(x[j]));
       shifted[j] += step;
       double r[6];
-      if (!wrench(shifted, r)) std::fill(r, r + 6, kInvalidWrenchResidual);
+      if (!wrench(shifted, r)) reject_step<6>(r);
       for (int i = 0; i < 6; ++i) jacobian[i + 6 * j] = (r[i] - residual[i]) / step;
     }
     return true;
