@@ -235,7 +235,7 @@ std::optional<CompensatedCommand> EquilibriumModel::compensate(const Vec3& p_des
   require_straight_compensation(options_.model);
   frame_.require(p_des);
   const auto m = static_cast<std::size_t>(robot_.cable_count());
-  CompensatedCommand out{Command{p_des, std::nullopt, {}, std::nullopt, Vec3::Zero()}, standard_lengths(p_des), {}};
+  CompensatedCommand out{Command(p_des), standard_lengths(p_des), {}};
   if (kind_ != EquilibriumKind::kThreeCables) {
     const RedundantCommand c = compensate_redundant(robot_, p_des, R_des_, options_.model);
     if (!c.holds()) return std::nullopt;

@@ -23,6 +23,13 @@ namespace cdpr::core {
 
 /// What the controller commands at one desired pose.
 struct Command {
+  Command() = default;
+  /// The standard lengths at p_des and the desired orientation (R_des, or the model's).
+  explicit Command(const Vec3& p, std::optional<Mat3> R = std::nullopt) : p_des(p), R_des(std::move(R)) {}
+  /// Given lengths of every cable (of `only` alone, for the three-cable model).
+  Command(const Vec3& p, std::vector<double> commanded, std::optional<CableSet> only = std::nullopt)
+      : p_des(p), lengths(std::move(commanded)), set(only) {}
+
   Vec3 p_des = Vec3::Zero();
   /// A rigid platform's desired orientation; none: the model's (ModelOptions::orientation).
   std::optional<Mat3> R_des;

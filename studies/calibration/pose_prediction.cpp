@@ -37,7 +37,7 @@ bool solve_candidate(const core::Robot& robot, const core::EvaluationOptions& op
 
 // Every set the three-cable model solves at p_des with the commanded lengths.
 std::vector<core::CableSet> solved_sets(const core::EquilibriumModel& model, const Measurement& m, core::SetStatus* status) {
-  const core::Equilibrium r = model.solve(core::Command{m.p_des, std::nullopt, m.commanded, std::nullopt, core::Vec3::Zero()});
+  const core::Equilibrium r = model.solve(core::Command(m.p_des, m.commanded));
   std::vector<core::CableSet> sets;
   *status = core::SetStatus::kInaccessible;
   for (const core::SetResult& c : r.candidates) {

@@ -15,7 +15,7 @@ ExecutedCommand execute_command(const core::Robot& robot, const core::Vec3& p_de
                                 const core::EvaluationOptions& options) {
   const core::EquilibriumModel model(robot, options);
   const std::optional<core::CableSet> set = command.three_cables ? std::optional<core::CableSet>(command.set) : std::nullopt;
-  const core::Equilibrium e = model.solve(core::Command{p_des, std::nullopt, command.lengths, set, core::Vec3::Zero()});
+  const core::Equilibrium e = model.solve(core::Command(p_des, command.lengths, set));
   return {e.status, e.p, e.R, e.error, e.orientation_error, e.tensions};
 }
 

@@ -19,6 +19,7 @@
 #include "core/random_points.hpp"
 #include "studies/calibration/calibration_fit.hpp"
 #include "studies/calibration/measurement_simulation.hpp"
+#include "tests/sanitized.hpp"
 
 using namespace cdpr;
 
@@ -38,14 +39,12 @@ struct Combination {
   }
 };
 
-std::vector<Combination> every_combination() {
+// The 16 combinations of one kind.
+std::vector<Combination> combinations_of(core::EquilibriumKind kind) {
   std::vector<Combination> out;
-  for (const auto kind : {core::EquilibriumKind::kThreeCables, core::EquilibriumKind::kEveryCable,
-                          core::EquilibriumKind::kRigidPlatform}) {
-    for (const Shape shape : {Shape::kStraight, Shape::kCatenary}) {
-      for (const Law law : {Law::kLinear, Law::kPolynomial}) {
-        for (const char* joint : {"none", "sr", "dr", "exact-dr"}) out.push_back({kind, shape, law, joint});
-      }
+  for (const Shape shape : {Shape::kStraight, Shape::kCatenary}) {
+    for (const Law law : {Law::kLinear, Law::kPolynomial}) {
+      for (const char* joint : {"none", "sr", "dr", "exact-dr"}) out.push_back({kind, shape, law, joint});
     }
   }
   return out;
@@ -137,19 +136,16 @@ void check_calibration(const core::EquilibriumModel& model, const Setup& s) {
   }
 }
 
-}  // namespace
-
-TEST_CASE("Every model kind x cable shape x law x joint works or is refused by name, for every consumer",
-          "[studies][model]") {
-  int worked = 0, refused = 0;
-  for (const Combination& c : every_combination()) {
+// Each of the kind's combinations works or is refused; counts them.
+void check_kind(core::EquilibriumKind kind, int* worked, int* refused) {
+  for (const Combination& c : combinations_of(kind)) {
     INFO(c.name());
     const Setup s = setup_of(c);
     if (c.shape == Shape::kCatenary && c.law == Law::kPolynomial) {
       // The elastic catenary is the linear law's: refused where the model is built, before any work.
       CHECK_THROWS_WITH(core::EquilibriumModel(s.robot, s.options),
                         Catch::Contains("--cable-model catenary with the polynomial E2 = 1.5e+12 Pa, E3 = 0 Pa cable law"));
-      ++refused;
+      ++*refused;
       continue;
     }
     const core::EquilibriumModel model(s.robot, s.options);
@@ -164,9 +160,35 @@ TEST_CASE("Every model kind x cable shape x law x joint works or is refused by n
     } else {
       check_compensation(model, s);
     }
-    check_calibration(model, s);
-    ++worked;
+    // Under the sanitizers (10-30x slower) the fits run for two joints of four (tests/sanitized.hpp).
+    if (!test::kSanitized || c.joint == "sr" || c.joint == "exact-dr") check_calibration(model, s);
+    ++*worked;
   }
-  CHECK(worked == 36);
-  CHECK(refused == 12);
+}
+
+}  // namespace
+
+// One test case per kind, so that they run side by side; together they are the issue's matrix.
+TEST_CASE("Three-cable model x cable shape x law x joint: works or is refused by name, for every consumer",
+          "[studies][model]") {
+  int worked = 0, refused = 0;
+  check_kind(core::EquilibriumKind::kThreeCables, &worked, &refused);
+  CHECK(worked == 12);
+  CHECK(refused == 4);
+}
+
+TEST_CASE("Every-cable model x cable shape x law x joint: works or is refused by name, for every consumer",
+          "[studies][model]") {
+  int worked = 0, refused = 0;
+  check_kind(core::EquilibriumKind::kEveryCable, &worked, &refused);
+  CHECK(worked == 12);
+  CHECK(refused == 4);
+}
+
+TEST_CASE("Rigid-platform model x cable shape x law x joint: works or is refused by name, for every consumer",
+          "[studies][model]") {
+  int worked = 0, refused = 0;
+  check_kind(core::EquilibriumKind::kRigidPlatform, &worked, &refused);
+  CHECK(worked == 12);
+  CHECK(refused == 4);
 }

@@ -142,9 +142,10 @@ TEST_CASE("Calibration with catenary cables: simulated with sag, fitted with sag
   const studies::Perturbation perturbation{0.002, 0.002, 0.0};
   const core::Robot truth = studies::perturbed_robot(nominal, perturbation, 31);
   const studies::MeasurementNoise noise{kRigidNoise, kRigidNoise, true};
+  const std::size_t poses = test::sized<std::size_t>(30, 20);  // 120 coordinates for 32 parameters at least
   studies::SimulatedCampaign m = studies::simulate_measurements(truth, nominal, rigid_poses(60, 32), options, noise, 33);
-  REQUIRE(m.measurements.size() >= 30);
-  m.measurements.resize(30);
+  REQUIRE(m.measurements.size() >= poses);
+  m.measurements.resize(poses);
   const std::vector<std::string> identified = {"pulleys[*].x", "pulleys[*].y", "pulleys[*].z", "cables[*].length_offset"};
   const studies::CalibrationParameters parameters(identified, nominal, options);
   const studies::CalibrationResult fit = studies::calibrate(nominal, options, m.measurements, parameters, {});
