@@ -10,6 +10,7 @@
 #include "core/catenary_equilibrium.hpp"
 #include "core/compensation.hpp"
 #include "core/degm_problem.hpp"
+#include "core/parameters.hpp"
 #include "core/redundant_compensation.hpp"
 #include "core/rigid_equilibrium.hpp"
 
@@ -146,6 +147,14 @@ Equilibrium solve_three_cables(const EquilibriumModel& model, const Command& com
   return e;
 }
 
+// 1e-4 m for a length; else 1e-4 of the value, or of cable 1's E for a modulus that is 0
+// (a linear law's E2), or 1e-4 for another zero.
+double derivative_step(const Robot& robot, const Parameter& p, double value) {
+  if (p.entry().unit == "m") return 1e-4;
+  if (value != 0.0) return 1e-4 * std::abs(value);
+  return p.entry().unit == "Pa" ? 1e-4 * robot.young_modulus(0) : 1e-4;
+}
+
 }  // namespace
 
 PointResult candidate_point(const Equilibrium& e) {
@@ -229,6 +238,34 @@ EquilibriumEquations EquilibriumModel::equations(const Equilibrium& at) const {
     if (std::isnan(e.commanded[i])) e.commanded[i] = 0.0;  // outside the set: not read
   }
   return e;
+}
+
+std::optional<Eigen::MatrixXd> EquilibriumModel::pose_derivatives(const Equilibrium& at,
+                                                                 const std::vector<std::string>& parameters) const {
+  std::vector<Parameter> resolved;
+  std::vector<double> values, steps;
+  for (const std::string& name : parameters) {
+    resolved.emplace_back(name, robot_.cable_count());
+    const Parameter& p = resolved.back();
+    if (p.categorical() || p.entry().option()) {
+      throw std::invalid_argument(fmt::format("pose derivatives take numeric robot parameters; {} is {}", name,
+                                              p.categorical() ? "a choice among labels" : "a model option"));
+    }
+    values.push_back(p.value(robot_, options_));
+    steps.push_back(derivative_step(robot_, p, values.back()));
+  }
+  const RobotVariation vary = [&](int j, double delta) {
+    Robot moved = robot_;
+    EvaluationOptions unused = options_;
+    const auto k = static_cast<std::size_t>(j);
+    resolved[k].apply(values[k] + delta, &moved, &unused);
+    return moved;
+  };
+  Eigen::MatrixXd dx;
+  if (!core::pose_derivatives(robot_, options_.model, equations(at), PlatformPose{at.p, at.R}, vary, steps, &dx)) {
+    return std::nullopt;
+  }
+  return dx;
 }
 
 std::optional<CompensatedCommand> EquilibriumModel::compensate(const Vec3& p_des) const {

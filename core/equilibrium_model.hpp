@@ -13,6 +13,7 @@
 
 #include <limits>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "core/equilibrium_sensitivity.hpp"
@@ -111,6 +112,16 @@ class EquilibriumModel {
 
   /// The equations an equilibrium of `solve` satisfies (for its derivatives, calibration).
   EquilibriumEquations equations(const Equilibrium& at) const;
+
+  /// How the equilibrium `at` moves with robot parameters of the registry (core/parameters.hpp,
+  /// "pulleys[2].z", "cable.young_modulus", "cable.law_e2", ...): one column per parameter,
+  /// rows p (m per unit) and, for a rigid platform, the rotation w of R exp([w]x) (rad per
+  /// unit). By the implicit function theorem at the solved pose, with the equations' central
+  /// differences in each parameter (a step of 1e-4 m, or 1e-4 of its value: of E for a zero
+  /// modulus); the commanded
+  /// lengths stay those of `at`. Nothing where the equations are singular there.
+  /// @throws std::invalid_argument for an unknown name, a label or a model option.
+  std::optional<Eigen::MatrixXd> pose_derivatives(const Equilibrium& at, const std::vector<std::string>& parameters) const;
 
   /// The compensated command at p_des (core/compensation.hpp for three cables, the set whose
   /// smallest tension is largest; core/redundant_compensation.hpp for every cable); nothing

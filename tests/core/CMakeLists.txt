@@ -14,6 +14,7 @@ cdpr_add_test_suite(core_tests
     elastic_catenary_test.cpp
     sagging_cable_test.cpp
     catenary_equilibrium_test.cpp
+    equilibrium_model_test.cpp
     equilibrium_sensitivity_test.cpp
     column_search_test.cpp
     largest_box_test.cpp

@@ -160,8 +160,8 @@ void check_kind(core::EquilibriumKind kind, int* worked, int* refused) {
     } else {
       check_compensation(model, s);
     }
-    // Under the sanitizers (10-30x slower) the fits run for two joints of four (tests/sanitized.hpp).
-    if (!test::kSanitized || c.joint == "sr" || c.joint == "exact-dr") check_calibration(model, s);
+    // Under the sanitizers (10-30x slower) the fits run for SR alone (tests/sanitized.hpp).
+    if (!test::kSanitized || c.joint == "sr") check_calibration(model, s);
     ++*worked;
   }
 }
