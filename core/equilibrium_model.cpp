@@ -200,6 +200,7 @@ Mat3 EquilibriumModel::desired_rotation(const Command& command) const {
 
 Equilibrium EquilibriumModel::solve(const Command& command) const {
   frame_.require(command.p_des);
+  const Mat3 R_des = desired_rotation(command);  // refuses an orientation for a point mass, lengths given or not
   if (command.set && kind_ != EquilibriumKind::kThreeCables) {
     throw std::invalid_argument(fmt::format("a commanded three-cable set for the {} model, which holds the platform by "
                                             "every cable", to_string(kind_)));
@@ -218,8 +219,8 @@ Equilibrium EquilibriumModel::solve(const Command& command) const {
                            R_des_);
       break;
     case EquilibriumKind::kRigidPlatform:
-      e = from_rigid(solve_rigid_platform(robot_, command.p_des, desired_rotation(command), options_,
-                                          RigidJacobian::kAnalytic, given ? &commanded : nullptr));
+      e = from_rigid(solve_rigid_platform(robot_, command.p_des, R_des, options_, RigidJacobian::kAnalytic,
+                                          given ? &commanded : nullptr));
       break;
   }
   e.commanded = lengths;

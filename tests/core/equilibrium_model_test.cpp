@@ -80,6 +80,9 @@ TEST_CASE("Equilibrium model: a commanded set, and commands refused with their v
   CHECK_THROWS_WITH(model.solve(core::Command(core::Vec3(40.0, 0.0, 1.0))), Catch::Contains("40"));
   CHECK_THROWS_WITH(model.solve(core::Command(p_des, std::vector<double>{1.0, 2.0})), Catch::Contains("length"));
   CHECK_THROWS_WITH(model.solve(core::Command(p_des, core::Mat3::Identity())), Catch::Contains("point mass"));
+  core::Command oriented(p_des, best.commanded);
+  oriented.R_des = core::Mat3::Identity();
+  CHECK_THROWS_WITH(model.solve(oriented), Catch::Contains("point mass"));
   CHECK_THROWS_WITH(model.pose_derivatives(best, {"model.min_tension"}), Catch::Contains("model.min_tension is a model option"));
   CHECK_THROWS_WITH(model.pose_derivatives(best, {"pulley.joint"}), Catch::Contains("pulley.joint is a choice among labels"));
   const core::EquilibriumModel every(test::make_robot("cdpr4", core::Joint::kSR), [] {
