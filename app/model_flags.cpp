@@ -131,7 +131,7 @@ std::string describe(const core::Robot& robot, const core::EvaluationOptions& op
   if (options.model.cable_shape == core::CableShape::kCatenary) {
     conventions += fmt::format(", catenary cables of {:g} kg/m", robot.cable.linear_mass);
   }
-  if (robot.cable.law_e2 != 0.0 || robot.cable.law_e3 != 0.0) conventions += ", " + core::describe_cable_law(robot) + " cable law";
+  if (robot.cable.polynomial_law()) conventions += ", " + core::describe_cable_law(robot) + " cable law";
   std::string E = fmt::format("{:g}", robot.cable.young_modulus / 1e9);
   if (!robot.cable_young_modulus.empty()) {
     E.clear();

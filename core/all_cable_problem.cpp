@@ -36,7 +36,7 @@ bool force_balance_with_jacobian(const AllCableProblem& problem, const Vec3& p, 
     force += law.tension(stretch) * g.u_E;
     if (jacobian != nullptr) {
       const CableDerivatives d = cable_derivatives(robot.pulleys[i], robot.winches[i], robot.pulley_of(static_cast<int>(i)), p, g);
-      J += law.secant(stretch) * (g.u_E * d.grad_L_TE + stretch * d.du_E_dp) + law.tangent_excess(stretch) * (g.u_E * d.grad_L_TE);
+      J += law.pull_jacobian(stretch, g.u_E, d.grad_L_TE, d.du_E_dp);
     }
   }
   *residual = force;

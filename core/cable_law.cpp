@@ -94,7 +94,7 @@ void validate_cable_law(const Robot& robot) {
 }
 
 std::string describe_cable_law(const Robot& robot) {
-  if (robot.cable.law_e2 == 0.0 && robot.cable.law_e3 == 0.0) return "linear";
+  if (!robot.cable.polynomial_law()) return "linear";
   return fmt::format("polynomial E2 = {:g} Pa, E3 = {:g} Pa", robot.cable.law_e2, robot.cable.law_e3);
 }
 

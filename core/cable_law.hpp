@@ -39,9 +39,16 @@ struct StretchLaw {
     if (!stiffens()) return T(stiffness);
     return T(stiffness) + s * (T(quadratic) + T(cubic) * s);
   }
-  /// dt/ds - t/s, N/m: 0 for the linear law, so that a Jacobian written
-  /// secant (u grad L + s du) + excess (u grad L) is the linear one's to the bit.
+  /// dt/ds - t/s, N/m: 0 for the linear law (see pull_jacobian).
   double tangent_excess(double s) const { return s * (quadratic + 2.0 * cubic * s); }
+  /// d(t u)/dP of a taut cable pulling along u, whose path grows by grad_L and whose direction
+  /// turns by du per metre of P: t' u grad_L + t du, written secant (u grad_L + s du) +
+  /// excess (u grad_L), so that the linear law's is k (u grad_L + s du) to the bit.
+  Eigen::Matrix3d pull_jacobian(double s, const Eigen::Vector3d& u, const Eigen::RowVector3d& grad_L,
+                                const Eigen::Matrix3d& du) const {
+    const Eigen::Matrix3d u_grad_L = u * grad_L;
+    return secant(s) * (u_grad_L + s * du) + tangent_excess(s) * u_grad_L;
+  }
   /// dt/ds, N/m.
   double tangent(double s) const { return stiffness + s * (2.0 * quadratic + 3.0 * cubic * s); }
   /// The law with every modulus times `factor` (a softer cable, for continuation).

@@ -11,7 +11,7 @@
 namespace cdpr::core {
 
 void require_linear_law_for_catenary(const Robot& robot) {
-  if (!CableLaw::of(robot, 0).stiffens()) return;
+  if (!robot.cable.polynomial_law()) return;
   throw std::invalid_argument(fmt::format(
       "--cable-model catenary with the {} cable law is not available: the elastic catenary's closed form holds for "
       "the linear law; use --cable-model straight, or cable.law_e2 = cable.law_e3 = 0",

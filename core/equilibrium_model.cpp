@@ -42,39 +42,28 @@ void require_combination(const Robot& robot, const ModelOptions& model, Equilibr
   }
 }
 
-// What every kind's result fills alike.
+// What an equilibrium of every cable gives alike (AllCableResult, RigidResult); its vectors moved.
 template <typename Result>
-void set_pose(const Result& r, Equilibrium* e) {
-  e->status = r.status;
-  e->p_des = r.p_des;
-  e->p = r.p;
-  e->error = r.error;
-  e->iterations = r.iterations;
-}
-
-Equilibrium from_every_cable(const AllCableResult& r, const Mat3& R_des) {
+Equilibrium from_every_cable(Result&& r, EquilibriumKind kind) {
   Equilibrium e;
-  e.kind = EquilibriumKind::kEveryCable;
-  set_pose(r, &e);
-  e.R_des = e.R = R_des;
-  e.tensions = r.tensions;
-  e.slack = r.slack;
+  e.kind = kind;
+  e.status = r.status;
+  e.p_des = r.p_des;
+  e.p = r.p;
+  e.error = r.error;
+  e.iterations = r.iterations;
+  e.tensions = std::move(r.tensions);
+  e.slack = std::move(r.slack);
   e.residual = r.force_residual;
   e.residual_unit = ResidualUnit::kNewton;
   return e;
 }
 
-Equilibrium from_rigid(const RigidResult& r) {
-  Equilibrium e;
-  e.kind = EquilibriumKind::kRigidPlatform;
-  set_pose(r, &e);
+Equilibrium from_rigid(RigidResult&& r) {
+  Equilibrium e = from_every_cable(std::move(r), EquilibriumKind::kRigidPlatform);
   e.R_des = r.R_des;
   e.R = r.R;
   e.orientation_error = r.orientation_error;
-  e.tensions = r.tensions;
-  e.slack = r.slack;
-  e.residual = r.force_residual;
-  e.residual_unit = ResidualUnit::kNewton;
   e.moment_residual = r.moment_residual;
   e.min_stiffness_eigenvalue = r.min_stiffness_eigenvalue;
   return e;
@@ -92,22 +81,22 @@ void set_from(const SetResult& s, bool catenary, Equilibrium* e) {
   for (int k = 0; k < 3; ++k) e->tensions[static_cast<std::size_t>(s.set[k])] = s.tensions[k];
 }
 
-Equilibrium from_point(const PointResult& r, int cables, bool catenary) {
+Equilibrium from_point(PointResult&& r, int cables, bool catenary) {
   Equilibrium e;
   e.kind = EquilibriumKind::kThreeCables;
   e.p_des = e.p = r.p_des;
   e.status = SetStatus::kInaccessible;  // no candidate set at all
   e.tensions.assign(static_cast<std::size_t>(cables), kNaN);
-  e.candidates = r.candidates;
   const int reported = reported_candidate(r);
-  if (reported >= 0) set_from(r.candidates[static_cast<std::size_t>(reported)], catenary, &e);
+  e.candidates = std::move(r.candidates);
+  if (reported >= 0) set_from(e.candidates[static_cast<std::size_t>(reported)], catenary, &e);
   return e;
 }
 
 // The commanded lengths of every cable: the command's (those of its set, for a set), or the
-// standard ones.
-std::vector<double> commanded_lengths(const EquilibriumModel& model, const Command& command) {
-  if (command.lengths.empty()) return core::standard_lengths(model.robot(), command.p_des, model.desired_rotation(command));
+// standard ones at (p_des, R_des).
+std::vector<double> commanded_lengths(const EquilibriumModel& model, const Command& command, const Mat3& R_des) {
+  if (command.lengths.empty()) return core::standard_lengths(model.robot(), command.p_des, R_des);
   const int m = model.robot().cable_count();
   if (!command.set) {
     require_commanded_lengths(CommandedLengths{command.lengths, Vec3::Zero()}, m);
@@ -157,12 +146,15 @@ double derivative_step(const Robot& robot, const Parameter& p, double value) {
 
 }  // namespace
 
-PointResult candidate_point(const Equilibrium& e) {
-  PointResult point{e.p_des, e.candidates, -1};
-  for (std::size_t i = 0; i < e.candidates.size() && e.feasible(); ++i) {
-    if (e.candidates[i].set == *e.set && e.candidates[i].feasible()) point.best = static_cast<int>(i);
+int reported_candidate(const Equilibrium& e) {
+  for (std::size_t i = 0; i < e.candidates.size() && e.set; ++i) {
+    if (e.candidates[i].set == *e.set) return static_cast<int>(i);
   }
-  return point;
+  return -1;
+}
+
+PointResult candidate_point(const Equilibrium& e) {
+  return PointResult{e.p_des, e.candidates, e.feasible() ? reported_candidate(e) : -1};
 }
 
 EquilibriumKind equilibrium_kind(const Robot& robot, const ModelOptions& model) {
@@ -200,12 +192,12 @@ Mat3 EquilibriumModel::desired_rotation(const Command& command) const {
 
 Equilibrium EquilibriumModel::solve(const Command& command) const {
   frame_.require(command.p_des);
-  const Mat3 R_des = desired_rotation(command);  // refuses an orientation for a point mass, lengths given or not
+  const Mat3 R_des = desired_rotation(command);  // refuses an orientation for a point mass
   if (command.set && kind_ != EquilibriumKind::kThreeCables) {
     throw std::invalid_argument(fmt::format("a commanded three-cable set for the {} model, which holds the platform by "
                                             "every cable", to_string(kind_)));
   }
-  const std::vector<double> lengths = commanded_lengths(*this, command);
+  const std::vector<double> lengths = commanded_lengths(*this, command, R_des);
   const bool given = !command.lengths.empty() || !command.start_offset.isZero(0.0);
   const CommandedLengths commanded{lengths, command.start_offset};
   Equilibrium e;
@@ -216,7 +208,8 @@ Equilibrium EquilibriumModel::solve(const Command& command) const {
     case EquilibriumKind::kEveryCable:
       e = from_every_cable(solve_all_cables(robot_, command.p_des, options_, AllCableMethod::kForceBalance,
                                             given ? &commanded : nullptr),
-                           R_des_);
+                           kind_);
+      e.R_des = e.R = R_des_;
       break;
     case EquilibriumKind::kRigidPlatform:
       e = from_rigid(solve_rigid_platform(robot_, command.p_des, R_des, options_, RigidJacobian::kAnalytic,

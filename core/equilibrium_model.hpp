@@ -137,6 +137,10 @@ class EquilibriumModel {
   Mat3 R_des_ = Mat3::Identity();
 };
 
+/// The index of the candidate a three-cable equilibrium reports (its set: the chosen one, or
+/// the most telling failure), -1 without any.
+int reported_candidate(const Equilibrium& equilibrium);
+
 /// A three-cable equilibrium's candidates as the point they were chosen at (best: the chosen
 /// set when it is feasible, else -1).
 PointResult candidate_point(const Equilibrium& equilibrium);

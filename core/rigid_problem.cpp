@@ -84,8 +84,7 @@ Mat6 platform_wrench_jacobian(const RigidProblem& problem, const Vec3& p, const 
     const Vec3 arm = R * robot.anchor(i);
     const Vec3 B = p + arm;
     const CableDerivatives d = cable_derivatives(robot.pulleys[k], robot.winches[k], robot.pulley_of(i), B, g);
-    const Mat3 K = law.secant(stretch) * (g.u_E * d.grad_L_TE + stretch * d.du_E_dp) + law.tangent_excess(stretch) * (g.u_E * d.grad_L_TE);
-    add_cable_jacobian(K, R, robot.anchor(i), R.transpose() * f, &J);
+    add_cable_jacobian(law.pull_jacobian(stretch, g.u_E, d.grad_L_TE, d.du_E_dp), R, robot.anchor(i), R.transpose() * f, &J);
   }
   const Vec3 weight(0.0, 0.0, -robot.platform_mass * robot.gravity);
   J.block<3, 3>(3, 3) += skew(robot.center_of_mass) * skew(R.transpose() * weight);

@@ -26,6 +26,8 @@ struct CableSpec {
   /// core/cable_law.hpp); both 0: the linear law, the paper's.
   double law_e2 = 0.0;
   double law_e3 = 0.0;
+  /// Whether the cable law has a term beyond the linear one (E2 or E3 not 0).
+  bool polynomial_law() const { return law_e2 != 0.0 || law_e3 != 0.0; }
   /// Cross-section S = pi d_c^2 / 4, m^2.
   double area() const;
   /// Axial stiffness E S, N.

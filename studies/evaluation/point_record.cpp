@@ -19,18 +19,20 @@ PointStatus point_status(core::SetStatus status) {
   return PointStatus::kNotConverged;  // not reached: the switch is exhaustive
 }
 
-PointRecord make_record(const core::PointResult& point) {
+namespace {
+
+// A three-cable point's record: its candidates and the one it reports (-1: none).
+PointRecord three_cable_record(const core::Vec3& p_des, const std::vector<core::SetResult>& candidates, int reported) {
   PointRecord record;
-  record.p_des = point.p_des;
-  record.candidates = static_cast<std::int32_t>(point.candidates.size());
-  for (const core::SetResult& c : point.candidates) record.feasible_candidates += c.feasible();
-  const int reported = core::reported_candidate(point);
+  record.p_des = p_des;
+  record.candidates = static_cast<std::int32_t>(candidates.size());
+  for (const core::SetResult& c : candidates) record.feasible_candidates += c.feasible();
   if (reported < 0) {
     record.status = PointStatus::kInaccessible;  // no candidate set at all
-    record.p = point.p_des;
+    record.p = p_des;
     return record;
   }
-  const core::SetResult& c = point.candidates[reported];
+  const core::SetResult& c = candidates[static_cast<std::size_t>(reported)];
   record.status = point_status(c.status);
   record.p = c.p;
   record.tensions = c.tensions;
@@ -40,6 +42,12 @@ PointRecord make_record(const core::PointResult& point) {
   if (c.pushing()) record.flags |= PointRecord::kPushingFlag;
   for (int k = 0; k < 3; ++k) record.set[k] = c.set[k];
   return record;
+}
+
+}  // namespace
+
+PointRecord make_record(const core::PointResult& point) {
+  return three_cable_record(point.p_des, point.candidates, core::reported_candidate(point));
 }
 
 namespace {
@@ -82,7 +90,7 @@ PointRecord make_record(const core::RigidResult& result) {
 PointRecord make_record(const core::Equilibrium& e) {
   switch (e.kind) {
     case core::EquilibriumKind::kThreeCables:
-      return make_record(core::candidate_point(e));
+      return three_cable_record(e.p_des, e.candidates, core::reported_candidate(e));
     case core::EquilibriumKind::kEveryCable:
       return every_cable_record(e, e.residual, PointRecord::kAllCablesFlag);
     case core::EquilibriumKind::kRigidPlatform: {
