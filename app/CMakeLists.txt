@@ -7,7 +7,7 @@ add_library(cdpr_app
   calibrate_command.cpp
   model_flags.cpp
   compensate_command.cpp
-  compensate_redundant.cpp
+  compensate_every_cable.cpp
   correction_table_command.cpp
   point_command.cpp
   catenary_report.cpp

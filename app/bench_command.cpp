@@ -7,8 +7,8 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
-#include "core/all_cable_equilibrium.hpp"
-#include "core/random_points.hpp"
+#include "core/every_cable/every_cable_equilibrium.hpp"
+#include "core/robot/random_points.hpp"
 #include "app/model_flags.hpp"
 #include "app/calibration_bench.hpp"
 #include "app/catenary_bench.hpp"
@@ -102,15 +102,15 @@ PointTimings time_points(const core::Robot& robot, const core::EvaluationOptions
     const core::PointResult r = core::evaluate_point(robot, c.p_des, options);
     t.sink += r.feasible() ? r.chosen().error : 0.0;
   });
-  const auto time_method = [&](core::AllCableMethod method) {
+  const auto time_method = [&](core::EveryCableMethod method) {
     return time_per_case(points, flags.min_seconds,
-                         [&](const Case& c) { t.sink += core::solve_all_cables(robot, c.p_des, options, method).error; });
+                         [&](const Case& c) { t.sink += core::solve_every_cable(robot, c.p_des, options, method).error; });
   };
   if (options.model.elastic) {
-    t.all_cables_ns = time_method(core::AllCableMethod::kForceBalance);
-    t.jets_ns = time_method(core::AllCableMethod::kForceBalanceJets);
+    t.all_cables_ns = time_method(core::EveryCableMethod::kForceBalance);
+    t.jets_ns = time_method(core::EveryCableMethod::kForceBalanceJets);
   }
-  if (core::energy_is_equilibrium(robot, options.model)) t.energy_ns = time_method(core::AllCableMethod::kEnergy);
+  if (core::energy_is_equilibrium(robot, options.model)) t.energy_ns = time_method(core::EveryCableMethod::kEnergy);
   return t;
 }
 
@@ -128,15 +128,15 @@ MethodAgreement compare_all_cable_methods(const core::Robot& robot, const core::
   if (!options.model.elastic) return a;
   const bool energy = core::energy_is_equilibrium(robot, options.model);
   for (const core::Vec3& p : core::random_frame_points(robot, flags.points, flags.seed)) {
-    const core::AllCableResult lm = core::solve_all_cables(robot, p, options);
-    const core::AllCableResult jets = core::solve_all_cables(robot, p, options, core::AllCableMethod::kForceBalanceJets);
+    const core::EveryCableResult lm = core::solve_every_cable(robot, p, options);
+    const core::EveryCableResult jets = core::solve_every_cable(robot, p, options, core::EveryCableMethod::kForceBalanceJets);
     ++a.points;
     a.force_balance_feasible += lm.feasible();
     a.jets_feasible += jets.feasible();
     a.force_balance_iterations += lm.iterations;
     if (lm.feasible() && jets.feasible()) a.max_jets_gap = std::max(a.max_jets_gap, (lm.p - jets.p).norm());
     if (!energy) continue;
-    const core::AllCableResult e = core::solve_all_cables(robot, p, options, core::AllCableMethod::kEnergy);
+    const core::EveryCableResult e = core::solve_every_cable(robot, p, options, core::EveryCableMethod::kEnergy);
     a.energy_feasible += e.feasible();
     a.energy_iterations += e.iterations;
     if (lm.feasible() && e.feasible()) a.max_energy_gap = std::max(a.max_energy_gap, (lm.p - e.p).norm());

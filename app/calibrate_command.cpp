@@ -6,9 +6,9 @@
 #include <memory>
 
 #include "app/model_flags.hpp"
-#include "core/model_serialisation.hpp"
-#include "core/robot_file.hpp"
-#include "core/frame.hpp"
+#include "core/model/model_serialisation.hpp"
+#include "core/robot/robot_file.hpp"
+#include "core/robot/frame.hpp"
 #include "studies/calibration/calibration_output.hpp"
 #include "studies/calibration/design_study.hpp"
 #include "studies/text_input.hpp"

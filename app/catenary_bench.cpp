@@ -10,9 +10,9 @@
 #include <nlohmann/json.hpp>
 
 #include "app/model_flags.hpp"
-#include "core/all_cable_equilibrium.hpp"
-#include "core/random_points.hpp"
-#include "core/rigid_equilibrium.hpp"
+#include "core/every_cable/every_cable_equilibrium.hpp"
+#include "core/robot/random_points.hpp"
+#include "core/rigid/rigid_equilibrium.hpp"
 
 namespace cdpr::app {
 
@@ -35,7 +35,7 @@ Solver solver_for(const core::Robot& robot, const core::EvaluationOptions& optio
   }
   if (options.model.cables == core::CableModel::kAll) {
     return [&robot, options](const core::Vec3& p) {
-      const core::AllCableResult r = core::solve_all_cables(robot, p, options);
+      const core::EveryCableResult r = core::solve_every_cable(robot, p, options);
       return Solved{r.feasible(), r.p};
     };
   }

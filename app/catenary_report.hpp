@@ -6,7 +6,7 @@
 #include <ostream>
 #include <vector>
 
-#include "core/catenary_balance.hpp"
+#include "core/sag/catenary_balance.hpp"
 
 namespace cdpr::app {
 

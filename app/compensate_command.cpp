@@ -7,13 +7,13 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
-#include "app/compensate_redundant.hpp"
+#include "app/compensate_every_cable.hpp"
 #include "app/correction_table_command.hpp"
 #include "app/model_flags.hpp"
 #include "app/point_json.hpp"
 #include "app/point_text.hpp"
-#include "core/compensation.hpp"
-#include "core/model_serialisation.hpp"
+#include "core/compensation/three_cable_compensation.hpp"
+#include "core/model/model_serialisation.hpp"
 #include "studies/calibration/calibration_posterior.hpp"
 #include "studies/compensation/compensated_errors.hpp"
 #include "studies/output/json_output.hpp"
@@ -145,7 +145,7 @@ int run_compensate(const CompensateFlags& flags, std::ostream& out) {
   const core::Vec3 p_des = studies::parse_point(flags.at, "--at");
   if (!flags.from_calibration.empty()) return run_from_calibration(flags, options, p_des, out);
   if (model.kind() != core::EquilibriumKind::kThreeCables) {
-    return run_redundant_compensation(robot, options, p_des, flags.json, out);
+    return run_every_cable_compensation(robot, options, p_des, flags.json, out);
   }
   const core::CompensationResult r = core::compensate_point(robot, p_des, options);
   std::unique_ptr<CommandComparison> chosen;

@@ -1,6 +1,6 @@
 #pragma once
 // `cdpr compensate`: the lengths a controller commands so that the extended model puts the
-// platform at the desired pose (core/compensation.hpp, docs/compensation.md).
+// platform at the desired pose (core/compensation/three_cable_compensation.hpp, docs/compensation.md).
 
 #include <CLI/CLI.hpp>
 #include <functional>

@@ -7,7 +7,7 @@
 #include <ostream>
 #include <string>
 
-#include "core/point_evaluation.hpp"
+#include "core/three_cable/point_evaluation.hpp"
 
 namespace cdpr::app {
 

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "core/cable_law.hpp"
-#include "core/robot_file.hpp"
+#include "core/cable/cable_law.hpp"
+#include "core/robot/robot_file.hpp"
 #include "studies/text_input.hpp"
 
 namespace cdpr::app {

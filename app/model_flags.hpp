@@ -1,6 +1,6 @@
 #pragma once
 // Command-line flags shared by every command that evaluates the model: which robot, and each
-// entry of the parameter registry (core/parameters.hpp) that has a flag (--joint, --h, --E,
+// entry of the parameter registry (core/model/parameters.hpp) that has a flag (--joint, --h, --E,
 // --strict, --cables, ...). Flags override the preset or robot file, through the registry.
 
 #include <CLI/CLI.hpp>
@@ -9,10 +9,10 @@
 #include <string>
 #include <vector>
 
-#include "core/equilibrium_model.hpp"
-#include "core/parameters.hpp"
-#include "core/point_evaluation.hpp"
-#include "core/robot.hpp"
+#include "core/equilibrium/equilibrium_model.hpp"
+#include "core/model/parameters.hpp"
+#include "core/three_cable/point_evaluation.hpp"
+#include "core/robot/robot.hpp"
 
 namespace cdpr::app {
 

@@ -8,9 +8,9 @@
 #include <cmath>
 #include <memory>
 
-#include "core/cable_geometry.hpp"
-#include "core/degm_problem.hpp"
-#include "core/equilibrium_model.hpp"
+#include "core/cable/cable_geometry.hpp"
+#include "core/three_cable/degm_problem.hpp"
+#include "core/equilibrium/equilibrium_model.hpp"
 #include "app/catenary_report.hpp"
 #include "app/model_flags.hpp"
 #include "app/point_json.hpp"

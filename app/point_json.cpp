@@ -1,6 +1,6 @@
 #include "app/point_json.hpp"
 
-#include "core/model_serialisation.hpp"
+#include "core/model/model_serialisation.hpp"
 
 namespace cdpr::app {
 

@@ -3,7 +3,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/point_evaluation.hpp"
+#include "core/three_cable/point_evaluation.hpp"
 
 namespace cdpr::app {
 

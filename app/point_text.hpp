@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "core/robot.hpp"
+#include "core/robot/robot.hpp"
 
 namespace cdpr::app {
 

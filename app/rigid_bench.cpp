@@ -9,8 +9,8 @@
 #include <nlohmann/json.hpp>
 
 #include "app/model_flags.hpp"
-#include "core/random_points.hpp"
-#include "core/rigid_equilibrium.hpp"
+#include "core/robot/random_points.hpp"
+#include "core/rigid/rigid_equilibrium.hpp"
 
 namespace cdpr::app {
 

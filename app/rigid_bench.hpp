@@ -7,7 +7,7 @@
 #include <cstddef>
 #include <ostream>
 
-#include "core/point_evaluation.hpp"
+#include "core/three_cable/point_evaluation.hpp"
 
 namespace cdpr::app {
 

@@ -10,7 +10,7 @@
 #include "app/catenary_report.hpp"
 #include "app/point_json.hpp"
 #include "app/point_text.hpp"
-#include "core/rigid_equilibrium.hpp"
+#include "core/rigid/rigid_equilibrium.hpp"
 #include "studies/output/json_output.hpp"
 
 namespace cdpr::app {

@@ -6,9 +6,9 @@
 #include <ostream>
 #include <string>
 
-#include "core/equilibrium_model.hpp"
-#include "core/point_evaluation.hpp"
-#include "core/rigid_equilibrium.hpp"
+#include "core/equilibrium/equilibrium_model.hpp"
+#include "core/three_cable/point_evaluation.hpp"
+#include "core/rigid/rigid_equilibrium.hpp"
 
 namespace cdpr::app {
 

@@ -93,7 +93,7 @@ int run_study(StudyCommand& c, const std::vector<StudyCommand>& all, std::ostrea
   refuse_fixed_flags(c, all);
   c.options.apply(*c.command);
   const studies::StudyContext ctx = context(c, out);
-  if (ctx.options.model.cables == core::CableModel::kAll && !c.study->takes_all_cables()) {
+  if (ctx.options.model.cables == core::CableModel::kAll && !c.study->takes_every_cable()) {
     throw std::invalid_argument(fmt::format("cdpr {}: --cables all is not used here: the paper's studies reproduce its "
                                             "three-cable model (best3); point, path, plane, volume, workspace and "
                                             "plan files take it", command_name(c)));

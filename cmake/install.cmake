@@ -1,5 +1,5 @@
 # `cmake --install build --prefix P`: the libraries and their headers (under include/cdpr/,
-# included as <cdpr/core/robot.hpp>), the CMake package (lib/cmake/cdpr), the cdpr
+# included as <cdpr/core/robot/robot.hpp>), the CMake package (lib/cmake/cdpr), the cdpr
 # executable, the plans and the docs; and `cpack -G DEB` from the same rules.
 include(CMakePackageConfigHelpers)
 
@@ -10,8 +10,8 @@ foreach(folder IN LISTS cdpr_library_folders)
           FILES_MATCHING PATTERN "*.hpp" PATTERN examples EXCLUDE)
   list(APPEND cdpr_library_targets cdpr_${folder})
 endforeach()
-# include/cdpr: the headers include each other as "core/robot.hpp"; include: users write
-# <cdpr/core/robot.hpp>.
+# include/cdpr: the headers include each other as "core/robot/robot.hpp"; include: users write
+# <cdpr/core/robot/robot.hpp>.
 install(TARGETS ${cdpr_library_targets} EXPORT cdprTargets
         ARCHIVE DESTINATION lib
         INCLUDES DESTINATION include/cdpr include)

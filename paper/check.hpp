@@ -5,7 +5,7 @@
 #include <ostream>
 #include <string>
 
-#include "core/largest_box.hpp"
+#include "core/workspace/largest_box.hpp"
 #include "paper/optimum_study.hpp"
 #include "studies/workspace/workspace_study.hpp"
 #include "studies/index/index_settings.hpp"

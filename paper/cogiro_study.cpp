@@ -10,6 +10,8 @@
 #include "paper/paper_plan.hpp"
 #include "paper/paper_values.hpp"
 #include "paper/section3_studies.hpp"
+#include "studies/plane/plane_codec.hpp"
+#include "studies/volume/volume_codec.hpp"
 
 namespace cdpr::paper {
 

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "core/workspace.hpp"
+#include "core/workspace/workspace.hpp"
 #include "studies/compensation/compensated_errors.hpp"
 #include "studies/study_context.hpp"
 

@@ -8,9 +8,10 @@
 #include <map>
 #include <memory>
 
-#include "core/frame.hpp"
+#include "core/robot/frame.hpp"
 #include "engine/stage_cache.hpp"
 #include "paper/comparison.hpp"
+#include "paper/conventions_codec.hpp"
 #include "paper/doe_study.hpp"
 #include "paper/paper_study.hpp"
 #include "paper/paper_values.hpp"

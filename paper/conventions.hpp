@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "core/degm_problem.hpp"
-#include "core/largest_box.hpp"
+#include "core/three_cable/degm_problem.hpp"
+#include "core/workspace/largest_box.hpp"
 #include "paper/claims.hpp"
 #include "paper/optimum_study.hpp"
 #include "studies/study_context.hpp"
@@ -76,9 +76,5 @@ void validate(const studies::StudyContext& ctx, const ConventionsSettings& setti
 
 /// Runs every combination (each a stage of ctx's cache: a resumed run skips the finished ones).
 ConventionsResult run_conventions(const studies::StudyContext& ctx, const ConventionsSettings& settings);
-
-/// Stage-cache codec of the rows of one model combination (defined with the writer).
-std::string encode(const std::vector<ConventionRow>& rows);
-void decode(const std::string& text, std::vector<ConventionRow>* rows);
 
 }  // namespace cdpr::paper

@@ -28,11 +28,6 @@ nlohmann::json convention_json(const Convention& c) {
           {"within_contract", c.within_contract()}};
 }
 
-Convention convention_from_json(const nlohmann::json& j) {
-  return {j.at("tension_lower_bound") == "positive", core::parse_tension_check(j.at("tension_check")),
-          core::parse_box_shape(j.at("rw_shape")), j.at("winch_z").get<double>(), parse_locus(j.at("locus"))};
-}
-
 nlohmann::json number_json(const HeadlineNumber& x) {
   nlohmann::json out = {{"ours", studies::number_or_null(x.ours)}};
   out["paper"] = x.paper ? nlohmann::json(*x.paper) : nlohmann::json();
@@ -58,40 +53,6 @@ nlohmann::json row_json(const ConventionRow& row) {
 }
 
 }  // namespace
-
-std::string encode(const std::vector<ConventionRow>& rows) {
-  nlohmann::json out = nlohmann::json::array();
-  for (const ConventionRow& row : rows) {
-    nlohmann::json numbers = nlohmann::json::array(), claims = nlohmann::json::array();
-    for (const HeadlineNumber& x : row.numbers) {
-      numbers.push_back({{"name", x.name}, {"ours", studies::number_or_null(x.ours)},
-                         {"paper", x.paper ? nlohmann::json(*x.paper) : nlohmann::json()}});
-    }
-    for (const ClaimOutcome& c : row.claims) claims.push_back({{"name", c.name}, {"holds", c.holds}, {"detail", c.detail}});
-    out.push_back({{"convention", convention_json(row.convention)}, {"numbers", numbers},
-                   {"smallest_rw_max_test", row.smallest_rw_max_test},
-                   {"distance", studies::number_or_null(row.distance)},
-                   {"claims", claims}, {"failure", row.failure}});
-  }
-  return out.dump();
-}
-
-void decode(const std::string& text, std::vector<ConventionRow>* rows) {
-  for (const auto& j : nlohmann::json::parse(text)) {
-    ConventionRow row;
-    row.convention = convention_from_json(j.at("convention"));
-    for (const auto& x : j.at("numbers")) {
-      const auto& paper = x.at("paper");
-      row.numbers.push_back({x.at("name").get<std::string>(), x.at("ours").is_null() ? NAN : x.at("ours").get<double>(),
-                             paper.is_null() ? std::nullopt : std::optional<double>(paper.get<double>())});
-    }
-    row.smallest_rw_max_test = j.at("smallest_rw_max_test");
-    row.distance = j.at("distance").is_null() ? NAN : j.at("distance").get<double>();
-    for (const auto& c : j.at("claims")) row.claims.push_back({c.at("name"), c.at("holds"), c.at("detail")});
-    row.failure = j.at("failure");
-    rows->push_back(std::move(row));
-  }
-}
 
 namespace {
 

@@ -10,7 +10,7 @@
 #include "paper/cogiro_study.hpp"
 #include "paper/paper_plan.hpp"
 #include "paper/paper_values.hpp"
-#include "core/parameters.hpp"
+#include "core/model/parameters.hpp"
 #include "studies/output/json_output.hpp"
 
 namespace cdpr::paper {

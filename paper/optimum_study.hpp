@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "core/largest_box.hpp"
+#include "core/workspace/largest_box.hpp"
 #include "paper/paper_values.hpp"
 #include "sensitivity/line_fit.hpp"
 #include "sensitivity/minima_locus.hpp"

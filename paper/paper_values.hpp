@@ -8,8 +8,8 @@
 #include <utility>
 #include <vector>
 
-#include "core/pulley.hpp"
-#include "core/robot.hpp"
+#include "core/cable/pulley.hpp"
+#include "core/robot/robot.hpp"
 
 namespace cdpr::paper {
 

@@ -28,11 +28,11 @@ ModelOutcome measure(const studies::StudyContext& ctx, const RedundancySettings&
   out.taut.assign(static_cast<std::size_t>(ctx.robot.cable_count()) + 1, 0);
   out.plane = plane.summary.grid;
   for (const studies::PointRecord& r : plane.records) {
-    out.taut_map.push_back(r.feasible() && r.all_cables() ? r.feasible_candidates : -1);
+    out.taut_map.push_back(r.feasible() && r.every_cable() ? r.feasible_candidates : -1);
     if (!r.feasible()) continue;
     sum += r.error;
     ++feasible;
-    if (r.all_cables()) ++out.taut[static_cast<std::size_t>(r.feasible_candidates)];
+    if (r.every_cable()) ++out.taut[static_cast<std::size_t>(r.feasible_candidates)];
   }
   out.mean_plane_error = feasible ? sum / static_cast<double>(feasible) : std::nan("");
   studies::VolumeSettings volume;

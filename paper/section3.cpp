@@ -7,6 +7,9 @@
 
 #include "paper/paper_plan.hpp"
 #include "paper/section3_studies.hpp"
+#include "studies/path/path_codec.hpp"
+#include "studies/plane/plane_codec.hpp"
+#include "studies/volume/volume_codec.hpp"
 
 namespace cdpr::paper {
 

@@ -5,7 +5,7 @@
 #include <limits>
 #include <set>
 
-#include "core/parameters.hpp"
+#include "core/model/parameters.hpp"
 #include "paper/paper_plan.hpp"
 #include "studies/index/global_index.hpp"
 #include "studies/path/path_study.hpp"

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "core/largest_box.hpp"
+#include "core/workspace/largest_box.hpp"
 #include "paper/paper_values.hpp"
 #include "sensitivity/crossings.hpp"
 #include "sensitivity/sweep.hpp"

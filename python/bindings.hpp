@@ -6,14 +6,14 @@
 #include <string>
 #include <variant>
 
-#include "core/point_evaluation.hpp"
+#include "core/three_cable/point_evaluation.hpp"
 
 namespace cdpr::python {
 
 /// A parameter's value from Python: True/False for the on/off switches, a number, or a label.
 using ParameterValue = std::variant<double, bool, std::string>;  // in the order pybind11 tries them
 
-/// Sets registry parameter `name` (core/parameters.hpp). @throws std::invalid_argument.
+/// Sets registry parameter `name` (core/model/parameters.hpp). @throws std::invalid_argument.
 void set_parameter(const std::string& name, const ParameterValue& value, core::Robot* robot,
                    core::EvaluationOptions* options);
 

@@ -2,7 +2,7 @@
 // and numbers); the output folder written when `out` is given.
 #include <pybind11/stl.h>
 
-#include "core/model_serialisation.hpp"
+#include "core/model/model_serialisation.hpp"
 #include "python/bindings.hpp"
 #include "studies/calibration/calibration_output.hpp"
 

@@ -6,10 +6,10 @@
 
 #include <cmath>
 
-#include "core/equilibrium_model.hpp"
+#include "core/equilibrium/equilibrium_model.hpp"
 #include "engine/engine_options.hpp"
 #include "python/bindings.hpp"
-#include "studies/evaluation/all_cable_record.hpp"
+#include "studies/evaluation/every_cable_record.hpp"
 #include "studies/evaluation/evaluate_points.hpp"
 #include "studies/evaluation/rigid_record.hpp"
 
@@ -93,7 +93,7 @@ py::dict best3_arrays(const std::vector<studies::PointRecord>& records) {
   return out;
 }
 
-py::dict all_cable_arrays(const std::vector<studies::AllCableRecord>& records, int cables) {
+py::dict every_cable_arrays(const std::vector<studies::EveryCableRecord>& records, int cables) {
   std::vector<studies::PointRecord> points;
   for (const auto& r : records) points.push_back(r.point);
   py::dict out = point_arrays(points);
@@ -115,9 +115,9 @@ py::dict all_cable_arrays(const std::vector<studies::AllCableRecord>& records, i
 // A rigid platform's records: those of every cable, and R (N, 3, 3), rpy (N, 3) and
 // orientation_error (N,).
 py::dict rigid_arrays(const std::vector<studies::RigidRecord>& records, int cables) {
-  std::vector<studies::AllCableRecord> all;
+  std::vector<studies::EveryCableRecord> all;
   for (const auto& r : records) all.push_back(r.cables);
-  py::dict out = all_cable_arrays(all, cables);
+  py::dict out = every_cable_arrays(all, cables);
   const auto n = static_cast<py::ssize_t>(records.size());
   py::array_t<double> R({n, py::ssize_t{3}, py::ssize_t{3}});
   auto rpy = matrix<double>(records.size(), 3);
@@ -159,12 +159,12 @@ py::dict evaluate(const core::Robot& robot, const Points& points, const std::opt
     return rigid_arrays(records, robot.cable_count());
   }
   if (model.kind() == core::EquilibriumKind::kEveryCable) {
-    std::vector<studies::AllCableRecord> records;
+    std::vector<studies::EveryCableRecord> records;
     {
       py::gil_scoped_release release;
-      records = studies::evaluate_all_cables(robot, poses, options, engine);
+      records = studies::evaluate_every_cable_points(robot, poses, options, engine);
     }
-    return all_cable_arrays(records, robot.cable_count());
+    return every_cable_arrays(records, robot.cable_count());
   }
   std::vector<studies::PointRecord> records;
   {

@@ -1,4 +1,4 @@
-// The parameter registry from Python (core/parameters.hpp): cdpr.parameters() lists it,
+// The parameter registry from Python (core/model/parameters.hpp): cdpr.parameters() lists it,
 // Robot.set(name, value) and Options.set(name, value) go through it exactly as a command-line
 // flag or a plan factor of the same name does, and cdpr.model_json shows the canonical model.
 #include <fmt/format.h>
@@ -6,8 +6,8 @@
 
 #include <variant>
 
-#include "core/model_serialisation.hpp"
-#include "core/parameters.hpp"
+#include "core/model/model_serialisation.hpp"
+#include "core/model/parameters.hpp"
 #include "python/bindings.hpp"
 
 namespace py = pybind11;

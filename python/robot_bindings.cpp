@@ -4,8 +4,8 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
-#include "core/robot.hpp"
-#include "core/robot_file.hpp"
+#include "core/robot/robot.hpp"
+#include "core/robot/robot_file.hpp"
 #include "python/bindings.hpp"
 
 namespace py = pybind11;
@@ -107,7 +107,7 @@ void bind_robot(py::module_& m) {
                           "A suspended CDPR with a point-mass platform: pulleys A_i, winches C_i, mass, cable, "
                           "pulley design. Edit it in place; evaluate() validates it first.");
   robot.def_static("preset", &core::preset_robot, py::arg("name"), "The paper's robot \"cdpr3\" or \"cdpr4\" (MODEL.md §1).")
-      .def_static("from_file", &core::load_robot_file, py::arg("path"), "A robot file (JSON, docs: core/robot_file.hpp).")
+      .def_static("from_file", &core::load_robot_file, py::arg("path"), "A robot file (JSON, docs: core/robot/robot_file.hpp).")
       .def_static(
           "from_json", [](const std::string& text) { return core::parse_robot_json(text, "<json>"); }, py::arg("text"),
           "A robot from the text of a robot file.")

@@ -7,7 +7,7 @@ cd "$(dirname "$0")/.."
 
 # The edges: writers, stage-cache codecs, a plan's response keys, file formats and the build stamp.
 edges='(_output|_codec|_json)\.(hpp|cpp)$|^studies/plan/responses/|^studies/plan/plan_responses?\.(hpp|cpp)$'
-formats='^core/(robot_file|model_serialisation)\.cpp$|^engine/(stage_cache|version)\.(hpp|cpp)$'
+formats='^core/(robot/robot_file|model/model_serialisation)\.cpp$|^engine/(stage_cache|version)\.(hpp|cpp)$'
 # Studies that still assemble their summary inline, beside their computation (to be moved to
 # writers; listed by name, so that no new file joins them unseen).
 inline='^paper/(compensation_study|index_benchmark|paper_study|redundancy_study|section3_studies)\.(hpp|cpp)$'

@@ -21,7 +21,7 @@ add_library(cdpr_studies
   compensation/correction_table.cpp
   compensation/interpolation_error.cpp
   compensation/table_output.cpp
-  evaluation/all_cable_record.cpp
+  evaluation/every_cable_record.cpp
   evaluation/evaluate_points.cpp
   evaluation/orientation_errors.cpp
   evaluation/point_record.cpp
@@ -31,7 +31,6 @@ add_library(cdpr_studies
   experiment/experiment_output.cpp
   experiment/robot_experiment.cpp
   index/global_index.cpp
-  index/global_index_codec.cpp
   index/grid_index.cpp
   index/index_output.cpp
   index/index_settings.cpp

@@ -2,7 +2,7 @@
 // A list of independent work items (the runs of a plan, their workspaces) spread over the
 // ranks of ctx.cluster: each rank computes the items it owns (round-robin), each as its own
 // checkpointed stage, then every rank receives every result in item order through the
-// stage codec. The codec writes doubles so that they read back to the same bits, so the
+// stage codec (engine/cache_codec.hpp). The codec writes doubles so that they read back to the same bits, so the
 // results are those of one process, whatever the rank count.
 
 #include <string>
@@ -20,10 +20,10 @@ std::vector<Result> gather_owned(const StudyContext& ctx, std::size_t count, con
                                  std::vector<Result> mine) {
   if (!ctx.cluster || ctx.cluster->single()) return mine;
   std::vector<std::string> texts;
-  for (const Result& r : mine) texts.push_back(encode(r));
+  for (const Result& r : mine) texts.push_back(engine::cache_encode(r));
   const std::vector<std::string> all = ctx.cluster->all_gather(texts, count, what);
   std::vector<Result> out(count);
-  for (std::size_t i = 0; i < count; ++i) decode(all[i], &out[i]);
+  for (std::size_t i = 0; i < count; ++i) engine::cache_decode(all[i], &out[i]);
   return out;
 }
 
@@ -35,8 +35,8 @@ StudyContext share_work(const StudyContext& ctx, std::size_t count);
 /// The items of `count` this rank owns, in order (all of them without a cluster).
 std::vector<std::size_t> owned_items(const StudyContext& ctx, std::size_t count);
 
-/// compute(i) for every item i < count, on every rank. Result needs encode(const Result&)
-/// and decode(const std::string&, Result*) (its stage-cache codec). Collective under MPI.
+/// compute(i) for every item i < count, on every rank. Result needs its stage-cache field
+/// list, engine::CacheFields<Result> (its *_codec.hpp). Collective under MPI.
 template <typename Result, typename Compute>
 std::vector<Result> sharded(const StudyContext& ctx, std::size_t count, const std::string& what, Compute compute) {
   std::vector<Result> mine;

@@ -60,7 +60,7 @@ class Study {
   virtual std::string default_robot() const { return "cdpr4"; }
   /// False for the paper's studies: they reproduce its three-cable model (best3) and
   /// refuse --cables all.
-  virtual bool takes_all_cables() const { return true; }
+  virtual bool takes_every_cable() const { return true; }
   /// The model options the study starts from, before the command line (--strict, --no-strict).
   virtual core::ModelOptions model_defaults() const { return {}; }
   /// A command of its own (`cdpr check`) rather than `cdpr study NAME`.

@@ -104,13 +104,13 @@ std::vector<PointRecord> StudyContext::evaluate(const std::string& name,
   });
 }
 
-std::vector<AllCableRecord> StudyContext::evaluate_every_cable(const std::string& name,
+std::vector<EveryCableRecord> StudyContext::evaluate_every_cable(const std::string& name,
                                                                const std::vector<core::Vec3>& points) const {
-  return evaluate_sharded<AllCableRecord>(*this, name, points, [&](const std::string& block_name, const std::vector<core::Vec3>& block) {
-    return evaluate_logged<std::vector<AllCableRecord>>(*this, block_name, "points", [&](const engine::EngineOptions& settings) {
-      if (!robot.rigid_platform()) return evaluate_all_cables(robot, block, options, settings);
+  return evaluate_sharded<EveryCableRecord>(*this, name, points, [&](const std::string& block_name, const std::vector<core::Vec3>& block) {
+    return evaluate_logged<std::vector<EveryCableRecord>>(*this, block_name, "points", [&](const engine::EngineOptions& settings) {
+      if (!robot.rigid_platform()) return evaluate_every_cable_points(robot, block, options, settings);
       const std::vector<RigidRecord> rigid = evaluate_rigid(robot, block, {}, options, settings);
-      std::vector<AllCableRecord> out;
+      std::vector<EveryCableRecord> out;
       out.reserve(rigid.size());
       for (const RigidRecord& r : rigid) out.push_back(r.cables);
       return out;
@@ -151,6 +151,10 @@ void StudyContext::unreadable_stage(const std::string& name, const std::string& 
       "the checkpoint's stage \"{}\" cannot be read ({}): it was written by another version of cdpr; "
       "delete {}/.checkpoint or run without --resume",
       name, why, out_dir));
+}
+
+void StudyContext::stale_stage(const std::string& name, const std::string& why) const {
+  if (log) fmt::print(*log, "stage \"{}\" of the checkpoint is {}: computed again\n", name, why);
 }
 
 void StudyContext::require_memory(const std::string& what, double points) const {

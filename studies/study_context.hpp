@@ -8,11 +8,12 @@
 #include <string>
 #include <vector>
 
-#include "core/point_evaluation.hpp"
+#include "core/three_cable/point_evaluation.hpp"
+#include "engine/cache_codec.hpp"
 #include "engine/engine_options.hpp"
 #include "engine/interruption.hpp"
 #include "engine/memory_budget.hpp"
-#include "studies/evaluation/all_cable_record.hpp"
+#include "studies/evaluation/every_cable_record.hpp"
 #include "studies/evaluation/point_record.hpp"
 #include "studies/evaluation/set_record.hpp"
 
@@ -55,7 +56,7 @@ struct StudyContext {
                                     const std::vector<core::Vec3>& points) const;
   /// Every pose under the every-cable equilibrium (a rigid platform's, or the all-cable
   /// model's for a point mass) with every cable's tension, checkpointed like evaluate().
-  std::vector<AllCableRecord> evaluate_every_cable(const std::string& name, const std::vector<core::Vec3>& points) const;
+  std::vector<EveryCableRecord> evaluate_every_cable(const std::string& name, const std::vector<core::Vec3>& points) const;
   /// Solves (pose, set) pairs with the engine, checkpointed like evaluate().
   std::vector<SetRecord> evaluate_sets(const std::string& name, const std::vector<SetJob>& jobs) const;
   /// "cdpr4_sr"-style name of the configuration.
@@ -66,22 +67,24 @@ struct StudyContext {
   void require_memory(const std::string& what, double points) const;
 
   /// The result of stage `name`: from the stage cache when it finished before with the same
-  /// inputs, else computed (and stored). Result needs encode(const Result&) -> std::string
-  /// and decode(const std::string&, Result*), found next to it (its stage-cache codec).
+  /// inputs in the same format, else computed (and stored). Result needs its field list,
+  /// engine::CacheFields<Result> (its *_codec.hpp, included by the caller).
   template <typename Result, typename Compute>
   Result stage(const std::string& name, const std::string& extra_key, Compute compute) const {
     const std::string key = stage_key(extra_key);
     Result result;
     if (const std::optional<std::string> cached = find_stage(name, key)) {
       try {
-        decode(*cached, &result);
+        engine::cache_decode(*cached, &result);
+        return result;
+      } catch (const engine::StaleCache& e) {
+        stale_stage(name, e.what());  // written by another format: computed again below
       } catch (const std::exception& e) {
         unreadable_stage(name, e.what());
       }
-      return result;
     }
     result = compute();
-    store_stage(name, key, encode(result));
+    store_stage(name, key, engine::cache_encode(result));
     engine::throw_if_interrupted();  // after the stage is stored: --resume starts with the next one
     return result;
   }
@@ -90,6 +93,7 @@ struct StudyContext {
   std::optional<std::string> find_stage(const std::string& name, const std::string& key) const;
   void store_stage(const std::string& name, const std::string& key, const std::string& result) const;
   [[noreturn]] void unreadable_stage(const std::string& name, const std::string& why) const;
+  void stale_stage(const std::string& name, const std::string& why) const;
 };
 
 /// The equilibrium of ctx's robot holds every cable (a rigid platform, or --cables all): no

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "core/robot.hpp"
-#include "core/workspace.hpp"
+#include "core/robot/robot.hpp"
+#include "core/workspace/workspace.hpp"
 
 namespace cdpr::studies {
 

@@ -23,6 +23,8 @@ endforeach()
 
 # The rooms of the code base include only what they may (docs/architecture.md).
 add_test(NAME layout_rooms COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_layout.sh)
+# The rooms of core/ stand in one order: no include runs upward.
+add_test(NAME layout_core_rooms COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_core_rooms.sh)
 # Only the writers, codecs, keys and file formats use nlohmann-json.
 add_test(NAME layout_json_edges COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_json_edges.sh)
 # No switch hides an enumerator behind a default:, and no function runs over 60 lines.

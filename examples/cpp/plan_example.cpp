@@ -1,6 +1,6 @@
 // A 2^(4-1) plan on a robot of your own (four cables on a 6 m x 4 m x 3 m frame), with a
 // response of your own: the largest pose error over five poses of your task.
-#include <cdpr/core/point_evaluation.hpp>
+#include <cdpr/core/three_cable/point_evaluation.hpp>
 #include <cdpr/doe/effects.hpp>
 #include <cdpr/doe/fractional_plan.hpp>
 #include <cdpr/doe/lenth.hpp>

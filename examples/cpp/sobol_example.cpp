@@ -1,6 +1,6 @@
 // Sobol' indices of a response written in C++: the pose error of a four-cable robot at one
 // pose, as its pulleys (h, r_p) and its cables' Young's modulus E vary over ranges.
-#include <cdpr/core/point_evaluation.hpp>
+#include <cdpr/core/three_cable/point_evaluation.hpp>
 #include <cdpr/sensitivity/sobol_indices.hpp>
 #include <cmath>
 #include <cstdio>

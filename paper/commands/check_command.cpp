@@ -29,7 +29,7 @@ class CheckStudy : public studies::Study {
                                      &settings_.flip_effect));
     return out;
   }
-  bool takes_all_cables() const override { return false; }
+  bool takes_every_cable() const override { return false; }
   std::vector<std::string> fixed_model_flags() const override { return plan_fixed_flags(); }
   core::ModelOptions model_defaults() const override { return paper_model_defaults(); }
   std::string fixed_reason() const override { return plan_fixed_reason(); }

@@ -38,7 +38,7 @@ class CogiroStudy : public studies::Study {
                                      &settings_.quick));
     return out;
   }
-  bool takes_all_cables() const override { return false; }
+  bool takes_every_cable() const override { return false; }
   std::vector<std::string> fixed_model_flags() const override { return plan_fixed_flags(); }
   std::string fixed_reason() const override { return "the study sets the robot (CoGiRo) and its pulleys"; }
   std::string default_robot() const override { return "cogiro"; }

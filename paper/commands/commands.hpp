@@ -3,7 +3,7 @@
 
 #include <memory>
 
-#include "core/largest_box.hpp"
+#include "core/workspace/largest_box.hpp"
 #include "paper/optimum_study.hpp"
 #include "studies/index/index_settings.hpp"
 #include "studies/study.hpp"

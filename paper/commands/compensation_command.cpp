@@ -28,7 +28,7 @@ class CompensationStudy : public studies::Study {
   }
   std::vector<std::string> fixed_model_flags() const override { return {"--robot", "--joint", "--h", "--rp", "--cables"}; }
   std::string fixed_reason() const override { return "the study runs CDPR4 with the paper's pulleys and its three-cable model"; }
-  bool takes_all_cables() const override { return false; }
+  bool takes_every_cable() const override { return false; }
   core::ModelOptions model_defaults() const override { return paper_model_defaults(); }
   void validate(const StudyContext& ctx) const override { paper::validate(ctx, settings_); }
   int run(const StudyContext& ctx) override {

@@ -31,7 +31,7 @@ class ConventionsStudy : public studies::Study {
     }
     return out;
   }
-  bool takes_all_cables() const override { return false; }
+  bool takes_every_cable() const override { return false; }
   std::vector<std::string> fixed_model_flags() const override {
     return {"--robot", "--joint", "--h", "--rp", "--strict", "--tension-at", "--winch-z"};
   }

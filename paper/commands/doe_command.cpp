@@ -18,7 +18,7 @@ class DoeStudy : public studies::Study {
   std::vector<StudyOption> options() override {
     return index_options(&settings_.index, &settings_.rw_max);
   }
-  bool takes_all_cables() const override { return false; }
+  bool takes_every_cable() const override { return false; }
   std::vector<std::string> fixed_model_flags() const override { return plan_fixed_flags(); }
   std::string fixed_reason() const override { return plan_fixed_reason(); }
   void validate(const StudyContext& ctx) const override { studies::validate(ctx, settings_); }

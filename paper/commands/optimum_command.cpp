@@ -22,7 +22,7 @@ class OptimumStudy : public studies::Study {
     out.push_back(locus_option(&settings_.locus));
     return out;
   }
-  bool takes_all_cables() const override { return false; }
+  bool takes_every_cable() const override { return false; }
   std::vector<std::string> fixed_model_flags() const override { return plan_fixed_flags(); }
   std::string fixed_reason() const override { return plan_fixed_reason(); }
   void validate(const StudyContext& ctx) const override { paper::validate(ctx, settings_); }

@@ -30,7 +30,7 @@ class PaperStudy : public studies::Study {
                                       &settings_.points, static_cast<double>(studies::kMinIndexPoints)));
     return out;
   }
-  bool takes_all_cables() const override { return false; }
+  bool takes_every_cable() const override { return false; }
   std::vector<std::string> fixed_model_flags() const override { return plan_fixed_flags(); }
   core::ModelOptions model_defaults() const override { return paper_model_defaults(); }
   std::string fixed_reason() const override { return plan_fixed_reason(); }

@@ -23,7 +23,7 @@ class Section3Study : public studies::Study {
     for (StudyOption& o : studies::volume_options(&settings_.volume, &no_check_, &no_csv_)) out.push_back(o);
     return out;
   }
-  bool takes_all_cables() const override { return false; }
+  bool takes_every_cable() const override { return false; }
   std::vector<std::string> fixed_model_flags() const override { return {"--robot", "--joint"}; }
   std::string fixed_reason() const override { return "the study runs CDPR3 and CDPR4 with SR and DR pulleys"; }
   void validate(const StudyContext& ctx) const override { paper::validate(ctx, settings()); }

@@ -28,7 +28,7 @@ class YoungStudy : public studies::Study {
     }
     return out;
   }
-  bool takes_all_cables() const override { return false; }
+  bool takes_every_cable() const override { return false; }
   std::vector<std::string> fixed_model_flags() const override { return {"--robot", "--joint", "--h", "--rp", "--E"}; }
   std::string fixed_reason() const override {
     return "the study sweeps E for the pulleys SR* and DR* (--sr-star, --dr-star)";

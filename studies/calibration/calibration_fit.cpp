@@ -8,7 +8,7 @@
 #include <memory>
 #include <stdexcept>
 
-#include "core/rotation.hpp"
+#include "core/math/rotation.hpp"
 #include "studies/calibration/measurement_cost.hpp"
 
 namespace cdpr::studies {

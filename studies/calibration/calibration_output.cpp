@@ -6,7 +6,7 @@
 #include <cmath>
 #include <filesystem>
 
-#include "core/robot_file.hpp"
+#include "core/robot/robot_file.hpp"
 #include "studies/output/gnuplot.hpp"
 #include "studies/output/json_output.hpp"
 

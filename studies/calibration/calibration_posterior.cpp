@@ -7,8 +7,8 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
-#include "core/random_points.hpp"
-#include "core/robot_file.hpp"
+#include "core/robot/random_points.hpp"
+#include "core/robot/robot_file.hpp"
 #include "sensitivity/distribution.hpp"
 #include "studies/calibration/calibration_parameters.hpp"
 

@@ -11,7 +11,7 @@
 #include <numeric>
 #include <stdexcept>
 
-#include "core/random_points.hpp"
+#include "core/robot/random_points.hpp"
 #include "studies/calibration/pose_prediction.hpp"
 #include "studies/compensation/command_execution.hpp"
 

@@ -8,9 +8,9 @@
 #include <filesystem>
 #include <numeric>
 
-#include "core/equilibrium_model.hpp"
+#include "core/equilibrium/equilibrium_model.hpp"
 #include "sensitivity/sobol_points.hpp"
-#include "core/frame.hpp"
+#include "core/robot/frame.hpp"
 #include "studies/output/json_output.hpp"
 #include "studies/workspace/workspace_study.hpp"
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "core/workspace.hpp"
+#include "core/workspace/workspace.hpp"
 #include "studies/calibration/campaign_design.hpp"
 
 namespace cdpr::studies {

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "studies/calibration/calibration_parameters.hpp"
-#include "core/rotation.hpp"
+#include "core/math/rotation.hpp"
 #include "studies/calibration/pose_prediction.hpp"
 
 namespace cdpr::studies {

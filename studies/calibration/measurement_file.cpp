@@ -10,8 +10,8 @@
 #include <optional>
 #include <stdexcept>
 
-#include "core/frame.hpp"
-#include "core/rotation.hpp"
+#include "core/robot/frame.hpp"
+#include "core/math/rotation.hpp"
 #include "studies/compensation/command_execution.hpp"
 #include "studies/numeric_csv.hpp"
 

@@ -5,9 +5,9 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "core/frame.hpp"
-#include "core/random_points.hpp"
-#include "core/rotation.hpp"
+#include "core/robot/frame.hpp"
+#include "core/robot/random_points.hpp"
+#include "core/math/rotation.hpp"
 #include "sensitivity/distribution.hpp"
 #include "studies/compensation/command_execution.hpp"
 

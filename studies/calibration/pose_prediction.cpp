@@ -1,6 +1,6 @@
 #include "studies/calibration/pose_prediction.hpp"
 
-#include "core/equilibrium_model.hpp"
+#include "core/equilibrium/equilibrium_model.hpp"
 #include "studies/compensation/command_execution.hpp"
 
 namespace cdpr::studies {

@@ -8,7 +8,7 @@
 #include <optional>
 #include <vector>
 
-#include "core/equilibrium_sensitivity.hpp"
+#include "core/equilibrium/equilibrium_sensitivity.hpp"
 #include "studies/calibration/calibration_parameters.hpp"
 #include "studies/calibration/measurement_file.hpp"
 

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "core/parameters.hpp"
-#include "core/random_points.hpp"
+#include "core/model/parameters.hpp"
+#include "core/robot/random_points.hpp"
 
 namespace cdpr::studies {
 

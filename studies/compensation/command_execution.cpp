@@ -2,7 +2,7 @@
 
 #include <limits>
 
-#include "core/equilibrium_model.hpp"
+#include "core/equilibrium/equilibrium_model.hpp"
 
 namespace cdpr::studies {
 

@@ -6,7 +6,7 @@
 
 #include <vector>
 
-#include "core/point_evaluation.hpp"
+#include "core/three_cable/point_evaluation.hpp"
 
 namespace cdpr::studies {
 
@@ -35,8 +35,8 @@ struct ExecutedCommand {
 ExecutedCommand execute_command(const core::Robot& robot, const core::Vec3& p_des, const LengthCommand& command,
                                 const core::EvaluationOptions& options);
 
-/// The compensated command at p_des computed with `model` (core/compensation.hpp for the
-/// three-cable model, core/redundant_compensation.hpp for every cable); false when nothing
+/// The compensated command at p_des computed with `model` (core/compensation/three_cable_compensation.hpp for the
+/// three-cable model, core/compensation/every_cable_compensation.hpp for every cable); false when nothing
 /// can be commanded there.
 bool compensated_command(const core::Robot& model, const core::Vec3& p_des, const core::EvaluationOptions& options,
                          LengthCommand* out);

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "core/point_evaluation.hpp"
+#include "core/three_cable/point_evaluation.hpp"
 #include "engine/engine_options.hpp"
 
 namespace cdpr::studies {

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "core/point_evaluation.hpp"
-#include "core/workspace.hpp"
+#include "core/three_cable/point_evaluation.hpp"
+#include "core/workspace/workspace.hpp"
 #include "engine/engine_options.hpp"
 
 namespace cdpr::studies {
@@ -39,8 +39,8 @@ struct TableRecord {
 };
 
 /// The compensated command at p_des by the robot's model: the three-cable model's commanded
-/// set (core/compensation.hpp) or every cable (--cables all, rigid platforms,
-/// core/redundant_compensation.hpp; no solve: the planned distribution).
+/// set (core/compensation/three_cable_compensation.hpp) or every cable (--cables all, rigid platforms,
+/// core/compensation/every_cable_compensation.hpp; no solve: the planned distribution).
 TableRecord table_record(const core::Robot& robot, const core::Vec3& p_des, const core::EvaluationOptions& options);
 
 struct CorrectionTable {

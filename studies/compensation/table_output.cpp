@@ -8,7 +8,7 @@
 #include <fstream>
 #include <stdexcept>
 
-#include "core/model_serialisation.hpp"
+#include "core/model/model_serialisation.hpp"
 #include "studies/output/json_output.hpp"
 
 namespace cdpr::studies {

@@ -2,7 +2,7 @@
 // Which pose error a response or a limit reads: the position error ||p - p_des|| (m, eq. 14)
 // or a rigid platform's orientation error, the angle of R_des^T R (rad, MODEL.md §9).
 
-#include "core/enum_names.hpp"
+#include "core/support/enum_names.hpp"
 #include "studies/evaluation/point_record.hpp"
 
 namespace cdpr::studies {

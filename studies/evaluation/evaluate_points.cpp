@@ -1,8 +1,8 @@
 #include "studies/evaluation/evaluate_points.hpp"
 
-#include "core/all_cable_equilibrium.hpp"
-#include "core/frame.hpp"
-#include "core/model_serialisation.hpp"
+#include "core/every_cable/every_cable_equilibrium.hpp"
+#include "core/robot/frame.hpp"
+#include "core/model/model_serialisation.hpp"
 #include "engine/chunked_evaluation.hpp"
 #include "engine/hash.hpp"
 

@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "core/point_evaluation.hpp"
+#include "core/three_cable/point_evaluation.hpp"
 #include "engine/engine_options.hpp"
 #include "studies/evaluation/point_record.hpp"
 #include "studies/evaluation/set_record.hpp"

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <limits>
 
-#include "core/cable_sets.hpp"
+#include "core/three_cable/cable_sets.hpp"
 
 namespace cdpr::studies {
 
@@ -70,19 +70,19 @@ PointRecord every_cable_record(const Result& result, double residual, std::int32
 
 }  // namespace
 
-PointRecord make_record(const core::AllCableResult& result) {
-  return every_cable_record(result, result.force_residual, PointRecord::kAllCablesFlag);
+PointRecord make_record(const core::EveryCableResult& result) {
+  return every_cable_record(result, result.force_residual, PointRecord::kEveryCableFlag);
 }
 
 std::string set_label(const PointRecord& record) {
-  if (record.all_cables()) return "all";
+  if (record.every_cable()) return "all";
   if (record.set[0] < 0) return "";
   return core::set_label({record.set[0], record.set[1], record.set[2]});
 }
 
 PointRecord make_record(const core::RigidResult& result) {
   PointRecord record = every_cable_record(result, std::max(result.force_residual, result.moment_residual),
-                                          PointRecord::kAllCablesFlag | PointRecord::kRigidFlag);
+                                          PointRecord::kEveryCableFlag | PointRecord::kRigidFlag);
   record.orientation_error = result.orientation_error;
   return record;
 }
@@ -92,10 +92,10 @@ PointRecord make_record(const core::Equilibrium& e) {
     case core::EquilibriumKind::kThreeCables:
       return three_cable_record(e.p_des, e.candidates, core::reported_candidate(e));
     case core::EquilibriumKind::kEveryCable:
-      return every_cable_record(e, e.residual, PointRecord::kAllCablesFlag);
+      return every_cable_record(e, e.residual, PointRecord::kEveryCableFlag);
     case core::EquilibriumKind::kRigidPlatform: {
       PointRecord record = every_cable_record(e, std::max(e.residual, e.moment_residual),
-                                              PointRecord::kAllCablesFlag | PointRecord::kRigidFlag);
+                                              PointRecord::kEveryCableFlag | PointRecord::kRigidFlag);
       record.orientation_error = e.orientation_error;
       return record;
     }

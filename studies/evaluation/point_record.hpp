@@ -6,10 +6,10 @@
 #include <string>
 #include <type_traits>
 
-#include "core/all_cable_equilibrium.hpp"
-#include "core/equilibrium_model.hpp"
-#include "core/point_evaluation.hpp"
-#include "core/rigid_equilibrium.hpp"
+#include "core/every_cable/every_cable_equilibrium.hpp"
+#include "core/equilibrium/equilibrium_model.hpp"
+#include "core/three_cable/point_evaluation.hpp"
+#include "core/rigid/rigid_equilibrium.hpp"
 
 namespace cdpr::studies {
 
@@ -50,15 +50,15 @@ struct PointRecord {
   std::int32_t iterations = 0;
   std::int32_t candidates = 0;  ///< candidate sets tried (all cables: the cable count)
   std::int32_t feasible_candidates = 0;  ///< (all cables: the taut cables)
-  std::int32_t flags = 0;  ///< kPushingFlag, kAllCablesFlag, kRigidFlag; also keeps the record free of padding bytes
+  std::int32_t flags = 0;  ///< kPushingFlag, kEveryCableFlag, kRigidFlag; also keeps the record free of padding bytes
 
   bool feasible() const { return status == PointStatus::kConverged; }
   /// The reported set has a tension <= 0 (core::SetResult::pushing).
   bool pushing() const { return (flags & kPushingFlag) != 0; }
-  bool all_cables() const { return (flags & kAllCablesFlag) != 0; }
+  bool every_cable() const { return (flags & kEveryCableFlag) != 0; }
   bool rigid() const { return (flags & kRigidFlag) != 0; }
   static constexpr std::int32_t kPushingFlag = 1;
-  static constexpr std::int32_t kAllCablesFlag = 2;  ///< the all-cable equilibrium, no set chosen
+  static constexpr std::int32_t kEveryCableFlag = 2;  ///< the all-cable equilibrium, no set chosen
   static constexpr std::int32_t kRigidFlag = 4;      ///< a rigid platform's equilibrium (every cable)
 };
 // Checkpoints store records as bytes: a fixed-size Eigen vector is a plain array of doubles
@@ -72,14 +72,14 @@ static_assert(sizeof(PointRecord) == 3 * sizeof(core::Vec3) + 3 * sizeof(double)
 /// carrying the most telling failure (over tension, slack, not converged, inaccessible).
 PointRecord make_record(const core::PointResult& point);
 
-/// The record of the all-cable equilibrium at a point (set {-1, -1, -1}, kAllCablesFlag).
-PointRecord make_record(const core::AllCableResult& result);
+/// The record of the all-cable equilibrium at a point (set {-1, -1, -1}, kEveryCableFlag).
+PointRecord make_record(const core::EveryCableResult& result);
 
-/// The record of a rigid platform's equilibrium (set {-1, -1, -1}, kAllCablesFlag | kRigidFlag;
+/// The record of a rigid platform's equilibrium (set {-1, -1, -1}, kEveryCableFlag | kRigidFlag;
 /// residual: the larger of the force and moment residuals).
 PointRecord make_record(const core::RigidResult& result);
 
-/// The record of any model's equilibrium (core/equilibrium_model.hpp): as the three overloads
+/// The record of any model's equilibrium (core/equilibrium/equilibrium_model.hpp): as the three overloads
 /// above make it from the kind's own result.
 PointRecord make_record(const core::Equilibrium& equilibrium);
 

@@ -4,7 +4,7 @@
 
 #include <stdexcept>
 
-#include "core/frame.hpp"
+#include "core/robot/frame.hpp"
 #include "engine/chunked_evaluation.hpp"
 #include "engine/hash.hpp"
 #include "studies/evaluation/evaluate_points.hpp"

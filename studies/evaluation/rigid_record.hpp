@@ -6,15 +6,15 @@
 #include <vector>
 
 #include "engine/engine_options.hpp"
-#include "studies/evaluation/all_cable_record.hpp"
+#include "studies/evaluation/every_cable_record.hpp"
 
 namespace cdpr::studies {
 
 struct RigidRecord {
-  AllCableRecord cables;       ///< the pose (with its orientation error) and every tension
+  EveryCableRecord cables;       ///< the pose (with its orientation error) and every tension
   std::array<double, 9> R{};   ///< the solved orientation, row-major
 };
-static_assert(sizeof(RigidRecord) == sizeof(AllCableRecord) + 9 * sizeof(double));
+static_assert(sizeof(RigidRecord) == sizeof(EveryCableRecord) + 9 * sizeof(double));
 
 /// Every pose of a rigid platform through the engine, at its own desired orientation
 /// (orientations: (roll, pitch, yaw) in rad, one per point, or empty for the model options').

@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <type_traits>
 
-#include "core/point_evaluation.hpp"
+#include "core/three_cable/point_evaluation.hpp"
 
 namespace cdpr::studies {
 

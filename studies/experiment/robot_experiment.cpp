@@ -6,8 +6,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/frame.hpp"
-#include "core/largest_box.hpp"
+#include "core/robot/frame.hpp"
+#include "core/workspace/largest_box.hpp"
 
 namespace cdpr::studies {
 

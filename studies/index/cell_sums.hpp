@@ -8,7 +8,7 @@
 #include <array>
 #include <vector>
 
-#include "core/frame.hpp"
+#include "core/robot/frame.hpp"
 #include "engine/thread_hand_over.hpp"
 #include "studies/index/global_index.hpp"
 #include "studies/index/quadratic_cell.hpp"

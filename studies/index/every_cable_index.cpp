@@ -80,7 +80,7 @@ GlobalIndex every_cable_surrogate_index(const StudyContext& ctx, const core::Axi
     points.push_back(graded.position(u));
     volumes.push_back(graded.jacobian(u));
   }
-  const std::vector<AllCableRecord> records = ctx.evaluate_every_cable(name, points);
+  const std::vector<EveryCableRecord> records = ctx.evaluate_every_cable(name, points);
   CellSums all, even;  // every point; the N/2-point lattice of the even k
   for (std::int64_t k = 1; k < lattice.points; ++k) {
     const PointRecord& r = records[static_cast<std::size_t>(k - 1)].point;
@@ -92,7 +92,7 @@ GlobalIndex every_cable_surrogate_index(const StudyContext& ctx, const core::Axi
   }
   std::vector<PointRecord> nodes;
   nodes.reserve(records.size());
-  for (const AllCableRecord& r : records) nodes.push_back(r.point);
+  for (const EveryCableRecord& r : records) nodes.push_back(r.point);
   const double n = static_cast<double>(lattice.points);
   GlobalIndex g = surrogate_result(all.scaled(1.0 / n), even.scaled(2.0 / n), box, nodes, ctx.robot.rigid_platform());
   for (const PointRecord& r : nodes) g.solves += r.status != PointStatus::kOutsideFrame;

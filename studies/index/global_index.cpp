@@ -1,4 +1,5 @@
 #include "studies/index/global_index.hpp"
+#include "studies/index/global_index_codec.hpp"
 
 namespace cdpr::studies {
 

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "core/workspace.hpp"
+#include "core/workspace/workspace.hpp"
 #include "studies/evaluation/status_counts.hpp"
 #include "studies/index/index_settings.hpp"
 #include "studies/study_context.hpp"
@@ -51,9 +51,5 @@ GlobalIndex surrogate_index(const StudyContext& ctx, const core::AxisBox& box, c
 /// --cables all): a rank-1 lattice rule on the graded box (every_cable_index.cpp).
 GlobalIndex every_cable_surrogate_index(const StudyContext& ctx, const core::AxisBox& box,
                                         const IndexSettings& settings, const std::string& name);
-
-/// Stage-cache codec (defined in global_index_codec.cpp).
-std::string encode(const GlobalIndex& index);
-void decode(const std::string& text, GlobalIndex* index);
 
 }  // namespace cdpr::studies

@@ -13,7 +13,7 @@
 // vanishes with its slope on the faces of [0, 1]^3: it is periodic, as a lattice rule needs
 // (docs/performance.md "Every cable in the equilibrium").
 
-#include "core/workspace.hpp"
+#include "core/workspace/workspace.hpp"
 
 namespace cdpr::studies {
 

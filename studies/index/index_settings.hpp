@@ -5,9 +5,9 @@
 #include <cstdint>
 #include <string>
 
-#include "core/enum_names.hpp"
+#include "core/support/enum_names.hpp"
 
-#include "core/workspace.hpp"
+#include "core/workspace/workspace.hpp"
 
 namespace cdpr::studies {
 

@@ -4,7 +4,7 @@
 
 #include <array>
 
-#include "core/workspace.hpp"
+#include "core/workspace/workspace.hpp"
 
 namespace cdpr::studies {
 

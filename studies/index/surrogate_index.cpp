@@ -10,8 +10,8 @@
 #include <cmath>
 #include <limits>
 
-#include "core/cable_sets.hpp"
-#include "core/frame.hpp"
+#include "core/three_cable/cable_sets.hpp"
+#include "core/robot/frame.hpp"
 #include "studies/index/cell_sums.hpp"
 #include "studies/index/global_index.hpp"
 

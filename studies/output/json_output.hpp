@@ -5,7 +5,7 @@
 #include <optional>
 #include <string>
 
-#include "core/workspace.hpp"
+#include "core/workspace/workspace.hpp"
 #include "studies/evaluation/orientation_errors.hpp"
 #include "studies/evaluation/status_counts.hpp"
 
@@ -24,28 +24,22 @@ void write_summary_json(const std::string& dir, nlohmann::json summary);
 inline constexpr const char* kPushingKey = "converged_pushing";
 
 /// {"converged": n, "over_tension": n, ..., "converged_pushing": n} for every non-zero
-/// count; and back.
+/// count.
 nlohmann::json status_counts_json(const StatusCounts& counts);
-StatusCounts status_counts_from_json(const nlohmann::json& json);
 
-/// {"min": [...], "max": [...], "volume": v}, or null; and back.
+/// {"min": [...], "max": [...], "volume": v}, or null.
 nlohmann::json box_json(const std::optional<core::AxisBox>& box);
-std::optional<core::AxisBox> box_from_json(const nlohmann::json& json);
 
-/// [x, y, z]; and back.
+/// [x, y, z].
 nlohmann::json vec3_json(const core::Vec3& v);
-core::Vec3 vec3_from_json(const nlohmann::json& json);
 
-/// The number, or null when it is not finite (NaN: nothing feasible); and back (null: NaN).
+/// The number, or null when it is not finite (NaN: nothing feasible).
 nlohmann::json number_or_null(double value);
-double number_or_nan(const nlohmann::json& json);
 
 /// The number, or null when it is absent (a study's optional aggregate).
 nlohmann::json optional_json(const std::optional<double>& value);
 /// {"min", "max", "mean"} (rad), written only for a rigid platform: `summary` is left as it
 /// is without one, so a point mass's summaries keep their keys.
 void add_orientation_errors(const std::optional<OrientationErrors>& errors, nlohmann::json* summary);
-std::optional<OrientationErrors> orientation_errors_from_json(const nlohmann::json& summary);
-std::optional<double> optional_from_json(const nlohmann::json& json);
 
 }  // namespace cdpr::studies

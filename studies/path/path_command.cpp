@@ -3,7 +3,7 @@
 
 #include <fmt/format.h>
 
-#include "core/frame.hpp"
+#include "core/robot/frame.hpp"
 #include "studies/path/path_output.hpp"
 #include "studies/text_input.hpp"
 

@@ -33,27 +33,6 @@ nlohmann::json path_summary_json(const PathSummary& s) {
   return j;
 }
 
-std::string encode(const PathSummary& summary) { return path_summary_json(summary).dump(); }
-
-void decode(const std::string& text, PathSummary* s) {
-  const nlohmann::json j = nlohmann::json::parse(text);
-  s->configuration = j.at("configuration");
-  s->from = vec3_from_json(j.at("from"));
-  s->to = vec3_from_json(j.at("to"));
-  s->path_length = j.at("path_length");
-  s->spacing = j.at("spacing");
-  s->points = j.at("points");
-  s->reached_length = j.at("reached_length");
-  s->reached_from = j.at("reached_from");
-  s->feasible_runs = j.at("feasible_runs");
-  s->min_error = optional_from_json(j.at("min_error"));
-  s->min_error_at = optional_from_json(j.at("min_error_at"));
-  s->max_error = optional_from_json(j.at("max_error"));
-  s->max_error_at = optional_from_json(j.at("max_error_at"));
-  s->orientation = orientation_errors_from_json(j);
-  s->counts = status_counts_from_json(j.at("statuses"));
-}
-
 namespace {
 
 void plot_path(const std::string& dir, const PathSummary& s) {

@@ -59,8 +59,4 @@ void validate(const StudyContext& ctx, const PathSettings& settings);
 /// Evaluates the path (checkpointed as "path").
 PathResult compute_path(const StudyContext& ctx, const PathSettings& settings);
 
-/// Stage-cache codec (defined with the writer).
-std::string encode(const PathSummary& summary);
-void decode(const std::string& text, PathSummary* summary);
-
 }  // namespace cdpr::studies

@@ -8,10 +8,10 @@
 #include <string>
 #include <vector>
 
-#include "core/enum_names.hpp"
-#include "core/largest_box.hpp"
-#include "core/point_evaluation.hpp"
-#include "core/workspace.hpp"
+#include "core/support/enum_names.hpp"
+#include "core/workspace/largest_box.hpp"
+#include "core/three_cable/point_evaluation.hpp"
+#include "core/workspace/workspace.hpp"
 #include "sensitivity/distribution.hpp"
 #include "studies/index/index_settings.hpp"
 #include "studies/plan/plan_response.hpp"
@@ -24,7 +24,7 @@ namespace cdpr::studies {
 /// pulley.joint) or, in a sampling design, its distribution.
 struct PlanFactor {
   std::string name;       ///< as the effects label it ("J", "h", ...)
-  std::string parameter;  ///< e.g. "pulley.lever_arm", "cable.young_modulus[2]" (see core/parameters.hpp); "" = free
+  std::string parameter;  ///< e.g. "pulley.lever_arm", "cable.young_modulus[2]" (see core/model/parameters.hpp); "" = free
   std::vector<double> levels;       ///< numeric levels, or empty
   std::vector<std::string> labels;  ///< categorical levels, or empty
   std::optional<sensitivity::Distribution> distribution;  ///< sampling designs

@@ -6,7 +6,7 @@
 #include <cctype>
 #include <map>
 
-#include "core/parameters.hpp"
+#include "core/model/parameters.hpp"
 #include "doe/half_normal.hpp"
 #include "studies/output/gnuplot.hpp"
 #include "studies/output/pareto_chart.hpp"

@@ -8,8 +8,8 @@
 #include <stdexcept>
 #include <toml++/toml.h>
 
-#include "core/parameters.hpp"
-#include "core/text_suggestion.hpp"
+#include "core/model/parameters.hpp"
+#include "core/support/text_suggestion.hpp"
 #include "studies/plan/plan_distribution.hpp"
 #include "studies/plan/plan_section.hpp"
 

@@ -112,23 +112,6 @@ nlohmann::json plan_summary_json(const PlanResult& r) {
   return out;
 }
 
-std::string encode(const PlanRunValues& v) {
-  nlohmann::json values = nlohmann::json::array(), errors = nlohmann::json::array();
-  for (double x : v.values) values.push_back(number_or_null(x));
-  for (double x : v.errors) errors.push_back(number_or_null(x));
-  return nlohmann::json{{"values", values}, {"errors", errors}, {"index_solves", v.index_solves},
-                        {"rw_max", box_json(v.rw_max)}}
-      .dump();
-}
-
-void decode(const std::string& text, PlanRunValues* v) {
-  const nlohmann::json j = nlohmann::json::parse(text);
-  for (const auto& x : j.at("values")) v->values.push_back(x.is_null() ? NAN : x.get<double>());
-  for (const auto& x : j.at("errors")) v->errors.push_back(x.is_null() ? NAN : x.get<double>());
-  v->index_solves = j.at("index_solves");
-  v->rw_max = box_from_json(j.at("rw_max"));
-}
-
 namespace {
 
 // The values some run gives an estimated error for (the global indices).

@@ -8,7 +8,7 @@
 
 #include "studies/plan/plan_section.hpp"
 #include "studies/plan/responses/response_context.hpp"
-#include "core/text_suggestion.hpp"
+#include "core/support/text_suggestion.hpp"
 
 namespace cdpr::studies {
 

@@ -1,3 +1,4 @@
+#include "studies/plan/plan_codec.hpp"
 #include "studies/plan/plan_run.hpp"
 
 #include <fmt/format.h>
@@ -8,15 +9,16 @@
 #include <cmath>
 #include <limits>
 
-#include "core/robot_file.hpp"
+#include "core/robot/robot_file.hpp"
 #include "doe/minimum_aberration.hpp"
 #include "doe/plackett_burman.hpp"
 #include "doe/run_order.hpp"
-#include "core/parameters.hpp"
+#include "core/model/parameters.hpp"
 #include "studies/plan/plan_analysis.hpp"
 #include "studies/plan/plan_responses.hpp"
 #include "studies/plan/sampling_run.hpp"
 #include "studies/sharded_stages.hpp"
+#include "studies/workspace/workspace_codec.hpp"
 #include "studies/workspace/workspace_study.hpp"
 
 namespace cdpr::studies {

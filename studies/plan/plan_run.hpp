@@ -40,9 +40,10 @@ struct PlanRunValues {
   std::optional<core::AxisBox> rw_max;
 };
 
-/// Stage-cache codec (defined with the writer).
-std::string encode(const PlanRunValues& v);
-void decode(const std::string& text, PlanRunValues* v);
+/// The values of a batch of sampled runs: a stage.
+struct PlanBatchValues {
+  std::vector<PlanRunValues> runs;
+};
 
 struct PlanRun {
   std::size_t standard_order = 0;  ///< 0-based, over every run (replicates, then centre points)

@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "core/text_suggestion.hpp"
+#include "core/support/text_suggestion.hpp"
 
 namespace cdpr::studies {
 

@@ -12,7 +12,7 @@
 #include <toml++/toml.h>
 #include <vector>
 
-#include "core/robot.hpp"
+#include "core/robot/robot.hpp"
 
 namespace cdpr::studies {
 

@@ -1,3 +1,4 @@
+#include "studies/plan/plan_codec.hpp"
 #include "studies/plan/sampling_run.hpp"
 
 #include <fmt/format.h>
@@ -71,26 +72,6 @@ void validate_sampling_plan(const Plan& plan, const core::Robot& base) {
 
 namespace {
 
-// The values of a batch of runs: a stage.
-struct BatchValues {
-  std::vector<PlanRunValues> runs;
-};
-
-std::string encode(const BatchValues& b) {
-  nlohmann::json out = nlohmann::json::array();
-  for (const PlanRunValues& v : b.runs) out.push_back(nlohmann::json::parse(studies::encode(v)));
-  return out.dump();
-}
-
-void decode(const std::string& text, BatchValues* b) {
-  b->runs.clear();
-  for (const nlohmann::json& v : nlohmann::json::parse(text)) {
-    PlanRunValues values;
-    studies::decode(v.dump(), &values);
-    b->runs.push_back(values);
-  }
-}
-
 std::vector<PlanRun> sampling_runs(const Plan& plan, const SamplingDesign& design, const core::Robot& base) {
   std::vector<PlanRun> runs(static_cast<std::size_t>(design.unit.rows()));
   for (std::size_t i = 0; i < runs.size(); ++i) {
@@ -139,8 +120,8 @@ void measure_batches(const StudyContext& job, PlanResult* result) {
     const std::string batch_key = fmt::format("{} levels {:016x}", key, engine::fnv1a(levels.data(), levels.size()));
     const StudyContext batch = plan.needs_robot() ? ctx.with_robot(runs[mine[first]].robot) : ctx;
     const std::string name = fmt::format("values_runs_{}_{}{}", mine[first] + 1, mine[last - 1] + 1, every);
-    const BatchValues values = batch.stage<BatchValues>(name, batch_key, [&] {
-      BatchValues b;
+    const PlanBatchValues values = batch.stage<PlanBatchValues>(name, batch_key, [&] {
+      PlanBatchValues b;
       for (std::size_t i = first; i < last; ++i) b.runs.push_back(measure_run(ctx, plan, runs[mine[i]]));
       return b;
     });

@@ -49,35 +49,6 @@ nlohmann::json plane_summary_json(const PlaneSummary& s) {
   return j;
 }
 
-std::string encode(const PlaneSummary& s) {
-  nlohmann::json j = plane_summary_json(s);
-  j["grid_spec"] = {{"origin", vec3_json(s.grid.origin)}, {"spacing", vec3_json(s.grid.spacing)}, {"n", s.grid.n}};
-  j["node_errors"] = nlohmann::json::array();
-  for (double e : s.node_errors) j["node_errors"].push_back(std::isnan(e) ? nlohmann::json() : nlohmann::json(e));
-  return j.dump();
-}
-
-void decode(const std::string& text, PlaneSummary* s) {
-  const nlohmann::json j = nlohmann::json::parse(text);
-  s->configuration = j.at("configuration");
-  s->z = j.at("z");
-  s->grid.origin = vec3_from_json(j.at("grid_spec").at("origin"));
-  s->grid.spacing = vec3_from_json(j.at("grid_spec").at("spacing"));
-  s->grid.n = j.at("grid_spec").at("n").get<std::array<int, 3>>();
-  s->counts = status_counts_from_json(j.at("statuses"));
-  s->min_error = optional_from_json(j.at("min_error"));
-  s->max_error = optional_from_json(j.at("max_error"));
-  s->centre_error = optional_from_json(j.at("centre_error"));
-  s->corner_error = optional_from_json(j.at("corner_error"));
-  if (s->min_error) s->min_at = {j.at("min_at")[0].get<double>(), j.at("min_at")[1].get<double>()};
-  if (s->max_error) s->max_at = {j.at("max_at")[0].get<double>(), j.at("max_at")[1].get<double>()};
-  s->chosen_sets = j.at("chosen_sets").get<std::map<std::string, std::size_t>>();
-  s->orientation = orientation_errors_from_json(j);
-  for (const auto& e : j.at("node_errors")) {
-    s->node_errors.push_back(e.is_null() ? std::numeric_limits<double>::quiet_NaN() : e.get<double>());
-  }
-}
-
 namespace {
 
 // Codes of the chosen sets for the set map, in label order.

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "core/workspace.hpp"
+#include "core/workspace/workspace.hpp"
 #include "studies/evaluation/orientation_errors.hpp"
 #include "studies/evaluation/status_counts.hpp"
 #include "studies/study_context.hpp"
@@ -53,9 +53,5 @@ struct PlaneResult {
 
 /// Evaluates the plane (checkpointed as "plane").
 PlaneResult compute_plane(const StudyContext& ctx, const PlaneSettings& settings);
-
-/// Stage-cache codec (defined with the writer).
-std::string encode(const PlaneSummary& summary);
-void decode(const std::string& text, PlaneSummary* summary);
 
 }  // namespace cdpr::studies

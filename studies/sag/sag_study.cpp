@@ -7,7 +7,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "core/parameters.hpp"
+#include "core/model/parameters.hpp"
 
 namespace cdpr::studies {
 

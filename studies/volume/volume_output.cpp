@@ -57,58 +57,6 @@ nlohmann::json volume_summary_json(const VolumeSummary& s) {
   return out;
 }
 
-// The limits as an array, in their order and exact: the summary keys them by "{:g}" text.
-std::string encode(const VolumeSummary& s) {
-  nlohmann::json j = volume_summary_json(s);
-  j["limits_exact"] = nlohmann::json::array();
-  for (std::size_t i = 0; i < s.limits.size(); ++i) {
-    const LimitedVolume& v = s.limits[i];
-    nlohmann::json entry = {{"limit", v.limit}, {"V_L", v.V_L}, {"R_V", v.R_V}};
-    if (v.z_range) entry["z_range"] = {v.z_range->first, v.z_range->second};
-    if (s.convergence) entry["fraction"] = {s.convergence->fractions[i].first, s.convergence->fractions[i].second};
-    j["limits_exact"].push_back(entry);
-  }
-  for (const LimitedVolume& v : s.orientation_limits) {
-    j["orientation_limits_exact"].push_back({{"limit", v.limit}, {"V_L", v.V_L}, {"R_V", v.R_V}});
-  }
-  return j.dump();
-}
-
-void decode(const std::string& text, VolumeSummary* s) {
-  const nlohmann::json j = nlohmann::json::parse(text);
-  s->configuration = j.at("configuration");
-  s->V_T = j.at("V_T");
-  s->V_T_counted = j.at("V_T_counted");
-  s->feasible_volume = j.at("feasible_volume");
-  s->cell = vec3_from_json(j.at("cell"));
-  s->cells = j.at("cells").get<std::array<int, 3>>();
-  s->counts = status_counts_from_json(j.at("statuses"));
-  for (const auto& point : j.at("R_V_curve")) s->curve.emplace_back(point.at(0).get<double>(), point.at(1).get<double>());
-  if (j.contains("orientation_R_V_curve")) {
-    for (const auto& point : j.at("orientation_R_V_curve")) {
-      s->orientation_curve.emplace_back(point.at(0).get<double>(), point.at(1).get<double>());
-    }
-  }
-  const bool checked = j.contains("convergence");
-  VolumeConvergence c;
-  if (checked) {
-    c.box_min = vec3_from_json(j.at("convergence").at("box").at("min"));
-    c.box_max = vec3_from_json(j.at("convergence").at("box").at("max"));
-  }
-  for (const auto& entry : j.at("limits_exact")) {
-    LimitedVolume v{entry.at("limit").get<double>(), entry.at("V_L").get<double>(), entry.at("R_V").get<double>(), std::nullopt};
-    if (entry.contains("z_range")) v.z_range = std::make_pair(entry.at("z_range").at(0).get<double>(), entry.at("z_range").at(1).get<double>());
-    if (checked) c.fractions.emplace_back(entry.at("fraction").at(0).get<double>(), entry.at("fraction").at(1).get<double>());
-    s->limits.push_back(v);
-  }
-  if (checked) s->convergence = c;
-  if (!j.contains("orientation_limits_exact")) return;
-  for (const auto& entry : j.at("orientation_limits_exact")) {
-    s->orientation_limits.push_back(
-        {entry.at("limit").get<double>(), entry.at("V_L").get<double>(), entry.at("R_V").get<double>(), std::nullopt});
-  }
-}
-
 namespace {
 
 void write_curve_data(const std::string& path, const std::vector<std::pair<double, double>>& curve, const char* unit) {

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <limits>
 
-#include "core/frame.hpp"
+#include "core/robot/frame.hpp"
 
 namespace cdpr::studies {
 

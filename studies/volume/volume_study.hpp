@@ -7,7 +7,7 @@
 #include <utility>
 #include <vector>
 
-#include "core/workspace.hpp"
+#include "core/workspace/workspace.hpp"
 #include "studies/evaluation/error_measure.hpp"
 #include "studies/evaluation/status_counts.hpp"
 #include "studies/study_context.hpp"
@@ -73,9 +73,5 @@ void validate(const StudyContext& ctx, const VolumeSettings& settings);
 
 /// Evaluates the frame's cells (checkpointed as "volume") and the convergence column.
 VolumeResult compute_volume(const StudyContext& ctx, const VolumeSettings& settings);
-
-/// Stage-cache codec (defined with the writer).
-std::string encode(const VolumeSummary& summary);
-void decode(const std::string& text, VolumeSummary* summary);
 
 }  // namespace cdpr::studies

@@ -1,10 +1,10 @@
 #pragma once
 // How RW_max finds the feasible nodes of its grid: every node solved, or each column's run
-// of feasible nodes found from its neighbours' (core/column_search.hpp).
+// of feasible nodes found from its neighbours' (core/workspace/column_search.hpp).
 
 #include <string>
 
-#include "core/enum_names.hpp"
+#include "core/support/enum_names.hpp"
 
 namespace cdpr::studies {
 

@@ -31,30 +31,6 @@ nlohmann::json workspace_summary_json(const std::string& configuration, const Wo
                    "probed nodes), exhaustive: every node"}};
 }
 
-std::string encode(const Workspace& ws) {
-  return nlohmann::json{{"rw_max", box_json(ws.rw_max)},
-                        {"search", to_string(ws.search)},
-                        {"solves", ws.solves},
-                        {"feasible_nodes", ws.feasible_nodes},
-                        {"statuses", status_counts_json(ws.counts)},
-                        {"grid", {{"origin", vec3_json(ws.grid.origin)},
-                                  {"spacing", vec3_json(ws.grid.spacing)},
-                                  {"n", ws.grid.n}}}}
-      .dump();
-}
-
-void decode(const std::string& text, Workspace* ws) {
-  const nlohmann::json j = nlohmann::json::parse(text);
-  ws->rw_max = box_from_json(j.at("rw_max"));
-  ws->search = parse_rw_search(j.at("search").get<std::string>());
-  ws->solves = j.at("solves").get<std::size_t>();
-  ws->feasible_nodes = j.at("feasible_nodes").get<std::size_t>();
-  ws->counts = status_counts_from_json(j.at("statuses"));
-  ws->grid.origin = vec3_from_json(j.at("grid").at("origin"));
-  ws->grid.spacing = vec3_from_json(j.at("grid").at("spacing"));
-  ws->grid.n = j.at("grid").at("n").get<std::array<int, 3>>();
-}
-
 void write_workspace(const StudyContext& ctx, const Workspace& ws, const nlohmann::json& summary) {
   std::filesystem::create_directories(ctx.out_dir);
   write_summary_json(ctx.out_dir, summary);

@@ -1,3 +1,4 @@
+#include "studies/workspace/workspace_codec.hpp"
 #include "studies/workspace/workspace_study.hpp"
 
 #include <fmt/format.h>
@@ -5,9 +6,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/column_search.hpp"
-#include "core/frame.hpp"
-#include "core/largest_box.hpp"
+#include "core/workspace/column_search.hpp"
+#include "core/robot/frame.hpp"
+#include "core/workspace/largest_box.hpp"
 #include "studies/evaluation/evaluate_points.hpp"
 
 namespace cdpr::studies {

@@ -5,8 +5,8 @@
 #include <optional>
 #include <string>
 
-#include "core/largest_box.hpp"
-#include "core/workspace.hpp"
+#include "core/workspace/largest_box.hpp"
+#include "core/workspace/workspace.hpp"
 #include "studies/evaluation/status_counts.hpp"
 #include "studies/study.hpp"
 #include "studies/study_context.hpp"
@@ -43,9 +43,5 @@ void validate(const StudyContext& ctx, const WorkspaceSettings& settings);
 /// column under the frame's centre holds no feasible node.
 Workspace compute_workspace(const StudyContext& ctx, const WorkspaceSettings& settings,
                             const std::string& name = "workspace");
-
-/// Stage-cache codec (defined with the writer).
-std::string encode(const Workspace& workspace);
-void decode(const std::string& text, Workspace* workspace);
 
 }  // namespace cdpr::studies

@@ -8,7 +8,7 @@
 #include <sstream>
 
 #include "app/run_cli.hpp"
-#include "core/robot.hpp"
+#include "core/robot/robot.hpp"
 #include "engine/version.hpp"
 #include "tests/sanitized.hpp"
 #include "tests/temp_dir.hpp"

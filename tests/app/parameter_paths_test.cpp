@@ -9,9 +9,9 @@
 #include <sstream>
 
 #include "app/run_cli.hpp"
-#include "core/model_serialisation.hpp"
-#include "core/parameters.hpp"
-#include "core/robot.hpp"
+#include "core/model/model_serialisation.hpp"
+#include "core/model/parameters.hpp"
+#include "core/robot/robot.hpp"
 #include "studies/plan/plan_run.hpp"
 
 namespace {

@@ -2,8 +2,8 @@
 // A core robot in the independent rigid-platform reference's terms (rigid_reference.hpp):
 // SR pulleys and none only, which is all the reference models.
 
-#include "core/pulley.hpp"
-#include "core/robot.hpp"
+#include "core/cable/pulley.hpp"
+#include "core/robot/robot.hpp"
 #include "tests/core/rigid_reference.hpp"
 
 namespace cdpr::test {

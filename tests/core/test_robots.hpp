@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "core/random_points.hpp"
-#include "core/robot.hpp"
+#include "core/robot/random_points.hpp"
+#include "core/robot/robot.hpp"
 
 namespace cdpr::test {
 

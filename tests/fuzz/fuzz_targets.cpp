@@ -8,7 +8,7 @@
 #include <fstream>
 #include <stdexcept>
 
-#include "core/robot_file.hpp"
+#include "core/robot/robot_file.hpp"
 #include "engine/build_id.hpp"
 #include "engine/checkpoint.hpp"
 #include "engine/hash.hpp"

@@ -11,7 +11,7 @@ trap 'rm -rf "$tmp"' EXIT
 cmake --install "$build" --prefix "$tmp/prefix" >"$tmp/install.log"
 test -f "$tmp/prefix/lib/cmake/cdpr/cdprConfig.cmake"
 test -f "$tmp/prefix/lib/cmake/cdpr/cdprConfigVersion.cmake"
-test -f "$tmp/prefix/include/cdpr/core/robot.hpp"
+test -f "$tmp/prefix/include/cdpr/core/robot/robot.hpp"
 # Nothing at the include root but the cdpr folder.
 test "$(ls "$tmp/prefix/include")" = cdpr
 test -x "$tmp/prefix/bin/cdpr"

@@ -7,8 +7,8 @@
 #include <cmath>
 #include <fstream>
 
-#include "core/random_points.hpp"
-#include "core/rigid_equilibrium.hpp"
+#include "core/robot/random_points.hpp"
+#include "core/rigid/rigid_equilibrium.hpp"
 #include "studies/calibration/calibration_fit.hpp"
 #include "studies/calibration/measurement_simulation.hpp"
 #include "studies/calibration/robot_perturbation.hpp"

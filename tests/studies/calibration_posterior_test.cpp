@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "core/parameters.hpp"
+#include "core/model/parameters.hpp"
 #include "studies/calibration/calibration_posterior.hpp"
 #include "tests/temp_dir.hpp"
 

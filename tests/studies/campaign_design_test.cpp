@@ -6,8 +6,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/frame.hpp"
-#include "core/robot_file.hpp"
+#include "core/robot/frame.hpp"
+#include "core/robot/robot_file.hpp"
 #include "studies/calibration/calibration_fit.hpp"
 #include "studies/calibration/design_study.hpp"
 #include "studies/calibration/measurement_simulation.hpp"

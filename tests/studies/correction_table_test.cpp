@@ -8,8 +8,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "core/compensation.hpp"
-#include "core/redundant_compensation.hpp"
+#include "core/compensation/three_cable_compensation.hpp"
+#include "core/compensation/every_cable_compensation.hpp"
 #include "studies/compensation/table_output.hpp"
 #include "tests/temp_dir.hpp"
 

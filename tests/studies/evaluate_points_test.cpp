@@ -4,8 +4,8 @@
 #include <cmath>
 #include <cstring>
 
-#include "core/all_cable_equilibrium.hpp"
-#include "core/random_points.hpp"
+#include "core/every_cable/every_cable_equilibrium.hpp"
+#include "core/robot/random_points.hpp"
 #include "studies/evaluation/evaluate_points.hpp"
 #include "studies/evaluation/status_counts.hpp"
 #include "studies/index/global_index.hpp"
@@ -81,7 +81,7 @@ TEST_CASE("Engine: the all-cable model through the studies", "[studies][engine][
   const std::vector<studies::PointRecord> records = ctx.evaluate("all", points);
   int feasible = 0;
   for (std::size_t i = 0; i < points.size(); ++i) {
-    const core::AllCableResult direct = core::solve_all_cables(ctx.robot, points[i], ctx.options);
+    const core::EveryCableResult direct = core::solve_every_cable(ctx.robot, points[i], ctx.options);
     const studies::PointRecord expected = studies::make_record(direct);
     CHECK(std::memcmp(&records[i], &expected, sizeof(studies::PointRecord)) == 0);  // the same bits as cdpr point
     CHECK(studies::set_label(records[i]) == "all");

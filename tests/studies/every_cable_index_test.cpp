@@ -6,10 +6,10 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/random_points.hpp"
-#include "core/rigid_equilibrium.hpp"
-#include "core/all_cable_equilibrium.hpp"
-#include "core/rotation.hpp"
+#include "core/robot/random_points.hpp"
+#include "core/rigid/rigid_equilibrium.hpp"
+#include "core/every_cable/every_cable_equilibrium.hpp"
+#include "core/math/rotation.hpp"
 #include "studies/index/global_index.hpp"
 #include "tests/studies/study_test_context.hpp"
 #include "tests/temp_dir.hpp"
@@ -51,7 +51,7 @@ MonteCarlo monte_carlo(const studies::StudyContext& ctx, const core::AxisBox& bo
       if (!r.feasible()) continue;
       mc.error.add(r.error), mc.orientation.add(r.orientation_error);
     } else {
-      const core::AllCableResult r = core::solve_all_cables(ctx.robot, p, ctx.options);
+      const core::EveryCableResult r = core::solve_every_cable(ctx.robot, p, ctx.options);
       if (!r.feasible()) continue;
       mc.error.add(r.error);
     }

@@ -7,8 +7,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/cable_sets.hpp"
-#include "core/random_points.hpp"
+#include "core/three_cable/cable_sets.hpp"
+#include "core/robot/random_points.hpp"
 #include "studies/index/global_index.hpp"
 #include "tests/studies/study_test_context.hpp"
 #include "tests/temp_dir.hpp"

@@ -7,9 +7,9 @@
 #include <cmath>
 #include <fstream>
 
-#include "core/all_cable_equilibrium.hpp"
-#include "core/robot_file.hpp"
-#include "core/rotation.hpp"
+#include "core/every_cable/every_cable_equilibrium.hpp"
+#include "core/robot/robot_file.hpp"
+#include "core/math/rotation.hpp"
 #include "studies/calibration/measurement_simulation.hpp"
 #include "studies/numeric_csv.hpp"
 #include "tests/temp_dir.hpp"
@@ -45,7 +45,7 @@ TEST_CASE("Measurement simulation: noiseless, the truth measures its own standar
   }
   options.model.cables = core::CableModel::kAll;
   const studies::SimulatedCampaign all = studies::simulate_measurements(robot, robot, poses, options, studies::MeasurementNoise{0.0}, 1);
-  for (const studies::Measurement& m : all.measurements) CHECK((m.measured - core::solve_all_cables(robot, m.p_des, options).p).norm() <= 1e-12);
+  for (const studies::Measurement& m : all.measurements) CHECK((m.measured - core::solve_every_cable(robot, m.p_des, options).p).norm() <= 1e-12);
   // A truth with longer cables than its nominal hangs lower.
   core::Robot longer = robot;
   longer.cable_length_offset.assign(4, 0.01);

@@ -14,9 +14,9 @@
 #include <string>
 #include <vector>
 
-#include "core/equilibrium_model.hpp"
-#include "core/parameters.hpp"
-#include "core/random_points.hpp"
+#include "core/equilibrium/equilibrium_model.hpp"
+#include "core/model/parameters.hpp"
+#include "core/robot/random_points.hpp"
 #include "studies/calibration/calibration_fit.hpp"
 #include "studies/calibration/measurement_simulation.hpp"
 #include "tests/sanitized.hpp"

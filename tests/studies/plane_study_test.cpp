@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "studies/plane/plane_output.hpp"
+#include "studies/plane/plane_codec.hpp"
 #include "studies/plane/plane_study.hpp"
 #include "tests/studies/study_test_context.hpp"
 #include "tests/temp_dir.hpp"
@@ -35,7 +36,7 @@ TEST_CASE("Plane study: extremes and centre are those of the feasible records", 
   CHECK(in_sets == feasible);
 
   studies::PlaneSummary decoded;
-  studies::decode(studies::encode(s), &decoded);
+  engine::cache_decode(engine::cache_encode(s), &decoded);
   CHECK(studies::plane_summary_json(decoded) == studies::plane_summary_json(s));
   REQUIRE(decoded.node_errors.size() == s.node_errors.size());
   for (std::size_t i = 0; i < s.node_errors.size(); ++i) {

@@ -9,7 +9,7 @@
 #include <utility>
 #include <vector>
 
-#include "core/field_count.hpp"
+#include "core/support/field_count.hpp"
 #include "studies/plan/plan_responses.hpp"
 
 using namespace cdpr;

@@ -6,8 +6,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/random_points.hpp"
-#include "core/robot_file.hpp"
+#include "core/robot/random_points.hpp"
+#include "core/robot/robot_file.hpp"
 #include "studies/calibration/calibration_fit.hpp"
 #include "studies/calibration/measurement_cost.hpp"
 #include "studies/calibration/measurement_simulation.hpp"

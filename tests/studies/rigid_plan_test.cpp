@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "core/rigid_equilibrium.hpp"
+#include "core/rigid/rigid_equilibrium.hpp"
 #include "studies/plan/plan_file.hpp"
 #include "studies/plan/plan_run.hpp"
 #include "tests/temp_dir.hpp"

@@ -6,8 +6,8 @@
 #include <cmath>
 #include <filesystem>
 
-#include "core/all_cable_equilibrium.hpp"
-#include "core/rigid_equilibrium.hpp"
+#include "core/every_cable/every_cable_equilibrium.hpp"
+#include "core/rigid/rigid_equilibrium.hpp"
 #include "studies/sag/sag_study.hpp"
 #include "tests/studies/study_test_context.hpp"
 #include "tests/temp_dir.hpp"
@@ -40,7 +40,7 @@ TEST_CASE("Sag study: the displacements are the straight and catenary poses apar
   while (std::isnan(c.displacement[node])) ++node;
   core::EvaluationOptions catenary = ctx.options;
   catenary.model.cable_shape = core::CableShape::kCatenary;
-  CHECK((core::solve_all_cables(c.robot, c.catenary[node].p_des, catenary).p - c.catenary[node].p).norm() < 1e-12);
+  CHECK((core::solve_every_cable(c.robot, c.catenary[node].p_des, catenary).p - c.catenary[node].p).norm() < 1e-12);
   // Sag grows with the span (the weight of a cable over it, and its sag, go with its square).
   CHECK(r.cases[4].median_displacement > r.cases[2].median_displacement);
   CHECK(r.cases[5].median_displacement > r.cases[4].median_displacement);

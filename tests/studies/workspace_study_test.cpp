@@ -1,8 +1,8 @@
 // RW_max: the largest all-feasible box, against synthetic sets and a brute force.
 #include <catch2/catch.hpp>
 
-#include "core/random_points.hpp"
-#include "core/largest_box.hpp"
+#include "core/robot/random_points.hpp"
+#include "core/workspace/largest_box.hpp"
 #include "engine/stage_cache.hpp"
 #include "studies/workspace/workspace_study.hpp"
 #include "tests/studies/study_test_context.hpp"

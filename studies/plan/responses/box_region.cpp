@@ -2,7 +2,7 @@
 
 #include <fmt/format.h>
 
-#include "core/frame.hpp"
+#include "core/robot/frame.hpp"
 #include "studies/plan/plan_section.hpp"
 #include "studies/plan/responses/response_context.hpp"
 

@@ -5,7 +5,7 @@
 
 #include <optional>
 
-#include "core/workspace.hpp"
+#include "core/workspace/workspace.hpp"
 #include "studies/index/index_settings.hpp"
 
 namespace cdpr::studies {

@@ -2,7 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/field_count.hpp"
+#include "core/support/field_count.hpp"
 #include "studies/compensation/compensated_errors.hpp"
 #include "studies/plan/responses/error_of.hpp"
 #include "studies/plan/responses/pose_list.hpp"

@@ -2,7 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/field_count.hpp"
+#include "core/support/field_count.hpp"
 #include "studies/compensation/compensated_errors.hpp"
 #include "studies/index/global_index.hpp"
 #include "studies/plan/plan_section.hpp"

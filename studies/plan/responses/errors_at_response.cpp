@@ -3,7 +3,7 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 
-#include "core/field_count.hpp"
+#include "core/support/field_count.hpp"
 #include "studies/plan/responses/pose_list.hpp"
 #include "studies/plan/responses/error_of.hpp"
 #include "studies/plan/responses/response_context.hpp"

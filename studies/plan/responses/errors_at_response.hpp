@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "core/robot.hpp"
+#include "core/robot/robot.hpp"
 #include "studies/evaluation/error_measure.hpp"
 #include "studies/plan/responses/response_kind.hpp"
 

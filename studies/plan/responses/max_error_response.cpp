@@ -3,7 +3,7 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 
-#include "core/field_count.hpp"
+#include "core/support/field_count.hpp"
 #include "studies/index/global_index.hpp"
 #include "studies/plan/plan_section.hpp"
 #include "studies/plan/responses/box_region.hpp"

@@ -5,7 +5,7 @@
 #include <nlohmann/json_fwd.hpp>
 #include <vector>
 
-#include "core/robot.hpp"
+#include "core/robot/robot.hpp"
 #include "studies/evaluation/error_measure.hpp"
 #include "studies/plan/responses/response_kind.hpp"
 

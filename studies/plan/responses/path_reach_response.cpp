@@ -2,7 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/field_count.hpp"
+#include "core/support/field_count.hpp"
 #include "studies/path/path_study.hpp"
 #include "studies/plan/plan_section.hpp"
 #include "studies/plan/responses/response_context.hpp"

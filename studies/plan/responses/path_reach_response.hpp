@@ -5,7 +5,7 @@
 #include <array>
 #include <nlohmann/json_fwd.hpp>
 
-#include "core/robot.hpp"
+#include "core/robot/robot.hpp"
 #include "studies/plan/responses/response_kind.hpp"
 
 namespace cdpr::studies {

@@ -1,6 +1,6 @@
 #include "studies/plan/responses/pose_list.hpp"
 
-#include "core/frame.hpp"
+#include "core/robot/frame.hpp"
 #include "studies/plan/plan_section.hpp"
 #include "studies/plan/responses/response_context.hpp"
 

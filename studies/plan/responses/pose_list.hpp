@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "core/robot.hpp"
+#include "core/robot/robot.hpp"
 
 namespace cdpr::studies {
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "core/workspace.hpp"
+#include "core/workspace/workspace.hpp"
 #include "studies/study_context.hpp"
 #include "studies/workspace/workspace_study.hpp"
 

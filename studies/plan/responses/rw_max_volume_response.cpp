@@ -2,7 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/field_count.hpp"
+#include "core/support/field_count.hpp"
 #include "studies/plan/responses/response_context.hpp"
 
 namespace cdpr::studies {

@@ -1,6 +1,6 @@
 #include "studies/plan/responses/settings_json.hpp"
 
-#include "core/field_count.hpp"
+#include "core/support/field_count.hpp"
 
 namespace cdpr::studies {
 

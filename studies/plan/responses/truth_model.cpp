@@ -2,8 +2,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/compensation.hpp"
-#include "core/parameters.hpp"
+#include "core/compensation/three_cable_compensation.hpp"
+#include "core/model/parameters.hpp"
 #include "sensitivity/unit_designs.hpp"
 #include "studies/plan/plan_distribution.hpp"
 #include "studies/plan/plan_section.hpp"

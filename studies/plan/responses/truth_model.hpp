@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "core/point_evaluation.hpp"
+#include "core/three_cable/point_evaluation.hpp"
 #include "sensitivity/distribution.hpp"
 
 namespace cdpr::studies {
@@ -24,7 +24,7 @@ class Section;
 struct ResponseCheck;
 
 struct TruthModel {
-  std::vector<std::string> parameters;                  ///< registry names (core/parameters.hpp)
+  std::vector<std::string> parameters;                  ///< registry names (core/model/parameters.hpp)
   std::vector<sensitivity::Distribution> distributions; ///< one per parameter
   std::size_t samples = 16;
   std::uint64_t seed = 1;
