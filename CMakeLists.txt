@@ -92,9 +92,9 @@ endforeach()
 if(CDPR_FUZZ)
   file(GLOB cdpr_fuzzed_plan_sources ${PROJECT_SOURCE_DIR}/studies/plan/*.cpp ${PROJECT_SOURCE_DIR}/studies/plan/responses/*.cpp)
   set(cdpr_fuzzed_sources
-    ${PROJECT_SOURCE_DIR}/core/robot_file.cpp ${PROJECT_SOURCE_DIR}/core/robot.cpp
-    ${PROJECT_SOURCE_DIR}/core/parameters.cpp ${PROJECT_SOURCE_DIR}/core/presets.cpp
-    ${PROJECT_SOURCE_DIR}/core/text_suggestion.cpp ${PROJECT_SOURCE_DIR}/engine/checkpoint.cpp
+    ${PROJECT_SOURCE_DIR}/core/robot/robot_file.cpp ${PROJECT_SOURCE_DIR}/core/robot/robot.cpp
+    ${PROJECT_SOURCE_DIR}/core/model/parameters.cpp ${PROJECT_SOURCE_DIR}/core/robot/presets.cpp
+    ${PROJECT_SOURCE_DIR}/core/support/text_suggestion.cpp ${PROJECT_SOURCE_DIR}/engine/checkpoint.cpp
     ${PROJECT_SOURCE_DIR}/engine/stage_cache.cpp ${PROJECT_SOURCE_DIR}/engine/hash.cpp
     ${PROJECT_SOURCE_DIR}/studies/text_input.cpp ${cdpr_fuzzed_plan_sources})
   set_source_files_properties(${cdpr_fuzzed_sources}
