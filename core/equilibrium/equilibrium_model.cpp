@@ -5,6 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/cable/cable_geometry.hpp"
 #include "core/every_cable/every_cable_equilibrium.hpp"
 #include "core/sag/catenary_balance.hpp"
 #include "core/three_cable/catenary_set.hpp"
@@ -13,6 +14,7 @@
 #include "core/model/parameters.hpp"
 #include "core/compensation/every_cable_compensation.hpp"
 #include "core/rigid/rigid_equilibrium.hpp"
+#include "core/rigid/rigid_problem.hpp"
 
 namespace cdpr::core {
 
@@ -188,6 +190,60 @@ Mat3 EquilibriumModel::desired_rotation(const Command& command) const {
     throw std::invalid_argument(fmt::format("a desired orientation for robot \"{}\", whose platform is a point mass", robot_.name));
   }
   return *command.R_des;
+}
+
+namespace {
+
+// Every field of `e` to its default, its vectors emptied with their storage kept.
+void reset_keeping_storage(Equilibrium* e) {
+  std::vector<double> tensions = std::move(e->tensions), commanded = std::move(e->commanded);
+  std::vector<int> slack = std::move(e->slack);
+  std::vector<SetResult> candidates = std::move(e->candidates);
+  *e = Equilibrium{};
+  tensions.clear();
+  commanded.clear();
+  slack.clear();
+  candidates.clear();
+  e->tensions = std::move(tensions);
+  e->commanded = std::move(commanded);
+  e->slack = std::move(slack);
+  e->candidates = std::move(candidates);
+}
+
+}  // namespace
+
+void EquilibriumModel::solve_standard_three_cables(const Vec3& p_des, Equilibrium* e) const {
+  PointResult point;
+  point.candidates = std::move(e->candidates);
+  evaluate_point(robot_, p_des, options_, &point);  // inside the frame: solve() checked it
+  const int reported = reported_candidate(point);
+  reset_keeping_storage(e);
+  e->p_des = e->p = p_des;
+  e->status = SetStatus::kInaccessible;  // no candidate set at all
+  const auto m = static_cast<std::size_t>(robot_.cable_count());
+  e->tensions.assign(m, kNaN);
+  e->candidates = std::move(point.candidates);
+  const auto standard = [&](int i) {
+    return standard_length<double>(robot_.pulleys[static_cast<std::size_t>(i)], robot_.winches[static_cast<std::size_t>(i)],
+                                   attachment(robot_, i, p_des, R_des_));
+  };
+  if (reported < 0) {  // every cable's standard length, as no set is chosen
+    for (int i = 0; i < robot_.cable_count(); ++i) e->commanded.push_back(standard(i));
+    return;
+  }
+  set_from(e->candidates[static_cast<std::size_t>(reported)], options_.model.cable_shape == CableShape::kCatenary, e);
+  e->commanded.assign(m, kNaN);
+  for (const int i : *e->set) e->commanded[static_cast<std::size_t>(i)] = standard(i);
+}
+
+void EquilibriumModel::solve(const Command& command, Equilibrium* out) const {
+  if (kind_ == EquilibriumKind::kThreeCables && !command.set && command.lengths.empty() && !command.R_des &&
+      command.start_offset.isZero(0.0)) {
+    frame_.require(command.p_des);
+    solve_standard_three_cables(command.p_des, out);
+    return;
+  }
+  *out = solve(command);
 }
 
 Equilibrium EquilibriumModel::solve(const Command& command) const {

@@ -109,6 +109,9 @@ class EquilibriumModel {
   ///         are not one finite positive length per cable (per cable of the set), or as
   ///         desired_rotation(command).
   Equilibrium solve(const Command& command) const;
+  /// The same into `out`, reusing its vectors' storage: a loop over many poses (the study
+  /// engine) allocates nothing once they have grown. Every field of `out` is set anew.
+  void solve(const Command& command, Equilibrium* out) const;
 
   /// The equations an equilibrium of `solve` satisfies (for its derivatives, calibration).
   EquilibriumEquations equations(const Equilibrium& at) const;
@@ -130,6 +133,10 @@ class EquilibriumModel {
   std::optional<CompensatedCommand> compensate(const Vec3& p_des) const;
 
  private:
+  // The paper's controller on the three-cable model (no lengths, set or offset given): the
+  // study engine's every point.
+  void solve_standard_three_cables(const Vec3& p_des, Equilibrium* out) const;
+
   Robot robot_;
   EvaluationOptions options_;
   Frame frame_;

@@ -24,8 +24,14 @@ std::vector<PointRecord> evaluate_points(const core::Robot& robot,
   return engine::evaluate_chunks<PointRecord>(
       points.size(), study_key(robot, options, points), engine,
       [&](std::size_t begin, std::size_t end, PointRecord* out) {
+        core::Equilibrium e;  // its storage reused from point to point
         for (std::size_t i = begin; i < end; ++i, ++out) {
-          *out = frame.contains(points[i]) ? make_record(model.solve(core::Command{points[i]})) : outside_frame_record(points[i]);
+          if (!frame.contains(points[i])) {
+            *out = outside_frame_record(points[i]);
+            continue;
+          }
+          model.solve(core::Command{points[i]}, &e);
+          *out = make_record(e);
         }
       });
 }

@@ -3,6 +3,8 @@
 // and bad commands refused with their values.
 #include <catch2/catch.hpp>
 
+#include <cmath>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -91,4 +93,41 @@ TEST_CASE("Equilibrium model: a commanded set, and commands refused with their v
     return o;
   }());
   CHECK_THROWS_WITH(every.solve(core::Command(p_des, best.commanded, best.set)), Catch::Contains("every-cable"));
+}
+
+TEST_CASE("Equilibrium model: solving into a reused result gives what a fresh solve gives", "[core][model]") {
+  const core::Robot robot = test::make_robot("cdpr4", core::Joint::kDR);
+  for (const core::CableShape shape : {core::CableShape::kStraight, core::CableShape::kCatenary}) {
+    core::EvaluationOptions options;
+    options.model.cable_shape = shape;
+    core::Robot heavy = robot;
+    heavy.cable.linear_mass = shape == core::CableShape::kCatenary ? 0.3 : 0.0;
+    const core::EquilibriumModel model(heavy, options);
+    core::Equilibrium reused;
+    // Feasible poses, one near the top with no feasible set (every length reported), and a
+    // given command between them (the general path).
+    const std::vector<core::Vec3> poses = {{0.5, -0.3, 1.5}, {0.0, 0.0, 4.95}, {0.0, 0.0, 0.2}, {1.0, 1.0, 3.0}};
+    for (std::size_t i = 0; i < poses.size(); ++i) {
+      const core::Command command = i == 3 ? core::Command(poses[i], model.standard_lengths(poses[i]), std::nullopt)
+                                           : core::Command(poses[i]);
+      const core::Equilibrium fresh = model.solve(command);
+      model.solve(command, &reused);
+      CAPTURE(to_string(shape), i);
+      CHECK(reused.status == fresh.status);
+      CHECK(reused.p == fresh.p);
+      CHECK(reused.error == fresh.error);
+      CHECK(reused.set == fresh.set);
+      CHECK(reused.iterations == fresh.iterations);
+      CHECK(reused.residual == fresh.residual);
+      CHECK(reused.residual_unit == fresh.residual_unit);
+      REQUIRE(reused.candidates.size() == fresh.candidates.size());
+      for (std::size_t k = 0; k < fresh.candidates.size(); ++k) CHECK(reused.candidates[k].p == fresh.candidates[k].p);
+      REQUIRE(reused.tensions.size() == fresh.tensions.size());
+      REQUIRE(reused.commanded.size() == fresh.commanded.size());
+      for (std::size_t k = 0; k < fresh.tensions.size(); ++k) {
+        CHECK((std::isnan(fresh.tensions[k]) ? std::isnan(reused.tensions[k]) : reused.tensions[k] == fresh.tensions[k]));
+        CHECK((std::isnan(fresh.commanded[k]) ? std::isnan(reused.commanded[k]) : reused.commanded[k] == fresh.commanded[k]));
+      }
+    }
+  }
 }
