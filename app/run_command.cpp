@@ -20,6 +20,7 @@
 #include "engine/interruption.hpp"
 #include "engine/progress.hpp"
 #include "engine/stage_cache.hpp"
+#include "studies/plan/expectation_output.hpp"
 #include "studies/plan/plan_file.hpp"
 #include "studies/plan/plan_output.hpp"
 #include "studies/plan/plan_overrides.hpp"
@@ -29,9 +30,13 @@ namespace cdpr::app {
 
 namespace {
 
+// The exit status when an expectation of the plan fails (as `cdpr check` when a claim does).
+constexpr int kExpectationFailed = 3;
+
 struct RunFlags {
   std::string plan;
   std::string out;
+  std::string junit;  ///< "": no JUnit file
   int threads = 0;
   bool resume = false;
   bool quiet = false;
@@ -158,11 +163,13 @@ int run_plan_on(RunFlags& flags, const std::shared_ptr<const engine::Cluster>& c
   }
   if (cluster->rank() != 0) return 0;  // rank 0 holds every result and writes them
   studies::write_plan(ctx, result);
+  if (!flags.junit.empty()) studies::write_junit(flags.junit, plan.name, result.expectations);
   engine::throw_if_interrupted();
   std::filesystem::remove_all(flags.out + "/.checkpoint");
   if (!cluster->single()) fmt::print(out, "{} ranks × {} threads\n", cluster->size(), ctx.engine.threads);
+  studies::print_expectations(out, result.expectations);
   fmt::print(out, "wrote {}\n", flags.out);
-  return 0;
+  return studies::all_hold(result.expectations) ? 0 : kExpectationFailed;
 }
 
 int run_plan_command(RunFlags& flags, const CLI::App& command, std::ostream& out) {
@@ -188,6 +195,9 @@ std::function<int(std::ostream& out)> add_run_command(CLI::App& app) {
   cmd->add_option("plan", flags->plan, "the plan file (see plans/*.toml)")->required();
   cmd->add_option("--out", flags->out, "output folder (default out/<plan name>)");
   cmd->add_flag("--resume", flags->resume, "go on from the checkpoint an interrupted run left in --out");
+  cmd->add_option("--junit", flags->junit,
+                  "also write the plan's expectations ([[expect]]) as a JUnit XML file, a test case each, for CI "
+                  "test reporters; the exit status is 3 when one fails");
   cmd->add_flag("--quiet", flags->quiet, "no progress on stderr");
   cmd->add_option("--rw-search", flags->rw_search,
                   "override how every RW_max finds its feasible nodes: columns or exhaustive (default: the plan's "

@@ -14,7 +14,9 @@ add_library(cdpr_doe
   lenth.cpp
   minimum_aberration.cpp
   plackett_burman.cpp
+  response_surface_design.cpp
   run_order.cpp
+  second_order_model.cpp
 )
 add_library(cdpr::doe ALIAS cdpr_doe)
 target_include_directories(cdpr_doe PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)

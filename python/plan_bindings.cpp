@@ -53,7 +53,9 @@ void bind_plan(py::module_& m) {
         py::arg("samples") = 0, py::arg("points") = 0, py::arg("index_rule") = "", py::arg("rw_spacing") = 0.0,
         py::arg("rw_search") = "", py::arg("verbose") = false,
         R"(Runs a plan file (TOML, see plans/*.toml) as `cdpr run PATH` does and returns its summary.json as a dict:
-  result["effects"]["index"]["J:r_p"], result["runs"], result["sobol"], ... (the same keys and numbers).
+  result["effects"]["index"]["J:r_p"], result["runs"], result["sobol"], ... (the same keys and numbers);
+  a plan with [[expect]] tables also has result["expectations"] (each "check", "holds", "value",
+  "tolerance", "detail", "where") and result["expectations_hold"], as `cdpr run` prints them.
 out: a folder for runs.csv, summary.json, report.md and the figures (default: write nothing).
 threads: 0 for all cores. The overrides of `cdpr run`, each keeping the plan's setting at its default:
 samples (--samples): a sampling design's N; points (--points): the N of every global index and

@@ -13,7 +13,7 @@ cd "$(dirname "$0")/.."
 # arrive would rebuild the engine (MPI) and add the Python module anyway.
 packages=(build-essential cmake ccache libeigen3-dev libceres-dev libtbb-dev libfmt-dev catch2
           nlohmann-json3-dev libcli11-dev gnuplot-nox libboost-math-dev libboost-random-dev libtomlplusplus-dev
-          libmuparser-dev libopenmpi-dev openmpi-bin dpkg-dev
+          libmuparser-dev libopenmpi-dev openmpi-bin dpkg-dev libtinyxml2-dev
           python3-dev python3-numpy pybind11-dev python3-pytest python3-matplotlib)
 for option in "$@"; do
   case $option in

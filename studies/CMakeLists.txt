@@ -49,6 +49,9 @@ add_library(cdpr_studies
   sag/sag_study.cpp
   path/path_output.cpp
   path/path_study.cpp
+  plan/expectation_check.cpp
+  plan/expectation_file.cpp
+  plan/expectation_output.cpp
   plan/expression.cpp
   plan/plan.cpp
   plan/plan_analysis.cpp
@@ -99,7 +102,7 @@ target_link_libraries(cdpr_studies
   # fmt and toml++ are public: the plan parsers' headers (studies/plan/plan_section.hpp) use them.
   PUBLIC cdpr::core cdpr::engine cdpr::doe cdpr::sensitivity nlohmann_json::nlohmann_json fmt::fmt
          tomlplusplus::tomlplusplus
-  PRIVATE muparser::muparser Boost::headers $<BUILD_INTERFACE:cdpr_warnings>)
+  PRIVATE muparser::muparser tinyxml2::tinyxml2 Boost::headers $<BUILD_INTERFACE:cdpr_warnings>)
 
 # A user-defined plan in a few lines of C++ (shown in the README).
 add_executable(doe_example examples/doe_example.cpp)

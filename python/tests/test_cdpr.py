@@ -277,3 +277,39 @@ def test_catenary_cables_from_python_are_the_command_lines():
     robot.cable.linear_mass = -1.0
     with pytest.raises(ValueError, match="linear_mass"):
         cdpr.evaluate(robot, points, cable_model="catenary")
+
+
+def test_run_plan_returns_the_expectations(tmp_path):
+    # y = M - 1e-9 E at M in {100, 300}, E in {1e11, 2e11}: effects M = 200, E = -100.
+    plan = tmp_path / "analytic.toml"
+    plan.write_text('''name = "analytic"
+robot = "cdpr4"
+[design]
+type = "full"
+[[factor]]
+name = "M"
+parameter = "platform_mass"
+levels = [100, 300]
+[[factor]]
+name = "E"
+parameter = "cable.young_modulus"
+levels = [1e11, 2e11]
+[[response]]
+name = "y"
+kind = "expression"
+expression = "M - 1e-9 * E"
+[[expect]]
+largest = "M"
+tolerance = 0
+[[expect]]
+effect = "E"
+sign = "+"
+tolerance = 0
+''')
+    result = cdpr.run_plan(str(plan))
+    assert [e["holds"] for e in result["expectations"]] == [True, False]
+    assert result["expectations"][1]["value"] == pytest.approx(-100.0)
+    assert result["expectations_hold"] is False
+    with pytest.raises(ValueError, match="tolerance: missing"):
+        plan.write_text(plan.read_text().replace("tolerance = 0\n", "", 1))
+        cdpr.run_plan(str(plan))

@@ -14,6 +14,7 @@
 #include "core/workspace/workspace.hpp"
 #include "sensitivity/distribution.hpp"
 #include "studies/index/index_settings.hpp"
+#include "studies/plan/plan_expectation.hpp"
 #include "studies/plan/plan_response.hpp"
 #include "studies/workspace/rw_search.hpp"
 
@@ -91,6 +92,8 @@ struct Plan {
   PlanDesign design;
   std::vector<PlanFactor> factors;
   std::vector<PlanResponse> responses;
+  /// Checked after the runs (studies/plan/expectation_check.hpp); none: nothing is asserted.
+  std::vector<PlanExpectation> expectations;
   /// True when a response needs RW_C (every run's RW_max first).
   bool needs_rw_c() const;
   /// True when a response needs every run's RW_max (RW_C or its volume).

@@ -10,6 +10,7 @@
 
 #include "core/model/parameters.hpp"
 #include "core/support/text_suggestion.hpp"
+#include "studies/plan/expectation_file.hpp"
 #include "studies/plan/plan_distribution.hpp"
 #include "studies/plan/plan_section.hpp"
 
@@ -167,6 +168,19 @@ void check_factor_kinds(const Section& top, const Plan& plan) {
   }
 }
 
+// The [[expect]] tables, if any.
+std::vector<PlanExpectation> read_expectations(const std::string& source, const toml::table& doc) {
+  std::vector<PlanExpectation> out;
+  const toml::node* node = doc.get("expect");
+  if (!node) return out;
+  const toml::array* a = node->as_array();
+  if (!a || !a->is_array_of_tables()) fail(source, *node, "expect", "must be tables: write [[expect]]");
+  for (std::size_t i = 0; i < a->size(); ++i) {
+    out.push_back(parse_expectation(Section(source, *a->get(i)->as_table(), fmt::format("expect[{}]", i + 1))));
+  }
+  return out;
+}
+
 std::string robot_spec(const std::string& source, const std::string& robot) {
   for (const std::string& name : core::preset_names()) {
     if (robot == name) return robot;
@@ -186,7 +200,7 @@ Plan parse_plan(const std::string& text, const std::string& source) {
     throw std::invalid_argument(fmt::format("{}:{}:{}: malformed TOML: {}", source, e.source().begin.line,
                                             e.source().begin.column, e.description()));
   }
-  reject_unknown(source, doc, "", {"name", "robot", "model", "rw_max", "fixed", "design", "factor", "response"});
+  reject_unknown(source, doc, "", {"name", "robot", "model", "rw_max", "fixed", "design", "factor", "response", "expect"});
   const Section top(source, doc, "");
   Plan plan;
   plan.source = source;
@@ -214,6 +228,7 @@ Plan parse_plan(const std::string& text, const std::string& source) {
   plan.factors = read_array(source, doc, "factor", read_factor);
   plan.responses = read_array(source, doc, "response", parse_response);
   check_factor_kinds(top, plan);
+  plan.expectations = read_expectations(source, doc);
   if (plan.robot.empty() && plan.needs_robot()) {
     fail(source, doc, "robot", "missing: a factor with a parameter or a response other than an expression needs a robot");
   }

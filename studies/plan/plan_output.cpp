@@ -10,6 +10,8 @@
 #include <fstream>
 
 #include "studies/output/json_output.hpp"
+#include "studies/plan/expectation_check.hpp"
+#include "studies/plan/expectation_output.hpp"
 #include "studies/plan/plan_figures.hpp"
 #include "studies/plan/sampling_output.hpp"
 
@@ -109,6 +111,10 @@ nlohmann::json plan_summary_json(const PlanResult& r) {
                         {"effect_definition", doe::kEffectDefinition}};
   if (r.design) add_analyses(r, &out);
   else add_sampling_analyses(r, &out);
+  if (!r.plan.expectations.empty()) {
+    out["expectations"] = expectations_json(r.expectations);
+    out["expectations_hold"] = all_hold(r.expectations);
+  }
   return out;
 }
 

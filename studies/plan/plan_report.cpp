@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "studies/plan/expectation_output.hpp"
 #include "studies/plan/plan_figures.hpp"
 #include "studies/plan/plan_output.hpp"
 
@@ -85,6 +86,7 @@ std::string plan_report_markdown(const PlanResult& r) {
   std::string md = fmt::format("# Plan {}\n\nFrom `{}` on robot `{}`. {}\n\n", r.plan.name, r.plan.source, r.plan.robot,
                                doe::kEffectDefinition);
   md += design_markdown(r) + runs_markdown(r);
+  md += expectations_markdown(r.expectations);
   for (const ValueAnalysis& a : r.analyses) md += value_markdown(a);
   return md;
 }

@@ -1,4 +1,3 @@
-#include "studies/plan/plan_codec.hpp"
 #include "studies/plan/plan_run.hpp"
 
 #include <fmt/format.h>
@@ -12,6 +11,8 @@
 #include "core/robot/robot_file.hpp"
 #include "doe/minimum_aberration.hpp"
 #include "doe/plackett_burman.hpp"
+#include "studies/plan/expectation_check.hpp"
+#include "studies/plan/plan_codec.hpp"
 #include "doe/run_order.hpp"
 #include "core/model/parameters.hpp"
 #include "studies/plan/plan_analysis.hpp"
@@ -201,6 +202,7 @@ void validate_plan(const StudyContext& ctx, const Plan& plan) {
     }
   }
   validate_responses(ctx.with_robot(base), plan);
+  validate_expectations(plan);
   if (plan.design.sampling()) {
     validate_sampling_plan(plan, base);
   } else {
@@ -284,16 +286,25 @@ void measure_runs(const StudyContext& job, PlanResult* result) {
 
 }  // namespace
 
-PlanResult run_plan(const StudyContext& ctx, const Plan& plan) {
-  validate_plan(ctx, plan);
-  if (plan.design.sampling()) return run_sampling_plan(ctx, plan);
-  PlanResult result{plan, design_table(plan), {}, std::nullopt, {}, {}};
+namespace {
+
+PlanResult run_factorial_plan(const StudyContext& ctx, const Plan& plan) {
+  PlanResult result{plan, design_table(plan), {}, std::nullopt, {}, {}, {}};
   result.runs = design_runs(plan, *result.design, plan_robot(plan));
   for (const PlanResponse& r : plan.responses) {
     for (const std::string& name : r.value_names()) result.value_names.push_back(name);
   }
   measure_runs(ctx, &result);
   for (std::size_t v = 0; v < result.value_names.size(); ++v) result.analyses.push_back(analyse_value(result, v));
+  return result;
+}
+
+}  // namespace
+
+PlanResult run_plan(const StudyContext& ctx, const Plan& plan) {
+  validate_plan(ctx, plan);
+  PlanResult result = plan.design.sampling() ? run_sampling_plan(ctx, plan) : run_factorial_plan(ctx, plan);
+  result.expectations = check_expectations(result);
   return result;
 }
 

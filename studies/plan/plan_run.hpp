@@ -80,6 +80,7 @@ struct PlanResult {
   std::optional<core::AxisBox> rw_c;
   std::vector<std::string> value_names;
   std::vector<ValueAnalysis> analyses;
+  std::vector<ExpectationOutcome> expectations;  ///< of plan.expectations, in order
 };
 
 /// Checks the whole plan against its robot before any run: parameters and their levels

@@ -1,3 +1,4 @@
+#include "studies/plan/expectation_output.hpp"
 #include "studies/plan/sampling_output.hpp"
 
 #include <fmt/format.h>
@@ -198,6 +199,7 @@ std::string sampling_report_markdown(const PlanResult& r) {
     md += fmt::format("| {} | {} | {} |\n", f.name, f.free() ? "(free variable)" : f.parameter, f.distribution->describe());
   }
   md += "\nEvery run is a row of `runs.csv`.\n\n";
+  md += expectations_markdown(r.expectations);
   for (const ValueAnalysis& a : r.analyses) md += value_markdown(r, a);
   return md;
 }

@@ -1,4 +1,3 @@
-#include "studies/plan/plan_codec.hpp"
 #include "studies/plan/sampling_run.hpp"
 
 #include <fmt/format.h>
@@ -10,6 +9,7 @@
 
 #include "engine/hash.hpp"
 #include "sensitivity/unit_designs.hpp"
+#include "studies/plan/plan_codec.hpp"
 #include "studies/plan/plan_responses.hpp"
 #include "studies/sharded_stages.hpp"
 #include "studies/workspace/workspace_study.hpp"
@@ -168,7 +168,7 @@ ValueAnalysis analyse_sampling_value(const PlanResult& r, const SamplingDesign& 
 
 PlanResult run_sampling_plan(const StudyContext& ctx, const Plan& plan) {
   const SamplingDesign design = sampling_design(plan);
-  PlanResult result{plan, std::nullopt, {}, std::nullopt, {}, {}};
+  PlanResult result{plan, std::nullopt, {}, std::nullopt, {}, {}, {}};
   result.runs = sampling_runs(plan, design, plan_robot(plan));
   for (const PlanResponse& r : plan.responses) {
     for (const std::string& name : r.value_names()) result.value_names.push_back(name);

@@ -1,4 +1,3 @@
-#include "studies/workspace/workspace_codec.hpp"
 #include "studies/workspace/workspace_study.hpp"
 
 #include <fmt/format.h>
@@ -10,6 +9,7 @@
 #include "core/robot/frame.hpp"
 #include "core/workspace/largest_box.hpp"
 #include "studies/evaluation/evaluate_points.hpp"
+#include "studies/workspace/workspace_codec.hpp"
 
 namespace cdpr::studies {
 

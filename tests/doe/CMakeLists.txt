@@ -12,6 +12,8 @@ cdpr_add_test_suite(doe_tests
     lenth_test.cpp
     minimum_aberration_test.cpp
     plackett_burman_test.cpp
+    response_surface_design_test.cpp
     run_order_test.cpp
+    second_order_model_test.cpp
   LIBS cdpr::doe Boost::headers  # Boost.Math: reference p-values of factorial_anova_test
 )

@@ -16,6 +16,7 @@ cdpr_add_test_suite(studies_tests
     plan_overrides_test.cpp
     plan_property_test.cpp
     plan_test.cpp
+    plan_expectation_test.cpp
     plane_study_test.cpp
     responses_key_test.cpp
     rigid_plan_test.cpp
