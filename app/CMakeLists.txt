@@ -1,6 +1,7 @@
 # The command line: the only code that knows CLI11. cdpr_app is the whole CLI as a library
 # (the tests drive it in-process); the cdpr executable is a thin shell over it.
 add_library(cdpr_app
+  analyze_command.cpp
   bench_command.cpp
   calibration_bench.cpp
   catenary_bench.cpp

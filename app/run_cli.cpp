@@ -1,3 +1,4 @@
+#include "app/analyze_command.hpp"
 #include "app/run_cli.hpp"
 
 #include <CLI/CLI.hpp>
@@ -113,6 +114,7 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   commands.push_back(add_bench_command(app));
   commands.push_back(add_study_commands(app));
   commands.push_back(add_run_command(app));
+  commands.push_back(add_analyze_command(app));
 
   if (const std::string unknown = unknown_command(app, args); !unknown.empty()) {
     err << "error: " << unknown << '\n';

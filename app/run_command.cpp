@@ -21,6 +21,7 @@
 #include "engine/progress.hpp"
 #include "engine/stage_cache.hpp"
 #include "studies/plan/expectation_output.hpp"
+#include "studies/plan/measured_plan.hpp"
 #include "studies/plan/plan_file.hpp"
 #include "studies/plan/plan_output.hpp"
 #include "studies/plan/plan_overrides.hpp"
@@ -37,6 +38,7 @@ struct RunFlags {
   std::string plan;
   std::string out;
   std::string junit;  ///< "": no JUnit file
+  bool design_only = false;  ///< write the run sheet, run nothing
   int threads = 0;
   bool resume = false;
   bool quiet = false;
@@ -147,11 +149,22 @@ studies::Plan load_plan(const RunFlags& flags) {
   return plan;
 }
 
+// The run sheet alone, to take to a real robot (`cdpr analyze` reads the values back).
+int write_design_only(const RunFlags& flags, const studies::StudyContext& ctx, const studies::Plan& plan, std::ostream& out) {
+  const studies::PlanResult design = studies::plan_design(ctx, plan);
+  std::filesystem::create_directories(flags.out);
+  studies::write_run_sheet(flags.out + "/design.csv", design);
+  fmt::print(out, "wrote {}/design.csv: {} runs in run order; fill in {} and run `cdpr analyze {} --responses FILE.csv`\n",
+             flags.out, design.runs.size(), fmt::join(design.value_names, ", "), flags.plan);
+  return 0;
+}
+
 int run_plan_on(RunFlags& flags, const std::shared_ptr<const engine::Cluster>& cluster, std::ostream& out) {
   const studies::Plan plan = load_plan(flags);
   if (flags.out.empty()) flags.out = "out/" + plan.name;
   const studies::StudyContext ctx = run_context(flags, plan, cluster, out);
   studies::validate_plan(ctx, plan);  // a broken plan stops here, before any run
+  if (flags.design_only) return write_design_only(flags, ctx, plan, out);
   if (cluster->rank() == 0) guard_checkpoint(flags.out, file_text(flags.plan), flags.resume);
   cluster->barrier("the checkpoint folder");
   const studies::PlanResult result = studies::run_plan(ctx, plan);
@@ -195,6 +208,9 @@ std::function<int(std::ostream& out)> add_run_command(CLI::App& app) {
   cmd->add_option("plan", flags->plan, "the plan file (see plans/*.toml)")->required();
   cmd->add_option("--out", flags->out, "output folder (default out/<plan name>)");
   cmd->add_flag("--resume", flags->resume, "go on from the checkpoint an interrupted run left in --out");
+  cmd->add_flag("--design-only", flags->design_only,
+               "write the run sheet (DIR/design.csv: run order, standard order, factor levels in natural units) and "
+               "run nothing: the responses measured on a real robot go to `cdpr analyze`");
   cmd->add_option("--junit", flags->junit,
                   "also write the plan's expectations ([[expect]]) as a JUnit XML file, a test case each, for CI "
                   "test reporters; the exit status is 3 when one fails");

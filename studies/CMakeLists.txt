@@ -53,6 +53,7 @@ add_library(cdpr_studies
   plan/expectation_file.cpp
   plan/expectation_output.cpp
   plan/expression.cpp
+  plan/measured_plan.cpp
   plan/plan.cpp
   plan/plan_analysis.cpp
   plan/plan_figures.cpp
@@ -74,6 +75,7 @@ add_library(cdpr_studies
   plan/responses/expression_response.cpp
   plan/responses/global_index_response.cpp
   plan/responses/max_error_response.cpp
+  plan/responses/measured_response.cpp
   plan/responses/mean_error_at_response.cpp
   plan/responses/path_reach_response.cpp
   plan/responses/pose_list.cpp
@@ -82,6 +84,7 @@ add_library(cdpr_studies
   plan/responses/settings_json.cpp
   plan/sampling_output.cpp
   plan/sampling_run.cpp
+  plan/surface_output.cpp
   plane/plane_command.cpp
   plane/plane_output.cpp
   plane/plane_study.cpp

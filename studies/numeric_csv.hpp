@@ -20,6 +20,23 @@ struct NumericTable {
   std::size_t require(const std::string& name) const;
 };
 
+/// A CSV file with a header whose fields are kept as text (labels beside numbers: a plan's run
+/// sheet with its responses filled in).
+struct TextTable {
+  std::string source;
+  std::vector<std::string> columns;
+  std::vector<std::vector<std::string>> rows;  ///< every row as many fields as the header
+  std::vector<std::size_t> lines;
+  int find(const std::string& name) const;
+  /// @throws std::invalid_argument "SOURCE: no column NAME (columns: ...)".
+  std::size_t require(const std::string& name) const;
+  /// The number in row r, column c. @throws std::invalid_argument "SOURCE:LINE: COLUMN: "x" is not a number".
+  double number(std::size_t r, std::size_t c) const;
+};
+/// Reads a CSV file as text. @throws std::invalid_argument when unreadable, without a header or
+///         rows, or for a row of another length ("SOURCE:LINE: ...").
+TextTable read_text_csv(const std::string& path);
+
 /// Parses CSV text; blank lines and lines starting with '#' are skipped.
 /// @throws std::invalid_argument "SOURCE:LINE: ..." for a row of another length or a field
 ///         that is not a number, and for a file without a header or rows.

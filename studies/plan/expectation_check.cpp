@@ -9,6 +9,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "studies/plan/surface_output.hpp"
+
 namespace cdpr::studies {
 
 namespace {
@@ -68,7 +70,8 @@ std::vector<std::string> named_effects(const PlanExpectation& e) {
     case ExpectationKind::kSignificance: return {e.effect};
     case ExpectationKind::kResponseBounds:
     case ExpectationKind::kSobolBounds:
-    case ExpectationKind::kBestRuns: return {};
+    case ExpectationKind::kBestRuns:
+    case ExpectationKind::kOptimum: return {};
   }
   return {};
 }
@@ -79,6 +82,10 @@ void require_estimable(const PlanExpectation& e, const Plan& plan, const DesignT
   if (table.screening) {
     if (doe::effect_order(mask) != 1) refuse(e, fmt::format("{}: a Plackett-Burman design estimates main effects only", effect));
     return;
+  }
+  if (plan.design.surface()) {
+    refuse(e, fmt::format("{}: a {} design fits a second-order model, not effects: expect its optimum (optimum_at)", effect,
+                          to_string(plan.design.type)));
   }
   if (!table.two_level) {
     refuse(e, fmt::format("{}: a {} design of these factors has no effects (not every factor has two levels); "
@@ -134,6 +141,10 @@ void validate_one(const PlanExpectation& e, const Plan& plan, const DesignTable*
     factor_index(plan, e.factor);
   }
   if (e.kind == ExpectationKind::kBestRuns) validate_best_runs(e, plan);
+  if (e.kind == ExpectationKind::kOptimum) {
+    if (!plan.design.surface()) refuse(e, "optimum_at: a fitted optimum needs a response-surface design (ccd, box_behnken, three_level, grid)");
+    for (const auto& [factor, range] : e.optimum_at) factor_index(plan, factor);
+  }
 }
 
 }  // namespace
@@ -330,6 +341,20 @@ ExpectationOutcome check_best_runs(const PlanExpectation& e, const std::string& 
                  fmt::format("best {}; the next by {} (tolerance {})", fmt::join(best, ", "), number(gap), number(e.tolerance)));
 }
 
+ExpectationOutcome check_optimum(const PlanExpectation& e, const std::string& of, const Plan& plan, const SurfaceAnalysis& s) {
+  const Eigen::VectorXd x = natural_point(plan, s.optimum.x);
+  bool holds = (!e.min && !e.max) || within(e, s.optimum.value);
+  std::vector<std::string> at;
+  for (const auto& [factor, range] : e.optimum_at) {
+    const double v = x[static_cast<Eigen::Index>(factor_index(plan, factor))];
+    holds = holds && v >= range.first && v <= range.second;
+    at.push_back(fmt::format("{} = {} in [{}, {}]", factor, number(v), number(range.first), number(range.second)));
+  }
+  const std::string value = e.min || e.max ? fmt::format("; its value {} within {}", number(s.optimum.value), bounds_text(e)) : "";
+  return outcome(e, fmt::format("the fitted {} of {} where expected", plan.design.maximise ? "maximum" : "minimum", of), holds,
+                 s.optimum.value, fmt::format("{}{}", fmt::join(at, ", "), value));
+}
+
 ExpectationOutcome check_effects(const PlanExpectation& e, const std::string& of, const PlanResult& r, const ValueAnalysis& a) {
   const auto label = [&](const std::string& x) { return canonical_effect(r.plan, x); };
   switch (e.kind) {
@@ -344,7 +369,8 @@ ExpectationOutcome check_effects(const PlanExpectation& e, const std::string& of
     case ExpectationKind::kSignificance: return check_significance(e, of, a, label(e.effect));
     case ExpectationKind::kResponseBounds:
     case ExpectationKind::kSobolBounds:
-    case ExpectationKind::kBestRuns: break;
+    case ExpectationKind::kBestRuns:
+    case ExpectationKind::kOptimum: break;
   }
   throw std::logic_error("check_effects: not an effect expectation");
 }
@@ -356,6 +382,9 @@ ExpectationOutcome check_one(const PlanExpectation& e, const PlanResult& r) {
   switch (e.kind) {
     case ExpectationKind::kResponseBounds: return check_response(e, of, run_values(r, value));
     case ExpectationKind::kBestRuns: return check_best_runs(e, of, r, value);
+    case ExpectationKind::kOptimum:
+      if (!a.surface) break;
+      return check_optimum(e, of, r.plan, *a.surface);
     case ExpectationKind::kSobolBounds:
       if (!a.sobol) break;
       return check_sobol(e, of, a, factor_index(r.plan, e.factor), e.factor);

@@ -9,7 +9,7 @@ namespace cdpr::studies {
 namespace {
 
 // The keys that say which kind an expectation is, one per table.
-constexpr std::array<std::pair<const char*, ExpectationKind>, 7> kKindKeys{{
+constexpr std::array<std::pair<const char*, ExpectationKind>, 8> kKindKeys{{
     {"sign", ExpectationKind::kEffectSign},
     {"largest", ExpectationKind::kLargestEffect},
     {"order", ExpectationKind::kEffectOrder},
@@ -17,6 +17,7 @@ constexpr std::array<std::pair<const char*, ExpectationKind>, 7> kKindKeys{{
     {"statistic", ExpectationKind::kResponseBounds},
     {"sobol", ExpectationKind::kSobolBounds},
     {"best_runs", ExpectationKind::kBestRuns},
+    {"optimum_at", ExpectationKind::kOptimum},
 }};
 
 ExpectationKind kind_of(const Section& s) {
@@ -30,7 +31,8 @@ ExpectationKind kind_of(const Section& s) {
   }
   if (given.empty() && !s.find("effect")) {
     fail(s.source(), s.table(), s.name(),
-         "say what to check: sign, largest, order, significant, statistic, sobol or best_runs (or effect with min/max)");
+         "say what to check: sign, largest, order, significant, statistic, sobol, best_runs or optimum_at (or effect with "
+         "min/max)");
   }
   return kind;
 }
@@ -47,6 +49,7 @@ std::vector<std::string> allowed_keys(ExpectationKind kind) {
     case ExpectationKind::kResponseBounds: add({"statistic", "min", "max"}); break;
     case ExpectationKind::kSobolBounds: add({"sobol", "index", "interval", "min", "max"}); break;
     case ExpectationKind::kBestRuns: add({"best_runs", "at", "among"}); break;
+    case ExpectationKind::kOptimum: add({"optimum_at", "min", "max"}); break;
   }
   return keys;
 }
@@ -108,6 +111,22 @@ void read_order(const Section& s, PlanExpectation* e) {
   }
 }
 
+void read_optimum(const Section& s, PlanExpectation* e) {
+  const toml::node& n = s.require("optimum_at");
+  const toml::table* t = n.as_table();
+  const std::string key = s.key("optimum_at");
+  if (!t || t->empty()) fail(s.source(), n, key, "must be a table of factor = [low, high], e.g. { r_p = [0.03, 0.04] }");
+  for (const auto& [factor, range] : *t) {
+    const toml::array* a = range.as_array();
+    if (!a || a->size() != 2) fail(s.source(), range, key + "." + std::string(factor.str()), "must be [low, high]");
+    const double low = s.as_number(*a->get(0), key), high = s.as_number(*a->get(1), key);
+    if (low > high) fail(s.source(), range, key + "." + std::string(factor.str()), fmt::format("{} is above {}", low, high));
+    e->optimum_at.emplace_back(std::string(factor.str()), std::make_pair(low, high));
+  }
+  if (s.find("min")) e->min = s.number("min");
+  if (s.find("max")) e->max = s.number("max");
+}
+
 void read_kind(const Section& s, PlanExpectation* e) {
   switch (e->kind) {
     case ExpectationKind::kEffectSign: {
@@ -144,6 +163,7 @@ void read_kind(const Section& s, PlanExpectation* e) {
       break;
     }
     case ExpectationKind::kBestRuns: read_best_runs(s, e); break;
+    case ExpectationKind::kOptimum: read_optimum(s, e); break;
   }
 }
 

@@ -41,14 +41,20 @@ enum class DesignType {
   kSobol,           ///< the Saltelli design for Sobol' indices: samples (d + 2) runs
   kMorris,          ///< Morris trajectories: samples (d + 1) runs
   kLatinHypercube,  ///< a Latin hypercube of `samples` runs: the responses' distributions
+  kCentralComposite,  ///< response surface: corners, axial points at +-alpha, centre points
+  kBoxBehnken,        ///< response surface: every pair of factors at its corners, the others centred
+  kThreeLevel,        ///< response surface: the three-level full factorial 3^k
+  kGrid,              ///< response surface: `levels` evenly spaced levels per factor
 };
 
 /// The designs' names in plan files: design.type = "full", "fractional", "plackett_burman",
-/// "sobol", "morris", "lhs".
+/// "sobol", "morris", "lhs", "ccd", "box_behnken", "three_level", "grid".
 inline constexpr auto kDesignTypes = core::enum_names(
     std::pair{DesignType::kFull, "full"}, std::pair{DesignType::kFractional, "fractional"},
     std::pair{DesignType::kPlackettBurman, "plackett_burman"}, std::pair{DesignType::kSobol, "sobol"},
-    std::pair{DesignType::kMorris, "morris"}, std::pair{DesignType::kLatinHypercube, "lhs"});
+    std::pair{DesignType::kMorris, "morris"}, std::pair{DesignType::kLatinHypercube, "lhs"},
+    std::pair{DesignType::kCentralComposite, "ccd"}, std::pair{DesignType::kBoxBehnken, "box_behnken"},
+    std::pair{DesignType::kThreeLevel, "three_level"}, std::pair{DesignType::kGrid, "grid"});
 static_assert(kDesignTypes.complete(), "kDesignTypes: name every DesignType, in order");
 
 /// Its name in kDesignTypes.
@@ -67,6 +73,18 @@ struct PlanDesign {
   std::size_t samples = 0;      ///< sobol: N; morris: trajectories; lhs: runs
   int levels = 4;               ///< morris: grid levels (even)
   std::size_t bootstrap = 1000;  ///< sobol: resamples of the intervals
+  /// ccd: where the axial points stand ("face", "rotatable": circumscribed, "inscribed")
+  /// and alpha (0: the kind's, 1 face-centred, (2^k)^(1/4) otherwise).
+  std::string composite = "face";
+  double alpha = 0.0;
+  /// Response surfaces: the fitted optimum sought, the smallest response (or the largest).
+  bool maximise = false;
+  /// Response-surface designs run at coded levels in [-1, 1] between each factor's two levels
+  /// (a rotatable ccd beyond them) and fit the full second-order model.
+  bool surface() const {
+    return type == DesignType::kCentralComposite || type == DesignType::kBoxBehnken || type == DesignType::kThreeLevel ||
+           type == DesignType::kGrid;
+  }
   /// Sampling designs draw factor values from distributions (no levels, no effects).
   bool sampling() const {
     return type == DesignType::kSobol || type == DesignType::kMorris || type == DesignType::kLatinHypercube;

@@ -42,6 +42,26 @@ doe::EffectTable screening_effects(const PlanResult& r, const Eigen::VectorXd& y
 
 bool complete_factorial(const PlanResult& r) { return r.plan.design.type == DesignType::kFull; }
 
+// The second-order model on every run's coded levels, its canonical analysis, the optimum
+// inside the factor box and, for two factors, the line of optima.
+SurfaceAnalysis surface_analysis(const PlanResult& r, std::size_t value) {
+  const doe::SurfaceDesign& design = *r.design->surface;
+  Eigen::MatrixXd coded(static_cast<Eigen::Index>(r.runs.size()), design.coded.cols());
+  Eigen::VectorXd y(coded.rows());
+  for (std::size_t i = 0; i < r.runs.size(); ++i) {
+    coded.row(static_cast<Eigen::Index>(i)) = design.coded.row(static_cast<Eigen::Index>(r.runs[i].row));
+    y[static_cast<Eigen::Index>(i)] = r.runs[i].values[value];
+  }
+  std::vector<std::string> names;
+  for (const PlanFactor& f : r.plan.factors) names.push_back(f.name);
+  SurfaceAnalysis s{doe::fit_second_order(coded, y, names), {}, {}, std::nullopt};
+  s.canonical = doe::canonical_analysis(s.fit);
+  const Eigen::VectorXd ones = Eigen::VectorXd::Ones(coded.cols());
+  s.optimum = doe::box_optimum(s.fit, r.plan.design.maximise, -ones, ones);
+  if (coded.cols() == 2) s.line = doe::line_of_optima(s.fit, r.plan.design.maximise, -1, 1, -1, 1);
+  return s;
+}
+
 }  // namespace
 
 ValueAnalysis analyse_value(const PlanResult& r, std::size_t value) {
@@ -49,6 +69,10 @@ ValueAnalysis analyse_value(const PlanResult& r, std::size_t value) {
   a.name = r.value_names[value];
   a.not_analysed = missing_value(r, value);
   if (!a.not_analysed.empty()) return a;
+  if (r.design->surface) {
+    a.surface = surface_analysis(r, value);
+    return a;
+  }
   const Eigen::MatrixXd y = factorial_values(r, value);
   const Eigen::VectorXd means = y.rowwise().mean();
   if (r.design->two_level) a.effects = doe::yates_effects(*r.design->two_level, means);

@@ -23,12 +23,13 @@ enum class ExpectationKind {
   kResponseBounds,  ///< statistic = "each" | "mean" | "min" | "max", min/max, widened by tolerance
   kSobolBounds,     ///< sobol = "E", index = "S" | "ST", min/max (interval = true: its interval inside)
   kBestRuns,        ///< best_runs = "lowest" | "highest", at = [{factor = level, ...}, ...]
+  kOptimum,         ///< optimum_at = {r_p = [lo, hi], ...}: a response surface's fitted optimum there, min/max on its value
 };
 inline constexpr auto kExpectationKindNames = core::enum_names(
     std::pair{ExpectationKind::kEffectSign, "effect sign"}, std::pair{ExpectationKind::kLargestEffect, "largest effect"},
     std::pair{ExpectationKind::kEffectOrder, "effect order"}, std::pair{ExpectationKind::kEffectBounds, "effect bounds"},
     std::pair{ExpectationKind::kSignificance, "significance"}, std::pair{ExpectationKind::kResponseBounds, "response bounds"},
-    std::pair{ExpectationKind::kSobolBounds, "Sobol' bounds"}, std::pair{ExpectationKind::kBestRuns, "best runs"});
+    std::pair{ExpectationKind::kSobolBounds, "Sobol' bounds"}, std::pair{ExpectationKind::kBestRuns, "best runs"}, std::pair{ExpectationKind::kOptimum, "optimum"});
 static_assert(kExpectationKindNames.complete(), "name every ExpectationKind");
 inline std::string to_string(ExpectationKind kind) { return kExpectationKindNames.name(kind); }
 
@@ -69,6 +70,8 @@ struct PlanExpectation {
   bool lowest = true;    ///< kBestRuns: lowest or highest responses
   std::vector<RunLevels> at;  ///< kBestRuns: the runs expected best (any order)
   RunLevels among;       ///< kBestRuns: only the runs at these levels compete
+  /// kOptimum: the range of each factor (natural units) the fitted optimum must lie in.
+  std::vector<std::pair<std::string, std::pair<double, double>>> optimum_at;
 };
 
 /// The outcome of one expectation: what it checks, whether it holds, the measured value and

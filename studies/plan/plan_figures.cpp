@@ -10,6 +10,7 @@
 #include "doe/half_normal.hpp"
 #include "studies/output/gnuplot.hpp"
 #include "studies/output/pareto_chart.hpp"
+#include "studies/plan/surface_output.hpp"
 
 namespace cdpr::studies {
 
@@ -149,10 +150,71 @@ set ylabel {}
 
 }  // namespace
 
+namespace {
+
+// The fitted surface's contours over the first two factors (the others at the optimum), with
+// the design points, the optimum and the line of optima; and the residuals against the fit.
+void surface_chart(const std::string& dir, const PlanResult& r, const ValueAnalysis& a) {
+  const SurfaceAnalysis& s = *a.surface;
+  const std::string name = "surface_" + file_safe(a.name);
+  const PlanFactor &fx = r.plan.factors[0], &fy = r.plan.factors[1];
+  {
+    auto out = fmt::output_file(dir + "/" + name + ".dat");
+    out.print("# {} {} fitted\n", fx.name, fy.name);
+    for (int i = 0; i <= 40; ++i) {
+      for (int j = 0; j <= 40; ++j) {
+        Eigen::VectorXd x = s.optimum.x;
+        x[0] = -1.0 + i / 20.0, x[1] = -1.0 + j / 20.0;
+        out.print("{:.10g} {:.10g} {:.10g}\n", natural_level(fx, x[0]), natural_level(fy, x[1]), s.fit.predict(x));
+      }
+      out.print("\n");
+    }
+    out.print("\n\n# design points\n");
+    for (const PlanRun& run : r.runs) out.print("{} {}\n", run.levels[0], run.levels[1]);
+    const Eigen::VectorXd best = natural_point(r.plan, s.optimum.x);
+    out.print("\n\n# optimum\n{:.10g} {:.10g}\n", best[0], best[1]);
+    out.print("\n\n# residuals: fitted residual\n");
+    for (Eigen::Index i = 0; i < s.fit.residuals.size(); ++i) out.print("{:.10g} {:.10g}\n", s.fit.fitted[i], s.fit.residuals[i]);
+  }
+  const std::string line = s.line ? fmt::format(", {} + {} * x with lines lw 2 dt 2 lc rgb \"black\" title \"line of optima\"",
+                                                natural_line(r.plan, *s.line).first, natural_line(r.plan, *s.line).second)
+                                  : "";
+  write_figure(dir, name, fmt::format(R"gp(set multiplot layout 1,2 title "Second-order model of {}"
+set view map
+set contour base
+set cntrparam levels 12
+unset surface
+set table "{}_contours.dat"
+splot "{}.dat" index 0 using 1:2:3
+unset table
+set xlabel {}
+set ylabel {}
+set xrange [{}:{}]
+set yrange [{}:{}]
+set key below
+plot "{}.dat" index 0 using 1:2:3 with image notitle, "{}_contours.dat" using 1:2 with lines lc rgb "white" notitle,      "{}.dat" index 1 using 1:2 with points pt 7 lc rgb "black" title "runs",      "{}.dat" index 2 using 1:2 with points pt 3 ps 3 lw 3 lc rgb "red" title "optimum"{}
+unset xrange
+unset yrange
+set autoscale
+set xlabel "fitted"
+set ylabel "residual"
+set grid
+plot "{}.dat" index 3 using 1:2 with points pt 7 notitle, 0 with lines lc rgb "gray" notitle
+unset multiplot
+)gp", a.name, name, name, gnuplot_quote(fx.name), gnuplot_quote(fy.name), fx.levels[0], fx.levels[1], fy.levels[0],
+                                       fy.levels[1], name, name, name, name, line, name));
+}
+
+}  // namespace
+
 void write_plan_figures(const std::string& dir, const PlanResult& r) {
   for (std::size_t v = 0; v < r.analyses.size(); ++v) {
     const ValueAnalysis& a = r.analyses[v];
     if (!a.not_analysed.empty()) continue;
+    if (a.surface) {
+      if (r.plan.factors.size() >= 2) surface_chart(dir, r, a);
+      continue;
+    }
     if (a.effects) {
       effects_chart(dir, r, a);
       half_normal(dir, r, a);

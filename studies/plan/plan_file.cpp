@@ -72,9 +72,33 @@ void read_rw_max(const Section& s, Plan* plan) {
   }
 }
 
+// A response surface's alpha (ccd) and goal.
+void read_surface_keys(const Section& s, PlanDesign* d) {
+  if (const toml::node* alpha = s.find("alpha")) {
+    if (d->type != DesignType::kCentralComposite) fail(s.source(), *alpha, s.key("alpha"), "applies to type = \"ccd\" only");
+    if (alpha->is_string()) {
+      d->composite = s.text("alpha");
+      if (d->composite != "face" && d->composite != "rotatable" && d->composite != "inscribed") {
+        fail(s.source(), *alpha, s.key("alpha"), fmt::format("\"{}\" is not face, rotatable, inscribed or a number", d->composite));
+      }
+    } else {
+      d->composite = "rotatable";  // circumscribed, at the alpha given
+      d->alpha = s.as_number(*alpha, s.key("alpha"));
+      if (!(d->alpha >= 1.0)) fail(s.source(), *alpha, s.key("alpha"), fmt::format("{} must be >= 1", d->alpha));
+    }
+  }
+  if (const toml::node* goal = s.find("goal")) {
+    if (!d->surface()) fail(s.source(), *goal, s.key("goal"), "applies to response-surface designs only (ccd, box_behnken, three_level, grid)");
+    const std::string text = s.text("goal");
+    if (text != "min" && text != "max") fail(s.source(), *goal, s.key("goal"), fmt::format("\"{}\" is not min or max", text));
+    d->maximise = text == "max";
+  }
+}
+
 void read_design(const Section& s, PlanDesign* d) {
   reject_unknown(s.source(), s.table(), "design",
-                 {"type", "generators", "resolution", "replicates", "center_points", "seed", "samples", "levels", "bootstrap"});
+                 {"type", "generators", "resolution", "replicates", "center_points", "seed", "samples", "levels", "bootstrap",
+                  "alpha", "goal"});
   const std::string type = s.text("type");
   const std::optional<DesignType> known = kDesignTypes.find(type);
   if (!known) fail(s.source(), s.require("type"), s.key("type"), core::not_one_of(type, "design", kDesignTypes.names()));
@@ -110,10 +134,15 @@ void read_design(const Section& s, PlanDesign* d) {
       fail(s.source(), s.table(), "design", "replicates and center_points apply to factorial designs only");
     }
   } else {
-    for (const char* key : {"samples", "levels", "bootstrap"}) {
+    for (const char* key : {"samples", "bootstrap"}) {
       if (s.find(key)) fail(s.source(), s.require(key), s.key(key), "applies to type = \"sobol\", \"morris\" or \"lhs\" only");
     }
+    if (s.find("levels") && d->type != DesignType::kGrid) {
+      fail(s.source(), s.require("levels"), s.key("levels"), "applies to type = \"grid\", \"morris\" only");
+    }
+    if (d->type == DesignType::kGrid) d->levels = static_cast<int>(s.integer_or("levels", 5, 2));
   }
+  read_surface_keys(s, d);
 }
 
 PlanFactor read_factor(const Section& s) {
@@ -151,6 +180,14 @@ auto read_array(const std::string& source, const toml::table& doc, const std::st
   return out;
 }
 
+// Every response is measured in a lab: its factors need not be robot parameters.
+bool measured_only(const Plan& plan) {
+  for (const PlanResponse& r : plan.responses) {
+    if (!std::holds_alternative<MeasuredResponse>(r.settings)) return false;
+  }
+  return true;
+}
+
 // Factorial designs take levels, sampling designs distributions; free factors feed expressions only.
 void check_factor_kinds(const Section& top, const Plan& plan) {
   const toml::array& factors = *top.table().get("factor")->as_array();
@@ -164,7 +201,11 @@ void check_factor_kinds(const Section& top, const Plan& plan) {
     if (!plan.design.sampling() && f.distribution) {
       fail(top.source(), *factors.get(i), key, "a distribution needs type = \"sobol\", \"morris\" or \"lhs\"; give levels");
     }
-    if (f.free() && !plan.design.sampling()) fail(top.source(), *factors.get(i), key, "parameter: missing (required)");
+    if (f.free() && !plan.design.sampling() && !measured_only(plan)) {
+      fail(top.source(), *factors.get(i), key,
+           "parameter: missing (required; a factor without one is a variable of sampling designs or of plans whose "
+           "responses are all kind = \"measured\")");
+    }
   }
 }
 

@@ -13,6 +13,7 @@
 #include "studies/plan/expectation_check.hpp"
 #include "studies/plan/expectation_output.hpp"
 #include "studies/plan/plan_figures.hpp"
+#include "studies/plan/surface_output.hpp"
 #include "studies/plan/sampling_output.hpp"
 
 namespace cdpr::studies {
@@ -29,6 +30,12 @@ nlohmann::json design_json(const PlanResult& r) {
                       {"distinct_runs", r.design->rows.run_count() + (p.design.center_points > 0 ? 1 : 0)},
                       {"replicates", p.design.replicates}, {"center_points", p.design.center_points},
                       {"seed", p.design.seed}};
+  if (const auto& surface = r.design->surface) {
+    d["distinct_runs"] = surface->coded.rows();
+    d["surface"] = surface->name;
+    if (surface->alpha > 0.0) d["alpha"] = surface->alpha;
+    d["goal"] = p.design.maximise ? "max" : "min";
+  }
   if (const auto& two = r.design->two_level) {
     nlohmann::json generators = nlohmann::json::array(), aliases = nlohmann::json::array();
     for (const doe::SignedWord& w : two->generator_words()) generators.push_back(two->effect_label(w.mask));
@@ -55,6 +62,13 @@ nlohmann::json runs_json(const PlanResult& r) {
                     {"replicate", run.replicate + 1}, {"centre", run.centre}, {"factors", factors},
                     {"responses", responses}, {"index_error", errors}, {"index_solves", run.index_solves},
                     {"rw_max", box_json(run.rw_max)}});
+    if (r.design && r.design->surface) {  // a response surface's runs in coded units too
+      nlohmann::json coded = nlohmann::json::object();
+      for (std::size_t f = 0; f < r.plan.factors.size(); ++f) {
+        coded[r.plan.factors[f].name] = r.design->surface->coded(static_cast<Eigen::Index>(run.row), static_cast<Eigen::Index>(f));
+      }
+      runs.back()["coded"] = coded;
+    }
   }
   return runs;
 }
@@ -92,6 +106,7 @@ void add_analyses(const PlanResult& r, nlohmann::json* out) {
     if (a.lenth) (*out)["lenth"][a.name] = lenth_json(a);
     if (a.anova) (*out)["anova"][a.name] = anova_json(*a.anova);
     if (a.curvature) (*out)["curvature"][a.name] = *a.curvature;
+    if (a.surface) (*out)["response_surface"][a.name] = surface_json(r.plan, *a.surface);
   }
 }
 

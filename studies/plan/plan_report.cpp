@@ -5,6 +5,7 @@
 
 #include "studies/plan/expectation_output.hpp"
 #include "studies/plan/plan_figures.hpp"
+#include "studies/plan/surface_output.hpp"
 #include "studies/plan/plan_output.hpp"
 
 namespace cdpr::studies {
@@ -68,12 +69,17 @@ std::string anova_markdown(const doe::FactorialAnova& anova) {
   return md + "\n";
 }
 
-std::string value_markdown(const ValueAnalysis& a) {
+std::string value_markdown(const Plan& plan, const ValueAnalysis& a) {
   std::string md = fmt::format("## {}\n\n", a.name);
   if (!a.not_analysed.empty()) return md + "Not analysed: " + a.not_analysed + ".\n\n";
   if (a.effects) md += effects_markdown(a);
   if (a.anova) md += "ANOVA (main effects and two-factor interactions):\n\n" + anova_markdown(*a.anova);
   if (a.curvature) md += fmt::format("Curvature (centre mean minus factorial mean): {:+.6g}.\n\n", *a.curvature);
+  if (a.surface) {
+    md += surface_markdown(plan, *a.surface);
+    if (plan.factors.size() >= 2) md += fmt::format("![surface](surface_{}.png)\n\n", file_safe(a.name));
+    return md;
+  }
   const std::string f = file_safe(a.name);
   if (a.effects) md += fmt::format("![effects](effects_{0}.png) ![half-normal](halfnormal_{0}.png)\n", f);
   md += fmt::format("![main effects](main_{0}.png) ![interactions](interactions_{0}.png)\n\n", f);
@@ -87,7 +93,7 @@ std::string plan_report_markdown(const PlanResult& r) {
                                doe::kEffectDefinition);
   md += design_markdown(r) + runs_markdown(r);
   md += expectations_markdown(r.expectations);
-  for (const ValueAnalysis& a : r.analyses) md += value_markdown(a);
+  for (const ValueAnalysis& a : r.analyses) md += value_markdown(r.plan, a);
   return md;
 }
 

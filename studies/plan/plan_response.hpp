@@ -14,6 +14,7 @@
 #include "studies/plan/responses/global_index_response.hpp"
 #include "studies/plan/responses/max_error_response.hpp"
 #include "studies/plan/responses/mean_error_at_response.hpp"
+#include "studies/plan/responses/measured_response.hpp"
 #include "studies/plan/responses/path_reach_response.hpp"
 #include "studies/plan/responses/r_v_response.hpp"
 #include "studies/plan/responses/rw_max_volume_response.hpp"
@@ -25,7 +26,7 @@ namespace cdpr::studies {
 /// its kind's, through std::visit.
 using ResponseSettings = std::variant<GlobalIndexResponse, RwMaxVolumeResponse, MaxErrorResponse, RVResponse,
                                       ErrorsAtResponse, MeanErrorAtResponse, PathReachResponse, ExpressionResponse,
-                                      CompensatedGlobalIndexResponse, CompensatedErrorAtResponse>;
+                                      CompensatedGlobalIndexResponse, CompensatedErrorAtResponse, MeasuredResponse>;
 
 struct PlanResponse {
   std::string name;

@@ -63,7 +63,51 @@ std::string level_text(const PlanFactor& f, const doe::FactorialPlan& rows, std:
   return f.categorical() ? f.labels[level] : fmt::format("{}", f.levels[level]);  // shortest text that reads back exactly
 }
 
+doe::CompositeKind composite_kind(const std::string& name) {
+  if (name == "face") return doe::CompositeKind::kFaceCentred;
+  return name == "inscribed" ? doe::CompositeKind::kInscribed : doe::CompositeKind::kCircumscribed;
+}
+
+// The coded runs of a response-surface design (its centre points included).
+doe::SurfaceDesign surface_design(const Plan& plan) {
+  const char* type = plan.design.type == DesignType::kCentralComposite ? "ccd" : "response-surface";
+  require_two_level(plan, type);
+  for (const PlanFactor& f : plan.factors) {
+    if (f.categorical()) {
+      throw std::invalid_argument(fmt::format("{}: a response surface needs numeric factors; factor \"{}\" has labels",
+                                              plan.source, f.name));
+    }
+  }
+  const int k = static_cast<int>(plan.factors.size());
+  const int centre = plan.design.center_points;
+  try {
+    switch (plan.design.type) {
+      case DesignType::kCentralComposite:
+        return doe::central_composite(k, composite_kind(plan.design.composite), centre, plan.design.alpha);
+      case DesignType::kBoxBehnken: return doe::box_behnken(k, centre);
+      case DesignType::kThreeLevel: return doe::grid_design(std::vector<int>(static_cast<std::size_t>(k), 3), centre);
+      case DesignType::kGrid: return doe::grid_design(std::vector<int>(static_cast<std::size_t>(k), plan.design.levels), centre);
+      case DesignType::kFull:
+      case DesignType::kFractional:
+      case DesignType::kPlackettBurman:
+      case DesignType::kSobol:
+      case DesignType::kMorris:
+      case DesignType::kLatinHypercube: break;
+    }
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(fmt::format("{}: design: {}", plan.source, e.what()));
+  }
+  throw std::logic_error("surface_design: not a response-surface design");
+}
+
 }  // namespace
+
+double natural_level(const PlanFactor& factor, double coded) {
+  const double low = factor.levels[0], high = factor.levels[1];
+  if (coded == -1.0) return low;  // the levels as written, to the bit
+  if (coded == 1.0) return high;
+  return 0.5 * (low + high) + 0.5 * (high - low) * coded;
+}
 
 void configure_run(const Plan& plan, const core::Robot& base, PlanRun* run) {
   const std::vector<std::string>& levels = run->levels;
@@ -94,7 +138,37 @@ std::vector<double> factor_values(const Plan& plan, const PlanRun& run) {
 
 namespace {
 
+// Standard order as built, the randomised run order, and each run's robot.
+std::vector<PlanRun> ordered_runs(const Plan& plan, std::vector<PlanRun> runs, const core::Robot& base) {
+  const doe::RunOrder order = doe::RunOrder::randomised(runs.size(), plan.design.seed);
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    runs[i].standard_order = i;
+    runs[i].run_order = order.position(i);
+    configure_run(plan, base, &runs[i]);
+  }
+  return runs;
+}
+
+// The runs of a response-surface design, each replicate of its coded runs.
+std::vector<PlanRun> surface_runs(const Plan& plan, const doe::SurfaceDesign& design) {
+  std::vector<PlanRun> runs;
+  for (int replicate = 0; replicate < plan.design.replicates; ++replicate) {
+    for (Eigen::Index row = 0; row < design.coded.rows(); ++row) {
+      PlanRun run;
+      run.row = static_cast<std::size_t>(row);
+      run.replicate = replicate;
+      run.centre = design.kinds[static_cast<std::size_t>(row)] == doe::RunKind::kCentre;
+      for (std::size_t f = 0; f < plan.factors.size(); ++f) {
+        run.levels.push_back(fmt::format("{}", natural_level(plan.factors[f], design.coded(row, static_cast<Eigen::Index>(f)))));
+      }
+      runs.push_back(run);
+    }
+  }
+  return runs;
+}
+
 std::vector<PlanRun> design_runs(const Plan& plan, const DesignTable& design, const core::Robot& base) {
+  if (design.surface) return ordered_runs(plan, surface_runs(plan, *design.surface), base);
   std::vector<PlanRun> runs;
   const std::size_t rows = design.rows.run_count();
   for (int replicate = 0; replicate < plan.design.replicates; ++replicate) {
@@ -114,19 +188,14 @@ std::vector<PlanRun> design_runs(const Plan& plan, const DesignTable& design, co
     for (std::size_t f = 0; f < plan.factors.size(); ++f) run.levels.push_back(level_text(plan.factors[f], design.rows, 0, f, true));
     runs.push_back(run);
   }
-  const doe::RunOrder order = doe::RunOrder::randomised(runs.size(), plan.design.seed);
-  for (std::size_t i = 0; i < runs.size(); ++i) {
-    runs[i].standard_order = i;
-    runs[i].run_order = order.position(i);
-    configure_run(plan, base, &runs[i]);
-  }
-  return runs;
+  return ordered_runs(plan, std::move(runs), base);
 }
+
 
 }  // namespace
 
 DesignTable design_table(const Plan& plan) {
-  DesignTable t{doe_factors(plan), std::nullopt, doe::full_factorial(doe_factors(plan)), false};
+  DesignTable t{doe_factors(plan), std::nullopt, doe::full_factorial(doe_factors(plan)), false, std::nullopt};
   switch (plan.design.type) {
     case DesignType::kFull:
       if (all_two_level(plan)) t.two_level.emplace(t.factors);
@@ -147,6 +216,10 @@ DesignTable design_table(const Plan& plan) {
     case DesignType::kSobol:
     case DesignType::kMorris:
     case DesignType::kLatinHypercube: throw std::logic_error("design_table: a sampling design has no factorial table");
+    case DesignType::kCentralComposite:
+    case DesignType::kBoxBehnken:
+    case DesignType::kThreeLevel:
+    case DesignType::kGrid: t.surface = surface_design(plan); return t;
   }
   if (t.two_level) t.rows = t.two_level->plan();
   if (plan.design.center_points > 0) {
@@ -276,7 +349,7 @@ void measure_runs(const StudyContext& job, PlanResult* result) {
   });
   for (std::size_t d = 0; d < distinct.size() && !alone; ++d) log_values(ctx, plan, *distinct[d], values[d]);
   for (PlanRun& run : result->runs) {
-    const PlanRunValues& v = values[run.centre ? distinct.size() - 1 : run.row];
+    const PlanRunValues& v = values[run.centre && !result->design->surface ? distinct.size() - 1 : run.row];
     run.values = v.values;
     run.errors = v.errors;
     run.index_solves = v.index_solves;
@@ -289,17 +362,22 @@ void measure_runs(const StudyContext& job, PlanResult* result) {
 namespace {
 
 PlanResult run_factorial_plan(const StudyContext& ctx, const Plan& plan) {
-  PlanResult result{plan, design_table(plan), {}, std::nullopt, {}, {}, {}};
-  result.runs = design_runs(plan, *result.design, plan_robot(plan));
-  for (const PlanResponse& r : plan.responses) {
-    for (const std::string& name : r.value_names()) result.value_names.push_back(name);
-  }
+  PlanResult result = plan_runs(plan);
   measure_runs(ctx, &result);
   for (std::size_t v = 0; v < result.value_names.size(); ++v) result.analyses.push_back(analyse_value(result, v));
   return result;
 }
 
 }  // namespace
+
+PlanResult plan_runs(const Plan& plan) {
+  PlanResult result{plan, design_table(plan), {}, std::nullopt, {}, {}, {}};
+  result.runs = design_runs(plan, *result.design, plan_robot(plan));
+  for (const PlanResponse& r : plan.responses) {
+    for (const std::string& name : r.value_names()) result.value_names.push_back(name);
+  }
+  return result;
+}
 
 PlanResult run_plan(const StudyContext& ctx, const Plan& plan) {
   validate_plan(ctx, plan);

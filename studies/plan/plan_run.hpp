@@ -12,6 +12,8 @@
 #include "doe/factorial_anova.hpp"
 #include "doe/fractional_plan.hpp"
 #include "doe/lenth.hpp"
+#include "doe/response_surface_design.hpp"
+#include "doe/second_order_model.hpp"
 #include "sensitivity/morris.hpp"
 #include "sensitivity/sample_statistics.hpp"
 #include "sensitivity/sobol_indices.hpp"
@@ -26,6 +28,7 @@ struct DesignTable {
   std::optional<doe::FractionalPlan> two_level;  ///< full two-level or fractional: Yates and aliases
   doe::FactorialPlan rows;                       ///< the distinct runs (standard order)
   bool screening = false;                        ///< Plackett-Burman: main effects only
+  std::optional<doe::SurfaceDesign> surface;     ///< response-surface designs: the coded runs
 };
 
 /// @throws std::invalid_argument for a design its factors cannot have (a fraction of
@@ -60,6 +63,15 @@ struct PlanRun {
   std::size_t index_solves = 0;  ///< desired poses its global indices evaluated
 };
 
+/// The second-order model of a response-surface design's response, in coded units (-1 and
+/// +1 at each factor's two levels).
+struct SurfaceAnalysis {
+  doe::SecondOrderFit fit;
+  doe::CanonicalAnalysis canonical;
+  doe::BoxOptimum optimum;                ///< the design's goal inside the factor box [-1, 1]^k
+  std::optional<doe::LineOfOptima> line;  ///< two factors: the best second factor for each first
+};
+
 /// The analysis of one response value.
 struct ValueAnalysis {
   std::string name;
@@ -70,6 +82,7 @@ struct ValueAnalysis {
   std::optional<sensitivity::SobolResult> sobol;                 ///< sobol designs
   std::optional<std::vector<sensitivity::MorrisIndex>> morris;   ///< morris designs
   std::optional<sensitivity::SampleStatistics> statistics;       ///< sampling designs
+  std::optional<SurfaceAnalysis> surface;                        ///< response-surface designs
   std::string not_analysed;                   ///< why, when a run has no value
 };
 
@@ -94,6 +107,10 @@ core::Robot plan_robot(const Plan& plan);
 /// The plan's model options with its [fixed] model switches.
 core::EvaluationOptions plan_options(const Plan& plan);
 
+/// The runs of a factorial or response-surface plan in standard order (levels, run order,
+/// each run's robot), their value names, and no values. @pre not a sampling design.
+PlanResult plan_runs(const Plan& plan);
+
 /// Runs the plan (validated first); every run is a stage of ctx's cache (sampling designs:
 /// every batch of runs).
 PlanResult run_plan(const StudyContext& ctx, const Plan& plan);
@@ -101,6 +118,9 @@ PlanResult run_plan(const StudyContext& ctx, const Plan& plan);
 /// The robot and options of a run: `base` with each factor's level (run->levels) applied, in
 /// factor order; free factors are skipped. @throws std::invalid_argument naming the factor.
 void configure_run(const Plan& plan, const core::Robot& base, PlanRun* run);
+/// A numeric factor's natural value at a coded level (-1 and +1 its two levels).
+double natural_level(const PlanFactor& factor, double coded);
+
 /// The run's value of every factor (NaN for a categorical one), for the expressions.
 std::vector<double> factor_values(const Plan& plan, const PlanRun& run);
 

@@ -33,7 +33,11 @@ SamplingDesign sampling_design(const Plan& plan) {
       break;
     case DesignType::kFull:
     case DesignType::kFractional:
-    case DesignType::kPlackettBurman: throw std::logic_error("sampling_design: not a sampling design");
+    case DesignType::kPlackettBurman:
+    case DesignType::kCentralComposite:
+    case DesignType::kBoxBehnken:
+    case DesignType::kThreeLevel:
+    case DesignType::kGrid: throw std::logic_error("sampling_design: not a sampling design");
   }
   return out;
 }

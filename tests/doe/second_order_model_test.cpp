@@ -53,7 +53,7 @@ TEST_CASE("Second-order model: Montgomery's Example 11.2, its published fit and 
   CHECK((best.x - c.stationary_point).norm() < 1e-12);
 }
 
-TEST_CASE("Second-order model: an exact quadratic is recovered; the box optimum beats a dense grid", "[doe][rsm]") {
+TEST_CASE("Second-order model: an exact quadratic is recovered and the box optimum beats a dense grid", "[doe][rsm]") {
   const doe::SurfaceDesign design = doe::central_composite(3, doe::CompositeKind::kFaceCentred, 3);
   const auto truth = [](const Eigen::VectorXd& x) {
     return 2.0 - x[0] + 0.5 * x[1] + 3.0 * x[2] + x[0] * x[0] - 2.0 * x[1] * x[1] + 0.5 * x[2] * x[2] + 0.7 * x[0] * x[1] -

@@ -17,6 +17,7 @@ cdpr_add_test_suite(studies_tests
     plan_property_test.cpp
     plan_test.cpp
     plan_expectation_test.cpp
+    surface_plan_test.cpp
     plane_study_test.cpp
     responses_key_test.cpp
     rigid_plan_test.cpp

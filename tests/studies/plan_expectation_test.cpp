@@ -11,6 +11,7 @@
 #include "app/run_cli.hpp"
 #include "studies/plan/plan_file.hpp"
 #include "studies/plan/plan_run.hpp"
+#include "tests/studies/plan_refusal.hpp"
 #include "tests/temp_dir.hpp"
 
 using namespace cdpr;
@@ -38,28 +39,12 @@ kind = "expression"
 expression = "M - 1e-9 * E + 1e-12 * M * E"
 )";
 
-studies::StudyContext context() {
-  studies::StudyContext ctx;
-  ctx.robot = core::preset_robot("cdpr4");
-  return ctx;
-}
-
 // The outcome of one expectation (an [[expect]] table's body) on the analytic plan.
 studies::ExpectationOutcome check(const std::string& body) {
   const studies::Plan plan = studies::parse_plan(std::string(kAnalyticPlan) + "[[expect]]\n" + body, "analytic.toml");
-  const studies::PlanResult result = studies::run_plan(context(), plan);
+  const studies::PlanResult result = studies::run_plan(test::plan_context(), plan);
   REQUIRE(result.expectations.size() == 1);
   return result.expectations.front();
-}
-
-std::string refusal(const std::string& plan_text) {
-  try {
-    const studies::Plan plan = studies::parse_plan(plan_text, "bad.toml");
-    studies::validate_plan(context(), plan);
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "no error";
 }
 
 }  // namespace
@@ -117,25 +102,25 @@ TEST_CASE("Plan expectations: responses and best runs of the analytic plan", "[s
 
 TEST_CASE("Plan expectations: malformed or uncheckable ones are refused before any run", "[studies][plan][expect]") {
   const std::string plan(kAnalyticPlan);
-  CHECK_THAT(refusal(plan + "[[expect]]\nlargest = \"M\"\n"),
+  CHECK_THAT(test::plan_refusal(plan + "[[expect]]\nlargest = \"M\"\n"),
              Contains("bad.toml:17:1: expect[1].tolerance: missing: every expectation states its tolerance"));
-  CHECK_THAT(refusal(plan + "[[expect]]\nlargest = \"M\"\nsign = \"-\"\ntolerance = 0\n"),
+  CHECK_THAT(test::plan_refusal(plan + "[[expect]]\nlargest = \"M\"\nsign = \"-\"\ntolerance = 0\n"),
              Contains("one check per [[expect]]: sign, largest given together"));
-  CHECK_THAT(refusal(plan + "[[expect]]\nlargest = \"M\"\nmin = 3\ntolerance = 0\n"),
+  CHECK_THAT(test::plan_refusal(plan + "[[expect]]\nlargest = \"M\"\nmin = 3\ntolerance = 0\n"),
              Contains("expect[1].min: unknown key"));
-  CHECK_THAT(refusal(plan + "[[expect]]\neffect = \"M\"\nsign = \"down\"\ntolerance = 0\n"),
+  CHECK_THAT(test::plan_refusal(plan + "[[expect]]\neffect = \"M\"\nsign = \"down\"\ntolerance = 0\n"),
              Contains("expect[1].sign: must be \"-\" or \"+\""));
-  CHECK_THAT(refusal(plan + "[[expect]]\nlargest = \"X\"\ntolerance = 0\n"),
+  CHECK_THAT(test::plan_refusal(plan + "[[expect]]\nlargest = \"X\"\ntolerance = 0\n"),
              Contains("bad.toml:17:1: expect: \"X\" is not a factor of the plan (M, E)"));
-  CHECK_THAT(refusal(plan + "[[expect]]\nresponse = \"z\"\nlargest = \"M\"\ntolerance = 0\n"),
+  CHECK_THAT(test::plan_refusal(plan + "[[expect]]\nresponse = \"z\"\nlargest = \"M\"\ntolerance = 0\n"),
              Contains("response \"z\" is not one of y"));
-  CHECK_THAT(refusal(plan + "[[expect]]\neffect = \"M\"\nsignificant = \"anova\"\ntolerance = 0\n"),
+  CHECK_THAT(test::plan_refusal(plan + "[[expect]]\neffect = \"M\"\nsignificant = \"anova\"\ntolerance = 0\n"),
              Contains("only a complete factorial that is mixed-level or replicated has an ANOVA"));
-  CHECK_THAT(refusal(plan + "[[expect]]\nsobol = \"M\"\nmin = 0.1\ntolerance = 0\n"),
+  CHECK_THAT(test::plan_refusal(plan + "[[expect]]\nsobol = \"M\"\nmin = 0.1\ntolerance = 0\n"),
              Contains("Sobol' indices need design.type = \"sobol\""));
-  CHECK_THAT(refusal(plan + "[[expect]]\nbest_runs = \"lowest\"\nat = { Q = 1 }\ntolerance = 0\n"),
+  CHECK_THAT(test::plan_refusal(plan + "[[expect]]\nbest_runs = \"lowest\"\nat = { Q = 1 }\ntolerance = 0\n"),
              Contains("\"Q\" is not a factor of the plan"));
-  CHECK_THAT(refusal(plan + "[[expect]]\nstatistic = \"mean\"\nmin = 3\nmax = 1\ntolerance = 0\n"),
+  CHECK_THAT(test::plan_refusal(plan + "[[expect]]\nstatistic = \"mean\"\nmin = 3\nmax = 1\ntolerance = 0\n"),
              Contains("expect[1].max: max = 1 is below min = 3"));
 
   // A half fraction T = M:E estimates M:E only together with T: the chain's leader is T.
@@ -143,8 +128,8 @@ TEST_CASE("Plan expectations: malformed or uncheckable ones are refused before a
   fraction.replace(fraction.find("type = \"full\""), 13, "type = \"fractional\"\ngenerators = [\"T=M:E\"]");
   fraction.replace(fraction.find("[[response]]"), 12,
                    "[[factor]]\nname = \"T\"\nparameter = \"cable.max_tension\"\nlevels = [5000, 6000]\n[[response]]");
-  CHECK(refusal(fraction) == "no error");
-  CHECK_THAT(refusal(fraction + "[[expect]]\neffect = \"E:M\"\nsign = \"-\"\ntolerance = 0\n"),
+  CHECK(test::plan_refusal(fraction) == "no error");
+  CHECK_THAT(test::plan_refusal(fraction + "[[expect]]\neffect = \"E:M\"\nsign = \"-\"\ntolerance = 0\n"),
              Contains("expect: M:E is aliased in this design (T = M:E): expect its chain's leader, T"));
 }
 

@@ -229,7 +229,7 @@ TEST_CASE("Plan files: a broken response gets its kind's keys, or every kind wit
   CHECK_THAT(response_error("kind = \"global_idx\"\n"),
              Contains("bad.toml:17:8: response[1].kind: \"global_idx\" is not a response kind (did you mean "
                       "\"global_index\"?) (allowed: global_index, rw_max_volume, max_error, r_v, errors_at, "
-                      "mean_error_at, path_reach, expression, compensated_global_index, compensated_error_at)"));
+                      "mean_error_at, path_reach, expression, compensated_global_index, compensated_error_at, measured)"));
   CHECK_THAT(response_error("kind = \"max_error\"\nregion = \"rw_c\"\n"),
              Contains("bad.toml:18:10: response[1].region: max_error needs a box"));
   CHECK_THAT(response_error("kind = \"r_v\"\nlimit = 0.01\npoints = 8\n"),

@@ -54,6 +54,11 @@ std::pair<studies::RwMaxVolumeResponse, std::vector<Perturbation<studies::RwMaxV
 }
 
 template <>
+std::pair<studies::MeasuredResponse, std::vector<Perturbation<studies::MeasuredResponse>>> key_cases() {
+  return {{}, {}};  // no field: its values come from a file
+}
+
+template <>
 std::pair<studies::MaxErrorResponse, std::vector<Perturbation<studies::MaxErrorResponse>>> key_cases() {
   using R = studies::MaxErrorResponse;
   return {R{kKeyBox, 27},

@@ -51,6 +51,10 @@ TEST_CASE("Sampling plans: Ishigami's indices through a plan of expressions", "[
   }
   text += "[[response]]\nname = \"y\"\nkind = \"expression\"\nexpression = \"sin(x1) + 7*sin(x2)^2 + 0.1*x3^4*sin(x1)\"\n";
   text += "[[response]]\nname = \"twice\"\nkind = \"expression\"\nexpression = \"2 * y\"\n";
+  // Sobol' expectations: S(x2) = 0.4424, the interval of ST(x3) = 0.2437 above 0.15, S(x1) not above 0.5.
+  text += "[[expect]]\nresponse = \"y\"\nsobol = \"x2\"\nmin = 0.40\nmax = 0.48\ntolerance = 0\n";
+  text += "[[expect]]\nresponse = \"y\"\nsobol = \"x3\"\nindex = \"ST\"\ninterval = true\nmin = 0.15\ntolerance = 0\n";
+  text += "[[expect]]\nresponse = \"y\"\nsobol = \"x1\"\nmin = 0.5\ntolerance = 0\n";
   const test::TempDir dir;
   const studies::PlanResult r = studies::run_plan(sampling_context(dir.path().string()), studies::parse_plan(text, "ishigami.toml"));
   REQUIRE(r.runs.size() == 2048 * 5);
@@ -68,6 +72,11 @@ TEST_CASE("Sampling plans: Ishigami's indices through a plan of expressions", "[
     CHECK(r.analyses[1].sobol->indices[static_cast<std::size_t>(i)].S == Approx(s.S).margin(1e-12));
   }
   CHECK(r.analyses[0].statistics->mean == Approx(3.5).margin(0.1));  // E[y] = a / 2
+  REQUIRE(r.expectations.size() == 3);
+  CHECK(r.expectations[0].holds);
+  CHECK(r.expectations[0].value == Approx(r.analyses[0].sobol->indices[1].S));
+  CHECK(r.expectations[1].holds);
+  CHECK_FALSE(r.expectations[2].holds);
   studies::StudyContext ctx = sampling_context(dir.file("out"));
   studies::write_plan(ctx, r);
   const auto summary = nlohmann::json::parse(std::ifstream(dir.file("out") + "/summary.json"));
