@@ -48,6 +48,9 @@ SurfaceDesign central_composite(int k, CompositeKind kind, int centre_points, do
     throw std::invalid_argument("a face-centred central composite design has alpha = 1, not " + number(alpha));
   }
   if (!(alpha > 0.0)) alpha = kind == CompositeKind::kFaceCentred ? 1.0 : rotatable;
+  if (!(alpha >= 1.0) || !std::isfinite(alpha)) {
+    throw std::invalid_argument("a central composite design's alpha = " + number(alpha) + " must be finite and >= 1");
+  }
   const double corner = kind == CompositeKind::kInscribed ? 1.0 / alpha : 1.0;
   const double axial = kind == CompositeKind::kInscribed ? 1.0 : alpha;
   SurfaceDesign d;

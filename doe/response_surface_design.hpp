@@ -26,7 +26,7 @@ struct SurfaceDesign {
   std::string name;            ///< "central composite (face-centred, alpha = 1)", ...
   Eigen::MatrixXd coded;       ///< runs x factors
   std::vector<RunKind> kinds;  ///< of each run
-  double alpha = 0.0;          ///< composite designs: the axial distance in coded units (0 otherwise)
+  double alpha = 0.0;          ///< composite designs: the axial points' distance over the corners' (0 otherwise)
   int centre_points = 0;
   /// The largest |coded| level: where the design reaches beyond the factor box (alpha > 1).
   double reach() const { return coded.size() == 0 ? 0.0 : coded.cwiseAbs().maxCoeff(); }
@@ -48,7 +48,7 @@ SurfaceDesign box_behnken(int k, int centre_points);
 
 /// Every combination of `levels[f]` evenly spaced coded levels in [-1, 1] per factor (the
 /// first factor fastest); three levels each is the three-level factorial 3^k.
-/// @throws std::invalid_argument for fewer than 2 factors or levels, or more than
+/// @throws std::invalid_argument for no factor, fewer than 2 levels, more than
 ///         kMaxSurfaceFactors factors, or more than 100000 runs.
 SurfaceDesign grid_design(const std::vector<int>& levels, int centre_points = 0);
 

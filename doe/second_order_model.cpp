@@ -87,6 +87,13 @@ void require_fit_input(const Eigen::MatrixXd& coded, const Eigen::VectorXd& y, c
   if (!y.allFinite() || !coded.allFinite()) throw std::invalid_argument("fit_second_order: a response or level is not finite");
 }
 
+std::string rank_message(int rank, int p) {
+  return "the runs cannot estimate every term of the second-order model (rank " + std::to_string(rank) + " of " +
+         std::to_string(p) + "): every factor needs three levels or more, and a design whose runs all lie on one sphere "
+         "around the centre (a rotatable or inscribed central composite of 2 or 4 factors, a Box-Behnken design) needs "
+         "centre points";
+}
+
 void set_anova(const Eigen::MatrixXd& coded, const Eigen::VectorXd& y, SecondOrderFit* fit) {
   const int n = static_cast<int>(y.size()), p = term_count(fit->k());
   const double sse = fit->residuals.squaredNorm(), sst = (y.array() - y.mean()).square().sum();
@@ -94,7 +101,8 @@ void set_anova(const Eigen::MatrixXd& coded, const Eigen::VectorXd& y, SecondOrd
   fit->total = row("total", sst, n - 1);
   fit->regression = row("regression", sst - sse, p - 1);
   fit->pure_error = pure_error_of(coded, y);
-  fit->lack_of_fit = row("lack of fit", sse - fit->pure_error.sum_of_squares, n - p - fit->pure_error.degrees_of_freedom);
+  fit->lack_of_fit = row("lack of fit", std::max(0.0, sse - fit->pure_error.sum_of_squares),
+                         n - p - fit->pure_error.degrees_of_freedom);
   f_test(&fit->regression, fit->residual);
   f_test(&fit->lack_of_fit, fit->pure_error);
   fit->r_squared = sst > 0.0 ? 1.0 - sse / sst : kNaN;
@@ -103,6 +111,18 @@ void set_anova(const Eigen::MatrixXd& coded, const Eigen::VectorXd& y, SecondOrd
 }
 
 }  // namespace
+
+void require_second_order_design(const Eigen::MatrixXd& coded) {
+  const int p = term_count(static_cast<int>(coded.cols()));
+  if (coded.rows() < p) {
+    throw std::invalid_argument("a second-order model of " + std::to_string(coded.cols()) + " factors has " + std::to_string(p) +
+                                " terms: " + std::to_string(coded.rows()) + " runs cannot estimate it");
+  }
+  Eigen::MatrixXd X(coded.rows(), p);
+  for (Eigen::Index r = 0; r < coded.rows(); ++r) X.row(r) = model_row(coded.row(r).transpose());
+  const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(X);
+  if (qr.rank() < p) throw std::invalid_argument(rank_message(static_cast<int>(qr.rank()), p));
+}
 
 Eigen::VectorXd SecondOrderFit::linear() const { return coefficients.segment(1, k()); }
 
@@ -125,11 +145,7 @@ SecondOrderFit fit_second_order(const Eigen::MatrixXd& coded, const Eigen::Vecto
   Eigen::MatrixXd X(coded.rows(), p);
   for (Eigen::Index r = 0; r < coded.rows(); ++r) X.row(r) = model_row(coded.row(r).transpose());
   const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(X);
-  if (qr.rank() < p) {
-    throw std::invalid_argument("the runs cannot estimate every term of the second-order model (rank " +
-                                std::to_string(qr.rank()) + " of " + std::to_string(p) +
-                                "): a second-order design needs at least three levels per factor");
-  }
+  if (qr.rank() < p) throw std::invalid_argument(rank_message(static_cast<int>(qr.rank()), p));
   SecondOrderFit fit;
   fit.factors = factors;
   fit.terms = term_labels(factors);
@@ -170,7 +186,7 @@ CanonicalAnalysis canonical_analysis(const SecondOrderFit& fit, double ridge) {
     c.stationary_value = kNaN;
     return c;
   }
-  c.stationary_point = -0.5 * B.ldlt().solve(fit.linear());
+  c.stationary_point = -0.5 * B.fullPivLu().solve(fit.linear());  // B may be indefinite (a saddle): no LDLT
   c.stationary_value = fit.predict(c.stationary_point);
   return c;
 }
@@ -222,6 +238,9 @@ BoxOptimum box_optimum(const SecondOrderFit& fit, bool maximise, const Eigen::Ve
 
 LineOfOptima line_of_optima(const SecondOrderFit& fit, bool maximise, double lo1, double hi1, double lo2, double hi2, int n) {
   if (fit.k() != 2 || n < 2) throw std::invalid_argument("line_of_optima: a fit of two factors and n >= 2");
+  if (!(lo1 < hi1) || !(lo2 <= hi2) || !std::isfinite(hi1 - lo1) || !std::isfinite(hi2 - lo2)) {
+    throw std::invalid_argument("line_of_optima: the ranges need lo1 < hi1 and lo2 <= hi2, finite");
+  }
   LineOfOptima line;
   for (int i = 0; i < n; ++i) {
     const double x1 = lo1 + (hi1 - lo1) * i / (n - 1);

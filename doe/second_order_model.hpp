@@ -44,6 +44,10 @@ struct SecondOrderFit {
 SecondOrderFit fit_second_order(const Eigen::MatrixXd& coded, const Eigen::VectorXd& y,
                                 const std::vector<std::string>& factors);
 
+/// Refuses, before any run, coded runs that cannot estimate every term of the model.
+/// @throws std::invalid_argument naming the rank and the remedy (three levels, centre points).
+void require_second_order_design(const Eigen::MatrixXd& coded);
+
 enum class StationaryKind { kMinimum, kMaximum, kSaddle, kRidge };
 /// "minimum", "maximum", "saddle point", "ridge".
 std::string to_string(StationaryKind kind);

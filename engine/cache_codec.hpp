@@ -139,11 +139,26 @@ class CacheReader {
     decode(fields_[next_++], &value);
   }
   static double decode_double(const nlohmann::json& j) {
-    if (j.is_number()) return j.get<double>();
+    if (j.is_number_float()) return j.get<double>();  // the writer's doubles are floats: an integer is another field
     if (j == "nan") return std::numeric_limits<double>::quiet_NaN();
     if (j == "inf") return std::numeric_limits<double>::infinity();
     if (j == "-inf") return -std::numeric_limits<double>::infinity();
     throw StaleCache("a number expected");
+  }
+  // An integer of T's range (a field retyped, or its sign changed, reads as stale).
+  template <typename T>
+  static T decode_integer(const nlohmann::json& j) {
+    if (j.is_number_unsigned()) {
+      const auto v = j.get<std::uint64_t>();
+      if (v <= static_cast<std::uint64_t>(std::numeric_limits<T>::max())) return static_cast<T>(v);
+    } else if (j.is_number_integer()) {
+      const auto v = j.get<std::int64_t>();
+      const bool fits = std::is_signed_v<T> ? v >= static_cast<std::int64_t>(std::numeric_limits<T>::min()) &&
+                                                  v <= static_cast<std::int64_t>(std::numeric_limits<T>::max())
+                                            : v >= 0 && static_cast<std::uint64_t>(v) <= std::numeric_limits<T>::max();
+      if (fits) return static_cast<T>(v);
+    }
+    throw StaleCache("an integer of the field's range expected");
   }
   template <typename T>
   static void decode(const nlohmann::json& j, T* value) {
@@ -151,8 +166,7 @@ class CacheReader {
       if (!j.is_boolean()) throw StaleCache("a boolean expected");
       *value = j.get<bool>();
     } else if constexpr (std::is_integral_v<T>) {
-      if (!j.is_number_integer()) throw StaleCache("an integer expected");
-      *value = j.get<T>();
+      *value = decode_integer<T>(j);
     } else if constexpr (std::is_same_v<T, std::string>) {
       if (!j.is_string()) throw StaleCache("a text expected");
       *value = j.get<std::string>();

@@ -112,6 +112,11 @@ TextTable read_text_csv(const std::string& path) {
     if (trimmed(line).empty() || trimmed(line)[0] == '#') continue;
     if (t.columns.empty()) {
       t.columns = fields(trimmed(line));
+      for (std::size_t i = 0; i < t.columns.size(); ++i) {
+        if (column_index(t.columns, t.columns[i]) != static_cast<int>(i)) {
+          throw std::invalid_argument(fmt::format("{}:{}: the header names column {} twice", path, number, t.columns[i]));
+        }
+      }
       continue;
     }
     std::vector<std::string> row = fields(trimmed(line));

@@ -53,8 +53,12 @@ doe::EffectMask effect_mask(const Plan& plan, const std::string& effect) {
   doe::EffectMask mask = 0;
   std::stringstream words(effect);
   std::string name;
-  while (std::getline(words, name, ':')) mask |= doe::EffectMask{1} << factor_index(plan, name);
-  if (mask == 0) throw std::invalid_argument("an empty effect");
+  while (std::getline(words, name, ':')) {
+    const doe::EffectMask bit = doe::EffectMask{1} << factor_index(plan, name);
+    if (mask & bit) throw std::invalid_argument(fmt::format("\"{}\" names factor {} twice", effect, name));
+    mask |= bit;
+  }
+  if (mask == 0 || effect.back() == ':') throw std::invalid_argument(fmt::format("\"{}\" is not an effect such as \"J:r_p\"", effect));
   return mask;
 }
 
@@ -118,6 +122,14 @@ void require_test(const PlanExpectation& e, const Plan& plan, const DesignTable&
   }
 }
 
+bool at_levels(const Plan& plan, const PlanRun& run, const RunLevels& levels);
+
+std::string levels_label(const RunLevels& levels) {
+  std::vector<std::string> out;
+  for (const auto& [factor, level] : levels) out.push_back(factor + " = " + level);
+  return fmt::format("{{{}}}", fmt::join(out, ", "));
+}
+
 void validate_best_runs(const PlanExpectation& e, const Plan& plan) {
   if (plan.design.sampling()) refuse(e, fmt::format("best_runs: a {} design has no designed runs", to_string(plan.design.type)));
   if (e.at.empty()) refuse(e, "at: give at least one run");
@@ -125,10 +137,30 @@ void validate_best_runs(const PlanExpectation& e, const Plan& plan) {
     for (const auto& [factor, level] : run) factor_index(plan, factor);
   }
   for (const auto& [factor, level] : e.among) factor_index(plan, factor);
+  const std::vector<PlanRun> runs = plan_runs(plan).runs;
+  for (const RunLevels& levels : e.at) {
+    const bool found = std::any_of(runs.begin(), runs.end(), [&](const PlanRun& r) {
+      return at_levels(plan, r, levels) && at_levels(plan, r, e.among);
+    });
+    if (!found) refuse(e, fmt::format("at: no run of the design is at {}{}", levels_label(levels),
+                                      e.among.empty() ? "" : " among " + levels_label(e.among)));
+  }
+}
+
+// What a file's reader checks, for expectations built in C++ too.
+void validate_values(const PlanExpectation& e) {
+  if (!(e.tolerance >= 0.0) || !std::isfinite(e.tolerance)) refuse(e, fmt::format("tolerance = {} must be finite and >= 0", e.tolerance));
+  const bool bounded = e.kind == ExpectationKind::kEffectBounds || e.kind == ExpectationKind::kResponseBounds ||
+                       e.kind == ExpectationKind::kSobolBounds;
+  if (bounded && !e.min && !e.max) refuse(e, "give min, max or both");
+  if (e.min && e.max && *e.min > *e.max) refuse(e, fmt::format("max = {} is below min = {}", *e.max, *e.min));
+  if (e.kind == ExpectationKind::kEffectSign && e.sign != -1 && e.sign != 1) refuse(e, "sign must be - or +");
+  if (e.kind == ExpectationKind::kSignificance && !(e.alpha > 0.0 && e.alpha < 1.0)) refuse(e, fmt::format("alpha = {} must be in (0, 1)", e.alpha));
+  if (e.kind == ExpectationKind::kOptimum && e.optimum_at.empty()) refuse(e, "optimum_at: give at least one factor's range");
 }
 
 void validate_one(const PlanExpectation& e, const Plan& plan, const DesignTable* table) {
-  if (!(e.tolerance >= 0.0) || !std::isfinite(e.tolerance)) refuse(e, fmt::format("tolerance = {} must be finite and >= 0", e.tolerance));
+  validate_values(e);
   value_index(e, value_names(plan));
   const std::vector<std::string> effects = named_effects(e);
   if (!effects.empty() && !table) refuse(e, fmt::format("a {} design has no effects", to_string(plan.design.type)));
@@ -180,7 +212,7 @@ ExpectationOutcome check_largest(const PlanExpectation& e, const std::string& of
   for (const doe::EffectEstimate& other : a.effects->effects) {
     if (other.label != x && std::abs(other.value) >= w) w = std::abs(other.value), next = other.label;
   }
-  return outcome(e, fmt::format("|{}| is the largest effect of {}", x, of), v >= w + e.tolerance, v,
+  return outcome(e, fmt::format("|{}| is the largest effect of {}", x, of), v - w > e.tolerance, v,
                  fmt::format("|{}| = {}; the next largest, |{}| = {}; must exceed it by {}", x, number(v), next, number(w),
                              number(e.tolerance)));
 }
@@ -195,8 +227,8 @@ ExpectationOutcome check_order(const PlanExpectation& e, const std::string& of, 
     shown.push_back(fmt::format("|{}| = {}", labels[i], number(v)));
     if (i == 0) continue;
     const double gap = std::abs(effect_value(a, labels[i - 1])) - v;
-    margin = std::min(margin, gap);
-    holds = holds && gap >= e.tolerance;
+    margin = std::isnan(gap) ? gap : std::min(margin, gap);
+    holds = holds && gap > e.tolerance;
   }
   return outcome(e, fmt::format("effects of {} in the order {}", of, fmt::join(labels, " > ")), holds, margin,
                  fmt::format("{}; each must exceed the next by {}", fmt::join(shown, ", "), number(e.tolerance)));
@@ -286,7 +318,8 @@ bool same_level(const std::string& written, const std::string& expected) {
   char* end_a = nullptr;
   char* end_b = nullptr;
   const double a = std::strtod(written.c_str(), &end_a), b = std::strtod(expected.c_str(), &end_b);
-  return *end_a == '\0' && *end_b == '\0' && end_a != written.c_str() && std::abs(a - b) <= 1e-12 * std::max(std::abs(a), std::abs(b));
+  return *end_a == '\0' && *end_b == '\0' && end_a != written.c_str() && end_b != expected.c_str() &&
+         std::abs(a - b) <= 1e-12 * std::max(std::abs(a), std::abs(b));
 }
 
 bool at_levels(const Plan& plan, const PlanRun& run, const RunLevels& levels) {
@@ -307,14 +340,17 @@ std::vector<std::pair<double, const PlanRun*>> ranked_runs(const PlanResult& r, 
   std::map<std::size_t, std::pair<double, int>> sums;
   std::map<std::size_t, const PlanRun*> first;
   for (const PlanRun& run : r.runs) {
-    if (run.centre || !at_levels(r.plan, run, e.among)) continue;
+    if ((run.centre && !r.design->surface) || !at_levels(r.plan, run, e.among)) continue;
     sums[run.row].first += run.values[value];
     ++sums[run.row].second;
     first.emplace(run.row, &run);
   }
   std::vector<std::pair<double, const PlanRun*>> out;
   for (const auto& [row, sum] : sums) out.emplace_back(sum.first / sum.second, first.at(row));
-  std::stable_sort(out.begin(), out.end(), [&](const auto& a, const auto& b) { return e.lowest ? a.first < b.first : a.first > b.first; });
+  std::stable_sort(out.begin(), out.end(), [&](const auto& a, const auto& b) {  // NaN last: a strict weak order
+    if (std::isnan(a.first) || std::isnan(b.first)) return !std::isnan(a.first) && std::isnan(b.first);
+    return e.lowest ? a.first < b.first : a.first > b.first;
+  });
   return out;
 }
 
@@ -326,17 +362,26 @@ ExpectationOutcome check_best_runs(const PlanExpectation& e, const std::string& 
   const std::string what =
       fmt::format("the {} {} of {}{}", e.lowest ? "lowest" : "highest", k == 1 ? "run" : std::to_string(k) + " runs", of,
                   among.empty() ? "" : fmt::format(" among the runs at {}", fmt::join(among, ", ")));
-  if (ranked.size() < k || !std::isfinite(ranked.front().first)) {
-    return outcome(e, what, false, kNaN, fmt::format("{} runs compete, some without a value", ranked.size()));
+  for (const auto& [mean, run] : ranked) {
+    if (!std::isfinite(mean)) {
+      return outcome(e, what, false, kNaN, fmt::format("run {} (standard order) has no value", run->standard_order + 1));
+    }
   }
-  bool holds = true;
+  if (ranked.size() < k) return outcome(e, what, false, kNaN, fmt::format("{} runs compete for {} places", ranked.size(), k));
   std::vector<std::string> best;
+  std::vector<std::size_t> order(k);  // which `at` entry each best run stands for: one each
   for (std::size_t i = 0; i < k; ++i) {
     best.push_back(fmt::format("({}: {})", levels_text(*ranked[i].second, r.plan), number(ranked[i].first)));
-    holds = holds && std::any_of(e.at.begin(), e.at.end(), [&](const RunLevels& l) { return at_levels(r.plan, *ranked[i].second, l); });
+    order[i] = i;
   }
+  bool holds = false;
+  do {
+    bool all = true;
+    for (std::size_t i = 0; i < k && all; ++i) all = at_levels(r.plan, *ranked[i].second, e.at[order[i]]);
+    holds = all;
+  } while (!holds && std::next_permutation(order.begin(), order.end()));
   const double gap = ranked.size() > k ? std::abs(ranked[k].first - ranked[k - 1].first) : std::numeric_limits<double>::infinity();
-  holds = holds && gap >= e.tolerance;
+  holds = holds && gap > e.tolerance;
   return outcome(e, what, holds, ranked.front().first,
                  fmt::format("best {}; the next by {} (tolerance {})", fmt::join(best, ", "), number(gap), number(e.tolerance)));
 }
@@ -393,8 +438,10 @@ ExpectationOutcome check_one(const PlanExpectation& e, const PlanResult& r) {
     case ExpectationKind::kEffectOrder:
     case ExpectationKind::kEffectBounds:
     case ExpectationKind::kSignificance:
-      if (!a.effects && !a.anova) break;
-      if (e.kind == ExpectationKind::kSignificance && ((e.test == SignificanceTest::kAnova) ? !a.anova : !a.lenth)) break;
+      if (e.kind == ExpectationKind::kSignificance ? (e.test == SignificanceTest::kAnova ? !a.anova : !a.lenth || !a.effects)
+                                                   : !a.effects) {
+        break;
+      }
       return check_effects(e, of, r, a);
   }
   return outcome(e, fmt::format("{} of {}", to_string(e.kind), of), false, kNaN,

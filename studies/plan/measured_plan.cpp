@@ -59,6 +59,25 @@ void check_levels(const TextTable& t, const Plan& plan, const PlanRun& run, std:
   }
 }
 
+// A response or factor named like another column would be read from the wrong one; a comma
+// would shift the run sheet's columns.
+void require_distinct_columns(const PlanResult& design) {
+  std::vector<std::string> names{"run_order", "standard_order", "replicate", "centre"};
+  for (const PlanFactor& f : design.plan.factors) names.push_back(f.name);
+  for (const std::string& v : design.value_names) names.push_back(v);
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (names[i].find(',') != std::string::npos) {
+      throw std::invalid_argument(fmt::format("{}: \"{}\" has a comma: it cannot name a column of the run sheet", design.plan.source, names[i]));
+    }
+    for (std::size_t j = 0; j < i; ++j) {
+      if (names[i] == names[j]) {
+        throw std::invalid_argument(fmt::format("{}: two columns of the run sheet are named \"{}\": rename the factor or response",
+                                                design.plan.source, names[i]));
+      }
+    }
+  }
+}
+
 }  // namespace
 
 PlanResult plan_design(const StudyContext& ctx, const Plan& plan) {
@@ -67,7 +86,9 @@ PlanResult plan_design(const StudyContext& ctx, const Plan& plan) {
                                             "response-surface designs", plan.source, to_string(plan.design.type)));
   }
   validate_plan(ctx, plan);
-  return plan_runs(plan);
+  PlanResult design = plan_runs(plan);
+  require_distinct_columns(design);
+  return design;
 }
 
 void write_run_sheet(const std::string& path, const PlanResult& design) {

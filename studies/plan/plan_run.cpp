@@ -81,12 +81,17 @@ doe::SurfaceDesign surface_design(const Plan& plan) {
   const int k = static_cast<int>(plan.factors.size());
   const int centre = plan.design.center_points;
   try {
+    const auto checked = [](doe::SurfaceDesign d) {
+      doe::require_second_order_design(d.coded);
+      return d;
+    };
     switch (plan.design.type) {
       case DesignType::kCentralComposite:
-        return doe::central_composite(k, composite_kind(plan.design.composite), centre, plan.design.alpha);
-      case DesignType::kBoxBehnken: return doe::box_behnken(k, centre);
-      case DesignType::kThreeLevel: return doe::grid_design(std::vector<int>(static_cast<std::size_t>(k), 3), centre);
-      case DesignType::kGrid: return doe::grid_design(std::vector<int>(static_cast<std::size_t>(k), plan.design.levels), centre);
+        return checked(doe::central_composite(k, composite_kind(plan.design.composite), centre, plan.design.alpha));
+      case DesignType::kBoxBehnken: return checked(doe::box_behnken(k, centre));
+      case DesignType::kThreeLevel: return checked(doe::grid_design(std::vector<int>(static_cast<std::size_t>(k), 3), centre));
+      case DesignType::kGrid:
+        return checked(doe::grid_design(std::vector<int>(static_cast<std::size_t>(k), plan.design.levels), centre));
       case DesignType::kFull:
       case DesignType::kFractional:
       case DesignType::kPlackettBurman:
@@ -106,7 +111,8 @@ double natural_level(const PlanFactor& factor, double coded) {
   const double low = factor.levels[0], high = factor.levels[1];
   if (coded == -1.0) return low;  // the levels as written, to the bit
   if (coded == 1.0) return high;
-  return 0.5 * (low + high) + 0.5 * (high - low) * coded;
+  const double x = 0.5 * (low + high) + 0.5 * (high - low) * coded;
+  return std::abs(x) < 1e-12 * std::abs(high - low) ? 0.0 : x;  // no round-off left at a zero level
 }
 
 void configure_run(const Plan& plan, const core::Robot& base, PlanRun* run) {

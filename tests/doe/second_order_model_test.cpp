@@ -98,6 +98,17 @@ TEST_CASE("Second-order model: the line of optima of a valley x2 = 0.2 + 0.5 x1"
   CHECK(doe::canonical_analysis(fit).kind == doe::StationaryKind::kRidge);
 }
 
+TEST_CASE("Second-order model: the saddle of a pure interaction", "[doe][rsm]") {
+  // y = x1 + x1 x2: B has a zero diagonal, the stationary point is (0, -1).
+  const doe::SurfaceDesign design = doe::grid_design({3, 3});
+  Eigen::VectorXd y(design.coded.rows());
+  for (Eigen::Index r = 0; r < y.size(); ++r) y[r] = design.coded(r, 0) + design.coded(r, 0) * design.coded(r, 1);
+  const doe::CanonicalAnalysis c = doe::canonical_analysis(doe::fit_second_order(design.coded, y, {"A", "B"}));
+  CHECK(c.kind == doe::StationaryKind::kSaddle);
+  CHECK(c.stationary_point[0] == Approx(0.0).margin(1e-12));
+  CHECK(c.stationary_point[1] == Approx(-1.0).margin(1e-12));
+}
+
 TEST_CASE("Second-order model: designs that cannot estimate it are refused", "[doe][rsm]") {
   Eigen::MatrixXd corners(4, 2);
   corners << -1, -1, 1, -1, -1, 1, 1, 1;
@@ -106,7 +117,7 @@ TEST_CASE("Second-order model: designs that cannot estimate it are refused", "[d
   Eigen::MatrixXd two_level(8, 2);
   two_level << -1, -1, 1, -1, -1, 1, 1, 1, -1, -1, 1, -1, -1, 1, 1, 1;
   CHECK_THROWS_WITH(doe::fit_second_order(two_level, Eigen::VectorXd::Ones(8), {"A", "B"}),
-                    Contains("at least three levels per factor"));
+                    Contains("every factor needs three levels or more"));
   Eigen::VectorXd y = Eigen::VectorXd::Ones(13);
   y[3] = NAN;
   CHECK_THROWS_WITH(doe::fit_second_order(doe::central_composite(2, doe::CompositeKind::kCircumscribed, 5).coded, y, {"A", "B"}),

@@ -88,11 +88,13 @@ TEST_CASE("Plan expectations: responses and best runs of the analytic plan", "[s
   CHECK(highest.value == Approx(230.0));
 
   CHECK(check("best_runs = \"lowest\"\nat = { M = 100, E = 2e11 }\ntolerance = 0\n").holds);
-  CHECK(check("best_runs = \"highest\"\nat = { M = 300, E = 1e11 }\ntolerance = 70\n").holds);  // 230 against 160
-  CHECK_FALSE(check("best_runs = \"highest\"\nat = { M = 300, E = 1e11 }\ntolerance = 71\n").holds);
+  CHECK(check("best_runs = \"highest\"\nat = { M = 300, E = 1e11 }\ntolerance = 69.9\n").holds);  // 230 against 160
+  CHECK_FALSE(check("best_runs = \"highest\"\nat = { M = 300, E = 1e11 }\ntolerance = 70.1\n").holds);
   CHECK(check("best_runs = \"highest\"\namong = { E = 2e11 }\nat = { M = 300 }\ntolerance = 0\n").holds);
   CHECK(check("best_runs = \"lowest\"\nat = [{ M = 100, E = 2e11 }, { M = 100, E = 1e11 }]\ntolerance = 0\n").holds);
   CHECK_FALSE(check("best_runs = \"lowest\"\nat = [{ M = 100, E = 2e11 }, { M = 300, E = 2e11 }]\ntolerance = 0\n").holds);
+  // Each expected run stands for one of the best: both lowest runs are at M = 100, neither at (300, 1e11).
+  CHECK_FALSE(check("best_runs = \"lowest\"\nat = [{ M = 100 }, { M = 300, E = 1e11 }]\ntolerance = 0\n").holds);
 
   // Lenth's margins of three effects: the check reports |M| against the ME it computed.
   const studies::ExpectationOutcome lenth = check("effect = \"M\"\nsignificant = \"lenth_me\"\ntolerance = 0\n");
@@ -120,6 +122,10 @@ TEST_CASE("Plan expectations: malformed or uncheckable ones are refused before a
              Contains("Sobol' indices need design.type = \"sobol\""));
   CHECK_THAT(test::plan_refusal(plan + "[[expect]]\nbest_runs = \"lowest\"\nat = { Q = 1 }\ntolerance = 0\n"),
              Contains("\"Q\" is not a factor of the plan"));
+  CHECK_THAT(test::plan_refusal(plan + "[[expect]]\nbest_runs = \"lowest\"\nat = { M = 150 }\ntolerance = 0\n"),
+             Contains("at: no run of the design is at {M = 150}"));
+  CHECK_THAT(test::plan_refusal(plan + "[[expect]]\neffect = \"M:M\"\nsign = \"-\"\ntolerance = 0\n"),
+             Contains("\"M:M\" names factor M twice"));
   CHECK_THAT(test::plan_refusal(plan + "[[expect]]\nstatistic = \"mean\"\nmin = 3\nmax = 1\ntolerance = 0\n"),
              Contains("expect[1].max: max = 1 is below min = 3"));
 

@@ -136,6 +136,10 @@ TEST_CASE("Stage codecs: a text of another format or layout is stale, never misr
   nlohmann::json retyped = good;
   retyped["fields"][3] = "many";  // solves
   CHECK_THROWS_AS(engine::cache_decode(retyped.dump(), &ws), engine::StaleCache);
+  retyped["fields"][3] = -1;  // a count cannot be negative
+  CHECK_THROWS_AS(engine::cache_decode(retyped.dump(), &ws), engine::StaleCache);
+  retyped["fields"][3] = 3.5;  // nor a fraction
+  CHECK_THROWS_AS(engine::cache_decode(retyped.dump(), &ws), engine::StaleCache);
   // A result of another type under the same stage name.
   studies::GlobalIndex index;
   CHECK_THROWS_AS(engine::cache_decode(good.dump(), &index), engine::StaleCache);

@@ -102,6 +102,11 @@ TEST_CASE("Response-surface plans: bad designs and keys are refused before any r
   goal.replace(goal.find("center_points = 2"), 17, "center_points = 2\ngoal = \"best\"");
   CHECK_THAT(test::plan_refusal(goal), Contains("design.goal: \"best\" is not min or max"));
   CHECK_THAT(test::plan_refusal(plan + "[[expect]]\noptimum_at = { Q = [1, 2] }\ntolerance = 0\n"), Contains("\"Q\" is not a factor"));
+  std::string bare = plan;  // a rotatable design of two factors puts every run on one circle: centre points needed
+  bare.replace(bare.find(ccd), ccd.size(), "type = \"ccd\"\nalpha = \"rotatable\"");
+  bare.replace(bare.find("center_points = 2"), 17, "center_points = 0");
+  CHECK_THAT(test::plan_refusal(bare), Contains("cannot estimate every term of the second-order model (rank 5 of 6)") &&
+                                           Contains("needs centre points"));
   std::string bbd = plan;
   bbd.replace(bbd.find(ccd), ccd.size(), "type = \"box_behnken\"");
   CHECK_THAT(test::plan_refusal(bbd), Contains("a Box-Behnken design: 2 factors; it takes 3 to 5"));
