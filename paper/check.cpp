@@ -50,7 +50,7 @@ void print_not_asserted(std::ostream& out, const std::vector<TestedClaim>& claim
   bool first = true;
   for (const TestedClaim& c : claims) {
     if (c.asserted()) continue;
-    if (first) fmt::print(out, "Not asserted (our reproduction differs; see README):\n");
+    if (first) fmt::print(out, "Not asserted (our reproduction differs; see docs/studies.md):\n");
     first = false;
     fmt::print(out, "  [{}] {}: {} ({})\n", c.outcome.holds ? "holds" : "differs", c.outcome.name, c.outcome.detail,
                c.claim->differs);

@@ -193,7 +193,7 @@ std::vector<Claim> doe_claims() {
           {ClaimScope::kDoe, "Fig. 15", "", on_doe(test_7_highest)},
           {ClaimScope::kDoe, "§4.2.2", "", on_doe(test_2_worst_sr)},
           {ClaimScope::kDoe, "§4.2.1",
-           "another test's RW_max is smaller in our model, and RW_C is the intersection of several (README, docs/conventions.md)",
+           "another test's RW_max is smaller in our model, and RW_C is the intersection of several (docs/studies.md, docs/conventions.md)",
            on_doe(rw_c_is_test_6)}};
 }
 
@@ -254,7 +254,7 @@ std::vector<Claim> optimum_claims() {
     return [joint, locus](const PaperResults& r) { return slope_near_paper(*r.optimum, joint, locus); };
   };
   return {{ClaimScope::kOptimum, "eq. (17)",
-           "the paper's 40/13 is the other locus of the same valley, the best r_p for each h (README)",
+           "the paper's 40/13 is the other locus of the same valley, the best r_p for each h (docs/studies.md)",
            slope_claim(core::Joint::kSR, Locus::kPerRp)},
           {ClaimScope::kOptimum, "eq. (17)", "", slope_claim(core::Joint::kSR, Locus::kPerH)},
           {ClaimScope::kOptimum, "eq. (18)", "", slope_claim(core::Joint::kDR, Locus::kPerRp)},
@@ -310,7 +310,7 @@ std::vector<Claim> young_claims() {
           {ClaimScope::kYoung, "§5.2", "",
            [](const PaperResults& r) { return crossing_near_paper(r.young->of(core::Joint::kSR)); }},
           {ClaimScope::kYoung, "§5.2",
-           "with a positive lower tension bound our DR* crossing lies 0.2 m further along the path (README)",
+           "with a positive lower tension bound our DR* crossing lies 0.2 m further along the path (docs/studies.md)",
            [](const PaperResults& r) { return crossing_near_paper(r.young->of(core::Joint::kDR)); }}};
 }
 

@@ -3,7 +3,7 @@
 # configures a Release build in ./build and builds the cdpr executable (the tests and the
 # Python module are built by scripts/test.sh). Safe to run again.
 #   --with-reliability   also clang and its sanitizer and libFuzzer runtimes, and clang 15
-#                        for ThreadSanitizer (scripts/reliability.sh, README "Reliability")
+#                        for ThreadSanitizer (scripts/reliability.sh, docs/reliability.md)
 #   --with-slurm         also Slurm and munge, with Slurm's PMIx plugin (scripts/slurm_smoke.sh,
 #                        docs/cluster.md)
 set -euo pipefail

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The reliability checks of CI (README "Reliability"), each runnable alone:
+# The reliability checks of CI (docs/reliability.md), each runnable alone:
 #   1. the whole test suite built with clang under AddressSanitizer and
 #      UndefinedBehaviorSanitizer (./build-sanitize), failing on the first report;
 #   2. every libFuzzer target of tests/fuzz for a bounded time from its seed corpus;

@@ -107,7 +107,7 @@ target_link_libraries(cdpr_studies
          tomlplusplus::tomlplusplus
   PRIVATE muparser::muparser tinyxml2::tinyxml2 Boost::headers $<BUILD_INTERFACE:cdpr_warnings>)
 
-# A user-defined plan in a few lines of C++ (shown in the README).
+# A user-defined plan in a few lines of C++ (shown in docs/cpp.md).
 add_executable(doe_example examples/doe_example.cpp)
 target_link_libraries(doe_example PRIVATE cdpr::doe $<BUILD_INTERFACE:cdpr_warnings>)
 

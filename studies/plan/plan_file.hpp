@@ -1,6 +1,6 @@
 #pragma once
 // Plan files (TOML): read and check the whole file into a Plan before any work, with the
-// file, line and column of every mistake. The keys are in README "Your own plan" and
+// file, line and column of every mistake. The keys are in docs/plans.md and
 // plans/*.toml.
 
 #include <string>

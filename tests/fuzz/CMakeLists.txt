@@ -1,4 +1,4 @@
-# Fuzzing cdpr's inputs (README "Reliability"). The targets are plain functions
+# Fuzzing cdpr's inputs (docs/reliability.md). The targets are plain functions
 # (fuzz_targets.cpp): the test suite replays them over the seed corpus and every past crash;
 # with CDPR_FUZZ (clang) each is also a libFuzzer executable, fuzz_<target>.
 set(cdpr_fuzz_libs cdpr::studies cdpr::engine cdpr::core)

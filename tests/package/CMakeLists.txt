@@ -1,5 +1,5 @@
-# The installed package and the Debian package, as a user gets them (docs in README
-# "Using cdpr from your own project"). Not in sanitized builds: a consumer would need the
+# The installed package and the Debian package, as a user gets them (docs/cpp.md, "Using
+# cdpr from your own project"). Not in sanitized builds: a consumer would need the
 # sanitizer's runtime to link against those libraries.
 if(NOT CDPR_SANITIZED)
   add_test(NAME package_consumer
