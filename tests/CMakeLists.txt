@@ -23,6 +23,12 @@ endforeach()
 
 # The rooms of the code base include only what they may (docs/architecture.md).
 add_test(NAME layout_rooms COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_layout.sh)
+# Every shell example of the docs marked runnable runs (not under the sanitizers: they take
+# the Release executable's time).
+if(NOT CDPR_SANITIZED)
+  add_test(NAME docs_examples COMMAND ${PROJECT_SOURCE_DIR}/scripts/run_doc_examples.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  set_tests_properties(docs_examples PROPERTIES TIMEOUT 600)
+endif()
 # The rooms of core/ stand in one order: no include runs upward.
 add_test(NAME layout_core_rooms COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_core_rooms.sh)
 # Only the writers, codecs, keys and file formats use nlohmann-json.
