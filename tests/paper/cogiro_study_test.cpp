@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "app/run_cli.hpp"
+#include "tests/figure_text.hpp"
 #include "paper/cogiro_output.hpp"
 #include "paper/paper_plan.hpp"
 #include "studies/index/index_settings.hpp"
@@ -222,6 +223,9 @@ TEST_CASE("CoGiRo study at --quick: effects, indices, maps and outputs", "[paper
   SECTION("it writes summary.json, report.md and the figures") {
     quick_result();
     check_outputs(quick_dir().file("cogiro"));
+    const std::vector<std::string> clipped = test::clipped_figure_texts(quick_dir().file("cogiro"));
+    INFO(clipped.size() << " clipped, the first: " << (clipped.empty() ? "" : clipped.front()));
+    CHECK(clipped.empty());
     CHECK_THAT(quick_log().str(), Contains("1. DR beats SR?") && Contains("2. J:r_p dominates?"));
   }
 }

@@ -14,38 +14,11 @@
 #include <vector>
 
 #include "app/run_cli.hpp"
+#include "tests/figure_text.hpp"
 #include "tests/sanitized.hpp"
 #include "tests/temp_dir.hpp"
 
 using Catch::Matchers::Contains;
-
-namespace {
-
-// Every title and axis label of the figures' gnuplot scripts under `dir` whose longest line
-// would not fit its 1000 x 800 canvas at the scripts' 11 pt sans font (about 7.5 px a
-// character): over 100 characters along x, 80 along y. A clipped title is one of these.
-std::vector<std::string> clipped_figure_texts(const std::string& dir) {
-  std::vector<std::string> out;
-  for (const auto& entry : std::filesystem::recursive_directory_iterator(dir)) {
-    if (entry.path().extension() != ".gp") continue;
-    std::ifstream in(entry.path());
-    for (std::string line; std::getline(in, line);) {
-      for (const auto& [key, limit] : {std::pair{"set title \"", 100}, {"set xlabel \"", 100}, {"set ylabel \"", 80}}) {
-        if (line.rfind(key, 0) != 0) continue;
-        const std::string text = line.substr(std::string(key).size(), line.rfind('"') - std::string(key).size());
-        std::size_t start = 0;
-        while (start <= text.size()) {
-          const std::size_t end = std::min(text.find("\\n", start), text.size());
-          if (end - start > static_cast<std::size_t>(limit)) out.push_back(entry.path().filename().string() + ": " + text);
-          start = end + 2;
-        }
-      }
-    }
-  }
-  return out;
-}
-
-}  // namespace
 
 TEST_CASE("cdpr study paper --quick writes the report and every study", "[paper]") {
   const cdpr::test::TempDir dir;
@@ -85,7 +58,7 @@ TEST_CASE("cdpr study paper --quick writes the report and every study", "[paper]
     CHECK(c["holds"].get<bool>());
   }
   CHECK(asserted > 20);
-  const std::vector<std::string> clipped = clipped_figure_texts(out_dir);
+  const std::vector<std::string> clipped = cdpr::test::clipped_figure_texts(out_dir);
   INFO(fmt::format("{}", fmt::join(clipped, "\n")));
   CHECK(clipped.empty());  // no figure's title or label runs off its canvas (Fig. 17's did)
   for (const char* figure : {"section3/cdpr4_dr/plane/plane_error.gp", "doe/fig16_effects.gp", "optimum/fig17_sr.gp",
