@@ -18,7 +18,8 @@ inline std::vector<std::string> clipped_figure_texts(const std::string& dir) {
     if (entry.path().extension() != ".gp") continue;
     std::ifstream in(entry.path());
     for (std::string line; std::getline(in, line);) {
-      for (const auto& [key, limit] : {std::pair{"set title \"", 100}, {"set xlabel \"", 100}, {"set ylabel \"", 80}}) {
+      const std::pair<const char*, int> checks[] = {{"set title \"", 100}, {"set xlabel \"", 100}, {"set ylabel \"", 80}};
+      for (const auto& [key, limit] : checks) {
         if (line.rfind(key, 0) != 0) continue;
         const std::string text = line.substr(std::string(key).size(), line.rfind('"') - std::string(key).size());
         std::size_t start = 0;
