@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <stdexcept>
 
 #include "studies/output/json_output.hpp"
@@ -74,6 +75,8 @@ void write_junit(const std::string& path, const std::string& suite, const std::v
     failure->SetAttribute("message", o.detail.c_str());
     failure->SetText(o.detail.c_str());
   }
+  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+  if (!parent.empty()) std::filesystem::create_directories(parent);  // as --out does
   if (doc.SaveFile(path.c_str()) != tinyxml2::XML_SUCCESS) {
     throw std::runtime_error(fmt::format("cannot write the JUnit file \"{}\"", path));
   }
