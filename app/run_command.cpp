@@ -163,8 +163,8 @@ int run_plan_on(RunFlags& flags, const std::shared_ptr<const engine::Cluster>& c
   const studies::Plan plan = load_plan(flags);
   if (flags.out.empty()) flags.out = "out/" + plan.name;
   const studies::StudyContext ctx = run_context(flags, plan, cluster, out);
+  if (flags.design_only) return write_design_only(flags, ctx, plan, out);  // validates the plan itself
   studies::validate_plan(ctx, plan);  // a broken plan stops here, before any run
-  if (flags.design_only) return write_design_only(flags, ctx, plan, out);
   if (cluster->rank() == 0) guard_checkpoint(flags.out, file_text(flags.plan), flags.resume);
   cluster->barrier("the checkpoint folder");
   const studies::PlanResult result = studies::run_plan(ctx, plan);

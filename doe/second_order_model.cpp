@@ -72,6 +72,33 @@ AnovaRow pure_error_of(const Eigen::MatrixXd& coded, const Eigen::VectorXd& y) {
   return row("pure error", ss, df);
 }
 
+void require_enough_runs(const Eigen::MatrixXd& coded) {
+  const int k = static_cast<int>(coded.cols());
+  if (coded.rows() < term_count(k)) {
+    throw std::invalid_argument("a second-order model of " + std::to_string(k) + " factors has " +
+                                std::to_string(term_count(k)) + " terms: " + std::to_string(coded.rows()) +
+                                " runs cannot estimate it");
+  }
+}
+
+// The model's matrix of the runs (one model_row each).
+Eigen::MatrixXd model_matrix(const Eigen::MatrixXd& coded) {
+  Eigen::MatrixXd X(coded.rows(), term_count(static_cast<int>(coded.cols())));
+  for (Eigen::Index r = 0; r < coded.rows(); ++r) X.row(r) = model_row(coded.row(r).transpose());
+  return X;
+}
+
+// The QR of X, refused when the runs cannot estimate every term.
+Eigen::ColPivHouseholderQR<Eigen::MatrixXd> full_rank_qr(const Eigen::MatrixXd& X) {
+  Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(X);
+  if (qr.rank() == X.cols()) return qr;
+  throw std::invalid_argument(
+      "the runs cannot estimate every term of the second-order model (rank " + std::to_string(qr.rank()) + " of " +
+      std::to_string(X.cols()) + "): every factor needs three levels or more, and a design whose runs all lie on one "
+      "sphere around the centre (a rotatable or inscribed central composite of 2 or 4 factors, a Box-Behnken design) "
+      "needs centre points");
+}
+
 void require_fit_input(const Eigen::MatrixXd& coded, const Eigen::VectorXd& y, const std::vector<std::string>& factors) {
   const int k = static_cast<int>(coded.cols());
   if (static_cast<int>(factors.size()) != k || k < 1) {
@@ -79,19 +106,8 @@ void require_fit_input(const Eigen::MatrixXd& coded, const Eigen::VectorXd& y, c
                                 " factors");
   }
   if (y.size() != coded.rows()) throw std::invalid_argument("fit_second_order: one response per run");
-  if (coded.rows() < term_count(k)) {
-    throw std::invalid_argument("a second-order model of " + std::to_string(k) + " factors has " +
-                                std::to_string(term_count(k)) + " terms: " + std::to_string(coded.rows()) +
-                                " runs cannot estimate it");
-  }
+  require_enough_runs(coded);
   if (!y.allFinite() || !coded.allFinite()) throw std::invalid_argument("fit_second_order: a response or level is not finite");
-}
-
-std::string rank_message(int rank, int p) {
-  return "the runs cannot estimate every term of the second-order model (rank " + std::to_string(rank) + " of " +
-         std::to_string(p) + "): every factor needs three levels or more, and a design whose runs all lie on one sphere "
-         "around the centre (a rotatable or inscribed central composite of 2 or 4 factors, a Box-Behnken design) needs "
-         "centre points";
 }
 
 void set_anova(const Eigen::MatrixXd& coded, const Eigen::VectorXd& y, SecondOrderFit* fit) {
@@ -113,15 +129,8 @@ void set_anova(const Eigen::MatrixXd& coded, const Eigen::VectorXd& y, SecondOrd
 }  // namespace
 
 void require_second_order_design(const Eigen::MatrixXd& coded) {
-  const int p = term_count(static_cast<int>(coded.cols()));
-  if (coded.rows() < p) {
-    throw std::invalid_argument("a second-order model of " + std::to_string(coded.cols()) + " factors has " + std::to_string(p) +
-                                " terms: " + std::to_string(coded.rows()) + " runs cannot estimate it");
-  }
-  Eigen::MatrixXd X(coded.rows(), p);
-  for (Eigen::Index r = 0; r < coded.rows(); ++r) X.row(r) = model_row(coded.row(r).transpose());
-  const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(X);
-  if (qr.rank() < p) throw std::invalid_argument(rank_message(static_cast<int>(qr.rank()), p));
+  require_enough_runs(coded);
+  full_rank_qr(model_matrix(coded));
 }
 
 Eigen::VectorXd SecondOrderFit::linear() const { return coefficients.segment(1, k()); }
@@ -141,11 +150,8 @@ double SecondOrderFit::predict(const Eigen::VectorXd& x) const { return model_ro
 
 SecondOrderFit fit_second_order(const Eigen::MatrixXd& coded, const Eigen::VectorXd& y, const std::vector<std::string>& factors) {
   require_fit_input(coded, y, factors);
-  const int p = term_count(static_cast<int>(coded.cols()));
-  Eigen::MatrixXd X(coded.rows(), p);
-  for (Eigen::Index r = 0; r < coded.rows(); ++r) X.row(r) = model_row(coded.row(r).transpose());
-  const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(X);
-  if (qr.rank() < p) throw std::invalid_argument(rank_message(static_cast<int>(qr.rank()), p));
+  const Eigen::MatrixXd X = model_matrix(coded);
+  const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr = full_rank_qr(X);
   SecondOrderFit fit;
   fit.factors = factors;
   fit.terms = term_labels(factors);

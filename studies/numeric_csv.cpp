@@ -42,6 +42,42 @@ std::size_t required_column(const std::string& source, const std::vector<std::st
   return static_cast<std::size_t>(i);
 }
 
+// The CSV text's header and rows, in order: blank lines and '#' lines skipped, every row as
+// many fields as the header. on_header(columns, line) and on_row(fields, line) see each.
+template <typename OnHeader, typename OnRow>
+void for_each_row(const std::string& text, const std::string& source, OnHeader on_header, OnRow on_row) {
+  std::stringstream in(text);
+  std::string line;
+  std::size_t columns = 0;
+  bool rows = false;
+  for (std::size_t number = 1; std::getline(in, line); ++number) {
+    const std::string content = trimmed(line);
+    if (content.empty() || content.front() == '#') continue;
+    std::vector<std::string> items = fields(content);
+    if (columns == 0) {
+      columns = items.size();
+      on_header(std::move(items), number);
+      continue;
+    }
+    if (items.size() != columns) {
+      throw std::invalid_argument(fmt::format("{}:{}: {} fields for the header's {} columns", source, number, items.size(),
+                                              columns));
+    }
+    on_row(std::move(items), number);
+    rows = true;
+  }
+  if (columns == 0) throw std::invalid_argument(source + ": no header (a first line naming the columns)");
+  if (!rows) throw std::invalid_argument(source + ": no rows after the header");
+}
+
+std::string file_text(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::invalid_argument("cannot read " + path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
 }  // namespace
 
 int NumericTable::find(const std::string& name) const { return column_index(columns, name); }
@@ -51,42 +87,23 @@ std::size_t NumericTable::require(const std::string& name) const { return requir
 NumericTable parse_numeric_csv(const std::string& text, const std::string& source) {
   NumericTable t;
   t.source = source;
-  std::stringstream in(text);
-  std::string line;
-  for (std::size_t number = 1; std::getline(in, line); ++number) {
-    const std::string content = trimmed(line);
-    if (content.empty() || content.front() == '#') continue;
-    if (t.columns.empty()) {
-      t.columns = fields(content);
-      continue;
-    }
-    const std::vector<std::string> items = fields(content);
-    if (items.size() != t.columns.size()) {
-      throw std::invalid_argument(fmt::format("{}:{}: {} fields for the header's {} columns", source, number, items.size(),
-                                              t.columns.size()));
-    }
-    std::vector<double> row;
+  const auto header = [&](std::vector<std::string> columns, std::size_t) { t.columns = std::move(columns); };
+  const auto row = [&](std::vector<std::string> items, std::size_t number) {
+    std::vector<double> values;
     for (std::size_t c = 0; c < items.size(); ++c) {
       const std::string where = fmt::format("{}:{}: column {}", source, number, t.columns[c]);
       const double v = parse_number(items[c], where);
       if (!std::isfinite(v)) throw std::invalid_argument(fmt::format("{}: \"{}\" is not a finite number", where, items[c]));
-      row.push_back(v);
+      values.push_back(v);
     }
-    t.rows.push_back(std::move(row));
+    t.rows.push_back(std::move(values));
     t.lines.push_back(number);
-  }
-  if (t.columns.empty()) throw std::invalid_argument(source + ": no header (a first line naming the columns)");
-  if (t.rows.empty()) throw std::invalid_argument(source + ": no rows after the header");
+  };
+  for_each_row(text, source, header, row);
   return t;
 }
 
-NumericTable read_numeric_csv(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::invalid_argument("cannot read " + path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse_numeric_csv(text.str(), path);
-}
+NumericTable read_numeric_csv(const std::string& path) { return parse_numeric_csv(file_text(path), path); }
 
 int TextTable::find(const std::string& name) const { return column_index(columns, name); }
 
@@ -103,30 +120,21 @@ double TextTable::number(std::size_t r, std::size_t c) const {
 }
 
 TextTable read_text_csv(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::invalid_argument(fmt::format("cannot read \"{}\"", path));
   TextTable t;
   t.source = path;
-  std::string line;
-  for (std::size_t number = 1; std::getline(in, line); ++number) {
-    if (trimmed(line).empty() || trimmed(line)[0] == '#') continue;
-    if (t.columns.empty()) {
-      t.columns = fields(trimmed(line));
-      for (std::size_t i = 0; i < t.columns.size(); ++i) {
-        if (column_index(t.columns, t.columns[i]) != static_cast<int>(i)) {
-          throw std::invalid_argument(fmt::format("{}:{}: the header names column {} twice", path, number, t.columns[i]));
-        }
+  const auto header = [&](std::vector<std::string> columns, std::size_t number) {
+    for (std::size_t i = 0; i < columns.size(); ++i) {
+      if (column_index(columns, columns[i]) != static_cast<int>(i)) {
+        throw std::invalid_argument(fmt::format("{}:{}: the header names column {} twice", path, number, columns[i]));
       }
-      continue;
     }
-    std::vector<std::string> row = fields(trimmed(line));
-    if (row.size() != t.columns.size()) {
-      throw std::invalid_argument(fmt::format("{}:{}: {} fields where the header has {}", path, number, row.size(), t.columns.size()));
-    }
-    t.rows.push_back(std::move(row));
+    t.columns = std::move(columns);
+  };
+  const auto row = [&](std::vector<std::string> items, std::size_t number) {
+    t.rows.push_back(std::move(items));
     t.lines.push_back(number);
-  }
-  if (t.columns.empty() || t.rows.empty()) throw std::invalid_argument(fmt::format("{}: no header or no rows", path));
+  };
+  for_each_row(file_text(path), path, header, row);
   return t;
 }
 

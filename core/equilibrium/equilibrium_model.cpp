@@ -5,7 +5,6 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "core/cable/cable_geometry.hpp"
 #include "core/every_cable/every_cable_equilibrium.hpp"
 #include "core/sag/catenary_balance.hpp"
 #include "core/three_cable/catenary_set.hpp"
@@ -223,10 +222,7 @@ void EquilibriumModel::solve_standard_three_cables(const Vec3& p_des, Equilibriu
   const auto m = static_cast<std::size_t>(robot_.cable_count());
   e->tensions.assign(m, kNaN);
   e->candidates = std::move(point.candidates);
-  const auto standard = [&](int i) {
-    return standard_length<double>(robot_.pulleys[static_cast<std::size_t>(i)], robot_.winches[static_cast<std::size_t>(i)],
-                                   attachment(robot_, i, p_des, R_des_));
-  };
+  const auto standard = [&](int i) { return standard_length(robot_, i, p_des, R_des_); };
   if (reported < 0) {  // every cable's standard length, as no set is chosen
     for (int i = 0; i < robot_.cable_count(); ++i) e->commanded.push_back(standard(i));
     return;

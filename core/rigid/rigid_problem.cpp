@@ -8,12 +8,14 @@
 
 namespace cdpr::core {
 
+double standard_length(const Robot& robot, int i, const Vec3& p, const Mat3& R) {
+  const auto k = static_cast<std::size_t>(i);
+  return standard_length<double>(robot.pulleys[k], robot.winches[k], attachment(robot, i, p, R));
+}
+
 std::vector<double> standard_lengths(const Robot& robot, const Vec3& p, const Mat3& R) {
   std::vector<double> lengths;
-  for (int i = 0; i < robot.cable_count(); ++i) {
-    const auto k = static_cast<std::size_t>(i);
-    lengths.push_back(standard_length<double>(robot.pulleys[k], robot.winches[k], attachment(robot, i, p, R)));
-  }
+  for (int i = 0; i < robot.cable_count(); ++i) lengths.push_back(standard_length(robot, i, p, R));
   return lengths;
 }
 

@@ -49,6 +49,9 @@ inline bool residual_is_energy_gradient(const RigidProblem& problem) {
   return problem.exact_dr || !has_exact_equilibrium(*problem.robot);
 }
 
+/// L_TS of cable i (0-based) at (p, R): the standard model's length from its winch over A_i.
+double standard_length(const Robot& robot, int i, const Vec3& p, const Mat3& R);
+
 /// The standard length L_TS,i = |B_i - A_i| + |A_i - C_i| of every cable at (p, R), m
 /// (MODEL.md §9; a point mass has B_i = p).
 std::vector<double> standard_lengths(const Robot& robot, const Vec3& p, const Mat3& R);

@@ -21,14 +21,6 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
   throw std::invalid_argument(fmt::format("{}: expect: {}", e.where.empty() ? "plan" : e.where, why));
 }
 
-std::vector<std::string> value_names(const Plan& plan) {
-  std::vector<std::string> names;
-  for (const PlanResponse& r : plan.responses) {
-    for (const std::string& name : r.value_names()) names.push_back(name);
-  }
-  return names;
-}
-
 // The index of the response value an expectation checks.
 std::size_t value_index(const PlanExpectation& e, const std::vector<std::string>& names) {
   if (e.response.empty()) {
@@ -130,14 +122,12 @@ std::string levels_label(const RunLevels& levels) {
   return fmt::format("{{{}}}", fmt::join(out, ", "));
 }
 
-void validate_best_runs(const PlanExpectation& e, const Plan& plan) {
-  if (plan.design.sampling()) refuse(e, fmt::format("best_runs: a {} design has no designed runs", to_string(plan.design.type)));
+void validate_best_runs(const PlanExpectation& e, const Plan& plan, const std::vector<PlanRun>& runs) {
   if (e.at.empty()) refuse(e, "at: give at least one run");
   for (const RunLevels& run : e.at) {
     for (const auto& [factor, level] : run) factor_index(plan, factor);
   }
   for (const auto& [factor, level] : e.among) factor_index(plan, factor);
-  const std::vector<PlanRun> runs = plan_runs(plan).runs;
   for (const RunLevels& levels : e.at) {
     const bool found = std::any_of(runs.begin(), runs.end(), [&](const PlanRun& r) {
       return at_levels(plan, r, levels) && at_levels(plan, r, e.among);
@@ -159,9 +149,11 @@ void validate_values(const PlanExpectation& e) {
   if (e.kind == ExpectationKind::kOptimum && e.optimum_at.empty()) refuse(e, "optimum_at: give at least one factor's range");
 }
 
-void validate_one(const PlanExpectation& e, const Plan& plan, const DesignTable* table) {
+// `design`: the plan's runs and table (none for a sampling design).
+void validate_one(const PlanExpectation& e, const Plan& plan, const PlanResult* design) {
+  const DesignTable* table = design ? &*design->design : nullptr;
   validate_values(e);
-  value_index(e, value_names(plan));
+  value_index(e, plan.value_names());
   const std::vector<std::string> effects = named_effects(e);
   if (!effects.empty() && !table) refuse(e, fmt::format("a {} design has no effects", to_string(plan.design.type)));
   for (const std::string& effect : effects) {
@@ -172,7 +164,10 @@ void validate_one(const PlanExpectation& e, const Plan& plan, const DesignTable*
     if (plan.design.type != DesignType::kSobol) refuse(e, "sobol: Sobol' indices need design.type = \"sobol\"");
     factor_index(plan, e.factor);
   }
-  if (e.kind == ExpectationKind::kBestRuns) validate_best_runs(e, plan);
+  if (e.kind == ExpectationKind::kBestRuns) {
+    if (!design) refuse(e, fmt::format("best_runs: a {} design has no designed runs", to_string(plan.design.type)));
+    validate_best_runs(e, plan, design->runs);
+  }
   if (e.kind == ExpectationKind::kOptimum) {
     if (!plan.design.surface()) refuse(e, "optimum_at: a fitted optimum needs a response-surface design (ccd, box_behnken, three_level, grid)");
     for (const auto& [factor, range] : e.optimum_at) factor_index(plan, factor);
@@ -313,18 +308,9 @@ ExpectationOutcome check_sobol(const PlanExpectation& e, const std::string& of, 
                  fmt::format("{} = {} [{}, {}]; must be within {}", what, number(v), number(low), number(high), bounds_text(e)));
 }
 
-bool same_level(const std::string& written, const std::string& expected) {
-  if (written == expected) return true;
-  char* end_a = nullptr;
-  char* end_b = nullptr;
-  const double a = std::strtod(written.c_str(), &end_a), b = std::strtod(expected.c_str(), &end_b);
-  return *end_a == '\0' && *end_b == '\0' && end_a != written.c_str() && end_b != expected.c_str() &&
-         std::abs(a - b) <= 1e-12 * std::max(std::abs(a), std::abs(b));
-}
-
 bool at_levels(const Plan& plan, const PlanRun& run, const RunLevels& levels) {
   for (const auto& [factor, level] : levels) {
-    if (!same_level(run.levels[factor_index(plan, factor)], level)) return false;
+    if (!same_level(run.levels[factor_index(plan, factor)], level, 1e-12)) return false;
   }
   return true;
 }
@@ -460,11 +446,12 @@ std::string canonical_effect(const Plan& plan, const std::string& effect) {
 }
 
 void validate_expectations(const Plan& plan) {
-  std::optional<DesignTable> table;
-  if (!plan.design.sampling()) table = design_table(plan);
+  if (plan.expectations.empty()) return;
+  std::optional<PlanResult> design;  // once for every expectation
+  if (!plan.design.sampling()) design = plan_runs(plan);
   for (const PlanExpectation& e : plan.expectations) {
     try {
-      validate_one(e, plan, table ? &*table : nullptr);
+      validate_one(e, plan, design ? &*design : nullptr);
     } catch (const std::invalid_argument& error) {
       const std::string what = error.what();
       if (what.find(": expect: ") != std::string::npos) throw;

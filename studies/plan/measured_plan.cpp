@@ -15,14 +15,6 @@ namespace cdpr::studies {
 
 namespace {
 
-bool same_level(const std::string& written, const std::string& expected) {
-  if (written == expected) return true;
-  char* end_a = nullptr;
-  char* end_b = nullptr;
-  const double a = std::strtod(written.c_str(), &end_a), b = std::strtod(expected.c_str(), &end_b);
-  return !written.empty() && *end_a == '\0' && *end_b == '\0' && std::abs(a - b) <= 1e-9 * std::max(std::abs(a), std::abs(b));
-}
-
 // Each run's row of the table, by standard order, every run exactly once.
 std::vector<std::size_t> rows_by_run(const TextTable& t, std::size_t runs) {
   const std::size_t column = t.require("standard_order");
@@ -52,7 +44,8 @@ std::vector<std::size_t> rows_by_run(const TextTable& t, std::size_t runs) {
 void check_levels(const TextTable& t, const Plan& plan, const PlanRun& run, std::size_t r) {
   for (std::size_t f = 0; f < plan.factors.size(); ++f) {
     const int column = t.find(plan.factors[f].name);
-    if (column < 0 || same_level(t.rows[r][static_cast<std::size_t>(column)], run.levels[f])) continue;
+    // A lab's sheet may round what the run sheet wrote: 1e-9 of the level.
+    if (column < 0 || same_level(t.rows[r][static_cast<std::size_t>(column)], run.levels[f], 1e-9)) continue;
     throw std::invalid_argument(fmt::format("{}:{}: {} = {} for run {} (standard order), whose level is {}", t.source, t.lines[r],
                                             plan.factors[f].name, t.rows[r][static_cast<std::size_t>(column)],
                                             run.standard_order + 1, run.levels[f]));

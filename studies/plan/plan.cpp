@@ -4,6 +4,14 @@ namespace cdpr::studies {
 
 std::string to_string(DesignType type) { return kDesignTypes.name(type); }
 
+std::vector<std::string> Plan::value_names() const {
+  std::vector<std::string> names;
+  for (const PlanResponse& r : responses) {
+    for (const std::string& name : r.value_names()) names.push_back(name);
+  }
+  return names;
+}
+
 bool Plan::needs_robot() const {
   for (const PlanFactor& f : factors) {
     if (!f.free()) return true;

@@ -116,6 +116,8 @@ struct Plan {
   bool needs_rw_c() const;
   /// True when a response needs every run's RW_max (RW_C or its volume).
   bool needs_rw_max() const;
+  /// Every response's values' names, in order (errors_at: name[1], name[2], ...).
+  std::vector<std::string> value_names() const;
   /// True when some factor is a parameter or some response measures a robot.
   bool needs_robot() const;
 };

@@ -82,11 +82,6 @@ nlohmann::json lenth_json(const ValueAnalysis& a) {
   return {{"pse", a.lenth->pse}, {"me", a.lenth->me}, {"sme", a.lenth->sme}, {"beyond_me", beyond_me}, {"beyond_sme", beyond_sme}};
 }
 
-nlohmann::json anova_row_json(const doe::AnovaRow& row) {
-  return {{"term", row.source}, {"sum_of_squares", row.sum_of_squares}, {"degrees_of_freedom", row.degrees_of_freedom},
-          {"mean_square", number_or_null(row.mean_square)}, {"f", number_or_null(row.f_value)}, {"p", number_or_null(row.p_value)}};
-}
-
 nlohmann::json anova_json(const doe::FactorialAnova& anova) {
   nlohmann::json terms = nlohmann::json::array();
   for (const doe::AnovaRow& row : anova.terms) terms.push_back(anova_row_json(row));
@@ -111,6 +106,11 @@ void add_analyses(const PlanResult& r, nlohmann::json* out) {
 }
 
 }  // namespace
+
+nlohmann::json anova_row_json(const doe::AnovaRow& row) {
+  return {{"term", row.source}, {"sum_of_squares", row.sum_of_squares}, {"degrees_of_freedom", row.degrees_of_freedom},
+          {"mean_square", number_or_null(row.mean_square)}, {"f", number_or_null(row.f_value)}, {"p", number_or_null(row.p_value)}};
+}
 
 nlohmann::json plan_summary_json(const PlanResult& r) {
   nlohmann::json factors = nlohmann::json::array();

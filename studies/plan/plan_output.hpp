@@ -13,6 +13,11 @@ namespace cdpr::studies {
 nlohmann::json plan_summary_json(const PlanResult& result);
 std::string plan_report_markdown(const PlanResult& result);
 
+/// One line of an ANOVA table: {"term", "sum_of_squares", "degrees_of_freedom", "mean_square",
+/// "f", "p"} (null where not a number); and as a row of report.md's tables.
+nlohmann::json anova_row_json(const doe::AnovaRow& row);
+std::string anova_row_markdown(const doe::AnovaRow& row);
+
 /// Writes runs.csv, summary.json, report.md and the figures into ctx.out_dir.
 void write_plan(const StudyContext& ctx, const PlanResult& result);
 

@@ -59,12 +59,8 @@ std::string effects_markdown(const ValueAnalysis& a) {
 
 std::string anova_markdown(const doe::FactorialAnova& anova) {
   std::string md = "| term | SS | df | MS | F | p |\n|---|---|---|---|---|---|\n";
-  const auto row = [](const doe::AnovaRow& x) {
-    return fmt::format("| {} | {:.4g} | {} | {:.4g} | {:.4g} | {:.3g} |\n", x.source, x.sum_of_squares, x.degrees_of_freedom,
-                       x.mean_square, x.f_value, x.p_value);
-  };
-  for (const doe::AnovaRow& x : anova.terms) md += row(x);
-  md += row(anova.residual) + row(anova.total);
+  for (const doe::AnovaRow& x : anova.terms) md += anova_row_markdown(x);
+  md += anova_row_markdown(anova.residual) + anova_row_markdown(anova.total);
   if (!anova.no_f_test_reason.empty()) md += "\n" + anova.no_f_test_reason + "\n";
   return md + "\n";
 }
@@ -87,6 +83,11 @@ std::string value_markdown(const Plan& plan, const ValueAnalysis& a) {
 }
 
 }  // namespace
+
+std::string anova_row_markdown(const doe::AnovaRow& x) {
+  return fmt::format("| {} | {:.4g} | {} | {:.4g} | {:.4g} | {:.3g} |\n", x.source, x.sum_of_squares, x.degrees_of_freedom,
+                     x.mean_square, x.f_value, x.p_value);
+}
 
 std::string plan_report_markdown(const PlanResult& r) {
   std::string md = fmt::format("# Plan {}\n\nFrom `{}` on robot `{}`. {}\n\n", r.plan.name, r.plan.source, r.plan.robot,

@@ -5,7 +5,9 @@
 
 #include <fmt/ranges.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 
 #include "core/robot/robot_file.hpp"
@@ -113,6 +115,15 @@ double natural_level(const PlanFactor& factor, double coded) {
   if (coded == 1.0) return high;
   const double x = 0.5 * (low + high) + 0.5 * (high - low) * coded;
   return std::abs(x) < 1e-12 * std::abs(high - low) ? 0.0 : x;  // no round-off left at a zero level
+}
+
+bool same_level(const std::string& written, const std::string& level, double relative) {
+  if (written == level) return true;
+  char* end_a = nullptr;
+  char* end_b = nullptr;
+  const double a = std::strtod(written.c_str(), &end_a), b = std::strtod(level.c_str(), &end_b);
+  return end_a != written.c_str() && end_b != level.c_str() && *end_a == '\0' && *end_b == '\0' &&
+         std::abs(a - b) <= relative * std::max(std::abs(a), std::abs(b));
 }
 
 void configure_run(const Plan& plan, const core::Robot& base, PlanRun* run) {
@@ -379,9 +390,7 @@ PlanResult run_factorial_plan(const StudyContext& ctx, const Plan& plan) {
 PlanResult plan_runs(const Plan& plan) {
   PlanResult result{plan, design_table(plan), {}, std::nullopt, {}, {}, {}};
   result.runs = design_runs(plan, *result.design, plan_robot(plan));
-  for (const PlanResponse& r : plan.responses) {
-    for (const std::string& name : r.value_names()) result.value_names.push_back(name);
-  }
+  result.value_names = plan.value_names();
   return result;
 }
 

@@ -121,6 +121,10 @@ void configure_run(const Plan& plan, const core::Robot& base, PlanRun* run);
 /// A numeric factor's natural value at a coded level (-1 and +1 its two levels).
 double natural_level(const PlanFactor& factor, double coded);
 
+/// Whether a level written as text is `level`: the same text, or both numbers within
+/// `relative` of the larger's magnitude.
+bool same_level(const std::string& written, const std::string& level, double relative);
+
 /// The run's value of every factor (NaN for a categorical one), for the expressions.
 std::vector<double> factor_values(const Plan& plan, const PlanRun& run);
 

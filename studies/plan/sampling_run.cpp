@@ -174,9 +174,7 @@ PlanResult run_sampling_plan(const StudyContext& ctx, const Plan& plan) {
   const SamplingDesign design = sampling_design(plan);
   PlanResult result{plan, std::nullopt, {}, std::nullopt, {}, {}, {}};
   result.runs = sampling_runs(plan, design, plan_robot(plan));
-  for (const PlanResponse& r : plan.responses) {
-    for (const std::string& name : r.value_names()) result.value_names.push_back(name);
-  }
+  result.value_names = plan.value_names();
   measure_batches(ctx, &result);
   for (std::size_t v = 0; v < result.value_names.size(); ++v) result.analyses.push_back(analyse_sampling_value(result, design, v));
   return result;

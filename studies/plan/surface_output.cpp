@@ -4,6 +4,7 @@
 #include <fmt/ranges.h>
 
 #include "studies/output/json_output.hpp"
+#include "studies/plan/plan_output.hpp"
 
 namespace cdpr::studies {
 
@@ -20,11 +21,6 @@ nlohmann::json point_json(const Plan& plan, const Eigen::VectorXd& coded) {
     n[plan.factors[f].name] = number_or_null(natural[static_cast<Eigen::Index>(f)]);
   }
   return {{"coded", c}, {"natural", n}};
-}
-
-nlohmann::json row_json(const doe::AnovaRow& row) {
-  return {{"term", row.source}, {"sum_of_squares", row.sum_of_squares}, {"degrees_of_freedom", row.degrees_of_freedom},
-          {"mean_square", number_or_null(row.mean_square)}, {"f", number_or_null(row.f_value)}, {"p", number_or_null(row.p_value)}};
 }
 
 nlohmann::json canonical_json(const Plan& plan, const doe::CanonicalAnalysis& c) {
@@ -63,8 +59,8 @@ nlohmann::json surface_json(const Plan& plan, const SurfaceAnalysis& s) {
       {"units", "coded: -1 and +1 at each factor's two levels"}, {"terms", terms},
       {"r_squared", number_or_null(s.fit.r_squared)}, {"adjusted_r_squared", number_or_null(s.fit.adjusted_r_squared)},
       {"sigma", number_or_null(s.fit.sigma)},
-      {"anova", {row_json(s.fit.regression), row_json(s.fit.lack_of_fit), row_json(s.fit.pure_error), row_json(s.fit.residual),
-                 row_json(s.fit.total)}},
+      {"anova", {anova_row_json(s.fit.regression), anova_row_json(s.fit.lack_of_fit), anova_row_json(s.fit.pure_error),
+                 anova_row_json(s.fit.residual), anova_row_json(s.fit.total)}},
       {"canonical", canonical_json(plan, s.canonical)},
       {"optimum", {{"goal", plan.design.maximise ? "max" : "min"}, {"at", point_json(plan, s.optimum.x)},
                    {"value", s.optimum.value}, {"interior", s.optimum.interior}}},
@@ -86,20 +82,16 @@ std::string surface_markdown(const Plan& plan, const SurfaceAnalysis& s) {
   md += fmt::format("\nR² = {:.4f}, adjusted R² = {:.4f}, residual σ = {:.3g}.\n\n| source | SS | df | MS | F | p |\n|---|---|---|---|---|---|\n",
                     s.fit.r_squared, s.fit.adjusted_r_squared, s.fit.sigma);
   for (const doe::AnovaRow* r : {&s.fit.regression, &s.fit.lack_of_fit, &s.fit.pure_error, &s.fit.residual, &s.fit.total}) {
-    md += fmt::format("| {} | {:.4g} | {} | {:.4g} | {:.4g} | {:.3g} |\n", r->source, r->sum_of_squares, r->degrees_of_freedom,
-                      r->mean_square, r->f_value, r->p_value);
+    md += anova_row_markdown(*r);
   }
   const Eigen::VectorXd xs = natural_point(plan, s.canonical.stationary_point), xo = natural_point(plan, s.optimum.x);
   md += fmt::format("\nCanonical analysis: a {} at {} (natural units), fitted {:.6g}; eigenvalues {:.4g}.\n\n",
                     doe::to_string(s.canonical.kind), fmt::join(xs, ", "), s.canonical.stationary_value,
                     fmt::join(s.canonical.eigenvalues, ", "));
-  md += fmt::format("Optimum ({}) inside the factor box: {} = {}, fitted {:.6g}{}.\n\n", plan.design.maximise ? "largest" : "smallest",
-                    fmt::format("({})", [&] {
-                      std::vector<std::string> names;
-                      for (const PlanFactor& f : plan.factors) names.push_back(f.name);
-                      return fmt::format("{}", fmt::join(names, ", "));
-                    }()),
-                    fmt::format("({})", fmt::join(xo, ", ")), s.optimum.value,
+  std::vector<std::string> names;
+  for (const PlanFactor& f : plan.factors) names.push_back(f.name);
+  md += fmt::format("Optimum ({}) inside the factor box: ({}) = ({}), fitted {:.6g}{}.\n\n",
+                    plan.design.maximise ? "largest" : "smallest", fmt::join(names, ", "), fmt::join(xo, ", "), s.optimum.value,
                     s.optimum.interior ? " (the stationary point)" : " (on the box's boundary)");
   if (s.line) {
     const auto [intercept, slope] = natural_line(plan, *s.line);

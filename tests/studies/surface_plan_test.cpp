@@ -163,7 +163,7 @@ TEST_CASE("Measured responses: a bad responses file is refused with its line", "
   CHECK_THAT(analysis_error(edited_values(dir, 0, "1,80,170,high")), Contains(":4: yield: \"high\" is not a finite number"));
   CHECK_THAT(analysis_error(edited_values(dir, 0, "1,81,170,76.5")), Contains(":4: time = 81 for run 1 (standard order), whose level is 80"));
   CHECK_THAT(analysis_error(edited_values(dir, 0, "14,80,170,76.5")), Contains("standard_order 14 is not a run of the plan (1 to 13)"));
-  CHECK_THAT(analysis_error(edited_values(dir, 0, "1,80,170")), Contains(":4: 3 fields where the header has 4"));
+  CHECK_THAT(analysis_error(edited_values(dir, 0, "1,80,170")), Contains(":4: 3 fields for the header's 4 columns"));
   // Run by the model, a measured response says where its values come from.
   CHECK_THAT(test::plan_refusal("name = \"m\"\n[design]\ntype = \"full\"\n[[factor]]\nname = \"t\"\nlevels = [1, 2]\n"
                                 "[[response]]\nname = \"y\"\nkind = \"global_index\"\nregion = \"rw_c\"\n"),
