@@ -16,6 +16,7 @@
 #include "core/cable/cable_geometry.hpp"
 #include "core/cable/cable_law.hpp"
 #include "core/math/rotation.hpp"
+#include "core/robot/robot.hpp"
 
 namespace cdpr::core {
 
