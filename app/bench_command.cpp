@@ -76,7 +76,7 @@ Timings time_solvers(const std::vector<Case>& cases, const core::SolverOptions& 
   Timings t;
   t.igm_ns = time_per_case(cases, min_seconds, [&](const Case& c) {
     for (int k = 0; k < 3; ++k) {
-      t.sink += core::cable_geometry<double>(c.problem.A[k], c.problem.C[k], c.problem.pulleys[k], c.p_des,
+      t.sink += core::cable_geometry<double>(c.problem.mounts[k], c.problem.pulleys[k], c.p_des,
                                              c.problem.exact_dr)
                     .L_TE;
     }

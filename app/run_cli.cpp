@@ -13,6 +13,7 @@
 #include "app/bench_command.hpp"
 #include "app/calibrate_command.hpp"
 #include "app/compensate_command.hpp"
+#include "app/import_command.hpp"
 #include "app/point_command.hpp"
 #include "app/run_command.hpp"
 #include "app/study_command.hpp"
@@ -115,6 +116,7 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   commands.push_back(add_study_commands(app));
   commands.push_back(add_run_command(app));
   commands.push_back(add_analyze_command(app));
+  commands.push_back(add_import_command(app));
 
   if (const std::string unknown = unknown_command(app, args); !unknown.empty()) {
     err << "error: " << unknown << '\n';

@@ -35,6 +35,7 @@ std::vector<std::unique_ptr<studies::Study>> registered_studies() {
   all.push_back(paper::make_redundancy_study());
   all.push_back(paper::make_compensation_study());
   all.push_back(paper::make_cogiro_study());
+  all.push_back(paper::make_robots_study());
   all.push_back(studies::make_workspace_study());
   all.push_back(studies::make_sag_study());
   all.push_back(paper::make_doe_study());

@@ -30,6 +30,7 @@ add_library(cdpr_core
   three_cable/straight_set.cpp
   robot/presets.cpp
   compensation/every_cable_compensation.cpp
+  compensation/pretensioned_controller.cpp
   robot/random_points.cpp
   workspace/workspace.cpp
   rigid/rigid_catenary.cpp
@@ -40,6 +41,7 @@ add_library(cdpr_core
   robot/robot.cpp
   math/rotation.cpp
   robot/robot_file.cpp
+  robot/caspr_import.cpp
   support/text_suggestion.cpp
   math/trilateration.cpp
 )
@@ -47,4 +49,4 @@ add_library(cdpr::core ALIAS cdpr_core)
 target_include_directories(cdpr_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(cdpr_core
   PUBLIC Eigen3::Eigen Ceres::ceres
-  PRIVATE fmt::fmt nlohmann_json::nlohmann_json $<BUILD_INTERFACE:cdpr_warnings>)
+  PRIVATE fmt::fmt nlohmann_json::nlohmann_json tinyxml2::tinyxml2 $<BUILD_INTERFACE:cdpr_warnings>)

@@ -9,8 +9,11 @@ add_library(cdpr_paper
   cogiro_output.cpp
   cogiro_report.cpp
   cogiro_study.cpp
+  robots_study.cpp
+  robots_output.cpp
   commands/check_command.cpp
   commands/cogiro_command.cpp
+  commands/robots_command.cpp
   commands/conventions_command.cpp
   commands/doe_command.cpp
   commands/optimum_command.cpp

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Runs every shell example of README.md and docs/*.md that is marked runnable (a fence
 # opened as ```sh runnable), so that the docs cannot rot. Each block runs with bash -e in a
-# temporary folder of its own, where plans/ is the source's and build/cdpr the build's, so that
+# temporary folder of its own, where plans/ and examples/ are the source's and build/cdpr the build's, so that
 # its outputs (out/...) land there. Exits non-zero naming the file and line of every block
 # that fails.
 #   run_doc_examples.sh BUILD_DIR SOURCE_DIR
@@ -17,7 +17,7 @@ for doc in "$source/README.md" "$source"/docs/*.md; do
     elif [ $inside -eq 1 ] && [ "$text" = '```' ]; then
       inside=0 count=$((count + 1))
       work=$(mktemp -d "${TMPDIR:-/tmp}/cdpr-doc.XXXXXX")
-      ln -s "$source/plans" "$work/plans" && mkdir "$work/build" && ln -s "$build/cdpr" "$work/build/cdpr"
+      ln -s "$source/plans" "$work/plans" && ln -s "$source/examples" "$work/examples" && mkdir "$work/build" && ln -s "$build/cdpr" "$work/build/cdpr"
       if ! (cd "$work" && bash -e -c "$block") >"$work/log" 2>&1; then
         echo "${doc#$source/}:$start: the example fails:"; sed 's/^/  /' "$work/log" | tail -20
         status=1

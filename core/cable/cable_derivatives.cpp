@@ -32,4 +32,19 @@ CableDerivatives cable_derivatives(const Vec3& A, const Vec3& C, const PulleyDes
   return out;
 }
 
+CableDerivatives cable_derivatives(const CableMount& mount, const PulleyDesign& pulley, const Vec3& p,
+                                   const CableGeometry<double>& geometry) {
+  if (mount.vertical) return cable_derivatives(mount.A, mount.C, pulley, p, geometry);
+  CableGeometry<double> local = geometry;
+  local.H = mount.local<double>(geometry.H);
+  local.K = mount.local<double>(geometry.K);
+  local.D = mount.local<double>(geometry.D);
+  local.u_E = mount.to_local * geometry.u_E;
+  const Mat3& Q = mount.to_local;
+  CableDerivatives d = cable_derivatives(mount.A, mount.local_winch(), pulley, mount.local<double>(p), local);
+  d.grad_L_TE = d.grad_L_TE * Q;
+  d.du_E_dp = Q.transpose() * d.du_E_dp * Q;
+  return d;
+}
+
 }  // namespace cdpr::core

@@ -23,4 +23,8 @@ struct CableDerivatives {
 CableDerivatives cable_derivatives(const Vec3& A, const Vec3& C, const PulleyDesign& pulley,
                                    const Vec3& p, const CableGeometry<double>& geometry);
 
+/// The same on a mount (MODEL.md §11): in the pulley's frame, turned back.
+CableDerivatives cable_derivatives(const CableMount& mount, const PulleyDesign& pulley, const Vec3& p,
+                                   const CableGeometry<double>& geometry);
+
 }  // namespace cdpr::core

@@ -2,13 +2,15 @@
 // IGM_S and IGM_E of one cable (MODEL.md §2-3, paper eqs. 2-5), templated on the scalar.
 //
 // Everything of cable i lies in its pulley plane: the vertical plane through A_i that
-// contains P. The construction works in plane coordinates (s, z) relative to A_i, s along
+// contains P (the plane through the swivel axis, for a pulley on another axis: the CableMount
+// overloads at the end, MODEL.md §11). The construction works in plane coordinates (s, z) relative to A_i, s along
 // the horizontal unit vector u from A_i towards P, z vertical, and is lifted to 3-D at the end.
 // The geometry of one cable does not depend on the others, so a model with all cables
 // elastic at once can reuse it.
 
 #include <cmath>
 
+#include "core/cable/cable_mount.hpp"
 #include "core/cable/pulley.hpp"
 #include "core/math/scalar.hpp"
 
@@ -203,6 +205,29 @@ inline GeometryStatus geometry_status(const Vec3& A, const Vec3& C, const Pulley
   const Vec2T<double> Cp(0.0, C.z() - A.z());
   if (!((P - H).norm() > r) || !((Cp - H).norm() > r)) return GeometryStatus::kInsideSheave;
   return GeometryStatus::kValid;
+}
+
+/// IGM_E of a cable on its mount (MODEL.md §11): on a vertical axis the function above; on
+/// another axis the same construction in the pulley's frame, its points and direction turned
+/// back into the base frame (angles stay the pulley frame's).
+template <typename T, GeometryOutputs kOutputs = GeometryOutputs::kAll>
+CableGeometry<T> cable_geometry(const CableMount& mount, const PulleyDesign& pulley, const Vec3T<T>& p,
+                                bool exact_dr = false) {
+  if (mount.vertical) return cable_geometry<T, kOutputs>(mount.A, mount.C, pulley, p, exact_dr);
+  CableGeometry<T> g = cable_geometry<T, kOutputs>(mount.A, mount.local_winch(), pulley, mount.local<T>(p), exact_dr);
+  if (!g.valid()) return g;
+  g.H = mount.global<T>(g.H);
+  g.K = mount.global<T>(g.K);
+  g.D = mount.global<T>(g.D);
+  g.u_E = mount.to_local.transpose().cast<T>() * g.u_E;
+  return g;
+}
+
+/// geometry_status on a mount (see cable_geometry above).
+inline GeometryStatus geometry_status(const CableMount& mount, const PulleyDesign& pulley, const Vec3& p,
+                                      bool exact_dr = false) {
+  if (mount.vertical) return geometry_status(mount.A, mount.C, pulley, p, exact_dr);
+  return geometry_status(mount.A, mount.local_winch(), pulley, mount.local<double>(p), exact_dr);
 }
 
 }  // namespace cdpr::core

@@ -6,6 +6,7 @@
 #include "core/every_cable/every_cable_equilibrium.hpp"
 #include "core/cable/cable_geometry.hpp"
 #include "core/compensation/three_cable_compensation.hpp"
+#include "core/model/tension_limits.hpp"
 
 namespace cdpr::core {
 
@@ -22,7 +23,7 @@ Statics every_cable_statics(const Robot& robot, const Vec3& p, const Mat3& R, bo
     const auto k = static_cast<std::size_t>(i);
     const Vec3 arm = R * robot.anchor(i);
     const CableGeometry<double> g = cable_geometry<double, GeometryOutputs::kLengths>(
-        robot.pulleys[k], robot.winches[k], robot.pulley_of(i), Vec3(p + arm), exact_dr);
+        robot.mount(i), robot.pulley_of(i), Vec3(p + arm), exact_dr);
     if (!g.valid()) return s;
     s.structure.col(i).head<3>() = g.u_E;
     if (rigid) s.structure.col(i).tail<3>() = arm.cross(g.u_E);
@@ -36,7 +37,7 @@ EveryCableCommand compensate_every_cable(const Robot& robot, const Vec3& p_des, 
   require_straight_compensation(model);
   const Mat3 R = robot.rigid_platform() ? R_des : Mat3::Identity();
   EveryCableCommand c;
-  c.lower = std::max(0.0, model.min_tension);
+  c.lower = minimum_tension(robot, model);
   c.upper = robot.cable.max_tension;
   c.standard = standard_lengths(robot, p_des, R);
   const Statics statics = every_cable_statics(robot, p_des, R, model.exact_dr && has_exact_equilibrium(robot));

@@ -12,6 +12,7 @@
 #include "core/three_cable/degm_problem.hpp"
 #include "core/model/parameters.hpp"
 #include "core/compensation/every_cable_compensation.hpp"
+#include "core/compensation/pretensioned_controller.hpp"
 #include "core/rigid/rigid_equilibrium.hpp"
 #include "core/rigid/rigid_problem.hpp"
 
@@ -31,11 +32,19 @@ void require_combination(const Robot& robot, const ModelOptions& model, Equilibr
   if (model.cable_shape == CableShape::kCatenary) {
     require_catenary_options(model);
     require_linear_law_for_catenary(robot);
+    if (!robot.vertical_axes()) {
+      throw std::invalid_argument("catenary cables (--cable-model catenary) hang in vertical pulley planes: robot \"" +
+                                  robot.name + "\" has a pulley whose swivel axis is not +z (MODEL.md §11)");
+    }
   }
   if (kind != EquilibriumKind::kThreeCables && !model.elastic) {
     throw std::invalid_argument(fmt::format("the {} model needs elastic cables (not --rigid): with rigid cables the "
                                             "lengths over-determine the pose; use --cables best3 on a point-mass robot",
                                             to_string(kind)));
+  }
+  if (kind == EquilibriumKind::kThreeCables && model.controller == Controller::kPretensioned) {
+    throw std::invalid_argument("--controller pretensioned plans every cable's tension, and the three-cable model holds the "
+                                "platform by three of them: use --cables all (a point mass on every cable) or a rigid platform");
   }
   if (!robot.rigid_platform() && !model.orientation.isZero(0.0)) {
     throw std::invalid_argument("a desired orientation (--rpy) for a point-mass platform, which has none: give the "
@@ -147,6 +156,19 @@ double derivative_step(const Robot& robot, const Parameter& p, double value) {
 
 }  // namespace
 
+// Where the controller plans no tensions: nothing is commanded, the platform is not held.
+Equilibrium EquilibriumModel::without_tensions(const Command& command, const Mat3& R_des) const {
+  Equilibrium e;
+  e.kind = kind_;
+  e.status = SetStatus::kNoTensions;
+  e.p_des = e.p = command.p_des;
+  e.R_des = e.R = R_des;
+  e.tensions.assign(static_cast<std::size_t>(robot_.cable_count()), kNaN);
+  e.commanded.assign(static_cast<std::size_t>(robot_.cable_count()), kNaN);
+  e.residual_unit = kind_ == EquilibriumKind::kThreeCables ? ResidualUnit::kMetre : ResidualUnit::kNewton;
+  return e;
+}
+
 int reported_candidate(const Equilibrium& e) {
   for (std::size_t i = 0; i < e.candidates.size() && e.set; ++i) {
     if (e.candidates[i].set == *e.set) return static_cast<int>(i);
@@ -232,9 +254,21 @@ void EquilibriumModel::solve_standard_three_cables(const Vec3& p_des, Equilibriu
   for (const int i : *e->set) e->commanded[static_cast<std::size_t>(i)] = standard(i);
 }
 
+std::optional<std::vector<double>> EquilibriumModel::controller_lengths(const Vec3& p_des, const Mat3& R_des) const {
+  switch (options_.model.controller) {
+    case Controller::kStandard: return core::standard_lengths(robot_, p_des, R_des);
+    case Controller::kPretensioned: {
+      PretensionedCommand c = pretensioned_command(robot_, p_des, R_des, options_.model);
+      if (!c.holds()) return std::nullopt;
+      return std::move(c.lengths);
+    }
+  }
+  return std::nullopt;  // not reached: the switch is exhaustive
+}
+
 void EquilibriumModel::solve(const Command& command, Equilibrium* out) const {
-  if (kind_ == EquilibriumKind::kThreeCables && !command.set && command.lengths.empty() && !command.R_des &&
-      command.start_offset.isZero(0.0)) {
+  if (kind_ == EquilibriumKind::kThreeCables && options_.model.controller == Controller::kStandard && !command.set &&
+      command.lengths.empty() && !command.R_des && command.start_offset.isZero(0.0)) {
     frame_.require(command.p_des);
     solve_standard_three_cables(command.p_des, out);
     return;
@@ -248,6 +282,13 @@ Equilibrium EquilibriumModel::solve(const Command& command) const {
   if (command.set && kind_ != EquilibriumKind::kThreeCables) {
     throw std::invalid_argument(fmt::format("a commanded three-cable set for the {} model, which holds the platform by "
                                             "every cable", to_string(kind_)));
+  }
+  if (command.lengths.empty() && options_.model.controller != Controller::kStandard) {
+    std::optional<std::vector<double>> lengths = controller_lengths(command.p_des, R_des);
+    if (!lengths) return without_tensions(command, R_des);
+    Command planned = command;
+    planned.lengths = std::move(*lengths);
+    return solve(planned);
   }
   const std::vector<double> lengths = commanded_lengths(*this, command, R_des);
   const bool given = !command.lengths.empty() || !command.start_offset.isZero(0.0);

@@ -35,7 +35,8 @@ struct Command {
   /// A rigid platform's desired orientation; none: the model's (ModelOptions::orientation).
   std::optional<Mat3> R_des;
   /// Every cable's commanded length, m (the unstretched length is each plus the cable's
-  /// offset); empty: the standard lengths at p_des and the desired orientation.
+  /// offset); empty: the controller's (ModelOptions::controller) at p_des and the desired
+  /// orientation, the standard lengths by default.
   std::vector<double> lengths;
   /// The three-cable model only: pay out and solve this set alone (no choice among sets).
   std::optional<CableSet> set;
@@ -100,6 +101,9 @@ class EquilibriumModel {
   const Mat3& desired_rotation() const { return R_des_; }
   /// The standard lengths of every cable at p_des (and the desired orientation), m.
   std::vector<double> standard_lengths(const Vec3& p_des) const;
+  /// The lengths the model's controller commands at (p_des, R_des) (MODEL.md §11): the standard
+  /// ones, or the pretensioned ones; nothing where the pretensioned controller plans no tensions.
+  std::optional<std::vector<double>> controller_lengths(const Vec3& p_des, const Mat3& R_des) const;
   /// The command's desired orientation: its own, or the model's.
   /// @throws std::invalid_argument for an orientation given to a point-mass platform.
   Mat3 desired_rotation(const Command& command) const;
@@ -136,6 +140,8 @@ class EquilibriumModel {
   // The paper's controller on the three-cable model (no lengths, set or offset given): the
   // study engine's every point.
   void solve_standard_three_cables(const Vec3& p_des, Equilibrium* out) const;
+  // The equilibrium where the controller plans no tensions (status kNoTensions).
+  Equilibrium without_tensions(const Command& command, const Mat3& R_des) const;
 
   Robot robot_;
   EvaluationOptions options_;

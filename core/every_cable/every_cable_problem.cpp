@@ -11,6 +11,7 @@ EveryCableProblem make_every_cable_problem(const Robot& robot, const Vec3& p_des
   problem.robot = &robot;
   problem.exact_dr = exact_dr && has_exact_equilibrium(robot);
   problem.w_ext = robot.external_force();
+  problem.mounts = robot.mounts();
   for (int i = 0; i < robot.cable_count(); ++i) {
     const auto k = static_cast<std::size_t>(i);
     const double L0 = standard_length<double>(robot.pulleys[k], robot.winches[k], p_des) + robot.length_offset(i);
@@ -28,14 +29,14 @@ bool force_balance_with_jacobian(const EveryCableProblem& problem, const Vec3& p
   Eigen::Matrix3d J = Eigen::Matrix3d::Zero();
   for (std::size_t i = 0; i < robot.pulleys.size(); ++i) {
     const CableGeometry<double> g =
-        cable_geometry<double, GeometryOutputs::kLengths>(robot.pulleys[i], robot.winches[i], robot.pulley_of(static_cast<int>(i)), p);
+        cable_geometry<double, GeometryOutputs::kLengths>(problem.mounts[i], robot.pulley_of(static_cast<int>(i)), p);
     if (!g.valid()) return false;
     const double stretch = g.L_TE - problem.L0[i];
     if (!(stretch > 0.0)) continue;
     const StretchLaw& law = problem.laws[i];
     force += law.tension(stretch) * g.u_E;
     if (jacobian != nullptr) {
-      const CableDerivatives d = cable_derivatives(robot.pulleys[i], robot.winches[i], robot.pulley_of(static_cast<int>(i)), p, g);
+      const CableDerivatives d = cable_derivatives(problem.mounts[i], robot.pulley_of(static_cast<int>(i)), p, g);
       J += law.pull_jacobian(stretch, g.u_E, d.grad_L_TE, d.du_E_dp);
     }
   }
@@ -49,7 +50,7 @@ int taut_cables(const EveryCableProblem& problem, const Vec3& p) {
   int taut = 0;
   for (std::size_t i = 0; i < robot.pulleys.size(); ++i) {
     const CableGeometry<double> g =
-        cable_geometry<double, GeometryOutputs::kLengths>(robot.pulleys[i], robot.winches[i], robot.pulley_of(static_cast<int>(i)), p, problem.exact_dr);
+        cable_geometry<double, GeometryOutputs::kLengths>(problem.mounts[i], robot.pulley_of(static_cast<int>(i)), p, problem.exact_dr);
     if (!g.valid()) return 0;
     taut += g.L_TE > problem.L0[i];
   }

@@ -18,6 +18,7 @@ struct EveryCableProblem {
   std::vector<double> L0;         ///< unstretched lengths L_TS,i(p_des), m
   std::vector<StretchLaw> laws;   ///< each cable's law at its L0 (E_i S / L0_i for the linear law)
   Vec3 w_ext = Vec3::Zero();      ///< (0, 0, -M g), N
+  std::vector<CableMount> mounts; ///< each cable's A, C and swivel axis
 };
 
 EveryCableProblem make_every_cable_problem(const Robot& robot, const Vec3& p_des, bool exact_dr);
@@ -29,7 +30,7 @@ bool force_balance(const EveryCableProblem& problem, const Vec3T<T>& p, Vec3T<T>
   const Robot& robot = *problem.robot;
   Vec3T<T> force = -problem.w_ext.cast<T>();
   for (std::size_t i = 0; i < robot.pulleys.size(); ++i) {
-    const CableGeometry<T> g = cable_geometry<T, GeometryOutputs::kLengths>(robot.pulleys[i], robot.winches[i], robot.pulley_of(static_cast<int>(i)),
+    const CableGeometry<T> g = cable_geometry<T, GeometryOutputs::kLengths>(problem.mounts[i], robot.pulley_of(static_cast<int>(i)),
                                                                              p, problem.exact_dr);
     if (!g.valid()) return false;
     const T stretch = g.L_TE - T(problem.L0[i]);
@@ -55,7 +56,7 @@ bool potential_energy(const EveryCableProblem& problem, const Vec3T<T>& p, T* en
   const Robot& robot = *problem.robot;
   T v = -problem.w_ext.cast<T>().dot(p);
   for (std::size_t i = 0; i < robot.pulleys.size(); ++i) {
-    const CableGeometry<T> g = cable_geometry<T, GeometryOutputs::kLengths>(robot.pulleys[i], robot.winches[i], robot.pulley_of(static_cast<int>(i)),
+    const CableGeometry<T> g = cable_geometry<T, GeometryOutputs::kLengths>(problem.mounts[i], robot.pulley_of(static_cast<int>(i)),
                                                                              p, problem.exact_dr);
     if (!g.valid()) return false;
     const T stretch = g.L_TE - T(problem.L0[i]);

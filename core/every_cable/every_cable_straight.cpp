@@ -149,7 +149,7 @@ void classify(const Robot& robot, const Frame& frame, const EveryCableProblem& p
   for (int i = 0; i < robot.cable_count(); ++i) {
     const auto k = static_cast<std::size_t>(i);
     const CableGeometry<double> g =
-        cable_geometry<double, GeometryOutputs::kLengths>(robot.pulleys[k], robot.winches[k], robot.pulley_of(static_cast<int>(k)), s.p, problem.exact_dr);
+        cable_geometry<double, GeometryOutputs::kLengths>(problem.mounts[k], robot.pulley_of(static_cast<int>(k)), s.p, problem.exact_dr);
     const double t = problem.laws[k].tension(std::max(0.0, g.L_TE - problem.L0[k]));
     result->tensions.push_back(t);
     if (t <= 0.0) result->slack.push_back(i);

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/math/rotation.hpp"
+#include "core/model/controller.hpp"
 #include "core/robot/robot.hpp"
 #include "core/support/enum_names.hpp"
 
@@ -73,6 +74,8 @@ struct ModelOptions {
   Vec3 orientation = Vec3::Zero();
   /// Straight cables (the paper's) or catenaries under the cable's weight (docs/sag.md).
   CableShape cable_shape = CableShape::kStraight;
+  /// How the commanded lengths come from the standard model (MODEL.md §11).
+  Controller controller = Controller::kStandard;
 };
 
 /// The equilibrium holds every cable (a rigid platform, or --cables all): no three-cable set

@@ -12,7 +12,7 @@ namespace {
 using nlohmann::json;
 
 // A field added to one of these structs must be added below, and to the count.
-static_assert(field_count<ModelOptions>() == 8, "serialise every ModelOptions field in model_json");
+static_assert(field_count<ModelOptions>() == 9, "serialise every ModelOptions field in model_json");
 static_assert(field_count<SolverOptions>() == 5, "serialise every SolverOptions field in solver_json");
 static_assert(field_count<EvaluationOptions>() == 2, "serialise every EvaluationOptions field in options_to_json");
 
@@ -27,6 +27,7 @@ json model_json(const ModelOptions& m) {
   // Written only when it is not the default, so that straight-cable fingerprints (checkpoints)
   // stay those of before the catenary existed.
   if (m.cable_shape != CableShape::kStraight) out["cable"] = to_string(m.cable_shape);
+  if (m.controller != Controller::kStandard) out["controller"] = to_string(m.controller);  // likewise
   return out;
 }
 

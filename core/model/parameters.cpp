@@ -220,6 +220,11 @@ void add_model_entries(Entries* out) {
                   "best3: the paper's model, the three cables of smallest error; all: every cable in the elastic "
                   "equilibrium, slack ones at zero (MODEL.md §8)",
                   nullptr, [](const std::string& l, int, Robot*, EvaluationOptions* o) { o->model.cables = parse_cable_model(l); }});
+  out->push_back({"model.controller", "", kControllerNames.names(), "--controller", FlagStyle::kValue,
+                  "how the commanded lengths come from the standard model: standard (the paper's L_TS) or "
+                  "pretensioned (tensions planned at p_des between --min-tension and T_a by Pott's closed form, "
+                  "L0 = L_TS / (1 + e(t*)); fully constrained robots, MODEL.md §11)",
+                  nullptr, [](const std::string& l, int, Robot*, EvaluationOptions* o) { o->model.controller = parse_controller(l); }});
   out->push_back({"model.cable", "", kCableShapeNames.names(), "--cable-model", FlagStyle::kValue,
                   "straight: the paper's cables; catenary: each cable's useful part an elastic catenary under its "
                   "weight (cable.linear_mass; docs/sag.md)",

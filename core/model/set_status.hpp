@@ -16,15 +16,17 @@ enum class SetStatus {
   kOverTension,   ///< an active tension exceeds T_a
   kSlack,         ///< strict mode: an active tension is <= 0 (rigid platforms: or below the minimum tension)
   kUnstable,      ///< rigid platforms: the equilibrium's stiffness is not positive definite
+  kNoTensions,    ///< the pretensioned controller found no tensions within the limits at p_des (MODEL.md §11)
 };
 
 inline constexpr auto kSetStatusNames =
     enum_names(std::pair{SetStatus::kConverged, "converged"}, std::pair{SetStatus::kNotConverged, "not_converged"},
                std::pair{SetStatus::kInaccessible, "inaccessible"}, std::pair{SetStatus::kOverTension, "over_tension"},
-               std::pair{SetStatus::kSlack, "slack"}, std::pair{SetStatus::kUnstable, "unstable"});
+               std::pair{SetStatus::kSlack, "slack"}, std::pair{SetStatus::kUnstable, "unstable"},
+               std::pair{SetStatus::kNoTensions, "no_tensions"});
 static_assert(kSetStatusNames.complete(), "name every SetStatus in kSetStatusNames");
 
-/// "converged", "not_converged", "inaccessible", "over_tension", "slack", "unstable".
+/// "converged", "not_converged", "inaccessible", "over_tension", "slack", "unstable", "no_tensions".
 inline std::string to_string(SetStatus status) { return kSetStatusNames.name(status); }
 
 }  // namespace cdpr::core

@@ -12,6 +12,12 @@
 
 namespace cdpr::core {
 
+/// The least tension feasibility and planning ask for, N: the larger of the robot's (CASPR's
+/// force_min) and the options' (--min-tension).
+inline double minimum_tension(const Robot& robot, const ModelOptions& model) {
+  return std::max(robot.cable.min_tension, model.min_tension);
+}
+
 /// kOverTension when a tension exceeds T_a; for a rigid platform (`rigid`), kSlack when one
 /// is below options.min_tension or, under --strict, is 0 (a point mass on every cable has a
 /// slack cable as part of its equilibrium); else kConverged. `tensions`: any range of doubles.
@@ -19,7 +25,7 @@ template <typename Tensions>
 SetStatus tension_limits_status(const Robot& robot, const ModelOptions& model, bool rigid, const Tensions& tensions) {
   const auto [lowest, highest] = std::minmax_element(std::begin(tensions), std::end(tensions));
   if (*highest > robot.cable.max_tension) return SetStatus::kOverTension;
-  if (rigid && (*lowest < model.min_tension || (model.strict && *lowest <= 0.0))) return SetStatus::kSlack;
+  if (rigid && (*lowest < minimum_tension(robot, model) || (model.strict && *lowest <= 0.0))) return SetStatus::kSlack;
   return SetStatus::kConverged;
 }
 

@@ -23,6 +23,7 @@ RigidProblem make_rigid_problem(const Robot& robot, const Vec3& p_des, const Mat
   RigidProblem problem;
   problem.robot = &robot;
   problem.exact_dr = exact_dr && has_exact_equilibrium(robot);
+  problem.mounts = robot.mounts();
   // The controller's standard model at the desired pose (MODEL.md §9).
   const std::vector<double> standard = standard_lengths(robot, p_des, R_des);
   double axial = 0.0;
@@ -58,7 +59,7 @@ bool platform_wrench_keeping_cables(const RigidProblem& problem, const Vec3& p, 
     const auto k = static_cast<std::size_t>(i);
     const Vec3 arm = R * robot.anchor(i);
     cables->push_back(
-        cable_geometry<double, GeometryOutputs::kLengths>(robot.pulleys[k], robot.winches[k], robot.pulley_of(i), p + arm));
+        cable_geometry<double, GeometryOutputs::kLengths>(problem.mounts[k], robot.pulley_of(i), p + arm));
     const CableGeometry<double>& g = cables->back();
     if (!g.valid()) return false;
     const double stretch = g.L_TE - problem.L0[k];
@@ -85,7 +86,7 @@ Mat6 platform_wrench_jacobian(const RigidProblem& problem, const Vec3& p, const 
     const Vec3 f = -law.tension(stretch) * g.u_E;
     const Vec3 arm = R * robot.anchor(i);
     const Vec3 B = p + arm;
-    const CableDerivatives d = cable_derivatives(robot.pulleys[k], robot.winches[k], robot.pulley_of(i), B, g);
+    const CableDerivatives d = cable_derivatives(problem.mounts[k], robot.pulley_of(i), B, g);
     add_cable_jacobian(law.pull_jacobian(stretch, g.u_E, d.grad_L_TE, d.du_E_dp), R, robot.anchor(i), R.transpose() * f, &J);
   }
   const Vec3 weight(0.0, 0.0, -robot.platform_mass * robot.gravity);
@@ -118,7 +119,7 @@ int taut_cables(const RigidProblem& problem, const Vec3& p, const Mat3& R) {
   for (int i = 0; i < robot.cable_count(); ++i) {
     const auto k = static_cast<std::size_t>(i);
     const CableGeometry<double> g = cable_geometry<double, GeometryOutputs::kLengths>(
-        robot.pulleys[k], robot.winches[k], robot.pulley_of(i), attachment(robot, i, p, R), problem.exact_dr);
+        problem.mounts[k], robot.pulley_of(i), attachment(robot, i, p, R), problem.exact_dr);
     if (!g.valid()) return 0;
     taut += g.L_TE > problem.L0[k];
   }

@@ -33,6 +33,7 @@ struct RigidProblem {
   /// The wrench residual of a converged pose, N and N m: kWrenchTolerance, or the round-off
   /// of the cables' forces (machine epsilon times the sum of E_i S) when that is larger.
   double wrench_tolerance = 0.0;
+  std::vector<CableMount> mounts; ///< each cable's A, C and swivel axis
 };
 
 /// Wrench residual below which the equilibrium is converged, N and N m, for cables of
@@ -70,7 +71,7 @@ bool platform_wrench(const RigidProblem& problem, const Vec3T<T>& p, const Mat3&
   for (int i = 0; i < robot.cable_count(); ++i) {
     const auto k = static_cast<std::size_t>(i);
     const Vec3T<T> arm = R * robot.anchor(i).cast<T>();
-    const CableGeometry<T> g = cable_geometry<T, GeometryOutputs::kLengths>(robot.pulleys[k], robot.winches[k],
+    const CableGeometry<T> g = cable_geometry<T, GeometryOutputs::kLengths>(problem.mounts[k],
                                                                              robot.pulley_of(i), Vec3T<T>(p + arm),
                                                                              problem.exact_dr);
     if (!g.valid()) return false;
@@ -96,7 +97,7 @@ bool platform_energy(const RigidProblem& problem, const Vec3T<T>& p, const Mat3&
   for (int i = 0; i < robot.cable_count(); ++i) {
     const auto k = static_cast<std::size_t>(i);
     const CableGeometry<T> g = cable_geometry<T, GeometryOutputs::kLengths>(
-        robot.pulleys[k], robot.winches[k], robot.pulley_of(i), Vec3T<T>(p + R * robot.anchor(i).cast<T>()),
+        problem.mounts[k], robot.pulley_of(i), Vec3T<T>(p + R * robot.anchor(i).cast<T>()),
         problem.exact_dr);
     if (!g.valid()) return false;
     const T stretch = g.L_TE - T(problem.L0[k]);

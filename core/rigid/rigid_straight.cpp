@@ -227,7 +227,7 @@ void measure_cables(const RigidProblem& problem, const RigidSolve& s, RigidResul
     const auto k = static_cast<std::size_t>(i);
     const CableGeometry<double> g =
         !s.cables.empty() ? s.cables[k]
-                          : cable_geometry<double, GeometryOutputs::kLengths>(robot.pulleys[k], robot.winches[k],
+                          : cable_geometry<double, GeometryOutputs::kLengths>(problem.mounts[k],
                                                                              robot.pulley_of(i),
                                                                              attachment(robot, i, s.p, s.R), problem.exact_dr);
     const double t = problem.laws[k].tension(std::max(0.0, g.L_TE - problem.L0[k]));

@@ -25,6 +25,7 @@ Frame::Frame(const Robot& robot) : robot_name_(robot.name), top_(top_view(robot)
   if (robot.floor) floor_ = *robot.floor;
   ceiling_ = robot.pulleys.front().z();
   for (const Vec3& a : robot.pulleys) ceiling_ = std::min(ceiling_, a.z());
+  if (robot.ceiling) ceiling_ = *robot.ceiling;
   box_min_ = box_max_ = robot.pulleys.front();
   centre_ = Vec3::Zero();
   for (const Vec3& a : robot.pulleys) {

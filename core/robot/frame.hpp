@@ -1,6 +1,6 @@
 #pragma once
-// The frame of a robot: the top-view convex hull of its pulleys between the lowest winch and
-// the lowest pulley. Built once and shared, so that checking a pose allocates nothing.
+// The frame of a robot: the top-view convex hull of its pulleys between the floor (the lowest
+// winch, or the robot's floor) and the ceiling (the lowest pulley, or the robot's ceiling). Built once and shared, so that checking a pose allocates nothing.
 
 #include "core/math/convex_hull.hpp"
 #include "core/robot/robot.hpp"
@@ -13,9 +13,10 @@ class Frame {
 
   /// True when p is finite and inside (boundary included, within 1e-9 m).
   bool contains(const Vec3& p) const;
-  /// Inside and strictly below every pulley: where the solvers accept a platform at rest
-  /// (above a pulley, or through the floor, it is inaccessible).
-  bool holds_platform(const Vec3& p) const { return p.z() < ceiling_ && contains(p); }
+  /// Where the solvers accept a platform at rest: inside the frame (MODEL.md §11: above a
+  /// pulley is allowed, the tangent constructions and the statics decide; through the floor
+  /// or outside the top view it is inaccessible).
+  bool holds_platform(const Vec3& p) const { return contains(p); }
   /// @throws std::invalid_argument naming the coordinate and the limit when p is not inside.
   void require(const Vec3& p) const;
   /// Volume of the envelope, m^3.

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <optional>
 #include <stdexcept>
+#include <utility>
 
 #include "core/cable/cable_law.hpp"
 #include "core/robot/frame.hpp"
@@ -37,32 +38,60 @@ namespace {
 constexpr double kVerticalTolerance = 1e-9;  // m
 constexpr double kMaxLengthOffset = 1.0;      // m: an encoder's zero, not a different cable
 
-// Every winch on the vertical below its pulley, and no two pulleys on one vertical.
+constexpr double kAxisTolerance = 1e-9;  // |a| - 1
+
+// Each axis a unit vector (one per cable, when given).
+void validate_axes(const Robot& robot) {
+  if (robot.pulley_axes.empty()) return;
+  if (robot.pulley_axes.size() != robot.pulleys.size()) {
+    throw std::invalid_argument(fmt::format("pulley_axes has {} axes for {} cables: give one per cable",
+                                            robot.pulley_axes.size(), robot.pulleys.size()));
+  }
+  for (std::size_t i = 0; i < robot.pulley_axes.size(); ++i) {
+    const Vec3& a = robot.pulley_axes[i];
+    require_finite_point(fmt::format("pulley_axes[{}]", i + 1), a);
+    if (std::abs(a.norm() - 1.0) > kAxisTolerance) {
+      throw std::invalid_argument(fmt::format(
+          "pulley_axes[{}] = ({}, {}, {}) of cable {} has length {}: it must be a unit vector (within {})", i + 1, a.x(),
+          a.y(), a.z(), i + 1, a.norm(), kAxisTolerance));
+    }
+  }
+}
+
+// Every winch on its pulley's swivel axis, behind the pulley (C = A - l a, l > 0), and no two
+// pulleys at one point.
 void validate_geometry(const Robot& robot) {
   const int m = robot.cable_count();
+  validate_axes(robot);
   for (int i = 0; i < m; ++i) {
     const Vec3& a = robot.pulleys[i];
     const Vec3& c = robot.winches[i];
     require_finite_point(fmt::format("pulleys[{}]", i), a);
     require_finite_point(fmt::format("winches[{}]", i), c);
-    const double off_axis = std::hypot(a.x() - c.x(), a.y() - c.y());
+    const Vec3 axis = robot.axis(i);
+    const Vec3 behind = a - c;
+    const double off_axis = robot.mount(i).vertical ? std::hypot(behind.x(), behind.y())
+                                                    : (behind - behind.dot(axis) * axis).norm();
     if (off_axis > kVerticalTolerance) {
+      const std::string line = robot.mount(i).vertical ? std::string("the vertical")
+                                                       : fmt::format("the swivel axis ({}, {}, {})", axis.x(), axis.y(), axis.z());
       throw std::invalid_argument(fmt::format(
-          "winches[{}] = ({}, {}, {}) is {} m off the vertical through pulleys[{}] = ({}, {}, {}); "
-          "it must lie on it (limit {} m)",
-          i, c.x(), c.y(), c.z(), off_axis, i, a.x(), a.y(), a.z(), kVerticalTolerance));
+          "winches[{}] = ({}, {}, {}) is {} m off {} through pulleys[{}] = ({}, {}, {}) of cable {}; it must lie on it "
+          "(limit {} m)",
+          i, c.x(), c.y(), c.z(), off_axis, line, i, a.x(), a.y(), a.z(), i + 1, kVerticalTolerance));
     }
-    if (!(c.z() < a.z())) {
-      throw std::invalid_argument(fmt::format(
-          "winches[{}] z = {} m must be below pulleys[{}] z = {} m", i, c.z(), i, a.z()));
+    if (!(behind.dot(axis) > 0.0)) {
+      throw std::invalid_argument(robot.mount(i).vertical
+                                      ? fmt::format("winches[{}] z = {} m must be below pulleys[{}] z = {} m", i, c.z(), i, a.z())
+                                      : fmt::format("winches[{}] of cable {} must lie behind pulleys[{}] on its axis "
+                                                    "(C = A - l a with l > 0); it is {} m in front",
+                                                    i, i + 1, i, -behind.dot(axis)));
     }
   }
   for (int i = 0; i < m; ++i) {
     for (int j = i + 1; j < m; ++j) {
-      if (std::hypot(robot.pulleys[i].x() - robot.pulleys[j].x(),
-                     robot.pulleys[i].y() - robot.pulleys[j].y()) < kVerticalTolerance) {
-        throw std::invalid_argument(
-            fmt::format("pulleys[{}] and pulleys[{}] share a vertical; their top views must differ", i, j));
+      if ((robot.pulleys[i] - robot.pulleys[j]).norm() < kVerticalTolerance) {
+        throw std::invalid_argument(fmt::format("pulleys[{}] and pulleys[{}] stand at one point; they must differ", i, j));
       }
     }
   }
@@ -115,19 +144,37 @@ void validate_loads_and_cables(const Robot& robot) {
   }
   require_positive("cable.diameter", robot.cable.diameter);
   require_positive("cable.max_tension", robot.cable.max_tension);
+  if (!std::isfinite(robot.cable.min_tension) || robot.cable.min_tension < 0.0 ||
+      !(robot.cable.min_tension < robot.cable.max_tension)) {
+    throw std::invalid_argument(fmt::format("cable.min_tension = {} N must be finite, >= 0 and below cable.max_tension = {} N",
+                                            robot.cable.min_tension, robot.cable.max_tension));
+  }
   if (!std::isfinite(robot.cable.linear_mass) || robot.cable.linear_mass < 0.0) {
     throw std::invalid_argument(fmt::format("cable.linear_mass = {} kg/m must be finite and >= 0", robot.cable.linear_mass));
   }
   validate_cable_law(robot);
 }
 
+// The lowest pulley, and the ceiling: the robot's, or the lowest pulley.
+std::pair<double, double> lowest_pulley_and_ceiling(const Robot& robot) {
+  double lowest = robot.pulleys.front().z(), highest = lowest;
+  for (const Vec3& a : robot.pulleys) lowest = std::min(lowest, a.z()), highest = std::max(highest, a.z());
+  if (robot.ceiling && (!std::isfinite(*robot.ceiling) || *robot.ceiling > highest)) {
+    throw std::invalid_argument(
+        fmt::format("ceiling = {} m must be finite and at most the highest pulley, {} m", *robot.ceiling, highest));
+  }
+  return {lowest, robot.ceiling.value_or(lowest)};
+}
+
 void validate_floor(const Robot& robot) {
+  const auto [lowest_pulley, ceiling] = lowest_pulley_and_ceiling(robot);
   if (!robot.floor) return;
-  double lowest_pulley = robot.pulleys.front().z();
-  for (const Vec3& a : robot.pulleys) lowest_pulley = std::min(lowest_pulley, a.z());
-  if (!std::isfinite(*robot.floor) || !(*robot.floor < lowest_pulley)) {
+  if (!robot.ceiling && (!std::isfinite(*robot.floor) || !(*robot.floor < lowest_pulley))) {
     throw std::invalid_argument(fmt::format("floor = {} m must be finite and below the lowest pulley, {} m",
                                             *robot.floor, lowest_pulley));
+  }
+  if (!std::isfinite(*robot.floor) || !(*robot.floor < ceiling)) {
+    throw std::invalid_argument(fmt::format("floor = {} m must be finite and below the ceiling, {} m", *robot.floor, ceiling));
   }
 }
 
@@ -146,10 +193,10 @@ void validate_pulleys(const Robot& robot) {
       throw std::invalid_argument(fmt::format("pulley of cable {}: {}", i + 1, e.what()));
     }
     const double reach = effective_lever_arm(pulley) + effective_radius(pulley);
-    const double height = robot.pulleys[i].z() - robot.winches[i].z();
+    const double height = (robot.pulleys[i] - robot.winches[i]).dot(robot.axis(i));
     if (reach >= height) {
       throw std::invalid_argument(fmt::format(
-          "pulley h + r_p = {} m must be smaller than the height of pulleys[{}] above its winch, {} m",
+          "pulley h + r_p = {} m must be smaller than the height of pulleys[{}] above its winch, {} m (along its axis)",
           reach, i, height));
     }
   }

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/cable/cable_law.hpp"
+#include "core/cable/cable_mount.hpp"
 #include "core/cable/pulley.hpp"
 #include "core/math/scalar.hpp"
 
@@ -19,6 +20,9 @@ struct CableSpec {
   double young_modulus = 102.2e9;  ///< E, Pa
   double diameter = 0.004;         ///< d_c, m
   double max_tension = 5140.0;     ///< T_a, N
+  /// t_min, N: the least tension the robot's winches hold (CASPR's force_min); the model's
+  /// lower bound is the larger of it and --min-tension (core/model/tension_limits.hpp).
+  double min_tension = 0.0;
   /// Mass per metre of unstretched cable, kg/m (Irvine's; 0: weightless, the paper's). Read
   /// by the catenary model only (--cable-model catenary).
   double linear_mass = 0.0;
@@ -38,7 +42,9 @@ struct CableSpec {
 struct Robot {
   std::string name;
   std::vector<Vec3> pulleys;  ///< A_i: swivel points, the standard model's exit points
-  std::vector<Vec3> winches;  ///< C_i: winch exit points, on the vertical below A_i
+  std::vector<Vec3> winches;  ///< C_i: winch exit points, on the swivel axis behind A_i (C_i = A_i - l_i a_i)
+  /// a_i: each pulley's unit swivel axis (MODEL.md §11); empty: +z for every pulley, the paper's.
+  std::vector<Vec3> pulley_axes;
   double platform_mass = 300.0;  ///< M, kg
   double gravity = 9.81;         ///< g, m/s^2
   CableSpec cable;
@@ -50,6 +56,9 @@ struct Robot {
   /// Floor of the workspace, m; none: the lowest winch. Set when the winches' exit points
   /// are above the floor (a shorter dead length) and the platform still reaches the floor.
   std::optional<double> floor;
+  /// Top of the workspace, m; none: the lowest pulley (a suspended robot hangs below every
+  /// pulley). Set for fully constrained robots, whose pulleys stand below the platform too.
+  std::optional<double> ceiling;
   /// Rigid platform (MODEL.md §9): b_i, where cable i is attached, in the platform frame
   /// (origin at the reference point P); empty: a point mass (every b_i = 0, §1).
   std::vector<Vec3> anchors;
@@ -57,8 +66,32 @@ struct Robot {
   /// Each cable's length offset, m: its encoder's zero, the unstretched length paid out being
   /// the commanded one plus the offset (calibration); empty: 0 for every cable.
   std::vector<double> cable_length_offset;
+  /// Where each value of an imported robot came from (field, source), written to the robot
+  /// file as "sources" for the reader to check; empty for presets and hand-written files.
+  std::vector<std::pair<std::string, std::string>> sources;
 
   int cable_count() const { return static_cast<int>(pulleys.size()); }
+  /// a_i of cable i (0-based): +z unless pulley_axes gives it.
+  Vec3 axis(int i) const { return pulley_axes.empty() ? Vec3::UnitZ() : pulley_axes[static_cast<std::size_t>(i)]; }
+  /// Cable i's mount on the frame: A_i, C_i and a_i (0-based).
+  CableMount mount(int i) const {
+    const auto k = static_cast<std::size_t>(i);
+    return pulley_axes.empty() ? CableMount::on_axis(pulleys[k], winches[k], Vec3::UnitZ())
+                               : CableMount::on_axis(pulleys[k], winches[k], pulley_axes[k]);
+  }
+  /// Every cable's mount, in cable order.
+  std::vector<CableMount> mounts() const {
+    std::vector<CableMount> out;
+    for (int i = 0; i < cable_count(); ++i) out.push_back(mount(i));
+    return out;
+  }
+  /// True when every pulley swivels about +z (the paper's robots, every preset).
+  bool vertical_axes() const {
+    for (int i = 0; i < cable_count(); ++i) {
+      if (!mount(i).vertical) return false;
+    }
+    return true;
+  }
   /// True for a rigid platform with six degrees of freedom.
   bool rigid_platform() const { return !anchors.empty(); }
   /// The pulley design of cable i (0-based).
@@ -93,6 +126,12 @@ inline std::vector<int> cable_indices(const Robot& robot) {
   return cables;
 }
 
+/// True for a suspended robot of the paper's kind: every pulley swivels about +z and the
+/// workspace ends at the lowest pulley (no ceiling given), so the platform hangs below every
+/// pulley and each vertical column of the frame meets the feasible region in one run. A fully
+/// constrained robot (a ceiling, pulleys below the platform) or a tilted axis is not.
+inline bool hangs_below_pulleys(const Robot& robot) { return !robot.ceiling && robot.vertical_axes(); }
+
 /// True when some cable's pulley has the exact-equilibrium option (a DR pulley).
 inline bool has_exact_equilibrium(const Robot& robot) {
   for (int i = 0; i < robot.cable_count(); ++i) {
@@ -101,10 +140,11 @@ inline bool has_exact_equilibrium(const Robot& robot) {
   return false;
 }
 
-/// Checks every field: at least 3 cables, finite coordinates, C_i strictly below A_i on its
-/// vertical, M > 0, g > 0, E > 0, d_c > 0, T_a > 0, and for sr/dr r_p > 0 and h >= r_p
+/// Checks every field: at least 3 cables, finite coordinates, each axis a unit vector and C_i
+/// on it strictly behind A_i, no two pulleys at one point, M > 0, g > 0, E > 0, d_c > 0, T_a > 0, and for sr/dr r_p > 0 and h >= r_p
 /// (for none, h = r_p = 0 is enforced by the caller's choice of joint), for every cable's
-/// pulley; a floor, when set, finite and below every pulley; a rigid platform's anchors one
+/// pulley; a floor, when set, finite and below the ceiling (the lowest pulley, or the robot's
+/// ceiling, itself at most the highest pulley); a rigid platform's anchors one
 /// per cable and finite, its centre of mass within 10 m of P.
 /// @throws std::invalid_argument naming the field, its value and the limit.
 void validate(const Robot& robot);

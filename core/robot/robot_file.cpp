@@ -64,7 +64,7 @@ std::vector<Vec3> read_points(const json& value, const std::string& where) {
 CableSpec read_cable(const json& cable, const std::string& where) {
   if (!cable.is_object()) throw std::invalid_argument(fmt::format("{} must be an object", where));
   reject_unknown_keys(cable, where, {"young_modulus", "diameter", "max_tension", "linear_mass", "law_e2", "law_e3",
-                                     "young_modulus_per_cable", "length_offset_per_cable"});
+                                     "young_modulus_per_cable", "length_offset_per_cable", "min_tension"});
   CableSpec spec;
   spec.young_modulus = read_number(require_key(cable, "young_modulus", where), where + ".young_modulus");
   spec.diameter = read_number(require_key(cable, "diameter", where), where + ".diameter");
@@ -72,6 +72,7 @@ CableSpec read_cable(const json& cable, const std::string& where) {
   if (cable.contains("linear_mass")) spec.linear_mass = read_number(cable["linear_mass"], where + ".linear_mass");
   if (cable.contains("law_e2")) spec.law_e2 = read_number(cable["law_e2"], where + ".law_e2");
   if (cable.contains("law_e3")) spec.law_e3 = read_number(cable["law_e3"], where + ".law_e3");
+  if (cable.contains("min_tension")) spec.min_tension = read_number(cable["min_tension"], where + ".min_tension");
   return spec;
 }
 
@@ -104,7 +105,8 @@ json parse_document(const std::string& text, const std::string& source) {
     throw std::invalid_argument(fmt::format("{}: a robot file must hold a JSON object", source));
   }
   reject_unknown_keys(doc, source,
-                      {"name", "pulleys", "winches", "platform_mass", "platform", "gravity", "cable", "pulley", "floor"});
+                      {"name", "pulleys", "winches", "axes", "platform_mass", "platform", "gravity", "cable", "pulley",
+                       "floor", "ceiling", "sources"});
   return doc;
 }
 
@@ -159,6 +161,19 @@ void read_cables(const json& doc, const std::string& source, Robot* robot) {
   read_per_cable(doc["cable"], "length_offset_per_cable", source, &robot->cable_length_offset);
 }
 
+// "sources": {field: where its value came from}, as an importer writes it.
+void read_sources(const json& doc, const std::string& source, Robot* robot) {
+  if (!doc.contains("sources")) return;
+  const json& sources = doc["sources"];
+  if (!sources.is_object()) throw std::invalid_argument(fmt::format("{}: sources must be an object of strings", source));
+  for (auto it = sources.begin(); it != sources.end(); ++it) {
+    if (!it.value().is_string()) {
+      throw std::invalid_argument(fmt::format("{}: sources.{} must be a string, got {}", source, it.key(), it.value().dump()));
+    }
+    robot->sources.emplace_back(it.key(), it.value().get<std::string>());
+  }
+}
+
 }  // namespace
 
 Robot parse_robot_json(const std::string& text, const std::string& source) {
@@ -174,6 +189,9 @@ Robot parse_robot_json(const std::string& text, const std::string& source) {
   read_platform(doc, source, &robot);
   if (doc.contains("gravity")) robot.gravity = read_number(doc["gravity"], source + ": gravity");
   if (doc.contains("floor")) robot.floor = read_number(doc["floor"], source + ": floor");
+  if (doc.contains("ceiling")) robot.ceiling = read_number(doc["ceiling"], source + ": ceiling");
+  if (doc.contains("axes")) robot.pulley_axes = read_points(doc["axes"], source + ": axes");
+  read_sources(doc, source, &robot);
   read_cables(doc, source, &robot);
   read_pulleys(doc, source, &robot);
   try {
@@ -193,8 +211,8 @@ Robot load_robot_file(const std::string& path) {
 }
 
 // A field added to one of these structs must be written below (and read above), and counted.
-static_assert(field_count<Robot>() == 13, "write every Robot field in robot_to_json");
-static_assert(field_count<CableSpec>() == 6, "write every CableSpec field in robot_to_json");
+static_assert(field_count<Robot>() == 16, "write every Robot field in robot_to_json");
+static_assert(field_count<CableSpec>() == 7, "write every CableSpec field in robot_to_json");
 static_assert(field_count<PulleyDesign>() == 3, "write every PulleyDesign field in robot_to_json");
 
 namespace {
@@ -224,6 +242,7 @@ std::string robot_to_json(const Robot& robot) {
   if (robot.cable.linear_mass != 0.0) doc["cable"]["linear_mass"] = robot.cable.linear_mass;  // weightless: as before
   if (robot.cable.law_e2 != 0.0) doc["cable"]["law_e2"] = robot.cable.law_e2;  // the linear law: as before
   if (robot.cable.law_e3 != 0.0) doc["cable"]["law_e3"] = robot.cable.law_e3;
+  if (robot.cable.min_tension != 0.0) doc["cable"]["min_tension"] = robot.cable.min_tension;
   if (robot.rigid_platform()) {
     const Vec3& c = robot.center_of_mass;
     doc["platform"] = {{"mass", robot.platform_mass}, {"anchors", points_json(robot.anchors)}, {"center_of_mass", {c.x(), c.y(), c.z()}}};
@@ -235,6 +254,12 @@ std::string robot_to_json(const Robot& robot) {
     for (const PulleyDesign& p : robot.cable_pulleys) doc["pulley"].push_back(pulley_json(p));
   }
   if (robot.floor) doc["floor"] = *robot.floor;
+  if (robot.ceiling) doc["ceiling"] = *robot.ceiling;
+  if (!robot.pulley_axes.empty()) doc["axes"] = points_json(robot.pulley_axes);
+  if (!robot.sources.empty()) {
+    doc["sources"] = json::object();
+    for (const auto& [field, origin] : robot.sources) doc["sources"][field] = origin;
+  }
   if (!robot.cable_young_modulus.empty()) doc["cable"]["young_modulus_per_cable"] = robot.cable_young_modulus;
   if (!robot.cable_length_offset.empty()) doc["cable"]["length_offset_per_cable"] = robot.cable_length_offset;
   return doc.dump(2);

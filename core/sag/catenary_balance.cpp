@@ -42,8 +42,7 @@ namespace {
 // Whether the straight path at P is no longer than the unstretched length (a slack cable).
 bool straight_slack(const CatenaryBalance& balance, int i, double L0, const Vec3& P) {
   const Robot& robot = *balance.robot;
-  const auto k = static_cast<std::size_t>(i);
-  const CableGeometry<double> g = cable_geometry<double, GeometryOutputs::kLengths>(robot.pulleys[k], robot.winches[k], robot.pulley_of(i), P,
+  const CableGeometry<double> g = cable_geometry<double, GeometryOutputs::kLengths>(robot.mount(i), robot.pulley_of(i), P,
                                                                                      balance.exact_dr);
   return g.valid() && g.L_TE <= L0;
 }

@@ -14,12 +14,12 @@ namespace {
 // evaluate_problem); the exact DR's centre is the catenary's, or the straight cable's where slack.
 bool below_sheave(const DegmProblem& problem, std::size_t k, const CatenaryPull& pull, const Vec3& p) {
   if (problem.exact_dr) {
-    const Vec3 centre = pull.slack ? cable_geometry<double, GeometryOutputs::kLengths>(problem.A[k], problem.C[k],
+    const Vec3 centre = pull.slack ? cable_geometry<double, GeometryOutputs::kLengths>(problem.mounts[k],
                                                                                          problem.pulleys[k], p, true).H
                                    : pull.cable.sheave_centre;
     return p.z() < centre.z();
   }
-  const Vec3 p_A = p - problem.A[k];
+  const Vec3 p_A = p - problem.mounts[k].A;
   const Vec2T<double> H = pulley_centre<double>(problem.pulleys[k], Vec2T<double>(p_A.head<2>().norm(), p_A.z()));
   return p_A.z() < H.y();
 }

@@ -15,8 +15,7 @@ DegmProblem make_degm_problem_with_lengths(const Robot& robot, const CableSet& s
   for (int k = 0; k < 3; ++k) {
     problem.pulleys[k] = robot.pulley_of(set[k]);
     problem.exact_dr = problem.exact_dr || (options.exact_dr && has_exact_equilibrium(problem.pulleys[k].joint));
-    problem.A[k] = robot.pulleys[set[k]];
-    problem.C[k] = robot.winches[set[k]];
+    problem.mounts[k] = robot.mount(set[k]);
     problem.unstretched_length[k] = commanded[k] + robot.length_offset(set[k]);
     problem.laws[k] = robot.cable_law(set[k], options.elastic);
   }
@@ -38,7 +37,7 @@ Eigen::Matrix3d degm_jacobian(const DegmProblem& problem, const Vec3& p,
   Eigen::Matrix3d sum_t_du = Eigen::Matrix3d::Zero();  // sum_i t_i du_Ei/dp
   Eigen::Matrix3d U;
   for (int k = 0; k < 3; ++k) {
-    d[k] = cable_derivatives(problem.A[k], problem.C[k], problem.pulleys[k], p, state.cables[k]);
+    d[k] = cable_derivatives(problem.mounts[k], problem.pulleys[k], p, state.cables[k]);
     sum_t_du += state.tensions[k] * d[k].du_E_dp;
     U.col(k) = state.cables[k].u_E;
   }

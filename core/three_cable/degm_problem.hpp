@@ -21,7 +21,7 @@ using CableSet = std::array<int, 3>;
 /// Everything constant while solving one (p_des, set) pair.
 struct DegmProblem {
   CableSet set{};
-  std::array<Vec3, 3> A, C;
+  std::array<CableMount, 3> mounts;  ///< each cable's A, C and swivel axis
   std::array<PulleyDesign, 3> pulleys;  ///< each cable's of the set
   bool exact_dr = false;  ///< the exact-DR option, where some cable of the set has a DR pulley
   Vec3 w_ext = Vec3::Zero();
@@ -56,7 +56,7 @@ DegmState<T> evaluate_degm(const DegmProblem& problem, const Vec3T<T>& p) {
   DegmState<T> state;
   for (int k = 0; k < 3; ++k) {
     state.cables[k] = cable_geometry<T, GeometryOutputs::kLengths>(
-        problem.A[k], problem.C[k], problem.pulleys[k], p, problem.exact_dr);
+        problem.mounts[k], problem.pulleys[k], p, problem.exact_dr);
     if (!state.cables[k].valid()) return state;
   }
   if (!solve_tensions<T>(state.cables[0].u_E, state.cables[1].u_E, state.cables[2].u_E,

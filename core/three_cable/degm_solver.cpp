@@ -135,7 +135,7 @@ DegmSolution solve_degm_paper(const DegmProblem& problem, const Vec3& start,
       Vec3 radii;
       for (int k = 0; k < 3; ++k) {
         const CableGeometry<double> g =
-            cable_geometry<double, GeometryOutputs::kLengths>(problem.A[k], problem.C[k],
+            cable_geometry<double, GeometryOutputs::kLengths>(problem.mounts[k],
                                                               problem.pulleys[k], p, problem.exact_dr);
         if (!g.valid()) return fail();
         centres[k] = g.H;

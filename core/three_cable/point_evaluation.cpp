@@ -77,6 +77,7 @@ int failure_rank(SetStatus status) {
     case SetStatus::kUnstable: return 2;
     case SetStatus::kNotConverged: return 2;
     case SetStatus::kInaccessible: return 3;
+    case SetStatus::kNoTensions: return 3;
     case SetStatus::kConverged: return -1;
   }
   return 4;  // not reached: the switch is exhaustive

@@ -9,7 +9,8 @@ bool SetResult::pushing() const {
     case SetStatus::kSlack: return !(tensions.minCoeff() > 0.0);
     case SetStatus::kNotConverged:
     case SetStatus::kInaccessible:
-    case SetStatus::kUnstable: return false;  // a three-cable set is never classified unstable
+    case SetStatus::kUnstable:     // a three-cable set is never classified unstable
+    case SetStatus::kNoTensions: return false;
   }
   return false;
 }

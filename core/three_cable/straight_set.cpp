@@ -11,7 +11,7 @@ SetResult evaluate_straight_set(const Robot& robot, const DegmProblem& problem, 
   result.set = problem.set;
   result.p = p_des;
   for (int k = 0; k < 3; ++k) {
-    if (geometry_status(problem.A[k], problem.C[k], problem.pulleys[k], p_des, problem.exact_dr) !=
+    if (geometry_status(problem.mounts[k], problem.pulleys[k], p_des, problem.exact_dr) !=
         GeometryStatus::kValid) {
       result.status = SetStatus::kInaccessible;  // e.g. p_des under a pulley
       return result;
@@ -29,9 +29,10 @@ SetResult evaluate_straight_set(const Robot& robot, const DegmProblem& problem, 
     result.status = accessible ? SetStatus::kNotConverged : SetStatus::kInaccessible;
     return result;
   }
-  // Low branch: the platform hangs below every active sheave centre.
+  // Low branch: the platform hangs below every active sheave centre (along its axis).
   for (int k = 0; k < 3; ++k) {
-    if (!(solution.p.z() < state.cables[k].H.z())) {
+    const CableMount& mount = problem.mounts[k];
+    if (!(mount.height<double>(solution.p) < mount.height<double>(state.cables[k].H))) {
       result.status = SetStatus::kInaccessible;
       return result;
     }

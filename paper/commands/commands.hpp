@@ -21,6 +21,7 @@ std::unique_ptr<studies::Study> make_paper_study();
 std::unique_ptr<studies::Study> make_check_study();
 std::unique_ptr<studies::Study> make_conventions_study();
 std::unique_ptr<studies::Study> make_cogiro_study();
+std::unique_ptr<studies::Study> make_robots_study();
 
 /// The model flags the studies of §4-5 set themselves (the plan fixes robot and pulleys), and why.
 const std::vector<std::string>& plan_fixed_flags();

@@ -148,13 +148,19 @@ FLAG_SAMPLES = {"pulley.joint": "dr", "pulley.lever_arm": 0.125, "pulley.radius"
                 "platform_mass": 250.0, "winches.z": 0.5, "model.tension_check": "desired", "model.solver": "paper",
                 "model.strict": True, "model.exact_dr": True, "model.rigid": True, "model.cables": "all",
                 "model.min_tension": 20.0, "cable.linear_mass": 0.0625, "model.cable": "catenary",
-                "cable.law_e2": 1.5e12, "cable.law_e3": 1e13}
+                "cable.law_e2": 1.5e12, "cable.law_e3": 1e13, "model.controller": "pretensioned"}
+
+
+# Flags whose sample needs another option beside it: the pretensioned controller plans every
+# cable, so the point mass takes the every-cable model.
+COMPANIONS = {"model.controller": ("model.cables", "all")}
 
 
 def flag_arguments(entry, value):
+    companion = ["--cables", COMPANIONS[entry["name"]][1]] if entry["name"] in COMPANIONS else []
     if isinstance(value, bool):
-        return [entry["flag"] if value else "--no-" + entry["flag"][2:]]
-    return [entry["flag"], repr(value) if isinstance(value, float) else value]
+        return [entry["flag"] if value else "--no-" + entry["flag"][2:]] + companion
+    return [entry["flag"], repr(value) if isinstance(value, float) else value] + companion
 
 
 def test_every_flag_and_its_python_setter_give_the_same_model():
@@ -164,6 +170,8 @@ def test_every_flag_and_its_python_setter_give_the_same_model():
         value = FLAG_SAMPLES[entry["name"]]
         robot, options = cdpr.Robot.preset("cdpr4"), cdpr.Options()
         (options if entry["option"] else robot).set(entry["name"], value)
+        if entry["name"] in COMPANIONS:
+            options.set(*COMPANIONS[entry["name"]])
         ref = cdpr_point("--robot", "cdpr4", "--at", "0.5,-0.3,1.0", *flag_arguments(entry, value))
         assert json.loads(cdpr.model_json(robot, options)) == ref["model"], entry["name"]
 

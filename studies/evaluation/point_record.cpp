@@ -15,6 +15,7 @@ PointStatus point_status(core::SetStatus status) {
     case core::SetStatus::kOverTension: return PointStatus::kOverTension;
     case core::SetStatus::kSlack: return PointStatus::kSlack;
     case core::SetStatus::kUnstable: return PointStatus::kUnstable;
+    case core::SetStatus::kNoTensions: return PointStatus::kNoTensions;
   }
   return PointStatus::kNotConverged;  // not reached: the switch is exhaustive
 }

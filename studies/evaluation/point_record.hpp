@@ -23,12 +23,14 @@ enum class PointStatus : std::int32_t {
   kSlack = 4,
   kOutsideFrame = 5,
   kUnstable = 6,
+  kNoTensions = 7,
 };
 inline constexpr auto kPointStatusNames =
     core::enum_names(std::pair{PointStatus::kConverged, "converged"}, std::pair{PointStatus::kNotConverged, "not_converged"},
                      std::pair{PointStatus::kInaccessible, "inaccessible"}, std::pair{PointStatus::kOverTension, "over_tension"},
                      std::pair{PointStatus::kSlack, "slack"}, std::pair{PointStatus::kOutsideFrame, "outside_frame"},
-                     std::pair{PointStatus::kUnstable, "unstable"});
+                     std::pair{PointStatus::kUnstable, "unstable"},
+                     std::pair{PointStatus::kNoTensions, "no_tensions"});
 static_assert(kPointStatusNames.complete(), "name every PointStatus in kPointStatusNames");
 constexpr int kPointStatusCount = static_cast<int>(kPointStatusNames.entries.size());
 

@@ -35,7 +35,8 @@ bool solved(const core::SetResult& result) {
     case core::SetStatus::kOverTension:
     case core::SetStatus::kUnstable: return true;
     case core::SetStatus::kNotConverged:
-    case core::SetStatus::kInaccessible: return false;
+    case core::SetStatus::kInaccessible:
+    case core::SetStatus::kNoTensions: return false;
   }
   throw std::logic_error("unknown set status");
 }

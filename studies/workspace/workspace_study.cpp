@@ -86,9 +86,12 @@ Workspace compute_workspace(const StudyContext& ctx, const WorkspaceSettings& se
     ws.grid = grid;
     std::optional<FeasibleNodes> nodes;
     // The column search's premise (each column's feasible nodes are one run) holds for the
-    // three-cable sets; for every cable it is not proven (docs/six_dof.md, "Limits"). There
-    // every node is solved.
-    if (settings.search == RwSearch::kColumns && !every_cable_equilibrium(ctx)) nodes = column_nodes(ctx, grid);
+    // three-cable sets of a robot hanging below its pulleys; for every cable it is not proven
+    // (docs/six_dof.md, "Limits"), and a fully constrained robot or a tilted pulley axis breaks
+    // the picture of a region hanging in columns (MODEL.md §11). There every node is solved.
+    if (settings.search == RwSearch::kColumns && !every_cable_equilibrium(ctx) && core::hangs_below_pulleys(ctx.robot)) {
+      nodes = column_nodes(ctx, grid);
+    }
     ws.search = nodes ? RwSearch::kColumns : RwSearch::kExhaustive;
     if (!nodes) nodes = every_node(ctx, grid, name);
     if (const auto box = core::largest_box(grid, nodes->mask, search)) ws.rw_max = core::to_axis_box(grid, *box);

@@ -33,7 +33,15 @@ const std::map<std::string, std::string>& sample_values() {
       {"platform.center_of_mass.z", "0.3"}, {"orientation.roll", "0.05"}, {"orientation.pitch", "-0.04"},
       {"orientation.yaw", "0.1"},      {"model.min_tension", "20"},     {"cables[i].length_offset", "0.004"},
       {"cable.linear_mass", "0.0625"}, {"model.cable", "catenary"},   {"cable.law_e2", "1.5e12"},
-      {"cable.law_e3", "1e13"}};
+      {"cable.law_e3", "1e13"},        {"model.controller", "pretensioned"}};
+  return values;
+}
+
+// Entries whose sample needs another entry beside it, on every path: the pretensioned
+// controller plans every cable, so the point mass takes the every-cable model.
+const std::map<std::string, std::pair<std::string, std::string>>& companions() {
+  static const std::map<std::string, std::pair<std::string, std::string>> values = {
+      {"model.controller", {"model.cables", "all"}}};
   return values;
 }
 
@@ -51,6 +59,9 @@ std::string through_registry(const cdpr::core::ParameterEntry& e, const std::str
   const cdpr::core::Parameter parameter(name_of(e), robot.cable_count());
   if (e.categorical()) parameter.apply(value, &robot, &options);
   else parameter.apply(std::stod(value), &robot, &options);
+  if (const auto c = companions().find(e.pattern); c != companions().end()) {
+    cdpr::core::Parameter(c->second.first, robot.cable_count()).apply(c->second.second, &robot, &options);
+  }
   return cdpr::core::canonical_model(robot, options);
 }
 
@@ -66,6 +77,14 @@ std::string through_plan(const cdpr::core::ParameterEntry& e, const std::string&
   plan.factors = {factor};
   cdpr::studies::PlanRun run;
   run.levels = {value};
+  if (const auto c = companions().find(e.pattern); c != companions().end()) {
+    cdpr::studies::PlanFactor companion;
+    companion.name = "G";
+    companion.parameter = c->second.first;
+    companion.labels = {c->second.second, c->second.second};
+    plan.factors.push_back(companion);
+    run.levels.push_back(c->second.second);
+  }
   cdpr::studies::configure_run(plan, cdpr::core::preset_robot("cdpr4"), &run);
   return cdpr::core::canonical_model(run.robot, run.options);
 }
@@ -78,6 +97,10 @@ std::string through_flag(const cdpr::core::ParameterEntry& e, const std::string&
     case cdpr::core::FlagStyle::kValue: args.insert(args.end(), {e.flag, value}); break;
     case cdpr::core::FlagStyle::kSwitch:
     case cdpr::core::FlagStyle::kNegatable: args.push_back(value == "on" ? e.flag : "--no-" + e.flag.substr(2)); break;
+  }
+  if (const auto c = companions().find(e.pattern); c != companions().end()) {
+    const cdpr::core::Parameter companion(c->second.first, 4);
+    args.insert(args.end(), {companion.entry().flag, c->second.second});
   }
   std::ostringstream out, err;
   REQUIRE(cdpr::app::run_cli(args, out, err) == 0);
@@ -108,8 +131,8 @@ TEST_CASE("the flag, the plan factor and the registry give the same model, bit f
     ++flags;
   }
   // --joint --h --rp --E --mass --winch-z --tension-at --solver --strict --exact-dr --rigid --min-tension --cables
-  // --linear-mass --cable-model --law-e2 --law-e3
-  CHECK(flags == 17);
+  // --linear-mass --cable-model --law-e2 --law-e3 --controller
+  CHECK(flags == 18);
 }
 
 TEST_CASE("cable.young_modulus (the flag --E) on a robot with each cable's own E sets every cable", "[parameters]") {

@@ -27,6 +27,11 @@ cdpr_add_test_suite(core_tests
   rigid/rigid_platform_test.cpp
   rigid/rigid_reference_test.cpp
   robot/robot_validation_test.cpp
+  robot/pulley_axis_validation_test.cpp
+  robot/caspr_import_test.cpp
+  cable/pulley_axis_test.cpp
+  compensation/pretensioned_controller_test.cpp
   math/rotation_test.cpp
   three_cable/standard_model_test.cpp
   LIBS cdpr::core fmt::fmt nlohmann_json::nlohmann_json)
+target_compile_definitions(core_tests PRIVATE CDPR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

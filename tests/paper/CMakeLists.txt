@@ -10,4 +10,6 @@ cdpr_add_test_suite(paper_tests
     index_benchmark_test.cpp
     paper_study_test.cpp
     redundancy_test.cpp
+    robots_study_test.cpp
   LIBS cdpr::paper cdpr::app fmt::fmt)
+target_compile_definitions(paper_tests PRIVATE CDPR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

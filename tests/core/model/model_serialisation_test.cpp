@@ -33,14 +33,17 @@ const std::vector<RobotEdit>& robot_edits() {
       [](core::Robot* r) { r->cable_pulleys.assign(4, r->pulley); },
       [](core::Robot* r) { r->anchors.assign(4, core::Vec3::Zero()); },
       [](core::Robot* r) { r->center_of_mass.z() = 0.1; r->anchors.assign(4, core::Vec3::Zero()); },
-      [](core::Robot* r) { r->cable_length_offset = {0.0, 1e-3, 0.0, 0.0}; }};
+      [](core::Robot* r) { r->cable_length_offset = {0.0, 1e-3, 0.0, 0.0}; },
+      [](core::Robot* r) { r->pulley_axes.assign(4, core::Vec3::UnitZ()); r->pulley_axes[0] = core::Vec3(0.6, 0.0, 0.8); },
+      [](core::Robot* r) { r->ceiling = 4.5; },
+      [](core::Robot* r) { r->sources = {{"pulleys", "a test"}}; }};
   return edits;
 }
 const std::vector<RobotEdit>& part_edits() {
   static const std::vector<RobotEdit> edits = {
       [](core::Robot* r) { r->cable.diameter = 0.005; },      [](core::Robot* r) { r->cable.max_tension = 5000; },
       [](core::Robot* r) { r->cable.linear_mass = 0.0625; },   [](core::Robot* r) { r->cable.law_e2 = 1e12; },
-      [](core::Robot* r) { r->cable.law_e3 = 1e13; },
+      [](core::Robot* r) { r->cable.law_e3 = 1e13; },       [](core::Robot* r) { r->cable.min_tension = 5.0; },
       [](core::Robot* r) { r->pulley.joint = core::Joint::kDR; }, [](core::Robot* r) { r->pulley.radius = 0.05; }};
   return edits;
 }
@@ -54,6 +57,7 @@ const std::vector<OptionsEdit>& option_edits() {
       [](core::EvaluationOptions* o) { o->model.min_tension = 10.0; },
       [](core::EvaluationOptions* o) { o->model.orientation.y() = 1e-3; },
       [](core::EvaluationOptions* o) { o->model.cable_shape = core::CableShape::kCatenary; },
+      [](core::EvaluationOptions* o) { o->model.controller = core::Controller::kPretensioned; },
       [](core::EvaluationOptions* o) { o->solver.kind = core::SolverKind::kPaper; },
       [](core::EvaluationOptions* o) { o->solver.residual_tolerance = 1e-10; },
       [](core::EvaluationOptions* o) { o->solver.max_iterations = 51; },
