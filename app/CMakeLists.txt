@@ -17,6 +17,7 @@ add_library(cdpr_app
   point_text.cpp
   rigid_bench.cpp
   rigid_point.cpp
+  robots_bench.cpp
   run_cli.cpp
   run_command.cpp
   study_command.cpp

@@ -46,7 +46,7 @@ if step sanitize; then
 fi
 
 if step fuzz; then
-  for target in robot_file plan_file checkpoint_file stage_file numbers; do
+  for target in robot_file plan_file checkpoint_file stage_file numbers caspr_file; do
     corpus=$(mktemp -d "${TMPDIR:-/tmp}/cdpr-corpus.XXXXXX")
     seeds=(tests/fuzz/corpus/$target)
     [ "$target" = plan_file ] && seeds+=(plans)

@@ -122,22 +122,56 @@ bool next_subset(std::vector<Eigen::Index>* subset, Eigen::Index n) {
   return true;
 }
 
+// The minimum-norm point of the active rows `subset` of G lambda = h into *lambda, false when
+// they are dependent. Up to three rows (every redundancy up to 3) through their Gram matrix
+// G_s G_s^T on the stack, the enumeration's inner step; more by a complete orthogonal
+// decomposition.
+bool active_point(const NullSpaceBounds& b, const std::vector<Eigen::Index>& subset, Eigen::VectorXd* lambda) {
+  const auto k = static_cast<Eigen::Index>(subset.size());
+  lambda->setZero();
+  if (k == 0) return true;
+  if (k > 3) {
+    const Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(b.G(subset, Eigen::all));
+    if (cod.rank() < k) return false;
+    *lambda = cod.solve(b.h(subset));
+    return true;
+  }
+  using Small = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 3, 3>;
+  using SmallVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 3, 1>;
+  Small gram(k, k);
+  SmallVector h(k);
+  for (Eigen::Index i = 0; i < k; ++i) {
+    h(i) = b.h(subset[static_cast<std::size_t>(i)]);
+    for (Eigen::Index j = 0; j < k; ++j) gram(i, j) = b.G.row(subset[static_cast<std::size_t>(i)]).dot(b.G.row(subset[static_cast<std::size_t>(j)]));
+  }
+  const Eigen::FullPivLU<Small> lu(gram);
+  if (lu.rank() < k) return false;
+  const SmallVector y = lu.solve(h);
+  for (Eigen::Index i = 0; i < k; ++i) *lambda += y(i) * b.G.row(subset[static_cast<std::size_t>(i)]).transpose();
+  return true;
+}
+
+// max_i (G lambda - h)_i, without a temporary.
+double largest_violation(const NullSpaceBounds& b, const Eigen::VectorXd& lambda) {
+  double worst = -std::numeric_limits<double>::infinity();
+  for (Eigen::Index i = 0; i < b.G.rows(); ++i) worst = std::max(worst, b.G.row(i).dot(lambda) - b.h(i));
+  return worst;
+}
+
 // The smallest lambda in {G lambda <= h} over every active set of at most r independent rows.
 bool smallest_feasible(const NullSpaceBounds& b, double tol, Eigen::VectorXd* best) {
   const Eigen::Index r = b.G.cols(), rows = b.G.rows();
   bool found = false;
+  double best_norm = 0.0;
+  Eigen::VectorXd lambda(r);
   for (Eigen::Index k = 0; k <= r; ++k) {
     std::vector<Eigen::Index> subset(static_cast<std::size_t>(k));
     std::iota(subset.begin(), subset.end(), Eigen::Index{0});
     do {
-      Eigen::VectorXd lambda = Eigen::VectorXd::Zero(r);
-      if (k > 0) {
-        const Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(b.G(subset, Eigen::all));
-        if (cod.rank() < k) continue;
-        lambda = cod.solve(b.h(subset));  // the minimum-norm point of the active constraints
-      }
-      if ((b.G * lambda - b.h).maxCoeff() > tol) continue;
-      if (!found || lambda.norm() < best->norm()) *best = lambda, found = true;
+      if (!active_point(b, subset, &lambda)) continue;
+      if (largest_violation(b, lambda) > tol) continue;
+      const double norm = lambda.norm();
+      if (!found || norm < best_norm) *best = lambda, best_norm = norm, found = true;
     } while (next_subset(&subset, rows));
   }
   return found;

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "core/robot/caspr_import.hpp"
 #include "core/robot/robot_file.hpp"
 #include "engine/build_id.hpp"
 #include "engine/checkpoint.hpp"
@@ -123,10 +124,55 @@ void numbers(const std::uint8_t* data, std::size_t size) {
   }
 }
 
+namespace {
+
+// A valid pair for the CASPR target to hold fixed while it varies the other file.
+constexpr const char* kCasprBodies = R"(<bodies_system><links><link_rigid num="1" name="fuzz">
+<joint type="SPATIAL_EULER_XYZ" q_initial="0 0 1 0 0 0" q_min="-1 -1 0 -3 -3 -3" q_max="1 1 2 3 3 3"/>
+<physical><mass>5</mass><com_location>0 0 0</com_location></physical><parent><num>0</num></parent>
+</link_rigid></links></bodies_system>)";
+
+std::string caspr_cable(const char* base, const char* platform) {
+  return std::string("<cable_ideal name=\"c\" attachment_reference=\"joint\"><properties><force_min>1</force_min>"
+                     "<force_max>100</force_max></properties><attachments><attachment><link>0</link><location>") +
+         base + "</location></attachment><attachment><link>1</link><location>" + platform +
+         "</location></attachment></attachments></cable_ideal>";
+}
+
+std::string caspr_cables() {
+  return "<cables default_cable_set=\"s\"><cable_set id=\"s\">" + caspr_cable("-2 -2 3", "-0.1 -0.1 0") +
+         caspr_cable("2 -2 3", "0.1 -0.1 0") + caspr_cable("2 2 3", "0.1 0.1 0") + caspr_cable("-2 2 3", "-0.1 0.1 0") +
+         caspr_cable("-2 -2 0.5", "-0.1 -0.1 0") + caspr_cable("2 -2 0.5", "0.1 -0.1 0") +
+         caspr_cable("2 2 0.5", "0.1 0.1 0") + caspr_cable("-2 2 0.5", "-0.1 0.1 0") + "</cable_set></cables>";
+}
+
+}  // namespace
+
+// First byte even: the rest is the cables file beside a valid bodies file; odd: the bodies
+// file beside valid cables. An imported robot is valid and its robot file reads back.
+void caspr_file(const std::uint8_t* data, std::size_t size) {
+  if (size == 0) return;
+  const std::string text = text_of(data + 1, size - 1);
+  const bool cables = (data[0] & 1) == 0;
+  core::Robot robot;
+  try {
+    robot = cables ? core::import_caspr(kCasprBodies, "b.xml", text, "fuzz.xml", {})
+                   : core::import_caspr(text, "fuzz.xml", caspr_cables(), "c.xml", {});
+  } catch (const std::invalid_argument&) {
+    return;
+  }
+  try {
+    const core::Robot again = core::parse_robot_json(core::robot_to_json(robot), "again.json");
+    require(again.pulleys == robot.pulleys && again.anchors == robot.anchors, "imported robot round trip");
+  } catch (const std::invalid_argument&) {
+    require(false, "an imported robot is refused when written back");
+  }
+}
+
 const std::vector<Target>& targets() {
   static const std::vector<Target> all = {{"robot_file", robot_file}, {"plan_file", plan_file},
                                           {"checkpoint_file", checkpoint_file}, {"stage_file", stage_file},
-                                          {"numbers", numbers}};
+                                          {"numbers", numbers}, {"caspr_file", caspr_file}};
   return all;
 }
 

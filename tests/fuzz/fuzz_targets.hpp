@@ -1,5 +1,5 @@
 #pragma once
-// The fuzzed entry points of cdpr's inputs: robot files, plan files, engine checkpoints,
+// The fuzzed entry points of cdpr's inputs: robot files, CASPR models, plan files, engine checkpoints,
 // stage files and the number parsers of the command line. Each takes arbitrary bytes; a
 // malformed input must end in std::invalid_argument with a message (caught here), anything
 // else (another exception, a crash, a sanitizer report, a hang) is a bug. Run by libFuzzer
@@ -18,6 +18,7 @@ void plan_file(const std::uint8_t* data, std::size_t size);
 void checkpoint_file(const std::uint8_t* data, std::size_t size);
 void stage_file(const std::uint8_t* data, std::size_t size);
 void numbers(const std::uint8_t* data, std::size_t size);
+void caspr_file(const std::uint8_t* data, std::size_t size);
 
 struct Target {
   const char* name;
