@@ -137,6 +137,11 @@ void write_plane(const StudyContext& ctx, const PlaneResult& result, const nlohm
   plot_plane(ctx.out_dir, result.summary);
   if (ctx.log) {
     const PlaneSummary& s = result.summary;
+    if (!s.min_error) {  // no feasible node: say so rather than print infinities
+      fmt::print(*ctx.log, "{} plane z = {:g}: 0/{} feasible ({})\n", s.configuration, s.z, result.records.size(),
+                 status_counts_json(s.counts).dump());
+      return;
+    }
     fmt::print(*ctx.log,
                "{} plane z = {:g}: {}/{} feasible; error {:.1f} mm at ({:.2f}, {:.2f}) to {:.1f} mm at "
                "({:.2f}, {:.2f}); centre {:.1f} mm\n",

@@ -105,3 +105,22 @@ TEST_CASE("RW_max: the column search finds the exhaustive search's box on random
     CHECK(every.solves == every.counts.total() - every.counts.of(studies::PointStatus::kOutsideFrame));
   }
 }
+
+TEST_CASE("Workspace study: the column search only on robots that hang below their pulleys", "[studies][workspace]") {
+  // CDPR4 with its ceiling given (at its pulleys, the same frame): no longer taken to hang in
+  // columns, so every node is solved; the box is the column search's all the same.
+  const test::TempDir dir;
+  studies::StudyContext hanging = test::study_context("cdpr4", core::Joint::kSR, dir.file("hanging"));
+  studies::StudyContext given = test::study_context("cdpr4", core::Joint::kSR, dir.file("given"));
+  given.robot.ceiling = 5.0;
+  const studies::WorkspaceSettings columns{0.5, core::BoxShape::kFree, studies::RwSearch::kColumns};
+  const studies::Workspace a = studies::compute_workspace(hanging, columns);
+  const studies::Workspace b = studies::compute_workspace(given, columns);
+  CHECK(a.search == studies::RwSearch::kColumns);
+  CHECK(b.search == studies::RwSearch::kExhaustive);
+  REQUIRE(a.rw_max);
+  REQUIRE(b.rw_max);
+  CHECK(a.rw_max->min == b.rw_max->min);
+  CHECK(a.rw_max->max == b.rw_max->max);
+  CHECK(b.solves > a.solves);
+}
