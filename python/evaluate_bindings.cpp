@@ -195,7 +195,7 @@ void bind_evaluate(py::module_& m) {
       [](const core::Robot& robot, const Points& points, const std::optional<Points>& orientations,
          const std::optional<core::EvaluationOptions>& options, const Keyword& cables, int threads,
          const Keyword& exact_dr, const Keyword& rigid, const Keyword& strict, const Keyword& tension_at,
-         const Keyword& solver, const Keyword& cable_model) {
+         const Keyword& solver, const Keyword& cable_model, const Keyword& controller) {
         return evaluate(robot, points, orientations,
                         keyword_options(options, {{"model.cables", cables},
                                                   {"model.exact_dr", exact_dr},
@@ -203,14 +203,15 @@ void bind_evaluate(py::module_& m) {
                                                   {"model.strict", strict},
                                                   {"model.tension_check", tension_at},
                                                   {"model.solver", solver},
-                                                  {"model.cable", cable_model}}),
+                                                  {"model.cable", cable_model},
+                                                  {"model.controller", controller}}),
                         threads);
       },
       py::arg("robot"), py::arg("points"), py::arg("orientations") = py::none(), py::kw_only(),
       py::arg("options") = py::none(), py::arg("cables") = py::none(),
       py::arg("threads") = 0, py::arg("exact_dr") = py::none(), py::arg("rigid") = py::none(),
       py::arg("strict") = py::none(), py::arg("tension_at") = py::none(), py::arg("solver") = py::none(),
-      py::arg("cable_model") = py::none(),
+      py::arg("cable_model") = py::none(), py::arg("controller") = py::none(),
       R"(Solves every desired pose (row of an (N, 3) array, m) as `cdpr point` does, with the same bits.
 
 Returns a dict of arrays with N rows:

@@ -4,6 +4,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include "core/robot/caspr_import.hpp"
 #include "core/robot/robot.hpp"
 #include "core/robot/robot_file.hpp"
 #include "python/bindings.hpp"
@@ -98,6 +99,29 @@ void bind_cable(py::module_& m) {
       });
 }
 
+core::Vec3 axis_from(const std::vector<double>& v, const char* name) {
+  if (v.size() != 3) throw std::invalid_argument(fmt::format("{} takes three numbers, got {}", name, v.size()));
+  const core::Vec3 a(v[0], v[1], v[2]);
+  if (!(a.norm() > 0.0)) throw std::invalid_argument(fmt::format("{} must not be zero", name));
+  return a.normalized();
+}
+
+core::Robot from_caspr(const std::string& bodies, const std::string& cables, const std::string& cable_set,
+                       const std::string& joint, double h, double rp, const std::vector<double>& axis,
+                       const std::optional<std::vector<double>>& lower_axis, double dead_length, double E, double diameter) {
+  core::CasprImportOptions o;
+  o.cable_set = cable_set;
+  o.pulley.joint = core::parse_joint(joint);
+  o.pulley.lever_arm = core::has_dimensions(o.pulley.joint) ? h : 0.0;
+  o.pulley.radius = core::has_dimensions(o.pulley.joint) ? rp : 0.0;
+  o.axis = axis_from(axis, "axis");
+  if (lower_axis) o.lower_axis = axis_from(*lower_axis, "lower_axis");
+  o.dead_length = dead_length;
+  o.young_modulus = E;
+  o.diameter = diameter;
+  return core::import_caspr_files(bodies, cables, o);
+}
+
 }  // namespace
 
 void bind_robot(py::module_& m) {
@@ -111,6 +135,11 @@ void bind_robot(py::module_& m) {
       .def_static(
           "from_json", [](const std::string& text) { return core::parse_robot_json(text, "<json>"); }, py::arg("text"),
           "A robot from the text of a robot file.")
+      .def_static("from_caspr", &from_caspr, py::arg("bodies"), py::arg("cables"), py::kw_only(), py::arg("cable_set") = "",
+                  py::arg("joint") = "sr", py::arg("h") = 0.100, py::arg("rp") = 0.0665,
+                  py::arg("axis") = std::vector<double>{0.0, 0.0, 1.0}, py::arg("lower_axis") = py::none(),
+                  py::arg("dead_length") = 1.0, py::arg("E") = 110e9, py::arg("diameter") = 0.006,
+                  "A single-body spatial model of CASPR's library, as `cdpr import caspr` (docs/robots.md).")
       .def("to_json", &core::robot_to_json, "The robot as a robot file (JSON text).")
       .def("validate", static_cast<void (*)(const core::Robot&)>(&core::validate),
            "Raises ValueError naming the first value outside its limits.")
@@ -144,6 +173,13 @@ void bind_robot(py::module_& m) {
           "pulley", [](core::Robot& r) { return PulleyView{&r}; }, py::keep_alive<0, 1>(),
           "the pulley design (Pulley), a view: edit it in place")
       .def_property_readonly("cable_count", &core::Robot::cable_count)
+      .def_property_readonly(
+          "axes", [](const core::Robot& r) {
+            std::vector<core::Vec3> axes;
+            for (int i = 0; i < r.cable_count(); ++i) axes.push_back(r.axis(i));
+            return positions_array(axes);
+          },
+          "a_i, each pulley's swivel axis, an (m, 3) array (MODEL.md §11)")
       .def("__repr__", [](const core::Robot& r) {
         return fmt::format("Robot('{}': {} cables, {} pulleys h = {} m, r_p = {} m, M = {} kg)", r.name, r.cable_count(),
                            core::to_string(r.pulley.joint), r.pulley.lever_arm, r.pulley.radius, r.platform_mass);

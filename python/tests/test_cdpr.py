@@ -321,3 +321,23 @@ tolerance = 0
     with pytest.raises(ValueError, match="tolerance: missing"):
         plan.write_text(plan.read_text().replace("tolerance = 0\n", "", 1))
         cdpr.run_plan(str(plan))
+
+
+def test_a_caspr_robot_under_the_pretensioned_controller_as_the_command_line(tmp_path):
+    bodies = os.path.join(SOURCE, "examples", "caspr", "IPAnema_2_bodies.xml")
+    cables = os.path.join(SOURCE, "examples", "caspr", "IPAnema_2_cables.xml")
+    robot = cdpr.Robot.from_caspr(bodies, cables, joint="none")
+    path = tmp_path / "ipanema2.json"
+    subprocess.run([CDPR, "import", "caspr", bodies, cables, "--joint", "none", "--out", str(path)], check=True,
+                   capture_output=True)
+    assert robot.to_json() == cdpr.Robot.from_file(str(path)).to_json()
+    assert robot.axes.shape == (8, 3)
+    options = cdpr.Options()
+    options.set("model.min_tension", 20.0)
+    p = np.array([[0.5, -0.5, 3.0]])
+    result = cdpr.evaluate(robot, p, options=options, controller="pretensioned")
+    ref = cdpr_point("--robot", str(path), "--at", "0.5,-0.5,3.0", "--controller", "pretensioned", "--min-tension", "20")
+    assert result["error"][0] == ref["error"]
+    assert result["error"][0] < 1e-9  # no pulleys: the standard model is the true one
+    with pytest.raises(ValueError, match="no cable_set"):
+        cdpr.Robot.from_caspr(bodies, cables, cable_set="nope")
