@@ -122,15 +122,9 @@ core::Robot from_caspr(const std::string& bodies, const std::string& cables, con
   return core::import_caspr_files(bodies, cables, o);
 }
 
-}  // namespace
-
-void bind_robot(py::module_& m) {
-  bind_pulley(m);
-  bind_cable(m);
-  py::class_<core::Robot> robot(m, "Robot",
-                          "A suspended CDPR with a point-mass platform: pulleys A_i, winches C_i, mass, cable, "
-                          "pulley design. Edit it in place; evaluate() validates it first.");
-  robot.def_static("preset", &core::preset_robot, py::arg("name"), "The paper's robot \"cdpr3\" or \"cdpr4\" (MODEL.md §1).")
+// Where a robot comes from: a preset, a robot file or its text, CASPR's model files.
+void bind_robot_sources(py::class_<core::Robot>* robot) {
+  robot->def_static("preset", &core::preset_robot, py::arg("name"), "The paper's robot \"cdpr3\" or \"cdpr4\" (MODEL.md §1).")
       .def_static("from_file", &core::load_robot_file, py::arg("path"), "A robot file (JSON, docs: core/robot/robot_file.hpp).")
       .def_static(
           "from_json", [](const std::string& text) { return core::parse_robot_json(text, "<json>"); }, py::arg("text"),
@@ -139,8 +133,19 @@ void bind_robot(py::module_& m) {
                   py::arg("joint") = "sr", py::arg("h") = 0.100, py::arg("rp") = 0.0665,
                   py::arg("axis") = std::vector<double>{0.0, 0.0, 1.0}, py::arg("lower_axis") = py::none(),
                   py::arg("dead_length") = 1.0, py::arg("E") = 110e9, py::arg("diameter") = 0.006,
-                  "A single-body spatial model of CASPR's library, as `cdpr import caspr` (docs/robots.md).")
-      .def("to_json", &core::robot_to_json, "The robot as a robot file (JSON text).")
+                  "A single-body spatial model of CASPR's library, as `cdpr import caspr` (docs/robots.md).");
+}
+
+}  // namespace
+
+void bind_robot(py::module_& m) {
+  bind_pulley(m);
+  bind_cable(m);
+  py::class_<core::Robot> robot(m, "Robot",
+                          "A suspended CDPR with a point-mass platform: pulleys A_i, winches C_i, mass, cable, "
+                          "pulley design. Edit it in place; evaluate() validates it first.");
+  bind_robot_sources(&robot);
+  robot.def("to_json", &core::robot_to_json, "The robot as a robot file (JSON text).")
       .def("validate", static_cast<void (*)(const core::Robot&)>(&core::validate),
            "Raises ValueError naming the first value outside its limits.")
       .def("copy", [](const core::Robot& r) { return core::Robot(r); }, "An independent copy.")

@@ -61,6 +61,21 @@ void parse(const std::string& text, const std::string& name, const char* root, t
   }
 }
 
+// True for UTF-8 text: each lead byte followed by as many continuation bytes as it announces.
+bool valid_utf8(const std::string& text) {
+  for (std::size_t i = 0; i < text.size();) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    const int extra = c < 0x80 ? 0 : (c >> 5) == 0x6 ? 1 : (c >> 4) == 0xE ? 2 : (c >> 3) == 0x1E ? 3 : -1;
+    if (extra < 0) return false;
+    if (extra > 0 && i + static_cast<std::size_t>(extra) >= text.size()) return false;  // cut short
+    for (int k = 1; k <= extra; ++k) {
+      if ((static_cast<unsigned char>(text[i + static_cast<std::size_t>(k)]) >> 6) != 0x2) return false;
+    }
+    i += static_cast<std::size_t>(extra) + 1;
+  }
+  return true;
+}
+
 // The one body of a single-body spatial model.
 struct CasprBody {
   std::string name;
@@ -99,6 +114,7 @@ CasprBody read_body(const std::string& xml, const std::string& name) {
   const XMLElement* physical = src.child(link, "physical");
   CasprBody body;
   body.name = link->Attribute("name") ? link->Attribute("name") : "";
+  if (!valid_utf8(body.name)) src.fail(link, "the link's name is not UTF-8 text (found by fuzzing: a robot file is JSON)");
   body.mass = src.number(src.child(physical, "mass"));
   body.com = src.point(src.child(physical, "com_location"));
   body.start = joint_position(src, joint, "q_initial");

@@ -262,7 +262,9 @@ std::string robot_to_json(const Robot& robot) {
   }
   if (!robot.cable_young_modulus.empty()) doc["cable"]["young_modulus_per_cable"] = robot.cable_young_modulus;
   if (!robot.cable_length_offset.empty()) doc["cable"]["length_offset_per_cable"] = robot.cable_length_offset;
-  return doc.dump(2);
+  // Text that is not UTF-8 (a name or a source of an imported file, found by fuzzing) is
+  // written as U+FFFD rather than refused: the file stays valid JSON.
+  return doc.dump(2, ' ', false, json::error_handler_t::replace);
 }
 
 Robot robot_from_spec(const std::string& preset_or_path) {

@@ -16,6 +16,7 @@ int replay(const cdpr::fuzz::Target& target, const std::filesystem::path& folder
   int inputs = 0;
   if (!std::filesystem::is_directory(folder)) return 0;
   for (const auto& entry : std::filesystem::directory_iterator(folder)) {
+    if (!entry.is_regular_file()) continue;  // plans/robots/, the robot files the plans name
     std::ifstream in(entry.path(), std::ios::binary);
     const std::string bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
     INFO(target.name << ": " << entry.path().string());

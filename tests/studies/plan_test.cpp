@@ -318,3 +318,19 @@ TEST_CASE("Plan files: the index rule key, its errors, and runs.csv with one lin
   CHECK_THAT(bad_err.str(), Contains("\"gaus\" is not one of grid, surrogate, fast"));
   CHECK_FALSE(std::filesystem::exists(dir.file("bad") + "/summary.json"));
 }
+
+TEST_CASE("Plan files: the controller is a factor, on a robot imported from CASPR", "[studies][plan][controller]") {
+  const test::TempDir dir;
+  const std::string out = dir.file("ipanema2");
+  std::ostringstream log, err;
+  const int code = app::run_cli({"run", kPlans + "ipanema2_controller.toml", "--out", out, "--quiet"}, log, err);
+  INFO(err.str());
+  REQUIRE(code == 0);  // its expectations hold
+  const auto summary = nlohmann::json::parse(std::ifstream(out + "/summary.json"));
+  REQUIRE(summary["runs"].size() == 4u);
+  for (const auto& run : summary["runs"]) {
+    const double index = run["responses"]["index"].get<double>();
+    if (run["factors"]["C"] == "pretensioned") CHECK(index < 1e-9);
+    else CHECK(index > 1e-4);  // the standard controller: the platform sinks on its stretched cables
+  }
+}
