@@ -30,6 +30,7 @@ cdpr_add_test_suite(core_tests
   robot/pulley_axis_validation_test.cpp
   robot/caspr_import_test.cpp
   cable/pulley_axis_test.cpp
+  every_cable/tilted_axes_test.cpp
   compensation/pretensioned_controller_test.cpp
   math/rotation_test.cpp
   three_cable/standard_model_test.cpp
