@@ -19,7 +19,8 @@ find_package(CLI11 REQUIRED)
 find_package(Boost 1.74 REQUIRED)          # Boost.Math: distributions (ANOVA, Lenth); Boost.Random: Sobol points
 find_package(tomlplusplus 3 REQUIRED)     # plan files
 find_package(muparser REQUIRED)           # expression responses of plan files
-find_package(tinyxml2 REQUIRED)           # JUnit files of plan expectations (cdpr run --junit)
+find_package(tinyxml2 REQUIRED)           # JUnit files of plan expectations (cdpr run --junit), CASPR robots
+find_package(md4c REQUIRED)               # report.html from report.md
 find_package(MPI COMPONENTS CXX QUIET)    # `mpirun -np K cdpr run PLAN` (docs/cluster.md)
 option(CDPR_WITH_MPI "run plans over MPI ranks (needs libopenmpi-dev)" ${MPI_CXX_FOUND})
 if(CDPR_WITH_MPI AND NOT MPI_CXX_FOUND)

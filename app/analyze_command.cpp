@@ -7,6 +7,7 @@
 #include <memory>
 #include <string>
 
+#include "studies/output/html_report.hpp"
 #include "studies/plan/expectation_output.hpp"
 #include "studies/plan/measured_plan.hpp"
 #include "studies/plan/plan_file.hpp"
@@ -33,6 +34,7 @@ int analyze(AnalyzeFlags& flags, std::ostream& out) {
   studies::write_plan(ctx, result);
   if (!flags.junit.empty()) studies::write_junit(flags.junit, plan.name, result.expectations);
   studies::print_expectations(out, result.expectations);
+  studies::write_report_html(flags.out);
   fmt::print(out, "wrote {}\n", flags.out);
   return studies::all_hold(result.expectations) ? 0 : 3;  // 3: an expectation fails, as `cdpr run`
 }

@@ -9,6 +9,7 @@
 #include "core/model/model_serialisation.hpp"
 #include "core/robot/robot_file.hpp"
 #include "core/robot/frame.hpp"
+#include "studies/output/html_report.hpp"
 #include "studies/calibration/calibration_output.hpp"
 #include "studies/calibration/design_study.hpp"
 #include "studies/text_input.hpp"
@@ -88,7 +89,8 @@ int run_fit(const FitFlags& flags, std::ostream& out) {
   std::size_t outliers = 0;
   for (const studies::MeasurementResidual& x : r.residuals) outliers += x.outlier ? 1 : 0;
   if (outliers > 0) fmt::print(out, "  {} outlier(s), listed in {}/summary.json\n", outliers, flags.out);
-  fmt::print(out, "written to {}/ (calibrated_robot.json, summary.json, residuals.csv, report.md)\n", flags.out);
+  studies::write_report_html(flags.out);
+  fmt::print(out, "written to {}/ (calibrated_robot.json, summary.json, residuals.csv, report.md, report.html)\n", flags.out);
   return 0;
 }
 

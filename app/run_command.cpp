@@ -20,6 +20,7 @@
 #include "engine/interruption.hpp"
 #include "engine/progress.hpp"
 #include "engine/stage_cache.hpp"
+#include "studies/output/html_report.hpp"
 #include "studies/plan/expectation_output.hpp"
 #include "studies/plan/measured_plan.hpp"
 #include "studies/plan/plan_file.hpp"
@@ -42,6 +43,7 @@ struct RunFlags {
   int threads = 0;
   bool resume = false;
   bool quiet = false;
+  bool no_html = false;  ///< no report.html beside report.md
   std::optional<std::string> rw_search;  ///< none: as the plan says
   double max_memory_gib = engine::kDefaultMemoryBudget / (1024.0 * 1024 * 1024);
   std::size_t points = 0;   ///< 0: as the plan says
@@ -179,6 +181,7 @@ int run_plan_on(RunFlags& flags, const std::shared_ptr<const engine::Cluster>& c
   if (!flags.junit.empty()) studies::write_junit(flags.junit, plan.name, result.expectations);
   engine::throw_if_interrupted();
   std::filesystem::remove_all(flags.out + "/.checkpoint");
+  if (!flags.no_html && cluster->rank() == 0) studies::write_report_html(flags.out);
   if (!cluster->single()) fmt::print(out, "{} ranks × {} threads\n", cluster->size(), ctx.engine.threads);
   studies::print_expectations(out, result.expectations);
   fmt::print(out, "wrote {}\n", flags.out);
@@ -215,6 +218,7 @@ std::function<int(std::ostream& out)> add_run_command(CLI::App& app) {
                   "also write the plan's expectations ([[expect]]) as a JUnit XML file, a test case each, for CI "
                   "test reporters; the exit status is 3 when one fails");
   cmd->add_flag("--quiet", flags->quiet, "no progress on stderr");
+  cmd->add_flag("--no-html", flags->no_html, "no report.html beside report.md");
   cmd->add_option("--rw-search", flags->rw_search,
                   "override how every RW_max finds its feasible nodes: columns or exhaustive (default: the plan's "
                   "[rw_max] search, columns)");

@@ -15,6 +15,7 @@
 #include "engine/interruption.hpp"
 #include "engine/progress.hpp"
 #include "engine/stage_cache.hpp"
+#include "studies/output/html_report.hpp"
 
 namespace cdpr::app {
 
@@ -30,6 +31,7 @@ struct EngineFlags {
   bool resume = false;
   bool quiet = false;
   bool timing = false;
+  bool no_html = false;
   double max_memory_gib = engine::kDefaultMemoryBudget / (1024.0 * 1024 * 1024);
 };
 
@@ -49,6 +51,7 @@ void add_engine_flags(StudyCommand& c) {
   cmd.add_flag("--resume", c.engine.resume, "go on from the checkpoint an interrupted run left in --out");
   cmd.add_flag("--quiet", c.engine.quiet, "no progress on stderr");
   cmd.add_flag("--timing", c.engine.timing, "print the time and rate of every evaluation");
+  cmd.add_flag("--no-html", c.engine.no_html, "no report.html beside each report.md");
   c.options.add(cmd, {studies::StudyOption::within("--threads", "worker threads (0: all cores)", &c.engine.threads, 0,
                                                    engine::kMaxThreads),
                       studies::StudyOption::above("--max-memory", "largest point set a study may hold, GiB",
@@ -102,6 +105,7 @@ int run_study(StudyCommand& c, const std::vector<StudyCommand>& all, std::ostrea
   const int code = c.study->run(ctx);
   engine::throw_if_interrupted();  // a Ctrl-C after the last evaluation still counts
   std::filesystem::remove_all(ctx.out_dir + "/.checkpoint");  // complete: nothing to resume
+  if (!c.engine.no_html) studies::write_report_htmls(ctx.out_dir);
   if (!c.study->top_level()) fmt::print(out, "wrote {}\n", ctx.out_dir);
   return code;
 }

@@ -13,8 +13,8 @@ cd "$(dirname "$0")/.."
 # arrive would rebuild the engine (MPI) and add the Python module anyway.
 packages=(build-essential cmake ccache libeigen3-dev libceres-dev libtbb-dev libfmt-dev catch2
           nlohmann-json3-dev libcli11-dev gnuplot-nox libboost-math-dev libboost-random-dev libtomlplusplus-dev
-          libmuparser-dev libopenmpi-dev openmpi-bin dpkg-dev libtinyxml2-dev
-          python3-dev python3-numpy pybind11-dev python3-pytest python3-matplotlib)
+          libmuparser-dev libopenmpi-dev openmpi-bin dpkg-dev libtinyxml2-dev libmd4c-html0-dev libjs-three
+          python3-dev python3-numpy pybind11-dev python3-pytest python3-matplotlib chromium)
 for option in "$@"; do
   case $option in
     --with-reliability) packages+=(clang libclang-rt-14-dev llvm clang-15 llvm-15) ;;

@@ -40,6 +40,7 @@ add_library(cdpr_studies
   index/graded_box.cpp
   index/cell_sums.cpp
   output/gnuplot.cpp
+  output/html_report.cpp
   output/pareto_chart.cpp
   output/json_output.cpp
   output/records_csv.cpp
@@ -105,7 +106,7 @@ target_link_libraries(cdpr_studies
   # fmt and toml++ are public: the plan parsers' headers (studies/plan/plan_section.hpp) use them.
   PUBLIC cdpr::core cdpr::engine cdpr::doe cdpr::sensitivity nlohmann_json::nlohmann_json fmt::fmt
          tomlplusplus::tomlplusplus
-  PRIVATE muparser::muparser tinyxml2::tinyxml2 Boost::headers $<BUILD_INTERFACE:cdpr_warnings>)
+  PRIVATE muparser::muparser tinyxml2::tinyxml2 md4c::md4c-html Boost::headers $<BUILD_INTERFACE:cdpr_warnings>)
 
 # A user-defined plan in a few lines of C++ (shown in docs/cpp.md).
 add_executable(doe_example examples/doe_example.cpp)

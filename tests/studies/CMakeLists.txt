@@ -1,5 +1,6 @@
 cdpr_add_test_suite(studies_tests
   SOURCES
+  html_report_test.cpp
     compensated_responses_test.cpp
     correction_table_test.cpp
     evaluate_points_test.cpp
