@@ -117,8 +117,7 @@ int print_three_cables(const core::EquilibriumModel& model, const core::Equilibr
   std::vector<double> standard, extended;
   for (int i = 0; i < robot.cable_count(); ++i) {
     standard.push_back(core::standard_length<double>(robot.pulleys[i], robot.winches[i], p_des));
-    const auto g = core::cable_geometry<double>(robot.pulleys[i], robot.winches[i], robot.pulley_of(i),
-                                                p_des, options.model.exact_dr);
+    const auto g = core::cable_geometry<double>(robot.mount(i), robot.pulley_of(i), p_des, options.model.exact_dr);
     extended.push_back(g.valid() ? g.L_TE : std::numeric_limits<double>::quiet_NaN());
   }
 

@@ -27,11 +27,30 @@ std::string kind(const RobotRow& row) {
                      row.studied.robot.rigid_platform() ? "rigid platform" : "point mass");
 }
 
-// "yes", "no" or "-": whether DR's position index is below SR's.
+// The mean position errors of SR and DR over the nodes both hold, and how many there are.
+struct CommonNodes {
+  double sr = 0.0, dr = 0.0;
+  std::size_t nodes = 0;
+};
+
+CommonNodes common_nodes(const JointIndices& sr, const JointIndices& dr) {
+  CommonNodes c;
+  for (std::size_t n = 0; n < sr.node_errors.size() && n < dr.node_errors.size(); ++n) {
+    if (std::isnan(sr.node_errors[n]) || std::isnan(dr.node_errors[n])) continue;
+    c.sr += sr.node_errors[n];
+    c.dr += dr.node_errors[n];
+    ++c.nodes;
+  }
+  return c;
+}
+
+// "yes", "no" or "-": whether DR's mean position error is below SR's over the nodes both hold.
 std::string dr_beats_sr(const RobotRow& row) {
   const JointIndices *sr = of(row, core::Joint::kSR), *dr = of(row, core::Joint::kDR);
-  if (!sr || !dr || !std::isfinite(sr->position_index) || !std::isfinite(dr->position_index)) return "-";
-  return dr->position_index < sr->position_index ? "yes" : "no";
+  if (!sr || !dr) return "-";
+  const CommonNodes c = common_nodes(*sr, *dr);
+  if (c.nodes == 0) return "-";
+  return fmt::format("{} ({} nodes)", c.dr < c.sr ? "yes" : "no", c.nodes);
 }
 
 nlohmann::json joint_json(const JointIndices& j) {
@@ -89,7 +108,8 @@ void write_report(const std::string& dir, const std::vector<RobotRow>& rows, con
             "errors with no pulleys (the cables' elasticity alone) and with the paper's SR and DR pulleys (h = {:g} mm, "
             "r_p = {:g} mm), over every node where the solver finds the equilibrium near the desired pose, within the "
             "tension limits or not (statuses converged, over_tension, slack); the \"within\" columns give the share of the "
-            "nodes whose equilibrium keeps every tension within the robot's limits.\n\n",
+            "nodes whose equilibrium keeps every tension within the robot's limits; \"DR beats SR\" compares the two "
+            "over the nodes both hold.\n\n",
             s.rw_nodes, s.min_tension, s.index_points, 1e3 * s.lever_arm, 1e3 * s.radius);
   out.print("| robot | cables | kind | controller | RW_max m³ | none mm | SR mm | DR mm | SR mrad | DR mrad | SR within % | "
             "DR within % | DR beats SR |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");

@@ -54,9 +54,9 @@ std::string diagnose(const core::Robot& robot, const studies::StatusCounts& coun
     if (counts.of(s) > 0) by.emplace_back(counts.of(s), studies::to_string(s));
   }
   std::sort(by.rbegin(), by.rend());
-  std::string text = "no node of the frame holds the platform under the standard model:";
+  std::string text = "no box of the frame's grid holds the platform at every node under the standard model (its nodes:";
   for (const auto& [n, name] : by) text += fmt::format(" {} {},", n, name);
-  text.pop_back();
+  text.back() = ')';
   if (robot.rigid_platform() && core::hangs_below_pulleys(robot)) {
     double top = robot.anchors.front().z();
     for (const core::Vec3& b : robot.anchors) top = std::max(top, b.z());
@@ -86,6 +86,7 @@ JointIndices joint_indices(const studies::StudyContext& ctx, const core::Robot& 
   double position = 0.0, orientation = 0.0;
   for (const studies::PointRecord& r : records) {
     out.nodes += r.status != studies::PointStatus::kOutsideFrame;
+    out.node_errors.push_back(held(r.status) ? r.error : std::nan(""));
     if (!held(r.status)) continue;
     ++out.held;
     position += r.error;

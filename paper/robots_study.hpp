@@ -43,6 +43,8 @@ struct JointIndices {
   std::size_t held = 0;   ///< nodes with an equilibrium: converged, over_tension or slack
   /// Mean ||p - p_des|| (m) and orientation error (rad) over the held nodes; NaN without any.
   double position_index = 0.0, orientation_index = 0.0;
+  /// Each grid node's ||p - p_des||, m; NaN where the node is not held.
+  std::vector<double> node_errors;
   /// Share of the nodes whose equilibrium is within every limit (converged), %.
   double within_limits_percent() const;
 };

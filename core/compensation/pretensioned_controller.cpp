@@ -57,7 +57,9 @@ PretensionedCommand pretensioned_command(const Robot& robot, const Vec3& p_des, 
   for (int i = 0; i < robot.cable_count(); ++i) {
     const auto k = static_cast<std::size_t>(i);
     const double strain = robot.cable_law(i, model.elastic).strain(out.planned.tensions[i]);
-    out.lengths.push_back(standard[k] / (1.0 + strain) - robot.length_offset(i));
+    // The controller's model is the standard one: it does not know the encoders' offsets, which
+    // the winches add to what it commands (as with the standard controller's L_TS).
+    out.lengths.push_back(standard[k] / (1.0 + strain));
   }
   return out;
 }

@@ -16,7 +16,7 @@ namespace cdpr::core {
 
 struct PretensionedCommand {
   ForceDistribution planned;   ///< t*, N, in cable order
-  std::vector<double> lengths; ///< commanded, m (less each cable's length offset); empty unless planned
+  std::vector<double> lengths; ///< commanded, m (the winches add each cable's length offset); empty unless planned
   bool holds() const { return planned.feasible() && !lengths.empty(); }
 };
 

@@ -24,6 +24,10 @@ void set_joint(PulleyDesign* pulley, Joint joint) {
 }
 
 void set_winch_heights(Robot* robot, double z) {
+  if (!robot->vertical_axes()) {
+    throw std::invalid_argument("winches.z sets every winch's height: on a robot whose pulleys swivel about tilted axes "
+                                "it would move the winches off them; change the dead lengths in the robot file instead");
+  }
   if (!robot->floor) robot->floor = Frame(*robot).floor();
   for (Vec3& c : robot->winches) c.z() = z;
 }
@@ -42,8 +46,12 @@ std::size_t at(int cable) { return static_cast<std::size_t>(cable); }
 
 template <int Axis>
 void set_pulley_coordinate(double v, int cable, Robot* r, EvaluationOptions*) {
+  const double by = v - r->pulleys[at(cable)][Axis];
   r->pulleys[at(cable)][Axis] = v;
-  if (Axis < 2) r->winches[at(cable)][Axis] = v;  // the winch stays on the vertical below its pulley
+  // The winch stays on the vertical below its pulley; on a tilted axis it moves with the pulley
+  // (the dead length kept), so that it stays on that axis.
+  if (!r->mount(cable).vertical) r->winches[at(cable)][Axis] += by;
+  else if (Axis < 2) r->winches[at(cable)][Axis] = v;
 }
 
 // Every cable's pulley design, the robot's and each cable's own.
@@ -172,6 +180,11 @@ void add_robot_entries(Entries* out) {
                   [](double v, int, Robot* r, EvaluationOptions*) { set_winch_heights(r, v); }});
   out->push_back({"winches[i].z", "m", {}, "", FlagStyle::kNone, "height of winch i's exit point, m (the floor stays)",
                   [](double v, int cable, Robot* r, EvaluationOptions*) {
+                    if (!r->mount(cable).vertical) {
+                      throw std::invalid_argument(fmt::format("winches[{}].z: cable {}'s pulley swivels about a tilted axis, "
+                                                              "which its winch must stay on; change its dead length in the "
+                                                              "robot file instead", cable + 1, cable + 1));
+                    }
                     if (!r->floor) r->floor = Frame(*r).floor();
                     r->winches[at(cable)].z() = v;
                   }});
@@ -184,6 +197,7 @@ void add_robot_entries(Entries* out) {
   out->push_back({"frame.scale", "", {}, "", FlagStyle::kNone, "factor on every coordinate of pulleys, winches and floor",
                   [](double v, int, Robot* r, EvaluationOptions*) {
                     if (r->floor) *r->floor *= v;
+                    if (r->ceiling) *r->ceiling *= v;
                     for (Vec3& a : r->pulleys) a *= v;
                     for (Vec3& c : r->winches) c *= v;
                   }});

@@ -25,7 +25,11 @@ template <typename Tensions>
 SetStatus tension_limits_status(const Robot& robot, const ModelOptions& model, bool rigid, const Tensions& tensions) {
   const auto [lowest, highest] = std::minmax_element(std::begin(tensions), std::end(tensions));
   if (*highest > robot.cable.max_tension) return SetStatus::kOverTension;
-  if (rigid && (*lowest < minimum_tension(robot, model) || (model.strict && *lowest <= 0.0))) return SetStatus::kSlack;
+  // A rigid platform: the larger of the robot's and the options' minimum; a point mass on every
+  // cable has slack cables in its equilibrium, and only the robot's own t_min (CASPR's force_min).
+  const double t_min = rigid ? minimum_tension(robot, model) : robot.cable.min_tension;
+  if (t_min > 0.0 && *lowest < t_min) return SetStatus::kSlack;
+  if (rigid && model.strict && *lowest <= 0.0) return SetStatus::kSlack;
   return SetStatus::kConverged;
 }
 

@@ -137,6 +137,12 @@ CasprCable read_cable(const XmlSource& src, const XMLElement* cable, const Vec3&
   if (reference != "joint" && reference != "com") {
     src.fail(cable, fmt::format("attachment_reference \"{}\": expected joint or com", reference));
   }
+  for (const XMLElement* e = cable->FirstChildElement(); e != nullptr; e = e->NextSiblingElement()) {
+    const std::string tag = e->Name();
+    if (tag != "properties" && tag != "attachments") {
+      src.fail(e, "cdpr does not import this part of a cable (its pulleys come from --joint, --h, --rp and --axis)");
+    }
+  }
   CasprCable c;
   const XMLElement* properties = src.child(cable, "properties");
   c.force_min = src.number(src.child(properties, "force_min"));
@@ -146,9 +152,12 @@ CasprCable read_cable(const XmlSource& src, const XMLElement* cable, const Vec3&
        a = a->NextSiblingElement("attachment")) {
     const double link = src.number(src.child(a, "link"));
     const Vec3 location = src.point(src.child(a, "location"));
-    if (link == 0.0) c.base = location, seen |= 1;
-    else if (link == 1.0) c.platform = reference == "com" ? Vec3(location + com) : location, seen |= 2;
-    else src.fail(a, fmt::format("attachment to link {}: cdpr imports single-body models (links 0 and 1)", link));
+    if (link != 0.0 && link != 1.0) src.fail(a, fmt::format("attachment to link {}: cdpr imports single-body models (links 0 and 1)", link));
+    const int bit = link == 0.0 ? 1 : 2;
+    if ((seen & bit) != 0) src.fail(a, fmt::format("a second attachment to link {}: a cable runs from one frame point to one platform point", link));
+    seen |= bit;
+    if (link == 0.0) c.base = location;
+    else c.platform = reference == "com" ? Vec3(location + com) : location;
   }
   if (seen != 3) src.fail(cable, "each cable needs one attachment on link 0 (the frame) and one on link 1 (the platform)");
   return c;
@@ -194,13 +203,23 @@ void set_tension_bounds(const std::vector<CasprCable>& cables, const std::string
   robot->sources.emplace_back("cable.min_tension", file + ": the largest force_min of the cables");
 }
 
+// The height the robot starts at: q_initial's, else the middle of q_min and q_max, else the
+// highest pulley (every pulley then counts as an upper one).
+double start_height(const CasprBody& body, const Robot& robot) {
+  if (body.start) return body.start->z();
+  if (body.lower && body.upper) return 0.5 * (body.lower->z() + body.upper->z());
+  double highest = robot.pulleys.front().z();
+  for (const Vec3& a : robot.pulleys) highest = std::max(highest, a.z());
+  return highest;
+}
+
 // Floor and ceiling: suspended (every pulley at or above the start pose) hangs below its
 // lowest pulley, down to q_min's z; fully constrained spans its pulleys' heights within q_min
 // and q_max.
 void set_frame(const CasprBody& body, const std::string& file, Robot* robot) {
   double lowest = robot->pulleys.front().z(), highest = lowest;
   for (const Vec3& a : robot->pulleys) lowest = std::min(lowest, a.z()), highest = std::max(highest, a.z());
-  const double start = body.start ? body.start->z() : highest;
+  const double start = start_height(body, *robot);
   const double floor = body.lower ? body.lower->z() : 0.0;
   if (lowest >= start) {
     robot->floor = std::min(floor, lowest - 1e-3);
@@ -214,7 +233,9 @@ void set_frame(const CasprBody& body, const std::string& file, Robot* robot) {
 }
 
 void add_mounts(const std::vector<CasprCable>& cables, const CasprBody& body, const CasprImportOptions& o, Robot* robot) {
-  const double start = body.start ? body.start->z() : std::numeric_limits<double>::infinity();
+  for (const CasprCable& c : cables) robot->pulleys.push_back(c.base);
+  const double start = start_height(body, *robot);
+  robot->pulleys.clear();
   bool any_tilted = false;
   for (const CasprCable& c : cables) {
     const Vec3 axis = (o.lower_axis && c.base.z() < start) ? *o.lower_axis : o.axis;

@@ -44,15 +44,15 @@ constexpr double kAxisTolerance = 1e-9;  // |a| - 1
 void validate_axes(const Robot& robot) {
   if (robot.pulley_axes.empty()) return;
   if (robot.pulley_axes.size() != robot.pulleys.size()) {
-    throw std::invalid_argument(fmt::format("pulley_axes has {} axes for {} cables: give one per cable",
+    throw std::invalid_argument(fmt::format("axes has {} axes for {} cables: give one per cable",
                                             robot.pulley_axes.size(), robot.pulleys.size()));
   }
   for (std::size_t i = 0; i < robot.pulley_axes.size(); ++i) {
     const Vec3& a = robot.pulley_axes[i];
-    require_finite_point(fmt::format("pulley_axes[{}]", i + 1), a);
+    require_finite_point(fmt::format("axes[{}]", i), a);
     if (std::abs(a.norm() - 1.0) > kAxisTolerance) {
       throw std::invalid_argument(fmt::format(
-          "pulley_axes[{}] = ({}, {}, {}) of cable {} has length {}: it must be a unit vector (within {})", i + 1, a.x(),
+          "axes[{}] = ({}, {}, {}) of cable {} has length {}: it must be a unit vector (within {})", i, a.x(),
           a.y(), a.z(), i + 1, a.norm(), kAxisTolerance));
     }
   }
@@ -91,7 +91,9 @@ void validate_geometry(const Robot& robot) {
   for (int i = 0; i < m; ++i) {
     for (int j = i + 1; j < m; ++j) {
       if ((robot.pulleys[i] - robot.pulleys[j]).norm() < kVerticalTolerance) {
-        throw std::invalid_argument(fmt::format("pulleys[{}] and pulleys[{}] stand at one point; they must differ", i, j));
+        const Vec3& a = robot.pulleys[i];
+        throw std::invalid_argument(fmt::format("pulleys[{}] and pulleys[{}] stand at one point, ({}, {}, {}) (within {} m): "
+                                                "two pulleys cannot share it", i, j, a.x(), a.y(), a.z(), kVerticalTolerance));
       }
     }
   }
@@ -168,7 +170,15 @@ std::pair<double, double> lowest_pulley_and_ceiling(const Robot& robot) {
 
 void validate_floor(const Robot& robot) {
   const auto [lowest_pulley, ceiling] = lowest_pulley_and_ceiling(robot);
-  if (!robot.floor) return;
+  if (!robot.floor) {
+    double lowest_winch = robot.winches.front().z();
+    for (const Vec3& c : robot.winches) lowest_winch = std::min(lowest_winch, c.z());
+    if (!(lowest_winch < ceiling)) {
+      throw std::invalid_argument(fmt::format("the frame's floor, the lowest winch at {} m, must be below its ceiling, {} m: "
+                                              "give the robot a floor (and a ceiling)", lowest_winch, ceiling));
+    }
+    return;
+  }
   if (!robot.ceiling && (!std::isfinite(*robot.floor) || !(*robot.floor < lowest_pulley))) {
     throw std::invalid_argument(fmt::format("floor = {} m must be finite and below the lowest pulley, {} m",
                                             *robot.floor, lowest_pulley));

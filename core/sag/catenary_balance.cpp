@@ -26,6 +26,10 @@ CatenaryBalance make_catenary_balance(const Robot& robot, std::vector<int> cable
     throw std::invalid_argument(fmt::format("cable.linear_mass = {} kg/m must be finite and >= 0", mass));
   }
   require_linear_law_for_catenary(robot);
+  if (!robot.vertical_axes()) {
+    throw std::invalid_argument("catenary cables hang in vertical pulley planes: robot \"" + robot.name +
+                                "\" has a pulley whose swivel axis is not +z (MODEL.md §11)");
+  }
   CatenaryBalance balance;
   balance.robot = &robot;
   balance.weight_per_length = robot.cable_weight_per_length();

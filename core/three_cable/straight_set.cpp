@@ -29,10 +29,10 @@ SetResult evaluate_straight_set(const Robot& robot, const DegmProblem& problem, 
     result.status = accessible ? SetStatus::kNotConverged : SetStatus::kInaccessible;
     return result;
   }
-  // Low branch: the platform hangs below every active sheave centre (along its axis).
+  // Low branch: the platform hangs below every active sheave centre (in height, as the paper's
+    // scheme picks the lower root, whatever the pulleys' axes).
   for (int k = 0; k < 3; ++k) {
-    const CableMount& mount = problem.mounts[k];
-    if (!(mount.height<double>(solution.p) < mount.height<double>(state.cables[k].H))) {
+    if (!(solution.p.z() < state.cables[k].H.z())) {
       result.status = SetStatus::kInaccessible;
       return result;
     }

@@ -98,3 +98,14 @@ TEST_CASE("Pretensioned controller: the three-cable model is refused, as it hold
   REQUIRE(e.feasible());
   CHECK(e.error < 1e-9);  // every cable's planned tension holds the point mass at p_des
 }
+
+TEST_CASE("Pretensioned controller: an encoder's offset is not the controller's to know", "[core][controller]") {
+  core::Robot robot = ipanema2(core::Joint::kNone);
+  robot.cable_length_offset.assign(8, 0.0);
+  robot.cable_length_offset[0] = 0.005;  // cable 1 pays out 5 mm more than commanded
+  const core::EquilibriumModel model(robot, pretensioned(20.0));
+  const core::Equilibrium e = model.solve(core::Command(Vec3(0.0, 0.0, 3.0)));
+  CHECK(e.error > 1e-3);  // the platform moves, as under the standard controller: calibration sees it
+  const core::EquilibriumModel exact(ipanema2(core::Joint::kNone), pretensioned(20.0));
+  CHECK(e.commanded == exact.solve(core::Command(Vec3(0.0, 0.0, 3.0))).commanded);
+}

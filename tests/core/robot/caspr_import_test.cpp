@@ -82,8 +82,15 @@ TEST_CASE("CASPR import: a suspended robot hangs below its pulleys down to q_min
 }
 
 TEST_CASE("CASPR import: com attachments, cable sets, options", "[core][caspr]") {
-  const core::Robot macarm = import_robot("MACARM");  // attachment_reference="com"
-  CHECK(macarm.cable_count() == 8);
+  // MACARM's attachments are given about the centre of mass (attachment_reference="com"): with
+  // its centre of mass moved, b_i = location + com.
+  const std::string bodies = caspr_edited(caspr_file("MACARM_bodies.xml"), "<com_location>0 0 0</com_location>",
+                                          "<com_location>0.1 -0.2 0.05</com_location>");
+  const core::Robot macarm = core::import_caspr(bodies, "MACARM_bodies.xml", caspr_file("MACARM_cables.xml"),
+                                                "MACARM_cables.xml", {});
+  const core::Robot at_zero = import_robot("MACARM");
+  REQUIRE(macarm.cable_count() == 8);
+  for (int i = 0; i < 8; ++i) CHECK((macarm.anchors[i] - at_zero.anchors[i] - Vec3(0.1, -0.2, 0.05)).norm() < 1e-15);
   core::CasprImportOptions iros;
   iros.cable_set = "IROS_CASPR_2016";
   const core::Robot ipanema1 = import_robot("IPAnema_1", iros);
@@ -120,4 +127,8 @@ TEST_CASE("CASPR import: what cdpr does not model is refused, naming the element
   const std::string point = caspr_edited(cables, "-4.0 3.0 5.0", "-4.0 3.0");
   CHECK_THAT(import_error(bodies, point), Contains("<location>: expected 3 numbers"));
   CHECK_THAT(import_error(cables, cables), Contains("root element must be <bodies_system>"));
+  const std::string pulley = caspr_edited(cables, "</attachments>", "</attachments><base_rotating_pulley/>");
+  CHECK_THAT(import_error(bodies, pulley), Contains("<base_rotating_pulley>") && Contains("does not import"));
+  const std::string twice = caspr_edited(cables, "<attachment>", "<attachment><link>0</link><location>1 1 1</location></attachment><attachment>");
+  CHECK_THAT(import_error(bodies, twice), Contains("a second attachment to link 0"));
 }

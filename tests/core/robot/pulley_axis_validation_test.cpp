@@ -34,7 +34,7 @@ TEST_CASE("Robot axes: a tilted axis with its winch on it is valid", "[core][rob
 TEST_CASE("Robot axes: zero, non-unit and off-axis winches are refused with the cable's number", "[core][robot][axis]") {
   core::Robot zero = tilted_cdpr4();
   zero.pulley_axes[2] = Vec3::Zero();
-  CHECK_THROWS_WITH(core::validate(zero), Contains("pulley_axes[3]") && Contains("cable 3") && Contains("unit vector"));
+  CHECK_THROWS_WITH(core::validate(zero), Contains("axes[2]") && Contains("cable 3") && Contains("unit vector"));
   core::Robot longer = tilted_cdpr4();
   longer.pulley_axes[2] = Vec3(0.0, 0.0, 1.001);
   CHECK_THROWS_WITH(core::validate(longer), Contains("length 1.001"));
