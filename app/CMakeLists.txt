@@ -11,6 +11,7 @@ add_library(cdpr_app
   compensate_every_cable.cpp
   correction_table_command.cpp
   import_command.cpp
+  view_command.cpp
   point_command.cpp
   catenary_report.cpp
   point_json.cpp

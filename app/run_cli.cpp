@@ -14,6 +14,7 @@
 #include "app/calibrate_command.hpp"
 #include "app/compensate_command.hpp"
 #include "app/import_command.hpp"
+#include "app/view_command.hpp"
 #include "app/point_command.hpp"
 #include "app/run_command.hpp"
 #include "app/study_command.hpp"
@@ -117,6 +118,7 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   commands.push_back(add_run_command(app));
   commands.push_back(add_analyze_command(app));
   commands.push_back(add_import_command(app));
+  commands.push_back(add_view_command(app));
 
   if (const std::string unknown = unknown_command(app, args); !unknown.empty()) {
     err << "error: " << unknown << '\n';

@@ -15,6 +15,7 @@
 #include "studies/output/gnuplot.hpp"
 #include "studies/output/json_output.hpp"
 #include "studies/output/pareto_chart.hpp"
+#include "studies/output/view_output.hpp"
 #include "studies/plane/plane_output.hpp"
 #include "studies/volume/volume_output.hpp"
 
@@ -259,6 +260,10 @@ void write_cogiro(const studies::StudyContext& ctx, const CogiroResult& result, 
   plot_plan(ctx.out_dir, result);
   write_maps(ctx.out_dir + "/optimum", result, settings);
   write_cogiro_report(ctx.out_dir + "/report.md", result, settings, summary.value("seconds", 0.0));
+  // CoGiRo in 3-D beside the report: with SR pulleys at the centre of its plane, that plane's
+  // errors and the plan's RW_C.
+  studies::write_view(ctx.out_dir + "/view.html", core::EquilibriumModel(result.of(core::Joint::kSR).robot, ctx.options),
+                      core::Vec3(0.0, 0.0, settings.plane.z.value_or(2.0)), ctx.out_dir + "/sr/plane/plane.csv", ctx.out_dir);
   if (ctx.log) log_answers(*ctx.log, cogiro_answers(result));
 }
 

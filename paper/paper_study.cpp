@@ -16,6 +16,7 @@
 #include "paper/young_output.hpp"
 #include "studies/index/index_output.hpp"
 #include "studies/output/json_output.hpp"
+#include "studies/output/view_output.hpp"
 
 namespace cdpr::paper {
 
@@ -115,6 +116,12 @@ nlohmann::json run_paper_study(const StudyContext& ctx, const PaperStudySettings
   summary["seconds"] = seconds;
   studies::write_summary_json(ctx.out_dir, summary);
   std::ofstream(ctx.out_dir + "/report.md") << paper_report_markdown({results, resolution, settings.quick, claims, seconds});
+  // The robot in 3-D beside the report: CDPR4 with the paper's SR pulleys at the centre of its
+  // z = 2.5 m plane, that plane's errors and the plan's RW_C.
+  core::Robot cdpr4 = core::preset_robot("cdpr4");
+  cdpr4.pulley = {core::Joint::kSR, 0.100, 0.0665};
+  studies::write_view(ctx.out_dir + "/view.html", core::EquilibriumModel(cdpr4, ctx.options), core::Vec3(0.0, 0.0, 2.5),
+                      ctx.out_dir + "/section3/cdpr4_sr/plane/plane.csv", ctx.out_dir + "/doe");
   if (ctx.log) fmt::print(*ctx.log, "paper study done in {:.0f} s: {}/report.md\n", seconds, ctx.out_dir);
   return summary;
 }

@@ -1,7 +1,29 @@
 # Reusable studies on robots: the engine applied to desired poses, paths, planes, volumes,
 # workspaces and RW_max, robot experiments and the global index; typed results, and their
 # writers (CSV, summary.json, gnuplot) at the edges. Knows nothing of the paper or of CLI11.
+# The scripts `cdpr view` inlines in its page (docs/view.md), embedded at build time: three.js
+# and its orbit controls from Debian's libjs-three, and the page's own script.
+set(CDPR_THREE_JS /usr/share/javascript/three/build/three.min.js CACHE FILEPATH "three.js (Debian: libjs-three)")
+set(CDPR_ORBIT_CONTROLS_JS /usr/share/javascript/three/examples/js/controls/OrbitControls.js
+    CACHE FILEPATH "three.js's OrbitControls, the non-module build (Debian: libjs-three)")
+foreach(asset IN ITEMS "three_js|${CDPR_THREE_JS}" "orbit_controls_js|${CDPR_ORBIT_CONTROLS_JS}"
+                       "robot_view_js|${CMAKE_CURRENT_SOURCE_DIR}/output/robot_view.js")
+  string(REPLACE "|" ";" parts "${asset}")
+  list(GET parts 0 name)
+  list(GET parts 1 input)
+  if(NOT EXISTS "${input}")
+    message(FATAL_ERROR "cdpr view needs ${input}: apt-get install libjs-three (or set CDPR_THREE_JS, CDPR_ORBIT_CONTROLS_JS)")
+  endif()
+  add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/${name}.cpp
+    COMMAND ${CMAKE_COMMAND} -DINPUT=${input} -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/${name}.cpp -DNAME=${name}
+            -P ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
+    DEPENDS ${input} ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake VERBATIM)
+  list(APPEND cdpr_view_assets ${CMAKE_CURRENT_BINARY_DIR}/${name}.cpp)
+endforeach()
+set_source_files_properties(${cdpr_view_assets} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+
 add_library(cdpr_studies
+  ${cdpr_view_assets}
   numeric_csv.cpp
   sharded_stages.cpp
   calibration/calibration_fit.cpp
@@ -41,6 +63,9 @@ add_library(cdpr_studies
   index/cell_sums.cpp
   output/gnuplot.cpp
   output/html_report.cpp
+  output/view_output.cpp
+  output/view_assets.cpp
+  view/robot_scene.cpp
   output/pareto_chart.cpp
   output/json_output.cpp
   output/records_csv.cpp

@@ -29,6 +29,14 @@ if(NOT CDPR_SANITIZED)
   add_test(NAME docs_examples COMMAND ${PROJECT_SOURCE_DIR}/scripts/run_doc_examples.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
   set_tests_properties(docs_examples PROPERTIES TIMEOUT 600)
 endif()
+# The pages of `cdpr view` and report.html in headless Chromium (docs/view.md): no console
+# error, a line per cable and a marker per pulley, a picked node showing its CSV row, a
+# screenshot that is not blank; for the paper's report and CoGiRo's. Debian's python3 for its
+# matplotlib; skipped (77) without chromium.
+if(NOT CDPR_SANITIZED)
+  add_test(NAME browser_pages COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/browser_check.py $<TARGET_FILE:cdpr>)
+  set_tests_properties(browser_pages PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
+endif()
 # The rooms of core/ stand in one order: no include runs upward.
 add_test(NAME layout_core_rooms COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_core_rooms.sh)
 # Only the writers, codecs, keys and file formats use nlohmann-json.

@@ -7,6 +7,7 @@
 #include <boost/archive/iterators/transform_width.hpp>
 #include <filesystem>
 #include <cmath>
+#include <algorithm>
 #include <fstream>
 #include <regex>
 #include <sstream>
@@ -99,6 +100,35 @@ std::string with_inlined_figures(const std::string& html, const std::string& dir
   return out;
 }
 
+// Figures the report only links to (a PNG beside it): each link goes to the figure, and every
+// linked figure is shown in a "Figures" section at the end, so that the page holds them all.
+std::string with_linked_figures(const std::string& html, const std::string& dir) {
+  static const std::regex link("<a href=\"([^\":#]+\\.png)\">");
+  std::vector<std::string> figures;
+  std::string out;
+  auto last = html.cbegin();
+  for (std::sregex_iterator it(html.begin(), html.end(), link), end; it != end; ++it) {
+    const std::smatch& m = *it;
+    out.append(last, m[0].first);
+    last = m[0].second;
+    if (!fs::exists(fs::path(dir) / m[1].str())) {
+      out += m[0].str();
+      continue;
+    }
+    auto at = std::find(figures.begin(), figures.end(), m[1].str());
+    if (at == figures.end()) at = figures.insert(figures.end(), m[1].str());
+    out += fmt::format("<a href=\"#figure-{}\">", at - figures.begin() + 1);
+  }
+  out.append(last, html.cend());
+  if (figures.empty()) return out;
+  out += "<h2>Figures</h2>\n";
+  for (std::size_t k = 0; k < figures.size(); ++k) {
+    out += fmt::format("<figure id=\"figure-{0}\"><img src=\"{1}\" alt=\"{1}\"><figcaption>{0}. {1}</figcaption></figure>\n",
+                       k + 1, figures[k]);
+  }
+  return out;
+}
+
 // ✔ and ✘ in colour, so that the claims read at a glance.
 std::string with_marks(std::string html) {
   html = std::regex_replace(html, std::regex("✔"), "<span class=\"holds\">✔</span>");
@@ -133,6 +163,7 @@ table { border-collapse: collapse; margin: 1rem 0; font-size: 0.9em; }
 th, td { border: 1px solid #ccc; padding: 0.25rem 0.5rem; text-align: left; }
 tr:nth-child(even) td { background: #f6f6f6; }
 img { max-width: 100%; }
+figure { margin: 1.5rem 0; } figcaption { font-size: 0.85em; color: #555; }
 code { background: #f2f2f2; padding: 0 0.2rem; }
 .holds { color: #17803d; font-weight: bold; }
 .fails { color: #c0262d; font-weight: bold; }
@@ -147,7 +178,8 @@ std::string report_html(const std::string& markdown, const std::string& dir, con
   std::string contents;
   int linked = 0;
   std::string body = with_differences(
-      with_marks(with_inlined_figures(with_contents(markdown_to_html(markdown), &contents), dir, max_bytes, &linked)));
+      with_marks(with_inlined_figures(with_contents(with_linked_figures(markdown_to_html(markdown), dir), &contents), dir,
+                                      max_bytes, &linked)));
   const std::string note =
       linked == 0 ? ""
                   : fmt::format("<p class=\"note\">{} figure{} left as {} to the PNG files beside this page, to keep it "
@@ -156,8 +188,12 @@ std::string report_html(const std::string& markdown, const std::string& dir, con
   // The contents after the title, when there is one.
   const std::string nav = contents.empty() ? "" : "<nav><strong>Contents</strong>\n<ul>\n" + contents + "</ul></nav>\n";
   const std::size_t title_end = body.find("</h1>");
-  if (title_end != std::string::npos) body.insert(title_end + 5, "\n" + note + nav);
-  else body.insert(0, note + nav);
+  const std::string view = fs::exists(fs::path(dir) / "view.html")
+                               ? "<p class=\"note\">The robot in 3-D, with this study's errors: <a href=\"view.html\">view.html</a> "
+                                 "(rotate, zoom, click a node).</p>\n"
+                               : "";
+  if (title_end != std::string::npos) body.insert(title_end + 5, "\n" + note + view + nav);
+  else body.insert(0, note + view + nav);
   return fmt::format("<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>{}</title>\n<style>{}</style>\n"
                      "</head>\n<body>\n{}</body>\n</html>\n",
                      title, kStyle, body);

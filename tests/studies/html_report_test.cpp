@@ -56,6 +56,18 @@ TEST_CASE("report.html: tables, contents, marks, differences and inlined figures
   CHECK(html.find("<nav>") > html.find("</h1>"));  // the contents after the title
 }
 
+TEST_CASE("report.html: a figure the report only links to is shown at the end, the link going to it", "[studies][html]") {
+  const test::TempDir dir;
+  write_png(dir.file("map.png"));
+  const std::string html = studies::report_html("# R\n\nSee [the map](map.png) and [it again](map.png), [no such](none.png).\n",
+                                                dir.path().string(), "R");
+  CHECK_THAT(html, Contains("<a href=\"#figure-1\">the map</a>"));
+  CHECK_THAT(html, Contains("<a href=\"#figure-1\">it again</a>"));
+  CHECK_THAT(html, Contains("<a href=\"none.png\">"));  // nothing to show: the link stays
+  CHECK_THAT(html, Contains("<figure id=\"figure-1\"><img src=\"data:image/png;base64,"));
+  CHECK(html.find("figure-2") == std::string::npos);
+}
+
 TEST_CASE("report.html: over the budget, figures stay links and the page says so", "[studies][html]") {
   const test::TempDir dir;
   write_png(dir.file("fig.png"));
