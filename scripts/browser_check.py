@@ -27,7 +27,7 @@ CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
 def browser(work, *args):
     profile = os.path.join(work, "profile")
     command = [CHROMIUM, "--headless=new", "--no-sandbox", "--use-angle=swiftshader", "--enable-unsafe-swiftshader",
-               "--no-first-run", "--disable-extensions", f"--user-data-dir={profile}", *args]
+               "--no-first-run", "--disable-extensions", "--disable-dev-shm-usage", f"--user-data-dir={profile}", *args]
     env = dict(os.environ, HOME=work)
     return subprocess.run(command, check=True, capture_output=True, text=True, timeout=120, env=env).stdout
 
