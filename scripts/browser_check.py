@@ -74,9 +74,9 @@ def check_report(work, page, failures):
     dom = browser(work, "--virtual-time-budget=3000", "--dump-dom", f"file://{page}")
     name = os.path.relpath(page, work)
     figures = dom.count('src="data:image/png;base64,')
-    if "<nav>" not in dom or figures == 0 or 'href="view.html"' not in dom:
-        failures.append(f"{name}: contents {'<nav>' in dom}, {figures} inlined figures, view link {'view.html' in dom}")
-    print(f"{name}: loads, {figures} figures inlined, contents and the 3-D view linked")
+    if "<nav>" not in dom or figures == 0 or '<iframe class="view"' not in dom:
+        failures.append(f"{name}: contents {'<nav>' in dom}, {figures} inlined figures, 3-D view {'<iframe' in dom}")
+    print(f"{name}: loads, {figures} figures inlined, contents and the 3-D view embedded")
 
 
 def main():

@@ -155,6 +155,21 @@ std::string with_differences(const std::string& html) {
   return out;
 }
 
+// The 3-D view beside the report (cdpr view's page, self-contained), in the page itself: an
+// iframe of its text, so that report.html still needs no other file.
+std::string embedded_view(const std::string& page) {
+  std::string escaped;
+  escaped.reserve(page.size() + page.size() / 8);
+  for (const char c : page) {
+    if (c == '&') escaped += "&amp;";
+    else if (c == '"') escaped += "&quot;";
+    else escaped += c;
+  }
+  return "<h2>The robot in 3-D</h2>\n<p>Drag to rotate, scroll to zoom, click a node for its CSV row (also as "
+         "<a href=\"view.html\">view.html</a>).</p>\n<iframe class=\"view\" title=\"the robot in 3-D\" srcdoc=\"" + escaped +
+         "\"></iframe>\n";
+}
+
 constexpr const char* kStyle = R"css(
 body { font-family: system-ui, sans-serif; max-width: 72rem; margin: 2rem auto; padding: 0 1rem; line-height: 1.45; color: #222; }
 nav { border: 1px solid #ddd; background: #fafafa; padding: 0.5rem 1rem; margin-bottom: 1.5rem; }
@@ -169,6 +184,7 @@ code { background: #f2f2f2; padding: 0 0.2rem; }
 .fails { color: #c0262d; font-weight: bold; }
 tr:has(.fails) td { background: #fde8e8; }
 td.differs { background: #fff0c2; font-weight: bold; }
+iframe.view { width: 100%; height: 36rem; border: 1px solid #ccc; }
 .note { background: #fff6d6; border: 1px solid #e8d48b; padding: 0.5rem 1rem; }
 )css";
 
@@ -188,12 +204,9 @@ std::string report_html(const std::string& markdown, const std::string& dir, con
   // The contents after the title, when there is one.
   const std::string nav = contents.empty() ? "" : "<nav><strong>Contents</strong>\n<ul>\n" + contents + "</ul></nav>\n";
   const std::size_t title_end = body.find("</h1>");
-  const std::string view = fs::exists(fs::path(dir) / "view.html")
-                               ? "<p class=\"note\">The robot in 3-D, with this study's errors: <a href=\"view.html\">view.html</a> "
-                                 "(rotate, zoom, click a node).</p>\n"
-                               : "";
-  if (title_end != std::string::npos) body.insert(title_end + 5, "\n" + note + view + nav);
-  else body.insert(0, note + view + nav);
+  const std::string view = fs::exists(fs::path(dir) / "view.html") ? embedded_view(read_bytes(fs::path(dir) / "view.html")) : "";
+  if (title_end != std::string::npos) body.insert(title_end + 5, "\n" + note + nav + view);
+  else body.insert(0, note + nav + view);
   return fmt::format("<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>{}</title>\n<style>{}</style>\n"
                      "</head>\n<body>\n{}</body>\n</html>\n",
                      title, kStyle, body);

@@ -70,9 +70,11 @@
   let nodes = null, errorMax = 0, scale = 1;
   if (field) {
     const col = (name) => field.columns.indexOf(name);
-    const [xd, yd, zd, x, y, z, err] = ['x_des', 'y_des', 'z_des', 'x', 'y', 'z', 'error'].map(col);
+    const [xd, yd, zd, x, y, z, err, st] = ['x_des', 'y_des', 'z_des', 'x', 'y', 'z', 'error', 'status'].map(col);
     const rows = field.rows;
-    const errors = rows.map((r) => Number(r[err]));
+    // A node whose solve reached no equilibrium has no reached pose to point to.
+    const reached = (r) => st < 0 || ['converged', 'over_tension', 'slack', 'unstable'].includes(r[st]);
+    const errors = rows.map((r) => (reached(r) ? Number(r[err]) : NaN));
     errorMax = Math.max(1e-12, ...errors.filter(Number.isFinite));
     scale = Math.max(1, Math.round(size * 0.03 / errorMax));
     const positions = [], colours = [], arrows = [];
@@ -81,6 +83,7 @@
       positions.push(from.x, from.y, from.z);
       const c = Number.isFinite(errors[k]) ? heat(errors[k] / errorMax) : new THREE.Color(0xaaaaaa);
       colours.push(c.r, c.g, c.b);
+      if (!reached(r)) return;
       const to = new THREE.Vector3(Number(r[x]), Number(r[y]), Number(r[z])).sub(from).multiplyScalar(scale).add(from);
       arrows.push(from, to);
     });

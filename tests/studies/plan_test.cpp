@@ -13,6 +13,7 @@
 #include "studies/plan/plan_file.hpp"
 #include "studies/plan/plan_run.hpp"
 #include "tests/sanitized.hpp"
+#include "tests/figure_text.hpp"
 #include "tests/temp_dir.hpp"
 
 using namespace cdpr;
@@ -119,6 +120,8 @@ TEST_CASE("Plan files: the mass fraction, the per-cable E and the compensation p
     }
     CHECK(std::filesystem::exists(out + "/runs.csv"));
     CHECK(std::filesystem::exists(out + "/report.md"));
+    CHECK(std::filesystem::exists(out + "/report.html"));
+    CHECK(test::clipped_figure_texts(out).empty());
     CHECK_FALSE(std::filesystem::exists(out + "/.checkpoint"));
   }
   const auto mass = nlohmann::json::parse(std::ifstream(dir.file("mass_fraction") + "/summary.json"));
@@ -147,6 +150,7 @@ TEST_CASE("Plan files: the sensitivity plans run from the command line at a few 
       CHECK(summary["sobol"]["index"]["E3"].contains("ST_high"));
     }
     CHECK(std::filesystem::exists(out + "/report.md"));
+    CHECK(test::clipped_figure_texts(out).empty());
   }
   std::ostringstream log, err;
   CHECK(app::run_cli({"run", kPlans + "mass_fraction.toml", "--samples", "4"}, log, err) != 0);
