@@ -6,6 +6,7 @@
 #include <fmt/ranges.h>
 
 #include <algorithm>
+#include <chrono>
 #include <filesystem>
 #include <memory>
 
@@ -15,6 +16,7 @@
 #include "engine/interruption.hpp"
 #include "engine/progress.hpp"
 #include "engine/stage_cache.hpp"
+#include "studies/output/gnuplot.hpp"
 #include "studies/output/html_report.hpp"
 
 namespace cdpr::app {
@@ -87,9 +89,17 @@ studies::StudyContext context(const StudyCommand& c, std::ostream& out) {
   s.out_dir = c.engine.out;
   s.log = &out;
   s.verbose_timing = c.engine.timing;
+  s.timed = c.engine.timing;
   s.memory_budget = c.engine.max_memory_gib * 1024.0 * 1024 * 1024;
   s.stage_file = c.engine.out + "/.checkpoint/stages.json";
   return studies::make_context(s);
+}
+
+// The run's table (--timing), and the figures' share, which lies inside its parts.
+void print_timing(const engine::RunTiming& timing, double seconds, std::ostream& out) {
+  timing.print(out, seconds);
+  fmt::print(out, "  of which gnuplot rendered the figures in {:.3f} s ({:.1f} %), inside the parts above\n",
+             studies::figure_seconds(), 100.0 * studies::figure_seconds() / seconds);
 }
 
 int run_study(StudyCommand& c, const std::vector<StudyCommand>& all, std::ostream& out) {
@@ -102,10 +112,12 @@ int run_study(StudyCommand& c, const std::vector<StudyCommand>& all, std::ostrea
                                             "plan files take it", command_name(c)));
   }
   c.study->validate(ctx);  // every bad value is refused here, before any work
-  const int code = c.study->run(ctx);
+  const auto start = std::chrono::steady_clock::now();
+  const int code = ctx.timed("the study: " + command_name(c), [&] { return c.study->run(ctx); });
   engine::throw_if_interrupted();  // a Ctrl-C after the last evaluation still counts
   std::filesystem::remove_all(ctx.out_dir + "/.checkpoint");  // complete: nothing to resume
-  if (!c.engine.no_html) studies::write_report_htmls(ctx.out_dir);
+  if (!c.engine.no_html) ctx.timed("report.html", [&] { studies::write_report_htmls(ctx.out_dir); });
+  if (ctx.timing) print_timing(*ctx.timing, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), out);
   if (!c.study->top_level()) fmt::print(out, "wrote {}\n", ctx.out_dir);
   return code;
 }

@@ -9,6 +9,7 @@ add_library(cdpr_engine
   interruption.cpp
   memory_budget.cpp
   progress.cpp
+  run_timing.cpp
   stage_cache.cpp
   version.cpp
 )

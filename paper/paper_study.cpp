@@ -93,10 +93,17 @@ nlohmann::json run_paper_study(const StudyContext& ctx, const PaperStudySettings
   const auto start = std::chrono::steady_clock::now();
   std::filesystem::create_directories(ctx.out_dir);
   const PaperResolution resolution = paper_resolution(settings);
-  const Section3Result section3 = run_and_write_section3(ctx.in(ctx.out_dir + "/section3"), section3_settings(settings));
-  const DoeResult doe = run_and_write_doe(ctx.in(ctx.out_dir + "/doe"), resolution);
-  const OptimumResult optimum = run_and_write_optimum(ctx.in(ctx.out_dir + "/optimum"), optimum_settings(resolution, settings.locus));
-  const YoungResult young = run_and_write_young(ctx.in(ctx.out_dir + "/young"), young_settings(resolution, optimum));
+  const Section3Result section3 = ctx.timed("§3: paths, planes, volumes, with their files and figures", [&] {
+    return run_and_write_section3(ctx.in(ctx.out_dir + "/section3"), section3_settings(settings));
+  });
+  const DoeResult doe = ctx.timed("§4.1-4.2: the 2^3 plan, with its files and figures",
+                                  [&] { return run_and_write_doe(ctx.in(ctx.out_dir + "/doe"), resolution); });
+  const OptimumResult optimum = ctx.timed("§4.3: the (r_p, h) maps and the optima, with their files and figures", [&] {
+    return run_and_write_optimum(ctx.in(ctx.out_dir + "/optimum"), optimum_settings(resolution, settings.locus));
+  });
+  const YoungResult young = ctx.timed("§5: the Young's-modulus bands, with their files and figures", [&] {
+    return run_and_write_young(ctx.in(ctx.out_dir + "/young"), young_settings(resolution, optimum));
+  });
 
   const PaperResults results{&section3, &doe, &optimum, &young};
   const std::vector<TestedClaim> claims = test_all_claims(results);
@@ -115,13 +122,17 @@ nlohmann::json run_paper_study(const StudyContext& ctx, const PaperStudySettings
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   summary["seconds"] = seconds;
   studies::write_summary_json(ctx.out_dir, summary);
-  std::ofstream(ctx.out_dir + "/report.md") << paper_report_markdown({results, resolution, settings.quick, claims, seconds});
+  ctx.timed("report.md", [&] {
+    std::ofstream(ctx.out_dir + "/report.md") << paper_report_markdown({results, resolution, settings.quick, claims, seconds});
+  });
   // The robot in 3-D beside the report: CDPR4 with the paper's SR pulleys at the centre of its
   // z = 2.5 m plane, that plane's errors and the plan's RW_C.
   core::Robot cdpr4 = core::preset_robot("cdpr4");
   cdpr4.pulley = {core::Joint::kSR, 0.100, 0.0665};
-  studies::write_view(ctx.out_dir + "/view.html", core::EquilibriumModel(cdpr4, ctx.options), core::Vec3(0.0, 0.0, 2.5),
-                      ctx.out_dir + "/section3/cdpr4_sr/plane/plane.csv", ctx.out_dir + "/doe");
+  ctx.timed("view.html", [&] {
+    studies::write_view(ctx.out_dir + "/view.html", core::EquilibriumModel(cdpr4, ctx.options), core::Vec3(0.0, 0.0, 2.5),
+                        ctx.out_dir + "/section3/cdpr4_sr/plane/plane.csv", ctx.out_dir + "/doe");
+  });
   if (ctx.log) fmt::print(*ctx.log, "paper study done in {:.0f} s: {}/report.md\n", seconds, ctx.out_dir);
   return summary;
 }

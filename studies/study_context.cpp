@@ -24,6 +24,7 @@ StudyContext make_context(const ContextSettings& s) {
   ctx.engine.progress = s.progress;
   engine::validate(ctx.engine);
   ctx.verbose_timing = s.verbose_timing;
+  if (s.timed) ctx.timing = std::make_shared<engine::RunTiming>();
   ctx.out_dir = s.out_dir;
   ctx.log = s.log;
   ctx.memory_budget = s.memory_budget;
@@ -55,7 +56,9 @@ Records evaluate_logged(const StudyContext& ctx, const std::string& name, const 
   // A context without an output folder (a benchmark) keeps no checkpoint.
   if (!ctx.out_dir.empty()) settings.checkpoint = ctx.out_dir + "/.checkpoint/" + name + ".bin";
   const auto start = std::chrono::steady_clock::now();
-  Records records = evaluate(settings);
+  Records records = ctx.timed(fmt::format("{} {} ({})", ctx.configuration(), name, what), [&] {
+    return evaluate(settings);
+  });
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (ctx.log && ctx.verbose_timing) {
     fmt::print(*ctx.log, "  {} {}: {} {} in {:.2f} s, {:.0f} {}/s\n", ctx.configuration(), name, records.size(), what,

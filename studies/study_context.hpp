@@ -13,6 +13,7 @@
 #include "engine/engine_options.hpp"
 #include "engine/interruption.hpp"
 #include "engine/memory_budget.hpp"
+#include "engine/run_timing.hpp"
 #include "studies/evaluation/every_cable_record.hpp"
 #include "studies/evaluation/point_record.hpp"
 #include "studies/evaluation/set_record.hpp"
@@ -36,12 +37,21 @@ struct StudyContext {
   bool verbose_timing = false;  ///< log the time and rate of every evaluation
   double memory_budget = engine::kDefaultMemoryBudget;  ///< bytes, per point set
   std::shared_ptr<engine::StageCache> stages;  ///< finished stages of the whole command (may be null)
+  /// Where the run's wall time goes (--timing); null: nothing is timed.
+  std::shared_ptr<engine::RunTiming> timing;
   /// The ranks sharing the command's work items (studies/sharded_stages.hpp); null: this
   /// process alone.
   std::shared_ptr<const engine::Cluster> cluster;
   /// The ranks sharing the points of every evaluation (when a plan has fewer runs than
   /// ranks, each run is the work of all of them); null: this process evaluates them all.
   std::shared_ptr<const engine::Cluster> point_cluster;
+
+  /// f(), timed as the part `name` of the run when it is timed (--timing).
+  template <typename F>
+  decltype(auto) timed(const std::string& name, F&& f) const {
+    const engine::RunTiming::Scope scope(timing.get(), name);
+    return f();
+  }
 
   /// The same context for another robot.
   StudyContext with_robot(core::Robot other) const;
@@ -110,6 +120,7 @@ struct ContextSettings {
   bool resume = false;
   bool progress = false;        ///< a progress line on stderr
   bool verbose_timing = false;  ///< log the time and rate of every evaluation
+  bool timed = false;  ///< time the run's parts (StudyContext::timing, --timing)
   std::string out_dir;          ///< "" for none: no checkpoints
   std::ostream* log = nullptr;
   double memory_budget = engine::kDefaultMemoryBudget;  ///< bytes, per point set

@@ -3,6 +3,9 @@
 #include <fmt/format.h>
 #include <fmt/os.h>
 
+#include <atomic>
+#include <chrono>
+
 #include <cstdlib>
 #include <sstream>
 
@@ -67,6 +70,12 @@ std::string gnuplot_quote(const std::string& text) {
   return quoted + "\"";
 }
 
+namespace {
+std::atomic<double> rendering_seconds{0.0};  // every figure's gnuplot run, summed (figure_seconds)
+}  // namespace
+
+double figure_seconds() { return rendering_seconds.load(); }
+
 bool write_figure(const std::string& dir, const std::string& name, const std::string& script) {
   {
     auto out = fmt::output_file(dir + "/" + name + ".gp");
@@ -80,7 +89,13 @@ bool write_figure(const std::string& dir, const std::string& name, const std::st
   if (!gnuplot_available()) return false;
   const std::string command =
       fmt::format("cd {} && gnuplot {} > /dev/null 2>&1", gnuplot_quote(dir), gnuplot_quote(name + ".gp"));
-  return std::system(command.c_str()) == 0;
+  const auto start = std::chrono::steady_clock::now();
+  const bool rendered = std::system(command.c_str()) == 0;
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  double spent = rendering_seconds.load();
+  while (!rendering_seconds.compare_exchange_weak(spent, spent + seconds)) {
+  }
+  return rendered;
 }
 
 }  // namespace cdpr::studies

@@ -13,6 +13,9 @@ bool gnuplot_available();
 /// and runs gnuplot in DIR when available. Returns true when the PNG was rendered.
 bool write_figure(const std::string& dir, const std::string& name, const std::string& script);
 
+/// Wall time this process has spent rendering figures with gnuplot, s (--timing).
+double figure_seconds();
+
 /// Quotes a string for a gnuplot script.
 std::string gnuplot_quote(const std::string& text);
 
