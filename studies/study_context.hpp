@@ -85,6 +85,7 @@ struct StudyContext {
     Result result;
     if (const std::optional<std::string> cached = find_stage(name, key)) {
       try {
+        const engine::RunTiming::Scope reused(timing.get(), "stage " + name + ", reused from the stage cache");
         engine::cache_decode(*cached, &result);
         return result;
       } catch (const engine::StaleCache& e) {
@@ -93,7 +94,7 @@ struct StudyContext {
         unreadable_stage(name, e.what());
       }
     }
-    result = compute();
+    result = timed("stage " + name, compute);
     store_stage(name, key, engine::cache_encode(result));
     engine::throw_if_interrupted();  // after the stage is stored: --resume starts with the next one
     return result;
