@@ -20,7 +20,6 @@ Statics every_cable_statics(const Robot& robot, const Vec3& p, const Mat3& R, bo
   s.wrench.head<3>() = weight;
   if (rigid) s.wrench.tail<3>() = (R * robot.center_of_mass).cross(weight);
   for (int i = 0; i < m; ++i) {
-    const auto k = static_cast<std::size_t>(i);
     const Vec3 arm = R * robot.anchor(i);
     const CableGeometry<double> g = cable_geometry<double, GeometryOutputs::kLengths>(
         robot.mount(i), robot.pulley_of(i), Vec3(p + arm), exact_dr);
