@@ -57,47 +57,46 @@ std::string anchor(const std::string& text, std::vector<std::string>* used) {
   return unique;
 }
 
-// Ids on the h2 and h3 headings, and the table of contents that links them.
-std::string with_contents(const std::string& html, std::string* contents) {
-  static const std::regex heading("<h([23])>(.*?)</h\\1>");
-  std::vector<std::string> used;
+// `html` with every match of `pattern` replaced by replace(match), in order.
+template <typename Replace>
+std::string replace_each(const std::string& html, const std::regex& pattern, Replace replace) {
   std::string out;
   auto last = html.cbegin();
-  for (std::sregex_iterator it(html.begin(), html.end(), heading), end; it != end; ++it) {
-    const std::smatch& m = *it;
-    const std::string id = anchor(m[2], &used);
-    out.append(last, m[0].first);
-    out += fmt::format("<h{0} id=\"{1}\">{2}</h{0}>", m[1].str(), id, m[2].str());
-    *contents += fmt::format("<li class=\"h{}\"><a href=\"#{}\">{}</a></li>\n", m[1].str(), id, m[2].str());
-    last = m[0].second;
+  for (std::sregex_iterator it(html.begin(), html.end(), pattern), end; it != end; ++it) {
+    out.append(last, (*it)[0].first);
+    out += replace(*it);
+    last = (*it)[0].second;
   }
   out.append(last, html.cend());
   return out;
 }
 
+// Ids on the h2 and h3 headings, and the table of contents that links them.
+std::string with_contents(const std::string& html, std::string* contents) {
+  static const std::regex heading("<h([23])>(.*?)</h\\1>");
+  std::vector<std::string> used;
+  return replace_each(html, heading, [&](const std::smatch& m) {
+    const std::string id = anchor(m[2], &used);
+    *contents += fmt::format("<li class=\"h{}\"><a href=\"#{}\">{}</a></li>\n", m[1].str(), id, m[2].str());
+    return fmt::format("<h{0} id=\"{1}\">{2}</h{0}>", m[1].str(), id, m[2].str());
+  });
+}
+
 // Every <img src="relative.png"> as a data: URI while the budget lasts; later ones stay links.
 std::string with_inlined_figures(const std::string& html, const std::string& dir, std::size_t budget, int* linked) {
   static const std::regex image("<img src=\"([^\":]+\\.(png|svg))\"");
-  std::string out;
   std::size_t used = 0;
-  auto last = html.cbegin();
-  for (std::sregex_iterator it(html.begin(), html.end(), image), end; it != end; ++it) {
-    const std::smatch& m = *it;
-    out.append(last, m[0].first);
-    last = m[0].second;
+  return replace_each(html, image, [&](const std::smatch& m) {
     const fs::path file = fs::path(dir) / m[1].str();
     const std::string bytes = fs::exists(file) ? read_bytes(file) : std::string();
     const std::size_t size = 4 * (bytes.size() + 2) / 3;
     if (bytes.empty() || used + size > budget) {
       *linked += !bytes.empty();
-      out += m[0].str();
-      continue;
+      return m[0].str();
     }
     used += size;
-    out += fmt::format("<img src=\"data:image/{};base64,{}\"", m[2].str() == "svg" ? "svg+xml" : "png", base64(bytes));
-  }
-  out.append(last, html.cend());
-  return out;
+    return fmt::format("<img src=\"data:image/{};base64,{}\"", m[2].str() == "svg" ? "svg+xml" : "png", base64(bytes));
+  });
 }
 
 // Figures the report only links to (a PNG beside it): each link goes to the figure, and every
@@ -105,21 +104,12 @@ std::string with_inlined_figures(const std::string& html, const std::string& dir
 std::string with_linked_figures(const std::string& html, const std::string& dir) {
   static const std::regex link("<a href=\"([^\":#]+\\.png)\">");
   std::vector<std::string> figures;
-  std::string out;
-  auto last = html.cbegin();
-  for (std::sregex_iterator it(html.begin(), html.end(), link), end; it != end; ++it) {
-    const std::smatch& m = *it;
-    out.append(last, m[0].first);
-    last = m[0].second;
-    if (!fs::exists(fs::path(dir) / m[1].str())) {
-      out += m[0].str();
-      continue;
-    }
+  std::string out = replace_each(html, link, [&](const std::smatch& m) {
+    if (!fs::exists(fs::path(dir) / m[1].str())) return m[0].str();
     auto at = std::find(figures.begin(), figures.end(), m[1].str());
     if (at == figures.end()) at = figures.insert(figures.end(), m[1].str());
-    out += fmt::format("<a href=\"#figure-{}\">", at - figures.begin() + 1);
-  }
-  out.append(last, html.cend());
+    return fmt::format("<a href=\"#figure-{}\">", at - figures.begin() + 1);
+  });
   if (figures.empty()) return out;
   out += "<h2>Figures</h2>\n";
   for (std::size_t k = 0; k < figures.size(); ++k) {
@@ -142,17 +132,10 @@ constexpr double kHighlightedDifference = 5.0;
 // more get the class "differs": the numbers that differ from the paper's stand out.
 std::string with_differences(const std::string& html) {
   static const std::regex cell("<td>([+-]?[0-9]+(\\.[0-9]+)?) %</td>");
-  std::string out;
-  auto last = html.cbegin();
-  for (std::sregex_iterator it(html.begin(), html.end(), cell), end; it != end; ++it) {
-    const std::smatch& m = *it;
-    out.append(last, m[0].first);
-    last = m[0].second;
+  return replace_each(html, cell, [](const std::smatch& m) {
     const bool differs = std::abs(std::stod(m[1].str())) >= kHighlightedDifference;
-    out += differs ? "<td class=\"differs\">" + m[1].str() + " %</td>" : m[0].str();
-  }
-  out.append(last, html.cend());
-  return out;
+    return differs ? "<td class=\"differs\">" + m[1].str() + " %</td>" : m[0].str();
+  });
 }
 
 // The 3-D view beside the report (cdpr view's page, self-contained), in the page itself: an
