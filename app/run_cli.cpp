@@ -17,6 +17,7 @@
 #include "app/view_command.hpp"
 #include "app/point_command.hpp"
 #include "app/run_command.hpp"
+#include "studies/output/gnuplot.hpp"
 #include "app/study_command.hpp"
 #include "engine/cluster.hpp"
 #include "engine/interruption.hpp"
@@ -139,6 +140,7 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
     return 2;
   }
   try {
+    const studies::FigureWait figures;  // every PNG a command queued exists when it returns
     for (const auto& command : commands) {
       const int code = command(out);
       if (code >= 0) return code;

@@ -98,7 +98,7 @@ studies::StudyContext context(const StudyCommand& c, std::ostream& out) {
 // The run's table (--timing), and the figures' share, which lies inside its parts.
 void print_timing(const engine::RunTiming& timing, double seconds, std::ostream& out) {
   timing.print(out, seconds);
-  fmt::print(out, "  of which gnuplot rendered the figures in {:.3f} s ({:.1f} %), inside the parts above\n",
+  fmt::print(out, "  gnuplot rendered the figures in {:.3f} s ({:.1f} % of the run) on a thread of its own, beside the parts above\n",
              studies::figure_seconds(), 100.0 * studies::figure_seconds() / seconds);
 }
 
@@ -114,6 +114,7 @@ int run_study(StudyCommand& c, const std::vector<StudyCommand>& all, std::ostrea
   c.study->validate(ctx);  // every bad value is refused here, before any work
   const auto start = std::chrono::steady_clock::now();
   const int code = ctx.timed("the study: " + command_name(c), [&] { return c.study->run(ctx); });
+  ctx.timed("figures still rendering when the study ended (gnuplot)", studies::wait_for_figures);
   engine::throw_if_interrupted();  // a Ctrl-C after the last evaluation still counts
   std::filesystem::remove_all(ctx.out_dir + "/.checkpoint");  // complete: nothing to resume
   if (!c.engine.no_html) ctx.timed("report.html", [&] { studies::write_report_htmls(ctx.out_dir); });

@@ -81,12 +81,6 @@ RobotOfPulley robot_of(const core::Robot& base) {
   return [base](const core::PulleyDesign& pulley) { return cogiro_with(base, pulley); };
 }
 
-std::string volume_key(const studies::VolumeSettings& v) {
-  return fmt::format("volume cell {} limits {} orientation {} check {} curve {} {} {} {} csv {}", v.spacing,
-                     fmt::join(v.limits, ","), fmt::join(v.orientation_limits, ","), v.convergence_check, v.curve_max,
-                     v.curve_step, v.orientation_curve_max, v.orientation_curve_step, v.write_csv);
-}
-
 // The plane and the volume of one configuration, each a stage written into <joint>/plane and
 // <joint>/volume.
 CogiroConfiguration run_configuration(const StudyContext& base, const core::Robot& robot, const CogiroSettings& s) {
@@ -98,7 +92,7 @@ CogiroConfiguration run_configuration(const StudyContext& base, const core::Robo
   if (base.log) fmt::print(*base.log, "{}: plane z = {:g} m and volume at {:g} m cells\n", c.name, s.plane.z.value_or(NAN), s.volume.spacing);
   c.plane = ctx.stage<studies::PlaneSummary>(c.name + "/plane", fmt::format("plane z {} n {}", s.plane.z.value_or(NAN), s.plane.n),
                                              [&] { return run_plane(ctx.in(dir + "/plane"), s.plane); });
-  c.volume = ctx.stage<studies::VolumeSummary>(c.name + "/volume", volume_key(s.volume),
+  c.volume = ctx.stage<studies::VolumeSummary>(c.name + "/volume", studies::volume_key(s.volume),
                                                [&] { return run_volume(ctx.in(dir + "/volume"), s.volume); });
   return c;
 }

@@ -58,6 +58,7 @@ Section3Settings section3_settings(const PaperStudySettings& settings) {
   Section3Settings section3;
   if (settings.quick) section3.volume.spacing = 0.1;
   section3.volume.write_csv = settings.volume_csv;
+  section3.volume.rule = settings.volume_rule;
   return section3;
 }
 

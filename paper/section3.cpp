@@ -73,9 +73,7 @@ Section3Configuration run_configuration(const StudyContext& base, const core::Ro
       });
   c.volume = ctx.stage<studies::VolumeSummary>(
       c.name + "/volume",
-      fmt::format("volume cell {} limits {} check {} curve {} {} csv {}", volume.spacing,
-                  fmt::join(volume.limits, ","), volume.convergence_check, volume.curve_max, volume.curve_step,
-                  volume.write_csv && write),
+      fmt::format("{} write {}", studies::volume_key(volume), write),
       [&] {
         return write ? run_volume(ctx.in(dir + "/volume"), volume)
                      : studies::compute_volume(ctx.in(dir + "/volume"), volume).summary;

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "python/bindings.hpp"
+#include "studies/output/gnuplot.hpp"
 #include "studies/output/json_output.hpp"
 #include "studies/plan/plan_file.hpp"
 #include "studies/plan/plan_output.hpp"
@@ -39,6 +40,7 @@ py::dict run_plan(const std::string& path, const std::optional<std::string>& out
     const studies::PlanResult result = studies::run_plan(ctx, plan);
     if (out) {
       studies::write_plan(ctx, result);
+      studies::wait_for_figures();
       std::filesystem::remove_all(*out + "/.checkpoint");
     }
     summary = studies::with_build(studies::plan_summary_json(result)).dump();

@@ -117,6 +117,8 @@ add_library(cdpr_studies
   study.cpp
   study_context.cpp
   text_input.cpp
+  volume/adaptive_field.cpp
+  volume/cell_field.cpp
   volume/volume_command.cpp
   volume/volume_options.cpp
   volume/volume_output.cpp

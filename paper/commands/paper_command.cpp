@@ -19,7 +19,8 @@ class PaperStudy : public studies::Study {
   std::vector<StudyOption> options() override {
     std::vector<StudyOption> out = {
         StudyOption::plain("--quick", "reduced resolution (N = 8000, RW_max grid 0.1 m): under a minute", &settings_.quick),
-        studies::no_volume_csv_option(&no_csv_), shape_option("--rw-shape", &settings_.rw_shape), studies::rw_search_option(&settings_.rw_search),
+        studies::no_volume_csv_option(&no_csv_), studies::volume_rule_option(&settings_.volume_rule),
+        shape_option("--rw-shape", &settings_.rw_shape), studies::rw_search_option(&settings_.rw_search),
         locus_option(&settings_.locus)};
     for (StudyOption& option : index_rule_options(&settings_.index)) {
       if (option.flag != "--points") out.push_back(std::move(option));

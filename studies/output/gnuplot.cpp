@@ -5,6 +5,10 @@
 
 #include <atomic>
 #include <chrono>
+#include <condition_variable>
+#include <deque>
+#include <mutex>
+#include <thread>
 
 #include <cstdlib>
 #include <sstream>
@@ -72,9 +76,79 @@ std::string gnuplot_quote(const std::string& text) {
 
 namespace {
 std::atomic<double> rendering_seconds{0.0};  // every figure's gnuplot run, summed (figure_seconds)
+
+void render(const std::string& dir, const std::string& name) {
+  const std::string command =
+      fmt::format("cd {} && gnuplot {} > /dev/null 2>&1", gnuplot_quote(dir), gnuplot_quote(name + ".gp"));
+  const auto start = std::chrono::steady_clock::now();
+  (void)std::system(command.c_str());  // a figure that fails leaves its script for the user to run
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  double spent = rendering_seconds.load();
+  while (!rendering_seconds.compare_exchange_weak(spent, spent + seconds)) {
+  }
+}
+
+// One thread renders the queued figures in order; gnuplot is single-threaded, and one at a time
+// leaves the cores to the study.
+class FigureQueue {
+ public:
+  ~FigureQueue() {
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      stop_ = true;
+    }
+    wake_.notify_all();
+    if (worker_.joinable()) worker_.join();
+  }
+
+  void submit(std::string dir, std::string name) {
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      jobs_.emplace_back(std::move(dir), std::move(name));
+      if (!worker_.joinable()) worker_ = std::thread([this] { work(); });
+    }
+    wake_.notify_all();
+  }
+
+  void wait() {
+    std::unique_lock<std::mutex> lock(mutex_);
+    idle_.wait(lock, [this] { return jobs_.empty() && !busy_; });
+  }
+
+ private:
+  void work() {
+    std::unique_lock<std::mutex> lock(mutex_);
+    for (;;) {
+      wake_.wait(lock, [this] { return stop_ || !jobs_.empty(); });
+      if (jobs_.empty()) return;  // stopping, nothing left
+      const auto [dir, name] = jobs_.front();
+      jobs_.pop_front();
+      busy_ = true;
+      lock.unlock();
+      render(dir, name);
+      lock.lock();
+      busy_ = false;
+      if (jobs_.empty()) idle_.notify_all();
+    }
+  }
+
+  std::mutex mutex_;
+  std::condition_variable wake_, idle_;
+  std::deque<std::pair<std::string, std::string>> jobs_;
+  bool busy_ = false, stop_ = false;
+  std::thread worker_;
+};
+
+FigureQueue& figure_queue() {
+  static FigureQueue queue;
+  return queue;
+}
+
 }  // namespace
 
 double figure_seconds() { return rendering_seconds.load(); }
+
+void wait_for_figures() { figure_queue().wait(); }
 
 bool write_figure(const std::string& dir, const std::string& name, const std::string& script) {
   {
@@ -87,15 +161,8 @@ bool write_figure(const std::string& dir, const std::string& name, const std::st
     out.print("{}", wrap_titles(script));
   }
   if (!gnuplot_available()) return false;
-  const std::string command =
-      fmt::format("cd {} && gnuplot {} > /dev/null 2>&1", gnuplot_quote(dir), gnuplot_quote(name + ".gp"));
-  const auto start = std::chrono::steady_clock::now();
-  const bool rendered = std::system(command.c_str()) == 0;
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  double spent = rendering_seconds.load();
-  while (!rendering_seconds.compare_exchange_weak(spent, spent + seconds)) {
-  }
-  return rendered;
+  figure_queue().submit(dir, name);
+  return true;
 }
 
 }  // namespace cdpr::studies

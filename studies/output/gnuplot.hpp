@@ -10,8 +10,22 @@ namespace cdpr::studies {
 bool gnuplot_available();
 
 /// Writes DIR/NAME.gp (the script should `set output "NAME.png"`; paths are relative to DIR)
-/// and runs gnuplot in DIR when available. Returns true when the PNG was rendered.
+/// and, when gnuplot is available, queues it for rendering by one background thread, so that
+/// the study goes on computing meanwhile. Returns true when queued. The script is written before
+/// it returns; the PNG exists after wait_for_figures().
 bool write_figure(const std::string& dir, const std::string& name, const std::string& script);
+
+/// Blocks until every queued figure is rendered. Every command calls it before it returns (and
+/// report.html before it inlines the figures).
+void wait_for_figures();
+
+/// Waits for the figures when it goes out of scope, however the scope ends.
+struct FigureWait {
+  FigureWait() = default;
+  FigureWait(const FigureWait&) = delete;
+  FigureWait& operator=(const FigureWait&) = delete;
+  ~FigureWait() { wait_for_figures(); }
+};
 
 /// Wall time this process has spent rendering figures with gnuplot, s (--timing).
 double figure_seconds();

@@ -13,6 +13,8 @@
 #include <sstream>
 #include <vector>
 
+#include "studies/output/gnuplot.hpp"
+
 namespace cdpr::studies {
 
 namespace {
@@ -206,6 +208,7 @@ bool write_report_html(const std::string& dir) {
 }
 
 int write_report_htmls(const std::string& root) {
+  wait_for_figures();  // the figures it inlines
   int written = 0;
   if (!fs::is_directory(root)) return 0;
   written += write_report_html(root);

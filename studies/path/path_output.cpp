@@ -61,9 +61,12 @@ plot "path.csv" using 1:(stringcolumn(13) eq "converged" ? $16*1000 : NaN) with 
 
 void write_path(const StudyContext& ctx, const PathResult& result, const nlohmann::json& summary) {
   std::filesystem::create_directories(ctx.out_dir);
-  write_records_csv(ctx.out_dir + "/path.csv", result.records, "s", result.s);
-  write_summary_json(ctx.out_dir, summary);
-  plot_path(ctx.out_dir, result.summary);
+  const std::string& name = result.summary.configuration;
+  ctx.timed(name + " path.csv, summary.json (files)", [&] {
+    write_records_csv(ctx.out_dir + "/path.csv", result.records, "s", result.s);
+    write_summary_json(ctx.out_dir, summary);
+  });
+  ctx.timed(name + " path figure (gnuplot)", [&] { plot_path(ctx.out_dir, result.summary); });
   if (ctx.log) {
     const PathSummary& s = result.summary;
     fmt::print(*ctx.log, "{} path: {} points over {:.3f} m; reached {:.3f} m; error {:.1f} to {:.1f} mm\n",

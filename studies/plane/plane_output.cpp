@@ -131,10 +131,13 @@ splot "plane_grid.dat" using 1:2:4 with pm3d notitle
 
 void write_plane(const StudyContext& ctx, const PlaneResult& result, const nlohmann::json& summary) {
   std::filesystem::create_directories(ctx.out_dir);
-  write_records_csv(ctx.out_dir + "/plane.csv", result.records);
-  write_grid_data(ctx.out_dir + "/plane_grid.dat", result);
-  write_summary_json(ctx.out_dir, summary);
-  plot_plane(ctx.out_dir, result.summary);
+  const std::string& name = result.summary.configuration;
+  ctx.timed(name + " plane.csv, plane_grid.dat, summary.json (files)", [&] {
+    write_records_csv(ctx.out_dir + "/plane.csv", result.records);
+    write_grid_data(ctx.out_dir + "/plane_grid.dat", result);
+    write_summary_json(ctx.out_dir, summary);
+  });
+  ctx.timed(name + " plane figures (gnuplot)", [&] { plot_plane(ctx.out_dir, result.summary); });
   if (ctx.log) {
     const PlaneSummary& s = result.summary;
     if (!s.min_error) {  // no feasible node: say so rather than print infinities

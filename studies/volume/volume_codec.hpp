@@ -25,14 +25,32 @@ struct CacheFields<studies::VolumeConvergence> {
 };
 
 template <>
-struct CacheFields<studies::VolumeSummary> {
-  static constexpr const char* kName = "volume_summary";
-  static constexpr int kVersion = 1;
+struct CacheFields<studies::AdaptiveCheck> {
   template <typename Archive, typename S>
   static void visit(Archive& a, S& s) {
-    static_assert(core::field_count<studies::VolumeSummary>() == 12, "list every field of VolumeSummary");
+    static_assert(core::field_count<studies::AdaptiveCheck>() == 6, "list every field of AdaptiveCheck");
+    a(s.checked, s.filled, s.status_misplaced, s.misplaced, s.max_error_gap, s.max_orientation_gap);
+  }
+};
+
+template <>
+struct CacheFields<studies::VolumeRuleReport> {
+  template <typename Archive, typename S>
+  static void visit(Archive& a, S& s) {
+    static_assert(core::field_count<studies::VolumeRuleReport>() == 3, "list every field of VolumeRuleReport");
+    a(s.rule, s.solved, s.check);
+  }
+};
+
+template <>
+struct CacheFields<studies::VolumeSummary> {
+  static constexpr const char* kName = "volume_summary";
+  static constexpr int kVersion = 2;
+  template <typename Archive, typename S>
+  static void visit(Archive& a, S& s) {
+    static_assert(core::field_count<studies::VolumeSummary>() == 13, "list every field of VolumeSummary");
     a(s.configuration, s.V_T, s.V_T_counted, s.feasible_volume, s.cell, s.cells, s.counts, s.limits,
-      s.orientation_limits, s.curve, s.orientation_curve, s.convergence);
+      s.orientation_limits, s.curve, s.orientation_curve, s.convergence, s.rule);
   }
 };
 

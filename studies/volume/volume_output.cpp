@@ -26,6 +26,33 @@ nlohmann::json convergence_json(const VolumeConvergence& c, const std::vector<Li
   return check;
 }
 
+// The rule, the cells it solved and, for the adaptive rule, its estimate of each V_L's error.
+nlohmann::json rule_json(const VolumeSummary& s) {
+  nlohmann::json rule = {{"name", to_string(s.rule.rule)}, {"cells_solved", s.rule.solved}};
+  if (!s.rule.check) return rule;
+  const AdaptiveCheck& c = *s.rule.check;
+  const double cell_volume = s.cell.prod();
+  nlohmann::json estimate = {{"cells_filled", c.filled},
+                             {"centres_checked", c.checked},
+                             {"status_misplaced", c.status_misplaced},
+                             {"max_error_gap", c.max_error_gap}};
+  if (!s.orientation_limits.empty()) estimate["max_orientation_gap"] = c.max_orientation_gap;
+  std::size_t i = 0;
+  for (const LimitedVolume& v : s.limits) {
+    estimate["R_V_error"][limit_key(v.limit)] = c.volume_error(i, cell_volume) / s.V_T;
+    estimate["misplaced"][limit_key(v.limit)] = c.misplaced[i++];
+  }
+  for (const LimitedVolume& v : s.orientation_limits) {
+    estimate["orientation_R_V_error"][limit_key(v.limit)] = c.volume_error(i, cell_volume) / s.V_T;
+    estimate["orientation_misplaced"][limit_key(v.limit)] = c.misplaced[i++];
+  }
+  double curve_error = 0.0;  // the largest over the curve's limits
+  while (i < c.misplaced.size()) curve_error = std::max(curve_error, c.volume_error(i++, cell_volume) / s.V_T);
+  estimate["R_V_curve_max_error"] = curve_error;
+  rule["estimate"] = estimate;
+  return rule;
+}
+
 }  // namespace
 
 nlohmann::json volume_summary_json(const VolumeSummary& s) {
@@ -37,7 +64,8 @@ nlohmann::json volume_summary_json(const VolumeSummary& s) {
                         {"cells", s.cells},
                         {"points", s.counts.total()},
                         {"statuses", status_counts_json(s.counts)},
-                        {"feasible_volume", s.feasible_volume}};
+                        {"feasible_volume", s.feasible_volume},
+                        {"rule", rule_json(s)}};
   out["R_V"] = nlohmann::json::object();
   out["V_L"] = nlohmann::json::object();
   for (const LimitedVolume& v : s.limits) {
@@ -67,15 +95,16 @@ void write_curve_data(const std::string& path, const std::vector<std::pair<doubl
 
 // V_L as a point cloud, every other cell on each axis.
 void write_cloud_data(const std::string& path, const VolumeResult& result, double limit) {
-  const core::GridSpec& grid = result.grid;
+  const core::GridSpec& grid = result.field.grid;
   auto out = fmt::output_file(path);
   out.print("# x y z error_mm: cells in V_L (every other cell on each axis)\n");
   for (int k = 0; k < grid.n[2]; k += 2) {
     for (int j = 0; j < grid.n[1]; j += 2) {
       for (int i = 0; i < grid.n[0]; i += 2) {
-        const PointRecord& r = result.records[grid.index(i, j, k)];
-        if (r.feasible() && r.error <= limit) {
-          out.print("{:.4g} {:.4g} {:.4g} {:.4g}\n", r.p_des.x(), r.p_des.y(), r.p_des.z(), r.error * 1e3);
+        const CellValue& v = result.field.values[grid.index(i, j, k)];
+        if (v.feasible() && v.error <= limit) {
+          const core::Vec3 p = grid.node(i, j, k);
+          out.print("{:.4g} {:.4g} {:.4g} {:.4g}\n", p.x(), p.y(), p.z(), v.error * 1e3);
         }
       }
     }
@@ -113,9 +142,9 @@ set grid
 void plot_cloud(const std::string& dir, const VolumeResult& result, const LimitedVolume& v) {
   const std::string name = fmt::format("volume_{}", limit_key(v.limit));
   write_cloud_data(dir + "/" + name + ".dat", result, v.limit);
-  const core::Vec3 lo = result.grid.origin - 0.5 * result.grid.spacing;
-  const core::Vec3 hi = lo + result.grid.spacing.cwiseProduct(
-                                 core::Vec3(result.grid.n[0], result.grid.n[1], result.grid.n[2]));
+  const core::GridSpec& grid = result.field.grid;
+  const core::Vec3 lo = grid.origin - 0.5 * grid.spacing;
+  const core::Vec3 hi = lo + grid.spacing.cwiseProduct(core::Vec3(grid.n[0], grid.n[1], grid.n[2]));
   write_figure(dir, name, fmt::format(R"gp(set title "{} V_L for ||dp|| <= {:g} m: R_V = {:.3f} (Fig. 13)"
 set xlabel "x (m)"
 set ylabel "y (m)"
@@ -137,20 +166,23 @@ void write_volume(const StudyContext& ctx, const VolumeResult& result, const nlo
                   bool write_csv) {
   std::filesystem::create_directories(ctx.out_dir);
   const VolumeSummary& s = result.summary;
-  write_curve_data(ctx.out_dir + "/rv_curve.dat", s.curve, "m");
-  write_summary_json(ctx.out_dir, summary);
-  if (write_csv) write_records_csv(ctx.out_dir + "/volume.csv", result.records);
-  plot_curve(ctx.out_dir, s);
-  if (!s.orientation_curve.empty()) {
-    write_curve_data(ctx.out_dir + "/rv_orientation_curve.dat", s.orientation_curve, "rad");
-    plot_orientation_curve(ctx.out_dir, s);
-  }
-  for (const LimitedVolume& v : s.limits) plot_cloud(ctx.out_dir, result, v);
+  ctx.timed(s.configuration + " volume files (summary.json, rv_curve.dat, volume.csv)", [&] {
+    write_curve_data(ctx.out_dir + "/rv_curve.dat", s.curve, "m");
+    write_summary_json(ctx.out_dir, summary);
+    if (write_csv) write_records_csv(ctx.out_dir + "/volume.csv", result.field.records);
+    if (!s.orientation_curve.empty()) write_curve_data(ctx.out_dir + "/rv_orientation_curve.dat", s.orientation_curve, "rad");
+  });
+  ctx.timed(s.configuration + " volume figures (gnuplot)", [&] {
+    plot_curve(ctx.out_dir, s);
+    if (!s.orientation_curve.empty()) plot_orientation_curve(ctx.out_dir, s);
+    for (const LimitedVolume& v : s.limits) plot_cloud(ctx.out_dir, result, v);
+  });
   if (ctx.log) {
     std::string rv;
     for (const LimitedVolume& v : s.limits) rv += fmt::format("  R_V({:g}) = {:.3f}", v.limit, v.R_V);
-    fmt::print(*ctx.log, "{} volume: {} cells of {:.3g} m^3; feasible {:.2f} m^3 of V_T = {:.2f} m^3;{}\n",
-               s.configuration, result.records.size(), s.cell.prod(), s.feasible_volume, s.V_T, rv);
+    fmt::print(*ctx.log, "{} volume: {} cells of {:.3g} m^3 ({} solved, {} rule); feasible {:.2f} m^3 of V_T = {:.2f} m^3;{}\n",
+               s.configuration, result.field.values.size(), s.cell.prod(), s.rule.solved, to_string(s.rule.rule),
+               s.feasible_volume, s.V_T, rv);
   }
 }
 

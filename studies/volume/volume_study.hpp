@@ -1,6 +1,7 @@
 #pragma once
-// Error-limited volumes V_L(lim) and R_V = V_L / V_T by counting grid cells (paper §3.3.3,
-// Fig. 13-14), with a convergence check on a column at half the spacing.
+// Error-limited volumes V_L(lim) and R_V = V_L / V_T over the frame's grid of cells (paper
+// §3.3.3, Fig. 13-14): by the adaptive rule (studies/volume/adaptive_field.hpp) or by counting
+// every cell, with a convergence check on a column at half the spacing.
 
 #include <optional>
 #include <string>
@@ -11,6 +12,8 @@
 #include "studies/evaluation/error_measure.hpp"
 #include "studies/evaluation/status_counts.hpp"
 #include "studies/study_context.hpp"
+#include "studies/volume/adaptive_field.hpp"
+#include "studies/volume/volume_rule.hpp"
 
 namespace cdpr::studies {
 
@@ -24,18 +27,25 @@ struct VolumeSettings {
   /// Rigid platforms: R_V(lim) of the orientation error for lim in [0, max], rad.
   double orientation_curve_max = 0.05;
   double orientation_curve_step = 0.0005;
-  bool write_csv = true;  ///< volume.csv, one row per cell (about 100 MB at 5 cm cells)
+  bool write_csv = true;  ///< volume.csv, one row per solved cell (every cell by counting: about 100 MB at 5 cm cells)
+  VolumeRule rule = VolumeRule::kAdaptive;
+  int coarse_level = 3;  ///< adaptive rule: the first blocks are 2^level cells a side
+  /// Adaptive rule: the largest spread of the corners' errors in a filled block, m and rad.
+  double spread = 0.01;
+  double orientation_spread = 0.001;
 };
+
+/// The stage key of a volume: every setting that changes its summary.
+std::string volume_key(const VolumeSettings& settings);
+
+/// The adaptive rule of these settings: their limits, level and spreads.
+AdaptiveRule adaptive_rule(const VolumeSettings& settings);
 
 /// Cell centres filling the box [lo, hi] with cells of side at most `spacing` (every side
 /// divides the box evenly); `cell_volume` receives the volume of one cell.
 /// @throws std::invalid_argument for spacing <= 0 or an empty box.
 core::GridSpec cell_grid(const core::Vec3& lo, const core::Vec3& hi, double spacing,
                          double* cell_volume);
-
-/// Volume of the cells whose point is feasible with error <= limit (each cell counts once).
-double limited_volume(const std::vector<PointRecord>& records, double cell_volume, double limit,
-                      ErrorMeasure measure = ErrorMeasure::kPosition);
 
 /// V_L at one limit.
 struct LimitedVolume {
@@ -49,6 +59,13 @@ struct VolumeConvergence {
   std::vector<std::pair<double, double>> fractions;  ///< per limit: (spacing, half spacing)
 };
 
+/// How the volume was found: the rule, the cells solved, and the adaptive rule's own estimate.
+struct VolumeRuleReport {
+  VolumeRule rule = VolumeRule::kCount;
+  std::size_t solved = 0;  ///< cells solved (every cell when counting)
+  std::optional<AdaptiveCheck> check;  ///< adaptive rule only
+};
+
 struct VolumeSummary {
   std::string configuration;
   double V_T = 0.0, V_T_counted = 0.0, feasible_volume = 0.0;
@@ -60,18 +77,19 @@ struct VolumeSummary {
   std::vector<std::pair<double, double>> curve;  ///< (limit, R_V)
   std::vector<std::pair<double, double>> orientation_curve;  ///< (limit in rad, R_V): rigid platforms only
   std::optional<VolumeConvergence> convergence;
+  VolumeRuleReport rule;
 };
 
 struct VolumeResult {
   VolumeSummary summary;
-  core::GridSpec grid;
-  std::vector<PointRecord> records;  ///< grid order
+  CellField field;  ///< the frame's grid
 };
 
 /// @throws std::invalid_argument for a bad limit, spacing or curve, or a grid too large.
 void validate(const StudyContext& ctx, const VolumeSettings& settings);
 
-/// Evaluates the frame's cells (checkpointed as "volume") and the convergence column.
+/// Evaluates the frame's cells (checkpointed as "volume", by level for the adaptive rule) and
+/// the convergence column.
 VolumeResult compute_volume(const StudyContext& ctx, const VolumeSettings& settings);
 
 }  // namespace cdpr::studies

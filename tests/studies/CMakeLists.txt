@@ -26,6 +26,7 @@ cdpr_add_test_suite(studies_tests
     sampling_plan_test.cpp
     stage_codec_test.cpp
     volume_study_test.cpp
+    adaptive_volume_test.cpp
     workspace_study_test.cpp
   LIBS cdpr::studies cdpr::paper cdpr::app)
 target_compile_definitions(studies_tests PRIVATE CDPR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -13,20 +13,20 @@ TEST_CASE("Volume by cell counting: a ball and a box of known volume", "[studies
   double cell = 0.0;
   const core::GridSpec grid = studies::cell_grid(Vec3(-1, -1, -1), Vec3(1, 1, 1), 0.02, &cell);
   CHECK(grid.n == std::array<int, 3>{100, 100, 100});
-  std::vector<studies::PointRecord> ball, box;
+  studies::CellField ball, box;
+  ball.grid = box.grid = grid;
   for (const Vec3& p : grid.nodes()) {
-    studies::PointRecord r;
-    r.p_des = p;
-    r.error = p.norm();  // "error" = distance to the centre: V_L(lim) is the ball of radius lim
-    r.status = studies::PointStatus::kConverged;
-    ball.push_back(r);
-    r.error = p.cwiseAbs().maxCoeff();  // V_L(lim) is the cube of side 2 lim
-    box.push_back(r);
+    studies::CellValue v;
+    v.error = p.norm();  // "error" = distance to the centre: V_L(lim) is the ball of radius lim
+    v.status = studies::PointStatus::kConverged;
+    ball.values.push_back(v);
+    v.error = p.cwiseAbs().maxCoeff();  // V_L(lim) is the cube of side 2 lim
+    box.values.push_back(v);
   }
   CHECK(studies::limited_volume(ball, cell, 0.8) == Approx(4.0 / 3.0 * M_PI * 0.512).epsilon(0.005));
   CHECK(studies::limited_volume(box, cell, 0.5) == Approx(1.0).epsilon(1e-9));
   // Infeasible cells never count.
-  for (auto& r : ball) r.status = studies::PointStatus::kOverTension;
+  for (auto& v : ball.values) v.status = studies::PointStatus::kOverTension;
   CHECK(studies::limited_volume(ball, cell, 10.0) == 0.0);
 }
 

@@ -1,0 +1,342 @@
+#include "studies/volume/adaptive_field.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <stdexcept>
+
+namespace cdpr::studies {
+
+double AdaptiveCheck::volume_error(std::size_t i, double cell_volume) const {
+  if (checked == 0 || i >= misplaced.size()) return 0.0;
+  return static_cast<double>(misplaced[i]) / static_cast<double>(checked) * static_cast<double>(filled) * cell_volume;
+}
+
+void validate(const AdaptiveRule& rule) {
+  if (rule.coarse_level < 1 || rule.coarse_level > 10) {
+    throw std::invalid_argument(fmt::format("adaptive volume rule: level = {} must lie in [1, 10]", rule.coarse_level));
+  }
+  if (!(rule.spread > 0.0) || !(rule.orientation_spread > 0.0)) {
+    throw std::invalid_argument(fmt::format("adaptive volume rule: spread = {} m, {} rad must be > 0", rule.spread,
+                                            rule.orientation_spread));
+  }
+}
+
+namespace {
+
+using Index = std::array<int, 3>;
+
+// Corner cells, inclusive: a block of one cell on an axis has lo == hi there.
+struct Block {
+  Index lo, hi;
+  std::size_t cells() const {
+    std::size_t n = 1;
+    for (int k = 0; k < 3; ++k) n *= static_cast<std::size_t>(hi[k] - lo[k] + 1);
+    return n;
+  }
+  bool single_steps() const { return hi[0] - lo[0] <= 1 && hi[1] - lo[1] <= 1 && hi[2] - lo[2] <= 1; }
+  Index corner(int c) const { return {c & 1 ? hi[0] : lo[0], c & 2 ? hi[1] : lo[1], c & 4 ? hi[2] : lo[2]}; }
+  Index centre() const { return {(lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, (lo[2] + hi[2]) / 2}; }
+  /// A cell a quarter of the way from the lower corner: where the check compares fill and solve.
+  Index quarter() const {
+    return {lo[0] + (hi[0] - lo[0]) / 4, lo[1] + (hi[1] - lo[1]) / 4, lo[2] + (hi[2] - lo[2]) / 4};
+  }
+  /// The centre cell is not a corner: some axis is at least two steps long.
+  bool has_centre() const { return !single_steps(); }
+};
+
+// The grid's cells with the record of each solved one.
+class Lattice {
+ public:
+  explicit Lattice(const core::GridSpec& grid) : grid_(grid), slot_(grid.size(), kUnsolved) {}
+
+  std::size_t index(const Index& c) const { return grid_.index(c[0], c[1], c[2]); }
+  bool solved(const Index& c) const { return slot_[index(c)] >= 0; }
+  const PointRecord& at(const Index& c) const { return records_[static_cast<std::size_t>(slot_[index(c)])]; }
+
+  // Solves the corners of the blocks not solved yet, as one batch.
+  void solve_corners(const StudyContext& ctx, const std::string& name, const std::vector<Block>& blocks) {
+    std::vector<std::size_t> cells;
+    for (const Block& b : blocks) {
+      for (int c = 0; c < 8; ++c) queue(index(b.corner(c)), &cells);
+    }
+    solve(ctx, name, cells);
+  }
+
+  void solve_centres(const StudyContext& ctx, const std::string& name, const std::vector<Block>& blocks) {
+    std::vector<std::size_t> cells;
+    for (const Block& b : blocks) queue(index(b.centre()), &cells);
+    solve(ctx, name, cells);
+  }
+
+  void solve(const StudyContext& ctx, const std::string& name, const std::vector<std::size_t>& cells) {
+    if (cells.empty()) return;
+    std::vector<core::Vec3> points;
+    points.reserve(cells.size());
+    for (std::size_t i : cells) points.push_back(grid_.node(i));
+    const std::vector<PointRecord> records = ctx.evaluate(name, points);
+    for (std::size_t n = 0; n < cells.size(); ++n) {
+      slot_[cells[n]] = static_cast<std::int64_t>(records_.size());
+      records_.push_back(records[n]);
+    }
+  }
+
+  // Adds the cell to `cells` once, unless it is solved.
+  void queue(std::size_t i, std::vector<std::size_t>* cells) {
+    if (slot_[i] != kUnsolved) return;
+    slot_[i] = kQueued;
+    cells->push_back(i);
+  }
+
+  // The solved records in grid order.
+  std::vector<PointRecord> records_in_grid_order() const {
+    std::vector<PointRecord> out;
+    out.reserve(records_.size());
+    for (std::int64_t slot : slot_) {
+      if (slot >= 0) out.push_back(records_[static_cast<std::size_t>(slot)]);
+    }
+    return out;
+  }
+
+ private:
+  static constexpr std::int64_t kUnsolved = -1, kQueued = -2;
+  core::GridSpec grid_;
+  std::vector<std::int64_t> slot_;
+  std::vector<PointRecord> records_;
+};
+
+std::vector<int> block_corners(int n, int step) {
+  std::vector<int> corners;
+  for (int i = 0; i < n - 1; i += step) corners.push_back(i);
+  corners.push_back(n - 1);
+  return corners;
+}
+
+std::vector<Block> coarse_blocks(const std::array<int, 3>& n, int step) {
+  std::array<std::vector<int>, 3> c;
+  for (int k = 0; k < 3; ++k) c[k] = block_corners(n[k], step);
+  auto ranges = [&](int k) { return std::max<std::size_t>(1, c[k].size() - 1); };
+  auto range = [&](int k, std::size_t i) {
+    return c[k].size() == 1 ? std::pair{c[k][0], c[k][0]} : std::pair{c[k][i], c[k][i + 1]};
+  };
+  std::vector<Block> blocks;
+  for (std::size_t z = 0; z < ranges(2); ++z) {
+    for (std::size_t y = 0; y < ranges(1); ++y) {
+      for (std::size_t x = 0; x < ranges(0); ++x) {
+        Block b;
+        std::tie(b.lo[0], b.hi[0]) = range(0, x);
+        std::tie(b.lo[1], b.hi[1]) = range(1, y);
+        std::tie(b.lo[2], b.hi[2]) = range(2, z);
+        blocks.push_back(b);
+      }
+    }
+  }
+  return blocks;
+}
+
+// Halves every axis longer than one step.
+void split(const Block& b, std::vector<Block>* out) {
+  std::array<std::vector<std::pair<int, int>>, 3> halves;
+  for (int k = 0; k < 3; ++k) {
+    const int mid = (b.lo[k] + b.hi[k]) / 2;
+    if (b.hi[k] - b.lo[k] >= 2) {
+      halves[k] = {{b.lo[k], mid}, {mid, b.hi[k]}};
+    } else {
+      halves[k] = {{b.lo[k], b.hi[k]}};
+    }
+  }
+  for (const auto& [z0, z1] : halves[2]) {
+    for (const auto& [y0, y1] : halves[1]) {
+      for (const auto& [x0, x1] : halves[0]) out->push_back(Block{{x0, y0, z0}, {x1, y1, z1}});
+    }
+  }
+}
+
+bool same_side(double a, double b, const std::vector<double>& limits) {
+  for (double limit : limits) {
+    if ((a <= limit) != (b <= limit)) return false;
+  }
+  return true;
+}
+
+// The cells agree: one status, and when feasible every limit on the same side and a small spread.
+bool agree(const std::vector<const PointRecord*>& cells, const AdaptiveRule& rule) {
+  const PointRecord& first = *cells.front();
+  double lo = first.error, hi = first.error, o_lo = first.orientation_error, o_hi = first.orientation_error;
+  for (const PointRecord* r : cells) {
+    if (r->status != first.status || r->pushing() != first.pushing()) return false;
+    if (!first.feasible()) continue;
+    if (!same_side(r->error, first.error, rule.limits) ||
+        !same_side(r->orientation_error, first.orientation_error, rule.orientation_limits)) {
+      return false;
+    }
+    lo = std::min(lo, r->error), hi = std::max(hi, r->error);
+    o_lo = std::min(o_lo, r->orientation_error), o_hi = std::max(o_hi, r->orientation_error);
+  }
+  return !first.feasible() || (hi - lo <= rule.spread && o_hi - o_lo <= rule.orientation_spread);
+}
+
+std::vector<const PointRecord*> corner_records(const Lattice& lattice, const Block& b) {
+  std::vector<const PointRecord*> cells;
+  for (int c = 0; c < 8; ++c) cells.push_back(&lattice.at(b.corner(c)));
+  return cells;
+}
+
+// The block's position of cell c, per axis in [0, 1] (0 on an axis one cell thick).
+std::array<double, 3> position(const Block& b, const Index& c) {
+  std::array<double, 3> t{};
+  for (int k = 0; k < 3; ++k) t[k] = b.hi[k] == b.lo[k] ? 0.0 : double(c[k] - b.lo[k]) / double(b.hi[k] - b.lo[k]);
+  return t;
+}
+
+// Trilinear in the corners' errors: (position error, orientation error).
+std::pair<double, double> trilinear(const Lattice& lattice, const Block& b, const std::array<double, 3>& t) {
+  double error = 0.0, orientation = 0.0;
+  for (int corner = 0; corner < 8; ++corner) {
+    double w = 1.0;
+    for (int k = 0; k < 3; ++k) w *= (corner >> k) & 1 ? t[k] : 1.0 - t[k];
+    const PointRecord& r = lattice.at(b.corner(corner));
+    error += w * r.error;
+    orientation += w * r.orientation_error;
+  }
+  return {error, orientation};
+}
+
+// A product of hats, 1 at the block's centre cell and 0 at its corners: the trilinear fill
+// corrected by it takes the solved centre's error (a convex error is no longer overestimated).
+double bubble(const Block& b, const std::array<double, 3>& t) {
+  const std::array<double, 3> m = position(b, b.centre());
+  double w = 1.0;
+  for (int k = 0; k < 3; ++k) {
+    if (b.hi[k] - b.lo[k] >= 2) {
+      w *= t[k] * (1.0 - t[k]) / (m[k] * (1.0 - m[k]));
+    } else if (b.hi[k] - b.lo[k] == 1) {
+      w *= 1.0 - t[k];  // the centre lies on the block's lower face on this axis
+    }
+  }
+  return w;
+}
+
+// The value of cell c of a block whose corners (and centre) agree.
+CellValue filled_value(const Lattice& lattice, const Block& b, const Index& c) {
+  CellValue v = solved_value(lattice.at(b.corner(0)));
+  v.solved = false;
+  const std::array<double, 3> t = position(b, c);
+  std::tie(v.error, v.orientation_error) = trilinear(lattice, b, t);
+  if (b.has_centre() && lattice.solved(b.centre())) {
+    const PointRecord& centre = lattice.at(b.centre());
+    const auto [error, orientation] = trilinear(lattice, b, position(b, b.centre()));
+    const double w = bubble(b, t);
+    v.error += w * (centre.error - error);
+    v.orientation_error += w * (centre.orientation_error - orientation);
+  }
+  return v;
+}
+
+// Every cell from its leaf: solved cells as solved; larger leaves first, so that on a face two
+// leaves share the smaller one's (finer) fill stands.
+std::vector<CellValue> fill(const Lattice& lattice, std::vector<Block> leaves, std::size_t size) {
+  std::stable_sort(leaves.begin(), leaves.end(), [](const Block& a, const Block& b) { return a.cells() > b.cells(); });
+  std::vector<CellValue> values(size);
+  for (const Block& b : leaves) {
+    for (int z = b.lo[2]; z <= b.hi[2]; ++z) {
+      for (int y = b.lo[1]; y <= b.hi[1]; ++y) {
+        for (int x = b.lo[0]; x <= b.hi[0]; ++x) {
+          const Index c{x, y, z};
+          values[lattice.index(c)] = lattice.solved(c) ? solved_value(lattice.at(c)) : filled_value(lattice, b, c);
+        }
+      }
+    }
+  }
+  return values;
+}
+
+bool in_limit(const CellValue& v, double error, double limit) { return v.feasible() && error <= limit; }
+
+// Solves a cell a quarter of the way into every filled block and compares it with its fill.
+AdaptiveCheck check_fill(const StudyContext& ctx, const std::string& name, const CellField& field,
+                         const std::vector<Block>& leaves, const AdaptiveRule& rule) {
+  AdaptiveCheck check;
+  for (const CellValue& v : field.values) check.filled += !v.solved;
+  std::vector<std::size_t> cells;
+  std::vector<bool> queued(field.values.size(), false);
+  for (const Block& b : leaves) {
+    const Index c = b.quarter();
+    const std::size_t i = field.grid.index(c[0], c[1], c[2]);
+    if (field.values[i].solved || queued[i]) continue;
+    queued[i] = true;
+    cells.push_back(i);
+  }
+  check.misplaced.assign(rule.limits.size() + rule.orientation_limits.size() + rule.estimated_limits.size(), 0);
+  if (cells.empty()) return check;
+  std::vector<core::Vec3> points;
+  for (std::size_t i : cells) points.push_back(field.grid.node(i));
+  const std::vector<PointRecord> records = ctx.evaluate(name, points);
+  check.checked = cells.size();
+  for (std::size_t n = 0; n < cells.size(); ++n) {
+    const CellValue solved = solved_value(records[n]), &filled = field.values[cells[n]];
+    check.status_misplaced += solved.status != filled.status;
+    std::size_t l = 0;
+    for (double limit : rule.limits) {
+      check.misplaced[l++] += in_limit(solved, solved.error, limit) != in_limit(filled, filled.error, limit);
+    }
+    for (double limit : rule.orientation_limits) {
+      check.misplaced[l++] += in_limit(solved, solved.orientation_error, limit) !=
+                              in_limit(filled, filled.orientation_error, limit);
+    }
+    for (double limit : rule.estimated_limits) {
+      check.misplaced[l++] += in_limit(solved, solved.error, limit) != in_limit(filled, filled.error, limit);
+    }
+    if (solved.feasible() && filled.feasible()) {
+      check.max_error_gap = std::max(check.max_error_gap, std::abs(solved.error - filled.error));
+      check.max_orientation_gap =
+          std::max(check.max_orientation_gap, std::abs(solved.orientation_error - filled.orientation_error));
+    }
+  }
+  return check;
+}
+
+}  // namespace
+
+CellField adaptive_field(const StudyContext& ctx, const std::string& name, const core::GridSpec& grid,
+                         const AdaptiveRule& rule, AdaptiveCheck* check) {
+  validate(rule);
+  Lattice lattice(grid);
+  std::vector<Block> blocks = coarse_blocks(grid.n, 1 << rule.coarse_level), leaves;
+  for (int level = 0; !blocks.empty(); ++level) {
+    lattice.solve_corners(ctx, fmt::format("{}_level{}", name, level), blocks);
+    std::vector<Block> agreeing, next;
+    for (const Block& b : blocks) {
+      if (b.single_steps()) {
+        leaves.push_back(b);
+      } else if (agree(corner_records(lattice, b), rule)) {
+        agreeing.push_back(b);
+      } else {
+        split(b, &next);
+      }
+    }
+    // The centres of the blocks whose corners agree must agree too (they are the children's
+    // corners when they do not).
+    lattice.solve_centres(ctx, fmt::format("{}_level{}_centres", name, level), agreeing);
+    for (const Block& b : agreeing) {
+      std::vector<const PointRecord*> cells = corner_records(lattice, b);
+      cells.push_back(&lattice.at(b.centre()));
+      if (agree(cells, rule)) {
+        leaves.push_back(b);
+      } else {
+        split(b, &next);
+      }
+    }
+    blocks = std::move(next);
+  }
+  CellField field;
+  field.grid = grid;
+  field.values = fill(lattice, leaves, grid.size());
+  field.records = lattice.records_in_grid_order();
+  if (check) *check = check_fill(ctx, name + "_check", field, leaves, rule);
+  return field;
+}
+
+}  // namespace cdpr::studies
