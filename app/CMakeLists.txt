@@ -19,6 +19,7 @@ add_library(cdpr_app
   rigid_bench.cpp
   rigid_point.cpp
   robots_bench.cpp
+  volume_bench.cpp
   run_cli.cpp
   run_command.cpp
   study_command.cpp

@@ -14,6 +14,7 @@
 #include "app/catenary_bench.hpp"
 #include "app/rigid_bench.hpp"
 #include "app/robots_bench.hpp"
+#include "app/volume_bench.hpp"
 #include "app/study_options.hpp"
 #include "paper/index_benchmark.hpp"
 
@@ -351,9 +352,11 @@ std::function<int(std::ostream& out)> add_bench_command(CLI::App& app) {
   CLI::App* index_cmd = bench->get_subcommand("index");
   const std::function<int(std::ostream&)> calibration = add_calibration_bench(*bench);
   const std::function<int(std::ostream&)> robots = add_robots_bench(*bench);
-  return [flags, solver, index, index_cmd, calibration, robots](std::ostream& out) {
+  const std::function<int(std::ostream&)> volume = add_volume_bench(*bench);
+  return [flags, solver, index, index_cmd, calibration, robots, volume](std::ostream& out) {
     if (const int code = calibration(out); code >= 0) return code;
     if (const int code = robots(out); code >= 0) return code;
+    if (const int code = volume(out); code >= 0) return code;
     if (*index_cmd) {
       index->options.apply(*index_cmd);
       return run_index_bench(*index, out);

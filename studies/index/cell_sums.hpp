@@ -5,6 +5,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include <Eigen/Core>
 #include <array>
 #include <vector>
 
@@ -65,6 +66,20 @@ core::GridSpec surrogate_lattice(const core::AxisBox& box, int cells);
 
 /// The interpolated value sum_i basis_i values_i.
 double interpolate(const std::array<double, 27>& basis, const std::array<double, 27>& values);
+
+/// Four interpolants of a cell, one a column (an error and three tensions).
+using Interpolants = Eigen::Matrix<double, 27, 4>;
+
+/// The four at once: Eigen's vectorised product, the batch of `cdpr bench index` (its sums
+/// associate differently from interpolate()'s, equal within rounding).
+inline Eigen::Vector4d interpolate4(const std::array<double, 27>& basis, const Interpolants& values) {
+  return values.transpose() * Eigen::Map<const Eigen::Matrix<double, 27, 1>>(basis.data());
+}
+
+/// The first of them alone, vectorised the same way.
+inline double interpolate_first(const std::array<double, 27>& basis, const Interpolants& values) {
+  return values.col(0).dot(Eigen::Map<const Eigen::Matrix<double, 27, 1>>(basis.data()));
+}
 
 /// The cell lies in the frame when its corners do (the frame is a convex prism).
 bool inside_frame(const core::Frame& frame, const core::AxisBox& box);

@@ -134,6 +134,7 @@ class SurrogateIntegrator {
     int set = -1;
     std::array<double, 27> error{};
     std::array<std::array<double, 27>, 3> tension{};
+    Interpolants batch;  ///< the error and the tensions as columns, for interpolate4
     bool candidate_everywhere = false;  ///< a candidate at every point of the cell
     bool feasible_everywhere = false;   ///< its interpolated tensions pass the limits throughout
   };
@@ -151,6 +152,10 @@ class SurrogateIntegrator {
         const core::SetResult& r = solved_.results[static_cast<std::size_t>(slot)];
         v.error[i] = r.error;
         for (int k = 0; k < 3; ++k) v.tension[k][i] = r.checked_tensions[k];
+      }
+      for (std::size_t i = 0; i < 27; ++i) {
+        v.batch(static_cast<Eigen::Index>(i), 0) = v.error[i];
+        for (int k = 0; k < 3; ++k) v.batch(static_cast<Eigen::Index>(i), k + 1) = v.tension[k][i];
       }
       v.candidate_everywhere = candidate_everywhere(sets_.sets()[static_cast<std::size_t>(s)], box);
       v.feasible_everywhere = feasible_everywhere(v);
@@ -236,12 +241,12 @@ class SurrogateIntegrator {
       const std::array<double, 27>& b = samples_.basis[j];
       double best = std::numeric_limits<double>::infinity();
       const auto offer = [&](const SetValues& v) {
-        if (!v.feasible_everywhere) {
-          core::Vec3 t;
-          for (int k = 0; k < 3; ++k) t[k] = interpolate(b, v.tension[k]);
-          if (!feasible(t)) return;
+        if (v.feasible_everywhere) {
+          best = std::min(best, interpolate_first(b, v.batch));
+          return;
         }
-        best = std::min(best, interpolate(b, v.error));
+        const Eigen::Vector4d at = interpolate4(b, v.batch);
+        if (feasible(at.tail<3>())) best = std::min(best, at[0]);
       };
       if (same_candidates) {
         for (const SetValues& v : values) offer(v);

@@ -161,12 +161,14 @@ bool same_side(double a, double b, const std::vector<double>& limits) {
   return true;
 }
 
-// The cells agree: one status, and when feasible every limit on the same side and a small spread.
+// The cells agree: one status and one cable set (where the chosen set switches the error has a
+// kink and feasibility thin slivers), and when feasible every limit on the same side and a
+// small spread.
 bool agree(const std::vector<const PointRecord*>& cells, const AdaptiveRule& rule) {
   const PointRecord& first = *cells.front();
   double lo = first.error, hi = first.error, o_lo = first.orientation_error, o_hi = first.orientation_error;
   for (const PointRecord* r : cells) {
-    if (r->status != first.status || r->pushing() != first.pushing()) return false;
+    if (r->status != first.status || r->pushing() != first.pushing() || r->set != first.set) return false;
     if (!first.feasible()) continue;
     if (!same_side(r->error, first.error, rule.limits) ||
         !same_side(r->orientation_error, first.orientation_error, rule.orientation_limits)) {
