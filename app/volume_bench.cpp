@@ -41,12 +41,17 @@ void print_pair(std::ostream& out, const std::string& name, const Timed& count, 
     const double gap = a.limits[i].R_V - c.limits[i].R_V;
     fmt::print(out, "  R_V({:g}): count {:.6f}, adaptive {:.6f}, gap {:+.2e} ({:+.3f} % of R_V), estimate {:.2e}\n",
                c.limits[i].limit, c.limits[i].R_V, a.limits[i].R_V, gap, 100.0 * gap / c.limits[i].R_V,
-               a.rule.check->volume_error(i, a.cell.prod()) / a.V_T);
+               a.rule.check->volume_error(i, a.cell.prod()).value_or(NAN) / a.V_T);
   }
   double curve_gap = 0.0;
   for (std::size_t i = 0; i < c.curve.size(); ++i) curve_gap = std::max(curve_gap, std::abs(a.curve[i].second - c.curve[i].second));
-  fmt::print(out, "  R_V curve: largest gap {:.2e} of V_T; feasible volume {:.3f} vs {:.3f} m^3\n", curve_gap,
-             c.feasible_volume, a.feasible_volume);
+  const studies::AdaptiveCheck& check = *a.rule.check;
+  double estimate = 0.0;
+  for (std::size_t i = a.limits.size(); i < check.misplaced.size(); ++i) {
+    estimate = std::max(estimate, check.volume_error(i, a.cell.prod()).value_or(NAN) / a.V_T);
+  }
+  fmt::print(out, "  R_V curve: largest gap {:.2e} of V_T, estimate {:.2e}; feasible volume {:.3f} vs {:.3f} m^3\n",
+             curve_gap, estimate, c.feasible_volume, a.feasible_volume);
 }
 
 int run_volume_bench(const VolumeBenchFlags& flags, std::ostream& out) {

@@ -20,8 +20,8 @@ YoungResult run_and_write_young(const studies::StudyContext& ctx, const YoungSet
 
 struct PaperStudySettings {
   bool quick = false;  ///< reduced resolution (N = 8000, coarse grids): under a minute
-  bool volume_csv = true;
-  studies::VolumeRule volume_rule = studies::VolumeRule::kAdaptive;  ///< of the §3 volumes  ///< the per-cell CSVs of the volume studies (most of the output's size)
+  bool volume_csv = true;  ///< the CSVs of the volume studies' solved cells (most of the output's size)
+  studies::VolumeRule volume_rule = studies::VolumeRule::kAdaptive;  ///< of the §3 volumes
   core::BoxShape rw_shape = core::BoxShape::kFree;  ///< of every RW_max
   studies::RwSearch rw_search = studies::RwSearch::kColumns;  ///< of every RW_max
   Locus locus = Locus::kPerH;  ///< the locus of minima the optimum search follows (docs/conventions.md)

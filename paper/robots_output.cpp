@@ -4,6 +4,7 @@
 #include <fmt/os.h>
 
 #include <cmath>
+#include <filesystem>
 
 #include "core/robot/frame.hpp"
 #include "paper/robots_study.hpp"
@@ -135,7 +136,7 @@ void write_report(const std::string& dir, const std::vector<RobotRow>& rows, con
   if (figure) out.print("\n![Position index per robot, SR and DR](robots_position.png)\n");
 }
 
-bool write_plot(const std::string& dir, const std::vector<RobotRow>& rows) {
+void write_plot(const std::string& dir, const std::vector<RobotRow>& rows) {
   {
     auto data = fmt::output_file(dir + "/robots_position.dat");
     data.print("# robot  SR_mm  DR_mm\n");
@@ -145,7 +146,7 @@ bool write_plot(const std::string& dir, const std::vector<RobotRow>& rows) {
       data.print("\"{}\" {} {}\n", row.studied.name, 1e3 * sr->position_index, 1e3 * dr->position_index);
     }
   }
-  return studies::write_figure(dir, "robots_position", R"gp(set title "Mean position error over each robot's RW_max"
+  studies::write_figure(dir, "robots_position", R"gp(set title "Mean position error over each robot's RW_max"
 set ylabel "position index, mm (log scale)"
 set logscale y
 set style data histograms
@@ -168,7 +169,9 @@ void write_robots(const studies::StudyContext& ctx, const std::vector<RobotRow>&
                                                           {"index_points", s.index_points}, {"min_tension", s.min_tension},
                                                           {"lever_arm", s.lever_arm}, {"radius", s.radius}}}});
   write_csv(ctx.out_dir, rows);
-  const bool figure = write_plot(ctx.out_dir, rows);
+  write_plot(ctx.out_dir, rows);
+  studies::wait_for_figures();  // report.md links the figure only when gnuplot rendered it
+  const bool figure = std::filesystem::exists(ctx.out_dir + "/robots_position.png");
   write_report(ctx.out_dir, rows, s, figure);
 }
 

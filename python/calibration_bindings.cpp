@@ -5,6 +5,7 @@
 #include "core/model/model_serialisation.hpp"
 #include "python/bindings.hpp"
 #include "studies/calibration/calibration_output.hpp"
+#include "studies/output/gnuplot.hpp"
 
 namespace py = pybind11;
 
@@ -25,7 +26,10 @@ py::dict calibrate(const core::Robot& robot, const std::string& measurements, co
   {
     py::gil_scoped_release release;
     const studies::CalibrationResult r = studies::calibrate(robot, o, m, parameters, fit);
-    if (out) studies::write_calibration(*out, r, source);
+    if (out) {
+      studies::write_calibration(*out, r, source);
+      studies::wait_for_figures();
+    }
     summary = studies::calibration_json(r, source).dump();
   }
   return py::module_::import("json").attr("loads")(summary);

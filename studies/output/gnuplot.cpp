@@ -4,11 +4,20 @@
 #include <fmt/os.h>
 
 #include <atomic>
+#include <cerrno>
 #include <chrono>
 #include <condition_variable>
 #include <deque>
 #include <mutex>
+#include <memory>
 #include <thread>
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+extern char** environ;
 
 #include <cstdlib>
 #include <sstream>
@@ -77,66 +86,94 @@ std::string gnuplot_quote(const std::string& text) {
 namespace {
 std::atomic<double> rendering_seconds{0.0};  // every figure's gnuplot run, summed (figure_seconds)
 
+// gnuplot NAME.gp in DIR, its output discarded. posix_spawn rather than std::system: system()
+// ignores SIGINT in the whole process while its child runs, and the figure thread runs beside
+// the study, whose Ctrl-C must still stop it.
 void render(const std::string& dir, const std::string& name) {
-  const std::string command =
-      fmt::format("cd {} && gnuplot {} > /dev/null 2>&1", gnuplot_quote(dir), gnuplot_quote(name + ".gp"));
   const auto start = std::chrono::steady_clock::now();
-  (void)std::system(command.c_str());  // a figure that fails leaves its script for the user to run
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addchdir_np(&actions, dir.c_str());
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
+  const std::string script = name + ".gp";
+  char* argv[] = {const_cast<char*>("gnuplot"), const_cast<char*>(script.c_str()), nullptr};
+  pid_t child = 0;
+  if (posix_spawnp(&child, "gnuplot", &actions, nullptr, argv, environ) == 0) {
+    int status = 0;
+    while (waitpid(child, &status, 0) < 0 && errno == EINTR) {
+    }
+  }  // a figure that fails leaves its script for the user to run
+  posix_spawn_file_actions_destroy(&actions);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   double spent = rendering_seconds.load();
   while (!rendering_seconds.compare_exchange_weak(spent, spent + seconds)) {
   }
 }
 
-// One thread renders the queued figures in order; gnuplot is single-threaded, and one at a time
-// leaves the cores to the study.
+// One thread renders the queued figures in order (gnuplot is single-threaded, and one at a time
+// leaves the cores to the study); it ends when the queue is empty and the next figure starts
+// another. A process forked while it ran (Python's multiprocessing) starts afresh.
 class FigureQueue {
  public:
   ~FigureQueue() {
-    {
-      const std::lock_guard<std::mutex> lock(mutex_);
-      stop_ = true;
-    }
-    wake_.notify_all();
-    if (worker_.joinable()) worker_.join();
+    wait();
+    const std::lock_guard<std::mutex> lock(mutex_);
+    join_finished();
   }
 
   void submit(std::string dir, std::string name) {
-    {
-      const std::lock_guard<std::mutex> lock(mutex_);
-      jobs_.emplace_back(std::move(dir), std::move(name));
-      if (!worker_.joinable()) worker_ = std::thread([this] { work(); });
-    }
-    wake_.notify_all();
+    const std::lock_guard<std::mutex> lock(mutex_);
+    forget_parent();
+    jobs_.emplace_back(std::move(dir), std::move(name));
+    if (running_) return;
+    join_finished();
+    running_ = true;
+    owner_ = getpid();
+    worker_ = std::make_unique<std::thread>([this] { work(); });
   }
 
   void wait() {
     std::unique_lock<std::mutex> lock(mutex_);
-    idle_.wait(lock, [this] { return jobs_.empty() && !busy_; });
+    forget_parent();
+    idle_.wait(lock, [this] { return !running_; });
   }
 
  private:
   void work() {
     std::unique_lock<std::mutex> lock(mutex_);
-    for (;;) {
-      wake_.wait(lock, [this] { return stop_ || !jobs_.empty(); });
-      if (jobs_.empty()) return;  // stopping, nothing left
+    while (!jobs_.empty()) {
       const auto [dir, name] = jobs_.front();
       jobs_.pop_front();
-      busy_ = true;
       lock.unlock();
       render(dir, name);
       lock.lock();
-      busy_ = false;
-      if (jobs_.empty()) idle_.notify_all();
     }
+    running_ = false;
+    idle_.notify_all();
+  }
+
+  // The worker has returned (running_ is false under the lock): join it.
+  void join_finished() {
+    if (worker_ && worker_->joinable()) worker_->join();
+    worker_.reset();
+  }
+
+  // In a child forked from the process that ran the worker, that thread does not exist: drop it
+  // (its handle is leaked, never joined) with the parent's queue.
+  void forget_parent() {
+    if (!worker_ || owner_ == getpid()) return;
+    (void)worker_.release();
+    jobs_.clear();
+    running_ = false;
   }
 
   std::mutex mutex_;
-  std::condition_variable wake_, idle_;
+  std::condition_variable idle_;
   std::deque<std::pair<std::string, std::string>> jobs_;
-  bool busy_ = false, stop_ = false;
-  std::thread worker_;
+  bool running_ = false;
+  pid_t owner_ = 0;
+  std::unique_ptr<std::thread> worker_;
 };
 
 FigureQueue& figure_queue() {

@@ -198,6 +198,7 @@ std::string report_html(const std::string& markdown, const std::string& dir, con
 }
 
 bool write_report_html(const std::string& dir) {
+  wait_for_figures();  // the figures it inlines
   const fs::path md = fs::path(dir) / "report.md";
   if (!fs::exists(md)) return false;
   const std::string markdown = read_bytes(md);
@@ -208,7 +209,6 @@ bool write_report_html(const std::string& dir) {
 }
 
 int write_report_htmls(const std::string& root) {
-  wait_for_figures();  // the figures it inlines
   int written = 0;
   if (!fs::is_directory(root)) return 0;
   written += write_report_html(root);

@@ -66,7 +66,7 @@ void write_path(const StudyContext& ctx, const PathResult& result, const nlohman
     write_records_csv(ctx.out_dir + "/path.csv", result.records, "s", result.s);
     write_summary_json(ctx.out_dir, summary);
   });
-  ctx.timed(name + " path figure (gnuplot)", [&] { plot_path(ctx.out_dir, result.summary); });
+  ctx.timed(name + " path figure (data and script)", [&] { plot_path(ctx.out_dir, result.summary); });
   if (ctx.log) {
     const PathSummary& s = result.summary;
     fmt::print(*ctx.log, "{} path: {} points over {:.3f} m; reached {:.3f} m; error {:.1f} to {:.1f} mm\n",

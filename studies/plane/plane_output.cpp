@@ -137,7 +137,7 @@ void write_plane(const StudyContext& ctx, const PlaneResult& result, const nlohm
     write_grid_data(ctx.out_dir + "/plane_grid.dat", result);
     write_summary_json(ctx.out_dir, summary);
   });
-  ctx.timed(name + " plane figures (gnuplot)", [&] { plot_plane(ctx.out_dir, result.summary); });
+  ctx.timed(name + " plane figures (data and scripts)", [&] { plot_plane(ctx.out_dir, result.summary); });
   if (ctx.log) {
     const PlaneSummary& s = result.summary;
     if (!s.min_error) {  // no feasible node: say so rather than print infinities

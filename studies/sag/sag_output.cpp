@@ -113,6 +113,7 @@ void write_case(const std::string& dir, const SagCase& c, int k) {
     }
     dat.print("\n");
   }
+  dat.close();  // gnuplot reads it, on the figure thread
   write_figure(dir, name, fmt::format(R"gp(set title {}
 set size ratio -1
 set xlabel "x (m)"

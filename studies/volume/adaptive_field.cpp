@@ -5,13 +5,15 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
 namespace cdpr::studies {
 
-double AdaptiveCheck::volume_error(std::size_t i, double cell_volume) const {
-  if (checked == 0 || i >= misplaced.size()) return 0.0;
-  return static_cast<double>(misplaced[i]) / static_cast<double>(checked) * static_cast<double>(filled) * cell_volume;
+std::optional<double> AdaptiveCheck::volume_error(std::size_t i, double cell_volume) const {
+  if (filled == 0) return 0.0;  // every cell solved: the count itself
+  if (!(checked_weight > 0.0) || i >= misplaced.size()) return std::nullopt;
+  return misplaced[i] / checked_weight * static_cast<double>(filled) * cell_volume;
 }
 
 void validate(const AdaptiveRule& rule) {
@@ -238,16 +240,29 @@ CellValue filled_value(const Lattice& lattice, const Block& b, const Index& c) {
 }
 
 // Every cell from its leaf: solved cells as solved; larger leaves first, so that on a face two
-// leaves share the smaller one's (finer) fill stands.
-std::vector<CellValue> fill(const Lattice& lattice, std::vector<Block> leaves, std::size_t size) {
-  std::stable_sort(leaves.begin(), leaves.end(), [](const Block& a, const Block& b) { return a.cells() > b.cells(); });
+// leaves share the smaller one's (finer) fill stands. `owner` receives the leaf that filled each
+// cell (-1: solved).
+std::vector<CellValue> fill(const Lattice& lattice, const std::vector<Block>& leaves, std::size_t size,
+                            std::vector<std::int64_t>* owner) {
+  std::vector<std::size_t> order(leaves.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return leaves[a].cells() > leaves[b].cells(); });
   std::vector<CellValue> values(size);
-  for (const Block& b : leaves) {
+  owner->assign(size, -1);
+  for (std::size_t leaf : order) {
+    const Block& b = leaves[leaf];
     for (int z = b.lo[2]; z <= b.hi[2]; ++z) {
       for (int y = b.lo[1]; y <= b.hi[1]; ++y) {
         for (int x = b.lo[0]; x <= b.hi[0]; ++x) {
           const Index c{x, y, z};
-          values[lattice.index(c)] = lattice.solved(c) ? solved_value(lattice.at(c)) : filled_value(lattice, b, c);
+          const std::size_t i = lattice.index(c);
+          if (lattice.solved(c)) {
+            values[i] = solved_value(lattice.at(c));
+          } else {
+            values[i] = filled_value(lattice, b, c);
+            (*owner)[i] = static_cast<std::int64_t>(leaf);
+          }
         }
       }
     }
@@ -255,23 +270,58 @@ std::vector<CellValue> fill(const Lattice& lattice, std::vector<Block> leaves, s
   return values;
 }
 
+// Every cell of a block lies outside the frame (its nine solved cells saying so does not prove
+// it: a corner of a triangular frame can reach into the block between them).
+bool all_outside(const core::Frame& frame, const core::GridSpec& grid, const Block& b) {
+  for (int z = b.lo[2]; z <= b.hi[2]; ++z) {
+    for (int y = b.lo[1]; y <= b.hi[1]; ++y) {
+      for (int x = b.lo[0]; x <= b.hi[0]; ++x) {
+        if (frame.contains(grid.node(x, y, z))) return false;
+      }
+    }
+  }
+  return true;
+}
+
 bool in_limit(const CellValue& v, double error, double limit) { return v.feasible() && error <= limit; }
 
-// Solves a cell a quarter of the way into every filled block and compares it with its fill.
-AdaptiveCheck check_fill(const StudyContext& ctx, const std::string& name, const CellField& field,
-                         const std::vector<Block>& leaves, const AdaptiveRule& rule) {
-  AdaptiveCheck check;
-  for (const CellValue& v : field.values) check.filled += !v.solved;
-  std::vector<std::size_t> cells;
-  std::vector<bool> queued(field.values.size(), false);
-  for (const Block& b : leaves) {
-    const Index c = b.quarter();
-    const std::size_t i = field.grid.index(c[0], c[1], c[2]);
-    if (field.values[i].solved || queued[i]) continue;
-    queued[i] = true;
-    cells.push_back(i);
+// The cell each filled leaf is checked at: a quarter of the way in on its long axes (at least
+// one step), else one step along its first long axis; none when both are solved.
+std::optional<std::size_t> check_cell(const CellField& field, const Block& b) {
+  Index quarter = b.lo, edge = b.lo;
+  bool edge_set = false;
+  for (int k = 0; k < 3; ++k) {
+    const int length = b.hi[k] - b.lo[k];
+    if (length < 2) continue;
+    quarter[k] += std::max(1, length / 4);
+    if (!edge_set) edge[k] += 1, edge_set = true;
   }
-  check.misplaced.assign(rule.limits.size() + rule.orientation_limits.size() + rule.estimated_limits.size(), 0);
+  for (const Index& c : {quarter, edge}) {
+    const std::size_t i = field.grid.index(c[0], c[1], c[2]);
+    if (!field.values[i].solved) return i;
+  }
+  return std::nullopt;
+}
+
+// Solves one cell of every filled leaf, compares it with its fill, and weighs a misplaced cell by
+// the cells its leaf filled.
+AdaptiveCheck check_fill(const StudyContext& ctx, const std::string& name, const CellField& field,
+                         const std::vector<Block>& leaves, const std::vector<std::int64_t>& owner,
+                         const AdaptiveRule& rule) {
+  AdaptiveCheck check;
+  std::vector<std::size_t> filled_by(leaves.size(), 0);
+  for (std::int64_t leaf : owner) {
+    if (leaf >= 0) ++filled_by[static_cast<std::size_t>(leaf)], ++check.filled;
+  }
+  std::vector<std::size_t> cells, weights;
+  for (std::size_t leaf = 0; leaf < leaves.size(); ++leaf) {
+    if (filled_by[leaf] == 0) continue;
+    if (const std::optional<std::size_t> i = check_cell(field, leaves[leaf])) {
+      cells.push_back(*i);
+      weights.push_back(filled_by[leaf]);
+    }
+  }
+  check.misplaced.assign(rule.limits.size() + rule.orientation_limits.size() + rule.estimated_limits.size(), 0.0);
   if (cells.empty()) return check;
   std::vector<core::Vec3> points;
   for (std::size_t i : cells) points.push_back(field.grid.node(i));
@@ -279,18 +329,19 @@ AdaptiveCheck check_fill(const StudyContext& ctx, const std::string& name, const
   check.checked = cells.size();
   for (std::size_t n = 0; n < cells.size(); ++n) {
     const CellValue solved = solved_value(records[n]), &filled = field.values[cells[n]];
+    const double w = static_cast<double>(weights[n]);
+    check.checked_weight += w;
     check.status_misplaced += solved.status != filled.status;
     std::size_t l = 0;
-    for (double limit : rule.limits) {
-      check.misplaced[l++] += in_limit(solved, solved.error, limit) != in_limit(filled, filled.error, limit);
-    }
-    for (double limit : rule.orientation_limits) {
-      check.misplaced[l++] += in_limit(solved, solved.orientation_error, limit) !=
-                              in_limit(filled, filled.orientation_error, limit);
-    }
-    for (double limit : rule.estimated_limits) {
-      check.misplaced[l++] += in_limit(solved, solved.error, limit) != in_limit(filled, filled.error, limit);
-    }
+    const auto compare = [&](const std::vector<double>& limits, ErrorMeasure measure) {
+      for (double limit : limits) {
+        check.misplaced[l++] += w * (in_limit(solved, solved.measured(measure), limit) !=
+                                     in_limit(filled, filled.measured(measure), limit));
+      }
+    };
+    compare(rule.limits, ErrorMeasure::kPosition);
+    compare(rule.orientation_limits, ErrorMeasure::kOrientation);
+    compare(rule.estimated_limits, ErrorMeasure::kPosition);
     if (solved.feasible() && filled.feasible()) {
       check.max_error_gap = std::max(check.max_error_gap, std::abs(solved.error - filled.error));
       check.max_orientation_gap =
@@ -306,6 +357,7 @@ CellField adaptive_field(const StudyContext& ctx, const std::string& name, const
                          const AdaptiveRule& rule, AdaptiveCheck* check) {
   validate(rule);
   Lattice lattice(grid);
+  const core::Frame frame(ctx.robot);
   std::vector<Block> blocks = coarse_blocks(grid.n, 1 << rule.coarse_level), leaves;
   for (int level = 0; !blocks.empty(); ++level) {
     lattice.solve_corners(ctx, fmt::format("{}_level{}", name, level), blocks);
@@ -325,7 +377,8 @@ CellField adaptive_field(const StudyContext& ctx, const std::string& name, const
     for (const Block& b : agreeing) {
       std::vector<const PointRecord*> cells = corner_records(lattice, b);
       cells.push_back(&lattice.at(b.centre()));
-      if (agree(cells, rule)) {
+      const bool outside = cells.front()->status == PointStatus::kOutsideFrame;
+      if (agree(cells, rule) && (!outside || all_outside(frame, grid, b))) {
         leaves.push_back(b);
       } else {
         split(b, &next);
@@ -335,9 +388,10 @@ CellField adaptive_field(const StudyContext& ctx, const std::string& name, const
   }
   CellField field;
   field.grid = grid;
-  field.values = fill(lattice, leaves, grid.size());
+  std::vector<std::int64_t> owner;
+  field.values = fill(lattice, leaves, grid.size(), &owner);
   field.records = lattice.records_in_grid_order();
-  if (check) *check = check_fill(ctx, name + "_check", field, leaves, rule);
+  if (check) *check = check_fill(ctx, name + "_check", field, leaves, owner, rule);
   return field;
 }
 

@@ -10,6 +10,7 @@
 
 #include <cstddef>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,26 +30,31 @@ struct AdaptiveRule {
   std::vector<double> estimated_limits;
 };
 
-/// The rule's own error estimate: a cell a quarter of the way into every filled block, solved
-/// and compared with its filled value. Not merged into the field.
+/// The rule's own error estimate: one filled cell of every filled block (a quarter of the way
+/// in), solved and compared with its fill, standing for the cells that block filled. Not
+/// merged into the field.
 struct AdaptiveCheck {
   std::size_t checked = 0;
-  std::size_t filled = 0;           ///< cells filled in rather than solved
-  std::size_t status_misplaced = 0; ///< checked cells whose solved status differs from the fill
-  /// Per limit, position limits, orientation limits, then the estimated limits: checked cells
-  /// on the other side of it.
-  std::vector<std::size_t> misplaced;
-  double max_error_gap = 0.0;              ///< m: largest |filled - solved| error, both feasible
-  double max_orientation_gap = 0.0;        ///< rad
-  /// The estimated error of a volume at limit i: misplaced[i] / checked * filled cells.
-  double volume_error(std::size_t i, double cell_volume) const;
+  std::size_t filled = 0;            ///< cells filled in rather than solved
+  double checked_weight = 0.0;       ///< the filled cells of the checked blocks
+  std::size_t status_misplaced = 0;  ///< checked cells whose solved status differs from the fill
+  /// Per limit, position limits, orientation limits, then the estimated limits: the filled
+  /// cells of the checked blocks whose checked cell lies on the other side of it.
+  std::vector<double> misplaced;
+  double max_error_gap = 0.0;        ///< m: largest |filled - solved| error, both feasible
+  double max_orientation_gap = 0.0;  ///< rad
+  /// The estimated error of the volume at limit i, m^3: misplaced[i] / checked_weight * filled
+  /// cells; 0 when no cell was filled; none when cells were filled but none could be checked.
+  std::optional<double> volume_error(std::size_t i, double cell_volume) const;
 };
 
 /// @throws std::invalid_argument for a level outside [1, 10] or a negative spread.
 void validate(const AdaptiveRule& rule);
 
 /// The field by the adaptive rule; its batches are checkpointed as `name`_level<k>,
-/// `name`_level<k>_centres and `name`_check. `check` (optional) receives the estimate.
+/// `name`_level<k>_centres and `name`_check. A batch's checkpoint goes once the batch is done,
+/// so --resume solves the finished levels again and resumes the interrupted one: the points of
+/// every batch, and so the result, are the same. `check` (optional) receives the estimate.
 CellField adaptive_field(const StudyContext& ctx, const std::string& name, const core::GridSpec& grid,
                          const AdaptiveRule& rule, AdaptiveCheck* check);
 

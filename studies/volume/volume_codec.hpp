@@ -28,8 +28,8 @@ template <>
 struct CacheFields<studies::AdaptiveCheck> {
   template <typename Archive, typename S>
   static void visit(Archive& a, S& s) {
-    static_assert(core::field_count<studies::AdaptiveCheck>() == 6, "list every field of AdaptiveCheck");
-    a(s.checked, s.filled, s.status_misplaced, s.misplaced, s.max_error_gap, s.max_orientation_gap);
+    static_assert(core::field_count<studies::AdaptiveCheck>() == 7, "list every field of AdaptiveCheck");
+    a(s.checked, s.filled, s.checked_weight, s.status_misplaced, s.misplaced, s.max_error_gap, s.max_orientation_gap);
   }
 };
 
@@ -45,7 +45,7 @@ struct CacheFields<studies::VolumeRuleReport> {
 template <>
 struct CacheFields<studies::VolumeSummary> {
   static constexpr const char* kName = "volume_summary";
-  static constexpr int kVersion = 2;
+  static constexpr int kVersion = 3;
   template <typename Archive, typename S>
   static void visit(Archive& a, S& s) {
     static_assert(core::field_count<studies::VolumeSummary>() == 13, "list every field of VolumeSummary");

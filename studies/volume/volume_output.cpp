@@ -26,6 +26,11 @@ nlohmann::json convergence_json(const VolumeConvergence& c, const std::vector<Li
   return check;
 }
 
+// An estimated volume error as a share of V_T; null when it could not be estimated.
+nlohmann::json share_of(const std::optional<double>& volume, double V_T) {
+  return volume ? nlohmann::json(*volume / V_T) : nlohmann::json();
+}
+
 // The rule, the cells it solved and, for the adaptive rule, its estimate of each V_L's error.
 nlohmann::json rule_json(const VolumeSummary& s) {
   nlohmann::json rule = {{"name", to_string(s.rule.rule)}, {"cells_solved", s.rule.solved}};
@@ -33,22 +38,21 @@ nlohmann::json rule_json(const VolumeSummary& s) {
   const AdaptiveCheck& c = *s.rule.check;
   const double cell_volume = s.cell.prod();
   nlohmann::json estimate = {{"cells_filled", c.filled},
-                             {"centres_checked", c.checked},
+                             {"cells_checked", c.checked},
                              {"status_misplaced", c.status_misplaced},
                              {"max_error_gap", c.max_error_gap}};
   if (!s.orientation_limits.empty()) estimate["max_orientation_gap"] = c.max_orientation_gap;
   std::size_t i = 0;
-  for (const LimitedVolume& v : s.limits) {
-    estimate["R_V_error"][limit_key(v.limit)] = c.volume_error(i, cell_volume) / s.V_T;
-    estimate["misplaced"][limit_key(v.limit)] = c.misplaced[i++];
-  }
+  for (const LimitedVolume& v : s.limits) estimate["R_V_error"][limit_key(v.limit)] = share_of(c.volume_error(i++, cell_volume), s.V_T);
   for (const LimitedVolume& v : s.orientation_limits) {
-    estimate["orientation_R_V_error"][limit_key(v.limit)] = c.volume_error(i, cell_volume) / s.V_T;
-    estimate["orientation_misplaced"][limit_key(v.limit)] = c.misplaced[i++];
+    estimate["orientation_R_V_error"][limit_key(v.limit)] = share_of(c.volume_error(i++, cell_volume), s.V_T);
   }
-  double curve_error = 0.0;  // the largest over the curve's limits
-  while (i < c.misplaced.size()) curve_error = std::max(curve_error, c.volume_error(i++, cell_volume) / s.V_T);
-  estimate["R_V_curve_max_error"] = curve_error;
+  std::optional<double> curve_error = 0.0;  // the largest over the curve's limits
+  for (; i < c.misplaced.size() && curve_error; ++i) {
+    const std::optional<double> e = c.volume_error(i, cell_volume);
+    curve_error = e ? std::optional<double>(std::max(*curve_error, *e)) : std::nullopt;
+  }
+  estimate["R_V_curve_max_error"] = share_of(curve_error, s.V_T);
   rule["estimate"] = estimate;
   return rule;
 }
@@ -172,7 +176,7 @@ void write_volume(const StudyContext& ctx, const VolumeResult& result, const nlo
     if (write_csv) write_records_csv(ctx.out_dir + "/volume.csv", result.field.records);
     if (!s.orientation_curve.empty()) write_curve_data(ctx.out_dir + "/rv_orientation_curve.dat", s.orientation_curve, "rad");
   });
-  ctx.timed(s.configuration + " volume figures (gnuplot)", [&] {
+  ctx.timed(s.configuration + " volume figures (data and scripts)", [&] {
     plot_curve(ctx.out_dir, s);
     if (!s.orientation_curve.empty()) plot_orientation_curve(ctx.out_dir, s);
     for (const LimitedVolume& v : s.limits) plot_cloud(ctx.out_dir, result, v);

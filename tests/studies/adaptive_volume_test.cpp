@@ -28,7 +28,8 @@ studies::VolumeSettings rule_settings(studies::VolumeRule rule) {
 bool same_bits(const std::vector<studies::CellValue>& a, const std::vector<studies::CellValue>& b) {
   if (a.size() != b.size()) return false;
   for (std::size_t i = 0; i < a.size(); ++i) {
-    if (std::memcmp(&a[i].error, &b[i].error, sizeof(double)) != 0 || a[i].status != b[i].status ||
+    if (std::memcmp(&a[i].error, &b[i].error, sizeof(double)) != 0 ||
+        std::memcmp(&a[i].orientation_error, &b[i].orientation_error, sizeof(double)) != 0 || a[i].status != b[i].status ||
         a[i].solved != b[i].solved) {
       return false;
     }
@@ -51,11 +52,16 @@ TEST_CASE("Adaptive volume rule: within 0.2 % of the count on the paper's four r
         INFO("limit " << c.limits[i].limit);
         CHECK(std::abs(a.limits[i].R_V - c.limits[i].R_V) <= 0.002 * c.limits[i].R_V);
         // The estimate says how far the fill may be off; the count lies within a few of it.
-        const double estimate = a.rule.check->volume_error(i, a.cell.prod()) / a.V_T;
+        REQUIRE(a.rule.check->volume_error(i, a.cell.prod()).has_value());
+        const double estimate = *a.rule.check->volume_error(i, a.cell.prod()) / a.V_T;
         CHECK(std::abs(a.limits[i].R_V - c.limits[i].R_V) <= 3.0 * estimate + 0.002 * c.limits[i].R_V);
       }
       CHECK(a.feasible_volume == Approx(c.feasible_volume).epsilon(0.002));
       CHECK(a.counts.total() == c.counts.total());
+      // Outside the frame is geometry: the fill never guesses it (CDPR3's triangle reaches into
+      // blocks between solved cells outside it).
+      CHECK(a.counts.of(studies::PointStatus::kOutsideFrame) == c.counts.of(studies::PointStatus::kOutsideFrame));
+      CHECK(a.V_T_counted == c.V_T_counted);
       CHECK(c.rule.solved == count.field.values.size());
       // The point of the rule: at these coarse cells it saves little (the boundaries are a large
       // share of the cells); at the paper's 5 cm it solves 24-51 % of them (cdpr bench volume).
@@ -65,6 +71,38 @@ TEST_CASE("Adaptive volume rule: within 0.2 % of the count on the paper's four r
       for (std::size_t i = 0; i < c.curve.size(); ++i) CHECK(std::abs(a.curve[i].second - c.curve[i].second) < 0.01);
     }
   }
+}
+
+TEST_CASE("Adaptive volume rule: grids of one or two cells on an axis, and the first level", "[studies][volume]") {
+  const test::TempDir dir;
+  const studies::StudyContext ctx = test::study_context("cdpr4", core::Joint::kDR, dir.path().string());
+  const studies::AdaptiveRule rule = studies::adaptive_rule(rule_settings(studies::VolumeRule::kAdaptive));
+  for (const std::array<int, 3>& n : {std::array<int, 3>{1, 1, 1}, {13, 2, 1}, {2, 9, 17}, {33, 5, 2}}) {
+    core::GridSpec grid;
+    grid.n = n;
+    grid.spacing = core::Vec3(5.0 / n[0], 5.0 / n[1], 5.0 / n[2]);
+    grid.origin = core::Vec3(-2.5, -2.5, 0.0) + 0.5 * grid.spacing;
+    INFO(n[0] << " x " << n[1] << " x " << n[2]);
+    const studies::CellField count = studies::counted_field(ctx, "count", grid);
+    studies::AdaptiveCheck check;
+    const studies::CellField adaptive = studies::adaptive_field(ctx, "adaptive", grid, rule, &check);
+    REQUIRE(adaptive.values.size() == grid.size());
+    for (std::size_t i = 0; i < grid.size(); ++i) {
+      CHECK(adaptive.values[i].status == count.values[i].status);
+      if (adaptive.values[i].solved) CHECK(adaptive.values[i].error == count.values[i].error);
+    }
+    CHECK(check.filled + adaptive.solved() == grid.size());
+  }
+  // At the first level every leaf is small; each filled one is still checked.
+  studies::AdaptiveRule first = rule;
+  first.coarse_level = 1;
+  double cell = 0.0;
+  const core::GridSpec grid = studies::cell_grid(core::Vec3(-2, -2, 0.2), core::Vec3(2, 2, 2.2), 0.1, &cell);
+  studies::AdaptiveCheck check;
+  studies::adaptive_field(ctx, "first", grid, first, &check);
+  CHECK(check.filled > 0);
+  CHECK(check.checked > 0);
+  CHECK(check.volume_error(0, cell).has_value());
 }
 
 TEST_CASE("Adaptive volume rule: the same bits whatever the threads", "[studies][volume]") {

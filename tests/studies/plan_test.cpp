@@ -237,8 +237,10 @@ TEST_CASE("Plan files: a broken response gets its kind's keys, or every kind wit
   CHECK_THAT(response_error("kind = \"max_error\"\nregion = \"rw_c\"\n"),
              Contains("bad.toml:18:10: response[1].region: max_error needs a box"));
   CHECK_THAT(response_error("kind = \"r_v\"\nlimit = 0.01\npoints = 8\n"),
-             Contains("bad.toml:19:1: response[1].points: unknown key (allowed: name, kind, limit, cell, of)"));
+             Contains("bad.toml:19:1: response[1].points: unknown key (allowed: name, kind, limit, cell, of, rule)"));
   CHECK_THAT(response_error("kind = \"r_v\"\nlimit = -0.01\n"), Contains("bad.toml:18:9: response[1].limit: must be >= 0"));
+  CHECK_THAT(response_error("kind = \"r_v\"\nlimit = 0.01\nrule = \"counting\"\n"),
+             Contains("response[1].rule") && Contains("counting") && Contains("adaptive"));
   CHECK_THAT(response_error("kind = \"errors_at\"\npoints = [[0, 0, 1], [0, 0, 99]]\n"),
              Contains("response \"index\": ") && Contains("99"));
   CHECK_THAT(response_error("kind = \"path_reach\"\nfrom = [0, 0, 1]\nto = [0, 0, 1]\n"),

@@ -74,7 +74,8 @@ std::pair<studies::RVResponse, std::vector<Perturbation<studies::RVResponse>>> k
   return {R{0.05, 0.1},
           {{"limit", [](R* r) { r->limit = 0.04; }},
            {"cell", [](R* r) { r->cell = 0.2; }},
-           {"of", [](R* r) { r->of = studies::ErrorMeasure::kOrientation; }}}};
+           {"of", [](R* r) { r->of = studies::ErrorMeasure::kOrientation; }},
+           {"rule", [](R* r) { r->rule = studies::VolumeRule::kCount; }}}};
 }
 
 const std::vector<core::Vec3> kKeyPoses = {core::Vec3(0.0, 0.0, 1.0), core::Vec3(0.5, 0.5, 2.0)};

@@ -17,6 +17,13 @@ RVResponse RVResponse::parse(const Section& s) {
   if (!(r.limit >= 0.0)) fail(s.source(), s.require("limit"), s.key("limit"), "must be >= 0 (m)");
   if (!(r.cell > 0.0)) fail(s.source(), s.require("cell"), s.key("cell"), "must be > 0 (m)");
   r.of = read_error_measure(s);
+  if (const std::optional<std::string> rule = s.optional_text("rule")) {
+    try {
+      r.rule = parse_volume_rule(*rule);
+    } catch (const std::invalid_argument& e) {
+      fail(s.source(), s.require("rule"), s.key("rule"), e.what());
+    }
+  }
   return r;
 }
 
@@ -30,6 +37,7 @@ VolumeSettings RVResponse::volume() const {
   settings.convergence_check = false;
   settings.write_csv = false;
   settings.curve_max = 0.0;
+  settings.rule = rule;
   return settings;
 }
 
@@ -43,7 +51,9 @@ void RVResponse::measure(const ResponseRun& run, ResponseValues* out) const {
   out->values.push_back((of == ErrorMeasure::kOrientation ? s.orientation_limits : s.limits).front().R_V);
 }
 
-static_assert(core::field_count<RVResponse>() == 3, "RVResponse::to_json: write every field");
-nlohmann::json RVResponse::to_json() const { return {{"limit", limit}, {"cell", cell}, {"of", to_string(of)}}; }
+static_assert(core::field_count<RVResponse>() == 4, "RVResponse::to_json: write every field");
+nlohmann::json RVResponse::to_json() const {
+  return {{"limit", limit}, {"cell", cell}, {"of", to_string(of)}, {"rule", to_string(rule)}};
+}
 
 }  // namespace cdpr::studies

@@ -7,6 +7,7 @@
 
 #include "studies/evaluation/error_measure.hpp"
 #include "studies/plan/responses/response_kind.hpp"
+#include "studies/volume/volume_rule.hpp"
 
 namespace cdpr::studies {
 
@@ -15,11 +16,12 @@ struct VolumeSettings;
 struct RVResponse {
   static constexpr const char* kKind = "r_v";
   static constexpr const char* kUnit = "1";  // V_L / V_T
-  static constexpr std::array<const char*, 3> kKeys = {"limit", "cell", "of"};
+  static constexpr std::array<const char*, 4> kKeys = {"limit", "cell", "of", "rule"};
 
   double limit = 0.05;  ///< the error limit, m (of = orientation: rad)
   double cell = 0.1;    ///< the cell side, m
   ErrorMeasure of = ErrorMeasure::kPosition;  ///< which error the limit bounds
+  VolumeRule rule = VolumeRule::kAdaptive;    ///< "adaptive" or "count" (studies/volume/volume_rule.hpp)
 
   static RVResponse parse(const Section& s);
   void validate(const ResponseCheck& check) const;
