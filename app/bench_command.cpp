@@ -15,6 +15,7 @@
 #include "app/rigid_bench.hpp"
 #include "app/robots_bench.hpp"
 #include "app/volume_bench.hpp"
+#include "app/warm_start_bench.hpp"
 #include "app/study_options.hpp"
 #include "paper/index_benchmark.hpp"
 
@@ -185,8 +186,10 @@ nlohmann::json all_cables_json(const PointTimings& t, const MethodAgreement& m) 
 }
 
 void print_json(std::ostream& out, const BenchFlags& flags, const core::Robot& robot, std::size_t cases,
-                const Timings& t, const Agreement& a, const PointTimings& points, const MethodAgreement& methods) {
+                const Timings& t, const Agreement& a, const PointTimings& points, const MethodAgreement& methods,
+                const WarmStartBench& warm) {
   const nlohmann::json doc = {{"igm_e_ns", t.igm_ns},
+                              {"warm_starts", warm_start_bench_json(warm)},
                               {"point_best3_ns", points.best3_ns},
                               {"point_all_cables_ns", points.all_cables_ns},
                               {"all_cables_over_best3", points.all_cables_ns / points.best3_ns},
@@ -259,13 +262,16 @@ int run_bench(const BenchFlags& flags, std::ostream& out) {
   const Agreement agreement = compare_solvers(cases, newton, paper);
   const PointTimings points = time_points(robot, options, flags);
   const MethodAgreement methods = compare_all_cable_methods(robot, options, flags);
+  constexpr double kWarmSpacing = 0.1;  // m: the cells of the volume study at --quick
+  const WarmStartBench warm = run_warm_start_bench(robot, options, kWarmSpacing);
   if (flags.json) {
-    print_json(out, flags, robot, cases.size(), timings, agreement, points, methods);
+    print_json(out, flags, robot, cases.size(), timings, agreement, points, methods, warm);
   } else {
     fmt::print(out, "{}\n", describe(robot, options));
     print_text(out, flags, cases.size(), timings, agreement, paper.epsilon_p, points);
     print_all_cable_methods(out, points, methods,
                             options.model.exact_dr && core::has_exact_equilibrium(robot));
+    print_warm_start_bench(out, warm, kWarmSpacing);
   }
   return 0;
 }

@@ -31,6 +31,7 @@ struct EngineFlags {
   std::string out;
   int threads = 0;
   bool resume = false;
+  bool cold_starts = false;
   bool quiet = false;
   bool timing = false;
   bool no_html = false;
@@ -52,6 +53,9 @@ void add_engine_flags(StudyCommand& c) {
   cmd.add_option("--out", c.engine.out, "output folder (CSV, summary.json, figures)")->capture_default_str();
   cmd.add_flag("--resume", c.engine.resume, "go on from the checkpoint an interrupted run left in --out");
   cmd.add_flag("--quiet", c.engine.quiet, "no progress on stderr");
+  cmd.add_flag("--cold-starts", c.engine.cold_starts,
+               "solve every point from its desired pose, never from its solved neighbour (the same statuses, poses "
+               "within 1e-9 m: docs/performance.md)");
   cmd.add_flag("--timing", c.engine.timing, "print the time and rate of every evaluation");
   cmd.add_flag("--no-html", c.engine.no_html, "no report.html beside each report.md");
   c.options.add(cmd, {studies::StudyOption::within("--threads", "worker threads (0: all cores)", &c.engine.threads, 0,
@@ -85,6 +89,7 @@ studies::StudyContext context(const StudyCommand& c, std::ostream& out) {
   s.options = c.model.evaluation_options();
   s.threads = c.engine.threads;
   s.resume = c.engine.resume;
+  s.cold_starts = c.engine.cold_starts;
   s.progress = !c.engine.quiet && engine::Progress::stderr_is_terminal();
   s.out_dir = c.engine.out;
   s.log = &out;

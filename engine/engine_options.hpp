@@ -20,10 +20,17 @@ struct EngineOptions {
   std::string checkpoint;        ///< checkpoint file; empty: none
   bool resume = false;           ///< reuse the checkpoint's finished chunks
   std::size_t chunk_size = 4096;
+  /// Items may start from the item before them (the study's points along a grid line, a path,
+  /// a plane), in tiles of kWarmTile from each chunk's start; false: every item starts cold.
+  bool warm_starts = true;
   /// Tests only: request an interruption once this many chunks have finished (0: never).
   std::size_t interrupt_after_chunks = 0;
   EngineReport* report = nullptr;  ///< filled when not null
 };
+
+/// Items per warm-start tile: the first of each starts cold (a chunk holds whole tiles but its
+/// last, so the tiles are the same whatever the threads or ranks).
+constexpr std::size_t kWarmTile = 64;
 
 /// Largest --threads accepted (far beyond any machine's cores, small enough to be a typo).
 constexpr int kMaxThreads = 4096;

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstring>
 #include <stdexcept>
@@ -21,6 +22,7 @@ StudyContext make_context(const ContextSettings& s) {
   ctx.options = s.options;
   ctx.engine.threads = s.threads;
   ctx.engine.resume = s.resume;
+  ctx.engine.warm_starts = !s.cold_starts;
   ctx.engine.progress = s.progress;
   engine::validate(ctx.engine);
   ctx.verbose_timing = s.verbose_timing;
@@ -68,16 +70,19 @@ Records evaluate_logged(const StudyContext& ctx, const std::string& name, const 
   return records;
 }
 
-// With ctx.point_cluster, rank r of K evaluates items [n r / K, n (r + 1) / K) under its own
-// checkpoint name, and the blocks are gathered in rank order as the raw bytes the
-// checkpoints store: the records of one process, whatever K.
+// With ctx.point_cluster, rank r of K evaluates the chunks [c r / K, c (r + 1) / K) of the c
+// engine chunks under its own checkpoint name, and the blocks are gathered in rank order as the
+// raw bytes the checkpoints store: the records of one process, whatever K. Whole chunks, so that
+// every chunk starts at the same item whatever K (a warm start never crosses a chunk).
 template <typename Record, typename Item, typename EvaluateBlock>
 std::vector<Record> evaluate_sharded(const StudyContext& ctx, const std::string& name, const std::vector<Item>& items,
                                      EvaluateBlock evaluate_block) {
   if (!ctx.point_cluster || ctx.point_cluster->single()) return evaluate_block(name, items);
   const engine::Cluster& cluster = *ctx.point_cluster;
   const auto ranks = static_cast<std::size_t>(cluster.size()), rank = static_cast<std::size_t>(cluster.rank());
-  const std::size_t n = items.size(), begin = n * rank / ranks, end = n * (rank + 1) / ranks;
+  const std::size_t n = items.size(), chunk = std::max<std::size_t>(1, ctx.engine.chunk_size);
+  const std::size_t chunks = (n + chunk - 1) / chunk;
+  const std::size_t begin = std::min(n, chunks * rank / ranks * chunk), end = std::min(n, chunks * (rank + 1) / ranks * chunk);
   const std::vector<Item> block(items.begin() + static_cast<std::ptrdiff_t>(begin), items.begin() + static_cast<std::ptrdiff_t>(end));
   std::vector<Record> mine;
   if (!block.empty()) mine = evaluate_block(fmt::format("{}.rank{}of{}", name, rank, ranks), block);
@@ -134,7 +139,8 @@ std::string StudyContext::stage_key(const std::string& extra) const {
   // (8: the every-cable index by a rank-1 lattice rule): a cache written by another is never
   // matched.
   constexpr int kStageFormat = 8;
-  return fmt::format("v{}|{:016x}|{}", kStageFormat, study_key(robot, options, {}), extra);
+  return fmt::format("v{}|{:016x}|{}{}", kStageFormat, study_key(robot, options, {}), engine.warm_starts ? "" : "cold|",
+                     extra);
 }
 
 std::string StudyContext::configuration() const {

@@ -119,6 +119,7 @@ struct ContextSettings {
   core::EvaluationOptions options;
   int threads = 0;  ///< 0: all cores
   bool resume = false;
+  bool cold_starts = false;  ///< every point solved from p_des (--cold-starts), not from its neighbour
   bool progress = false;        ///< a progress line on stderr
   bool verbose_timing = false;  ///< log the time and rate of every evaluation
   bool timed = false;  ///< time the run's parts (StudyContext::timing, --timing)

@@ -233,10 +233,14 @@ void reset_keeping_storage(Equilibrium* e) {
 
 }  // namespace
 
-void EquilibriumModel::solve_standard_three_cables(const Vec3& p_des, Equilibrium* e) const {
+void EquilibriumModel::solve_standard_three_cables(const Vec3& p_des, const Equilibrium* warm, Equilibrium* e) const {
   PointResult point;
   point.candidates = std::move(e->candidates);
-  evaluate_point(robot_, p_des, options_, &point);  // inside the frame: solve() checked it
+  if (warm && warm->kind == EquilibriumKind::kThreeCables) {  // inside the frame: solve() checked it
+    evaluate_point_from(robot_, p_des, options_, warm->candidates, warm->p_des, &point);
+  } else {
+    evaluate_point(robot_, p_des, options_, &point);
+  }
   const int reported = reported_candidate(point);
   reset_keeping_storage(e);
   e->p_des = e->p = p_des;
@@ -270,7 +274,7 @@ void EquilibriumModel::solve(const Command& command, Equilibrium* out) const {
   if (kind_ == EquilibriumKind::kThreeCables && options_.model.controller == Controller::kStandard && !command.set &&
       command.lengths.empty() && !command.R_des && command.start_offset.isZero(0.0)) {
     frame_.require(command.p_des);
-    solve_standard_three_cables(command.p_des, out);
+    solve_standard_three_cables(command.p_des, command.warm, out);
     return;
   }
   *out = solve(command);

@@ -22,6 +22,8 @@
 
 namespace cdpr::core {
 
+struct Equilibrium;
+
 /// What the controller commands at one desired pose.
 struct Command {
   Command() = default;
@@ -43,6 +45,10 @@ struct Command {
   /// The solves start from p_des + start_offset, so that a command whose equilibrium is p_des
   /// is found by the solver, not given to it.
   Vec3 start_offset = Vec3::Zero();
+  /// A neighbour's equilibrium to start from (null: from p_des). Only the three-cable model's
+  /// standard command takes it, each set as evaluate_point_from says, the cold answer standing
+  /// wherever the warm one is in doubt; every other kind starts from p_des.
+  const Equilibrium* warm = nullptr;
 };
 
 /// The unit of Equilibrium::residual.
@@ -139,7 +145,7 @@ class EquilibriumModel {
  private:
   // The paper's controller on the three-cable model (no lengths, set or offset given): the
   // study engine's every point.
-  void solve_standard_three_cables(const Vec3& p_des, Equilibrium* out) const;
+  void solve_standard_three_cables(const Vec3& p_des, const Equilibrium* warm, Equilibrium* out) const;
   // The equilibrium where the controller plans no tensions (status kNoTensions).
   Equilibrium without_tensions(const Command& command, const Mat3& R_des) const;
 

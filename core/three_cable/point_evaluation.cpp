@@ -31,6 +31,12 @@ PointResult evaluate_point(const Robot& robot, const Vec3& p_des,
 
 namespace {
 
+// Two sets whose errors differ by less are tied, m: the solver's own tolerance (the residual's,
+// 1e-9 m). On a symmetry plane of the robot two sets reach the same error but for rounding, and
+// rounding (a warm start's, another compiler's) must not pick the set; the first in the
+// candidates' order stands.
+constexpr double kErrorTie = 1e-9;
+
 // Every candidate set at p_des solved by `solve(set)`, and the feasible one of smallest error.
 template <typename SolveSet>
 void choose_candidate(const Robot& robot, const Vec3& p_des, PointResult* point, SolveSet&& solve) {
@@ -41,7 +47,7 @@ void choose_candidate(const Robot& robot, const Vec3& p_des, PointResult* point,
     point->candidates.push_back(solve(set));
     const SetResult& added = point->candidates.back();
     if (added.feasible() &&
-        (point->best < 0 || added.error < point->candidates[point->best].error)) {
+        (point->best < 0 || added.error < point->candidates[point->best].error - kErrorTie)) {
       point->best = static_cast<int>(point->candidates.size()) - 1;
     }
   });
@@ -53,6 +59,30 @@ void evaluate_point(const Robot& robot, const Vec3& p_des, const EvaluationOptio
                     PointResult* point) {
   choose_candidate(robot, p_des, point,
                    [&](const CableSet& set) { return evaluate_set(robot, set, p_des, p_des, options); });
+}
+
+namespace {
+
+const SetResult* feasible_in(const std::vector<SetResult>& candidates, const CableSet& set) {
+  for (const SetResult& c : candidates) {
+    if (c.set == set) return c.feasible() ? &c : nullptr;
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+void evaluate_point_from(const Robot& robot, const Vec3& p_des, const EvaluationOptions& options,
+                         const std::vector<SetResult>& neighbour, const Vec3& neighbour_p_des, PointResult* point) {
+  const double reach = kWarmReach + (p_des - neighbour_p_des).norm();
+  choose_candidate(robot, p_des, point, [&](const CableSet& set) {
+    if (const SetResult* near = feasible_in(neighbour, set)) {
+      const Vec3 start = p_des + (near->p - neighbour_p_des);
+      SetResult warm = evaluate_set(robot, set, p_des, start, options);
+      if (warm.feasible() && (warm.p - start).norm() <= reach) return warm;
+    }
+    return evaluate_set(robot, set, p_des, p_des, options);
+  });
 }
 
 PointResult evaluate_point_with_lengths(const Robot& robot, const Vec3& p_des, const std::vector<double>& commanded,

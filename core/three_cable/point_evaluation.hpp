@@ -45,6 +45,20 @@ PointResult evaluate_point(const Robot& robot, const Vec3& p_des,
 void evaluate_point(const Robot& robot, const Vec3& p_des, const EvaluationOptions& options,
                     PointResult* point);
 
+/// evaluate_point warm-started from a neighbour's candidates (solved at neighbour_p_des): each
+/// set the neighbour solved feasibly starts from p_des plus the neighbour's displacement for
+/// that set. The warm solution stands only when it is feasible and lies within
+/// kWarmReach + |p_des - neighbour_p_des| of its start; otherwise the set is solved again from
+/// p_des, and the cold answer stands (a warm start that lands on another root near the top
+/// corners, or crosses a slack or unstable boundary, moves further or fails). Sets the
+/// neighbour did not solve feasibly start cold.
+void evaluate_point_from(const Robot& robot, const Vec3& p_des, const EvaluationOptions& options,
+                         const std::vector<SetResult>& neighbour, const Vec3& neighbour_p_des, PointResult* point);
+
+/// How far a warm solve may move from its start before the set is solved cold, beyond the
+/// distance between the neighbours, m.
+inline constexpr double kWarmReach = 0.01;
+
 /// evaluate_point for a controller that commands other lengths than the standard ones: every
 /// candidate set with its cables' commanded lengths (m, cable order; the unstretched length
 /// is each plus its cable's offset), and the feasible set of smallest error; every set is solved

@@ -8,6 +8,14 @@
 
 namespace cdpr::studies {
 
+namespace {
+
+// A point starts from the one before it only when that one is this near, m: the grids' and
+// paths' neighbours, not the next row's first node or an adaptive batch's next block.
+constexpr double kWarmNeighbour = 0.25;
+
+}  // namespace
+
 std::uint64_t study_key(const core::Robot& robot, const core::EvaluationOptions& options,
                         const std::vector<core::Vec3>& points) {
   const std::string model = core::canonical_model(robot, options);
@@ -21,17 +29,27 @@ std::vector<PointRecord> evaluate_points(const core::Robot& robot,
                                          const engine::EngineOptions& engine) {
   const core::Frame frame(robot);
   const core::EquilibriumModel model(robot, options);
+  // Warm and cold solves differ in their last bits: a checkpoint of one is not resumed by the other.
+  const std::uint64_t key = study_key(robot, options, points) ^ (engine.warm_starts ? 0 : 0x9e3779b97f4a7c15ull);
   return engine::evaluate_chunks<PointRecord>(
-      points.size(), study_key(robot, options, points), engine,
+      points.size(), key, engine,
       [&](std::size_t begin, std::size_t end, PointRecord* out) {
-        core::Equilibrium e;  // its storage reused from point to point
+        core::Equilibrium e, before;  // their storage reused from point to point
+        bool warm = false;            // `before` is the point before, solved, in this tile
         for (std::size_t i = begin; i < end; ++i, ++out) {
           if (!frame.contains(points[i])) {
             *out = outside_frame_record(points[i]);
+            warm = false;
             continue;
           }
-          model.solve(core::Command{points[i]}, &e);
+          core::Command command{points[i]};
+          if (warm && (i - begin) % engine::kWarmTile != 0 && (points[i] - points[i - 1]).norm() <= kWarmNeighbour) {
+            command.warm = &before;
+          }
+          model.solve(command, &e);
           *out = make_record(e);
+          std::swap(e, before);
+          warm = engine.warm_starts;
         }
       });
 }

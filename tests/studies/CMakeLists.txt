@@ -27,6 +27,7 @@ cdpr_add_test_suite(studies_tests
     stage_codec_test.cpp
     volume_study_test.cpp
     adaptive_volume_test.cpp
+    warm_start_test.cpp
     workspace_study_test.cpp
   LIBS cdpr::studies cdpr::paper cdpr::app)
 target_compile_definitions(studies_tests PRIVATE CDPR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
