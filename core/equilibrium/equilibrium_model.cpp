@@ -233,11 +233,15 @@ void reset_keeping_storage(Equilibrium* e) {
 
 }  // namespace
 
-void EquilibriumModel::solve_standard_three_cables(const Vec3& p_des, const Equilibrium* warm, Equilibrium* e) const {
+void EquilibriumModel::solve_standard_three_cables(const Command& command, Equilibrium* e) const {
+  const Vec3& p_des = command.p_des;
   PointResult point;
   point.candidates = std::move(e->candidates);
-  if (warm && warm->kind == EquilibriumKind::kThreeCables) {  // inside the frame: solve() checked it
-    evaluate_point_from(robot_, p_des, options_, warm->candidates, warm->p_des, &point);
+  const auto neighbour = [](const Equilibrium* n) {
+    return n && n->kind == EquilibriumKind::kThreeCables ? Neighbour{&n->candidates, n->p_des} : Neighbour{};
+  };
+  if (const Neighbour warm = neighbour(command.warm); warm.candidates) {  // inside the frame: solve() checked it
+    evaluate_point_from(robot_, p_des, options_, warm, neighbour(command.warm_second), &point);
   } else {
     evaluate_point(robot_, p_des, options_, &point);
   }
@@ -274,7 +278,7 @@ void EquilibriumModel::solve(const Command& command, Equilibrium* out) const {
   if (kind_ == EquilibriumKind::kThreeCables && options_.model.controller == Controller::kStandard && !command.set &&
       command.lengths.empty() && !command.R_des && command.start_offset.isZero(0.0)) {
     frame_.require(command.p_des);
-    solve_standard_three_cables(command.p_des, command.warm, out);
+    solve_standard_three_cables(command, out);
     return;
   }
   *out = solve(command);

@@ -49,6 +49,8 @@ struct Command {
   /// standard command takes it, each set as evaluate_point_from says, the cold answer standing
   /// wherever the warm one is in doubt; every other kind starts from p_des.
   const Equilibrium* warm = nullptr;
+  /// warm's own neighbour, one step further on the same line: the start is extrapolated.
+  const Equilibrium* warm_second = nullptr;
 };
 
 /// The unit of Equilibrium::residual.
@@ -145,7 +147,7 @@ class EquilibriumModel {
  private:
   // The paper's controller on the three-cable model (no lengths, set or offset given): the
   // study engine's every point.
-  void solve_standard_three_cables(const Vec3& p_des, const Equilibrium* warm, Equilibrium* out) const;
+  void solve_standard_three_cables(const Command& command, Equilibrium* out) const;
   // The equilibrium where the controller plans no tensions (status kNoTensions).
   Equilibrium without_tensions(const Command& command, const Mat3& R_des) const;
 

@@ -73,11 +73,15 @@ const SetResult* feasible_in(const std::vector<SetResult>& candidates, const Cab
 }  // namespace
 
 void evaluate_point_from(const Robot& robot, const Vec3& p_des, const EvaluationOptions& options,
-                         const std::vector<SetResult>& neighbour, const Vec3& neighbour_p_des, PointResult* point) {
-  const double reach = kWarmReach + (p_des - neighbour_p_des).norm();
+                         const Neighbour& neighbour, const Neighbour& second, PointResult* point) {
+  const double reach = kWarmReach + (p_des - neighbour.p_des).norm();
   choose_candidate(robot, p_des, point, [&](const CableSet& set) {
-    if (const SetResult* near = feasible_in(neighbour, set)) {
-      const Vec3 start = p_des + (near->p - neighbour_p_des);
+    if (const SetResult* near = feasible_in(*neighbour.candidates, set)) {
+      Vec3 displacement = near->p - neighbour.p_des;
+      if (const SetResult* far = second.candidates ? feasible_in(*second.candidates, set) : nullptr) {
+        displacement += displacement - (far->p - second.p_des);
+      }
+      const Vec3 start = p_des + displacement;
       SetResult warm = evaluate_set(robot, set, p_des, start, options);
       if (warm.feasible() && (warm.p - start).norm() <= reach) return warm;
     }

@@ -52,8 +52,14 @@ void evaluate_point(const Robot& robot, const Vec3& p_des, const EvaluationOptio
 /// p_des, and the cold answer stands (a warm start that lands on another root near the top
 /// corners, or crosses a slack or unstable boundary, moves further or fails). Sets the
 /// neighbour did not solve feasibly start cold.
+/// With `second` (the neighbour's own neighbour, one step further along the same line), a set
+/// both solved feasibly starts from the displacement extrapolated linearly from the two.
+struct Neighbour {
+  const std::vector<SetResult>* candidates = nullptr;
+  Vec3 p_des = Vec3::Zero();
+};
 void evaluate_point_from(const Robot& robot, const Vec3& p_des, const EvaluationOptions& options,
-                         const std::vector<SetResult>& neighbour, const Vec3& neighbour_p_des, PointResult* point);
+                         const Neighbour& neighbour, const Neighbour& second, PointResult* point);
 
 /// How far a warm solve may move from its start before the set is solved cold, beyond the
 /// distance between the neighbours, m.

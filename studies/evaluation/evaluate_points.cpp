@@ -34,22 +34,24 @@ std::vector<PointRecord> evaluate_points(const core::Robot& robot,
   return engine::evaluate_chunks<PointRecord>(
       points.size(), key, engine,
       [&](std::size_t begin, std::size_t end, PointRecord* out) {
-        core::Equilibrium e, before;  // their storage reused from point to point
-        bool warm = false;            // `before` is the point before, solved, in this tile
+        core::Equilibrium e, before, second;  // their storage reused from point to point
+        int solved = 0;  // points just before i solved in this tile: `before`, then `second`
         for (std::size_t i = begin; i < end; ++i, ++out) {
           if (!frame.contains(points[i])) {
             *out = outside_frame_record(points[i]);
-            warm = false;
+            solved = 0;
             continue;
           }
+          if ((i - begin) % engine::kWarmTile == 0 || !engine.warm_starts) solved = 0;
+          if (solved > 0 && (points[i] - points[i - 1]).norm() > kWarmNeighbour) solved = 0;
           core::Command command{points[i]};
-          if (warm && (i - begin) % engine::kWarmTile != 0 && (points[i] - points[i - 1]).norm() <= kWarmNeighbour) {
-            command.warm = &before;
-          }
+          if (solved > 0) command.warm = &before;
+          if (solved > 1 && (points[i] - 2.0 * points[i - 1] + points[i - 2]).norm() < 1e-9) command.warm_second = &second;
           model.solve(command, &e);
           *out = make_record(e);
-          std::swap(e, before);
-          warm = engine.warm_starts;
+          std::swap(second, before);
+          std::swap(before, e);
+          solved = std::min(solved + 1, 2);
         }
       });
 }

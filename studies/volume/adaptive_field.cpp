@@ -195,19 +195,6 @@ std::array<double, 3> position(const Block& b, const Index& c) {
   return t;
 }
 
-// Trilinear in the corners' errors: (position error, orientation error).
-std::pair<double, double> trilinear(const Lattice& lattice, const Block& b, const std::array<double, 3>& t) {
-  double error = 0.0, orientation = 0.0;
-  for (int corner = 0; corner < 8; ++corner) {
-    double w = 1.0;
-    for (int k = 0; k < 3; ++k) w *= (corner >> k) & 1 ? t[k] : 1.0 - t[k];
-    const PointRecord& r = lattice.at(b.corner(corner));
-    error += w * r.error;
-    orientation += w * r.orientation_error;
-  }
-  return {error, orientation};
-}
-
 // A product of hats, 1 at the block's centre cell and 0 at its corners: the trilinear fill
 // corrected by it takes the solved centre's error (a convex error is no longer overestimated).
 double bubble(const Block& b, const std::array<double, 3>& t) {
@@ -223,21 +210,54 @@ double bubble(const Block& b, const std::array<double, 3>& t) {
   return w;
 }
 
-// The value of cell c of a block whose corners (and centre) agree.
-CellValue filled_value(const Lattice& lattice, const Block& b, const Index& c) {
-  CellValue v = solved_value(lattice.at(b.corner(0)));
-  v.solved = false;
-  const std::array<double, 3> t = position(b, c);
-  std::tie(v.error, v.orientation_error) = trilinear(lattice, b, t);
-  if (b.has_centre() && lattice.solved(b.centre())) {
-    const PointRecord& centre = lattice.at(b.centre());
-    const auto [error, orientation] = trilinear(lattice, b, position(b, b.centre()));
-    const double w = bubble(b, t);
-    v.error += w * (centre.error - error);
-    v.orientation_error += w * (centre.orientation_error - orientation);
+// The fill of one leaf: its corners' errors, trilinear, corrected by the bubble that takes the
+// solved centre's error; read once per leaf, not once per cell.
+class LeafFill {
+ public:
+  LeafFill(const Lattice& lattice, const Block& b) : block_(b), base_(solved_value(lattice.at(b.corner(0)))) {
+    base_.solved = false;
+    for (int corner = 0; corner < 8; ++corner) {
+      const PointRecord& r = lattice.at(b.corner(corner));
+      error_[corner] = r.error, orientation_[corner] = r.orientation_error;
+    }
+    if (b.has_centre() && lattice.solved(b.centre())) {
+      const PointRecord& centre = lattice.at(b.centre());
+      const auto [error, orientation] = trilinear(position(b, b.centre()));
+      centre_gap_ = {centre.error - error, centre.orientation_error - orientation};
+      has_centre_ = true;
+    }
   }
-  return v;
-}
+
+  CellValue value(const Index& c) const {
+    CellValue v = base_;
+    const std::array<double, 3> t = position(block_, c);
+    std::tie(v.error, v.orientation_error) = trilinear(t);
+    if (has_centre_) {
+      const double w = bubble(block_, t);
+      v.error += w * centre_gap_.first;
+      v.orientation_error += w * centre_gap_.second;
+    }
+    return v;
+  }
+
+ private:
+  std::pair<double, double> trilinear(const std::array<double, 3>& t) const {
+    double error = 0.0, orientation = 0.0;
+    for (int corner = 0; corner < 8; ++corner) {
+      double w = 1.0;
+      for (int k = 0; k < 3; ++k) w *= (corner >> k) & 1 ? t[k] : 1.0 - t[k];
+      error += w * error_[corner];
+      orientation += w * orientation_[corner];
+    }
+    return {error, orientation};
+  }
+
+  Block block_;
+  CellValue base_;
+  std::array<double, 8> error_{}, orientation_{};
+  std::pair<double, double> centre_gap_{0.0, 0.0};
+  bool has_centre_ = false;
+};
 
 // Every cell from its leaf: solved cells as solved; larger leaves first, so that on a face two
 // leaves share the smaller one's (finer) fill stands. `owner` receives the leaf that filled each
@@ -252,6 +272,7 @@ std::vector<CellValue> fill(const Lattice& lattice, const std::vector<Block>& le
   owner->assign(size, -1);
   for (std::size_t leaf : order) {
     const Block& b = leaves[leaf];
+    const LeafFill leaf_fill(lattice, b);
     for (int z = b.lo[2]; z <= b.hi[2]; ++z) {
       for (int y = b.lo[1]; y <= b.hi[1]; ++y) {
         for (int x = b.lo[0]; x <= b.hi[0]; ++x) {
@@ -260,7 +281,7 @@ std::vector<CellValue> fill(const Lattice& lattice, const std::vector<Block>& le
           if (lattice.solved(c)) {
             values[i] = solved_value(lattice.at(c));
           } else {
-            values[i] = filled_value(lattice, b, c);
+            values[i] = leaf_fill.value(c);
             (*owner)[i] = static_cast<std::int64_t>(leaf);
           }
         }

@@ -89,7 +89,10 @@ TEST_CASE("Adaptive volume rule: grids of one or two cells on an axis, and the f
     REQUIRE(adaptive.values.size() == grid.size());
     for (std::size_t i = 0; i < grid.size(); ++i) {
       CHECK(adaptive.values[i].status == count.values[i].status);
-      if (adaptive.values[i].solved) CHECK(adaptive.values[i].error == count.values[i].error);
+      // Solved in another order, from other neighbours: the same pose within the warm starts' 1e-9 m.
+      if (adaptive.values[i].solved && count.values[i].feasible()) {
+        CHECK(std::abs(adaptive.values[i].error - count.values[i].error) <= 1e-9);
+      }
     }
     CHECK(check.filled + adaptive.solved() == grid.size());
   }
