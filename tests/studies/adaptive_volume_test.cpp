@@ -7,6 +7,7 @@
 
 #include "studies/volume/volume_options.hpp"
 #include "studies/volume/volume_study.hpp"
+#include "tests/sanitized.hpp"
 #include "tests/studies/study_test_context.hpp"
 #include "tests/temp_dir.hpp"
 
@@ -18,7 +19,7 @@ namespace {
 studies::VolumeSettings rule_settings(studies::VolumeRule rule) {
   studies::VolumeSettings s;
   s.limits = {0.05, 0.15};
-  s.spacing = 0.12;
+  s.spacing = test::sized(0.12, 0.2);
   s.convergence_check = false;
   s.write_csv = false;
   s.rule = rule;
