@@ -20,6 +20,7 @@ add_library(cdpr_app
   rigid_point.cpp
   robots_bench.cpp
   volume_bench.cpp
+  batch_bench.cpp
   warm_start_bench.cpp
   run_cli.cpp
   run_command.cpp

@@ -15,6 +15,7 @@
 #include "app/rigid_bench.hpp"
 #include "app/robots_bench.hpp"
 #include "app/volume_bench.hpp"
+#include "app/batch_bench.hpp"
 #include "app/warm_start_bench.hpp"
 #include "app/study_options.hpp"
 #include "paper/index_benchmark.hpp"
@@ -359,7 +360,9 @@ std::function<int(std::ostream& out)> add_bench_command(CLI::App& app) {
   const std::function<int(std::ostream&)> calibration = add_calibration_bench(*bench);
   const std::function<int(std::ostream&)> robots = add_robots_bench(*bench);
   const std::function<int(std::ostream&)> volume = add_volume_bench(*bench);
-  return [flags, solver, index, index_cmd, calibration, robots, volume](std::ostream& out) {
+  const std::function<int(std::ostream&)> batch = add_batch_bench(*bench);
+  return [flags, solver, index, index_cmd, calibration, robots, volume, batch](std::ostream& out) {
+    if (const int code = batch(out); code >= 0) return code;
     if (const int code = calibration(out); code >= 0) return code;
     if (const int code = robots(out); code >= 0) return code;
     if (const int code = volume(out); code >= 0) return code;
