@@ -43,7 +43,7 @@ TEST_CASE("Warm starts: the cold solve's status, set and pose on the paper's fou
     for (core::Joint joint : {core::Joint::kSR, core::Joint::kDR}) {
       const core::Robot robot = paper_robot(preset, joint);
       INFO(preset << " " << core::to_string(joint));
-      const std::vector<core::Vec3> points = frame_cells(robot, test::sized(0.15, 0.3));
+      const std::vector<core::Vec3> points = frame_cells(robot, test::sized(0.15, 0.2));
       const auto cold = solve(robot, points, false), warm = solve(robot, points, true);
       std::size_t cold_iterations = 0, warm_iterations = 0, differ = 0;
       double largest = 0.0;
