@@ -43,6 +43,7 @@ struct RunFlags {
   int threads = 0;
   bool resume = false;
   bool quiet = false;
+  bool cold_starts = false;
   bool no_html = false;  ///< no report.html beside report.md
   std::optional<std::string> rw_search;  ///< none: as the plan says
   double max_memory_gib = engine::kDefaultMemoryBudget / (1024.0 * 1024 * 1024);
@@ -132,6 +133,7 @@ studies::StudyContext run_context(const RunFlags& flags, const studies::Plan& pl
   s.options = studies::plan_options(plan);
   s.threads = rank_threads(flags.threads, *cluster);
   s.resume = flags.resume;
+  s.cold_starts = flags.cold_starts;
   s.progress = !flags.quiet && cluster->rank() == 0 && engine::Progress::stderr_is_terminal();
   s.out_dir = flags.out;
   s.log = cluster->rank() == 0 ? &out : nullptr;  // one voice: rank 0 speaks for the job
@@ -218,6 +220,8 @@ std::function<int(std::ostream& out)> add_run_command(CLI::App& app) {
                   "also write the plan's expectations ([[expect]]) as a JUnit XML file, a test case each, for CI "
                   "test reporters; the exit status is 3 when one fails");
   cmd->add_flag("--quiet", flags->quiet, "no progress on stderr");
+  cmd->add_flag("--cold-starts", flags->cold_starts,
+                "solve every point from its desired pose, never from its solved neighbour (docs/performance.md)");
   cmd->add_flag("--no-html", flags->no_html, "no report.html beside report.md");
   cmd->add_option("--rw-search", flags->rw_search,
                   "override how every RW_max finds its feasible nodes: columns or exhaustive (default: the plan's "

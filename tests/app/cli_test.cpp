@@ -623,3 +623,23 @@ TEST_CASE("cdpr point --help: the presets from the robot registry, defaults that
   CHECK_THAT(help, Contains("Young's modulus of every cable, Pa (default: the robot's"));
   CHECK_THAT(help, Contains("--law-e2"));
 }
+
+TEST_CASE("cdpr study plane --cold-starts: the warm run's statuses, sets and errors", "[cli]") {
+  const cdpr::test::TempDir dir;
+  const auto summary = [&](const std::string& out, bool cold) {
+    std::vector<std::string> args = {"study", "plane", "--robot", "cdpr4", "--joint", "dr", "--n", "41",
+                                     "--quiet", "--no-html", "--out", dir.file(out)};
+    if (cold) args.push_back("--cold-starts");
+    REQUIRE(run_cdpr(args).code == 0);
+    std::ifstream in(dir.file(out) + "/summary.json");
+    return nlohmann::json::parse(in);
+  };
+  const auto warm = summary("warm", false), cold = summary("cold", true);
+  CHECK(warm["chosen_sets"] == cold["chosen_sets"]);
+  CHECK(warm["statuses"] == cold["statuses"]);
+  for (const char* key : {"centre_error", "corner_error", "min_error", "max_error", "mean_error"}) {
+    INFO(key);
+    if (!cold.contains(key) || !cold[key].is_number()) continue;
+    CHECK(std::abs(warm[key].get<double>() - cold[key].get<double>()) <= 1e-9);
+  }
+}
