@@ -172,6 +172,8 @@ int run_plan_on(RunFlags& flags, const std::shared_ptr<const engine::Cluster>& c
   if (cluster->rank() == 0) guard_checkpoint(flags.out, file_text(flags.plan), flags.resume);
   cluster->barrier("the checkpoint folder");
   const studies::PlanResult result = studies::run_plan(ctx, plan);
+  // Every rank has written its last stage file before rank 0 removes the checkpoint folder.
+  cluster->barrier("the end of the runs");
   if (!cluster->single()) {
     // Every rank's account (the smallest collective time is the cost of the gathers alone:
     // the last rank to arrive waits for nothing else).

@@ -28,8 +28,9 @@ struct EngineOptions {
   EngineReport* report = nullptr;  ///< filled when not null
 };
 
-/// Items per warm-start tile: the first of each starts cold (a chunk holds whole tiles but its
-/// last, so the tiles are the same whatever the threads or ranks).
+/// Items per warm-start tile: the first of each, counted from each chunk's start, starts cold.
+/// With a chunk size that is a multiple of it (the default) the tiles lie at the same items
+/// whatever the threads or ranks; with another, ranks take whole chunks.
 constexpr std::size_t kWarmTile = 64;
 
 /// Largest --threads accepted (far beyond any machine's cores, small enough to be a typo).

@@ -70,17 +70,20 @@ Records evaluate_logged(const StudyContext& ctx, const std::string& name, const 
   return records;
 }
 
-// With ctx.point_cluster, rank r of K evaluates the chunks [c r / K, c (r + 1) / K) of the c
-// engine chunks under its own checkpoint name, and the blocks are gathered in rank order as the
-// raw bytes the checkpoints store: the records of one process, whatever K. Whole chunks, so that
-// every chunk starts at the same item whatever K (a warm start never crosses a chunk).
+// With ctx.point_cluster, rank r of K evaluates the units [c r / K, c (r + 1) / K) of the c
+// units of warm-start tiles (64 items) under its own checkpoint name, and the blocks are gathered
+// in rank order as the raw bytes the checkpoints store: the records of one process, whatever K.
+// A block starts where a tile starts, so every point starts from the same neighbours whatever K
+// (a chunk size that is no multiple of a tile shards in whole chunks instead).
 template <typename Record, typename Item, typename EvaluateBlock>
 std::vector<Record> evaluate_sharded(const StudyContext& ctx, const std::string& name, const std::vector<Item>& items,
                                      EvaluateBlock evaluate_block) {
   if (!ctx.point_cluster || ctx.point_cluster->single()) return evaluate_block(name, items);
   const engine::Cluster& cluster = *ctx.point_cluster;
   const auto ranks = static_cast<std::size_t>(cluster.size()), rank = static_cast<std::size_t>(cluster.rank());
-  const std::size_t n = items.size(), chunk = std::max<std::size_t>(1, ctx.engine.chunk_size);
+  // Whole warm-start tiles when the chunks hold whole tiles, else whole chunks.
+  const std::size_t chunk_size = std::max<std::size_t>(1, ctx.engine.chunk_size);
+  const std::size_t n = items.size(), chunk = chunk_size % engine::kWarmTile == 0 ? engine::kWarmTile : chunk_size;
   const std::size_t chunks = (n + chunk - 1) / chunk;
   const std::size_t begin = std::min(n, chunks * rank / ranks * chunk), end = std::min(n, chunks * (rank + 1) / ranks * chunk);
   const std::vector<Item> block(items.begin() + static_cast<std::ptrdiff_t>(begin), items.begin() + static_cast<std::ptrdiff_t>(end));
@@ -136,9 +139,9 @@ std::vector<SetRecord> StudyContext::evaluate_sets(const std::string& name, cons
 
 std::string StudyContext::stage_key(const std::string& extra) const {
   // The version names the layout of the stored results and the rules that computed them
-  // (8: the every-cable index by a rank-1 lattice rule): a cache written by another is never
-  // matched.
-  constexpr int kStageFormat = 8;
+  // (8: the every-cable index by a rank-1 lattice rule; 9: warm starts and ties between sets
+  // within 1e-9 m): a cache written by another is never matched.
+  constexpr int kStageFormat = 9;
   return fmt::format("v{}|{:016x}|{}{}", kStageFormat, study_key(robot, options, {}), engine.warm_starts ? "" : "cold|",
                      extra);
 }

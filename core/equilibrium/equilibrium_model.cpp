@@ -237,11 +237,16 @@ void EquilibriumModel::solve_standard_three_cables(const Command& command, Equil
   const Vec3& p_des = command.p_des;
   PointResult point;
   point.candidates = std::move(e->candidates);
-  const auto neighbour = [](const Equilibrium* n) {
-    return n && n->kind == EquilibriumKind::kThreeCables ? Neighbour{&n->candidates, n->p_des} : Neighbour{};
+  // Straight cables only (catenaries start cold: their warm starts are not checked against
+  // cold ones), and a second neighbour only two evenly spaced steps back on one line.
+  const bool straight = options_.model.cable_shape == CableShape::kStraight;
+  const auto neighbour = [&](const Equilibrium* n) {
+    return straight && n && n->kind == EquilibriumKind::kThreeCables ? Neighbour{&n->candidates, n->p_des} : Neighbour{};
   };
+  Neighbour second = neighbour(command.warm_second);
+  if (command.warm && second.candidates && (p_des - 2.0 * command.warm->p_des + second.p_des).norm() >= 1e-9) second = {};
   if (const Neighbour warm = neighbour(command.warm); warm.candidates) {  // inside the frame: solve() checked it
-    evaluate_point_from(robot_, p_des, options_, warm, neighbour(command.warm_second), &point);
+    evaluate_point_from(robot_, p_des, options_, warm, second, &point);
   } else {
     evaluate_point(robot_, p_des, options_, &point);
   }

@@ -31,12 +31,6 @@ PointResult evaluate_point(const Robot& robot, const Vec3& p_des,
 
 namespace {
 
-// Two sets whose errors differ by less are tied, m: the solver's own tolerance (the residual's,
-// 1e-9 m). On a symmetry plane of the robot two sets reach the same error but for rounding, and
-// rounding (a warm start's, another compiler's) must not pick the set; the first in the
-// candidates' order stands.
-constexpr double kErrorTie = 1e-9;
-
 // Every candidate set at p_des solved by `solve(set)`, and the feasible one of smallest error.
 template <typename SolveSet>
 void choose_candidate(const Robot& robot, const Vec3& p_des, PointResult* point, SolveSet&& solve) {
@@ -46,8 +40,7 @@ void choose_candidate(const Robot& robot, const Vec3& p_des, PointResult* point,
   for_each_candidate_set(robot, p_des, [&](const CableSet& set) {
     point->candidates.push_back(solve(set));
     const SetResult& added = point->candidates.back();
-    if (added.feasible() &&
-        (point->best < 0 || added.error < point->candidates[point->best].error - kErrorTie)) {
+    if (better_candidate(added, point->best < 0 ? nullptr : &point->candidates[point->best])) {
       point->best = static_cast<int>(point->candidates.size()) - 1;
     }
   });

@@ -61,6 +61,16 @@ struct Neighbour {
 void evaluate_point_from(const Robot& robot, const Vec3& p_des, const EvaluationOptions& options,
                          const Neighbour& neighbour, const Neighbour& second, PointResult* point);
 
+/// Two sets whose errors differ by less are tied, m: the solver's own tolerance (the residual's).
+inline constexpr double kErrorTie = 1e-9;
+
+/// `candidate` replaces `chosen` as the point's set: it is feasible and its error is smaller by
+/// more than kErrorTie (on a symmetry plane two sets reach the same error but for rounding,
+/// and rounding, a warm start's or another compiler's, must not pick the set).
+inline bool better_candidate(const SetResult& candidate, const SetResult* chosen) {
+  return candidate.feasible() && (!chosen || candidate.error < chosen->error - kErrorTie);
+}
+
 /// How far a warm solve may move from its start before the set is solved cold, beyond the
 /// distance between the neighbours, m.
 inline constexpr double kWarmReach = 0.01;

@@ -6,6 +6,8 @@
 #include "engine/chunked_evaluation.hpp"
 #include "engine/hash.hpp"
 
+#include <cstring>
+
 namespace cdpr::studies {
 
 namespace {
@@ -30,7 +32,8 @@ std::vector<PointRecord> evaluate_points(const core::Robot& robot,
   const core::Frame frame(robot);
   const core::EquilibriumModel model(robot, options);
   // Warm and cold solves differ in their last bits: a checkpoint of one is not resumed by the other.
-  const std::uint64_t key = study_key(robot, options, points) ^ (engine.warm_starts ? 0 : 0x9e3779b97f4a7c15ull);
+  const char* starts = engine.warm_starts ? "warm starts 1" : "cold starts 1";  // 1: ties within 1e-9 m
+  const std::uint64_t key = engine::fnv1a(starts, std::strlen(starts), study_key(robot, options, points));
   return engine::evaluate_chunks<PointRecord>(
       points.size(), key, engine,
       [&](std::size_t begin, std::size_t end, PointRecord* out) {

@@ -69,7 +69,7 @@ PointRecord node_record(const core::Robot& robot, const SetIndex& sets, const So
     if (slot < 0) throw std::logic_error("surrogate index: a node's candidate set was not solved");
     point.candidates.push_back(solved.results[static_cast<std::size_t>(slot)]);
     const core::SetResult& added = point.candidates.back();
-    if (added.feasible() && (point.best < 0 || added.error < point.candidates[point.best].error)) {
+    if (core::better_candidate(added, point.best < 0 ? nullptr : &point.candidates[point.best])) {
       point.best = static_cast<int>(point.candidates.size()) - 1;
     }
   });
