@@ -3,11 +3,11 @@
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
-#include <chrono>
 #include <cmath>
 #include <memory>
 #include <random>
 
+#include "app/bench_clock.hpp"
 #include "studies/index/cell_sums.hpp"
 
 namespace cdpr::app {
@@ -38,18 +38,12 @@ std::vector<studies::Interpolants> random_sets(int count) {
 template <typename Kernel>
 double ns_per_sample(const studies::CellSamples& samples, const std::vector<studies::Interpolants>& sets,
                      double seconds, double* sink, Kernel kernel) {
-  using Clock = std::chrono::steady_clock;
-  const auto start = Clock::now();
-  long long done = 0;
-  double elapsed = 0.0;
-  do {
+  return ns_per_item(seconds, [&] {
     for (const studies::Interpolants& s : sets) {
       for (const std::array<double, 27>& b : samples.basis) *sink += kernel(b, s).sum();
     }
-    done += static_cast<long long>(sets.size() * samples.basis.size());
-    elapsed = std::chrono::duration<double>(Clock::now() - start).count();
-  } while (elapsed < seconds);
-  return elapsed * 1e9 / static_cast<double>(done);
+    return sets.size() * samples.basis.size();
+  });
 }
 
 Eigen::Vector4d one_at_a_time(const std::array<double, 27>& b, const studies::Interpolants& s) {

@@ -3,7 +3,6 @@
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
-#include <chrono>
 #include <memory>
 #include <nlohmann/json.hpp>
 
@@ -16,6 +15,7 @@
 #include "app/robots_bench.hpp"
 #include "app/volume_bench.hpp"
 #include "app/batch_bench.hpp"
+#include "app/bench_clock.hpp"
 #include "app/warm_start_bench.hpp"
 #include "app/study_options.hpp"
 #include "paper/index_benchmark.hpp"
@@ -45,16 +45,10 @@ struct Case {
 // returns nanoseconds per case.
 template <typename Body>
 double time_per_case(const std::vector<Case>& cases, double min_seconds, Body body) {
-  using Clock = std::chrono::steady_clock;
-  long long runs = 0;
-  const auto start = Clock::now();
-  double elapsed = 0.0;
-  do {
+  return ns_per_item(min_seconds, [&] {
     for (const Case& c : cases) body(c);
-    runs += static_cast<long long>(cases.size());
-    elapsed = std::chrono::duration<double>(Clock::now() - start).count();
-  } while (elapsed < min_seconds);
-  return elapsed * 1e9 / static_cast<double>(runs);
+    return cases.size();
+  });
 }
 
 // Every (p_des, set) pair the default solver solves feasibly, at seeded random points.

@@ -4,11 +4,11 @@
 #include <fmt/ostream.h>
 
 #include <algorithm>
-#include <chrono>
 #include <functional>
 #include <limits>
 #include <nlohmann/json.hpp>
 
+#include "app/bench_clock.hpp"
 #include "app/model_flags.hpp"
 #include "core/every_cable/every_cable_equilibrium.hpp"
 #include "core/robot/random_points.hpp"
@@ -47,16 +47,10 @@ Solver solver_for(const core::Robot& robot, const core::EvaluationOptions& optio
 
 // Nanoseconds per pose, the points repeated until `min_seconds` have passed.
 double time_per_pose(const std::vector<core::Vec3>& points, double min_seconds, const Solver& solve, double* sink) {
-  using Clock = std::chrono::steady_clock;
-  long long runs = 0;
-  const auto start = Clock::now();
-  double elapsed = 0.0;
-  do {
+  return ns_per_item(min_seconds, [&] {
     for (const core::Vec3& p : points) *sink += solve(p).p.z();
-    runs += static_cast<long long>(points.size());
-    elapsed = std::chrono::duration<double>(Clock::now() - start).count();
-  } while (elapsed < min_seconds);
-  return elapsed * 1e9 / static_cast<double>(runs);
+    return points.size();
+  });
 }
 
 struct CatenaryBench {

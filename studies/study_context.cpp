@@ -83,9 +83,9 @@ std::vector<Record> evaluate_sharded(const StudyContext& ctx, const std::string&
   const auto ranks = static_cast<std::size_t>(cluster.size()), rank = static_cast<std::size_t>(cluster.rank());
   // Whole warm-start tiles when the chunks hold whole tiles, else whole chunks.
   const std::size_t chunk_size = std::max<std::size_t>(1, ctx.engine.chunk_size);
-  const std::size_t n = items.size(), chunk = chunk_size % engine::kWarmTile == 0 ? engine::kWarmTile : chunk_size;
-  const std::size_t chunks = (n + chunk - 1) / chunk;
-  const std::size_t begin = std::min(n, chunks * rank / ranks * chunk), end = std::min(n, chunks * (rank + 1) / ranks * chunk);
+  const std::size_t n = items.size(), unit = chunk_size % engine::kWarmTile == 0 ? engine::kWarmTile : chunk_size;
+  const std::size_t units = (n + unit - 1) / unit;
+  const std::size_t begin = std::min(n, units * rank / ranks * unit), end = std::min(n, units * (rank + 1) / ranks * unit);
   const std::vector<Item> block(items.begin() + static_cast<std::ptrdiff_t>(begin), items.begin() + static_cast<std::ptrdiff_t>(end));
   std::vector<Record> mine;
   if (!block.empty()) mine = evaluate_block(fmt::format("{}.rank{}of{}", name, rank, ranks), block);

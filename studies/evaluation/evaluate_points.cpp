@@ -49,7 +49,7 @@ std::vector<PointRecord> evaluate_points(const core::Robot& robot,
           if (solved > 0 && (points[i] - points[i - 1]).norm() > kWarmNeighbour) solved = 0;
           core::Command command{points[i]};
           if (solved > 0) command.warm = &before;
-          if (solved > 1 && (points[i] - 2.0 * points[i - 1] + points[i - 2]).norm() < 1e-9) command.warm_second = &second;
+          if (solved > 1) command.warm_second = &second;  // the model extrapolates only along even steps
           model.solve(command, &e);
           *out = make_record(e);
           std::swap(second, before);

@@ -132,9 +132,14 @@ class SurrogateIntegrator {
   // One set's interpolation data on a cell: error and checked tensions at the 27 nodes.
   struct SetValues {
     int set = -1;
-    std::array<double, 27> error{};
-    std::array<std::array<double, 27>, 3> tension{};
-    Interpolants batch;  ///< the error and the tensions as columns, for interpolate4
+    /// The nodes' error (column 0) and checked tensions (columns 1-3), for interpolate4.
+    Interpolants at_nodes = Interpolants::Zero();
+    /// Column k of at_nodes: 0 the error, 1-3 the tensions.
+    std::array<double, 27> column(Eigen::Index k) const {
+      std::array<double, 27> c;
+      for (std::size_t i = 0; i < 27; ++i) c[i] = at_nodes(static_cast<Eigen::Index>(i), k);
+      return c;
+    }
     bool candidate_everywhere = false;  ///< a candidate at every point of the cell
     bool feasible_everywhere = false;   ///< its interpolated tensions pass the limits throughout
   };
@@ -150,12 +155,9 @@ class SurrogateIntegrator {
         const std::int32_t slot = solved_.slot[nodes[i] * sets_.size() + static_cast<std::size_t>(s)];
         if (slot < 0 || !solved(solved_.results[static_cast<std::size_t>(slot)])) return simpson(nodes, box);
         const core::SetResult& r = solved_.results[static_cast<std::size_t>(slot)];
-        v.error[i] = r.error;
-        for (int k = 0; k < 3; ++k) v.tension[k][i] = r.checked_tensions[k];
-      }
-      for (std::size_t i = 0; i < 27; ++i) {
-        v.batch(static_cast<Eigen::Index>(i), 0) = v.error[i];
-        for (int k = 0; k < 3; ++k) v.batch(static_cast<Eigen::Index>(i), k + 1) = v.tension[k][i];
+        const auto row = static_cast<Eigen::Index>(i);
+        v.at_nodes(row, 0) = r.error;
+        for (int k = 0; k < 3; ++k) v.at_nodes(row, k + 1) = r.checked_tensions[k];
       }
       v.candidate_everywhere = candidate_everywhere(sets_.sets()[static_cast<std::size_t>(s)], box);
       v.feasible_everywhere = feasible_everywhere(v);
@@ -179,7 +181,7 @@ class SurrogateIntegrator {
       for (const SetValues& other : values) {
         if (&other == &v) continue;
         std::array<double, 27> difference;
-        for (std::size_t i = 0; i < 27; ++i) difference[i] = v.error[i] - other.error[i];
+        for (Eigen::Index i = 0; i < 27; ++i) difference[static_cast<std::size_t>(i)] = v.at_nodes(i, 0) - other.at_nodes(i, 0);
         smallest = smallest && interpolant_bounds(difference).second < 0.0;
       }
       if (smallest) return &v;
@@ -202,7 +204,7 @@ class SurrogateIntegrator {
   // The interpolated tensions, bounded over the whole cell, pass the limits everywhere.
   bool feasible_everywhere(const SetValues& v) const {
     for (int k = 0; k < 3; ++k) {
-      const auto [lo, hi] = interpolant_bounds(v.tension[k]);
+      const auto [lo, hi] = interpolant_bounds(v.column(k + 1));
       if (hi > robot_.cable.max_tension) return false;
       if (options_.model.strict && !(lo > 0.0)) return false;
     }
@@ -212,7 +214,7 @@ class SurrogateIntegrator {
   // One set chosen everywhere: the Simpson rule integrates its interpolant exactly.
   CellSums exact(const SetValues& v, const core::AxisBox& box) const {
     double error = 0.0;
-    for (std::size_t i = 0; i < 27; ++i) error += simpson_[i] * v.error[i];
+    for (std::size_t i = 0; i < 27; ++i) error += simpson_[i] * v.at_nodes(static_cast<Eigen::Index>(i), 0);
     return {error * box.volume(), 0.0, box.volume()};
   }
 
@@ -242,10 +244,10 @@ class SurrogateIntegrator {
       double best = std::numeric_limits<double>::infinity();
       const auto offer = [&](const SetValues& v) {
         if (v.feasible_everywhere) {
-          best = std::min(best, interpolate_first(b, v.batch));
+          best = std::min(best, interpolate_first(b, v.at_nodes));
           return;
         }
-        const Eigen::Vector4d at = interpolate4(b, v.batch);
+        const Eigen::Vector4d at = interpolate4(b, v.at_nodes);
         if (feasible(at.tail<3>())) best = std::min(best, at[0]);
       };
       if (same_candidates) {

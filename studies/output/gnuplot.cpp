@@ -3,24 +3,23 @@
 #include <fmt/format.h>
 #include <fmt/os.h>
 
-#include <atomic>
-#include <cerrno>
-#include <chrono>
-#include <condition_variable>
-#include <deque>
-#include <mutex>
-#include <memory>
-#include <thread>
-
 #include <fcntl.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
-extern char** environ;
-
+#include <atomic>
+#include <cerrno>
+#include <chrono>
+#include <condition_variable>
 #include <cstdlib>
+#include <deque>
+#include <memory>
+#include <mutex>
 #include <sstream>
+#include <thread>
+
+extern char** environ;  // posix_spawnp passes the process's environment to gnuplot
 
 namespace cdpr::studies {
 

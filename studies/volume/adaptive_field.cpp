@@ -41,13 +41,30 @@ struct Block {
   bool single_steps() const { return hi[0] - lo[0] <= 1 && hi[1] - lo[1] <= 1 && hi[2] - lo[2] <= 1; }
   Index corner(int c) const { return {c & 1 ? hi[0] : lo[0], c & 2 ? hi[1] : lo[1], c & 4 ? hi[2] : lo[2]}; }
   Index centre() const { return {(lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, (lo[2] + hi[2]) / 2}; }
-  /// A cell a quarter of the way from the lower corner: where the check compares fill and solve.
-  Index quarter() const {
-    return {lo[0] + (hi[0] - lo[0]) / 4, lo[1] + (hi[1] - lo[1]) / 4, lo[2] + (hi[2] - lo[2]) / 4};
-  }
   /// The centre cell is not a corner: some axis is at least two steps long.
   bool has_centre() const { return !single_steps(); }
+  /// Calls f(cell) for every cell of the block, x fastest; stops at the first f that returns false.
+  template <typename F>
+  bool each_cell(F f) const {
+    for (int z = lo[2]; z <= hi[2]; ++z) {
+      for (int y = lo[1]; y <= hi[1]; ++y) {
+        for (int x = lo[0]; x <= hi[0]; ++x) {
+          if (!f(Index{x, y, z})) return false;
+        }
+      }
+    }
+    return true;
+  }
 };
+
+// The records of the listed cells of `grid`, solved as one checkpointed batch.
+std::vector<PointRecord> solve_cells(const StudyContext& ctx, const std::string& name, const core::GridSpec& grid,
+                                     const std::vector<std::size_t>& cells) {
+  std::vector<core::Vec3> points;
+  points.reserve(cells.size());
+  for (std::size_t i : cells) points.push_back(grid.node(i));
+  return ctx.evaluate(name, points);
+}
 
 // The grid's cells with the record of each solved one.
 class Lattice {
@@ -75,10 +92,7 @@ class Lattice {
 
   void solve(const StudyContext& ctx, const std::string& name, const std::vector<std::size_t>& cells) {
     if (cells.empty()) return;
-    std::vector<core::Vec3> points;
-    points.reserve(cells.size());
-    for (std::size_t i : cells) points.push_back(grid_.node(i));
-    const std::vector<PointRecord> records = ctx.evaluate(name, points);
+    const std::vector<PointRecord> records = solve_cells(ctx, name, grid_, cells);
     for (std::size_t n = 0; n < cells.size(); ++n) {
       slot_[cells[n]] = static_cast<std::int64_t>(records_.size());
       records_.push_back(records[n]);
@@ -273,20 +287,16 @@ std::vector<CellValue> fill(const Lattice& lattice, const std::vector<Block>& le
   for (std::size_t leaf : order) {
     const Block& b = leaves[leaf];
     const LeafFill leaf_fill(lattice, b);
-    for (int z = b.lo[2]; z <= b.hi[2]; ++z) {
-      for (int y = b.lo[1]; y <= b.hi[1]; ++y) {
-        for (int x = b.lo[0]; x <= b.hi[0]; ++x) {
-          const Index c{x, y, z};
-          const std::size_t i = lattice.index(c);
-          if (lattice.solved(c)) {
-            values[i] = solved_value(lattice.at(c));
-          } else {
-            values[i] = leaf_fill.value(c);
-            (*owner)[i] = static_cast<std::int64_t>(leaf);
-          }
-        }
+    b.each_cell([&](const Index& c) {
+      const std::size_t i = lattice.index(c);
+      if (lattice.solved(c)) {
+        values[i] = solved_value(lattice.at(c));
+      } else {
+        values[i] = leaf_fill.value(c);
+        (*owner)[i] = static_cast<std::int64_t>(leaf);
       }
-    }
+      return true;
+    });
   }
   return values;
 }
@@ -294,14 +304,7 @@ std::vector<CellValue> fill(const Lattice& lattice, const std::vector<Block>& le
 // Every cell of a block lies outside the frame (its nine solved cells saying so does not prove
 // it: a corner of a triangular frame can reach into the block between them).
 bool all_outside(const core::Frame& frame, const core::GridSpec& grid, const Block& b) {
-  for (int z = b.lo[2]; z <= b.hi[2]; ++z) {
-    for (int y = b.lo[1]; y <= b.hi[1]; ++y) {
-      for (int x = b.lo[0]; x <= b.hi[0]; ++x) {
-        if (frame.contains(grid.node(x, y, z))) return false;
-      }
-    }
-  }
-  return true;
+  return b.each_cell([&](const Index& c) { return !frame.contains(grid.node(c[0], c[1], c[2])); });
 }
 
 bool in_limit(const CellValue& v, double error, double limit) { return v.feasible() && error <= limit; }
@@ -344,9 +347,7 @@ AdaptiveCheck check_fill(const StudyContext& ctx, const std::string& name, const
   }
   check.misplaced.assign(rule.limits.size() + rule.orientation_limits.size() + rule.estimated_limits.size(), 0.0);
   if (cells.empty()) return check;
-  std::vector<core::Vec3> points;
-  for (std::size_t i : cells) points.push_back(field.grid.node(i));
-  const std::vector<PointRecord> records = ctx.evaluate(name, points);
+  const std::vector<PointRecord> records = solve_cells(ctx, name, field.grid, cells);
   check.checked = cells.size();
   for (std::size_t n = 0; n < cells.size(); ++n) {
     const CellValue solved = solved_value(records[n]), &filled = field.values[cells[n]];

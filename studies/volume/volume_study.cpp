@@ -122,18 +122,11 @@ std::vector<std::pair<double, double>> rv_curve(const CellField& field, double c
 // The cells by the settings' rule; `report` (optional) receives how.
 CellField volume_field(const StudyContext& ctx, const VolumeSettings& settings, const std::string& name,
                        const core::GridSpec& grid, VolumeRuleReport* report) {
-  VolumeRuleReport r;
-  r.rule = settings.rule;
-  CellField field;
-  if (settings.rule == VolumeRule::kCount) {
-    field = counted_field(ctx, name, grid);
-  } else {
-    AdaptiveCheck check;
-    field = adaptive_field(ctx, name, grid, adaptive_rule(settings), report ? &check : nullptr);
-    if (report) r.check = check;
-  }
-  r.solved = field.solved();
-  if (report) *report = r;
+  std::optional<AdaptiveCheck> check;
+  CellField field = settings.rule == VolumeRule::kCount
+                        ? counted_field(ctx, name, grid)
+                        : adaptive_field(ctx, name, grid, adaptive_rule(settings), report ? &check.emplace() : nullptr);
+  if (report) *report = {settings.rule, field.solved(), check};
   return field;
 }
 
