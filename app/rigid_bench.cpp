@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/model_flags.hpp"
+#include "app/warm_start_bench.hpp"
 #include "core/robot/random_points.hpp"
 #include "core/rigid/rigid_equilibrium.hpp"
 
@@ -139,8 +140,11 @@ int run_rigid_bench(const core::Robot& robot, const core::EvaluationOptions& opt
   const core::Mat3 R_des = core::rotation_from_rpy(options.model.orientation);
   const std::vector<core::Vec3> poses = core::random_frame_points(robot, settings.points, settings.seed);
   const std::vector<MethodRun> runs = measure_methods(robot, options, R_des, poses, settings.min_seconds);
+  constexpr double kWarmSpacing = 0.2;  // m: the cells of study cogiro's volumes
+  const WarmStartBench warm = run_warm_start_bench(robot, options, kWarmSpacing);
   if (settings.json) {
-    nlohmann::json doc = {{"robot", robot.name}, {"points", settings.points}, {"seed", settings.seed}, {"threads", 1}};
+    nlohmann::json doc = {{"robot", robot.name}, {"points", settings.points}, {"seed", settings.seed}, {"threads", 1},
+                          {"warm_starts", warm_start_bench_json(warm)}};
     for (const MethodRun& r : runs) doc["rigid_platform"].push_back(run_json(r, runs.front()));
     out << doc.dump(2) << '\n';
     return 0;
@@ -160,6 +164,7 @@ int run_rigid_bench(const core::Robot& robot, const core::EvaluationOptions& opt
                r.ns_per_step / runs.front().ns_per_step);
   }
   fmt::print(out, "\n");
+  print_warm_start_bench(out, warm, kWarmSpacing);
   return 0;
 }
 

@@ -18,8 +18,16 @@
 
 namespace cdpr::engine {
 
+std::size_t chunk_size_for(std::size_t items) {
+  const std::size_t tiles = (items + kChunksWanted * kWarmTile - 1) / (kChunksWanted * kWarmTile);
+  return std::min(kLargestChunk, std::max<std::size_t>(1, tiles) * kWarmTile);
+}
+
+std::size_t chunk_size(const EngineOptions& options, std::size_t items) {
+  return options.chunk_size > 0 ? options.chunk_size : chunk_size_for(items);
+}
+
 void validate(const EngineOptions& options) {
-  if (options.chunk_size == 0) throw std::invalid_argument("engine chunk size must be > 0");
   if (options.threads < 0 || options.threads > kMaxThreads) {
     throw std::invalid_argument(fmt::format(
         "--threads = {} must be between 1 and {} (or 0 for all cores)", options.threads, kMaxThreads));
@@ -48,7 +56,7 @@ void run_chunks(const EngineOptions& options, std::size_t items, std::uint64_t k
                 std::size_t record_size, void* records,
                 const std::function<void(std::size_t begin, std::size_t end)>& evaluate) {
   validate(options);
-  const std::size_t chunk_size = options.chunk_size;
+  const std::size_t chunk_size = engine::chunk_size(options, items);
   const std::size_t chunks = (items + chunk_size - 1) / chunk_size;
   std::optional<tbb::global_control> threads;
   if (options.threads > 0) {

@@ -19,7 +19,9 @@ struct EngineOptions {
   std::string unit = "points";   ///< what the items are, in the progress line
   std::string checkpoint;        ///< checkpoint file; empty: none
   bool resume = false;           ///< reuse the checkpoint's finished chunks
-  std::size_t chunk_size = 4096;
+  /// Items per chunk; 0: by the item count alone (chunk_size_for), so that a few thousand
+  /// items still spread over every thread.
+  std::size_t chunk_size = 0;
   /// Items may start from the item before them (the study's points along a grid line, a path,
   /// a plane), in tiles of kWarmTile from each chunk's start; false: every item starts cold.
   bool warm_starts = true;
@@ -33,10 +35,19 @@ struct EngineOptions {
 /// whatever the threads or ranks; with another, ranks take whole chunks.
 constexpr std::size_t kWarmTile = 64;
 
+/// The automatic chunk size: about kChunksWanted chunks of whole warm-start tiles, at most
+/// kLargestChunk items. It depends on the item count alone, never on the threads or ranks,
+/// and the tiles stay at the same items whatever it is (a multiple of kWarmTile).
+constexpr std::size_t kChunksWanted = 32;
+constexpr std::size_t kLargestChunk = 4096;
+std::size_t chunk_size_for(std::size_t items);
+/// The options' chunk size for `items` items: theirs, or chunk_size_for(items).
+std::size_t chunk_size(const EngineOptions& options, std::size_t items);
+
 /// Largest --threads accepted (far beyond any machine's cores, small enough to be a typo).
 constexpr int kMaxThreads = 4096;
 
-/// @throws std::invalid_argument naming --threads or the chunk size and the limit.
+/// @throws std::invalid_argument naming --threads and the limit.
 void validate(const EngineOptions& options);
 
 }  // namespace cdpr::engine

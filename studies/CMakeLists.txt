@@ -48,6 +48,7 @@ add_library(cdpr_studies
   evaluation/orientation_errors.cpp
   evaluation/point_record.cpp
   evaluation/rigid_record.cpp
+  evaluation/warm_chain.cpp
   evaluation/set_record.cpp
   evaluation/status_counts.cpp
   experiment/experiment_output.cpp

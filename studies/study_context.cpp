@@ -82,8 +82,8 @@ std::vector<Record> evaluate_sharded(const StudyContext& ctx, const std::string&
   const engine::Cluster& cluster = *ctx.point_cluster;
   const auto ranks = static_cast<std::size_t>(cluster.size()), rank = static_cast<std::size_t>(cluster.rank());
   // Whole warm-start tiles when the chunks hold whole tiles, else whole chunks.
-  const std::size_t chunk_size = std::max<std::size_t>(1, ctx.engine.chunk_size);
-  const std::size_t n = items.size(), unit = chunk_size % engine::kWarmTile == 0 ? engine::kWarmTile : chunk_size;
+  const std::size_t n = items.size(), chunk_size = engine::chunk_size(ctx.engine, n);
+  const std::size_t unit = chunk_size % engine::kWarmTile == 0 ? engine::kWarmTile : chunk_size;
   const std::size_t units = (n + unit - 1) / unit;
   const std::size_t begin = std::min(n, units * rank / ranks * unit), end = std::min(n, units * (rank + 1) / ranks * unit);
   const std::vector<Item> block(items.begin() + static_cast<std::ptrdiff_t>(begin), items.begin() + static_cast<std::ptrdiff_t>(end));
@@ -116,11 +116,12 @@ std::vector<PointRecord> StudyContext::evaluate(const std::string& name,
 }
 
 std::vector<EveryCableRecord> StudyContext::evaluate_every_cable(const std::string& name,
-                                                               const std::vector<core::Vec3>& points) const {
+                                                               const std::vector<core::Vec3>& points,
+                                                               double neighbour) const {
   return evaluate_sharded<EveryCableRecord>(*this, name, points, [&](const std::string& block_name, const std::vector<core::Vec3>& block) {
     return evaluate_logged<std::vector<EveryCableRecord>>(*this, block_name, "points", [&](const engine::EngineOptions& settings) {
       if (!robot.rigid_platform()) return evaluate_every_cable_points(robot, block, options, settings);
-      const std::vector<RigidRecord> rigid = evaluate_rigid(robot, block, {}, options, settings);
+      const std::vector<RigidRecord> rigid = evaluate_rigid(robot, block, {}, options, settings, neighbour);
       std::vector<EveryCableRecord> out;
       out.reserve(rigid.size());
       for (const RigidRecord& r : rigid) out.push_back(r.cables);

@@ -17,6 +17,7 @@
 #include "studies/evaluation/every_cable_record.hpp"
 #include "studies/evaluation/point_record.hpp"
 #include "studies/evaluation/set_record.hpp"
+#include "studies/evaluation/warm_chain.hpp"
 
 namespace cdpr::engine {
 class Cluster;
@@ -66,7 +67,9 @@ struct StudyContext {
                                     const std::vector<core::Vec3>& points) const;
   /// Every pose under the every-cable equilibrium (a rigid platform's, or the all-cable
   /// model's for a point mass) with every cable's tension, checkpointed like evaluate().
-  std::vector<EveryCableRecord> evaluate_every_cable(const std::string& name, const std::vector<core::Vec3>& points) const;
+  /// A rigid platform's points start from the one before within `neighbour` m (warm_chain.hpp).
+  std::vector<EveryCableRecord> evaluate_every_cable(const std::string& name, const std::vector<core::Vec3>& points,
+                                                     double neighbour = kWarmNeighbour) const;
   /// Solves (pose, set) pairs with the engine, checkpointed like evaluate().
   std::vector<SetRecord> evaluate_sets(const std::string& name, const std::vector<SetJob>& jobs) const;
   /// "cdpr4_sr"-style name of the configuration.

@@ -69,6 +69,29 @@ Equilibrium from_every_cable(Result&& r, EquilibriumKind kind) {
   return e;
 }
 
+// A second neighbour counts only two evenly spaced steps back on one line: the start is then
+// extrapolated from the two.
+const Equilibrium* evenly_spaced_second(const Command& command) {
+  if (!command.warm || !command.warm_second) return nullptr;
+  const Vec3 step = command.p_des - 2.0 * command.warm->p_des + command.warm_second->p_des;
+  return step.norm() < 1e-9 ? command.warm_second : nullptr;
+}
+
+// Where a rigid platform's warm solve starts: the neighbour's offset from its desired pose
+// (position, and orientation error) at this one; nothing without a feasible straight-cable
+// neighbour of the same kind.
+std::optional<RigidStart> rigid_start(const Command& command, const Mat3& R_des, const ModelOptions& model) {
+  const auto usable = [](const Equilibrium* n) { return n && n->kind == EquilibriumKind::kRigidPlatform && n->feasible(); };
+  if (model.cable_shape != CableShape::kStraight || !usable(command.warm)) return std::nullopt;
+  const Equilibrium& warm = *command.warm;
+  Vec3 offset = warm.p - warm.p_des;
+  if (const Equilibrium* second = evenly_spaced_second(command); usable(second)) {
+    offset += offset - (second->p - second->p_des);
+  }
+  return RigidStart{command.p_des + offset, R_des * warm.R_des.transpose() * warm.R,
+                    kWarmReach + (command.p_des - warm.p_des).norm()};
+}
+
 Equilibrium from_rigid(RigidResult&& r) {
   Equilibrium e = from_every_cable(std::move(r), EquilibriumKind::kRigidPlatform);
   e.R_des = r.R_des;
@@ -243,8 +266,7 @@ void EquilibriumModel::solve_standard_three_cables(const Command& command, Equil
   const auto neighbour = [&](const Equilibrium* n) {
     return straight && n && n->kind == EquilibriumKind::kThreeCables ? Neighbour{&n->candidates, n->p_des} : Neighbour{};
   };
-  Neighbour second = neighbour(command.warm_second);
-  if (command.warm && second.candidates && (p_des - 2.0 * command.warm->p_des + second.p_des).norm() >= 1e-9) second = {};
+  const Neighbour second = neighbour(evenly_spaced_second(command));
   if (const Neighbour warm = neighbour(command.warm); warm.candidates) {  // inside the frame: solve() checked it
     evaluate_point_from(robot_, p_des, options_, warm, second, &point);
   } else {
@@ -317,10 +339,12 @@ Equilibrium EquilibriumModel::solve(const Command& command) const {
                            kind_);
       e.R_des = e.R = R_des_;
       break;
-    case EquilibriumKind::kRigidPlatform:
+    case EquilibriumKind::kRigidPlatform: {
+      const std::optional<RigidStart> warm = given ? std::nullopt : rigid_start(command, R_des, options_.model);
       e = from_rigid(solve_rigid_platform(robot_, command.p_des, R_des, options_, RigidJacobian::kAnalytic,
-                                          given ? &commanded : nullptr));
+                                          given ? &commanded : nullptr, warm ? &*warm : nullptr));
       break;
+    }
   }
   e.commanded = lengths;
   if (e.set) {

@@ -10,7 +10,7 @@ namespace cdpr::core {
 
 RigidResult solve_rigid_platform(const Robot& robot, const Vec3& p_des, const Mat3& R_des,
                                  const EvaluationOptions& options, RigidJacobian method,
-                                 const CommandedLengths* commanded) {
+                                 const CommandedLengths* commanded, const RigidStart* warm) {
   if (!options.model.elastic) {
     throw std::invalid_argument("the rigid-platform model needs elastic cables: with rigid cables the commanded "
                                 "lengths over-determine the pose");
@@ -22,7 +22,7 @@ RigidResult solve_rigid_platform(const Robot& robot, const Vec3& p_des, const Ma
   if (commanded != nullptr) use_commanded_lengths(robot, *commanded, &problem);
   switch (options.model.cable_shape) {
     case CableShape::kStraight:
-      return solve_straight_rigid(frame, problem, p_des, R_des, options, method, commanded);
+      return solve_straight_rigid(frame, problem, p_des, R_des, options, method, commanded, warm);
     case CableShape::kCatenary:
       if (method != RigidJacobian::kAnalytic) {
         throw std::invalid_argument("--cable-model catenary: the rigid platform's wrench is differentiated by the "

@@ -48,6 +48,26 @@ static_assert(kRigidJacobianNames.complete(), "name every RigidJacobian in kRigi
 
 inline std::string to_string(RigidJacobian method) { return kRigidJacobianNames.name(method); }
 
+/// A neighbour's equilibrium to start from (a warm start): the pose its offset from its own
+/// desired pose gives at this one. The warm answer stands only when it is feasible, lies
+/// within `reach` of `p` and kWarmTurn of `R`, and no taut cable's tension is below
+/// kWarmTautShare of the platform's weight; otherwise the pose is solved cold (from p_des)
+/// and the cold answer stands. One command can have two equilibria that differ in which
+/// cables are slack (the platform swung onto other cables); they meet where a taut cable's
+/// tension passes through zero, and a start on the other one moves further or fails.
+struct RigidStart {
+  Vec3 p = Vec3::Zero();
+  Mat3 R = Mat3::Identity();
+  double reach = 0.0;  ///< m
+};
+
+/// How far a warm solve may turn from its start's orientation before the pose is solved cold,
+/// rad: the neighbours' orientation errors differ by milliradians, another branch by tenths.
+inline constexpr double kWarmTurn = 0.05;
+/// The least tension of a taut cable in a warm answer that stands, as a share of the weight
+/// m g: CoGiRo's two equilibria of one command had a taut cable at 0.05 N (of 981 N).
+inline constexpr double kWarmTautShare = 0.01;
+
 /// The equilibrium for the lengths commanded at (p_des, R_des), solved from the desired pose
 /// (or the first pose below it with enough taut cables) and lower, until one converges.
 /// Status: kInaccessible when a cable's geometry breaks, the platform's reference point is
@@ -57,13 +77,14 @@ inline std::string to_string(RigidJacobian method) { return kRigidJacobianNames.
 /// is below the minimum tension (options.model.min_tension) or, under --strict, is 0;
 /// kUnstable when the stiffness is not positive definite.
 /// With `commanded`, the winches pay out those lengths instead (compensation), and the solves
-/// start from p_des + commanded->start_offset.
+/// start from p_des + commanded->start_offset. With `warm` (straight cables only; catenaries
+/// start cold), Newton starts there first, as RigidStart says.
 /// @throws std::invalid_argument for rigid cables (the lengths over-determine the pose), an
 ///         orientation with |pitch| >= 90 degrees, p_des outside the frame, or commanded
 ///         lengths that are not one finite positive length per cable.
 RigidResult solve_rigid_platform(const Robot& robot, const Vec3& p_des, const Mat3& R_des,
                                  const EvaluationOptions& options, RigidJacobian method = RigidJacobian::kAnalytic,
-                                 const CommandedLengths* commanded = nullptr);
+                                 const CommandedLengths* commanded = nullptr, const RigidStart* warm = nullptr);
 
 class Frame;
 

@@ -398,6 +398,14 @@ RigidSolve solve_equilibrium(const RigidProblem& problem, const Frame& frame, Ri
   return s;
 }
 
+// Two equilibria of one command differ in which cables are slack (the platform swung onto
+// other cables), and they meet where a taut cable's tension passes through zero: a warm
+// answer with a taut cable below kWarmTautShare of the weight may be the other one.
+bool clear_of_slack_switches(const Robot& robot, const RigidResult& r) {
+  const double least = kWarmTautShare * robot.platform_mass * robot.gravity;
+  return std::none_of(r.tensions.begin(), r.tensions.end(), [&](double t) { return t > 0.0 && t < least; });
+}
+
 }  // namespace
 
 void set_rigid_pose(const Vec3& p, const Mat3& R, const Vec6& wrench, bool valid, int iterations, RigidResult* result) {
@@ -453,14 +461,27 @@ SetStatus rigid_status(const Robot& robot, const Frame& frame, const ModelOption
 
 RigidResult solve_straight_rigid(const Frame& frame, const RigidProblem& problem, const Vec3& p_des,
                                  const Mat3& R_des, const EvaluationOptions& options, RigidJacobian method,
-                                 const CommandedLengths* commanded) {
+                                 const CommandedLengths* commanded, const RigidStart* warm) {
+  const auto result_of = [&](const RigidSolve& s) {
+    RigidResult result;
+    result.p_des = p_des;
+    result.R_des = R_des;
+    classify(problem, frame, options.model, s, &result);
+    return result;
+  };
+  const int max_iterations = options.solver.max_iterations;
+  if (warm != nullptr) {
+    const RigidSolve newton = solve_by_newton(problem, method, warm->p, warm->R, max_iterations);
+    if (settled_within_reach(problem, frame, R_des, newton)) {
+      RigidResult result = result_of(newton);
+      if (result.feasible() && (result.p - warm->p).norm() <= warm->reach &&
+          orientation_error(warm->R, result.R) <= kWarmTurn && clear_of_slack_switches(*problem.robot, result)) {
+        return result;
+      }
+    }
+  }
   const Vec3 first = commanded != nullptr ? Vec3(p_des + commanded->start_offset) : p_des;
-  RigidResult result;
-  result.p_des = p_des;
-  result.R_des = R_des;
-  classify(problem, frame, options.model,
-           solve_equilibrium(problem, frame, method, first, R_des, options.solver.max_iterations), &result);
-  return result;
+  return result_of(solve_equilibrium(problem, frame, method, first, R_des, max_iterations));
 }
 
 }  // namespace cdpr::core

@@ -5,18 +5,11 @@
 #include "core/model/model_serialisation.hpp"
 #include "engine/chunked_evaluation.hpp"
 #include "engine/hash.hpp"
+#include "studies/evaluation/warm_chain.hpp"
 
 #include <cstring>
 
 namespace cdpr::studies {
-
-namespace {
-
-// A point starts from the one before it only when that one is this near, m: the grids' and
-// paths' neighbours, not the next row's first node or an adaptive batch's next block.
-constexpr double kWarmNeighbour = 0.25;
-
-}  // namespace
 
 std::uint64_t study_key(const core::Robot& robot, const core::EvaluationOptions& options,
                         const std::vector<core::Vec3>& points) {
@@ -37,24 +30,18 @@ std::vector<PointRecord> evaluate_points(const core::Robot& robot,
   return engine::evaluate_chunks<PointRecord>(
       points.size(), key, engine,
       [&](std::size_t begin, std::size_t end, PointRecord* out) {
-        core::Equilibrium e, before, second;  // their storage reused from point to point
-        int solved = 0;  // points just before i solved in this tile: `before`, then `second`
+        WarmChain chain(engine, begin);
         for (std::size_t i = begin; i < end; ++i, ++out) {
           if (!frame.contains(points[i])) {
             *out = outside_frame_record(points[i]);
-            solved = 0;
+            chain.broken();
             continue;
           }
-          if ((i - begin) % engine::kWarmTile == 0 || !engine.warm_starts) solved = 0;
-          if (solved > 0 && (points[i] - points[i - 1]).norm() > kWarmNeighbour) solved = 0;
           core::Command command{points[i]};
-          if (solved > 0) command.warm = &before;
-          if (solved > 1) command.warm_second = &second;  // the model extrapolates only along even steps
-          model.solve(command, &e);
-          *out = make_record(e);
-          std::swap(second, before);
-          std::swap(before, e);
-          solved = std::min(solved + 1, 2);
+          chain.prepare(points, i, &command);
+          model.solve(command, chain.solving());
+          *out = make_record(*chain.solving());
+          chain.solved();
         }
       });
 }

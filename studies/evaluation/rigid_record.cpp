@@ -8,6 +8,7 @@
 #include "engine/chunked_evaluation.hpp"
 #include "engine/hash.hpp"
 #include "studies/evaluation/evaluate_points.hpp"
+#include "studies/evaluation/warm_chain.hpp"
 
 namespace cdpr::studies {
 
@@ -43,21 +44,33 @@ RigidRecord record_of(const core::Equilibrium& r) {
 
 std::vector<RigidRecord> evaluate_rigid(const core::Robot& robot, const std::vector<core::Vec3>& points,
                                         const std::vector<core::Vec3>& orientations,
-                                        const core::EvaluationOptions& options, const engine::EngineOptions& engine) {
+                                        const core::EvaluationOptions& options, const engine::EngineOptions& engine,
+                                        double neighbour) {
   check_inputs(robot, points, orientations);
   const core::Frame frame(robot);
   const core::EquilibriumModel model(robot, options);
-  std::uint64_t key = engine::fnv1a(orientations.data(), orientations.size() * sizeof(core::Vec3),
-                                    study_key(robot, options, points) ^ 0x51dedULL);  // not a PointRecord checkpoint
+  // Not a PointRecord checkpoint; warm and cold solves differ in their last bits, and so do
+  // chains of other neighbour distances.
+  const std::string starts = engine.warm_starts ? fmt::format("warm starts within {:a} m", neighbour) : "cold starts";
+  const std::uint64_t key = engine::fnv1a(
+      starts.data(), starts.size(),
+      engine::fnv1a(orientations.data(), orientations.size() * sizeof(core::Vec3),
+                    study_key(robot, options, points) ^ 0x51dedULL));
   return engine::evaluate_chunks<RigidRecord>(points.size(), key, engine, [&](std::size_t begin, std::size_t end, RigidRecord* out) {
+    WarmChain chain(engine, begin, neighbour);
     for (std::size_t i = begin; i < end; ++i, ++out) {
       if (!frame.contains(points[i])) {
         *out = RigidRecord{};
         out->cables.point = outside_frame_record(points[i]);
+        chain.broken();
         continue;
       }
       const core::Vec3 rpy = orientations.empty() ? options.model.orientation : orientations[i];
-      *out = record_of(model.solve(core::Command{points[i], core::rotation_from_rpy(rpy)}));
+      core::Command command{points[i], core::rotation_from_rpy(rpy)};
+      chain.prepare(points, i, &command);
+      model.solve(command, chain.solving());
+      *out = record_of(*chain.solving());
+      chain.solved();
     }
   });
 }

@@ -15,6 +15,7 @@
 // equilibrium"). The generating vector weights each axis by its length squared. Feasibility
 // (the tension limits at the solved pose) is each point's own. The rule on the even-k points,
 // itself a lattice of N/2 points, estimates the error.
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <map>
@@ -31,6 +32,10 @@ namespace cdpr::studies {
 
 namespace {
 
+// How far apart the lattice's consecutive points may be for a warm start, m (the grids' is
+// kWarmNeighbour): the cells of the order are about a twelfth of the box.
+constexpr double kLatticeNeighbour = 2.0;
+
 // The search's weight of each axis: (length / longest)^2, since the errors vary on the same
 // scale in metres along every axis, so faster per unit of u along a longer one.
 std::vector<double> axis_weights(const core::AxisBox& box) {
@@ -39,27 +44,63 @@ std::vector<double> axis_weights(const core::AxisBox& box) {
   return {std::pow(length.x() / longest, 2), std::pow(length.y() / longest, 2), std::pow(length.z() / longest, 2)};
 }
 
+core::Vec3 lattice_point(const sensitivity::RankOneLattice& lattice, std::int64_t k) {
+  const Eigen::VectorXd u = lattice.point(k);
+  return {u[0], u[1], u[2]};
+}
+
+// The lattice and the order its points are solved in.
+struct OrderedLattice {
+  sensitivity::RankOneLattice lattice;
+  std::vector<std::int64_t> order;  ///< the points k = 1 .. N-1, each next to the one before
+};
+
+// A rigid platform's solve starts from the point solved before it (studies/evaluation/warm_chain.hpp),
+// and the lattice's own order, k, jumps across the box. The points are taken cell by cell of
+// a grid of m^3 cells in u (m = N^(1/3), about one point a cell), along rows in x that turn
+// back at each end (a boustrophedon), so that each point lies one or two cells from the one
+// before.
+std::vector<std::int64_t> boustrophedon_order(const sensitivity::RankOneLattice& lattice) {
+  const auto m = static_cast<std::int64_t>(std::max(1.0, std::round(std::cbrt(static_cast<double>(lattice.points)))));
+  const auto cell = [m](double u) { return std::min(m - 1, static_cast<std::int64_t>(u * static_cast<double>(m))); };
+  struct Keyed {
+    std::int64_t row, along, k;  // the row in the serpentine, the position along it, the point
+  };
+  std::vector<Keyed> keyed;
+  keyed.reserve(static_cast<std::size_t>(lattice.points));
+  for (std::int64_t k = 1; k < lattice.points; ++k) {
+    const core::Vec3 u = lattice_point(lattice, k);
+    const std::int64_t z = cell(u.z()), y_in_layer = z % 2 == 0 ? cell(u.y()) : m - 1 - cell(u.y());
+    const std::int64_t row = z * m + y_in_layer;
+    const auto x = static_cast<std::int64_t>(std::llround(u.x() * static_cast<double>(lattice.points)));  // k z_x mod N
+    keyed.push_back({row, row % 2 == 0 ? x : -x, k});
+  }
+  std::sort(keyed.begin(), keyed.end(), [](const Keyed& a, const Keyed& b) {
+    return a.row != b.row ? a.row < b.row : a.along != b.along ? a.along < b.along : a.k < b.k;
+  });
+  std::vector<std::int64_t> order;
+  order.reserve(keyed.size());
+  for (const Keyed& p : keyed) order.push_back(p.k);
+  return order;
+}
+
 // The search costs about 0.1 s at K = 8 and a study asks for the same box's rule hundreds of
-// times (the (r_p, h) maps): each (N, weights) is searched once per process. The search runs
-// outside the lock (it is a parallel loop, whose threads may come back here); a thread that
-// finds it stored meanwhile keeps the stored one, the same vector.
-const sensitivity::RankOneLattice& lattice_for(std::int64_t points, const std::vector<double>& weights) {
+// times (the (r_p, h) maps): each (N, weights) is searched and ordered once per process. The
+// search runs outside the lock (it is a parallel loop, whose threads may come back here); a
+// thread that finds it stored meanwhile keeps the stored one, the same vector.
+const OrderedLattice& lattice_for(std::int64_t points, const std::vector<double>& weights) {
   static std::mutex mutex;
-  static std::map<std::pair<std::int64_t, std::vector<double>>, sensitivity::RankOneLattice> found;
+  static std::map<std::pair<std::int64_t, std::vector<double>>, OrderedLattice> found;
   const auto key = std::make_pair(points, weights);
   {
     const std::lock_guard<std::mutex> lock(mutex);
     const auto it = found.find(key);
     if (it != found.end()) return it->second;
   }
-  sensitivity::RankOneLattice searched = sensitivity::embedded_lattice(points, weights);
+  OrderedLattice searched{sensitivity::embedded_lattice(points, weights), {}};
+  searched.order = boustrophedon_order(searched.lattice);
   const std::lock_guard<std::mutex> lock(mutex);
   return found.emplace(key, std::move(searched)).first->second;
-}
-
-core::Vec3 lattice_point(const sensitivity::RankOneLattice& lattice, std::int64_t k) {
-  const Eigen::VectorXd u = lattice.point(k);
-  return {u[0], u[1], u[2]};
 }
 
 }  // namespace
@@ -68,24 +109,21 @@ GlobalIndex every_cable_surrogate_index(const StudyContext& ctx, const core::Axi
                                         const IndexSettings& settings, const std::string& name) {
   validate(settings);
   const GradedBox graded(box);
-  const sensitivity::RankOneLattice& lattice = lattice_for(every_cable_lattice_points(settings.cells), axis_weights(box));
+  const OrderedLattice& ordered = lattice_for(every_cable_lattice_points(settings.cells), axis_weights(box));
+  const sensitivity::RankOneLattice& lattice = ordered.lattice;
   // The point k = 0 is the corner u = 0, where the Jacobian, and so its weight, vanishes: it
-  // is not solved. points[i] is lattice point k = i + 1.
+  // is not solved. points[i] is lattice point k = ordered.order[i].
   std::vector<core::Vec3> points;
-  std::vector<double> volumes;  // the Jacobian at each point: the volume its u stands for
-  points.reserve(static_cast<std::size_t>(lattice.points - 1));
-  volumes.reserve(points.capacity());
-  for (std::int64_t k = 1; k < lattice.points; ++k) {
-    const core::Vec3 u = lattice_point(lattice, k);
-    points.push_back(graded.position(u));
-    volumes.push_back(graded.jacobian(u));
-  }
-  const std::vector<EveryCableRecord> records = ctx.evaluate_every_cable(name, points);
+  points.reserve(ordered.order.size());
+  for (const std::int64_t k : ordered.order) points.push_back(graded.position(lattice_point(lattice, k)));
+  const std::vector<EveryCableRecord> solved = ctx.evaluate_every_cable(name, points, kLatticeNeighbour);
+  std::vector<EveryCableRecord> records(solved.size());  // records[k - 1]: lattice point k's
+  for (std::size_t i = 0; i < solved.size(); ++i) records[static_cast<std::size_t>(ordered.order[i] - 1)] = solved[i];
   CellSums all, even;  // every point; the N/2-point lattice of the even k
   for (std::int64_t k = 1; k < lattice.points; ++k) {
     const PointRecord& r = records[static_cast<std::size_t>(k - 1)].point;
     if (!r.feasible()) continue;
-    const double volume = volumes[static_cast<std::size_t>(k - 1)];
+    const double volume = graded.jacobian(lattice_point(lattice, k));  // the volume its u stands for
     const CellSums here{volume * r.error, volume * r.orientation_error, volume};
     all += here;
     if (k % 2 == 0) even += here;

@@ -54,6 +54,27 @@ TEST_CASE("Engine: every item in its own slot, bitwise identical with 1 and 2 th
   for (std::size_t i = 0; i < kItems; ++i) REQUIRE(a[i].index == static_cast<std::int64_t>(i));
 }
 
+TEST_CASE("Engine: automatic chunks are whole warm-start tiles, by the item count alone", "[engine]") {
+  CHECK(engine::chunk_size_for(0) == engine::kWarmTile);
+  CHECK(engine::chunk_size_for(1) == engine::kWarmTile);
+  CHECK(engine::chunk_size_for(4911) == 192);  // 26 chunks: a rigid index's lattice spreads over the threads
+  CHECK(engine::chunk_size_for(std::size_t{1} << 30) == engine::kLargestChunk);
+  for (std::size_t items : {100, 2049, 4911, 65536, 1000001}) {
+    const std::size_t chunk = engine::chunk_size_for(items);
+    CHECK(chunk % engine::kWarmTile == 0);
+    CHECK(((items + chunk - 1) / chunk <= engine::kChunksWanted || chunk == engine::kLargestChunk));
+  }
+  engine::EngineOptions given;
+  given.chunk_size = 100;
+  CHECK(engine::chunk_size(given, 5000) == 100);
+  // The default (0) is automatic; the records are the same whatever the threads.
+  engine::EngineOptions one, two;
+  one.threads = 1;
+  two.threads = 2;
+  CHECK(bitwise_equal(engine::evaluate_chunks<Record>(kItems, kKey, one, evaluate),
+                      engine::evaluate_chunks<Record>(kItems, kKey, two, evaluate)));
+}
+
 TEST_CASE("Engine: an interrupted run resumes without losing work and ends identical", "[engine]") {
   const test::TempDir dir;
   const std::string path = dir.file("run.bin");
@@ -126,9 +147,6 @@ TEST_CASE("Engine: bad settings and oversized sets are refused with the value an
   CHECK_THROWS_WITH(engine::evaluate_chunks<Record>(10, kKey, bad, evaluate), Contains("--threads = -1"));
   bad.threads = engine::kMaxThreads + 1;
   CHECK_THROWS_WITH(engine::validate(bad), Contains("must be between 1 and 4096"));
-  bad.threads = 1;
-  bad.chunk_size = 0;
-  CHECK_THROWS_WITH(engine::validate(bad), Contains("chunk size must be > 0"));
 
   CHECK_NOTHROW(engine::require_memory("a grid", 1000, 100, 1e6));
   CHECK_THROWS_WITH(engine::require_memory("plane grid 100000000 x 100000000", 1e16, 152, engine::kDefaultMemoryBudget),

@@ -3,10 +3,12 @@
 // and the warm solves take fewer iterations; the same bits whatever the threads.
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <cstring>
 
 #include "core/robot/frame.hpp"
 #include "studies/evaluation/evaluate_points.hpp"
+#include "studies/evaluation/rigid_record.hpp"
 #include "studies/volume/volume_study.hpp"
 #include "tests/sanitized.hpp"
 
@@ -66,4 +68,64 @@ TEST_CASE("Warm starts: the same bits whatever the threads", "[studies][warm]") 
   const auto one = solve(robot, points, true, 1), two = solve(robot, points, true, 2);
   REQUIRE(one.size() == two.size());
   CHECK(std::memcmp(one.data(), two.data(), one.size() * sizeof(studies::PointRecord)) == 0);
+}
+
+namespace {
+
+// The records of CoGiRo's rigid platform with pulleys of `joint`, warm or cold, through the
+// engine's rigid evaluation (the orientations, the tensions and R kept).
+std::vector<studies::RigidRecord> solve_rigid(const core::Robot& robot, const std::vector<core::Vec3>& points,
+                                              bool warm, int threads = 0) {
+  core::EvaluationOptions options;
+  engine::EngineOptions engine;
+  engine.warm_starts = warm;
+  engine.threads = threads;
+  return studies::evaluate_rigid(robot, points, {}, options, engine);
+}
+
+constexpr double kWarmNeighbour = studies::kWarmNeighbour;
+
+double rotation_gap(const studies::RigidRecord& a, const studies::RigidRecord& b) {
+  double largest = 0.0;
+  for (std::size_t k = 0; k < a.R.size(); ++k) largest = std::max(largest, std::abs(a.R[k] - b.R[k]));
+  return largest;
+}
+
+}  // namespace
+
+TEST_CASE("Warm starts: a rigid platform keeps the cold solve's status, pose and orientation", "[studies][warm][rigid]") {
+  for (core::Joint joint : {core::Joint::kSR, core::Joint::kDR, core::Joint::kNone}) {
+    core::Robot robot = core::preset_robot("cogiro");
+    robot.pulley.joint = joint;
+    if (joint == core::Joint::kNone) robot.pulley.lever_arm = robot.pulley.radius = 0.0;
+    INFO(core::to_string(joint));
+    const std::vector<core::Vec3> points = frame_cells(robot, kWarmNeighbour);  // the neighbours farthest apart
+    const auto cold = solve_rigid(robot, points, false), warm = solve_rigid(robot, points, true);
+    std::size_t cold_iterations = 0, warm_iterations = 0, differ = 0, feasible = 0;
+    double largest = 0.0, turned = 0.0;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      const studies::PointRecord &c = cold[i].cables.point, &w = warm[i].cables.point;
+      differ += c.status != w.status;
+      if (c.feasible() && w.feasible()) {
+        ++feasible;
+        largest = std::max(largest, (c.p - w.p).norm());
+        turned = std::max(turned, rotation_gap(cold[i], warm[i]));
+      }
+      cold_iterations += static_cast<std::size_t>(c.iterations);
+      warm_iterations += static_cast<std::size_t>(w.iterations);
+    }
+    CHECK(feasible > points.size() / 2);
+    CHECK(differ == 0);
+    CHECK(largest <= 1e-9);
+    CHECK(turned <= 1e-9);
+    CHECK(warm_iterations < cold_iterations);
+  }
+}
+
+TEST_CASE("Warm starts: a rigid platform's bits whatever the threads", "[studies][warm][rigid]") {
+  const core::Robot robot = core::preset_robot("cogiro");
+  const std::vector<core::Vec3> points = frame_cells(robot, 0.25);
+  const auto one = solve_rigid(robot, points, true, 1), two = solve_rigid(robot, points, true, 2);
+  REQUIRE(one.size() == two.size());
+  CHECK(std::memcmp(one.data(), two.data(), one.size() * sizeof(studies::RigidRecord)) == 0);
 }
