@@ -81,9 +81,11 @@ plot "fig15_responses.dat" using 1:2 with boxes title "ours", "" using 1:2:(spri
 void write_doe(const studies::StudyContext& ctx, const DoeResult& result, const nlohmann::json& summary,
                const std::vector<TestedClaim>& claims) {
   std::filesystem::create_directories(ctx.out_dir);
-  studies::write_summary_json(ctx.out_dir, summary);
-  write_data(ctx.out_dir, result);
-  plot_doe(ctx.out_dir, result);
+  ctx.timed("doe summary.json and data (files)", [&] {
+    studies::write_summary_json(ctx.out_dir, summary);
+    write_data(ctx.out_dir, result);
+  });
+  ctx.timed("doe figures (data and scripts)", [&] { plot_doe(ctx.out_dir, result); });
   if (!ctx.log) return;
   fmt::print(*ctx.log, "RW_C {:.2f} m^3 (paper {:g}); effects (mm):", result.runs.rw_c.volume(), table().rw_c_volume);
   for (const auto& e : result.runs.effects.effects) fmt::print(*ctx.log, " {} {:+.1f}", e.label, e.value * 1e3);

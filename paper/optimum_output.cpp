@@ -187,14 +187,16 @@ OptimumMap position_map(const JointOptimum& j, const std::string& robot) {
 
 void write_optimum_map(const std::string& dir, const OptimumMap& map, const OptimumSettings& settings) {
   write_data(dir, map, settings);
-    plot_map(dir, map, settings);
+  plot_map(dir, map, settings);
 }
 
 void write_optimum(const studies::StudyContext& ctx, const OptimumResult& result, const OptimumSettings& settings,
                    const nlohmann::json& summary) {
   std::filesystem::create_directories(ctx.out_dir);
   for (const JointOptimum& j : result.joints) {
-    write_optimum_map(ctx.out_dir, position_map(j), settings);
+    const std::string joint = core::to_string(j.joint);
+    ctx.timed("optimum " + joint + " map, loci and line (files)", [&] { write_data(ctx.out_dir, position_map(j), settings); });
+    ctx.timed("optimum " + joint + " figures (data and scripts)", [&] { plot_map(ctx.out_dir, position_map(j), settings); });
     if (!ctx.log) continue;
     const Optimum paper = *table().optimum(j.joint);
     fmt::print(*ctx.log, "CDPR4_{}: fitted h = {} r_p (paper {:.3f}); optimum in the field h = {:.1f} mm, "
@@ -203,7 +205,7 @@ void write_optimum(const studies::StudyContext& ctx, const OptimumResult& result
                paper.slope, j.best.h * 1e3, j.best.r_p * 1e3, j.best.index * 1e3, paper.h * 1e3, paper.r_p * 1e3,
                paper.index * 1e3);
   }
-  studies::write_summary_json(ctx.out_dir, summary);
+  ctx.timed("optimum summary.json (files)", [&] { studies::write_summary_json(ctx.out_dir, summary); });
 }
 
 }  // namespace cdpr::paper

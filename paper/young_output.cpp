@@ -128,12 +128,13 @@ void write_young(const studies::StudyContext& ctx, const YoungResult& result, co
                  const nlohmann::json& summary) {
   std::filesystem::create_directories(ctx.out_dir);
   for (const PulleyYoung& p : result.pulleys) {
-    write_data(ctx.out_dir, result, p);
-    plot_path(ctx.out_dir, p, settings);
+    const std::string name = "young " + core::to_string(p.pulley.joint);
+    ctx.timed(name + " sweep and path data (files)", [&] { write_data(ctx.out_dir, result, p); });
+    ctx.timed(name + " path figure (data and script)", [&] { plot_path(ctx.out_dir, p, settings); });
     if (ctx.log) log_pulley(*ctx.log, p);
   }
-  plot_sweep(ctx.out_dir, result, settings);
-  studies::write_summary_json(ctx.out_dir, summary);
+  ctx.timed("young sweep figure (data and script)", [&] { plot_sweep(ctx.out_dir, result, settings); });
+  ctx.timed("young summary.json (files)", [&] { studies::write_summary_json(ctx.out_dir, summary); });
 }
 
 }  // namespace cdpr::paper

@@ -139,11 +139,12 @@ py::dict rigid_arrays(const std::vector<studies::RigidRecord>& records, int cabl
 }
 
 py::dict evaluate(const core::Robot& robot, const Points& points, const std::optional<Points>& orientations,
-                  const core::EvaluationOptions& options, int threads) {
+                  const core::EvaluationOptions& options, int threads, bool cold_starts) {
   const core::EquilibriumModel model(robot, options);  // the kind, and the combination refused before any work
   const std::vector<core::Vec3> poses = desired_poses(points);
   engine::EngineOptions engine;
   engine.threads = threads;
+  engine.warm_starts = !cold_starts;
   engine::validate(engine);
   if (orientations && model.kind() != core::EquilibriumKind::kRigidPlatform) {
     throw std::invalid_argument("orientations apply to a rigid platform; robot \"" + robot.name + "\" is a point mass");
@@ -195,7 +196,7 @@ void bind_evaluate(py::module_& m) {
       [](const core::Robot& robot, const Points& points, const std::optional<Points>& orientations,
          const std::optional<core::EvaluationOptions>& options, const Keyword& cables, int threads,
          const Keyword& exact_dr, const Keyword& rigid, const Keyword& strict, const Keyword& tension_at,
-         const Keyword& solver, const Keyword& cable_model, const Keyword& controller) {
+         const Keyword& solver, const Keyword& cable_model, const Keyword& controller, bool cold_starts) {
         return evaluate(robot, points, orientations,
                         keyword_options(options, {{"model.cables", cables},
                                                   {"model.exact_dr", exact_dr},
@@ -205,14 +206,17 @@ void bind_evaluate(py::module_& m) {
                                                   {"model.solver", solver},
                                                   {"model.cable", cable_model},
                                                   {"model.controller", controller}}),
-                        threads);
+                        threads, cold_starts);
       },
       py::arg("robot"), py::arg("points"), py::arg("orientations") = py::none(), py::kw_only(),
       py::arg("options") = py::none(), py::arg("cables") = py::none(),
       py::arg("threads") = 0, py::arg("exact_dr") = py::none(), py::arg("rigid") = py::none(),
       py::arg("strict") = py::none(), py::arg("tension_at") = py::none(), py::arg("solver") = py::none(),
-      py::arg("cable_model") = py::none(), py::arg("controller") = py::none(),
-      R"(Solves every desired pose (row of an (N, 3) array, m) as `cdpr point` does, with the same bits.
+      py::arg("cable_model") = py::none(), py::arg("controller") = py::none(), py::arg("cold_starts") = false,
+      R"(Solves every desired pose (row of an (N, 3) array, m) as `cdpr point` does. A row within 0.25 m of
+the row before starts from its solution (warm starts, docs/performance.md): the same status, the pose
+within 1e-9 m of `cdpr point`'s; cold_starts=True solves every row from its own p_des, with `cdpr
+point`'s bits.
 
 Returns a dict of arrays with N rows:
   p (N, 3) solved pose, m; error (N,) |p - p_des|, m; feasible (N,) bool;

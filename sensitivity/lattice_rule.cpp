@@ -88,6 +88,35 @@ Eigen::VectorXd RankOneLattice::point(std::int64_t k) const {
   return u;
 }
 
+std::vector<std::int64_t> boustrophedon_order(const RankOneLattice& lattice) {
+  const std::size_t d = lattice.generator.size();
+  const std::int64_t n = lattice.points;
+  if (d == 0 || n < 2) return {};
+  const auto m = std::max<std::int64_t>(1, std::llround(std::pow(static_cast<double>(n), 1.0 / static_cast<double>(d))));
+  struct Keyed {
+    std::int64_t row, along, k;  // the row of the serpentine, the position along it, the point
+  };
+  std::vector<Keyed> keyed;
+  keyed.reserve(static_cast<std::size_t>(n - 1));
+  for (std::int64_t k = 1; k < n; ++k) {
+    std::int64_t row = 0;
+    for (std::size_t j = d - 1; j >= 1; --j) {  // the slowest axis first
+      std::int64_t cell = (k * lattice.generator[j]) % n * m / n;
+      if (row % 2 != 0) cell = m - 1 - cell;  // every other layer, row, ... turns back
+      row = row * m + cell;
+    }
+    const std::int64_t along = (k * lattice.generator[0]) % n;
+    keyed.push_back({row, row % 2 == 0 ? along : -along, k});
+  }
+  std::sort(keyed.begin(), keyed.end(), [](const Keyed& a, const Keyed& b) {
+    return a.row != b.row ? a.row < b.row : a.along != b.along ? a.along < b.along : a.k < b.k;
+  });
+  std::vector<std::int64_t> order;
+  order.reserve(keyed.size());
+  for (const Keyed& p : keyed) order.push_back(p.k);
+  return order;
+}
+
 double squared_worst_case_error(const RankOneLattice& lattice, const std::vector<double>& weights, std::int64_t points) {
   if (points < 1 || lattice.points % points != 0) {
     throw std::invalid_argument("squared_worst_case_error: " + std::to_string(points) + " points do not divide the lattice's " +

@@ -39,6 +39,13 @@ double squared_worst_case_error(const RankOneLattice& lattice, const std::vector
 ///         weight not > 0 (naming it).
 RankOneLattice embedded_lattice(std::int64_t points, const std::vector<double>& weights);
 
+/// The points k = 1 .. N-1 (k = 0 is the corner left out) in an order where each lies near the
+/// one before, for a solver that starts each from the one before: the unit cube cut into m^d
+/// cells (m = round(N^(1/d)), about one point a cell), taken in rows along the first axis that
+/// turn back at each end, the rows of every layer turning back too (a boustrophedon), and the
+/// points of a row along it. Exact: from the integer coordinates k z_j mod N.
+std::vector<std::int64_t> boustrophedon_order(const RankOneLattice& lattice);
+
 /// Candidates tried for each component: every one up to this many.
 constexpr std::int64_t kFullSearchCandidates = 2048;
 /// Largest N: k z_j stays far within 64 bits.

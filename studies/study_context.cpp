@@ -141,8 +141,9 @@ std::vector<SetRecord> StudyContext::evaluate_sets(const std::string& name, cons
 std::string StudyContext::stage_key(const std::string& extra) const {
   // The version names the layout of the stored results and the rules that computed them
   // (8: the every-cable index by a rank-1 lattice rule; 9: warm starts and ties between sets
-  // within 1e-9 m): a cache written by another is never matched.
-  constexpr int kStageFormat = 9;
+  // within 1e-9 m; 10: rigid platforms warm-start, the lattice in a boustrophedon order): a
+  // cache written by another is never matched.
+  constexpr int kStageFormat = 10;
   return fmt::format("v{}|{:016x}|{}{}", kStageFormat, study_key(robot, options, {}), engine.warm_starts ? "" : "cold|",
                      extra);
 }

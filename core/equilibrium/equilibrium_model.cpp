@@ -88,8 +88,10 @@ std::optional<RigidStart> rigid_start(const Command& command, const Mat3& R_des,
   if (const Equilibrium* second = evenly_spaced_second(command); usable(second)) {
     offset += offset - (second->p - second->p_des);
   }
-  return RigidStart{command.p_des + offset, R_des * warm.R_des.transpose() * warm.R,
-                    kWarmReach + (command.p_des - warm.p_des).norm()};
+  // The reach grows with the neighbours' distance up to the grids' neighbours (0.25 m): farther
+  // apart (the index lattices' points, up to 2 m) it would test nothing.
+  const double apart = std::min((command.p_des - warm.p_des).norm(), kWarmReachDistance);
+  return RigidStart{command.p_des + offset, R_des * warm.R_des.transpose() * warm.R, kWarmReach + apart};
 }
 
 Equilibrium from_rigid(RigidResult&& r) {

@@ -45,7 +45,7 @@ struct Command {
   /// The solves start from p_des + start_offset, so that a command whose equilibrium is p_des
   /// is found by the solver, not given to it.
   Vec3 start_offset = Vec3::Zero();
-  /// A neighbour's equilibrium to start from (null: from p_des), for the controller's own
+  /// A neighbour's equilibrium to start from (null: from p_des), for the standard controller's
   /// lengths and straight cables: the three-cable model's sets as evaluate_point_from says, a
   /// rigid platform as RigidStart says (core/rigid/rigid_equilibrium.hpp), the cold answer
   /// standing wherever the warm one is in doubt. Every cable of a point mass starts from p_des.

@@ -16,6 +16,10 @@ RigidResult solve_rigid_platform(const Robot& robot, const Vec3& p_des, const Ma
                                 "lengths over-determine the pose");
   }
   require_valid_rpy(rpy_from_rotation(R_des), "desired orientation");
+  if (commanded != nullptr && warm != nullptr) {
+    throw std::invalid_argument("a rigid platform's warm start is for the standard command: given lengths start from "
+                                "p_des plus their start offset");
+  }
   const Frame frame(robot);
   frame.require(p_des);
   RigidProblem problem = make_rigid_problem(robot, p_des, R_des, options.model.exact_dr);

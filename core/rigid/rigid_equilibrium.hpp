@@ -64,6 +64,9 @@ struct RigidStart {
 /// How far a warm solve may turn from its start's orientation before the pose is solved cold,
 /// rad: the neighbours' orientation errors differ by milliradians, another branch by tenths.
 inline constexpr double kWarmTurn = 0.05;
+/// The neighbours' distance counted in a rigid warm start's reach at most, m (the grids'
+/// neighbours, studies::kWarmNeighbour): the reach is kWarmReach plus it.
+inline constexpr double kWarmReachDistance = 0.25;
 /// The least tension of a taut cable in a warm answer that stands, as a share of the weight
 /// m g: CoGiRo's two equilibria of one command had a taut cable at 0.05 N (of 981 N).
 inline constexpr double kWarmTautShare = 0.01;
@@ -77,9 +80,10 @@ inline constexpr double kWarmTautShare = 0.01;
 /// is below the minimum tension (options.model.min_tension) or, under --strict, is 0;
 /// kUnstable when the stiffness is not positive definite.
 /// With `commanded`, the winches pay out those lengths instead (compensation), and the solves
-/// start from p_des + commanded->start_offset. With `warm` (straight cables only; catenaries
-/// start cold), Newton starts there first, as RigidStart says.
-/// @throws std::invalid_argument for rigid cables (the lengths over-determine the pose), an
+/// start from p_des + commanded->start_offset. With `warm` (the standard command and straight
+/// cables only; catenaries start cold), Newton starts there first, as RigidStart says.
+/// @throws std::invalid_argument for rigid cables (the lengths over-determine the pose), both
+///         `commanded` and `warm`, an
 ///         orientation with |pitch| >= 90 degrees, p_des outside the frame, or commanded
 ///         lengths that are not one finite positive length per cable.
 RigidResult solve_rigid_platform(const Robot& robot, const Vec3& p_des, const Mat3& R_des,

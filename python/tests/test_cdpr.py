@@ -44,6 +44,18 @@ def test_evaluate_gives_the_bits_of_cdpr_point(joint):
         assert r["status"][i] == "converged"
 
 
+def test_rows_along_a_line_warm_start_and_cold_starts_gives_cdpr_points_bits():
+    robot = cdpr.Robot.preset("cdpr4")
+    line = np.column_stack([np.linspace(-1.0, 1.0, 21), np.full(21, 0.3), np.full(21, 2.0)])  # 10 cm apart
+    warm = cdpr.evaluate(robot, line, threads=1)
+    cold = cdpr.evaluate(robot, line, threads=1, cold_starts=True)
+    assert warm["status"].tolist() == cold["status"].tolist()
+    assert np.abs(warm["p"] - cold["p"]).max() <= 1e-9
+    assert warm["iterations"].sum() < cold["iterations"].sum()
+    ref = cdpr_point("--at", ",".join(repr(float(v)) for v in line[10]))
+    assert cold["p"][10].tolist() == ref["p"]
+
+
 def test_all_cables_gives_every_tension_as_cdpr_point():
     robot = cdpr.Robot.preset("cdpr4")
     points = random_points(6, 3)

@@ -25,7 +25,8 @@ std::vector<PointRecord> evaluate_points(const core::Robot& robot,
   const core::Frame frame(robot);
   const core::EquilibriumModel model(robot, options);
   // Warm and cold solves differ in their last bits: a checkpoint of one is not resumed by the other.
-  const char* starts = engine.warm_starts ? "warm starts 1" : "cold starts 1";  // 1: ties within 1e-9 m
+  // 1: ties within 1e-9 m; 2: rigid platforms warm-start too.
+  const char* starts = engine.warm_starts ? "warm starts 2" : "cold starts 2";
   const std::uint64_t key = engine::fnv1a(starts, std::strlen(starts), study_key(robot, options, points));
   return engine::evaluate_chunks<PointRecord>(
       points.size(), key, engine,

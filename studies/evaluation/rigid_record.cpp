@@ -51,7 +51,7 @@ std::vector<RigidRecord> evaluate_rigid(const core::Robot& robot, const std::vec
   const core::EquilibriumModel model(robot, options);
   // Not a PointRecord checkpoint; warm and cold solves differ in their last bits, and so do
   // chains of other neighbour distances.
-  const std::string starts = engine.warm_starts ? fmt::format("warm starts within {:a} m", neighbour) : "cold starts";
+  const std::string starts = engine.warm_starts ? fmt::format("warm starts 1 within {:a} m", neighbour) : "cold starts";
   const std::uint64_t key = engine::fnv1a(
       starts.data(), starts.size(),
       engine::fnv1a(orientations.data(), orientations.size() * sizeof(core::Vec3),

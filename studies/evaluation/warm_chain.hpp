@@ -16,6 +16,10 @@ namespace cdpr::studies {
 /// A point starts from the one before it only when that one is this near, m: the grids' and
 /// paths' neighbours, not the next row's first node or an adaptive batch's next block.
 inline constexpr double kWarmNeighbour = 0.25;
+/// The same for the every-cable index's lattice points in their boustrophedon order
+/// (sensitivity::boustrophedon_order), m: on CoGiRo's RW_C at K = 8 they are 0.86 m apart at
+/// the median and 2.0 m at the 90th percentile.
+inline constexpr double kLatticeNeighbour = 2.0;
 
 class WarmChain {
  public:

@@ -32,10 +32,6 @@ namespace cdpr::studies {
 
 namespace {
 
-// How far apart the lattice's consecutive points may be for a warm start, m (the grids' is
-// kWarmNeighbour): the cells of the order are about a twelfth of the box.
-constexpr double kLatticeNeighbour = 2.0;
-
 // The search's weight of each axis: (length / longest)^2, since the errors vary on the same
 // scale in metres along every axis, so faster per unit of u along a longer one.
 std::vector<double> axis_weights(const core::AxisBox& box) {
@@ -49,40 +45,13 @@ core::Vec3 lattice_point(const sensitivity::RankOneLattice& lattice, std::int64_
   return {u[0], u[1], u[2]};
 }
 
-// The lattice and the order its points are solved in.
+// The lattice and the order its points are solved in: a rigid platform's solve starts from
+// the point solved before it (studies/evaluation/warm_chain.hpp), and the lattice's own order,
+// k, jumps across the box.
 struct OrderedLattice {
   sensitivity::RankOneLattice lattice;
-  std::vector<std::int64_t> order;  ///< the points k = 1 .. N-1, each next to the one before
+  std::vector<std::int64_t> order;  ///< the points k = 1 .. N-1, each near the one before
 };
-
-// A rigid platform's solve starts from the point solved before it (studies/evaluation/warm_chain.hpp),
-// and the lattice's own order, k, jumps across the box. The points are taken cell by cell of
-// a grid of m^3 cells in u (m = N^(1/3), about one point a cell), along rows in x that turn
-// back at each end (a boustrophedon), so that each point lies one or two cells from the one
-// before.
-std::vector<std::int64_t> boustrophedon_order(const sensitivity::RankOneLattice& lattice) {
-  const auto m = static_cast<std::int64_t>(std::max(1.0, std::round(std::cbrt(static_cast<double>(lattice.points)))));
-  const auto cell = [m](double u) { return std::min(m - 1, static_cast<std::int64_t>(u * static_cast<double>(m))); };
-  struct Keyed {
-    std::int64_t row, along, k;  // the row in the serpentine, the position along it, the point
-  };
-  std::vector<Keyed> keyed;
-  keyed.reserve(static_cast<std::size_t>(lattice.points));
-  for (std::int64_t k = 1; k < lattice.points; ++k) {
-    const core::Vec3 u = lattice_point(lattice, k);
-    const std::int64_t z = cell(u.z()), y_in_layer = z % 2 == 0 ? cell(u.y()) : m - 1 - cell(u.y());
-    const std::int64_t row = z * m + y_in_layer;
-    const auto x = static_cast<std::int64_t>(std::llround(u.x() * static_cast<double>(lattice.points)));  // k z_x mod N
-    keyed.push_back({row, row % 2 == 0 ? x : -x, k});
-  }
-  std::sort(keyed.begin(), keyed.end(), [](const Keyed& a, const Keyed& b) {
-    return a.row != b.row ? a.row < b.row : a.along != b.along ? a.along < b.along : a.k < b.k;
-  });
-  std::vector<std::int64_t> order;
-  order.reserve(keyed.size());
-  for (const Keyed& p : keyed) order.push_back(p.k);
-  return order;
-}
 
 // The search costs about 0.1 s at K = 8 and a study asks for the same box's rule hundreds of
 // times (the (r_p, h) maps): each (N, weights) is searched and ordered once per process. The
@@ -98,7 +67,7 @@ const OrderedLattice& lattice_for(std::int64_t points, const std::vector<double>
     if (it != found.end()) return it->second;
   }
   OrderedLattice searched{sensitivity::embedded_lattice(points, weights), {}};
-  searched.order = boustrophedon_order(searched.lattice);
+  searched.order = sensitivity::boustrophedon_order(searched.lattice);
   const std::lock_guard<std::mutex> lock(mutex);
   return found.emplace(key, std::move(searched)).first->second;
 }

@@ -67,12 +67,25 @@ TEST_CASE("Engine: automatic chunks are whole warm-start tiles, by the item coun
   engine::EngineOptions given;
   given.chunk_size = 100;
   CHECK(engine::chunk_size(given, 5000) == 100);
-  // The default (0) is automatic; the records are the same whatever the threads.
-  engine::EngineOptions one, two;
-  one.threads = 1;
-  two.threads = 2;
-  CHECK(bitwise_equal(engine::evaluate_chunks<Record>(kItems, kKey, one, evaluate),
-                      engine::evaluate_chunks<Record>(kItems, kKey, two, evaluate)));
+  // An evaluation whose items depend on their place in a 64-item tile counted from the chunk's
+  // start (as warm starts do) gives the same records with automatic chunks, chunks of one
+  // tile and the old 4096, on 1 and 2 threads.
+  const auto tiled = [](std::size_t begin, std::size_t end, Record* out) {
+    evaluate(begin, end, out);
+    for (std::size_t i = begin; i < end; ++i, ++out) out->value += static_cast<double>((i - begin) % engine::kWarmTile);
+  };
+  engine::EngineOptions automatic, one_tile, old;
+  one_tile.chunk_size = engine::kWarmTile;
+  old.chunk_size = 4096;
+  const auto reference = engine::evaluate_chunks<Record>(kItems, kKey, one_tile, tiled);
+  for (int threads : {1, 2}) {
+    automatic.threads = old.threads = threads;
+    CHECK(bitwise_equal(engine::evaluate_chunks<Record>(kItems, kKey, automatic, tiled), reference));
+    CHECK(bitwise_equal(engine::evaluate_chunks<Record>(kItems, kKey, old, tiled), reference));
+  }
+  engine::EngineOptions odd;
+  odd.chunk_size = 100;  // no whole tiles: other records, so the check above can fail
+  CHECK_FALSE(bitwise_equal(engine::evaluate_chunks<Record>(kItems, kKey, odd, tiled), reference));
 }
 
 TEST_CASE("Engine: an interrupted run resumes without losing work and ends identical", "[engine]") {

@@ -3,7 +3,9 @@
 // search's vector against the tensor-product rule of the same size.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <set>
 
 #include <tbb/global_control.h>
@@ -126,4 +128,33 @@ TEST_CASE("Lattice rule: bad input is rejected, naming the value", "[sensitivity
   const RankOneLattice lattice = sensitivity::embedded_lattice(100, kCogiroWeights);
   CHECK_THROWS_WITH(sensitivity::squared_worst_case_error(lattice, kCogiroWeights, 30), Contains("do not divide"));
   CHECK_THROWS_WITH(sensitivity::squared_worst_case_error(lattice, {1.0}, 100), Contains("1 weights for 3"));
+}
+
+TEST_CASE("Lattice rule: the boustrophedon order takes every point once, each next to the one before",
+          "[sensitivity][lattice]") {
+  const RankOneLattice lattice = sensitivity::embedded_lattice(4912, kCogiroWeights);  // K = 8's 17^3 - 1
+  const std::vector<std::int64_t> order = sensitivity::boustrophedon_order(lattice);
+  REQUIRE(order.size() == 4911);
+  CHECK(std::set<std::int64_t>(order.begin(), order.end()).size() == order.size());
+  CHECK(*std::min_element(order.begin(), order.end()) == 1);
+  CHECK(*std::max_element(order.begin(), order.end()) == 4911);
+  // Consecutive points are about a cell (1/17) apart; in the lattice's own order they are about
+  // a third of the cube apart. The distance is periodic-free: in the cube itself.
+  const auto mean_step = [&](const std::vector<std::int64_t>& ks) {
+    double sum = 0.0;
+    for (std::size_t i = 1; i < ks.size(); ++i) sum += (lattice.point(ks[i]) - lattice.point(ks[i - 1])).norm();
+    return sum / static_cast<double>(ks.size() - 1);
+  };
+  std::vector<std::int64_t> natural(4911);
+  std::iota(natural.begin(), natural.end(), 1);
+  INFO("mean step: boustrophedon " << mean_step(order) << ", natural " << mean_step(natural));
+  CHECK(mean_step(order) < 2.0 / 17.0);
+  CHECK(mean_step(natural) > 0.3);
+  // Each row runs along the first axis, turning back: within a row the first coordinate is monotone.
+  std::size_t turns = 0;
+  for (std::size_t i = 2; i < order.size(); ++i) {
+    const double a = lattice.point(order[i - 2])[0], b = lattice.point(order[i - 1])[0], c = lattice.point(order[i])[0];
+    turns += (b - a) * (c - b) < 0.0;
+  }
+  CHECK(turns < order.size() / 4);  // a turn per row of about one point per cell, 17 per row
 }

@@ -10,7 +10,10 @@
 #include "core/rigid/rigid_equilibrium.hpp"
 #include "core/every_cable/every_cable_equilibrium.hpp"
 #include "core/math/rotation.hpp"
+#include "sensitivity/lattice_rule.hpp"
+#include "studies/evaluation/rigid_record.hpp"
 #include "studies/index/global_index.hpp"
+#include "studies/index/graded_box.hpp"
 #include "tests/studies/study_test_context.hpp"
 #include "tests/temp_dir.hpp"
 
@@ -141,4 +144,54 @@ TEST_CASE("Every-cable fast index: the same bits for any thread count", "[studie
   CHECK(one.orientation_index == two.orientation_index);
   CHECK(one.error == two.error);
   CHECK(one.feasible_fraction == two.feasible_fraction);
+}
+
+TEST_CASE("Every-cable fast index: the lattice's points warm in the boustrophedon order: fewer iterations, the cold results",
+          "[studies][index][every_cable][warm]") {
+  core::Robot robot = core::preset_robot("cogiro");
+  robot.pulley.joint = core::Joint::kDR;
+  const Vec3 length = kCogiroBox.max - kCogiroBox.min;
+  std::vector<double> weights;
+  for (int k = 0; k < 3; ++k) weights.push_back(std::pow(length[k] / length.maxCoeff(), 2));
+  const sensitivity::RankOneLattice lattice = sensitivity::embedded_lattice(4912, weights);
+  const studies::GradedBox graded(kCogiroBox);
+  std::vector<Vec3> points;
+  for (const std::int64_t k : sensitivity::boustrophedon_order(lattice)) {
+    const Eigen::VectorXd u = lattice.point(k);
+    points.push_back(graded.position(Vec3(u[0], u[1], u[2])));
+  }
+  engine::EngineOptions warm, cold;
+  cold.warm_starts = false;
+  const core::EvaluationOptions options;
+  const auto w = studies::evaluate_rigid(robot, points, {}, options, warm, studies::kLatticeNeighbour);
+  const auto c = studies::evaluate_rigid(robot, points, {}, options, cold, studies::kLatticeNeighbour);
+  long warm_iterations = 0, cold_iterations = 0;
+  double gap = 0.0;
+  std::size_t differ = 0;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    warm_iterations += w[i].cables.point.iterations, cold_iterations += c[i].cables.point.iterations;
+    differ += w[i].cables.point.status != c[i].cables.point.status;
+    if (c[i].cables.point.feasible()) gap = std::max(gap, (w[i].cables.point.p - c[i].cables.point.p).norm());
+  }
+  INFO("iterations: warm " << warm_iterations << ", cold " << cold_iterations);
+  CHECK(differ == 0);
+  CHECK(gap <= 1e-9);
+  CHECK(warm_iterations < cold_iterations);
+}
+
+TEST_CASE("Every-cable fast index: its lattice solved warm, in the boustrophedon order, is the cold one",
+          "[studies][index][every_cable][warm]") {
+  const test::TempDir dir;
+  for (core::Joint joint : {core::Joint::kSR, core::Joint::kDR}) {
+    studies::StudyContext ctx = every_cable_context("cogiro", joint, dir.path().string());
+    const studies::GlobalIndex warm = studies::global_index(ctx, kCogiroBox, fast(8), "warm");
+    ctx.engine.warm_starts = false;
+    const studies::GlobalIndex cold = studies::global_index(ctx, kCogiroBox, fast(8), "cold");
+    INFO(core::to_string(joint) << ": warm " << warm.index << ", cold " << cold.index);
+    CHECK(warm.counts.by_status == cold.counts.by_status);
+    CHECK(warm.feasible == cold.feasible);
+    CHECK(std::abs(warm.index - cold.index) <= 1e-9);
+    CHECK(std::abs(warm.orientation_index - cold.orientation_index) <= 1e-9);
+    CHECK(std::abs(warm.error - cold.error) <= 1e-9);
+  }
 }

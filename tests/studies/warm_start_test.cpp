@@ -122,10 +122,25 @@ TEST_CASE("Warm starts: a rigid platform keeps the cold solve's status, pose and
   }
 }
 
-TEST_CASE("Warm starts: a rigid platform's bits whatever the threads", "[studies][warm][rigid]") {
+TEST_CASE("Warm starts: a rigid platform's bits whatever the threads and the chunks", "[studies][warm][rigid]") {
   const core::Robot robot = core::preset_robot("cogiro");
   const std::vector<core::Vec3> points = frame_cells(robot, 0.25);
-  const auto one = solve_rigid(robot, points, true, 1), two = solve_rigid(robot, points, true, 2);
-  REQUIRE(one.size() == two.size());
-  CHECK(std::memcmp(one.data(), two.data(), one.size() * sizeof(studies::RigidRecord)) == 0);
+  const auto one = solve_rigid(robot, points, true, 1);
+  const auto same = [&](const std::vector<studies::RigidRecord>& other) {
+    return other.size() == one.size() && std::memcmp(one.data(), other.data(), one.size() * sizeof(studies::RigidRecord)) == 0;
+  };
+  CHECK(same(solve_rigid(robot, points, true, 2)));
+  for (std::size_t chunk : {engine::kWarmTile, std::size_t{4096}}) {  // automatic above: 1792 here
+    engine::EngineOptions engine;
+    engine.chunk_size = chunk;
+    CHECK(same(studies::evaluate_rigid(robot, points, {}, core::EvaluationOptions{}, engine)));
+  }
+  // The halves a rank split makes (whole tiles), each evaluated on its own, then joined.
+  const std::size_t half = points.size() / 2 / engine::kWarmTile * engine::kWarmTile;
+  const std::vector<core::Vec3> first(points.begin(), points.begin() + static_cast<std::ptrdiff_t>(half)),
+      second(points.begin() + static_cast<std::ptrdiff_t>(half), points.end());
+  std::vector<studies::RigidRecord> joined = solve_rigid(robot, first, true);
+  const std::vector<studies::RigidRecord> rest = solve_rigid(robot, second, true);
+  joined.insert(joined.end(), rest.begin(), rest.end());
+  CHECK(same(joined));
 }
