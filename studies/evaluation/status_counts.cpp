@@ -10,10 +10,7 @@ std::size_t StatusCounts::total() const {
 
 StatusCounts count_statuses(const std::vector<PointRecord>& records) {
   StatusCounts counts;
-  for (const PointRecord& r : records) {
-    ++counts.by_status[static_cast<std::size_t>(r.status)];
-    counts.pushing += r.feasible() && r.pushing();
-  }
+  for (const PointRecord& r : records) counts.add(r.status, r.pushing());
   return counts;
 }
 

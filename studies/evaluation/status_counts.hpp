@@ -16,6 +16,11 @@ struct StatusCounts {
   std::size_t feasible() const { return of(PointStatus::kConverged); }
   std::size_t of(PointStatus status) const { return by_status[static_cast<std::size_t>(status)]; }
   std::size_t total() const;
+  /// Counts one point of `status`; `set_pushes`: its set pushes (counted only when feasible).
+  void add(PointStatus status, bool set_pushes) {
+    ++by_status[static_cast<std::size_t>(status)];
+    pushing += status == PointStatus::kConverged && set_pushes;
+  }
 };
 
 StatusCounts count_statuses(const std::vector<PointRecord>& records);

@@ -23,10 +23,7 @@ CellField counted_field(const StudyContext& ctx, const std::string& name, const 
 
 StatusCounts count_cells(const std::vector<CellValue>& values) {
   StatusCounts counts;
-  for (const CellValue& v : values) {
-    ++counts.by_status[static_cast<std::size_t>(v.status)];
-    counts.pushing += v.feasible() && v.pushing;
-  }
+  for (const CellValue& v : values) counts.add(v.status, v.pushing);
   return counts;
 }
 
