@@ -86,6 +86,16 @@ std::optional<std::string> StageCache::find(const std::string& name, const std::
   return (*it)["result"].dump();
 }
 
+std::optional<std::pair<std::string, std::string>> StageCache::find_by_key(const std::string& key) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  for (const auto& [name, stage] : stages_.items()) {
+    if (stage.is_object() && text_field(stage, "key") == key && stage.contains("result")) {
+      return std::make_pair(name, stage["result"].dump());
+    }
+  }
+  return std::nullopt;
+}
+
 void StageCache::store(const std::string& name, const std::string& key, const std::string& result) {
   nlohmann::json parsed;
   try {

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace cdpr::engine {
@@ -28,6 +29,9 @@ class StageCache {
 
   /// The stored result (JSON text) of `name` when it was computed with the same `key`.
   std::optional<std::string> find(const std::string& name, const std::string& key) const;
+  /// A stage of any name computed with `key` (the first in name order): for stages whose key
+  /// names everything their result depends on. Its name and result (JSON text).
+  std::optional<std::pair<std::string, std::string>> find_by_key(const std::string& key) const;
   /// Stores a finished stage (`result`: JSON text) and writes the file.
   /// @throws std::invalid_argument when `result` is not JSON (a codec bug).
   void store(const std::string& name, const std::string& key, const std::string& result);

@@ -152,8 +152,14 @@ std::string StudyContext::configuration() const {
   return robot.name + "_" + core::to_string(robot.pulley.joint);
 }
 
-std::optional<std::string> StudyContext::find_stage(const std::string& name, const std::string& key) const {
-  return stages ? stages->find(name, key) : std::nullopt;
+std::optional<StudyContext::CachedStage> StudyContext::find_stage(const std::string& name, const std::string& key,
+                                                                  StageReuse reuse) const {
+  if (!stages) return std::nullopt;
+  if (std::optional<std::string> own = stages->find(name, key)) return CachedStage{"the stage cache", std::move(*own)};
+  if (reuse != StageReuse::kByKey) return std::nullopt;
+  std::optional<std::pair<std::string, std::string>> other = stages->find_by_key(key);
+  if (!other) return std::nullopt;
+  return CachedStage{"stage " + other->first + " (the same key)", std::move(other->second)};
 }
 
 void StudyContext::store_stage(const std::string& name, const std::string& key, const std::string& result) const {

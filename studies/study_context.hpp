@@ -26,6 +26,12 @@ class StageCache;
 
 namespace cdpr::studies {
 
+/// Where a stage's result may come from besides a computation.
+enum class StageReuse {
+  kByName,  ///< a stage of its own name (its key may leave out what the name stands for)
+  kByKey,   ///< a stage of any name with its key: the key names everything the result depends on
+};
+
 /// Bytes a study holds per evaluated point: the point and its record.
 constexpr double kBytesPerPoint = sizeof(core::Vec3) + sizeof(PointRecord);
 
@@ -80,16 +86,18 @@ struct StudyContext {
   void require_memory(const std::string& what, double points) const;
 
   /// The result of stage `name`: from the stage cache when it finished before with the same
-  /// inputs in the same format, else computed (and stored). Result needs its field list,
-  /// engine::CacheFields<Result> (its *_codec.hpp, included by the caller).
+  /// inputs in the same format (under its own name, or with StageReuse::kByKey under any), else
+  /// computed (and stored). Result needs its field list, engine::CacheFields<Result> (its
+  /// *_codec.hpp, included by the caller).
   template <typename Result, typename Compute>
-  Result stage(const std::string& name, const std::string& extra_key, Compute compute) const {
+  Result stage(const std::string& name, const std::string& extra_key, Compute compute,
+               StageReuse reuse = StageReuse::kByName) const {
     const std::string key = stage_key(extra_key);
     Result result;
-    if (const std::optional<std::string> cached = find_stage(name, key)) {
+    if (const std::optional<CachedStage> cached = find_stage(name, key, reuse)) {
       try {
-        const engine::RunTiming::Scope reused(timing.get(), "stage " + name + ", reused from the stage cache");
-        engine::cache_decode(*cached, &result);
+        const engine::RunTiming::Scope reused(timing.get(), "stage " + name + ", reused from " + cached->from);
+        engine::cache_decode(cached->result, &result);
         return result;
       } catch (const engine::StaleCache& e) {
         stale_stage(name, e.what());  // written by another format: computed again below
@@ -104,7 +112,11 @@ struct StudyContext {
   }
 
  private:
-  std::optional<std::string> find_stage(const std::string& name, const std::string& key) const;
+  struct CachedStage {
+    std::string from;    ///< "the stage cache", or the stage of another name it was found as
+    std::string result;  ///< JSON text
+  };
+  std::optional<CachedStage> find_stage(const std::string& name, const std::string& key, StageReuse reuse) const;
   void store_stage(const std::string& name, const std::string& key, const std::string& result) const;
   [[noreturn]] void unreadable_stage(const std::string& name, const std::string& why) const;
   void stale_stage(const std::string& name, const std::string& why) const;

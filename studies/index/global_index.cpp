@@ -14,7 +14,7 @@ GlobalIndex global_index(const StudyContext& ctx, const core::AxisBox& box, cons
                                 : surrogate_index(ctx, box, settings, name);
     }
     throw std::logic_error("unknown index rule");
-  });
+  }, StageReuse::kByKey);  // the key is the model's, the box's and the rule's: the name adds nothing
 }
 
 }  // namespace cdpr::studies

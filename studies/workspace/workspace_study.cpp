@@ -99,7 +99,7 @@ Workspace compute_workspace(const StudyContext& ctx, const WorkspaceSettings& se
     ws.solves = ws.counts.total() - ws.counts.of(PointStatus::kOutsideFrame);
     ws.feasible_nodes = static_cast<std::size_t>(std::count(nodes->mask.begin(), nodes->mask.end(), 1));
     return ws;
-  });
+  }, StageReuse::kByKey);  // the key is the model's and the search's: the name adds nothing
 }
 
 StudyOption rw_search_option(RwSearch* search) {

@@ -4,6 +4,7 @@
 #include "core/robot/random_points.hpp"
 #include "core/workspace/largest_box.hpp"
 #include "engine/stage_cache.hpp"
+#include "studies/index/global_index.hpp"
 #include "studies/workspace/workspace_study.hpp"
 #include "tests/studies/study_test_context.hpp"
 #include "tests/temp_dir.hpp"
@@ -123,4 +124,36 @@ TEST_CASE("Workspace study: the column search only on robots that hang below the
   CHECK(a.rw_max->min == b.rw_max->min);
   CHECK(a.rw_max->max == b.rw_max->max);
   CHECK(b.solves > a.solves);
+}
+
+TEST_CASE("Stage cache: a workspace or an index of another name with the same key is reused, another robot's never",
+          "[studies][workspace][stage]") {
+  const test::TempDir dir;
+  studies::StudyContext ctx = test::study_context("cdpr4", core::Joint::kSR, dir.path().string());
+  ctx.stages = std::make_shared<engine::StageCache>(dir.file("stages.json"), false);
+  engine::EngineReport report;
+  ctx.engine.report = &report;
+  const studies::WorkspaceSettings settings{0.5, core::BoxShape::kFree, studies::RwSearch::kExhaustive};
+  const studies::Workspace first = studies::compute_workspace(ctx, settings, "rw_max_of_a_plan");
+  report.evaluated = 0;
+  const studies::Workspace again = studies::compute_workspace(ctx, settings, "rw_max_of_another_study");
+  CHECK(report.evaluated == 0);  // reused: the same model and search under another name
+  REQUIRE(first.rw_max);
+  REQUIRE(again.rw_max);
+  CHECK(first.rw_max->min == again.rw_max->min);
+  CHECK(first.rw_max->max == again.rw_max->max);
+
+  const core::AxisBox box{*first.rw_max};
+  const studies::IndexSettings index{studies::IndexRule::kGrid, 512, 4, 64};
+  const studies::GlobalIndex a = studies::global_index(ctx, box, index, "index_here");
+  report.evaluated = 0;
+  const studies::GlobalIndex b = studies::global_index(ctx, box, index, "index_there");
+  CHECK(report.evaluated == 0);
+  CHECK(a.index == b.index);
+
+  studies::StudyContext other = ctx.with_robot(ctx.robot);
+  other.robot.pulley.lever_arm = 0.12;  // another design: another key
+  const studies::GlobalIndex c = studies::global_index(other, box, index, "index_there");
+  CHECK(report.evaluated > 0);
+  CHECK(c.index != a.index);
 }
