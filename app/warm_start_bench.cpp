@@ -4,6 +4,7 @@
 #include <fmt/ostream.h>
 
 #include <chrono>
+#include <cmath>
 #include <nlohmann/json.hpp>
 
 #include "core/robot/frame.hpp"
@@ -46,7 +47,9 @@ WarmStartBench run_warm_start_bench(const core::Robot& robot, const core::Evalua
   for (std::size_t i = 0; i < points.size(); ++i) {
     const studies::PointRecord &c = cold.records[i], &w = warm.records[i];
     b.differ += c.status != w.status || c.set != w.set;
-    if (c.feasible() && w.feasible()) b.largest_gap = std::max(b.largest_gap, (c.p - w.p).norm());
+    if (!c.feasible() || !w.feasible()) continue;
+    b.largest_gap = std::max(b.largest_gap, (c.p - w.p).norm());
+    b.largest_turn = std::max(b.largest_turn, std::abs(c.orientation_error - w.orientation_error));
   }
   return b;
 }
@@ -54,15 +57,15 @@ WarmStartBench run_warm_start_bench(const core::Robot& robot, const core::Evalua
 void print_warm_start_bench(std::ostream& out, const WarmStartBench& b, double spacing) {
   fmt::print(out,
              "grid lines ({} cells of {:g} m, 1 thread): cold {:.2f} us/point ({:.2f} iterations), warm {:.2f} us/point "
-             "({:.2f} iterations) = {:.2f} x faster; {} points differ in status or set, largest pose gap {:.1e} m\n",
+             "({:.2f} iterations) = {:.2f} x faster; {} points differ in status or set, largest pose gap {:.1e} m{}\n",
              b.points, spacing, b.cold_us, b.cold_iterations, b.warm_us, b.warm_iterations, b.cold_us / b.warm_us, b.differ,
-             b.largest_gap);
+             b.largest_gap, b.largest_turn > 0.0 ? fmt::format(", orientation error gap {:.1e} rad", b.largest_turn) : "");
 }
 
 nlohmann::json warm_start_bench_json(const WarmStartBench& b) {
   return {{"points", b.points},       {"cold_us", b.cold_us}, {"warm_us", b.warm_us},
           {"cold_iterations", b.cold_iterations}, {"warm_iterations", b.warm_iterations},
-          {"differ", b.differ},       {"largest_gap_m", b.largest_gap}};
+          {"differ", b.differ},       {"largest_gap_m", b.largest_gap}, {"largest_orientation_gap_rad", b.largest_turn}};
 }
 
 }  // namespace cdpr::app

@@ -17,6 +17,8 @@ struct WarmStartBench {
   double cold_iterations = 0.0, warm_iterations = 0.0;  ///< per point, every candidate set's
   std::size_t differ = 0;                               ///< points whose status or set differs
   double largest_gap = 0.0;                             ///< m, between feasible poses
+  /// rad, between feasible poses' orientation errors (a rigid platform; 0 for a point mass)
+  double largest_turn = 0.0;
 };
 
 /// The cells of `spacing` over the robot's frame, cold and warm.
