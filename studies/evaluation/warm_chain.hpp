@@ -1,5 +1,5 @@
 #pragma once
-// The warm starts of one engine chunk (docs/architecture.md "Warm starts"): each point starts
+// The warm starts of one engine chunk (docs/performance.md "Warm starts"): each point starts
 // from the points solved just before it (core::Command::warm, warm_second) when the one before
 // lies within the neighbour distance. The chain restarts cold at every kWarmTile-th point
 // from the chunk's start, so that the bits do not depend on the thread or rank count, and at
