@@ -4,10 +4,10 @@
 #include <fmt/ostream.h>
 
 #include <algorithm>
-#include <chrono>
 #include <limits>
 #include <nlohmann/json.hpp>
 
+#include "app/bench_clock.hpp"
 #include "app/model_flags.hpp"
 #include "app/warm_start_bench.hpp"
 #include "core/robot/random_points.hpp"
@@ -54,35 +54,29 @@ MethodRun check(const core::Robot& robot, const core::EvaluationOptions& options
 // Nanoseconds per pose, the poses repeated until `min_seconds` have passed.
 double time_per_pose(const core::Robot& robot, const core::EvaluationOptions& options, const core::Mat3& R_des,
                      const std::vector<core::Vec3>& timed, core::RigidJacobian method, double min_seconds) {
-  using Clock = std::chrono::steady_clock;
-  long long solves = 0;
-  double sink = 0.0, elapsed = 0.0;
-  const auto start = Clock::now();
-  do {
+  if (timed.empty()) return 0.0;
+  double sink = 0.0;
+  const double ns = ns_per_item(min_seconds, [&] {
     for (const core::Vec3& p : timed) sink += core::solve_rigid_platform(robot, p, R_des, options, method).p.z();
-    solves += static_cast<long long>(timed.size());
-    elapsed = std::chrono::duration<double>(Clock::now() - start).count();
-  } while (elapsed < min_seconds && !timed.empty());
-  return solves > 0 ? elapsed * 1e9 / static_cast<double>(solves) + 0.0 * sink : 0.0;
+    return timed.size();
+  });
+  return ns + 0.0 * sink;
 }
 
 // Nanoseconds per solver step (the wrench with its Jacobian by `method`, what one Newton
 // iteration pays besides its line search) at the equilibria, repeated until `min_seconds`.
 double time_per_step(const std::vector<StepPoint>& points, core::RigidJacobian method, double min_seconds) {
-  using Clock = std::chrono::steady_clock;
-  long long steps = 0;
-  double sink = 0.0, elapsed = 0.0;
+  if (points.empty()) return 0.0;
+  double sink = 0.0;
   core::EnergyIterate at;
-  const auto start = Clock::now();
-  do {
+  const double ns = ns_per_item(min_seconds, [&] {
     for (const StepPoint& s : points) {
       core::evaluate_energy_iterate(s.problem, s.p, s.R, &at);
       sink += core::rigid_wrench_jacobian(s.problem, method, at)(0, 0);
     }
-    steps += static_cast<long long>(points.size());
-    elapsed = std::chrono::duration<double>(Clock::now() - start).count();
-  } while (elapsed < min_seconds && !points.empty());
-  return steps > 0 ? elapsed * 1e9 / static_cast<double>(steps) + 0.0 * sink : 0.0;
+    return points.size();
+  });
+  return ns + 0.0 * sink;
 }
 
 std::vector<StepPoint> step_points(const core::Robot& robot, const core::EvaluationOptions& options,

@@ -28,6 +28,11 @@ std::string text_field(const nlohmann::json& object, const char* name) {
   return it != object.end() && it->is_string() ? it->get<std::string>() : std::string();
 }
 
+// A stored stage computed with `key`, with its result.
+bool computed_with(const nlohmann::json& stage, const std::string& key) {
+  return stage.is_object() && text_field(stage, "key") == key && stage.contains("result");
+}
+
 // The stages of a file, as sealed() wrote them: its format, the build that
 // wrote it and the checksum of the stages must all match, or the file is refused.
 nlohmann::json read_stages(const std::string& path) {
@@ -80,18 +85,14 @@ StageCache::StageCache(std::string path, bool resume, const std::vector<std::str
 std::optional<std::string> StageCache::find(const std::string& name, const std::string& key) const {
   std::lock_guard<std::mutex> lock(mutex_);
   const auto it = stages_.find(name);
-  if (it == stages_.end() || !it->is_object() || text_field(*it, "key") != key || !it->contains("result")) {
-    return std::nullopt;
-  }
+  if (it == stages_.end() || !computed_with(*it, key)) return std::nullopt;
   return (*it)["result"].dump();
 }
 
 std::optional<std::pair<std::string, std::string>> StageCache::find_by_key(const std::string& key) const {
   std::lock_guard<std::mutex> lock(mutex_);
   for (const auto& [name, stage] : stages_.items()) {
-    if (stage.is_object() && text_field(stage, "key") == key && stage.contains("result")) {
-      return std::make_pair(name, stage["result"].dump());
-    }
+    if (computed_with(stage, key)) return std::make_pair(name, stage["result"].dump());
   }
   return std::nullopt;
 }

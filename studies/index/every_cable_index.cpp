@@ -51,6 +51,7 @@ core::Vec3 lattice_point(const sensitivity::RankOneLattice& lattice, std::int64_
 struct OrderedLattice {
   sensitivity::RankOneLattice lattice;
   std::vector<std::int64_t> order;  ///< the points k = 1 .. N-1, each near the one before
+  std::vector<core::Vec3> u;        ///< u[k - 1]: point k's coordinates, for every index of the lattice
 };
 
 // The search costs about 0.1 s at K = 8 and a study asks for the same box's rule hundreds of
@@ -66,8 +67,9 @@ const OrderedLattice& lattice_for(std::int64_t points, const std::vector<double>
     const auto it = found.find(key);
     if (it != found.end()) return it->second;
   }
-  OrderedLattice searched{sensitivity::embedded_lattice(points, weights), {}};
+  OrderedLattice searched{sensitivity::embedded_lattice(points, weights), {}, {}};
   searched.order = sensitivity::boustrophedon_order(searched.lattice);
+  for (std::int64_t k = 1; k < searched.lattice.points; ++k) searched.u.push_back(lattice_point(searched.lattice, k));
   const std::lock_guard<std::mutex> lock(mutex);
   return found.emplace(key, std::move(searched)).first->second;
 }
@@ -84,7 +86,7 @@ GlobalIndex every_cable_surrogate_index(const StudyContext& ctx, const core::Axi
   // is not solved. points[i] is lattice point k = ordered.order[i].
   std::vector<core::Vec3> points;
   points.reserve(ordered.order.size());
-  for (const std::int64_t k : ordered.order) points.push_back(graded.position(lattice_point(lattice, k)));
+  for (const std::int64_t k : ordered.order) points.push_back(graded.position(ordered.u[static_cast<std::size_t>(k - 1)]));
   const std::vector<EveryCableRecord> solved = ctx.evaluate_every_cable(name, points, kLatticeNeighbour);
   std::vector<EveryCableRecord> records(solved.size());  // records[k - 1]: lattice point k's
   for (std::size_t i = 0; i < solved.size(); ++i) records[static_cast<std::size_t>(ordered.order[i] - 1)] = solved[i];
@@ -92,7 +94,7 @@ GlobalIndex every_cable_surrogate_index(const StudyContext& ctx, const core::Axi
   for (std::int64_t k = 1; k < lattice.points; ++k) {
     const PointRecord& r = records[static_cast<std::size_t>(k - 1)].point;
     if (!r.feasible()) continue;
-    const double volume = graded.jacobian(lattice_point(lattice, k));  // the volume its u stands for
+    const double volume = graded.jacobian(ordered.u[static_cast<std::size_t>(k - 1)]);  // the volume its u stands for
     const CellSums here{volume * r.error, volume * r.orientation_error, volume};
     all += here;
     if (k % 2 == 0) even += here;

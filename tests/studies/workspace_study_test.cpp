@@ -13,6 +13,20 @@ using namespace cdpr;
 using Catch::Matchers::Contains;
 using core::Vec3;
 
+namespace {
+
+// CDPR4 with SR pulleys, a stage cache in the test's folder and its evaluations counted in `report`.
+studies::StudyContext cached_context(const test::TempDir& dir, engine::EngineReport* report) {
+  studies::StudyContext ctx = test::study_context("cdpr4", core::Joint::kSR, dir.path().string());
+  ctx.stages = std::make_shared<engine::StageCache>(dir.file("stages.json"), false);
+  ctx.engine.report = report;
+  return ctx;
+}
+
+const studies::WorkspaceSettings kEveryNode{0.5, core::BoxShape::kFree, studies::RwSearch::kExhaustive};
+
+}  // namespace
+
 TEST_CASE("RW_max: the largest all-feasible box of a synthetic set", "[studies][workspace]") {
   core::GridSpec grid = core::grid_over_box(Vec3(0, 0, 0), Vec3(1, 2, 3), 0.1);
   REQUIRE(grid.n == std::array<int, 3>{11, 21, 31});
@@ -58,15 +72,12 @@ TEST_CASE("RW_max: equals a brute-force search on random sets", "[studies][works
 
 TEST_CASE("Workspace study: a cached stage gives the same workspace, bad spacing refused", "[studies][workspace]") {
   const test::TempDir dir;
-  studies::StudyContext ctx = test::study_context("cdpr4", core::Joint::kSR, dir.path().string());
-  ctx.stages = std::make_shared<engine::StageCache>(dir.file("stages.json"), false);
   engine::EngineReport report;
-  ctx.engine.report = &report;
-  const studies::WorkspaceSettings every_node{0.5, core::BoxShape::kFree, studies::RwSearch::kExhaustive};
-  const studies::Workspace first = studies::compute_workspace(ctx, every_node);
+  const studies::StudyContext ctx = cached_context(dir, &report);
+  const studies::Workspace first = studies::compute_workspace(ctx, kEveryNode);
   CHECK(report.evaluated == first.grid.size());
   report.evaluated = 0;
-  const studies::Workspace again = studies::compute_workspace(ctx, every_node);  // from the cache: no evaluation
+  const studies::Workspace again = studies::compute_workspace(ctx, kEveryNode);  // from the cache: no evaluation
   CHECK(report.evaluated == 0);
   REQUIRE(first.rw_max);
   REQUIRE(again.rw_max);
@@ -129,14 +140,11 @@ TEST_CASE("Workspace study: the column search only on robots that hang below the
 TEST_CASE("Stage cache: a workspace or an index of another name with the same key is reused, another robot's never",
           "[studies][workspace][stage]") {
   const test::TempDir dir;
-  studies::StudyContext ctx = test::study_context("cdpr4", core::Joint::kSR, dir.path().string());
-  ctx.stages = std::make_shared<engine::StageCache>(dir.file("stages.json"), false);
   engine::EngineReport report;
-  ctx.engine.report = &report;
-  const studies::WorkspaceSettings settings{0.5, core::BoxShape::kFree, studies::RwSearch::kExhaustive};
-  const studies::Workspace first = studies::compute_workspace(ctx, settings, "rw_max_of_a_plan");
+  const studies::StudyContext ctx = cached_context(dir, &report);
+  const studies::Workspace first = studies::compute_workspace(ctx, kEveryNode, "rw_max_of_a_plan");
   report.evaluated = 0;
-  const studies::Workspace again = studies::compute_workspace(ctx, settings, "rw_max_of_another_study");
+  const studies::Workspace again = studies::compute_workspace(ctx, kEveryNode, "rw_max_of_another_study");
   CHECK(report.evaluated == 0);  // reused: the same model and search under another name
   REQUIRE(first.rw_max);
   REQUIRE(again.rw_max);
