@@ -8,6 +8,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "app/bench_clock.hpp"
 #include "core/equilibrium/equilibrium_model.hpp"
 #include "core/robot/caspr_import.hpp"
 #include "core/robot/random_points.hpp"
@@ -38,15 +39,11 @@ struct SolveTiming {
 double fastest_us(const core::EquilibriumModel& model, const std::vector<core::Command>& commands, double seconds) {
   double best = std::numeric_limits<double>::infinity(), sink = 0.0;
   for (int round = 0; round < 5; ++round) {
-    long long solves = 0;
-    const auto start = Clock::now();
-    double elapsed = 0.0;
-    do {
+    const double ns = ns_per_item(seconds / 5, [&] {
       for (const core::Command& c : commands) sink += model.solve(c).p.z();
-      solves += static_cast<long long>(commands.size());
-      elapsed = std::chrono::duration<double>(Clock::now() - start).count();
-    } while (elapsed < seconds / 5);
-    best = std::min(best, elapsed * 1e6 / static_cast<double>(solves) + 0.0 * sink);
+      return commands.size();
+    });
+    best = std::min(best, ns * 1e-3 + 0.0 * sink);
   }
   return best;
 }
